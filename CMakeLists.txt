@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.16)
+project(plucker VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the numbers in the README are measured on Release builds.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_program(PLUCKER_CCACHE ccache)
+if(PLUCKER_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PLUCKER_CCACHE})
+endif()
+
+option(PLUCKER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PLUCKER_BUILD_BENCHMARKS "Build plucker_bench (Google Benchmark)" ON)
+
+# Warnings for our own targets only (Eigen and Ceres headers are system headers).
+add_library(plucker_warnings INTERFACE)
+target_compile_options(plucker_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+
+if(PLUCKER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+# The core: Eigen only, no I/O. One source file per concept; new files are picked up by the glob.
+file(GLOB_RECURSE PLUCKER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plucker/*.cc)
+add_library(plucker_core ${PLUCKER_CORE_SOURCES})
+add_library(plucker::core ALIAS plucker_core)
+target_include_directories(plucker_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(plucker_core PUBLIC Eigen3::Eigen PRIVATE plucker_warnings)

@@ -1,0 +1,138 @@
+#include "plucker/metrics/line_metrics.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "plucker/triangulation/klein.h"
+#include "plucker/triangulation/plucker_correction.h"
+
+namespace plucker {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// |u| or |v| below this (at unit norm) counts as zero: Eq. (75) applies.
+constexpr double kZeroPart = 1e-12;
+
+Vector6d OnUnitKlein(const PluckerLine& line) { return LinaCorrection(line.coords()); }
+
+double SafeAcos(double x) { return std::acos(std::clamp(x, -1.0, 1.0)); }
+
+struct OrthogonalRepresentation {
+  Eigen::Matrix3d R;
+  Eigen::Matrix2d W;
+};
+
+OrthogonalRepresentation Orthogonal(const Vector6d& L) {
+  const Eigen::Vector3d u = L.head<3>();
+  const Eigen::Vector3d v = L.tail<3>();
+  const double nu = u.norm();
+  const double nv = v.norm();
+  OrthogonalRepresentation rep;
+  if (nu < kZeroPart) {  // through the origin
+    const Eigen::Vector3d d = v / nv;
+    rep.R = 2.0 * d * d.transpose() - Eigen::Matrix3d::Identity();
+    rep.W << 0.0, -1.0, 1.0, 0.0;
+  } else if (nv < kZeroPart) {  // at infinity
+    const Eigen::Vector3d n = u / nu;
+    rep.R = 2.0 * n * n.transpose() - Eigen::Matrix3d::Identity();
+    rep.W.setIdentity();
+  } else {
+    const Eigen::Vector3d w = u.cross(v);
+    rep.R << u / nu, v / nv, w / w.norm();
+    rep.W << nu, -nv, nv, nu;
+  }
+  return rep;
+}
+
+double AngularDistance(const OrthogonalRepresentation& x, const OrthogonalRepresentation& y) {
+  return SafeAcos(((x.R * y.R.transpose()).trace() - 1.0) / 2.0) +
+         SafeAcos((x.W * y.W.transpose()).trace() / 2.0);
+}
+
+// Integrand of Eq. (97) without the √2 factor.
+double QrIntegrand(double t, double a, double b) {
+  const double fa = (a > 0.0) ? a / ((t * t + a) * (t * t + a)) : 0.0;
+  const double fb = (b > 0.0) ? b / ((t * t + b) * (t * t + b)) : 0.0;
+  return std::sqrt(fa + fb);
+}
+
+// Gauss–Kronrod 7/15 on [lo, hi]: the Kronrod estimate and |Kronrod − Gauss| as its error.
+void GaussKronrod15(double lo, double hi, double a, double b, double* value, double* error) {
+  static const double xk[8] = {0.991455371120812639, 0.949107912342758525, 0.864864423359769073,
+                               0.741531185599394440, 0.586087235467691130, 0.405845151377397167,
+                               0.207784955007898468, 0.000000000000000000};
+  static const double wk[8] = {0.022935322010529225, 0.063092092629978553, 0.104790010322250184,
+                               0.140653259715525919, 0.169004726639267903, 0.190350578064785410,
+                               0.204432940075298892, 0.209482141084727828};
+  static const double wg[4] = {0.129484966168869693, 0.279705391489276668, 0.381830050505118945,
+                               0.417959183673469388};
+  const double center = 0.5 * (lo + hi);
+  const double half = 0.5 * (hi - lo);
+  const double fc = QrIntegrand(center, a, b);
+  double kronrod = wk[7] * fc;
+  double gauss = wg[3] * fc;
+  for (int i = 0; i < 7; ++i) {
+    const double f = QrIntegrand(center - half * xk[i], a, b) + QrIntegrand(center + half * xk[i], a, b);
+    kronrod += wk[i] * f;
+    if (i % 2 == 1) gauss += wg[i / 2] * f;
+  }
+  *value = kronrod * half;
+  *error = std::abs((kronrod - gauss) * half);
+}
+
+double AdaptiveIntegral(double lo, double hi, double a, double b, double tolerance, int depth) {
+  double value;
+  double error;
+  GaussKronrod15(lo, hi, a, b, &value, &error);
+  if (error <= tolerance || depth >= 50) return value;
+  const double mid = 0.5 * (lo + hi);
+  return AdaptiveIntegral(lo, mid, a, b, 0.5 * tolerance, depth + 1) +
+         AdaptiveIntegral(mid, hi, a, b, 0.5 * tolerance, depth + 1);
+}
+
+// The parameter of Eq. (98) from q±.
+double QrParameter(double q) { return q > 0.0 ? (2.0 - q) / (4.0 * q) : 0.0; }
+
+// d_K(X0, X1) of Eq. (97) for unit Klein points.
+double KleinChordLength(const Vector6d& x0, const Vector6d& x1) {
+  const double dot = x0.dot(x1);
+  const double klein = KleinProduct(x0, x1);
+  if (klein == 0.0) return SafeAcos(dot);  // Eq. (80): coplanar lines, the chord stays on K(1).
+  const double q_plus = std::clamp(1.0 - (dot + klein), 0.0, 2.0);
+  const double q_minus = std::clamp(1.0 - (dot - klein), 0.0, 2.0);
+  const double a = QrParameter(q_plus);
+  const double b = QrParameter(q_minus);
+  // The integrand peaks at t = 0 with widths √a and √b: split there so the quadrature sees each scale.
+  double breaks[4] = {0.0, std::min(0.5, std::sqrt(std::min(a, b))), std::min(0.5, std::sqrt(std::max(a, b))),
+                      0.5};
+  double total = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (breaks[i + 1] > breaks[i]) total += AdaptiveIntegral(breaks[i], breaks[i + 1], a, b, 1e-14, 0);
+  }
+  return std::sqrt(2.0) * total;
+}
+
+}  // namespace
+
+double EuclideanLineDistance(const PluckerLine& a, const PluckerLine& b) {
+  const Vector6d x = OnUnitKlein(a);
+  const Vector6d y = OnUnitKlein(b);
+  return std::min((x - y).norm(), (x + y).norm());
+}
+
+double OrthogonalLineDistance(const PluckerLine& a, const PluckerLine& b) {
+  const Vector6d x = OnUnitKlein(a);
+  const Vector6d y = OnUnitKlein(b);
+  const OrthogonalRepresentation rx = Orthogonal(x);
+  return std::min(AngularDistance(rx, Orthogonal(y)), AngularDistance(rx, Orthogonal(-y)));
+}
+
+double QuasiRiemannianLineDistance(const PluckerLine& a, const PluckerLine& b) {
+  const Vector6d x = OnUnitKlein(a);
+  const Vector6d y = OnUnitKlein(b);
+  return std::min(KleinChordLength(x, y), KleinChordLength(x, -y));
+}
+
+}  // namespace plucker

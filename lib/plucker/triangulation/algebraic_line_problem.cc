@@ -1,0 +1,122 @@
+#include "plucker/triangulation/algebraic_line_problem.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "plucker/geometry/projective_camera.h"
+
+namespace plucker {
+
+namespace {
+
+// Points closer than this (in units of the half image size) count as one point.
+constexpr double kMinPointSpread = 1e-9;
+
+std::string ViewMessage(size_t view, const char* what) {
+  return "view " + std::to_string(view) + ": " + what;
+}
+
+}  // namespace
+
+PluckerLine AlgebraicLineProblem::ToNormalized(const PluckerLine& line_in_world) const {
+  // Inverse similarity: X_norm = (1/scale)·X_world − center/scale.
+  return TransformLine(line_in_world, 1.0 / scale, -center / scale);
+}
+
+TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views,
+                                              AlgebraicLineProblem* problem, std::string* message) {
+  if (views.size() < 2) {
+    *message = "a line track needs at least 2 views, got " + std::to_string(views.size());
+    return TriangulationStatus::kFailed;
+  }
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < views.size(); ++i) {
+    const LineObservation& view = views[i];
+    if (!view.P.allFinite()) {
+      *message = ViewMessage(i, "camera matrix is not finite");
+      return TriangulationStatus::kFailed;
+    }
+    if (!(view.width > 0.0 && view.height > 0.0 && std::isfinite(view.width) &&
+          std::isfinite(view.height))) {
+      *message = ViewMessage(i, "image size must be positive and finite");
+      return TriangulationStatus::kFailed;
+    }
+    const double m_det = view.P.leftCols<3>().determinant();
+    if (!(std::abs(m_det) > 1e-14 * std::pow(view.P.leftCols<3>().norm(), 3))) {
+      *message = ViewMessage(i, "camera is at infinity (singular left 3x3 block)");
+      return TriangulationStatus::kFailed;
+    }
+    centroid += CameraCenter(view.P);
+  }
+  centroid /= static_cast<double>(views.size());
+  double mean_distance = 0.0;
+  for (const LineObservation& view : views) mean_distance += (CameraCenter(view.P) - centroid).norm();
+  mean_distance /= static_cast<double>(views.size());
+  if (!(mean_distance > 1e-12 * (1.0 + centroid.norm()))) {
+    *message = "camera centres coincide: the track has no baseline";
+    return TriangulationStatus::kDegenerate;
+  }
+
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() *= mean_distance;
+  T.topRightCorner<3, 1>() = centroid;
+
+  Matrix6d A = Matrix6d::Zero();
+  for (size_t i = 0; i < views.size(); ++i) {
+    const LineObservation& view = views[i];
+    const double s = 0.5 * std::max(view.width, view.height);
+    Eigen::Matrix3d N;
+    N << 1.0 / s, 0.0, -view.width / (2.0 * s), 0.0, 1.0 / s, -view.height / (2.0 * s), 0.0, 0.0, 1.0;
+
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& x : view.points) {
+      if (!x.allFinite()) {
+        *message = ViewMessage(i, "measurement is not finite");
+        return TriangulationStatus::kFailed;
+      }
+      const Eigen::Vector3d xn = N * x.homogeneous();
+      scatter += xn * xn.transpose();
+      mean += xn.head<2>();
+    }
+    // Spread of the points about their mean: zero when they are all one point.
+    const double n = static_cast<double>(view.points.size());
+    double spread = 0.0;
+    if (n >= 2) {
+      mean /= n;
+      spread = (scatter.topLeftCorner<2, 2>() / n - mean * mean.transpose()).trace();
+    }
+    if (!(spread > kMinPointSpread * kMinPointSpread)) {
+      *message = ViewMessage(i, "measurements do not span a line (fewer than two distinct points)");
+      return TriangulationStatus::kDegenerate;
+    }
+    Matrix36d projection = LineProjectionMatrix(N * view.P * T);
+    projection /= projection.norm();
+    A.noalias() += projection.transpose() * scatter * projection;
+  }
+  problem->A = 0.5 * (A + A.transpose());
+  problem->scale = mean_distance;
+  problem->center = centroid;
+  return TriangulationStatus::kOk;
+}
+
+}  // namespace plucker
+
+namespace plucker {
+
+LineTriangulation MakeLineTriangulation(const AlgebraicLineProblem& problem, const Vector6d& line_in_norm) {
+  LineTriangulation result;
+  const Vector6d l = line_in_norm.normalized();
+  if (!l.allFinite()) {
+    result.status = TriangulationStatus::kFailed;
+    result.message = "solver produced a non-finite line";
+    return result;
+  }
+  result.algebraic_cost = l.dot(problem.A * l);
+  result.klein_residual = l.head<3>().dot(l.tail<3>());
+  result.line = problem.ToWorld(PluckerLine(l));
+  result.status = TriangulationStatus::kOk;
+  return result;
+}
+
+}  // namespace plucker

@@ -1,0 +1,20 @@
+#pragma once
+
+#include "plucker/types.h"
+
+namespace plucker {
+
+// K = [0 I₃; I₃ 0], the matrix of the Klein quadric: LᵀKL = 2·mᵀd.
+inline Matrix6d KleinMatrix() {
+  Matrix6d K = Matrix6d::Zero();
+  K.topRightCorner<3, 3>().setIdentity();
+  K.bottomLeftCorner<3, 3>().setIdentity();
+  return K;
+}
+
+// aᵀKb without forming K.
+inline double KleinProduct(const Vector6d& a, const Vector6d& b) {
+  return a.head<3>().dot(b.tail<3>()) + a.tail<3>().dot(b.head<3>());
+}
+
+}  // namespace plucker

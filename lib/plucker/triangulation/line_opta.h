@@ -1,0 +1,33 @@
+#pragma once
+
+#include <vector>
+
+#include "plucker/triangulation/algebraic_line_problem.h"
+
+namespace plucker {
+
+// OPTa: the optimal algebraic line, min LᵀAL s.t. LᵀKL = 0, |L| = 1 (Wu et al. 2015, Eq. 7), solved
+// through its dual and certified by it.
+//
+// Why the dual is exact: the joint numerical range {(LᵀAL, LᵀKL) : |L| = 1} of two quadratic forms on
+// the unit sphere of R⁶ is convex (Brickman's theorem), so the problem has zero duality gap:
+//   min { LᵀAL : LᵀKL = 0, |L| = 1 } = max_α g(α),  g(α) = λ_min(A − αK).
+// g is concave with supergradient −v(α)ᵀKv(α) (v the unit minimum eigenvector): the maximiser is where
+// the minimum eigenvector lies on the Klein quadric, which is a stationary point of the Lagrangian of
+// Eq. (49) with multipliers (α, β = λ_min). All maximisers lie in |α| ≤ λ_max(A) − λ_min(A).
+// The solver runs a safeguarded Newton iteration on h(α) = vᵀKv (nondecreasing) from α = 0, then takes
+// the Klein point in the span of the two lowest eigenvectors at α*: this is the optimum when λ_min is
+// simple and also when it is double at α* (h jumps there). Every g(α) it evaluates is a lower bound on
+// the optimum, so the returned gap cost − max g is a certificate, not an estimate.
+struct OptaSolution {
+  Vector6d line = Vector6d::Zero();  // unit, on the Klein quadric
+  double cost = 0.0;                 // LᵀAL
+  double dual_bound = 0.0;           // the best λ_min(A − αK) evaluated; cost − dual_bound ≥ 0
+  double alpha = 0.0;                // the multiplier of the Klein constraint at the optimum
+  int iterations = 0;                // eigendecompositions after the first
+};
+
+OptaSolution SolveOpta(const Matrix6d& A);
+LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views);
+
+}  // namespace plucker

@@ -1,0 +1,210 @@
+#include "plucker/triangulation/line_opta_candidates.h"
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "plucker/triangulation/klein.h"
+
+namespace plucker {
+
+namespace {
+
+using Coefficients = Eigen::Matrix4d;  // c(i, j) multiplies s^i t^j
+
+// G(s,t) = det(B − diag(s,s,s,t,t,t)) = Σ over index sets I of det(B restricted to the complement of
+// I) · Π_{i∈I}(−shift_i): the expansion of a determinant in its diagonal.
+Coefficients DeterminantCoefficients(const Matrix6d& B) {
+  Coefficients g = Coefficients::Zero();
+  for (int removed = 0; removed < 64; ++removed) {
+    int keep[6];
+    int n = 0;
+    int count_s = 0;
+    int count_t = 0;
+    for (int i = 0; i < 6; ++i) {
+      if (removed & (1 << i)) {
+        (i < 3 ? count_s : count_t) += 1;
+      } else {
+        keep[n++] = i;
+      }
+    }
+    double minor = 1.0;
+    if (n > 0) {
+      Eigen::MatrixXd sub(n, n);
+      for (int r = 0; r < n; ++r) {
+        for (int c = 0; c < n; ++c) sub(r, c) = B(keep[r], keep[c]);
+      }
+      minor = sub.determinant();
+    }
+    const double sign = ((count_s + count_t) % 2 == 0) ? 1.0 : -1.0;
+    g(count_s, count_t) += sign * minor;
+  }
+  return g;
+}
+
+// Real roots of c3 t³ + c2 t² + c1 t + c0 (lower degree when leading terms vanish).
+std::vector<double> RealCubicRoots(const Eigen::Vector4d& coeffs) {
+  int degree = 3;
+  const double scale = coeffs.cwiseAbs().maxCoeff();
+  while (degree > 0 && std::abs(coeffs(degree)) <= 1e-13 * scale) --degree;
+  std::vector<double> roots;
+  if (degree == 0) return roots;
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(degree, degree);
+  for (int i = 0; i < degree; ++i) companion(0, i) = -coeffs(degree - 1 - i) / coeffs(degree);
+  for (int i = 1; i < degree; ++i) companion(i, i - 1) = 1.0;
+  const Eigen::EigenSolver<Eigen::MatrixXd> eigen(companion, false);
+  for (int i = 0; i < degree; ++i) {
+    const std::complex<double> r = eigen.eigenvalues()(i);
+    if (std::abs(r.imag()) <= 1e-3 * (1.0 + std::abs(r.real()))) roots.push_back(r.real());
+  }
+  return roots;
+}
+
+// Real roots s of det(S0 + s S1 + s² S2 + s³ S3) = 0, S_k the Sylvester matrices (in t) of G and H.
+std::vector<double> ResultantRoots(const Coefficients& g, const Coefficients& h) {
+  Eigen::Matrix<double, 6, 6> S[4];
+  for (int k = 0; k < 4; ++k) {
+    S[k].setZero();
+    for (int row = 0; row < 3; ++row) {
+      for (int j = 0; j < 4; ++j) {
+        // Row `row` holds t-coefficients from t³ down to t⁰ shifted right by `row`.
+        S[k](row, row + 3 - j) = g(k, j);
+        S[k](row + 3, row + 3 - j) = h(k, j);
+      }
+    }
+  }
+  // Companion linearisation: z = (x, s x, s² x).
+  Eigen::MatrixXd left = Eigen::MatrixXd::Zero(18, 18);
+  Eigen::MatrixXd right = Eigen::MatrixXd::Zero(18, 18);
+  left.block(0, 6, 6, 6).setIdentity();
+  left.block(6, 12, 6, 6).setIdentity();
+  left.block(12, 0, 6, 6) = -S[0];
+  left.block(12, 6, 6, 6) = -S[1];
+  left.block(12, 12, 6, 6) = -S[2];
+  right.block(0, 0, 12, 12).setIdentity();
+  right.block(12, 12, 6, 6) = S[3];
+  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> solver(left, right, false);
+  std::vector<double> roots;
+  for (int i = 0; i < 18; ++i) {
+    const std::complex<double> alpha = solver.alphas()(i);
+    const double beta = solver.betas()(i);
+    if (std::abs(beta) < 1e-14 * (1.0 + std::abs(alpha))) continue;  // infinite root
+    const std::complex<double> r = alpha / beta;
+    if (std::abs(r.imag()) <= 1e-3 * (1.0 + std::abs(r.real()))) roots.push_back(r.real());
+  }
+  return roots;
+}
+
+// Newton on F(L, α, β) = [(A − αK − βI)L; ½LᵀKL; ½(LᵀL − 1)]; true if it converges.
+bool PolishStationaryPoint(const Matrix6d& A, OptaCandidate* point) {
+  const Matrix6d K = KleinMatrix();
+  Eigen::Matrix<double, 8, 1> z;
+  z << point->line, point->alpha, point->beta;
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const Vector6d L = z.head<6>();
+    const Matrix6d M = A - z(6) * K - z(7) * Matrix6d::Identity();
+    Eigen::Matrix<double, 8, 1> F;
+    F << M * L, 0.5 * L.dot(K * L), 0.5 * (L.squaredNorm() - 1.0);
+    if (F.norm() < 1e-15) break;
+    Eigen::Matrix<double, 8, 8> J = Eigen::Matrix<double, 8, 8>::Zero();
+    J.topLeftCorner<6, 6>() = M;
+    J.block<6, 1>(0, 6) = -K * L;
+    J.block<6, 1>(0, 7) = -L;
+    J.block<1, 6>(6, 0) = (K * L).transpose();
+    J.block<1, 6>(7, 0) = L.transpose();
+    z -= J.fullPivLu().solve(F);
+    if (!z.allFinite()) return false;
+  }
+  const Vector6d L = z.head<6>().normalized();
+  const Matrix6d M = A - z(6) * K - z(7) * Matrix6d::Identity();
+  if ((M * L).norm() > 1e-9 || std::abs(L.dot(K * L)) > 1e-9) return false;
+  point->line = L;
+  point->alpha = z(6);
+  point->beta = L.dot(A * L);
+  return true;
+}
+
+bool IsKnown(const std::vector<OptaCandidate>& known, const OptaCandidate& c) {
+  for (const OptaCandidate& k : known) {
+    if (std::abs(std::abs(k.line.dot(c.line)) - 1.0) < 1e-9 && std::abs(k.alpha - c.alpha) < 1e-7) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+OptaCandidates EnumerateOptaCandidates(const Matrix6d& A_in) {
+  OptaCandidates out;
+  const double scale = A_in.trace();
+  if (!(scale > 0.0) || !A_in.allFinite()) {
+    out.message = "A must be finite with a positive trace";
+    return out;
+  }
+  // Work at trace 1 so that s and t are O(1).
+  const Matrix6d A = A_in / scale;
+  const Matrix6d K = KleinMatrix();
+  Matrix6d Q;
+  Q << Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(),
+      -Eigen::Matrix3d::Identity();
+  Q /= std::sqrt(2.0);
+  const Matrix6d B = Q * A * Q;
+  const Coefficients g = DeterminantCoefficients(B);
+  Coefficients h = Coefficients::Zero();  // ∂G/∂s − ∂G/∂t
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      if (i < 3) h(i, j) += (i + 1) * g(i + 1, j);
+      if (j < 3) h(i, j) -= (j + 1) * g(i, j + 1);
+    }
+  }
+
+  for (double s : ResultantRoots(g, h)) {
+    Eigen::Vector4d cubic;
+    for (int j = 0; j < 4; ++j) {
+      cubic(j) = g(0, j) + s * (g(1, j) + s * (g(2, j) + s * g(3, j)));
+    }
+    for (double t : RealCubicRoots(cubic)) {
+      OptaCandidate c;
+      c.alpha = 0.5 * (s - t);
+      c.beta = 0.5 * (s + t);
+      // Seed L with the eigenvector of A − αK whose eigenvalue is nearest β.
+      const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(A - c.alpha * K);
+      Eigen::Index nearest;
+      (eigen.eigenvalues().array() - c.beta).abs().minCoeff(&nearest);
+      c.line = eigen.eigenvectors().col(nearest);
+      if (!PolishStationaryPoint(A, &c) || IsKnown(out.candidates, c)) continue;
+      out.candidates.push_back(c);
+    }
+  }
+  for (OptaCandidate& c : out.candidates) {
+    c.alpha *= scale;
+    c.beta *= scale;
+  }
+  out.ok = !out.candidates.empty();
+  if (!out.ok) out.message = "no real stationary point found";
+  return out;
+}
+
+const OptaCandidate& SelectBestCandidate(const OptaCandidates& candidates) {
+  return *std::min_element(candidates.candidates.begin(), candidates.candidates.end(),
+                           [](const OptaCandidate& a, const OptaCandidate& b) { return a.beta < b.beta; });
+}
+
+LineTriangulation TriangulateLineOptaEnumerate(const std::vector<LineObservation>& views) {
+  return TriangulateWith(views, [](const AlgebraicLineProblem& problem) {
+    const OptaCandidates candidates = EnumerateOptaCandidates(problem.A);
+    if (!candidates.ok) {
+      LineTriangulation failed;
+      failed.status = TriangulationStatus::kFailed;
+      failed.message = "opta-enum: " + candidates.message;
+      return failed;
+    }
+    LineTriangulation result = MakeLineTriangulation(problem, SelectBestCandidate(candidates).line);
+    result.iterations = static_cast<int>(candidates.candidates.size());
+    return result;
+  });
+}
+
+}  // namespace plucker

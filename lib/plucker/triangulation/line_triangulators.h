@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plucker/triangulation/algebraic_line_problem.h"
+
+namespace plucker {
+
+// The line triangulation methods by name, for the command line (`--lines NAME`) and the experiment:
+//   lin        eigenvector + Bartoli–Sturm SVD correction
+//   lina       eigenvector + closed-form correction (Wu et al. Proposition 1)
+//   opta       optimal algebraic solution by its dual (default for algebraic methods)
+//   opta-enum  optimal algebraic solution by enumerating all stationary points (slow cross-check)
+using LineTriangulator = LineTriangulation (*)(const std::vector<LineObservation>& views);
+
+// nullptr for an unknown name.
+LineTriangulator FindLineTriangulator(const std::string& name);
+std::vector<std::string> LineTriangulatorNames();
+
+}  // namespace plucker

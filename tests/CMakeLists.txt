@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per *_test.cc, named after the file (tests/<name>_test.cc -> <name>_test).
+# Tests that read the VGG data find it at PLUCKER_SHARED_DIR and skip with a message without it.
+set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of the shared data folder")
+file(GLOB PLUCKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(test_source ${PLUCKER_TEST_SOURCES})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE plucker_core plucker_warnings GTest::gtest_main)
+  target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
+endforeach()
