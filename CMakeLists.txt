@@ -27,6 +27,8 @@ target_compile_options(plucker_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(lib)
+add_subdirectory(plugins)
+get_property(PLUCKER_PLUGIN_LIBRARIES GLOBAL PROPERTY PLUCKER_PLUGIN_LIBRARIES)
 add_subdirectory(tools)
 
 if(PLUCKER_BUILD_TESTS)

@@ -1,10 +1,10 @@
 file(GLOB PLUCKER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plucker/*.cc)
 add_executable(plucker ${PLUCKER_CLI_SOURCES})
-target_link_libraries(plucker PRIVATE plucker_core plucker_warnings)
+target_link_libraries(plucker PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
 
 if(PLUCKER_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB PLUCKER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
   add_executable(plucker_bench ${PLUCKER_BENCH_SOURCES})
-  target_link_libraries(plucker_bench PRIVATE plucker_core plucker_warnings benchmark::benchmark)
+  target_link_libraries(plucker_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings benchmark::benchmark)
 endif()
