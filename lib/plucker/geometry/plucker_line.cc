@@ -11,7 +11,7 @@ PluckerLine PluckerLine::FromPoints(const Eigen::Vector3d& x, const Eigen::Vecto
   return PluckerLine(coords);
 }
 
-PluckerLine PluckerLine::FromPoints(const Eigen::Vector4d& x, const Eigen::Vector4d& y) {
+PluckerLine PluckerLine::FromHomogeneousPoints(const Eigen::Vector4d& x, const Eigen::Vector4d& y) {
   Vector6d coords;
   coords << x.head<3>().cross(y.head<3>()), x(3) * y.head<3>() - y(3) * x.head<3>();
   return PluckerLine(coords);

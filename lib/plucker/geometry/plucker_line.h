@@ -23,7 +23,7 @@ class PluckerLine {
   explicit PluckerLine(const Vector6d& coords) : coords_(coords) {}
 
   static PluckerLine FromPoints(const Eigen::Vector3d& x, const Eigen::Vector3d& y);
-  static PluckerLine FromPoints(const Eigen::Vector4d& x, const Eigen::Vector4d& y);
+  static PluckerLine FromHomogeneousPoints(const Eigen::Vector4d& x, const Eigen::Vector4d& y);
   // The line where two planes (aᵀX = 0 for homogeneous X) meet.
   static PluckerLine FromPlanes(const Eigen::Vector4d& plane_a, const Eigen::Vector4d& plane_b);
   // A finite line through `point` with direction `direction`.

@@ -11,13 +11,11 @@ namespace plucker {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // |u| or |v| below this (at unit norm) counts as zero: Eq. (75) applies.
 constexpr double kZeroPart = 1e-12;
 
 Vector6d OnUnitKlein(const PluckerLine& line) { return LinaCorrection(line.coords()); }
 
-double SafeAcos(double x) { return std::acos(std::clamp(x, -1.0, 1.0)); }
 
 struct OrthogonalRepresentation {
   Eigen::Matrix3d R;
@@ -46,9 +44,15 @@ OrthogonalRepresentation Orthogonal(const Vector6d& L) {
   return rep;
 }
 
+// Eqs. (83)–(85). The angles are taken with atan2 of (sin, cos) rather than arccos of the trace, which
+// would lose half the digits near zero (arccos(1 − ε) ≈ √(2ε)).
 double AngularDistance(const OrthogonalRepresentation& x, const OrthogonalRepresentation& y) {
-  return SafeAcos(((x.R * y.R.transpose()).trace() - 1.0) / 2.0) +
-         SafeAcos((x.W * y.W.transpose()).trace() / 2.0);
+  const Eigen::Matrix3d r = x.R * y.R.transpose();
+  const Eigen::Vector3d axis(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
+  const double angle3 = std::atan2(0.5 * axis.norm(), 0.5 * (r.trace() - 1.0));
+  const Eigen::Matrix2d w = x.W * y.W.transpose();
+  const double angle2 = std::abs(std::atan2(0.5 * (w(1, 0) - w(0, 1)), 0.5 * w.trace()));
+  return angle3 + angle2;
 }
 
 // Integrand of Eq. (97) without the √2 factor.
@@ -97,11 +101,16 @@ double QrParameter(double q) { return q > 0.0 ? (2.0 - q) / (4.0 * q) : 0.0; }
 
 // d_K(X0, X1) of Eq. (97) for unit Klein points.
 double KleinChordLength(const Vector6d& x0, const Vector6d& x1) {
-  const double dot = x0.dot(x1);
-  const double klein = KleinProduct(x0, x1);
-  if (klein == 0.0) return SafeAcos(dot);  // Eq. (80): coplanar lines, the chord stays on K(1).
-  const double q_plus = std::clamp(1.0 - (dot + klein), 0.0, 2.0);
-  const double q_minus = std::clamp(1.0 - (dot - klein), 0.0, 2.0);
+  // With Δ = X1 − X0 and X0, X1 unit and on the quadric: 1 − X0ᵀX1 = |Δ|²/2 and X0ᵀKX1 = −ΔᵀKΔ/2, so
+  //   q± = 1 − (X0ᵀX1 ± X0ᵀKX1) = |Δu ± Δv|²/2,
+  // free of the cancellation that would cap the precision of nearby lines at √ε ≈ 1e-8.
+  const Vector6d delta = x1 - x0;
+  const double q_plus = std::min(2.0, 0.5 * (delta.head<3>() + delta.tail<3>()).squaredNorm());
+  const double q_minus = std::min(2.0, 0.5 * (delta.head<3>() - delta.tail<3>()).squaredNorm());
+  if (KleinProduct(x0, x1) == 0.0) {
+    // Eq. (80): coplanar lines, the chord stays on K(1); arccos(X0ᵀX1) = 2·asin(|Δ|/2).
+    return 2.0 * std::asin(std::min(1.0, 0.5 * delta.norm()));
+  }
   const double a = QrParameter(q_plus);
   const double b = QrParameter(q_minus);
   // The integrand peaks at t = 0 with widths √a and √b: split there so the quadrature sees each scale.

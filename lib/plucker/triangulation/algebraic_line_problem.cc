@@ -1,6 +1,7 @@
 #include "plucker/triangulation/algebraic_line_problem.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "plucker/geometry/projective_camera.h"
@@ -90,11 +91,18 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
       *message = ViewMessage(i, "measurements do not span a line (fewer than two distinct points)");
       return TriangulationStatus::kDegenerate;
     }
-    Matrix36d projection = LineProjectionMatrix(N * view.P * T);
+    const Matrix34d P_norm = N * view.P * T;
+    if (i < 2) {
+      // The algebraic line fit of Eq. (4): the scatter's eigenvector of least eigenvalue.
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> fit(scatter);
+      problem->first_planes[i] = P_norm.transpose() * fit.eigenvectors().col(0);
+    }
+    Matrix36d projection = LineProjectionMatrix(P_norm);
     projection /= projection.norm();
     A.noalias() += projection.transpose() * scatter * projection;
   }
   problem->A = 0.5 * (A + A.transpose());
+  problem->num_views = static_cast<int>(views.size());
   problem->scale = mean_distance;
   problem->center = centroid;
   return TriangulationStatus::kOk;
@@ -103,6 +111,17 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
 }  // namespace plucker
 
 namespace plucker {
+
+LineTriangulation TriangulateTwoViews(const AlgebraicLineProblem& problem) {
+  const PluckerLine line = PluckerLine::FromPlanes(problem.first_planes[0], problem.first_planes[1]);
+  if (!(line.coords().norm() > 1e-12 * problem.first_planes[0].norm() * problem.first_planes[1].norm())) {
+    LineTriangulation result;
+    result.status = TriangulationStatus::kDegenerate;
+    result.message = "the two back-projected planes coincide (the line lies in the epipolar plane)";
+    return result;
+  }
+  return MakeLineTriangulation(problem, line.coords());
+}
 
 LineTriangulation MakeLineTriangulation(const AlgebraicLineProblem& problem, const Vector6d& line_in_norm) {
   LineTriangulation result;

@@ -32,6 +32,13 @@ struct LineObservation {
 //  frame; ToWorld() maps the solution back.
 struct AlgebraicLineProblem {
   Matrix6d A = Matrix6d::Zero();
+  int num_views = 0;
+  // Back-projection planes (normalised frame) of the least-squares image lines of the first two views.
+  // With two views the algebraic problem is degenerate — every line through either camera centre that
+  // lies in the other view's plane has zero cost, and the noise cannot break the tie — so all algebraic
+  // methods return the intersection of these planes instead: the unique line whose images are the two
+  // fitted lines, which is what the algebraic minimiser tends to as the views become three or more.
+  Eigen::Vector4d first_planes[2];
   double scale = 1.0;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
 
@@ -56,6 +63,9 @@ namespace plucker {
 // the line mapped to the world frame. Reports kFailed rather than returning a non-finite line.
 LineTriangulation MakeLineTriangulation(const AlgebraicLineProblem& problem, const Vector6d& line_in_norm);
 
+// Two views: the intersection of the back-projected least-squares planes (see first_planes).
+LineTriangulation TriangulateTwoViews(const AlgebraicLineProblem& problem);
+
 // Runs `solve` (Matrix6d A → normalised-frame line in `result`) on the problem built from `views`.
 template <typename Solver>
 LineTriangulation TriangulateWith(const std::vector<LineObservation>& views, Solver&& solve) {
@@ -63,6 +73,7 @@ LineTriangulation TriangulateWith(const std::vector<LineObservation>& views, Sol
   LineTriangulation result;
   result.status = BuildAlgebraicLineProblem(views, &problem, &result.message);
   if (result.status != TriangulationStatus::kOk) return result;
+  if (problem.num_views == 2) return TriangulateTwoViews(problem);
   return solve(problem);
 }
 
