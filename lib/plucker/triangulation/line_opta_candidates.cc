@@ -125,6 +125,71 @@ bool PolishStationaryPoint(const Matrix6d& A, OptaCandidate* point) {
   return true;
 }
 
+// At a crossing of two eigenvalue branches of A − αK (a singular point of G, where A − αK − βI has a
+// two-dimensional null space) the Lagrange system's Jacobian is singular and Newton stalls; the
+// resultant also has a double root there, which the eigensolver returns only to ~√ε. Such points are
+// refined on their own: the crossing α* minimises the gap λ_{k+1}(α) − λ_k(α), a V-shaped function
+// near it (ternary search), and the stationary lines are the Klein points of the two-dimensional
+// eigenspace at α*. They matter: the optimum sits at such a crossing whenever λ_min of the dual is
+// double (rank-deficient A, or the kink of g).
+void AddCrossingCandidates(const Matrix6d& A, double alpha_seed, double beta_seed,
+                           std::vector<OptaCandidate>* out) {
+  const Matrix6d K = KleinMatrix();
+  auto eigen_at = [&](double alpha) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(A - alpha * K); };
+  auto nearest_pair = [&](const Eigen::SelfAdjointEigenSolver<Matrix6d>& e) {
+    Eigen::Index k;
+    (e.eigenvalues().array() - beta_seed).abs().minCoeff(&k);
+    // The pair (k, k+1) or (k−1, k) with the smaller gap.
+    if (k == 5) return 4;
+    if (k == 0) return 0;
+    const double up = e.eigenvalues()(k + 1) - e.eigenvalues()(k);
+    const double down = e.eigenvalues()(k) - e.eigenvalues()(k - 1);
+    return static_cast<int>(up < down ? k : k - 1);
+  };
+  const auto seed_eigen = eigen_at(alpha_seed);
+  const int pair = nearest_pair(seed_eigen);
+  // Only a near-double eigenvalue at the seed can hide a crossing (A is at trace 1 here).
+  if (seed_eigen.eigenvalues()(pair + 1) - seed_eigen.eigenvalues()(pair) > 1e-4) return;
+  auto gap = [&](double alpha) {
+    const auto e = eigen_at(alpha);
+    return e.eigenvalues()(pair + 1) - e.eigenvalues()(pair);
+  };
+  double lo = alpha_seed - 1e-5;
+  double hi = alpha_seed + 1e-5;
+  for (int iteration = 0; iteration < 100 && hi - lo > 1e-17; ++iteration) {
+    const double m1 = lo + (hi - lo) / 3.0;
+    const double m2 = hi - (hi - lo) / 3.0;
+    if (gap(m1) < gap(m2)) {
+      hi = m2;
+    } else {
+      lo = m1;
+    }
+  }
+  const double alpha = 0.5 * (lo + hi);
+  const auto e = eigen_at(alpha);
+  if (e.eigenvalues()(pair + 1) - e.eigenvalues()(pair) > 1e-9) return;  // an avoided crossing
+  const Vector6d v0 = e.eigenvectors().col(pair);
+  const Vector6d v1 = e.eigenvectors().col(pair + 1);
+  const double q00 = KleinProduct(v0, v0);
+  const double q01 = KleinProduct(v0, v1);
+  const double q11 = KleinProduct(v1, v1);
+  // (cos θ, sin θ) with q00 cos² + 2 q01 cos sin + q11 sin² = 0: two lines (up to sign), or none.
+  const double disc = q01 * q01 - q00 * q11;
+  if (disc < 0.0) return;
+  for (double root : {-q01 + std::sqrt(disc), -q01 - std::sqrt(disc)}) {
+    // Solve in the form tan θ = root / q11 or, if q11 ≈ 0, cot θ = q11 / root.
+    Vector6d L = (std::abs(q11) > std::abs(root)) ? Vector6d(q11 * v0 + root * v1) : Vector6d(v0 + (root != 0.0 ? q11 / root : 0.0) * v1);
+    if (std::abs(q11) <= std::abs(root) && root == 0.0) L = v1;
+    L.normalize();
+    OptaCandidate c;
+    c.line = L;
+    c.alpha = alpha;
+    c.beta = L.dot(A * L);
+    const double residual = ((A - alpha * K - c.beta * Matrix6d::Identity()) * L).norm();
+    if (residual < 1e-9 && std::abs(KleinProduct(L, L)) < 1e-9) out->push_back(c);
+  }
+}
+
 bool IsKnown(const std::vector<OptaCandidate>& known, const OptaCandidate& c) {
   for (const OptaCandidate& k : known) {
     if (std::abs(std::abs(k.line.dot(c.line)) - 1.0) < 1e-9 && std::abs(k.alpha - c.alpha) < 1e-7) {
@@ -174,8 +239,13 @@ OptaCandidates EnumerateOptaCandidates(const Matrix6d& A_in) {
       Eigen::Index nearest;
       (eigen.eigenvalues().array() - c.beta).abs().minCoeff(&nearest);
       c.line = eigen.eigenvectors().col(nearest);
-      if (!PolishStationaryPoint(A, &c) || IsKnown(out.candidates, c)) continue;
-      out.candidates.push_back(c);
+      std::vector<OptaCandidate> found;
+      const OptaCandidate seed = c;
+      if (PolishStationaryPoint(A, &c)) found.push_back(c);
+      AddCrossingCandidates(A, seed.alpha, seed.beta, &found);
+      for (const OptaCandidate& f : found) {
+        if (!IsKnown(out.candidates, f)) out.candidates.push_back(f);
+      }
     }
   }
   for (OptaCandidate& c : out.candidates) {
