@@ -30,6 +30,11 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
     *message = "a line track needs at least 2 views, got " + std::to_string(views.size());
     return TriangulationStatus::kFailed;
   }
+  // Camera centres, computed once: a stack buffer keeps typical tracks allocation-free.
+  constexpr size_t kStackViews = 32;
+  Eigen::Vector3d stack_centers[kStackViews];
+  std::vector<Eigen::Vector3d> heap_centers(views.size() > kStackViews ? views.size() : 0);
+  Eigen::Vector3d* centers = views.size() > kStackViews ? heap_centers.data() : stack_centers;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < views.size(); ++i) {
     const LineObservation& view = views[i];
@@ -47,11 +52,12 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
       *message = ViewMessage(i, "camera is at infinity (singular left 3x3 block)");
       return TriangulationStatus::kFailed;
     }
-    centroid += CameraCenter(view.P);
+    centers[i] = CameraCenter(view.P);
+    centroid += centers[i];
   }
   centroid /= static_cast<double>(views.size());
   double mean_distance = 0.0;
-  for (const LineObservation& view : views) mean_distance += (CameraCenter(view.P) - centroid).norm();
+  for (size_t i = 0; i < views.size(); ++i) mean_distance += (centers[i] - centroid).norm();
   mean_distance /= static_cast<double>(views.size());
   if (!(mean_distance > 1e-12 * (1.0 + centroid.norm()))) {
     *message = "camera centres coincide: the track has no baseline";
@@ -92,7 +98,7 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
       return TriangulationStatus::kDegenerate;
     }
     const Matrix34d P_norm = N * view.P * T;
-    if (i < 2) {
+    if (views.size() == 2) {
       // The algebraic line fit of Eq. (4): the scatter's eigenvector of least eigenvalue.
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> fit(scatter);
       problem->first_planes[i] = P_norm.transpose() * fit.eigenvectors().col(0);

@@ -1,0 +1,207 @@
+#include "plucker/vgg/vgg_dataset.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace plucker::vgg {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Reads rows of at least `min_columns` numbers (extra columns ignored). False with a message naming
+// the file and line on a short or non-numeric row.
+bool ReadNumberRows(const std::string& path, size_t min_columns, std::vector<std::vector<double>>* rows,
+                    std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = "cannot open " + path;
+    return false;
+  }
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::istringstream fields(line);
+    std::vector<double> row;
+    std::string field;
+    while (fields >> field) {
+      char* end = nullptr;
+      const double value = std::strtod(field.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(value)) {
+        *error = path + ":" + std::to_string(line_number) + ": not a finite number: '" + field + "'";
+        return false;
+      }
+      row.push_back(value);
+    }
+    if (row.empty()) continue;
+    if (row.size() < min_columns) {
+      *error = path + ":" + std::to_string(line_number) + ": expected at least " + std::to_string(min_columns) +
+               " numbers, got " + std::to_string(row.size());
+      return false;
+    }
+    rows->push_back(row);
+  }
+  return true;
+}
+
+// n-view match file: '*' or -1 for "not seen".
+bool ReadTracks(const std::string& path, size_t num_views, std::vector<std::vector<int>>* tracks,
+                std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = "cannot open " + path;
+    return false;
+  }
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::istringstream fields(line);
+    std::vector<int> track;
+    std::string field;
+    while (fields >> field) {
+      if (field == "*") {
+        track.push_back(-1);
+        continue;
+      }
+      char* end = nullptr;
+      const long id = std::strtol(field.c_str(), &end, 10);
+      if (*end != '\0' || id < -1 || id > 10000000) {
+        *error = path + ":" + std::to_string(line_number) + ": bad feature id '" + field + "'";
+        return false;
+      }
+      track.push_back(static_cast<int>(id));
+    }
+    if (track.empty()) continue;
+    if (track.size() != num_views) {
+      *error = path + ":" + std::to_string(line_number) + ": expected " + std::to_string(num_views) +
+               " columns (one per view), got " + std::to_string(track.size());
+      return false;
+    }
+    tracks->push_back(track);
+  }
+  return true;
+}
+
+bool ReadPgmSize(const std::string& path, double* width, double* height) {
+  std::ifstream in(path, std::ios::binary);
+  std::string magic;
+  if (!(in >> magic) || (magic != "P5" && magic != "P2")) return false;
+  int values[2];
+  for (int& v : values) {
+    in >> std::ws;
+    while (in.peek() == '#') {
+      std::string comment;
+      std::getline(in, comment);
+      in >> std::ws;
+    }
+    if (!(in >> v)) return false;
+  }
+  *width = values[0];
+  *height = values[1];
+  return true;
+}
+
+std::string ViewFile(const std::string& dir, const std::string& prefix, int view, const char* extension) {
+  char name[64];
+  std::snprintf(name, sizeof(name), ".%03d.", view);
+  return dir + "/" + prefix + name + extension;
+}
+
+}  // namespace
+
+std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::string* error) {
+  const std::string dir2d = directory + "/2D";
+  const std::string dir3d = directory + "/3D";
+  VggDataset data;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir2d, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::string suffix = ".nview-lines";
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      data.prefix = name.substr(0, name.size() - suffix.size());
+    }
+  }
+  if (ec || data.prefix.empty()) {
+    *error = "no *.nview-lines file in " + dir2d + (ec ? ": " + ec.message() : "");
+    return std::nullopt;
+  }
+  for (int v = 0; fs::exists(ViewFile(dir3d, data.prefix, v, "P")); ++v) {
+    VggView view;
+    std::vector<std::vector<double>> rows;
+    const std::string p_file = ViewFile(dir3d, data.prefix, v, "P");
+    if (!ReadNumberRows(p_file, 4, &rows, error)) return std::nullopt;
+    if (rows.size() != 3) {
+      *error = p_file + ": expected 3 rows of 4 numbers, got " + std::to_string(rows.size()) + " rows";
+      return std::nullopt;
+    }
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) view.P(r, c) = rows[r][c];
+    }
+    rows.clear();
+    if (!ReadNumberRows(ViewFile(dir2d, data.prefix, v, "lines"), 4, &rows, error)) return std::nullopt;
+    for (const auto& row : rows) view.segments.emplace_back(row[0], row[1], row[2], row[3]);
+    rows.clear();
+    const std::string corners = ViewFile(dir2d, data.prefix, v, "corners");
+    if (fs::exists(corners)) {
+      if (!ReadNumberRows(corners, 2, &rows, error)) return std::nullopt;
+      for (const auto& row : rows) view.corners.emplace_back(row[0], row[1]);
+    }
+    char image[64];
+    std::snprintf(image, sizeof(image), "%s.%03d.pgm", data.prefix.c_str(), v);
+    view.image_name = image;
+    if (!ReadPgmSize(directory + "/images/" + image, &view.width, &view.height)) {
+      // No image: the extent of the features, which is what the normalisation needs.
+      double w = 1.0, h = 1.0;
+      for (const auto& s : view.segments) w = std::max({w, s(0), s(2)}), h = std::max({h, s(1), s(3)});
+      for (const auto& c : view.corners) w = std::max(w, c(0)), h = std::max(h, c(1));
+      view.width = std::ceil(w);
+      view.height = std::ceil(h);
+    }
+    data.views.push_back(view);
+  }
+  if (data.views.empty()) {
+    *error = "no camera files " + data.prefix + ".###.P in " + dir3d;
+    return std::nullopt;
+  }
+  if (!ReadTracks(dir2d + "/" + data.prefix + ".nview-lines", data.views.size(), &data.line_tracks, error)) {
+    return std::nullopt;
+  }
+  const std::string nview_corners = dir2d + "/" + data.prefix + ".nview-corners";
+  if (fs::exists(nview_corners) && !ReadTracks(nview_corners, data.views.size(), &data.point_tracks, error)) {
+    return std::nullopt;
+  }
+  for (size_t r = 0; r < data.line_tracks.size(); ++r) {
+    for (size_t v = 0; v < data.views.size(); ++v) {
+      const int id = data.line_tracks[r][v];
+      if (id >= static_cast<int>(data.views[v].segments.size())) {
+        *error = dir2d + "/" + data.prefix + ".nview-lines:" + std::to_string(r + 1) + ": segment " +
+                 std::to_string(id) + " of view " + std::to_string(v) + " does not exist";
+        return std::nullopt;
+      }
+    }
+  }
+  std::vector<std::vector<double>> rows;
+  const std::string l3d = dir3d + "/" + data.prefix + ".l3d";
+  if (fs::exists(l3d)) {
+    if (!ReadNumberRows(l3d, 6, &rows, error)) return std::nullopt;
+    for (const auto& row : rows) {
+      Eigen::Matrix<double, 6, 1> seg;
+      for (int i = 0; i < 6; ++i) seg(i) = row[i];
+      data.reference_lines.push_back(seg);
+    }
+  }
+  rows.clear();
+  const std::string p3d = dir3d + "/" + data.prefix + ".p3d";
+  if (fs::exists(p3d)) {
+    if (!ReadNumberRows(p3d, 3, &rows, error)) return std::nullopt;
+    for (const auto& row : rows) data.reference_points.emplace_back(row[0], row[1], row[2]);
+  }
+  return data;
+}
+
+}  // namespace plucker::vgg

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plucker/types.h"
+
+namespace plucker::vgg {
+
+// An Oxford VGG multiview set (model house, corridor, Merton, ...), as published:
+//   3D/<prefix>.###.P          3×4 camera of view ### (general: skew, arbitrary sign and scale)
+//   2D/<prefix>.###.lines      segments "x0 y0 x1 y1 ..." (extra columns ignored), row = segment id
+//   2D/<prefix>.###.corners    corners "x y", row = corner id
+//   2D/<prefix>.nview-lines    row r = 3D line r; column v = segment id in view v, or * / -1
+//   2D/<prefix>.nview-corners  the same for corners
+//   3D/<prefix>.l3d, .p3d      reference segments "x0 y0 z0 x1 y1 z1" and points "x y z"
+//   images/<prefix>.###.pgm    optional; gives the image size
+// Views are numbered from 000. Pixel coordinates are VGG's (those of the P matrices).
+struct VggView {
+  Matrix34d P = Matrix34d::Zero();
+  double width = 0.0;   // from the PGM header, else the extent of the view's features
+  double height = 0.0;
+  std::string image_name;  // "<prefix>.###.pgm"
+  std::vector<Eigen::Vector4d> segments;  // x0 y0 x1 y1
+  std::vector<Eigen::Vector2d> corners;
+};
+
+struct VggDataset {
+  std::string prefix;
+  std::vector<VggView> views;
+  // tracks[r][v] = feature id in view v, or −1.
+  std::vector<std::vector<int>> line_tracks;
+  std::vector<std::vector<int>> point_tracks;
+  std::vector<Eigen::Matrix<double, 6, 1>> reference_lines;  // x0 y0 z0 x1 y1 z1
+  std::vector<Eigen::Vector3d> reference_points;
+};
+
+// Reads the set in `directory` (which holds 2D/ and 3D/). The prefix is found from the *.nview-lines
+// file. On failure returns nothing and sets `error` to a message naming the file and line.
+std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::string* error);
+
+}  // namespace plucker::vgg

@@ -1,0 +1,41 @@
+// Line triangulation timings: from the measurements (20 points per view) to the corrected line, the
+// normalisation and A included, for N = 2, 6 and 12 views.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "plucker/sim/line_scene.h"
+#include "plucker/triangulation/line_triangulators.h"
+
+namespace plucker {
+namespace {
+
+std::vector<std::vector<LineObservation>> MakeTracks(int views) {
+  const LineScene scene = MakeTwoPlaneScene(views);
+  std::mt19937_64 rng(7);
+  std::vector<std::vector<LineObservation>> tracks;
+  for (int repeat = 0; repeat < 8; ++repeat) {
+    for (const Segment3D& segment : scene.segments) tracks.push_back(ObserveSegment(scene, segment, 20, 1.0, &rng));
+  }
+  return tracks;
+}
+
+void BM_LineTriangulation(benchmark::State& state, const char* method) {
+  const auto tracks = MakeTracks(static_cast<int>(state.range(0)));
+  const LineTriangulator triangulate = FindLineTriangulator(method);
+  size_t i = 0;
+  for (auto _ : state) {
+    LineTriangulation result = triangulate(tracks[i++ % tracks.size()]);
+    benchmark::DoNotOptimize(result);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK_CAPTURE(BM_LineTriangulation, lin, "lin")->Arg(2)->Arg(6)->Arg(12);
+BENCHMARK_CAPTURE(BM_LineTriangulation, lina, "lina")->Arg(2)->Arg(6)->Arg(12);
+BENCHMARK_CAPTURE(BM_LineTriangulation, opta, "opta")->Arg(2)->Arg(6)->Arg(12);
+BENCHMARK_CAPTURE(BM_LineTriangulation, opta_enum, "opta-enum")->Arg(6);
+
+}  // namespace
+}  // namespace plucker
