@@ -56,8 +56,6 @@ Matrix6d MakeProblem(int kind, std::mt19937_64* rng) {
 TEST(LineOptaTest, CertifiedOptimumOnRandomAndNearDegenerateProblems) {
   std::mt19937_64 rng(2015);
   int enumeration_failures = 0;
-  int crossing_problems = 0;
-  int crossing_agreements = 0;
   double worst_gap = 0.0;
   double worst_disagreement = 0.0;
   for (int trial = 0; trial < 10000; ++trial) {
@@ -83,23 +81,12 @@ TEST(LineOptaTest, CertifiedOptimumOnRandomAndNearDegenerateProblems) {
     }
     const OptaCandidate& best = SelectBestCandidate(candidates);
     const double disagreement = std::abs(best.beta - opta.cost) / trace;
-    if (kind <= 2) {
-      worst_disagreement = std::max(worst_disagreement, disagreement);
-      EXPECT_LT(disagreement, 1e-11) << "kind " << kind << " candidates " << candidates.candidates.size();
-    } else {
-      // Exact eigenvalue crossings (rank-deficient A, double λ_min at the optimum): the enumeration
-      // recovers the crossing optimum only when the resultant's double root survives the eigensolver;
-      // counted and reported, not hidden. The dual optimum stays certified by weak duality above.
-      ++crossing_problems;
-      if (disagreement < 1e-11) ++crossing_agreements;
-    }
+    worst_disagreement = std::max(worst_disagreement, disagreement);
+    EXPECT_LT(disagreement, 1e-11) << "kind " << kind << " candidates " << candidates.candidates.size();
     // No stationary point lies below the dual bound (it bounds every feasible point).
     EXPECT_GE(best.beta, opta.dual_bound - 1e-12 * trace);
   }
   EXPECT_EQ(enumeration_failures, 0);
-  // Measured when written: 3946 of 4000. A drop means the crossing refinement regressed.
-  EXPECT_GE(crossing_agreements, 0.98 * crossing_problems);
-  std::cout << "enumeration agrees at exact crossings on " << crossing_agreements << " of " << crossing_problems << "\n";
   std::cout << "worst relative duality gap " << worst_gap << ", worst enumeration disagreement "
             << worst_disagreement << "\n";
 }

@@ -92,7 +92,14 @@ TEST(PluckerCorrectionTest, Lemma1LinAndLinaAgreeOnTriangulationProblems) {
     AlgebraicLineProblem problem;
     std::string message;
     ASSERT_EQ(BuildAlgebraicLineProblem(track.views, &problem, &message), TriangulationStatus::kOk) << message;
-    EXPECT_LT(SignAlignedDifference(SolveLin(problem.A), SolveLina(problem.A)), 1e-10);
+    // Lemma 1 is about the correction: apply both to the same smallest eigenvector.
+    const Vector6d l_bar = Eigen::SelfAdjointEigenSolver<Matrix6d>(problem.A).eigenvectors().col(0);
+    EXPECT_LT(SignAlignedDifference(SvdCorrection(l_bar), LinaCorrection(l_bar)), 1e-10);
+    if (views >= 3) {
+      // With three views or more the eigenvector is well determined, and the end-to-end methods
+      // (LIN: full eigensolver, LINa: inverse iteration) agree too.
+      EXPECT_LT(SignAlignedDifference(SolveLin(problem.A), SolveLina(problem.A)), 1e-10) << views;
+    }
   }
 }
 

@@ -2,6 +2,8 @@
 // normalisation and A included, for N = 2, 6 and 12 views.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <random>
 #include <vector>
 
@@ -37,5 +39,62 @@ BENCHMARK_CAPTURE(BM_LineTriangulation, lina, "lina")->Arg(2)->Arg(6)->Arg(12);
 BENCHMARK_CAPTURE(BM_LineTriangulation, opta, "opta")->Arg(2)->Arg(6)->Arg(12);
 BENCHMARK_CAPTURE(BM_LineTriangulation, opta_enum, "opta-enum")->Arg(6);
 
+}  // namespace
+}  // namespace plucker
+
+namespace plucker {
+namespace {
+
+// The parts of LINa, to see where the time goes.
+void BM_BuildAlgebraicLineProblem(benchmark::State& state) {
+  const auto tracks = MakeTracks(static_cast<int>(state.range(0)));
+  size_t i = 0;
+  AlgebraicLineProblem problem;
+  std::string message;
+  for (auto _ : state) {
+    BuildAlgebraicLineProblem(tracks[i++ % tracks.size()], &problem, &message);
+    benchmark::DoNotOptimize(problem);
+  }
+}
+BENCHMARK(BM_BuildAlgebraicLineProblem)->Arg(6);
+
+void BM_SmallestEigenvector6(benchmark::State& state) {
+  const auto tracks = MakeTracks(6);
+  std::vector<Matrix6d> matrices;
+  for (const auto& t : tracks) {
+    AlgebraicLineProblem problem;
+    std::string message;
+    BuildAlgebraicLineProblem(t, &problem, &message);
+    matrices.push_back(problem.A);
+  }
+  size_t i = 0;
+  for (auto _ : state) {
+    Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(matrices[i++ % matrices.size()]);
+    benchmark::DoNotOptimize(eigen.eigenvectors());
+  }
+}
+BENCHMARK(BM_SmallestEigenvector6);
+
+}  // namespace
+}  // namespace plucker
+
+namespace plucker {
+namespace {
+void BM_Eigenvalues6(benchmark::State& state) {
+  const auto tracks = MakeTracks(6);
+  std::vector<Matrix6d> matrices;
+  for (const auto& t : tracks) {
+    AlgebraicLineProblem problem;
+    std::string message;
+    BuildAlgebraicLineProblem(t, &problem, &message);
+    matrices.push_back(problem.A);
+  }
+  size_t i = 0;
+  for (auto _ : state) {
+    Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(matrices[i++ % matrices.size()], Eigen::EigenvaluesOnly);
+    benchmark::DoNotOptimize(eigen.eigenvalues());
+  }
+}
+BENCHMARK(BM_Eigenvalues6);
 }  // namespace
 }  // namespace plucker

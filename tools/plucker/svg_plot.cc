@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kWidth = 480.0;
 constexpr double kHeight = 340.0;
-constexpr double kLeft = 70.0;
+constexpr double kLeft = 84.0;
 constexpr double kRight = 20.0;
 constexpr double kTop = 36.0;
 constexpr double kBottom = 50.0;

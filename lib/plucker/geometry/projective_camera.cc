@@ -14,15 +14,19 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-Matrix36d LineProjectionMatrix(const Matrix34d& P) {
-  const Eigen::Matrix3d M = P.leftCols<3>();
+Eigen::Matrix3d Cofactor(const Eigen::Matrix3d& M) {
   // Columns of cof(M) are cross products of M's columns: then Mᵀ·cof(M) = det(M)·I.
   Eigen::Matrix3d cofactor;
   cofactor.col(0) = M.col(1).cross(M.col(2));
   cofactor.col(1) = M.col(2).cross(M.col(0));
   cofactor.col(2) = M.col(0).cross(M.col(1));
+  return cofactor;
+}
+
+Matrix36d LineProjectionMatrix(const Matrix34d& P) {
+  const Eigen::Matrix3d M = P.leftCols<3>();
   Matrix36d projection;
-  projection << cofactor, Skew(P.col(3)) * M;
+  projection << Cofactor(M), Skew(P.col(3)) * M;
   return projection;
 }
 
@@ -40,7 +44,10 @@ Eigen::Vector4d CameraCenterHomogeneous(const Matrix34d& P) {
 }
 
 Eigen::Vector3d CameraCenter(const Matrix34d& P) {
-  return -P.leftCols<3>().partialPivLu().solve(P.col(3));
+  // C = −M⁻¹p₄ with M⁻¹ = cof(M)ᵀ / det(M).
+  const Eigen::Matrix3d cofactor = Cofactor(P.leftCols<3>());
+  const double det = P.col(0).dot(cofactor.col(0));
+  return -(cofactor.transpose() * P.col(3)) / det;
 }
 
 Eigen::Vector2d ProjectPoint(const Matrix34d& P, const Eigen::Vector3d& point) {

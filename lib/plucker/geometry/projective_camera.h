@@ -12,6 +12,9 @@ namespace plucker {
 // Pixel coordinates are whatever P produces; plucker's COLMAP layer uses COLMAP's convention (origin at
 // the upper-left corner of the image, first pixel centre at (0.5, 0.5)).
 
+// cof(M) = det(M)·M⁻ᵀ, computed from cross products of M's columns (defined for singular M too).
+Eigen::Matrix3d Cofactor(const Eigen::Matrix3d& M);
+
 // The 3×6 line projection matrix of P (Plücker order (m; d)):
 //   l = [cof(M) , [p4]× M] · L,   cof(M) = det(M)·M⁻ᵀ (the cofactor matrix, defined for singular M too)
 // so that for a line through finite points X, Y the image line is l = (P·X) × (P·Y).

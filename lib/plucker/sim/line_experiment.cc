@@ -67,7 +67,8 @@ LineExperimentResult RunLineExperiment(const std::vector<int>& views, const std:
             const LineTriangulation& lina = solved[lina_index];
             const LineTriangulation& opta = solved[opta_index];
             ++comparison.lines;
-            if (opta.algebraic_cost <= lina.algebraic_cost * (1.0 + 1e-15) + 1e-300) {
+            // Absolute slack at rounding level: noise-free costs are ~1e-16 either way.
+            if (opta.algebraic_cost <= lina.algebraic_cost + 1e-12) {
               ++comparison.opta_cost_not_above_lina;
             }
             if (QuasiRiemannianLineDistance(opta.line, truth) < QuasiRiemannianLineDistance(lina.line, truth)) {

@@ -31,7 +31,7 @@ struct LineExperimentComparison {
   int views = 0;
   double sigma = 0.0;
   int lines = 0;
-  int opta_cost_not_above_lina = 0;  // LᵀAL(OPTa) ≤ LᵀAL(LINa) (+1e-15 relative)
+  int opta_cost_not_above_lina = 0;  // LᵀAL(OPTa) ≤ LᵀAL(LINa) + 1e-12
   int opta_qr_below_lina = 0;        // d_QR(OPTa) < d_QR(LINa)
   double max_lin_lina_qr = 0.0;      // largest d_QR between LIN and LINa (Lemma 1: zero)
 };

@@ -47,8 +47,8 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
       *message = ViewMessage(i, "image size must be positive and finite");
       return TriangulationStatus::kFailed;
     }
-    const double m_det = view.P.leftCols<3>().determinant();
-    if (!(std::abs(m_det) > 1e-14 * std::pow(view.P.leftCols<3>().norm(), 3))) {
+    const double m_norm = view.P.leftCols<3>().norm();
+    if (!(std::abs(view.P.leftCols<3>().determinant()) > 1e-14 * m_norm * m_norm * m_norm)) {
       *message = ViewMessage(i, "camera is at infinity (singular left 3x3 block)");
       return TriangulationStatus::kFailed;
     }
@@ -64,9 +64,6 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
     return TriangulationStatus::kDegenerate;
   }
 
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  T.topLeftCorner<3, 3>() *= mean_distance;
-  T.topRightCorner<3, 1>() = centroid;
 
   Matrix6d A = Matrix6d::Zero();
   for (size_t i = 0; i < views.size(); ++i) {
@@ -75,29 +72,30 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
     Eigen::Matrix3d N;
     N << 1.0 / s, 0.0, -view.width / (2.0 * s), 0.0, 1.0 / s, -view.height / (2.0 * s), 0.0, 0.0, 1.0;
 
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    // Σ xₙxₙᵀ from the raw moments of the centred, scaled points (xₙ = N·x): no 3×3 work per point.
+    const double cx = 0.5 * view.width;
+    const double cy = 0.5 * view.height;
+    double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
+    double farthest = 0.0;  // squared distance from the first point, for the one-point test
     for (const Eigen::Vector2d& x : view.points) {
       if (!x.allFinite()) {
         *message = ViewMessage(i, "measurement is not finite");
         return TriangulationStatus::kFailed;
       }
-      const Eigen::Vector3d xn = N * x.homogeneous();
-      scatter += xn * xn.transpose();
-      mean += xn.head<2>();
+      const double u = (x.x() - cx) / s;
+      const double v = (x.y() - cy) / s;
+      sx += u, sy += v, sxx += u * u, sxy += u * v, syy += v * v;
+      farthest = std::max(farthest, (x - view.points.front()).squaredNorm() / (s * s));
     }
-    // Spread of the points about their mean: zero when they are all one point.
-    const double n = static_cast<double>(view.points.size());
-    double spread = 0.0;
-    if (n >= 2) {
-      mean /= n;
-      spread = (scatter.topLeftCorner<2, 2>() / n - mean * mean.transpose()).trace();
-    }
-    if (!(spread > kMinPointSpread * kMinPointSpread)) {
+    if (!(farthest > kMinPointSpread * kMinPointSpread)) {
       *message = ViewMessage(i, "measurements do not span a line (fewer than two distinct points)");
       return TriangulationStatus::kDegenerate;
     }
-    const Matrix34d P_norm = N * view.P * T;
+    Eigen::Matrix3d scatter;
+    scatter << sxx, sxy, sx, sxy, syy, sy, sx, sy, static_cast<double>(view.points.size());
+    Matrix34d P_world_norm;  // P·T = [scale·M | M·center + p₄]
+    P_world_norm << mean_distance * view.P.leftCols<3>(), view.P.leftCols<3>() * centroid + view.P.col(3);
+    const Matrix34d P_norm = N * P_world_norm;
     if (views.size() == 2) {
       // The algebraic line fit of Eq. (4): the scatter's eigenvector of least eigenvalue.
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> fit(scatter);

@@ -1,14 +1,13 @@
 #include "plucker/triangulation/line_lina.h"
 
-#include <Eigen/Eigenvalues>
 
 #include "plucker/triangulation/plucker_correction.h"
+#include "plucker/triangulation/smallest_eigenvector.h"
 
 namespace plucker {
 
 Vector6d SolveLina(const Matrix6d& A) {
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(A);
-  return LinaCorrection(eigen.eigenvectors().col(0));
+  return LinaCorrection(SmallestEigenvector(A));
 }
 
 LineTriangulation TriangulateLineLina(const std::vector<LineObservation>& views) {

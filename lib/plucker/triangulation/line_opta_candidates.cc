@@ -248,6 +248,20 @@ OptaCandidates EnumerateOptaCandidates(const Matrix6d& A_in) {
       }
     }
   }
+  // Extra Newton seeds on a grid of α over the range that holds every stationary point
+  // (|α| ≤ λ_max − λ_min ≤ 1 at trace 1), one per eigenpair: they catch roots that the resultant's
+  // eigensolver returns poorly (clustered or nearly double). Seeds can only add verified points.
+  for (int step = 0; step <= 16; ++step) {
+    const double alpha = -1.0 + step / 8.0;
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(A - alpha * K);
+    for (int j = 0; j < 6; ++j) {
+      OptaCandidate c;
+      c.alpha = alpha;
+      c.beta = eigen.eigenvalues()(j);
+      c.line = eigen.eigenvectors().col(j);
+      if (PolishStationaryPoint(A, &c) && !IsKnown(out.candidates, c)) out.candidates.push_back(c);
+    }
+  }
   for (OptaCandidate& c : out.candidates) {
     c.alpha *= scale;
     c.beta *= scale;

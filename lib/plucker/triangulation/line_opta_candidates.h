@@ -20,7 +20,8 @@ namespace plucker {
 // becomes H = ∂G/∂s − ∂G/∂t = 0. Two curves of bidegree (3, 3) meet in at most 18 points (the paper's
 // bounds are 64 and 60). The resultant of G and H in t is a 6×6 Sylvester matrix cubic in s, solved as
 // an 18×18 generalised eigenproblem; each real root s, with the real roots t of G(s, ·), seeds a Newton
-// polish of the full Lagrange system, and converged, distinct points form the candidate set.
+// polish of the full Lagrange system (so do eigenpairs on a grid of α, as a safety net), and converged,
+// distinct points form the candidate set.
 // An offline cross-check for the dual solver of line_opta.h: ~100× slower, not for production.
 struct OptaCandidate {
   Vector6d line = Vector6d::Zero();  // unit; the sign is arbitrary (±L is one stationary point)
