@@ -16,12 +16,17 @@
 // Adding a model: write its struct below and add it to PLUCKER_COLMAP_CAMERA_MODELS. Nothing else.
 //
 // Known COLMAP quirks reproduced on purpose (so that projections agree with COLMAP's):
-//  - FOV with omega² < 1e-4 uses, for the distortion, the same second-order series as for the
-//    undistortion; the two are then not inverse to each other (error ~ omega²). Use omega ≥ 0.01.
-//  - FOV near the principal point (radius² < 1e-4 in normalised coordinates) uses second-order series
-//    in the radius, which agree with the closed forms to ~1e-9 relative (a few 1e-9 px).
+//  - FOV's projection with omega² < 1e-4 uses, for the distortion, the same second-order series as
+//    COLMAP's undistortion (it should have the opposite sign), and near the principal point
+//    (radius² < 1e-4, normalised) second-order series in the radius (~1e-9 relative off the closed form).
+//    ImgFromCam reproduces these formulas; CamFromImg starts from COLMAP's undistortion and refines it
+//    to the exact inverse of ImgFromCam, so that unproject∘project round-trips to ~1e-13 px, where
+//    COLMAP's own pair disagrees by up to ~1e-8 px near the principal point (and by ~omega² for tiny
+//    omega). At the series boundary ImgFromCam jumps by ~1e-8 px; pixels inside that gap have no exact
+//    preimage and come back within the jump.
 
 #include <Eigen/Core>
+#include <Eigen/LU>  // Matrix2d::inverse
 #include <cmath>
 #include <limits>
 #include <string>
@@ -276,10 +281,14 @@ struct FOVCameraModel {
     internal::NormalizedToPixel<2>(params, xd, yd, x, y);
   }
 
+  // COLMAP's closed-form undistortion, refined by Newton's method on the radius until it inverts
+  // Distortion exactly. The refinement matters only where COLMAP uses series (see the header), whose
+  // undistortion and distortion disagree by up to ~1e-8 px; elsewhere it changes nothing measurable.
   static void CamFromImg(const double* params, double x, double y, double* u, double* v, double* w) {
     double ud, vd;
     internal::PixelToNormalized<2>(params, x, y, &ud, &vd);
     Undistortion(params + 4, ud, vd, u, v);
+    RefineUndistortion(params + 4, ud, vd, u, v);
     *w = 1.0;
   }
 
@@ -306,6 +315,27 @@ struct FOVCameraModel {
     }
     *ud = u * factor;
     *vd = v * factor;
+  }
+
+  // The model is radial, p_d = p · factor(|p|): solve |p_d|(r) = |target| for r in one dimension.
+  static void RefineUndistortion(const double* extra, double ud, double vd, double* u, double* v) {
+    const double target = std::hypot(ud, vd);
+    if (target == 0.0) return;
+    auto distorted_radius = [extra](double r) {
+      double xd, yd;
+      Distortion(extra, r, 0.0, &xd, &yd);
+      return xd;
+    };
+    double r = std::hypot(*u, *v);
+    for (int iteration = 0; iteration < 50; ++iteration) {
+      const double h = std::max(1e-7 * r, 1e-12);
+      const double slope = (distorted_radius(r + h) - distorted_radius(r - h)) / (2.0 * h);
+      const double step = (distorted_radius(r) - target) / slope;
+      r -= step;
+      if (!(std::abs(step) > 1e-17 * r)) break;  // also stops on NaN
+    }
+    *u = ud * (r / target);
+    *v = vd * (r / target);
   }
 
   static void Undistortion(const double* extra, double ud, double vd, double* u, double* v) {
