@@ -59,11 +59,14 @@ void ParseLines3D(TextFile& file, Reconstruction* reconstruction) {
     const char* names[6] = {"MX", "MY", "MZ", "DX", "DY", "DZ"};
     for (int k = 0; k < 6; ++k) coords(k) = fields.Double(1 + static_cast<size_t>(k), names[k]);
     if (std::abs(coords.norm() - 1.0) > kPluckerTolerance) {
-      fields.Fail("Plücker coordinates (M; D) must have unit norm, |(M; D)| = " + std::to_string(coords.norm()));
+      std::string norm;
+      AppendDouble(coords.norm(), &norm);
+      fields.Fail("Plücker coordinates (M; D) must have unit norm, |(M; D)| = " + norm);
     }
     if (std::abs(coords.head<3>().dot(coords.tail<3>())) > kPluckerTolerance) {
-      fields.Fail("Plücker coordinates violate the Klein constraint M·D = 0 (M·D = " +
-                  std::to_string(coords.head<3>().dot(coords.tail<3>())) + ")");
+      std::string klein;
+      AppendDouble(coords.head<3>().dot(coords.tail<3>()), &klein);
+      fields.Fail("Plücker coordinates violate the Klein constraint M·D = 0 (M·D = " + klein + ")");
     }
     if (coords.tail<3>().squaredNorm() == 0.0) fields.Fail("direction D is zero (line at infinity)");
     line3D.line = PluckerLine(coords);

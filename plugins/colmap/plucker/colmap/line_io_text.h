@@ -31,8 +31,10 @@ Status ReadLines3DText(const std::string& path, Reconstruction* reconstruction);
 std::string Lines2DText(const Reconstruction& reconstruction);
 std::string Lines3DText(const Reconstruction& reconstruction);
 
-// How far |(M; D)| may be from 1 and mᵀd/|L|² from 0 in a file (written values are exact to ~1e-16).
-constexpr double kPluckerTolerance = 1e-9;
+// How far |(M; D)| may be from 1 and M·D from 0 in a file. plucker writes them exact to ~1e-16; the
+// slack admits files from tools that print ~7 significant digits. Values are kept as read (no
+// re-normalisation), so files round-trip bit-exactly.
+constexpr double kPluckerTolerance = 1e-6;
 
 }  // namespace colmap
 }  // namespace plucker
