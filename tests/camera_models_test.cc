@@ -1,7 +1,10 @@
 #include "plucker/colmap/camera_models.h"
 
-#include <ceres/jet.h>
 #include <gtest/gtest.h>
+#if __has_include(<ceres/jet.h>)
+#include <ceres/jet.h>  // header only: the Jet test needs no Ceres library
+#define PLUCKER_HAVE_CERES_JET 1
+#endif
 
 #include <cmath>
 
@@ -151,6 +154,7 @@ TEST(CameraModels, FovUnprojectionInvertsCOLMAPsProjectionEverywhere) {
   }
 }
 
+#ifdef PLUCKER_HAVE_CERES_JET
 // ImgFromCam is templated on the scalar: with ceres::Jet its derivative matches central differences.
 TEST(CameraModels, ImgFromCamWorksWithJets) {
   using Jet = ceres::Jet<double, 3>;
@@ -179,6 +183,7 @@ TEST(CameraModels, ImgFromCamWorksWithJets) {
     }
   }
 }
+#endif  // PLUCKER_HAVE_CERES_JET
 
 }  // namespace
 }  // namespace colmap

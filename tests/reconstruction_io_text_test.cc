@@ -217,17 +217,17 @@ TEST_F(ReconstructionIoTextBadInput, ImageWithUnknownCameraOrSpaceInName) {
   EXPECT_NE(name.find("cannot contain spaces"), std::string::npos) << name;
 }
 
-TEST_F(ReconstructionIoTextBadInput, MissingPointsLineAndOddTriples) {
-  std::string contents = ReadFile(dir_.File("images.txt"));
-  contents += "3 1 0 0 0 0 0 0 1 b.jpg";  // no POINTS2D line
-  WriteFile(dir_.File("images.txt"), contents);
-  Reconstruction model;
-  Status status = ReadAll(dir_, &model);
-  ASSERT_FALSE(status.ok());
-  EXPECT_NE(status.message().find("images.txt:7: file ends before the POINTS2D line of image 3"), std::string::npos)
-      << status.message();
+TEST_F(ReconstructionIoTextBadInput, OddTriplesAndAMissingLastPointsLine) {
   const std::string odd = ReadWithLine("images.txt", "10.5", "10.5 20.25 5 11.5");
   EXPECT_NE(odd.find("images.txt:6: POINTS2D[] of image 2 must be triples"), std::string::npos) << odd;
+  // Like COLMAP, an image line at the very end without its POINTS2D line has no keypoints.
+  std::string contents = ReadFile(dir_.File("images.txt"));
+  contents += "3 1 0 0 0 0 0 0 1 b.jpg";
+  WriteFile(dir_.File("images.txt"), contents);
+  Reconstruction model;
+  const Status status = ReadAll(dir_, &model);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_TRUE(model.images.at(3).points2D.empty());
 }
 
 TEST_F(ReconstructionIoTextBadInput, MissingFileIsNamed) {

@@ -70,10 +70,10 @@ void ParseImages(TextFile& file, Reconstruction* reconstruction) {
       fields.Fail("duplicate IMAGE_ID " + std::to_string(image.image_id));
     }
 
+    // The keypoint line follows unconditionally, even when empty. At the end of the file it may be
+    // missing altogether; COLMAP and pycolmap read that as "no keypoints", and so do we.
     std::string_view points_line;
-    if (!file.NextLine(&points_line)) {
-      file.Fail("file ends before the POINTS2D line of image " + std::to_string(image.image_id));
-    }
+    if (!file.NextLine(&points_line)) points_line = {};
     const Fields points(file, points_line);
     if (points.size() % 3 != 0) {
       points.Fail("POINTS2D[] of image " + std::to_string(image.image_id) +

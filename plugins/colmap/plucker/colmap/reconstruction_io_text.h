@@ -3,7 +3,8 @@
 // COLMAP's text layout of a sparse model: cameras.txt, images.txt, points3D.txt, as COLMAP 3.8 and
 // pycolmap write and read them.
 //  - '#' starts a comment line; blank lines are skipped (except that the keypoint line of an image,
-//    which may be empty, always follows the image's line).
+//    which may be empty, always follows the image's line; missing at the end of the file it means
+//    "no keypoints", as in COLMAP).
 //  - Fields are separated by whitespace; numbers are written with 17 significant digits
 //    (bit-exact round trip); NaN and Inf are rejected on reading.
 //  - images.txt has two lines per image: IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME, then
