@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>  // Matrix2d::inverse
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>

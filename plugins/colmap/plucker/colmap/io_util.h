@@ -4,8 +4,8 @@
 // The parsers throw FormatError, which the public functions turn into a Status at their boundary; a
 // FormatError's message already names the file and the line or byte offset.
 
-#include <Eigen/Core>
 #include <cstdint>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <string_view>
