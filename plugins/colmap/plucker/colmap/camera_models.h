@@ -62,8 +62,10 @@ void PixelToNormalized(const double* params, double x, double y, double* u, doub
 }
 
 // Solves p + Distortion(p) = p0 for p by Newton's method, starting at p0. The Jacobian comes from
-// central differences like COLMAP's, but we iterate to convergence at double precision (COLMAP stops
-// once a step is below 1e-5), so the inverse is exact to ~1e-13 px wherever COLMAP's converges.
+// central differences like COLMAP's, but we iterate to convergence at double precision, so the result
+// inverts ImgFromCam to ~1e-13 px. COLMAP 3.8 stops once a step's squared norm is below 1e-10
+// (normalised units), which leaves its own unprojection up to ~1e-8 px from the exact inverse (measured
+// on the test cameras); ours and COLMAP's therefore agree to ~1e-8 px, not better.
 template <typename Model>
 void IterativeUndistortion(const double* extra_params, double* u, double* v) {
   constexpr int kMaxIterations = 100;
