@@ -204,6 +204,15 @@ TEST_F(ReconstructionIoTextBadInput, TrackReferencesMissingImageOrKeypoint) {
   EXPECT_NE(keypoint.find("points3D.txt:4: track refers to POINT2D_IDX 7 of image 2"), std::string::npos) << keypoint;
 }
 
+TEST_F(ReconstructionIoTextBadInput, TrackListsAnElementTwiceOrLeavesOneOut) {
+  const std::string twice = ReadWithLine("points3D.txt", "5 0", "5 0 0 0 0 0 0 -1 2 0 2 0");
+  EXPECT_NE(twice.find("points3D.txt:4: track lists (2, 0) twice"), std::string::npos) << twice;
+  const std::string left_out = ReadWithLine("points3D.txt", "5 0", "5 0 0 0 0 0 0 -1");
+  EXPECT_NE(left_out.find("images.txt: image 2, point2D 0: POINT3D_ID 5 but the track of that point in"),
+            std::string::npos)
+      << left_out;
+}
+
 TEST_F(ReconstructionIoTextBadInput, KeypointReferencesMissingPoint) {
   const std::string message = ReadWithLine("images.txt", "10.5", "10.5 20.25 5 11.5 21.25 6");
   EXPECT_NE(message.find("images.txt: image 2, point2D 1: POINT3D_ID 6 is not in"), std::string::npos) << message;

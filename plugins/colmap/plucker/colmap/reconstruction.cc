@@ -1,7 +1,10 @@
 #include "plucker/colmap/reconstruction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <unordered_map>
+#include <vector>
 
 #include "plucker/colmap/io_util.h"
 
@@ -17,14 +20,24 @@ std::string SegmentName(image_t image_id, segment_t segment_id) {
 
 namespace internal {
 
+bool FindDuplicate(const std::vector<TrackElement>& track, TrackElement* duplicate) {
+  if (track.size() < 2) return false;
+  std::vector<std::pair<image_t, point2D_t>> sorted;
+  sorted.reserve(track.size());
+  for (const TrackElement& element : track) sorted.emplace_back(element.image_id, element.point2D_idx);
+  std::sort(sorted.begin(), sorted.end());
+  const auto it = std::adjacent_find(sorted.begin(), sorted.end());
+  if (it == sorted.end()) return false;
+  *duplicate = TrackElement{it->first, it->second};
+  return true;
+}
+
 Status CheckPoints2DReferences(const Reconstruction& reconstruction, const std::string& images_path,
                                const std::string& points3D_path) {
-  // Tracks were checked element by element while reading (each element's keypoint names its point);
-  // what is left is a keypoint that names a point whose track does not list it.
-  std::set<std::pair<image_t, point2D_t>> observed;
-  for (const auto& [point3D_id, point3D] : reconstruction.points3D) {
-    for (const TrackElement& element : point3D.track) observed.emplace(element.image_id, element.point2D_idx);
-  }
+  // The readers checked every track element: its keypoint exists and names the point, and no element
+  // repeats. So a point's track lists every keypoint that names it exactly when the counts agree.
+  std::unordered_map<point3D_t, size_t> num_naming;
+  num_naming.reserve(reconstruction.points3D.size());
   for (const auto& [image_id, image] : reconstruction.images) {
     for (size_t idx = 0; idx < image.points2D.size(); ++idx) {
       const point3D_t point3D_id = image.points2D[idx].point3D_id;
@@ -34,12 +47,26 @@ Status CheckPoints2DReferences(const Reconstruction& reconstruction, const std::
                              std::to_string(idx) + ": POINT3D_ID " + std::to_string(point3D_id) +
                              " is not in " + points3D_path);
       }
-      if (observed.count({image_id, static_cast<point2D_t>(idx)}) == 0) {
-        return Status::Error(images_path + ": image " + std::to_string(image_id) + ", point2D " +
-                             std::to_string(idx) + ": POINT3D_ID " + std::to_string(point3D_id) +
-                             " but the track of that point in " + points3D_path + " does not list it");
+      ++num_naming[point3D_id];
+    }
+  }
+  for (const auto& [point3D_id, point3D] : reconstruction.points3D) {
+    if (num_naming[point3D_id] == point3D.track.size()) continue;
+    // Error path only: find a keypoint that names the point but is not in its track.
+    std::set<std::pair<image_t, point2D_t>> listed;
+    for (const TrackElement& element : point3D.track) listed.emplace(element.image_id, element.point2D_idx);
+    for (const auto& [image_id, image] : reconstruction.images) {
+      for (size_t idx = 0; idx < image.points2D.size(); ++idx) {
+        if (image.points2D[idx].point3D_id == point3D_id &&
+            listed.count({image_id, static_cast<point2D_t>(idx)}) == 0) {
+          return Status::Error(images_path + ": image " + std::to_string(image_id) + ", point2D " +
+                               std::to_string(idx) + ": POINT3D_ID " + std::to_string(point3D_id) +
+                               " but the track of that point in " + points3D_path + " does not list it");
+        }
       }
     }
+    return Status::Error(points3D_path + ": 3D point " + std::to_string(point3D_id) +
+                         ": track does not match the keypoints that name it");
   }
   return Status::Ok();
 }
@@ -108,7 +135,11 @@ Status ValidateReconstruction(const Reconstruction& reconstruction) {
       return Status::Error(name + ": point3D_id field differs from its key or is the reserved value");
     }
     if (!point3D.xyz.allFinite() || !std::isfinite(point3D.error)) return Status::Error(name + ": not finite");
-    std::set<std::pair<image_t, point2D_t>> seen;
+    TrackElement duplicate;
+    if (internal::FindDuplicate(point3D.track, &duplicate)) {
+      return Status::Error(name + ": track lists (" + std::to_string(duplicate.image_id) + ", " +
+                           std::to_string(duplicate.point2D_idx) + ") twice");
+    }
     for (const TrackElement& element : point3D.track) {
       const auto image = reconstruction.images.find(element.image_id);
       if (image == reconstruction.images.end()) {
@@ -118,10 +149,6 @@ Status ValidateReconstruction(const Reconstruction& reconstruction) {
           image->second.points2D[element.point2D_idx].point3D_id != point3D_id) {
         return Status::Error(name + ": track element (" + std::to_string(element.image_id) + ", " +
                              std::to_string(element.point2D_idx) + ") is not a keypoint of that image naming this point");
-      }
-      if (!seen.emplace(element.image_id, element.point2D_idx).second) {
-        return Status::Error(name + ": track lists (" + std::to_string(element.image_id) + ", " +
-                             std::to_string(element.point2D_idx) + ") twice");
       }
     }
   }

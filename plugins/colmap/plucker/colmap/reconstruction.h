@@ -46,6 +46,9 @@ namespace colmap {
 Status ValidateReconstruction(const Reconstruction& reconstruction);
 
 namespace internal {
+// True (and the element in `duplicate`) if a track lists an element twice. Sorts a copy: tracks are
+// short, and this avoids a node allocation per observation on models with millions of them.
+bool FindDuplicate(const std::vector<TrackElement>& track, TrackElement* duplicate);
 // After points3D have been read: every keypoint that names a 3D point must be in that point's track.
 // `images_path` / `points3D_path` are used in the message.
 Status CheckPoints2DReferences(const Reconstruction& reconstruction, const std::string& images_path,

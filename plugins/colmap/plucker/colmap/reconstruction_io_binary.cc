@@ -1,7 +1,5 @@
 #include "plucker/colmap/reconstruction_io_binary.h"
 
-#include <set>
-
 #include "plucker/colmap/io_util.h"
 
 namespace plucker {
@@ -109,7 +107,6 @@ void ParsePoints3D(BinaryFile& file, Reconstruction* reconstruction) {
     const uint64_t track_length = file.U64("track_length");
     file.CheckCount(track_length, kTrackElementBytes, "track elements");
     point.track.reserve(track_length);
-    std::set<std::pair<image_t, point2D_t>> seen;
     for (uint64_t k = 0; k < track_length; ++k) {
       const size_t element_offset = file.offset();
       TrackElement element;
@@ -126,10 +123,13 @@ void ParsePoints3D(BinaryFile& file, Reconstruction* reconstruction) {
       if (image->second.points2D[element.point2D_idx].point3D_id != point.point3D_id) {
         file.FailAt(element_offset, where + ": that keypoint names another 3D point");
       }
-      if (!seen.emplace(element.image_id, element.point2D_idx).second) {
-        file.FailAt(element_offset, where + ": listed twice");
-      }
       point.track.push_back(element);
+    }
+    TrackElement duplicate;
+    if (internal::FindDuplicate(point.track, &duplicate)) {
+      file.FailAt(record_offset, "3D point " + std::to_string(point.point3D_id) + ": track lists (" +
+                                     std::to_string(duplicate.image_id) + ", " +
+                                     std::to_string(duplicate.point2D_idx) + ") twice");
     }
     reconstruction->points3D.emplace(point.point3D_id, std::move(point));
   }

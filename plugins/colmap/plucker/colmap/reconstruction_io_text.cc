@@ -1,7 +1,6 @@
 #include "plucker/colmap/reconstruction_io_text.h"
 
 #include <limits>
-#include <set>
 
 #include "plucker/colmap/io_util.h"
 
@@ -107,7 +106,7 @@ void ParsePoints3D(TextFile& file, Reconstruction* reconstruction) {
     if (reconstruction->points3D.count(point.point3D_id) != 0) {
       fields.Fail("duplicate POINT3D_ID " + std::to_string(point.point3D_id));
     }
-    std::set<std::pair<image_t, point2D_t>> seen;
+    point.track.reserve((fields.size() - 8) / 2);
     for (size_t i = 8; i < fields.size(); i += 2) {
       TrackElement element;
       element.image_id = static_cast<image_t>(fields.Unsigned(i, "IMAGE_ID", kMaxU32));
@@ -126,11 +125,12 @@ void ParsePoints3D(TextFile& file, Reconstruction* reconstruction) {
                     std::to_string(element.image_id) + ", whose POINT3D_ID is not " +
                     std::to_string(point.point3D_id));
       }
-      if (!seen.emplace(element.image_id, element.point2D_idx).second) {
-        fields.Fail("track lists (" + std::to_string(element.image_id) + ", " +
-                    std::to_string(element.point2D_idx) + ") twice");
-      }
       point.track.push_back(element);
+    }
+    TrackElement duplicate;
+    if (internal::FindDuplicate(point.track, &duplicate)) {
+      fields.Fail("track lists (" + std::to_string(duplicate.image_id) + ", " +
+                  std::to_string(duplicate.point2D_idx) + ") twice");
     }
     reconstruction->points3D.emplace(point.point3D_id, std::move(point));
   }
