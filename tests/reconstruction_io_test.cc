@@ -150,6 +150,22 @@ TEST(ReconstructionIo, LinesAreOptionalButSegmentsMayNotClaimMissingLines) {
   EXPECT_NE(status.message().find("lines2D.txt: segment"), std::string::npos) << status.message();
 }
 
+// Like COLMAP, a directory holding both layouts is read from the binary files.
+TEST(ReconstructionIo, BinaryIsPreferredWhenBothLayoutsArePresent) {
+  const ScratchDirectory dir;
+  const Reconstruction model = testing::MakeModelWithEveryCameraModel();
+  ASSERT_TRUE(WriteModel(dir.File("txt"), testing::MakeModelWithEveryCameraModel(99), ModelFormat::kText).ok());
+  ASSERT_TRUE(WriteModel(dir.path(), model, ModelFormat::kBinary).ok());
+  for (const char* name : {"cameras.txt", "images.txt", "points3D.txt"}) {
+    std::filesystem::copy_file(dir.File(std::string("txt/") + name), dir.File(name));
+  }
+  Reconstruction read;
+  ModelReadInfo info;
+  ASSERT_TRUE(ReadModel(dir.path(), &read, &info).ok());
+  EXPECT_EQ(info.format, ModelFormat::kBinary);
+  EXPECT_TRUE(read == model);
+}
+
 TEST(ReconstructionIo, NotAModel) {
   const ScratchDirectory dir;
   WriteFile(dir.File("cameras.txt"), "");
