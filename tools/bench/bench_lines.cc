@@ -9,6 +9,7 @@
 
 #include "plucker/sim/line_scene.h"
 #include "plucker/triangulation/line_triangulators.h"
+#include "plucker/triangulation/smallest_eigenvector.h"
 
 namespace plucker {
 namespace {
@@ -58,43 +59,37 @@ void BM_BuildAlgebraicLineProblem(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildAlgebraicLineProblem)->Arg(6);
 
-void BM_SmallestEigenvector6(benchmark::State& state) {
-  const auto tracks = MakeTracks(6);
+std::vector<Matrix6d> MakeMatrices() {
   std::vector<Matrix6d> matrices;
-  for (const auto& t : tracks) {
+  for (const auto& t : MakeTracks(6)) {
     AlgebraicLineProblem problem;
     std::string message;
     BuildAlgebraicLineProblem(t, &problem, &message);
     matrices.push_back(problem.A);
   }
+  return matrices;
+}
+
+void BM_EigenSolver6(benchmark::State& state) {
+  const std::vector<Matrix6d> matrices = MakeMatrices();
   size_t i = 0;
   for (auto _ : state) {
     Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(matrices[i++ % matrices.size()]);
     benchmark::DoNotOptimize(eigen.eigenvectors());
   }
 }
-BENCHMARK(BM_SmallestEigenvector6);
+BENCHMARK(BM_EigenSolver6);
 
-}  // namespace
-}  // namespace plucker
-
-namespace plucker {
-namespace {
-void BM_Eigenvalues6(benchmark::State& state) {
-  const auto tracks = MakeTracks(6);
-  std::vector<Matrix6d> matrices;
-  for (const auto& t : tracks) {
-    AlgebraicLineProblem problem;
-    std::string message;
-    BuildAlgebraicLineProblem(t, &problem, &message);
-    matrices.push_back(problem.A);
-  }
+void BM_InverseIteration6(benchmark::State& state) {
+  const std::vector<Matrix6d> matrices = MakeMatrices();
   size_t i = 0;
   for (auto _ : state) {
-    Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(matrices[i++ % matrices.size()], Eigen::EigenvaluesOnly);
-    benchmark::DoNotOptimize(eigen.eigenvalues());
+    Vector6d v = SmallestEigenvector(matrices[i++ % matrices.size()]);
+    benchmark::DoNotOptimize(v);
   }
 }
-BENCHMARK(BM_Eigenvalues6);
+BENCHMARK(BM_InverseIteration6);
+
 }  // namespace
 }  // namespace plucker
+

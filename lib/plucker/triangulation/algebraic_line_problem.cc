@@ -75,6 +75,7 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
     // Σ xₙxₙᵀ from the raw moments of the centred, scaled points (xₙ = N·x): no 3×3 work per point.
     const double cx = 0.5 * view.width;
     const double cy = 0.5 * view.height;
+    const double inv_s = 1.0 / s;  // multiplications, not ~3 divisions per point
     double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
     double farthest = 0.0;  // squared distance from the first point, for the one-point test
     for (const Eigen::Vector2d& x : view.points) {
@@ -82,10 +83,10 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
         *message = ViewMessage(i, "measurement is not finite");
         return TriangulationStatus::kFailed;
       }
-      const double u = (x.x() - cx) / s;
-      const double v = (x.y() - cy) / s;
+      const double u = (x.x() - cx) * inv_s;
+      const double v = (x.y() - cy) * inv_s;
       sx += u, sy += v, sxx += u * u, sxy += u * v, syy += v * v;
-      farthest = std::max(farthest, (x - view.points.front()).squaredNorm() / (s * s));
+      farthest = std::max(farthest, (x - view.points.front()).squaredNorm() * (inv_s * inv_s));
     }
     if (!(farthest > kMinPointSpread * kMinPointSpread)) {
       *message = ViewMessage(i, "measurements do not span a line (fewer than two distinct points)");
@@ -102,7 +103,7 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
       problem->first_planes[i] = P_norm.transpose() * fit.eigenvectors().col(0);
     }
     Matrix36d projection = LineProjectionMatrix(P_norm);
-    projection /= projection.norm();
+    projection *= 1.0 / projection.norm();
     A.noalias() += projection.transpose() * scatter * projection;
   }
   problem->A = 0.5 * (A + A.transpose());
