@@ -146,9 +146,18 @@ TEST_F(LineIoTextBadInput, SegmentsAndTracksMustAgree) {
   const std::string left_out = Read(lines2D_, Replace(lines3D_, "7 ", "7 0 0 0 0 0 1 0 0 0 0 0 1 0.5 1 0"));
   EXPECT_NE(left_out.find("lines2D.txt: segment (2, 4): LINE3D_ID 7 but the track of that line"), std::string::npos)
       << left_out;
-  const std::string missing_line = Read(Replace(lines2D_, "2 5 ", "2 5 1.5 2.5 11 4 8"), lines3D_);
-  EXPECT_NE(missing_line.find("lines2D.txt: segment (2, 5): LINE3D_ID 8 is not in"), std::string::npos)
-      << missing_line;
+}
+
+TEST_F(LineIoTextBadInput, ALineIdWithoutALines3DRowIsAnUntriangulatedTrack) {
+  // Input models carry their correspondences before triangulation: segments share a LINE3D_ID that
+  // lines3D.txt does not hold yet. That is valid, not an error.
+  WriteFile(dir_.File("lines2D.txt"), Replace(lines2D_, "2 5 ", "2 5 1.5 2.5 11 4 8"));
+  WriteFile(dir_.File("lines3D.txt"), lines3D_);
+  Reconstruction model = ImagesOnly(model_);
+  const Status status = ReadLines(dir_, &model);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(model.segments2D.at({2, 5}).line3D_id, 8u);
+  EXPECT_EQ(model.lines3D.count(8), 0u);
 }
 
 TEST_F(LineIoTextBadInput, PluckerCoordinatesMustBeAUnitLine) {

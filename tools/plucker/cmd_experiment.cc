@@ -134,6 +134,5 @@ int RunExperimentWith(int argc, char** argv, const char* command) {
 
 int RunExperiment(int argc, char** argv) { return RunExperimentWith(argc, argv, "experiment"); }
 
-int RunDemo(int argc, char** argv) { return RunExperimentWith(argc, argv, "demo"); }
 
 }  // namespace plucker::cli

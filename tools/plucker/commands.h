@@ -6,5 +6,10 @@ namespace plucker::cli {
 int RunExperiment(int argc, char** argv);
 int RunDemo(int argc, char** argv);
 int RunVggLines(int argc, char** argv);
+int RunSimulate(int argc, char** argv);
+int RunTriangulate(int argc, char** argv);
+int RunEvaluate(int argc, char** argv);
+int RunConvert(int argc, char** argv);
+int RunRun(int argc, char** argv);
 
 }  // namespace plucker::cli

@@ -14,8 +14,17 @@ struct Subcommand {
 };
 
 constexpr Subcommand kSubcommands[] = {
-    {"demo", "the main job on the embedded default (currently: the paper's simulated experiment)",
+    {"demo", "the main job on an embedded default: simulate a scene, run the pipeline, evaluate",
      &plucker::cli::RunDemo},
+    {"simulate", "write a synthetic scene as DIR/input and DIR/reference model directories",
+     &plucker::cli::RunSimulate},
+    {"triangulate", "triangulate every line track of a model (--lines lin|lina|opta|opta-enum)",
+     &plucker::cli::RunTriangulate},
+    {"run", "the pipeline: triangulate, then evaluate against a reference beside the input",
+     &plucker::cli::RunRun},
+    {"evaluate", "compare an estimated model with a reference (line metrics, point errors, reprojection)",
+     &plucker::cli::RunEvaluate},
+    {"convert", "rewrite a model directory as txt or bin", &plucker::cli::RunConvert},
     {"experiment", "Wu et al. (2015) Section 6: LIN / LINa / OPTa against noise and view count",
      &plucker::cli::RunExperiment},
     {"vgg-lines", "LIN / LINa / OPTa on an Oxford VGG multiview set (reprojection error per method)",

@@ -32,6 +32,17 @@ struct Camera {
   Eigen::Vector3d CamFromImg(const Eigen::Vector2d& image_point) const {
     return CameraModelCamFromImg(model_id, params, image_point);
   }
+  // The pinhole part K = [fx 0 cx; 0 fy cy; 0 0 1] of the model (fx = fy = f for one-focal models):
+  // the "pinhole image" in which plucker measures line residuals of distorted cameras. Requires
+  // HasValidParams().
+  Eigen::Matrix3d CalibrationMatrix() const {
+    const int num_focal = CameraModelNumFocalParams(model_id);
+    const double fx = params[0];
+    const double fy = params[num_focal - 1];
+    Eigen::Matrix3d K;
+    K << fx, 0.0, params[num_focal], 0.0, fy, params[num_focal + 1], 0.0, 0.0, 1.0;
+    return K;
+  }
 
   bool operator==(const Camera& other) const {
     return camera_id == other.camera_id && model_id == other.model_id && width == other.width &&

@@ -37,6 +37,14 @@ int CameraModelNumParams(int model_id) {
   return 0;
 }
 
+int CameraModelNumFocalParams(int model_id) {
+#define PLUCKER_CASE(Model) \
+  if (model_id == Model::kModelId) return Model::kNumFocal;
+  PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_CASE)
+#undef PLUCKER_CASE
+  return 0;
+}
+
 std::string CameraModelParamsInfo(int model_id) {
 #define PLUCKER_CASE(Model) \
   if (model_id == Model::kModelId) return Model::kParamsInfo;

@@ -473,6 +473,8 @@ bool CameraModelExists(int model_id);
 int CameraModelNameToId(const std::string& name);
 std::string CameraModelIdToName(int model_id);
 int CameraModelNumParams(int model_id);
+// 1 for the models with one focal length (f, cx, cy, ...), 2 for (fx, fy, cx, cy, ...); 0 if unknown.
+int CameraModelNumFocalParams(int model_id);
 std::string CameraModelParamsInfo(int model_id);
 std::vector<int> CameraModelIds();  // all known ids, ascending
 

@@ -78,11 +78,8 @@ Status CheckSegmentReferences(const Reconstruction& reconstruction, const std::s
     observed.insert(line3D.track.begin(), line3D.track.end());
   }
   for (const auto& [key, segment] : reconstruction.segments2D) {
-    if (!segment.HasLine3D()) continue;
-    if (reconstruction.lines3D.count(segment.line3D_id) == 0) {
-      return Status::Error(lines2D_path + ": " + SegmentName(key.first, key.second) + ": LINE3D_ID " +
-                           std::to_string(segment.line3D_id) + " is not in " + lines3D_path);
-    }
+    // A LINE3D_ID without a lines3D row is a track not triangulated yet (an input model): valid.
+    if (!segment.HasLine3D() || reconstruction.lines3D.count(segment.line3D_id) == 0) continue;
     if (observed.count({key.first, key.second}) == 0) {
       return Status::Error(lines2D_path + ": " + SegmentName(key.first, key.second) + ": LINE3D_ID " +
                            std::to_string(segment.line3D_id) + " but the track of that line in " +

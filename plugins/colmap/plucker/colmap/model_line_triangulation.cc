@@ -1,0 +1,63 @@
+#include "plucker/colmap/model_line_triangulation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "plucker/colmap/model_views.h"
+
+namespace plucker {
+namespace colmap {
+
+std::map<line3D_t, std::vector<LineTrackElement>> LineTracksFromSegments(const Reconstruction& model) {
+  std::map<line3D_t, std::vector<LineTrackElement>> tracks;
+  for (const auto& [key, segment] : model.segments2D) {
+    if (segment.HasLine3D()) tracks[segment.line3D_id].push_back({key.first, key.second});
+  }
+  return tracks;
+}
+
+ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate, Reconstruction* model,
+                                                   void (*progress)(int done, int total)) {
+  ModelLineTriangulationReport report;
+  const auto tracks = LineTracksFromSegments(*model);
+  report.tracks = static_cast<int>(tracks.size());
+  std::map<line3D_t, Line3D> lines;
+  int done = 0;
+  for (const auto& [line3D_id, track] : tracks) {
+    if (progress && (++done % 256 == 0 || done == report.tracks)) progress(done, report.tracks);
+    const std::string name = "line track " + std::to_string(line3D_id);
+    Line3D line;
+    line.line3D_id = line3D_id;
+    line.track = track;
+    std::vector<LineObservation> views;
+    std::string error;
+    if (!LineTrackObservations(*model, line, &views, &error)) {
+      report.skipped.push_back(error);
+      continue;
+    }
+    const LineTriangulation result = triangulate(views);
+    if (!result.ok()) {
+      // View indices in the message are positions in the track: name the image instead.
+      report.skipped.push_back(name + " (images " + std::to_string(track.front().image_id) + "…" +
+                               std::to_string(track.back().image_id) + "): " + ToString(result.status) +
+                               ": " + result.message);
+      continue;
+    }
+    line.line = result.line;
+    const LineFit fit = FitLineToTrack(views, result.line);
+    line.p1 = fit.p1;
+    line.p2 = fit.p2;
+    line.error = fit.mean_error_px;
+    if (!line.p1.allFinite() || !line.p2.allFinite() || !std::isfinite(line.error)) {
+      report.skipped.push_back(name + ": non-finite endpoints or error");
+      continue;
+    }
+    lines[line3D_id] = line;
+    ++report.triangulated;
+  }
+  model->lines3D = std::move(lines);
+  return report;
+}
+
+}  // namespace colmap
+}  // namespace plucker

@@ -1,0 +1,118 @@
+// `plucker run` (the pipeline on a model directory) and `plucker demo` (the pipeline on a simulated
+// scene, the README's first Quick start command).
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "command_line.h"
+#include "commands.h"
+#include "model_pipeline.h"
+#include "plucker/colmap/model_simulation.h"
+
+namespace plucker::cli {
+
+bool ParseSimulationOptions(Arguments& args, colmap::SimulationOptions* options);
+int SimulateInto(const std::string& dir, const colmap::SimulationOptions& options, colmap::ModelFormat format,
+                 bool overwrite, const char* command);
+
+namespace {
+
+const char kRunHelp[] =
+    "usage: plucker run --input DIR --output DIR [--lines METHOD] [--format txt|bin] [--overwrite] [--quiet]\n"
+    "\n"
+    "The pipeline: triangulate every line track, then (when DIR has a `reference` model beside it, as\n"
+    "`plucker simulate` and `plucker import-vgg` write) evaluate against it, printing the summary and\n"
+    "writing OUTPUT/evaluation.json. Refinement joins once the Ceres layer lands.\n";
+
+const char kDemoHelp[] =
+    "usage: plucker demo [--output DIR] [--scene planes|box] [--views N] [--lines N] [--points N]\n"
+    "                    [--noise PX] [--seed S] [--quiet]\n"
+    "\n"
+    "The main job on an embedded default: simulates a scene (default: two orthogonal walls, 8 views,\n"
+    "40 lines, 200 points, 0.5 px noise), runs the pipeline on it and prints the evaluation against the\n"
+    "ground truth. Without --output it works in a temporary directory that it removes afterwards.\n";
+
+int RunPipeline(const std::string& input, const std::string& output, const TriangulateOptions& options,
+                colmap::ModelFormat format, bool overwrite, const char* command) {
+  std::string error;
+  if (!CheckOutputDirectory(output, input, overwrite, &error)) {
+    std::cerr << "plucker " << command << ": " << error << "\n";
+    return 1;
+  }
+  colmap::Reconstruction model;
+  if (!ReadModelOrSay(input, &model, command)) return 1;
+  if (!TriangulateStep(options, &model, command)) return 2;
+  if (!WriteModelOrSay(output, model, format, command)) return 1;
+  const std::string reference_dir = ReferenceBeside(input);
+  if (reference_dir.empty()) return 0;
+  colmap::Reconstruction reference;
+  if (!ReadModelOrSay(reference_dir, &reference, command)) return 1;
+  const colmap::ModelEvaluation evaluation = colmap::EvaluateModel(reference, model, colmap::EvaluationFrame::kWorld);
+  PrintEvaluation(evaluation);
+  if (!WriteFileAtomically(output + "/evaluation.json", EvaluationJson(evaluation), &error)) {
+    std::cerr << "plucker " << command << ": " << error << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int RunRun(int argc, char** argv) {
+  Arguments args(argc, argv, {"input", "output", "lines", "format"}, {"overwrite", "quiet", "help"});
+  if (args.Has("help")) {
+    std::cout << kRunHelp;
+    return 0;
+  }
+  colmap::ModelFormat format;
+  if (!args.ok() || !args.Has("input") || !args.Has("output") ||
+      !colmap::ParseModelFormat(args.Get("format", "txt"), &format)) {
+    std::cerr << "plucker run: " << (!args.ok() ? args.error() : "--input and --output are required, --format txt|bin")
+              << "\n" << kRunHelp;
+    return 2;
+  }
+  TriangulateOptions options;
+  options.line_method = args.Get("lines", options.line_method);
+  options.quiet = args.Has("quiet");
+  return RunPipeline(args.Get("input", ""), args.Get("output", ""), options, format, args.Has("overwrite"), "run");
+}
+
+int RunDemo(int argc, char** argv) {
+  Arguments args(argc, argv, {"output", "scene", "views", "lines", "points", "noise", "pose-noise", "camera", "seed"},
+                 {"quiet", "help"});
+  if (args.Has("help")) {
+    std::cout << kDemoHelp;
+    return 0;
+  }
+  colmap::SimulationOptions simulation;
+  if (!ParseSimulationOptions(args, &simulation)) {
+    std::cerr << "plucker demo: " << args.error() << "\n" << kDemoHelp;
+    return 2;
+  }
+  std::string dir = args.Get("output", "");
+  const bool temporary = dir.empty();
+  if (temporary) {
+    char pattern[] = "/tmp/plucker-demo-XXXXXX";
+    if (!::mkdtemp(pattern)) {
+      std::cerr << "plucker demo: cannot create a temporary directory\n";
+      return 1;
+    }
+    dir = pattern;
+  }
+  std::cout << "demo: " << simulation.scene << " scene, " << simulation.views << " views, " << simulation.lines
+            << " lines, " << simulation.points << " points, noise " << simulation.noise_px << " px"
+            << (temporary ? "" : " in " + dir) << "\n";
+  int rc = SimulateInto(dir, simulation, colmap::ModelFormat::kText, false, "demo");
+  if (rc == 0) {
+    TriangulateOptions options;
+    options.quiet = args.Has("quiet");
+    rc = RunPipeline(dir + "/input", dir + "/output", options, colmap::ModelFormat::kText, false, "demo");
+  }
+  if (temporary) {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+  return rc;
+}
+
+}  // namespace plucker::cli

@@ -1,0 +1,53 @@
+// `plucker triangulate`: every line track of a model, with the chosen method.
+#include <iostream>
+
+#include "command_line.h"
+#include "commands.h"
+#include "model_pipeline.h"
+
+namespace plucker::cli {
+
+namespace {
+
+const char kHelp[] =
+    "usage: plucker triangulate --input DIR --output DIR [--lines lin|lina|opta|opta-enum]\n"
+    "                           [--format txt|bin] [--overwrite] [--quiet]\n"
+    "\n"
+    "Reads the model in DIR (COLMAP cameras/images/points3D + lines2D.txt/lines3D.txt), triangulates\n"
+    "every line track (segments sharing a LINE3D_ID; cameras and poses fixed) and writes the model with\n"
+    "lines3D.txt to the output directory. Tracks that cannot be triangulated are reported and skipped.\n"
+    "Default method: opta (the optimal algebraic line).\n";
+
+}  // namespace
+
+int RunTriangulate(int argc, char** argv) {
+  Arguments args(argc, argv, {"input", "output", "lines", "format"}, {"overwrite", "quiet", "help"});
+  if (args.Has("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  colmap::ModelFormat format;
+  if (!args.ok() || !args.Has("input") || !args.Has("output") ||
+      !colmap::ParseModelFormat(args.Get("format", "txt"), &format)) {
+    std::cerr << "plucker triangulate: "
+              << (!args.ok() ? args.error() : (!args.Has("input") || !args.Has("output")) ? "--input and --output are required"
+                                                                                            : "--format must be txt or bin")
+              << "\n" << kHelp;
+    return 2;
+  }
+  const std::string input = args.Get("input", ""), output = args.Get("output", "");
+  std::string error;
+  if (!CheckOutputDirectory(output, input, args.Has("overwrite"), &error)) {
+    std::cerr << "plucker triangulate: " << error << "\n";
+    return 1;
+  }
+  colmap::Reconstruction model;
+  if (!ReadModelOrSay(input, &model, "triangulate")) return 1;
+  TriangulateOptions options;
+  options.line_method = args.Get("lines", options.line_method);
+  options.quiet = args.Has("quiet");
+  if (!TriangulateStep(options, &model, "triangulate")) return 2;
+  return WriteModelOrSay(output, model, format, "triangulate") ? 0 : 1;
+}
+
+}  // namespace plucker::cli

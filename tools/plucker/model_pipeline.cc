@@ -1,0 +1,168 @@
+#include "model_pipeline.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "plucker/colmap/model_line_triangulation.h"
+#include "plucker/triangulation/line_triangulators.h"
+
+namespace plucker::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Numbers for JSON: full precision, and never a NaN or Inf (null instead, though none are expected).
+std::string Number(double value) {
+  if (!std::isfinite(value)) return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+void SummaryJson(std::ostringstream& out, const char* prefix, const colmap::Summary& s) {
+  out << "\"" << prefix << "rms\": " << Number(s.rms) << ", \"" << prefix << "median\": " << Number(s.median);
+}
+
+}  // namespace
+
+bool CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite, std::string* error) {
+  std::error_code ec;
+  if (!input.empty() && fs::exists(output, ec) && fs::exists(input, ec) && fs::equivalent(output, input, ec)) {
+    *error = "--output " + output + " is the input directory; inputs are never written";
+    return false;
+  }
+  if (fs::exists(output, ec)) {
+    if (!fs::is_directory(output, ec)) {
+      *error = "--output " + output + " exists and is not a directory";
+      return false;
+    }
+    if (!fs::is_empty(output, ec) && !overwrite) {
+      *error = "--output " + output + " is not empty (pass --overwrite to replace its model files)";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command) {
+  const colmap::Status status = colmap::ReadModel(dir, model);
+  if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
+  return status.ok();
+}
+
+bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
+                     const char* command) {
+  const colmap::Status status = colmap::WriteModel(dir, model, format);
+  if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
+  return status.ok();
+}
+
+Progress::Progress(bool quiet) : quiet_(quiet), start_(Now()) {}
+
+void Progress::Update(const std::string& stage, int done, int total) {
+  if (quiet_) return;
+  std::fprintf(stderr, "\r%s %d/%d  %.1f s   ", stage.c_str(), done, total, Now() - start_);
+  std::fflush(stderr);
+  shown_ = true;
+}
+
+void Progress::Done() {
+  if (shown_) std::fprintf(stderr, "\n");
+  shown_ = false;
+}
+
+namespace {
+Progress* g_progress = nullptr;
+void LineProgress(int done, int total) {
+  if (g_progress) g_progress->Update("triangulate lines", done, total);
+}
+}  // namespace
+
+bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command) {
+  const LineTriangulator triangulate = FindLineTriangulator(options.line_method);
+  if (!triangulate) {
+    std::cerr << "plucker " << command << ": unknown --lines method '" << options.line_method << "' (";
+    for (const std::string& name : LineTriangulatorNames()) std::cerr << " " << name;
+    std::cerr << " )\n";
+    return false;
+  }
+  Progress progress(options.quiet);
+  g_progress = &progress;
+  const colmap::ModelLineTriangulationReport report = colmap::TriangulateModelLines(triangulate, model, &LineProgress);
+  g_progress = nullptr;
+  progress.Done();
+  for (const std::string& skipped : report.skipped) std::cerr << "plucker " << command << ": skipped " << skipped << "\n";
+  if (!options.quiet) {
+    std::cerr << "lines: " << report.triangulated << " of " << report.tracks << " tracks triangulated with "
+              << options.line_method << "\n";
+  }
+  return true;
+}
+
+void PrintEvaluation(const colmap::ModelEvaluation& e) {
+  std::printf("evaluation (%s frame)\n", e.frame == colmap::EvaluationFrame::kWorld ? "world" : "normalized");
+  std::printf("  lines   %d of %d matched: RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  "
+              "RMS distance %.3e  RMS endpoint %.3e\n",
+              e.qr.count, e.reference_lines, e.qr.rms, e.orth.rms, e.euclid.rms, e.angle_deg.median, e.distance.rms,
+              e.endpoint.rms);
+  std::printf("  points  %d of %d matched: RMS 3D error %.3e  median %.3e\n", e.point_error.count, e.reference_points,
+              e.point_error.rms, e.point_error.median);
+  std::printf("  reprojection RMS: points %.4f px (%d obs), lines %.4f px (%d endpoints)\n",
+              e.points_reprojection_px.rms, e.points_reprojection_px.count, e.lines_reprojection_px.rms,
+              e.lines_reprojection_px.count);
+}
+
+std::string EvaluationJson(const colmap::ModelEvaluation& e) {
+  std::ostringstream out;
+  out << "{\n  \"frame\": \"" << (e.frame == colmap::EvaluationFrame::kWorld ? "world" : "normalized") << "\",\n";
+  out << "  \"lines\": {\"count\": " << e.qr.count << ", \"reference_count\": " << e.reference_lines << ", ";
+  out << "\"rms_qr\": " << Number(e.qr.rms) << ", \"median_qr\": " << Number(e.qr.median)
+      << ", \"rms_orth\": " << Number(e.orth.rms) << ", \"rms_euclid\": " << Number(e.euclid.rms)
+      << ", \"median_angle_deg\": " << Number(e.angle_deg.median) << ", \"rms_angle_deg\": " << Number(e.angle_deg.rms)
+      << ", ";
+  SummaryJson(out, "distance_", e.distance);
+  out << ", ";
+  SummaryJson(out, "endpoint_", e.endpoint);
+  out << ",\n    \"per_line\": [";
+  for (size_t i = 0; i < e.lines.size(); ++i) {
+    const colmap::LineComparison& c = e.lines[i];
+    out << (i ? ",\n      " : "\n      ") << "{\"id\": " << c.id << ", \"d_qr\": " << Number(c.d_qr)
+        << ", \"d_orth\": " << Number(c.d_orth) << ", \"d_euclid\": " << Number(c.d_euclid)
+        << ", \"angle_deg\": " << Number(c.angle_deg) << ", \"distance\": " << Number(c.distance)
+        << ", \"endpoint_distance\": " << Number(c.endpoint_distance) << "}";
+  }
+  out << "]},\n";
+  out << "  \"points\": {\"count\": " << e.point_error.count << ", \"reference_count\": " << e.reference_points
+      << ", \"rms_3d\": " << Number(e.point_error.rms) << ", \"median_3d\": " << Number(e.point_error.median)
+      << ",\n    \"per_point\": [";
+  for (size_t i = 0; i < e.points.size(); ++i) {
+    out << (i ? ", " : "") << "{\"id\": " << e.points[i].id << ", \"error\": " << Number(e.points[i].error) << "}";
+  }
+  out << "]},\n";
+  out << "  \"reprojection\": {\"points_rms_px\": " << Number(e.points_reprojection_px.rms)
+      << ", \"points_median_px\": " << Number(e.points_reprojection_px.median)
+      << ", \"points_observations\": " << e.points_reprojection_px.count
+      << ", \"lines_rms_px\": " << Number(e.lines_reprojection_px.rms)
+      << ", \"lines_median_px\": " << Number(e.lines_reprojection_px.median)
+      << ", \"lines_endpoints\": " << e.lines_reprojection_px.count << "}\n}\n";
+  return out.str();
+}
+
+std::string ReferenceBeside(const std::string& input) {
+  std::error_code ec;
+  fs::path dir = fs::absolute(fs::path(input), ec).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // "sim/input/" → "sim/input"
+  const fs::path sibling = dir.parent_path() / "reference";
+  return fs::is_directory(sibling, ec) ? sibling.string() : "";
+}
+
+}  // namespace plucker::cli

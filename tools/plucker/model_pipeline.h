@@ -1,0 +1,48 @@
+#pragma once
+
+// Steps shared by the model subcommands (simulate, triangulate, evaluate, convert, run, demo): the
+// output-directory policy, reading and writing models with messages, the triangulation and evaluation
+// steps, and their printing. The numerical work lives in lib/ and plugins/; this is glue.
+#include <string>
+
+#include "plucker/colmap/model_evaluation.h"
+#include "plucker/colmap/reconstruction_io.h"
+
+namespace plucker::cli {
+
+// Output policy: `output` must not be `input` (inputs are never written) and must be empty or absent
+// unless `overwrite`. Returns false with a message otherwise.
+bool CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite, std::string* error);
+
+bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command);
+bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
+                     const char* command);
+
+// One progress line on stderr, rewritten in place: "stage done/total elapsed". Silent when quiet.
+class Progress {
+ public:
+  explicit Progress(bool quiet);
+  void Update(const std::string& stage, int done, int total);
+  void Done();
+
+ private:
+  bool quiet_;
+  double start_;
+  bool shown_ = false;
+};
+
+struct TriangulateOptions {
+  std::string line_method = "opta";
+  bool quiet = false;
+};
+// Triangulates the model's line tracks in place; prints a summary and each skipped track to stderr.
+// False (with the message printed) for an unknown method.
+bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command);
+
+void PrintEvaluation(const colmap::ModelEvaluation& evaluation);
+std::string EvaluationJson(const colmap::ModelEvaluation& evaluation);
+
+// The reference model beside an input model directory: <input>/../reference, if it exists.
+std::string ReferenceBeside(const std::string& input);
+
+}  // namespace plucker::cli
