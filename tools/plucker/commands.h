@@ -11,5 +11,6 @@ int RunTriangulate(int argc, char** argv);
 int RunEvaluate(int argc, char** argv);
 int RunConvert(int argc, char** argv);
 int RunRun(int argc, char** argv);
+int RunImportVgg(int argc, char** argv);
 
 }  // namespace plucker::cli

@@ -24,6 +24,8 @@ constexpr Subcommand kSubcommands[] = {
      &plucker::cli::RunRun},
     {"evaluate", "compare an estimated model with a reference (line metrics, point errors, reprojection)",
      &plucker::cli::RunEvaluate},
+    {"import-vgg", "an Oxford VGG multiview set as DIR/input and DIR/reference model directories",
+     &plucker::cli::RunImportVgg},
     {"convert", "rewrite a model directory as txt or bin", &plucker::cli::RunConvert},
     {"experiment", "Wu et al. (2015) Section 6: LIN / LINa / OPTa against noise and view count",
      &plucker::cli::RunExperiment},
