@@ -1,0 +1,186 @@
+#include "plucker/triangulation/point_problem.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "plucker/geometry/projective_camera.h"
+
+namespace plucker {
+
+namespace {
+
+// |X4| below this fraction of |X_{1:3}| in the normalised frame (camera centres at unit mean distance)
+// means the rays are parallel to working precision.
+constexpr double kInfinityThreshold = 1e-9;
+// Centres closer than this (relative to their mean spread) coincide.
+constexpr double kCoincidentThreshold = 1e-9;
+
+std::string ViewName(int k) { return "view " + std::to_string(k); }
+
+}  // namespace
+
+PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& views, PointProblem* problem,
+                                           std::string* message) {
+  const int m = static_cast<int>(views.size());
+  problem->num_views = m;
+  if (m < 2) {
+    *message = "a point track needs at least 2 views, got " + std::to_string(m);
+    return PointTriangulationStatus::kFailed;
+  }
+  for (int k = 0; k < m; ++k) {
+    if (!views[k].P.allFinite()) {
+      *message = ViewName(k) + ": non-finite camera matrix";
+      return PointTriangulationStatus::kFailed;
+    }
+    if (!views[k].point.allFinite()) {
+      *message = ViewName(k) + ": non-finite observation";
+      return PointTriangulationStatus::kFailed;
+    }
+    if (!std::isfinite(views[k].width) || !std::isfinite(views[k].height)) {
+      *message = ViewName(k) + ": non-finite image size";
+      return PointTriangulationStatus::kFailed;
+    }
+    if (views[k].image_id >= 0) {
+      for (int j = 0; j < k; ++j) {
+        if (views[j].image_id == views[k].image_id) {
+          *message = "views " + std::to_string(j) + " and " + std::to_string(k) + " are the same image (id " +
+                     std::to_string(views[k].image_id) + ")";
+          return PointTriangulationStatus::kFailed;
+        }
+      }
+    }
+  }
+
+  problem->cameras.resize(m);
+  problem->points.resize(m);
+  problem->image_centers.resize(m);
+  problem->camera_centers.resize(m);
+  problem->det_sign.resize(m);
+
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector4d c = CameraCenterHomogeneous(views[k].P);
+    const double det = views[k].P.leftCols<3>().determinant();
+    if (!(std::abs(c(3)) > 1e-12 * c.head<3>().norm()) || det == 0.0) {
+      *message = ViewName(k) + ": camera centre at infinity or rank-deficient camera matrix";
+      return PointTriangulationStatus::kDegenerate;
+    }
+    problem->camera_centers[k] = c.head<3>() / c(3);
+    problem->det_sign[k] = det > 0.0 ? 1.0 : -1.0;
+    centroid += problem->camera_centers[k];
+  }
+  centroid /= m;
+  double spread = 0.0;
+  for (int k = 0; k < m; ++k) spread += (problem->camera_centers[k] - centroid).norm();
+  spread /= m;
+  for (int k = 0; k < m; ++k) {
+    for (int j = std::max(0, k - 2); j < k; ++j) {
+      if (!((problem->camera_centers[k] - problem->camera_centers[j]).norm() > kCoincidentThreshold * spread)) {
+        *message = "views " + std::to_string(j) + " and " + std::to_string(k) + " have coincident camera centres";
+        return PointTriangulationStatus::kDegenerate;
+      }
+    }
+  }
+  problem->scale = spread;
+  problem->center = centroid;
+
+  double f0 = 0.0;
+  for (int k = 0; k < m; ++k) f0 = std::max(f0, std::max(views[k].width, views[k].height));
+  const bool have_size = f0 > 0.0;
+  if (!have_size) {
+    for (int k = 0; k < m; ++k) f0 = std::max(f0, views[k].point.cwiseAbs().maxCoeff());
+    f0 = std::max(f0, 1.0);
+  }
+  problem->f0 = f0;
+
+  Eigen::Matrix4d world = Eigen::Matrix4d::Identity();
+  world.topLeftCorner<3, 3>() *= spread;
+  world.topRightCorner<3, 1>() = centroid;
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector2d c = (have_size && views[k].width > 0.0 && views[k].height > 0.0)
+                                  ? Eigen::Vector2d(0.5 * views[k].width, 0.5 * views[k].height)
+                                  : Eigen::Vector2d::Zero();
+    problem->image_centers[k] = c;
+    Eigen::Matrix3d n = Eigen::Matrix3d::Identity();
+    n(0, 0) = n(1, 1) = 1.0 / f0;
+    n(0, 2) = -c(0) / f0;
+    n(1, 2) = -c(1) / f0;
+    Matrix34d p = n * views[k].P * world;
+    problem->cameras[k] = p / p.norm();
+    problem->points[k] = Eigen::Vector3d((views[k].point(0) - c(0)) / f0, (views[k].point(1) - c(1)) / f0, 1.0);
+  }
+  message->clear();
+  return PointTriangulationStatus::kOk;
+}
+
+Eigen::Vector4d LinearPointInNorm(const PointProblem& problem, const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Matrix4d ata = Eigen::Matrix4d::Zero();
+  for (int k = 0; k < problem.num_views; ++k) {
+    const Matrix34d& p = problem.cameras[k];
+    const Eigen::RowVector4d r1 = points[k](0) * p.row(2) - points[k](2) * p.row(0);
+    const Eigen::RowVector4d r2 = points[k](1) * p.row(2) - points[k](2) * p.row(1);
+    ata.noalias() += r1.transpose() * r1;
+    ata.noalias() += r2.transpose() * r2;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(ata);
+  return eig.eigenvectors().col(0);
+}
+
+void FinishPointTriangulation(const std::vector<PointObservation>& views, const PointProblem& problem,
+                              const Eigen::Vector4d& point_in_norm, PointTriangulation* result) {
+  const int m = problem.num_views;
+  result->f0 = problem.f0;
+  if (!point_in_norm.allFinite() || point_in_norm.norm() == 0.0) {
+    result->status = PointTriangulationStatus::kFailed;
+    result->message = "the solver returned a non-finite point";
+    return;
+  }
+  Eigen::Vector4d world;
+  world << problem.scale * point_in_norm.head<3>() + problem.center * point_in_norm(3), point_in_norm(3);
+  result->point_homogeneous = world.normalized();
+  if (!(std::abs(point_in_norm(3)) > kInfinityThreshold * point_in_norm.head<3>().norm())) {
+    result->status = PointTriangulationStatus::kAtInfinity;
+    result->message = "the rays are parallel: the point is at infinity (X4 ≈ 0)";
+    return;
+  }
+  const Eigen::Vector3d x = point_in_norm.head<3>() / point_in_norm(3) * problem.scale + problem.center;
+  result->point = x;
+
+  result->reprojection_errors.resize(m);
+  result->behind_camera.assign(m, false);
+  result->squared_error = 0.0;
+  std::string behind;
+  // Unit rays in a small fixed buffer for typical M; pairwise angles need them all.
+  double min_cos = 1.0;
+  thread_local std::vector<Eigen::Vector3d> rays;
+  rays.resize(m);
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector3d h = views[k].P * x.homogeneous();
+    const double e = (h.hnormalized() - views[k].point).norm();
+    result->reprojection_errors[k] = e;
+    result->squared_error += e * e;
+    // HZ §6.2.3: depth ∝ sign(det M)·w for a finite point with X4 = 1.
+    if (problem.det_sign[k] * h(2) <= 0.0) {
+      result->behind_camera[k] = true;
+      behind += (behind.empty() ? "" : ", ") + std::to_string(k);
+    }
+    rays[k] = (x - problem.camera_centers[k]).normalized();
+    for (int j = 0; j < k; ++j) min_cos = std::min(min_cos, rays[k].dot(rays[j]));
+  }
+  result->triangulation_angle = std::acos(std::clamp(min_cos, -1.0, 1.0));
+  if (!std::isfinite(result->squared_error)) {
+    result->status = PointTriangulationStatus::kFailed;
+    result->message = "non-finite reprojection error";
+    return;
+  }
+  if (!behind.empty()) {
+    result->status = PointTriangulationStatus::kBehindCamera;
+    result->message = "the point is behind the camera of view(s) " + behind;
+    return;
+  }
+  result->status = PointTriangulationStatus::kOk;
+  result->message.clear();
+}
+
+}  // namespace plucker

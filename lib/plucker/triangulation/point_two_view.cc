@@ -1,0 +1,81 @@
+#include "plucker/triangulation/point_two_view.h"
+
+#include <cmath>
+#include <limits>
+
+#include "plucker/triangulation/point_problem.h"
+#include "plucker/triangulation/trifocal_tensor.h"
+
+namespace plucker {
+
+namespace {
+
+constexpr int kMaxIterations = 100;
+constexpr double kRelativeTolerance = 1e-12;
+
+}  // namespace
+
+PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& views, const PointProblem& problem,
+                                           std::vector<Eigen::Vector2d>* corrected) {
+  PointTriangulation result;
+  const Eigen::Matrix3d f = FundamentalFromCameras(problem.cameras[0], problem.cameras[1]);
+  const Eigen::Vector3d& x0 = problem.points[0];
+  const Eigen::Vector3d& x1 = problem.points[1];
+  Eigen::Vector3d xh0 = x0, xh1 = x1;
+  Eigen::Vector2d xt0 = Eigen::Vector2d::Zero(), xt1 = Eigen::Vector2d::Zero();
+  double e_prev = std::numeric_limits<double>::infinity();
+  double e = 0.0;
+  int iteration = 0;
+  bool converged = false;
+  while (iteration < kMaxIterations) {
+    ++iteration;
+    const Eigen::Vector2d g0 = (f.transpose() * xh1).head<2>();  // ∂/∂x̂₀ of x̂₁ᵀF x̂₀
+    const Eigen::Vector2d g1 = (f * xh0).head<2>();              // ∂/∂x̂₁
+    const double den = g0.squaredNorm() + g1.squaredNorm();
+    if (!(den > 0.0)) {
+      result.status = PointTriangulationStatus::kDegenerate;
+      result.message = "views 0 and 1: the epipolar constraint has a zero gradient (observation at an epipole)";
+      return result;
+    }
+    const double num = xh1.dot(f * xh0) + g0.dot(xt0) + g1.dot(xt1);
+    xt0 = (num / den) * g0;
+    xt1 = (num / den) * g1;
+    xh0.head<2>() = x0.head<2>() - xt0;
+    xh1.head<2>() = x1.head<2>() - xt1;
+    e = xt0.squaredNorm() + xt1.squaredNorm();
+    if (std::abs(e - e_prev) <= kRelativeTolerance * e) {
+      converged = true;
+      break;
+    }
+    e_prev = e;
+  }
+  if (!converged) {
+    result.status = PointTriangulationStatus::kFailed;
+    result.message = "two-view correction did not converge in " + std::to_string(kMaxIterations) + " iterations";
+    return result;
+  }
+  thread_local std::vector<Eigen::Vector3d> hat;
+  hat.assign({xh0, xh1});
+  FinishPointTriangulation(views, problem, LinearPointInNorm(problem, hat), &result);
+  result.iterations = iteration;
+  result.scaled_error = e;
+  if (corrected != nullptr) {
+    corrected->resize(2);
+    for (int k = 0; k < 2; ++k) (*corrected)[k] = hat[k].head<2>() * problem.f0 + problem.image_centers[k];
+  }
+  return result;
+}
+
+PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& views) {
+  thread_local PointProblem problem;
+  PointTriangulation result;
+  if (views.size() != 2) {
+    result.message = "two-view correction needs exactly 2 views, got " + std::to_string(views.size());
+    return result;
+  }
+  result.status = BuildPointProblem(views, &problem, &result.message);
+  if (result.status != PointTriangulationStatus::kOk) return result;
+  return TriangulatePointTwoView(views, problem, nullptr);
+}
+
+}  // namespace plucker
