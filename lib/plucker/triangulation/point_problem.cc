@@ -74,9 +74,13 @@ PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& 
   double spread = 0.0;
   for (int k = 0; k < m; ++k) spread += (problem->camera_centers[k] - centroid).norm();
   spread /= m;
+  // Against the centres' magnitude too: with two views the spread is the distance being tested.
+  double magnitude = 0.0;
+  for (int k = 0; k < m; ++k) magnitude += problem->camera_centers[k].norm();
+  const double tolerance = kCoincidentThreshold * std::max(spread, magnitude / m);
   for (int k = 0; k < m; ++k) {
     for (int j = std::max(0, k - 2); j < k; ++j) {
-      if (!((problem->camera_centers[k] - problem->camera_centers[j]).norm() > kCoincidentThreshold * spread)) {
+      if (!((problem->camera_centers[k] - problem->camera_centers[j]).norm() > tolerance)) {
         *message = "views " + std::to_string(j) + " and " + std::to_string(k) + " have coincident camera centres";
         return PointTriangulationStatus::kDegenerate;
       }

@@ -14,6 +14,8 @@ namespace {
 
 constexpr int kMaxIterations = 100;
 constexpr double kRelativeTolerance = 1e-12;
+// Floor for noise-free input, where E sits at rounding level (scaled units: 1 ≈ the image size).
+constexpr double kAbsoluteTolerance = 1e-26;
 constexpr int kHalfBandwidth = 6;  // row i of group g meets rows of groups g − 2 … g; see the header
 // A pivot of GGᵀ below this fraction of its diagonal means the kept rows are dependent.
 constexpr double kPivotTolerance = 1e-13;
@@ -159,7 +161,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
     for (int k = 0; k < m; ++k) ws.hat[k].head<2>() = problem.points[k].head<2>() - ws.tilde.segment<2>(2 * k);
     e = ws.tilde.squaredNorm();
     if (!std::isfinite(e)) break;
-    if (std::abs(e - e_prev) <= kRelativeTolerance * e) {
+    if (std::abs(e - e_prev) <= kRelativeTolerance * e + kAbsoluteTolerance) {
       converged = true;
       break;
     }

@@ -14,6 +14,8 @@ namespace {
 
 constexpr int kMaxIterations = 100;
 constexpr double kRelativeTolerance = 1e-12;
+// Floor for noise-free input, where E sits at rounding level (scaled units: 1 ≈ the image size).
+constexpr double kAbsoluteTolerance = 1e-26;
 
 }  // namespace
 
@@ -62,7 +64,7 @@ PointTriangulation TriangulatePointTrifocalDense(const std::vector<PointObservat
     for (int k = 0; k < m; ++k) hat[k].head<2>() = problem.points[k].head<2>() - tilde.segment<2>(2 * k);
     e = tilde.squaredNorm();
     if (!std::isfinite(e)) break;
-    if (std::abs(e - e_prev) <= kRelativeTolerance * e) {
+    if (std::abs(e - e_prev) <= kRelativeTolerance * e + kAbsoluteTolerance) {
       converged = true;
       break;
     }

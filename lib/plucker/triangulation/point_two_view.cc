@@ -12,6 +12,8 @@ namespace {
 
 constexpr int kMaxIterations = 100;
 constexpr double kRelativeTolerance = 1e-12;
+// Floor for noise-free input, where E sits at rounding level (scaled units: 1 ≈ the image size).
+constexpr double kAbsoluteTolerance = 1e-26;
 
 }  // namespace
 
@@ -43,7 +45,7 @@ PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& 
     xh0.head<2>() = x0.head<2>() - xt0;
     xh1.head<2>() = x1.head<2>() - xt1;
     e = xt0.squaredNorm() + xt1.squaredNorm();
-    if (std::abs(e - e_prev) <= kRelativeTolerance * e) {
+    if (std::abs(e - e_prev) <= kRelativeTolerance * e + kAbsoluteTolerance) {
       converged = true;
       break;
     }

@@ -1,0 +1,65 @@
+#include "plucker/triangulation/trifocal_tensor.h"
+
+#include <gtest/gtest.h>
+
+#include "point_test_helpers.h"
+
+namespace plucker {
+namespace {
+
+double TensorNorm(const TrifocalTensor& t) { return std::sqrt(t[0].squaredNorm() + t[1].squaredNorm() + t[2].squaredNorm()); }
+
+TEST(TrifocalTensorTest, Eq34MatchesThe243TermSum) {
+  std::mt19937 rng(1);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 100; ++trial) {
+    TrifocalTensor t;
+    for (auto& slice : t) slice = Eigen::Matrix3d::NullaryExpr([&] { return g(rng); });
+    const Eigen::Vector3d x(g(rng), g(rng), g(rng)), y(g(rng), g(rng), g(rng)), z(g(rng), g(rng), g(rng));
+    EXPECT_LT((TrilinearConstraint(t, x, y, z) - TrilinearConstraintNaive(t, x, y, z)).norm(), 1e-12);
+  }
+}
+
+TEST(TrifocalTensorTest, ExactCorrespondencesSatisfyTheConstraints) {
+  std::mt19937 rng(2);
+  for (int trial = 0; trial < 100; ++trial) {
+    const testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 0.0);
+    const TrifocalTensor t = TrifocalTensorFromCameras(track.views[0].P, track.views[1].P, track.views[2].P);
+    Eigen::Vector3d x[3];
+    for (int k = 0; k < 3; ++k) x[k] = track.views[k].point.homogeneous();
+    const double scale = TensorNorm(t) * x[0].norm() * x[1].norm() * x[2].norm();
+    EXPECT_LT(TrilinearConstraint(t, x[0], x[1], x[2]).norm(), 1e-12 * scale);
+    // A wrong third point violates them.
+    const Eigen::Vector3d off = x[2] + Eigen::Vector3d(5.0, -3.0, 0.0);
+    EXPECT_GT(TrilinearConstraint(t, x[0], x[1], off).norm(), 1e-6 * scale);
+    // Fundamental matrix of the first pair.
+    const Eigen::Matrix3d f = FundamentalFromCameras(track.views[0].P, track.views[1].P);
+    EXPECT_LT(std::abs(x[1].dot(f * x[0])), 1e-12 * f.norm() * x[0].norm() * x[1].norm());
+  }
+}
+
+TEST(TrifocalTensorTest, JacobianMatchesFiniteDifferences) {
+  std::mt19937 rng(3);
+  const testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 1.0);
+  const TrifocalTensor t = TrifocalTensorFromCameras(track.views[0].P, track.views[1].P, track.views[2].P);
+  Eigen::Vector3d x[3];
+  for (int k = 0; k < 3; ++k) x[k] = track.views[k].point.homogeneous();
+  TrilinearValues f;
+  TrilinearJacobian jac;
+  LinearizeTrilinear(t, x[0], x[1], x[2], &f, &jac);
+  for (int c = 0; c < 6; ++c) {
+    const double h = 1e-3;
+    Eigen::Vector3d plus[3] = {x[0], x[1], x[2]}, minus[3] = {x[0], x[1], x[2]};
+    plus[c / 2](c % 2) += h;
+    minus[c / 2](c % 2) -= h;
+    TrilinearValues fp, fm;
+    TrilinearJacobian unused;
+    LinearizeTrilinear(t, plus[0], plus[1], plus[2], &fp, &unused);
+    LinearizeTrilinear(t, minus[0], minus[1], minus[2], &fm, &unused);
+    // Trilinear: the central difference is exact up to rounding.
+    EXPECT_LT((jac.col(c) - (fp - fm) / (2 * h)).norm(), 1e-7 * jac.norm()) << c;
+  }
+}
+
+}  // namespace
+}  // namespace plucker
