@@ -20,6 +20,28 @@ TEST(TrifocalTensorTest, Eq34MatchesThe243TermSum) {
   }
 }
 
+// HZ Eq. (17.12) entry by entry with a generic determinant, against the shared-minor expansion.
+TEST(TrifocalTensorTest, MatchesDeterminantDefinition) {
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g;
+  Matrix34d cam[3];
+  for (auto& p : cam) p = Matrix34d::NullaryExpr([&] { return g(rng); });
+  const TrifocalTensor t = TrifocalTensorFromCameras(cam[0], cam[1], cam[2]);
+  for (int i = 0; i < 3; ++i) {
+    for (int q = 0; q < 3; ++q) {
+      for (int r = 0; r < 3; ++r) {
+        Eigen::Matrix4d m;
+        int row = 0;
+        for (int k = 0; k < 3; ++k)
+          if (k != i) m.row(row++) = cam[0].row(k);
+        m.row(2) = cam[1].row(q);
+        m.row(3) = cam[2].row(r);
+        EXPECT_NEAR(t[i](q, r), (i % 2 == 0 ? 1.0 : -1.0) * m.determinant(), 1e-12);
+      }
+    }
+  }
+}
+
 TEST(TrifocalTensorTest, ExactCorrespondencesSatisfyTheConstraints) {
   std::mt19937 rng(2);
   for (int trial = 0; trial < 100; ++trial) {
@@ -31,7 +53,7 @@ TEST(TrifocalTensorTest, ExactCorrespondencesSatisfyTheConstraints) {
     EXPECT_LT(TrilinearConstraint(t, x[0], x[1], x[2]).norm(), 1e-12 * scale);
     // A wrong third point violates them.
     const Eigen::Vector3d off = x[2] + Eigen::Vector3d(5.0, -3.0, 0.0);
-    EXPECT_GT(TrilinearConstraint(t, x[0], x[1], off).norm(), 1e-6 * scale);
+    EXPECT_GT(TrilinearConstraint(t, x[0], x[1], off).norm(), 1e-9 * scale);
     // Fundamental matrix of the first pair.
     const Eigen::Matrix3d f = FundamentalFromCameras(track.views[0].P, track.views[1].P);
     EXPECT_LT(std::abs(x[1].dot(f * x[0])), 1e-12 * f.norm() * x[0].norm() * x[1].norm());

@@ -61,6 +61,8 @@ PointTriangulation TriangulatePointMl(const std::vector<PointObservation>& views
     Eigen::Matrix3d a = jtj;
     a.diagonal() *= 1.0 + lambda;
     const Eigen::Vector3d step = a.ldlt().solve(-jtr);
+    // A step at rounding level: the gradient vanishes to working precision.
+    if (!(step.norm() > 1e-12 * (1.0 + x.norm()))) break;
     const Eigen::Vector3d candidate = x + step;
     const double new_cost = Cost(problem, candidate, nullptr, nullptr);
     if (std::isfinite(new_cost) && new_cost <= cost) {
@@ -68,7 +70,7 @@ PointTriangulation TriangulatePointMl(const std::vector<PointObservation>& views
       x = candidate;
       cost = Cost(problem, x, &jtj, &jtr);
       lambda = std::max(lambda * 0.1, 1e-12);
-      if (decrease <= kRelativeTolerance * cost || step.norm() <= 1e-15 * (1.0 + x.norm())) break;
+      if (decrease <= kRelativeTolerance * cost) break;
     } else {
       lambda *= 10.0;
       if (lambda > 1e12) break;  // no descent left at working precision: a minimum

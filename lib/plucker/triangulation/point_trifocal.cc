@@ -31,6 +31,7 @@ struct Workspace {
   std::vector<int> row_view;               // first view of each row's triple
   Eigen::VectorXd rhs;                     // kept combinations of F(x̂) + J·x̃
   std::vector<double> band;                // Cholesky factor of GGᵀ, row-major band
+  std::vector<double> inv_diag;            // its inverse diagonal
 };
 
 
@@ -70,6 +71,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
   ws.row_view.resize(n);
   ws.rhs.resize(n);
   ws.band.assign(static_cast<size_t>(n) * (kHalfBandwidth + 1), 0.0);
+  ws.inv_diag.resize(n);
   auto band = [&](int i, int j) -> double& { return ws.band[static_cast<size_t>(i) * (kHalfBandwidth + 1) + (i - j)]; };
 
   double e_prev = std::numeric_limits<double>::infinity();
@@ -129,7 +131,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
       for (int j = j0; j <= i; ++j) {
         const int shift = 2 * (vi - ws.row_view[j]);  // column offset of row i within row j's six
         double s = 0.0;
-        if (shift < 6) s = ws.rows[i].head(6 - shift).dot(ws.rows[j].tail(6 - shift));
+        for (int c = shift; c < 6; ++c) s += ws.rows[i](c - shift) * ws.rows[j](c);
         for (int k = j0; k < j; ++k) s -= band(i, k) * band(j, k);
         if (i == j) {
           const double diag = ws.rows[i].squaredNorm();
@@ -139,9 +141,10 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
                              ": dependent trilinear constraints (degenerate camera or point configuration)";
             return result;
           }
+          ws.inv_diag[i] = 1.0 / std::sqrt(s);
           band(i, i) = std::sqrt(s);
         } else {
-          band(i, j) = s / band(j, j);
+          band(i, j) = s * ws.inv_diag[j];
         }
       }
     }
@@ -149,12 +152,12 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
     for (int i = 0; i < n; ++i) {
       double s = ws.rhs(i);
       for (int k = std::max(0, i - kHalfBandwidth); k < i; ++k) s -= band(i, k) * ws.rhs(k);
-      ws.rhs(i) = s / band(i, i);
+      ws.rhs(i) = s * ws.inv_diag[i];
     }
     for (int i = n - 1; i >= 0; --i) {
       double s = ws.rhs(i);
       for (int k = i + 1; k <= std::min(n - 1, i + kHalfBandwidth); ++k) s -= band(k, i) * ws.rhs(k);
-      ws.rhs(i) = s / band(i, i);
+      ws.rhs(i) = s * ws.inv_diag[i];
     }
     ws.tilde.setZero();
     for (int i = 0; i < n; ++i) ws.tilde.segment<6>(2 * ws.row_view[i]) += ws.rhs(i) * ws.rows[i].transpose();

@@ -19,21 +19,36 @@ int LeviCivita(int i, int j, int k) {
   return ((j - i + 3) % 3 == 1) ? 1 : -1;
 }
 
+// The six 2×2 minors of two 4-vectors, column pairs in the order (01, 02, 03, 12, 13, 23).
+using Minors = Eigen::Matrix<double, 6, 1>;
+
+Minors PairMinors(const Eigen::RowVector4d& u, const Eigen::RowVector4d& v) {
+  Minors m;
+  m << u(0) * v(1) - u(1) * v(0), u(0) * v(2) - u(2) * v(0), u(0) * v(3) - u(3) * v(0), u(1) * v(2) - u(2) * v(1),
+      u(1) * v(3) - u(3) * v(1), u(2) * v(3) - u(3) * v(2);
+  return m;
+}
+
+// det[u; v; w; z] by the Laplace expansion along the first two rows: Σ ± minor(u, v) · complement(w, z).
+double LaplaceDeterminant(const Minors& top, const Minors& bottom) {
+  return top(0) * bottom(5) - top(1) * bottom(4) + top(2) * bottom(3) + top(3) * bottom(2) - top(4) * bottom(1) +
+         top(5) * bottom(0);
+}
+
 }  // namespace
 
 TrifocalTensor TrifocalTensorFromCameras(const Matrix34d& a, const Matrix34d& b, const Matrix34d& c) {
+  // 27 determinants sharing their top halves (3) and bottom halves (9): 2×2 minors once, then 6 products.
+  Minors bottom[3][3];
+  for (int q = 0; q < 3; ++q)
+    for (int r = 0; r < 3; ++r) bottom[q][r] = PairMinors(b.row(q), c.row(r));
   TrifocalTensor t;
   for (int i = 0; i < 3; ++i) {
-    Eigen::Matrix4d m;
-    m.topRows<2>() = WithoutRow(a, i);
+    const Eigen::Matrix<double, 2, 4> rest = WithoutRow(a, i);
+    const Minors top = PairMinors(rest.row(0), rest.row(1));
     const double sign = (i % 2 == 0) ? 1.0 : -1.0;
-    for (int q = 0; q < 3; ++q) {
-      m.row(2) = b.row(q);
-      for (int r = 0; r < 3; ++r) {
-        m.row(3) = c.row(r);
-        t[i](q, r) = sign * m.determinant();
-      }
-    }
+    for (int q = 0; q < 3; ++q)
+      for (int r = 0; r < 3; ++r) t[i](q, r) = sign * LaplaceDeterminant(top, bottom[q][r]);
   }
   return t;
 }
@@ -98,20 +113,54 @@ void Store(const Eigen::Matrix3d& m, double* out) {
     for (int q = 0; q < 3; ++q) out[3 * p + q] = m(p, q);
 }
 
+// [y]×ᵀ·M: column j is M.col(j) × y.
+Eigen::Matrix3d LeftCross(const Eigen::Vector3d& y, const Eigen::Matrix3d& m) {
+  Eigen::Matrix3d out;
+  for (int j = 0; j < 3; ++j) out.col(j) = m.col(j).cross(y);
+  return out;
+}
+
+// M·[z]×: row i is M.row(i) × z.
+Eigen::Matrix3d RightCross(const Eigen::Matrix3d& m, const Eigen::Vector3d& z) {
+  Eigen::Matrix3d out;
+  for (int i = 0; i < 3; ++i) out.row(i) = m.row(i).cross(z.transpose());
+  return out;
+}
+
 }  // namespace
 
 void LinearizeTrilinear(const TrifocalTensor& t, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                         const Eigen::Vector3d& c, TrilinearValues* values, TrilinearJacobian* jacobian) {
+  // T_pq = ([b]×ᵀ A [c]×)_pq with A = Σ a^i T_i: Eq. (34)'s four terms per entry are the two cross
+  // products, so the value and all six derivatives share A, [b]×ᵀA and A[c]×. The derivatives in b and c
+  // replace a factor by a unit vector, which only permutes (and negates) rows or columns.
   const Eigen::Matrix3d contracted = a(0) * t[0] + a(1) * t[1] + a(2) * t[2];
-  Store(TrilinearConstraintContracted(contracted, b, c), values->data());
-  const Eigen::Vector3d e0 = Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d e1 = Eigen::Vector3d::UnitY();
-  Store(TrilinearConstraintContracted(t[0], b, c), jacobian->col(0).data());
-  Store(TrilinearConstraintContracted(t[1], b, c), jacobian->col(1).data());
-  Store(TrilinearConstraintContracted(contracted, e0, c), jacobian->col(2).data());
-  Store(TrilinearConstraintContracted(contracted, e1, c), jacobian->col(3).data());
-  Store(TrilinearConstraintContracted(contracted, b, e0), jacobian->col(4).data());
-  Store(TrilinearConstraintContracted(contracted, b, e1), jacobian->col(5).data());
+  const Eigen::Matrix3d left = LeftCross(b, contracted);    // [b]×ᵀ A
+  const Eigen::Matrix3d right = RightCross(contracted, c);  // A [c]×
+  Store(RightCross(left, c), values->data());
+  Store(RightCross(LeftCross(b, t[0]), c), jacobian->col(0).data());
+  Store(RightCross(LeftCross(b, t[1]), c), jacobian->col(1).data());
+  Eigen::Matrix3d d;
+  // ∂/∂b0: [e0]×ᵀ·right = rows (0, right.row(2), −right.row(1)).
+  d.row(0).setZero();
+  d.row(1) = right.row(2);
+  d.row(2) = -right.row(1);
+  Store(d, jacobian->col(2).data());
+  // ∂/∂b1: rows (−right.row(2), 0, right.row(0)).
+  d.row(0) = -right.row(2);
+  d.row(1).setZero();
+  d.row(2) = right.row(0);
+  Store(d, jacobian->col(3).data());
+  // ∂/∂c0: left·[e0]× = columns (0, left.col(2), −left.col(1)).
+  d.col(0).setZero();
+  d.col(1) = left.col(2);
+  d.col(2) = -left.col(1);
+  Store(d, jacobian->col(4).data());
+  // ∂/∂c1: columns (−left.col(2), 0, left.col(0)).
+  d.col(0) = -left.col(2);
+  d.col(1).setZero();
+  d.col(2) = left.col(0);
+  Store(d, jacobian->col(5).data());
 }
 
 }  // namespace plucker
