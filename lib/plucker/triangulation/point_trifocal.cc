@@ -16,24 +16,29 @@ constexpr int kMaxIterations = 100;
 constexpr double kRelativeTolerance = 1e-12;
 // Floor for noise-free input, where E sits at rounding level (scaled units: 1 ≈ the image size).
 constexpr double kAbsoluteTolerance = 1e-26;
-constexpr int kHalfBandwidth = 6;  // row i of group g meets rows of groups g − 2 … g; see the header
 // A pivot of GGᵀ below this fraction of its diagonal means the kept rows are dependent.
 constexpr double kPivotTolerance = 1e-13;
 
 using Row6 = Eigen::Matrix<double, 1, 6>;
+using Rows2x6 = Eigen::Matrix<double, 2, 6>;
+
+// Per triple κ: its two kept rows H_κ (support: views κ … κ+2), and the block Cholesky factor of
+// HHᵀ, block pentadiagonal with 2×2 blocks (H_κ meets H_{κ−1} in 4 columns and H_{κ−2} in 2).
+struct TripleBlock {
+  Rows2x6 rows;
+  Eigen::Matrix2d diag_inv;  // L_κκ⁻¹
+  Eigen::Matrix2d lower1;    // L_{κ,κ−1}
+  Eigen::Matrix2d lower2;    // L_{κ,κ−2}
+  Eigen::Matrix2d rhs;       // columns: s_κ and H_κ·eᵀ, then the solutions
+};
 
 struct Workspace {
   PointProblem problem;
   std::vector<TrifocalTensor> tensors;
-  std::vector<Eigen::Vector3d> hat;        // x̂_k
-  Eigen::VectorXd tilde;                   // x̃, 2M
-  std::vector<Row6> rows;                  // kept rows of J, 2M − 3
-  std::vector<int> row_view;               // first view of each row's triple
-  Eigen::VectorXd rhs;                     // kept combinations of F(x̂) + J·x̃
-  std::vector<double> band;                // Cholesky factor of GGᵀ, row-major band
-  std::vector<double> inv_diag;            // its inverse diagonal
+  std::vector<Eigen::Vector3d> hat;  // x̂_k
+  Eigen::VectorXd tilde;             // x̃, 2M
+  std::vector<TripleBlock> blocks;
 };
-
 
 // Orthonormalises the columns 4, 5 of the Jacobian (the newest view). False if they are dependent.
 bool NewestViewBasis(const TrilinearJacobian& jac, Eigen::Matrix<double, 9, 1>* w0, Eigen::Matrix<double, 9, 1>* w1) {
@@ -44,6 +49,19 @@ bool NewestViewBasis(const TrilinearJacobian& jac, Eigen::Matrix<double, 9, 1>* 
   const double n1 = w1->norm();
   if (!(n1 > 1e-10 * jac.col(5).norm())) return false;
   *w1 /= n1;
+  return true;
+}
+
+// Lower Cholesky factor of a 2×2 SPD matrix, returned inverted. False if not positive definite
+// (relative to the diagonal `scale`).
+bool InverseCholesky2(const Eigen::Matrix2d& k, double scale0, double scale1, Eigen::Matrix2d* inv) {
+  if (!(k(0, 0) > kPivotTolerance * scale0)) return false;
+  const double l00 = std::sqrt(k(0, 0));
+  const double l10 = k(1, 0) / l00;
+  const double d = k(1, 1) - l10 * l10;
+  if (!(d > kPivotTolerance * scale1)) return false;
+  const double l11 = std::sqrt(d);
+  *inv << 1.0 / l00, 0.0, -l10 / (l00 * l11), 1.0 / l11;
   return true;
 }
 
@@ -60,19 +78,19 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
   if (m == 2) return TriangulatePointTwoView(views, problem, corrected);
 
   const int triples = m - 2;
-  const int n = 2 * m - 3;
   ws.tensors.resize(triples);
   for (int t = 0; t < triples; ++t) {
     ws.tensors[t] = TrifocalTensorFromCameras(problem.cameras[t], problem.cameras[t + 1], problem.cameras[t + 2]);
   }
   ws.hat = problem.points;
   ws.tilde.setZero(2 * m);
-  ws.rows.resize(n);
-  ws.row_view.resize(n);
-  ws.rhs.resize(n);
-  ws.band.assign(static_cast<size_t>(n) * (kHalfBandwidth + 1), 0.0);
-  ws.inv_diag.resize(n);
-  auto band = [&](int i, int j) -> double& { return ws.band[static_cast<size_t>(i) * (kHalfBandwidth + 1) + (i - j)]; };
+  ws.blocks.resize(triples);
+
+  auto degenerate = [&](int t, const char* what) {
+    result.status = PointTriangulationStatus::kDegenerate;
+    result.message = "views " + std::to_string(t) + "-" + std::to_string(t + 2) + ": " + what;
+    return result;
+  };
 
   double e_prev = std::numeric_limits<double>::infinity();
   double e = 0.0;
@@ -81,19 +99,17 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
   TrilinearValues values;
   TrilinearJacobian jac;
   Eigen::Matrix<double, 9, 1> w0, w1, w2;
+  Row6 epipolar = Row6::Zero();  // the extra row e of triple 0 (views 0 and 1)
+  double epipolar_rhs = 0.0;     // its right-hand side
   while (iteration < kMaxIterations) {
     ++iteration;
-    // Kept rows G and right-hand side s = W(F + J·x̃), triple by triple.
-    int row = 0;
+    // Kept rows and right-hand sides W(F + J·x̃), and the block Cholesky of HHᵀ, triple by triple.
     for (int t = 0; t < triples; ++t) {
+      TripleBlock& b = ws.blocks[t];
       LinearizeTrilinear(ws.tensors[t], ws.hat[t], ws.hat[t + 1], ws.hat[t + 2], &values, &jac);
       const TrilinearValues r = values + jac * ws.tilde.segment<6>(2 * t);
       if (!NewestViewBasis(jac, &w0, &w1)) {
-        result.status = PointTriangulationStatus::kDegenerate;
-        result.message = "views " + std::to_string(t) + "-" + std::to_string(t + 2) +
-                         ": the trilinear constraints do not fix view " + std::to_string(t + 2) +
-                         " (point on a baseline?)";
-        return result;
+        return degenerate(t, "the trilinear constraints do not fix the last view (point on a baseline?)");
       }
       if (t == 0) {
         // The combination orthogonal to w0, w1 with the largest reach into views 0 and 1.
@@ -106,61 +122,75 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
             w2 = v;
           }
         }
-        if (!(best > 0.0)) {
-          result.status = PointTriangulationStatus::kDegenerate;
-          result.message = "views 0 and 1: no epipolar constraint (coincident or degenerate cameras)";
-          return result;
-        }
+        if (!(best > 0.0)) return degenerate(0, "no epipolar constraint between the first two views");
         w2 /= std::sqrt(best);
-        ws.rows[row] = w2.transpose() * jac;
-        ws.rhs(row) = w2.dot(r);
-        ws.row_view[row++] = t;
+        epipolar = w2.transpose() * jac;
+        epipolar_rhs = w2.dot(r);
       }
-      ws.rows[row] = w0.transpose() * jac;
-      ws.rhs(row) = w0.dot(r);
-      ws.row_view[row++] = t;
-      ws.rows[row] = w1.transpose() * jac;
-      ws.rhs(row) = w1.dot(r);
-      ws.row_view[row++] = t;
-    }
+      b.rows.row(0) = w0.transpose() * jac;
+      b.rows.row(1) = w1.transpose() * jac;
+      b.rhs(0, 0) = w0.dot(r);
+      b.rhs(1, 0) = w1.dot(r);
+      // H_κ·eᵀ: e lives on views 0 … 2, i.e. columns 0 … 5 − 2κ of H_κ's six.
+      if (t == 0) {
+        b.rhs.col(1) = b.rows * epipolar.transpose();
+      } else if (t <= 2) {
+        const int overlap = 6 - 2 * t;
+        b.rhs.col(1) = b.rows.leftCols(overlap) * epipolar.tail(overlap).transpose();
+      } else {
+        b.rhs.col(1).setZero();
+      }
 
-    // Banded Cholesky of K = GGᵀ: K(i, j) is the overlap of two rows whose triples start ≤ 2 views apart.
-    for (int i = 0; i < n; ++i) {
-      const int vi = ws.row_view[i];
-      const int j0 = std::max(0, i - kHalfBandwidth);
-      for (int j = j0; j <= i; ++j) {
-        const int shift = 2 * (vi - ws.row_view[j]);  // column offset of row i within row j's six
-        double s = 0.0;
-        for (int c = shift; c < 6; ++c) s += ws.rows[i](c - shift) * ws.rows[j](c);
-        for (int k = j0; k < j; ++k) s -= band(i, k) * band(j, k);
-        if (i == j) {
-          const double diag = ws.rows[i].squaredNorm();
-          if (!(s > kPivotTolerance * diag)) {
-            result.status = PointTriangulationStatus::kDegenerate;
-            result.message = "views " + std::to_string(vi) + "-" + std::to_string(vi + 2) +
-                             ": dependent trilinear constraints (degenerate camera or point configuration)";
-            return result;
-          }
-          ws.inv_diag[i] = 1.0 / std::sqrt(s);
-          band(i, i) = std::sqrt(s);
-        } else {
-          band(i, j) = s * ws.inv_diag[j];
-        }
+      // K_κκ − L_{κ,κ−2}L_{κ,κ−2}ᵀ − L_{κ,κ−1}L_{κ,κ−1}ᵀ, with L_{κ,κ−j} = (K_{κ,κ−j} − …)·L_{κ−j,κ−j}⁻ᵀ.
+      Eigen::Matrix2d k = b.rows * b.rows.transpose();
+      if (t >= 2) {
+        const TripleBlock& b2 = ws.blocks[t - 2];
+        b.lower2 = (b.rows.leftCols<2>() * b2.rows.rightCols<2>().transpose()) * b2.diag_inv.transpose();
+        k.noalias() -= b.lower2 * b.lower2.transpose();
       }
+      if (t >= 1) {
+        const TripleBlock& b1 = ws.blocks[t - 1];
+        Eigen::Matrix2d k1 = b.rows.leftCols<4>() * b1.rows.rightCols<4>().transpose();
+        if (t >= 2) k1.noalias() -= b.lower2 * b1.lower1.transpose();
+        b.lower1 = k1 * b1.diag_inv.transpose();
+        k.noalias() -= b.lower1 * b.lower1.transpose();
+      }
+      if (!InverseCholesky2(k, b.rows.row(0).squaredNorm(), b.rows.row(1).squaredNorm(), &b.diag_inv)) {
+        return degenerate(t, "dependent trilinear constraints (degenerate camera or point configuration)");
+      }
+      // Forward substitution, both right-hand sides.
+      if (t >= 2) b.rhs.noalias() -= b.lower2 * ws.blocks[t - 2].rhs;
+      if (t >= 1) b.rhs.noalias() -= b.lower1 * ws.blocks[t - 1].rhs;
+      b.rhs = b.diag_inv * b.rhs;
     }
-    // Solve K y = s in place, then Δ = Gᵀy.
-    for (int i = 0; i < n; ++i) {
-      double s = ws.rhs(i);
-      for (int k = std::max(0, i - kHalfBandwidth); k < i; ++k) s -= band(i, k) * ws.rhs(k);
-      ws.rhs(i) = s * ws.inv_diag[i];
+    // Back substitution: columns become u = (HHᵀ)⁻¹s_H and v = (HHᵀ)⁻¹He ᵀ.
+    for (int t = triples - 1; t >= 0; --t) {
+      TripleBlock& b = ws.blocks[t];
+      if (t + 1 < triples) b.rhs.noalias() -= ws.blocks[t + 1].lower1.transpose() * ws.blocks[t + 1].rhs;
+      if (t + 2 < triples) b.rhs.noalias() -= ws.blocks[t + 2].lower2.transpose() * ws.blocks[t + 2].rhs;
+      b.rhs = b.diag_inv.transpose() * b.rhs;
     }
-    for (int i = n - 1; i >= 0; --i) {
-      double s = ws.rhs(i);
-      for (int k = i + 1; k <= std::min(n - 1, i + kHalfBandwidth); ++k) s -= band(k, i) * ws.rhs(k);
-      ws.rhs(i) = s * ws.inv_diag[i];
+    // The epipolar row by its Schur complement: y_e = (s_e − eHᵀu)/(eeᵀ − eHᵀv), y_H = u − v·y_e.
+    // eHᵀ·(·) needs only the triples that touch views 0 … 2.
+    Eigen::Vector2d ehu_ehv = Eigen::Vector2d::Zero();
+    for (int t = 0; t < std::min(triples, 3); ++t) {
+      const int overlap = 6 - 2 * t;
+      const Eigen::Vector2d he =
+          ws.blocks[t].rows.leftCols(overlap) * epipolar.tail(overlap).transpose();  // H_κ eᵀ
+      ehu_ehv += ws.blocks[t].rhs.transpose() * he;
     }
+    const double schur = epipolar.squaredNorm() - ehu_ehv(1);
+    if (!(schur > kPivotTolerance * epipolar.squaredNorm())) {
+      return degenerate(0, "the epipolar constraint of the first two views depends on the others");
+    }
+    const double y_e = (epipolar_rhs - ehu_ehv(0)) / schur;
+    // Δ = eᵀy_e + Σ H_κᵀ y_κ.
     ws.tilde.setZero();
-    for (int i = 0; i < n; ++i) ws.tilde.segment<6>(2 * ws.row_view[i]) += ws.rhs(i) * ws.rows[i].transpose();
+    ws.tilde.head<6>() = y_e * epipolar.transpose();
+    for (int t = 0; t < triples; ++t) {
+      const Eigen::Vector2d y = ws.blocks[t].rhs.col(0) - y_e * ws.blocks[t].rhs.col(1);
+      ws.tilde.segment<6>(2 * t).noalias() += ws.blocks[t].rows.transpose() * y;
+    }
     for (int k = 0; k < m; ++k) ws.hat[k].head<2>() = problem.points[k].head<2>() - ws.tilde.segment<2>(2 * k);
     e = ws.tilde.squaredNorm();
     if (!std::isfinite(e)) break;

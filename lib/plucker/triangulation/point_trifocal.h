@@ -25,7 +25,9 @@ namespace plucker {
 // Every kept row is a combination of rows of J, so on S they span J's row space, the normal space of
 // S: the fixed point x̃ ⊥ T(S), F(x̂) = 0 is the one of the truncated pseudoinverse J⁺_{2M−3}. Off S the
 // intermediate iterates differ; the converged points agree (checked against point_trifocal_dense.h).
-// The minimum-norm step Δ = Gᵀ(GGᵀ)⁻¹s uses GGᵀ, banded with half-bandwidth 6: O(M) per iteration.
+// The minimum-norm step Δ = Gᵀ(GGᵀ)⁻¹s: the 2(M − 2) rows H of the triples give HHᵀ block pentadiagonal
+// with 2×2 blocks (block Cholesky), the epipolar row e of views 0, 1 enters by its Schur complement:
+// O(M) per iteration.
 PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>& views);
 
 // The same; `corrected` receives the corrected points x̂_k in pixels.
