@@ -61,7 +61,7 @@ PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& 
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (int k = 0; k < m; ++k) {
     const Eigen::Vector4d c = CameraCenterHomogeneous(views[k].P);
-    const double det = views[k].P.leftCols<3>().determinant();
+    const double det = -c(3);  // the last signed minor of P is −det(M)
     if (!(std::abs(c(3)) > 1e-12 * c.head<3>().norm()) || det == 0.0) {
       *message = ViewName(k) + ": camera centre at infinity or rank-deficient camera matrix";
       return PointTriangulationStatus::kDegenerate;
@@ -98,19 +98,18 @@ PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& 
   }
   problem->f0 = f0;
 
-  Eigen::Matrix4d world = Eigen::Matrix4d::Identity();
-  world.topLeftCorner<3, 3>() *= spread;
-  world.topRightCorner<3, 1>() = centroid;
   for (int k = 0; k < m; ++k) {
     const Eigen::Vector2d c = (have_size && views[k].width > 0.0 && views[k].height > 0.0)
                                   ? Eigen::Vector2d(0.5 * views[k].width, 0.5 * views[k].height)
                                   : Eigen::Vector2d::Zero();
     problem->image_centers[k] = c;
-    Eigen::Matrix3d n = Eigen::Matrix3d::Identity();
-    n(0, 0) = n(1, 1) = 1.0 / f0;
-    n(0, 2) = -c(0) / f0;
-    n(1, 2) = -c(1) / f0;
-    Matrix34d p = n * views[k].P * world;
+    // N·P·T spelled out: P·T = [spread·M | M·centroid + p4], then N shifts and scales the first rows.
+    const Matrix34d& q = views[k].P;
+    Matrix34d p;
+    p.leftCols<3>() = spread * q.leftCols<3>();
+    p.col(3) = q.leftCols<3>() * centroid + q.col(3);
+    p.row(0) = (p.row(0) - c(0) * p.row(2)) / f0;
+    p.row(1) = (p.row(1) - c(1) * p.row(2)) / f0;
     problem->cameras[k] = p / p.norm();
     problem->points[k] = Eigen::Vector3d((views[k].point(0) - c(0)) / f0, (views[k].point(1) - c(1)) / f0, 1.0);
   }
@@ -118,7 +117,9 @@ PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& 
   return PointTriangulationStatus::kOk;
 }
 
-Eigen::Vector4d LinearPointInNorm(const PointProblem& problem, const std::vector<Eigen::Vector3d>& points) {
+namespace {
+
+Eigen::Matrix4d NormalMatrix(const PointProblem& problem, const std::vector<Eigen::Vector3d>& points) {
   Eigen::Matrix4d ata = Eigen::Matrix4d::Zero();
   for (int k = 0; k < problem.num_views; ++k) {
     const Matrix34d& p = problem.cameras[k];
@@ -127,8 +128,44 @@ Eigen::Vector4d LinearPointInNorm(const PointProblem& problem, const std::vector
     ata.noalias() += r1.transpose() * r1;
     ata.noalias() += r2.transpose() * r2;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(ata);
+  return ata;
+}
+
+// Determinant of s without row `row` and column `col`.
+double Minor3(const Eigen::Matrix4d& s, int row, int col) {
+  int r[3], c[3];
+  for (int i = 0, a = 0, b = 0; i < 4; ++i) {
+    if (i != row) r[a++] = i;
+    if (i != col) c[b++] = i;
+  }
+  return s(r[0], c[0]) * (s(r[1], c[1]) * s(r[2], c[2]) - s(r[1], c[2]) * s(r[2], c[1])) -
+         s(r[0], c[1]) * (s(r[1], c[0]) * s(r[2], c[2]) - s(r[1], c[2]) * s(r[2], c[0])) +
+         s(r[0], c[2]) * (s(r[1], c[0]) * s(r[2], c[1]) - s(r[1], c[1]) * s(r[2], c[0]));
+}
+
+}  // namespace
+
+Eigen::Vector4d LinearPointInNorm(const PointProblem& problem, const std::vector<Eigen::Vector3d>& points) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(NormalMatrix(problem, points));
   return eig.eigenvectors().col(0);
+}
+
+Eigen::Vector4d ConsistentPointInNorm(const PointProblem& problem, const std::vector<Eigen::Vector3d>& points) {
+  const Eigen::Matrix4d ata = NormalMatrix(problem, points);
+  int best = 0;
+  double best_value = -1.0;
+  for (int i = 0; i < 4; ++i) {
+    const double value = Minor3(ata, i, i);
+    if (value > best_value) {
+      best_value = value;
+      best = i;
+    }
+  }
+  Eigen::Vector4d v;
+  for (int j = 0; j < 4; ++j) v(j) = (((best + j) % 2 == 0) ? 1.0 : -1.0) * Minor3(ata, best, j);
+  const double norm = v.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) return LinearPointInNorm(problem, points);
+  return v / norm;
 }
 
 void FinishPointTriangulation(const std::vector<PointObservation>& views, const PointProblem& problem,

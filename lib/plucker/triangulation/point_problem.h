@@ -49,4 +49,9 @@ void FinishPointTriangulation(const std::vector<PointObservation>& views, const 
 // A stacks u·p3ᵀ − p1ᵀ and v·p3ᵀ − p2ᵀ of every view. O(M): only the 4×4 AᵀA is formed.
 Eigen::Vector4d LinearPointInNorm(const PointProblem& problem, const std::vector<Eigen::Vector3d>& points);
 
+// The same for image points that are consistent (the output of an optimal correction): AᵀA then has
+// rank 3, and its adjugate is λ₁λ₂λ₃·v₀v₀ᵀ, so its largest column is the null vector v₀ up to rounding —
+// about a tenth of the cost of the eigensolver. Not for noisy points (it would not be the DLT).
+Eigen::Vector4d ConsistentPointInNorm(const PointProblem& problem, const std::vector<Eigen::Vector3d>& points);
+
 }  // namespace plucker

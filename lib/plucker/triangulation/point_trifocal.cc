@@ -69,7 +69,8 @@ bool InverseCholesky2(const Eigen::Matrix2d& k, double scale0, double scale1, Ei
 
 PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>& views,
                                             std::vector<Eigen::Vector2d>* corrected) {
-  thread_local Workspace ws;
+  thread_local Workspace tls_workspace;
+  Workspace& ws = tls_workspace;  // one TLS lookup (the core is built position-independent)
   PointProblem& problem = ws.problem;
   PointTriangulation result;
   result.status = BuildPointProblem(views, &problem, &result.message);
@@ -207,7 +208,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
                                       : "trifocal correction diverged";
     return result;
   }
-  FinishPointTriangulation(views, problem, LinearPointInNorm(problem, ws.hat), &result);
+  FinishPointTriangulation(views, problem, ConsistentPointInNorm(problem, ws.hat), &result);
   result.iterations = iteration;
   result.scaled_error = e;
   if (corrected != nullptr) {

@@ -75,7 +75,7 @@ PointTriangulation TriangulatePointTrifocalDense(const std::vector<PointObservat
     result.message = "dense trifocal correction did not converge";
     return result;
   }
-  FinishPointTriangulation(views, problem, LinearPointInNorm(problem, hat), &result);
+  FinishPointTriangulation(views, problem, ConsistentPointInNorm(problem, hat), &result);
   result.iterations = iteration;
   result.scaled_error = e;
   if (corrected != nullptr) {

@@ -58,7 +58,7 @@ PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& 
   }
   thread_local std::vector<Eigen::Vector3d> hat;
   hat.assign({xh0, xh1});
-  FinishPointTriangulation(views, problem, LinearPointInNorm(problem, hat), &result);
+  FinishPointTriangulation(views, problem, ConsistentPointInNorm(problem, hat), &result);
   result.iterations = iteration;
   result.scaled_error = e;
   if (corrected != nullptr) {
