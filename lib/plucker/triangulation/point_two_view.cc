@@ -53,7 +53,8 @@ PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& 
   }
   if (!converged) {
     result.status = PointTriangulationStatus::kFailed;
-    result.message = "two-view correction did not converge in " + std::to_string(kMaxIterations) + " iterations";
+    result.message = "two-view correction did not converge in " + std::to_string(kMaxIterations) +
+                     " iterations (observations near the epipoles: the point is close to the baseline?)";
     return result;
   }
   thread_local std::vector<Eigen::Vector3d> hat;
