@@ -39,7 +39,12 @@ TEST(PointTwoViewTest, MatchesMlAndSatisfiesTheEpipolarConstraint) {
     const PointTriangulation ml = TriangulatePointMl(track.views);
     // Points next to the baseline (observations at the epipoles) may fail to converge: counted, reported.
     if (!two.has_point() || !ml.has_point()) continue;
-    if (std::abs(two.squared_error - ml.squared_error) < 1e-8 * ml.squared_error) ++agree;
+    if (std::abs(two.squared_error - ml.squared_error) < 1e-8 * ml.squared_error) {
+      ++agree;
+    } else {
+      std::printf("trial %d: two-view E = %.10g (%d iterations), ml E = %.10g, angle %.3f\n", trial, two.squared_error,
+                  two.iterations, ml.squared_error, two.triangulation_angle);
+    }
     // The point's projections are the corrected points: they satisfy x1ᵀF x0 = 0.
     const Eigen::Matrix3d f = FundamentalFromCameras(track.views[0].P, track.views[1].P);
     const Eigen::Vector3d x0 = ProjectPoint(track.views[0].P, two.point).homogeneous();

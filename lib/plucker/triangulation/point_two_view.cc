@@ -12,8 +12,10 @@ namespace {
 
 constexpr int kMaxIterations = 100;
 constexpr double kRelativeTolerance = 1e-12;
-// Floor for noise-free input, where E sits at rounding level (scaled units: 1 ≈ the image size).
-constexpr double kAbsoluteTolerance = 1e-26;
+// Floor for E at rounding level (scaled units, 1 ≈ the image size: 1e-20 ≈ 1e-14 px²): noise-free input,
+// and points next to the baseline, where the epipolar gradient is small and rounding in x̂₁ᵀF x̂₀ is
+// amplified.
+constexpr double kAbsoluteTolerance = 1e-20;
 
 }  // namespace
 
