@@ -42,13 +42,14 @@ struct Workspace {
 
 // Orthonormalises the columns 4, 5 of the Jacobian (the newest view). False if they are dependent.
 bool NewestViewBasis(const TrilinearJacobian& jac, Eigen::Matrix<double, 9, 1>* w0, Eigen::Matrix<double, 9, 1>* w1) {
+  // Reciprocals once: a division per element would dominate this function.
   const double n0 = jac.col(4).norm();
   if (!(n0 > 0.0)) return false;
-  *w0 = jac.col(4) / n0;
+  *w0 = jac.col(4) * (1.0 / n0);
   *w1 = jac.col(5) - w0->dot(jac.col(5)) * *w0;
   const double n1 = w1->norm();
   if (!(n1 > 1e-10 * jac.col(5).norm())) return false;
-  *w1 /= n1;
+  *w1 *= 1.0 / n1;
   return true;
 }
 
@@ -56,12 +57,12 @@ bool NewestViewBasis(const TrilinearJacobian& jac, Eigen::Matrix<double, 9, 1>* 
 // (relative to the diagonal `scale`).
 bool InverseCholesky2(const Eigen::Matrix2d& k, double scale0, double scale1, Eigen::Matrix2d* inv) {
   if (!(k(0, 0) > kPivotTolerance * scale0)) return false;
-  const double l00 = std::sqrt(k(0, 0));
-  const double l10 = k(1, 0) / l00;
+  const double inv00 = 1.0 / std::sqrt(k(0, 0));
+  const double l10 = k(1, 0) * inv00;
   const double d = k(1, 1) - l10 * l10;
   if (!(d > kPivotTolerance * scale1)) return false;
-  const double l11 = std::sqrt(d);
-  *inv << 1.0 / l00, 0.0, -l10 / (l00 * l11), 1.0 / l11;
+  const double inv11 = 1.0 / std::sqrt(d);
+  *inv << inv00, 0.0, -l10 * inv00 * inv11, inv11;
   return true;
 }
 
@@ -108,7 +109,8 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
     for (int t = 0; t < triples; ++t) {
       TripleBlock& b = ws.blocks[t];
       LinearizeTrilinear(ws.tensors[t], ws.hat[t], ws.hat[t + 1], ws.hat[t + 2], &values, &jac);
-      const TrilinearValues r = values + jac * ws.tilde.segment<6>(2 * t);
+      // Right-hand sides w·(F + J·x̃) = w·F + (wᵀJ)·x̃, without forming J·x̃.
+      const Eigen::Matrix<double, 6, 1> tilde6 = ws.tilde.segment<6>(2 * t);
       if (!NewestViewBasis(jac, &w0, &w1)) {
         return degenerate(t, "the trilinear constraints do not fix the last view (point on a baseline?)");
       }
@@ -126,12 +128,13 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
         if (!(best > 0.0)) return degenerate(0, "no epipolar constraint between the first two views");
         w2 /= std::sqrt(best);
         epipolar = w2.transpose() * jac;
-        epipolar_rhs = w2.dot(r);
+        epipolar_rhs = w2.dot(values) + epipolar.dot(tilde6.transpose());
       }
       b.rows.row(0) = w0.transpose() * jac;
       b.rows.row(1) = w1.transpose() * jac;
-      b.rhs(0, 0) = w0.dot(r);
-      b.rhs(1, 0) = w1.dot(r);
+      b.rhs.col(0) = b.rows * tilde6;
+      b.rhs(0, 0) += w0.dot(values);
+      b.rhs(1, 0) += w1.dot(values);
       // H_κ·eᵀ: e lives on views 0 … 2, i.e. columns 0 … 5 − 2κ of H_κ's six.
       if (t == 0) {
         b.rhs.col(1) = b.rows * epipolar.transpose();
