@@ -40,16 +40,19 @@ struct Workspace {
   std::vector<TripleBlock> blocks;
 };
 
-// Orthonormalises the columns 4, 5 of the Jacobian (the newest view). False if they are dependent.
-bool NewestViewBasis(const TrilinearJacobian& jac, Eigen::Matrix<double, 9, 1>* w0, Eigen::Matrix<double, 9, 1>* w1) {
+// Orthonormalises the columns 4, 5 of the Jacobian (the newest view) into w, with wᵀ·(columns 4, 5) =
+// r (upper triangular, Gram–Schmidt). False if they are dependent.
+bool NewestViewBasis(const TrilinearJacobian& jac, Eigen::Matrix<double, 9, 2>* w, Eigen::Matrix2d* r) {
   // Reciprocals once: a division per element would dominate this function.
   const double n0 = jac.col(4).norm();
   if (!(n0 > 0.0)) return false;
-  *w0 = jac.col(4) * (1.0 / n0);
-  *w1 = jac.col(5) - w0->dot(jac.col(5)) * *w0;
-  const double n1 = w1->norm();
+  w->col(0) = jac.col(4) * (1.0 / n0);
+  const double r01 = w->col(0).dot(jac.col(5));
+  w->col(1) = jac.col(5) - r01 * w->col(0);
+  const double n1 = w->col(1).norm();
   if (!(n1 > 1e-10 * jac.col(5).norm())) return false;
-  *w1 *= 1.0 / n1;
+  w->col(1) *= 1.0 / n1;
+  *r << n0, r01, 0.0, n1;
   return true;
 }
 
@@ -100,7 +103,9 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
   bool converged = false;
   TrilinearValues values;
   TrilinearJacobian jac;
-  Eigen::Matrix<double, 9, 1> w0, w1, w2;
+  Eigen::Matrix<double, 9, 2> w;
+  Eigen::Matrix2d w_r;
+  Eigen::Matrix<double, 9, 1> w2;
   Row6 epipolar = Row6::Zero();  // the extra row e of triple 0 (views 0 and 1)
   double epipolar_rhs = 0.0;     // its right-hand side
   while (iteration < kMaxIterations) {
@@ -111,14 +116,14 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
       LinearizeTrilinear(ws.tensors[t], ws.hat[t], ws.hat[t + 1], ws.hat[t + 2], &values, &jac);
       // Right-hand sides w·(F + J·x̃) = w·F + (wᵀJ)·x̃, without forming J·x̃.
       const Eigen::Matrix<double, 6, 1> tilde6 = ws.tilde.segment<6>(2 * t);
-      if (!NewestViewBasis(jac, &w0, &w1)) {
+      if (!NewestViewBasis(jac, &w, &w_r)) {
         return degenerate(t, "the trilinear constraints do not fix the last view (point on a baseline?)");
       }
       if (t == 0) {
-        // The combination orthogonal to w0, w1 with the largest reach into views 0 and 1.
+        // The combination orthogonal to w with the largest reach into views 0 and 1.
         double best = -1.0;
         for (int c = 0; c < 4; ++c) {
-          const Eigen::Matrix<double, 9, 1> v = jac.col(c) - w0.dot(jac.col(c)) * w0 - w1.dot(jac.col(c)) * w1;
+          const Eigen::Matrix<double, 9, 1> v = jac.col(c) - w * (w.transpose() * jac.col(c));
           const double norm = v.squaredNorm();
           if (norm > best) {
             best = norm;
@@ -130,11 +135,10 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
         epipolar = w2.transpose() * jac;
         epipolar_rhs = w2.dot(values) + epipolar.dot(tilde6.transpose());
       }
-      b.rows.row(0) = w0.transpose() * jac;
-      b.rows.row(1) = w1.transpose() * jac;
+      b.rows.leftCols<4>().noalias() = w.transpose().lazyProduct(jac.leftCols<4>());
+      b.rows.rightCols<2>() = w_r;
       b.rhs.col(0) = b.rows * tilde6;
-      b.rhs(0, 0) += w0.dot(values);
-      b.rhs(1, 0) += w1.dot(values);
+      b.rhs.col(0).noalias() += w.transpose() * values;
       // H_κ·eᵀ: e lives on views 0 … 2, i.e. columns 0 … 5 − 2κ of H_κ's six.
       if (t == 0) {
         b.rhs.col(1) = b.rows * epipolar.transpose();
