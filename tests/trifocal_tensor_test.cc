@@ -83,5 +83,27 @@ TEST(TrifocalTensorTest, JacobianMatchesFiniteDifferences) {
   }
 }
 
+// The four-constraint linearisation is the top-left block of the nine-constraint one.
+TEST(TrifocalTensorTest, FourConstraintsAreTheTopLeftBlock) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 2.0);
+    const TrifocalTensor t = TrifocalTensorFromCameras(track.views[0].P, track.views[1].P, track.views[2].P);
+    Eigen::Vector3d x[3];
+    for (int k = 0; k < 3; ++k) x[k] = Eigen::Vector3d(track.views[k].point.x() / 1000, track.views[k].point.y() / 1000, 1);
+    TrilinearValues f9;
+    TrilinearJacobian j9;
+    TrilinearValues4 f4;
+    TrilinearJacobian4 j4;
+    LinearizeTrilinear(t, x[0], x[1], x[2], &f9, &j9);
+    LinearizeTrilinear4(t, x[0], x[1], x[2], &f4, &j4);
+    const int rows[4] = {0, 1, 3, 4};  // 3p + q for p, q ∈ {0, 1}
+    for (int r = 0; r < 4; ++r) {
+      EXPECT_NEAR(f4(r), f9(rows[r]), 1e-12 * (1.0 + f9.norm()));
+      EXPECT_LT((j4.row(r) - j9.row(rows[r])).norm(), 1e-12 * (1.0 + j9.norm()));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace plucker

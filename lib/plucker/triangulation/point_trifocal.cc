@@ -42,7 +42,7 @@ struct Workspace {
 
 // Orthonormalises the columns 4, 5 of the Jacobian (the newest view) into w, with wᵀ·(columns 4, 5) =
 // r (upper triangular, Gram–Schmidt). False if they are dependent.
-bool NewestViewBasis(const TrilinearJacobian& jac, Eigen::Matrix<double, 9, 2>* w, Eigen::Matrix2d* r) {
+bool NewestViewBasis(const TrilinearJacobian4& jac, Eigen::Matrix<double, 4, 2>* w, Eigen::Matrix2d* r) {
   // Reciprocals once: a division per element would dominate this function.
   const double n0 = jac.col(4).norm();
   if (!(n0 > 0.0)) return false;
@@ -101,11 +101,11 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
   double e = 0.0;
   int iteration = 0;
   bool converged = false;
-  TrilinearValues values;
-  TrilinearJacobian jac;
-  Eigen::Matrix<double, 9, 2> w;
+  TrilinearValues4 values;
+  TrilinearJacobian4 jac;
+  Eigen::Matrix<double, 4, 2> w;
   Eigen::Matrix2d w_r;
-  Eigen::Matrix<double, 9, 1> w2;
+  Eigen::Matrix<double, 4, 1> w2;
   Row6 epipolar = Row6::Zero();  // the extra row e of triple 0 (views 0 and 1)
   double epipolar_rhs = 0.0;     // its right-hand side
   while (iteration < kMaxIterations) {
@@ -113,7 +113,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
     // Kept rows and right-hand sides W(F + J·x̃), and the block Cholesky of HHᵀ, triple by triple.
     for (int t = 0; t < triples; ++t) {
       TripleBlock& b = ws.blocks[t];
-      LinearizeTrilinear(ws.tensors[t], ws.hat[t], ws.hat[t + 1], ws.hat[t + 2], &values, &jac);
+      LinearizeTrilinear4(ws.tensors[t], ws.hat[t], ws.hat[t + 1], ws.hat[t + 2], &values, &jac);
       // Right-hand sides w·(F + J·x̃) = w·F + (wᵀJ)·x̃, without forming J·x̃.
       const Eigen::Matrix<double, 6, 1> tilde6 = ws.tilde.segment<6>(2 * t);
       if (!NewestViewBasis(jac, &w, &w_r)) {
@@ -123,7 +123,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
         // The combination orthogonal to w with the largest reach into views 0 and 1.
         double best = -1.0;
         for (int c = 0; c < 4; ++c) {
-          const Eigen::Matrix<double, 9, 1> v = jac.col(c) - w * (w.transpose() * jac.col(c));
+          const Eigen::Matrix<double, 4, 1> v = jac.col(c) - w * (w.transpose() * jac.col(c));
           const double norm = v.squaredNorm();
           if (norm > best) {
             best = norm;

@@ -164,3 +164,47 @@ void LinearizeTrilinear(const TrifocalTensor& t, const Eigen::Vector3d& a, const
 }
 
 }  // namespace plucker
+
+namespace plucker {
+
+namespace {
+
+// Top-left 2×2 block of [b]×ᵀ·m·[c]× (entries 00, 01, 10, 11): rows 0, 1 of L = [b]×ᵀm (column j is
+// m.col(j) × b), then Y_p0 = L_p1 c2 − L_p2 c1, Y_p1 = L_p2 c0 − L_p0 c2. Also returns L's third column.
+inline void Block2(const Eigen::Matrix3d& m, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* y,
+                   double* l02, double* l12) {
+  double l[2][3];
+  for (int j = 0; j < 3; ++j) {
+    l[0][j] = m(1, j) * b(2) - m(2, j) * b(1);
+    l[1][j] = m(2, j) * b(0) - m(0, j) * b(2);
+  }
+  for (int p = 0; p < 2; ++p) {
+    y[2 * p] = l[p][1] * c(2) - l[p][2] * c(1);
+    y[2 * p + 1] = l[p][2] * c(0) - l[p][0] * c(2);
+  }
+  if (l02 != nullptr) {
+    *l02 = l[0][2];
+    *l12 = l[1][2];
+  }
+}
+
+}  // namespace
+
+void LinearizeTrilinear4(const TrifocalTensor& t, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c, TrilinearValues4* values, TrilinearJacobian4* jacobian) {
+  const Eigen::Matrix3d contracted = a(0) * t[0] + a(1) * t[1] + a(2) * t[2];
+  double l02, l12;
+  Block2(contracted, b, c, values->data(), &l02, &l12);
+  Block2(t[0], b, c, jacobian->col(0).data(), nullptr, nullptr);
+  Block2(t[1], b, c, jacobian->col(1).data(), nullptr, nullptr);
+  // ∂/∂b_s: [e_s]×ᵀ·R with R = A[c]×; only R's third row (columns 0, 1) survives in the block.
+  const double r20 = contracted(2, 1) * c(2) - contracted(2, 2) * c(1);
+  const double r21 = contracted(2, 2) * c(0) - contracted(2, 0) * c(2);
+  jacobian->col(2) << 0.0, 0.0, r20, r21;
+  jacobian->col(3) << -r20, -r21, 0.0, 0.0;
+  // ∂/∂c_s: L·[e_s]×; only L's third column survives.
+  jacobian->col(4) << 0.0, l02, 0.0, l12;
+  jacobian->col(5) << -l02, 0.0, -l12, 0.0;
+}
+
+}  // namespace plucker

@@ -49,3 +49,17 @@ void LinearizeTrilinear(const TrifocalTensor& t, const Eigen::Vector3d& a, const
                         const Eigen::Vector3d& c, TrilinearValues* values, TrilinearJacobian* jacobian);
 
 }  // namespace plucker
+
+namespace plucker {
+
+using TrilinearValues4 = Eigen::Matrix<double, 4, 1>;
+using TrilinearJacobian4 = Eigen::Matrix<double, 4, 6>;
+
+// The four constraints T_pq with p, q ∈ {1, 2} (entry 2p + q, 0-based) and their Jacobian, as
+// LinearizeTrilinear. They are independent and equivalent to all nine whenever the third components of
+// b and c are non-zero (always, in scaled coordinates): Y = [b]×ᵀA[c]× satisfies bᵀY = 0 and Yc = 0
+// identically, so its third row and column follow from the top-left 2×2 block.
+void LinearizeTrilinear4(const TrifocalTensor& t, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c, TrilinearValues4* values, TrilinearJacobian4* jacobian);
+
+}  // namespace plucker
