@@ -70,6 +70,7 @@ struct VggSet {
   std::vector<std::vector<int>> tracks;               // per 3D point: corner id per view or −1
   std::vector<Eigen::Vector3d> reference;             // p3d, one per track
   double width = 0.0, height = 0.0;
+  double depth_sign = 1.0;  // set by the caller, e.g. from VggDepthSign
   bool ok = false;
 };
 
@@ -113,6 +114,20 @@ inline VggSet ReadVgg(const std::string& dir, const std::string& name, double wi
   return set;
 }
 
+// The cheirality convention of the set (see PointObservation::depth_sign): the sign that puts most
+// reference points in front of the cameras that see them (VGG's cameras have mirrored image axes: −1).
+inline double VggDepthSign(const VggSet& set) {
+  long positive = 0, negative = 0;
+  for (size_t t = 0; t < set.tracks.size(); ++t) {
+    for (size_t v = 0; v < set.tracks[t].size() && v < set.cameras.size(); ++v) {
+      if (set.tracks[t][v] < 0) continue;
+      const double depth = set.cameras[v].leftCols<3>().determinant() * (set.cameras[v] * set.reference[t].homogeneous())(2);
+      (depth > 0.0 ? positive : negative) += 1;
+    }
+  }
+  return positive >= negative ? 1.0 : -1.0;
+}
+
 inline std::vector<PointObservation> VggTrackViews(const VggSet& set, size_t track) {
   std::vector<PointObservation> views;
   for (size_t v = 0; v < set.tracks[track].size() && v < set.cameras.size(); ++v) {
@@ -124,6 +139,7 @@ inline std::vector<PointObservation> VggTrackViews(const VggSet& set, size_t tra
     view.height = set.height;
     view.point = set.corners[v].at(corner);
     view.image_id = static_cast<int>(v);
+    view.depth_sign = set.depth_sign;
     views.push_back(view);
   }
   return views;

@@ -132,8 +132,11 @@ TEST(PointTrifocalTest, VggRealDataBeatsTheReferencePoints) {
   const std::string root = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/";
   if (!std::ifstream(root + "model_house/3D/house.000.P")) GTEST_SKIP() << "VGG data not found under " << root;
   for (const VggCase& c : cases) {
-    const testing::VggSet set = testing::ReadVgg(root + c.dir, c.name, c.width, c.height);
+    testing::VggSet set = testing::ReadVgg(root + c.dir, c.name, c.width, c.height);
     ASSERT_TRUE(set.ok) << c.name;
+    set.depth_sign = testing::VggDepthSign(set);
+    EXPECT_EQ(set.depth_sign, -1.0) << c.name << ": VGG's cameras have mirrored image axes";
+    int cheirality_mismatch = 0, behind = 0;
     double ours = 0.0, ours_sq = 0.0, reference = 0.0, reference_sq = 0.0;
     int observations = 0, tracks = 0, failed = 0;
     for (size_t t = 0; t < set.tracks.size(); ++t) {
@@ -146,7 +149,12 @@ TEST(PointTrifocalTest, VggRealDataBeatsTheReferencePoints) {
         ADD_FAILURE() << c.name << " track " << t << ": " << ToString(result.status) << ": " << result.message;
         continue;
       }
+      behind += result.status == PointTriangulationStatus::kBehindCamera ? 1 : 0;
       for (size_t k = 0; k < views.size(); ++k) {
+        // Our flag against the one computed for the reference point, independently.
+        const double ref_depth = set.depth_sign * views[k].P.leftCols<3>().determinant() *
+                                 (views[k].P * set.reference[t].homogeneous())(2);
+        if (result.behind_camera[k] != (ref_depth <= 0.0)) ++cheirality_mismatch;
         const double e = result.reprojection_errors[k];
         const double r = (ProjectPoint(views[k].P, set.reference[t]) - views[k].point).norm();
         ours += e;
@@ -159,7 +167,10 @@ TEST(PointTrifocalTest, VggRealDataBeatsTheReferencePoints) {
     std::printf("%s: %d tracks, %d observations, mean reprojection error %.6f px (reference %.6f), RMS %.6f (%.6f)\n",
                 c.name, tracks, observations, ours / observations, reference / observations,
                 std::sqrt(ours_sq / observations), std::sqrt(reference_sq / observations));
+    std::printf("%s: %d tracks behind a camera, %d cheirality flags differ from the reference points\n", c.name,
+                behind, cheirality_mismatch);
     EXPECT_EQ(failed, 0);
+    EXPECT_EQ(cheirality_mismatch, 0);
     // Up to rounding: the house reference points are already (nearly) the per-track optimum.
     EXPECT_LE(ours / observations, reference / observations * (1.0 + 1e-9)) << c.name;
     EXPECT_LE(ours_sq, reference_sq * (1.0 + 1e-9)) << c.name;

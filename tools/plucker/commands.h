@@ -6,5 +6,6 @@ namespace plucker::cli {
 int RunExperiment(int argc, char** argv);
 int RunDemo(int argc, char** argv);
 int RunVggLines(int argc, char** argv);
+int RunTriangulate(int argc, char** argv);
 
 }  // namespace plucker::cli

@@ -20,6 +20,8 @@ constexpr Subcommand kSubcommands[] = {
      &plucker::cli::RunExperiment},
     {"vgg-lines", "LIN / LINa / OPTa on an Oxford VGG multiview set (reprojection error per method)",
      &plucker::cli::RunVggLines},
+    {"triangulate", "point triangulation of a VGG set (--points trifocal|dlt|two-view|ml|trifocal-dense)",
+     &plucker::cli::RunTriangulate},
 };
 
 void PrintUsage(std::ostream& out) {

@@ -67,7 +67,7 @@ PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& 
       return PointTriangulationStatus::kDegenerate;
     }
     problem->camera_centers[k] = c.head<3>() / c(3);
-    problem->det_sign[k] = det > 0.0 ? 1.0 : -1.0;
+    problem->det_sign[k] = (det > 0.0 ? 1.0 : -1.0) * (views[k].depth_sign < 0.0 ? -1.0 : 1.0);
     centroid += problem->camera_centers[k];
   }
   centroid /= m;
@@ -201,7 +201,7 @@ void FinishPointTriangulation(const std::vector<PointObservation>& views, const 
     const double e = (h.hnormalized() - views[k].point).norm();
     result->reprojection_errors[k] = e;
     result->squared_error += e * e;
-    // HZ §6.2.3: depth ∝ sign(det M)·w for a finite point with X4 = 1.
+    // HZ §6.2.3: depth ∝ sign(det M)·w for a finite point with X4 = 1 (det_sign includes depth_sign).
     if (problem.det_sign[k] * h(2) <= 0.0) {
       result->behind_camera[k] = true;
       behind += (behind.empty() ? "" : ", ") + std::to_string(k);

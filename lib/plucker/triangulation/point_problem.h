@@ -28,7 +28,7 @@ struct PointProblem {
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector2d> image_centers;
   std::vector<Eigen::Vector3d> camera_centers;  // world frame
-  std::vector<double> det_sign;                 // sign of det(M_k) of the input P_k (cheirality)
+  std::vector<double> det_sign;                 // sign of det(M_k) of the input P_k times depth_sign
 };
 
 // Validates the track and builds its normalised form. Returns kOk, or a status whose message names the

@@ -19,6 +19,11 @@ struct PointObservation {
   double width = 0.0;
   double height = 0.0;
   Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  // Cheirality convention of this camera: +1 when P ∝ K[R | t] with det K > 0, so that a point is in
+  // front iff sign(det M)·w > 0 (HZ §6.2.3; independent of P's sign and scale). −1 for cameras whose
+  // image axes are mirrored with respect to the camera frame (det K < 0), as in the VGG sets, where
+  // every correct point would otherwise read as behind. The data cannot tell the two apart.
+  double depth_sign = 1.0;
   // Identity of the image the observation comes from; two observations of one track with the same
   // non-negative id are rejected (a track sees a 3D point at most once per image). −1: unknown.
   int image_id = -1;
