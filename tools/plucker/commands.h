@@ -12,5 +12,6 @@ int RunEvaluate(int argc, char** argv);
 int RunConvert(int argc, char** argv);
 int RunRun(int argc, char** argv);
 int RunImportVgg(int argc, char** argv);
+int RunVggPoints(int argc, char** argv);
 
 }  // namespace plucker::cli
