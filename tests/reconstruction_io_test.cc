@@ -131,7 +131,7 @@ TEST(ReconstructionIo, FailedReadChangesNothing) {
   EXPECT_EQ(std::filesystem::last_write_time(dir.File("images.txt")), before);
 }
 
-TEST(ReconstructionIo, LinesAreOptionalButSegmentsMayNotClaimMissingLines) {
+TEST(ReconstructionIo, LinesAreOptionalAndSegmentsWithoutLinesAreUntriangulatedTracks) {
   const ScratchDirectory dir;
   Reconstruction model = testing::MakeModelWithEveryCameraModel();
   ASSERT_TRUE(WriteModel(dir.path(), model, ModelFormat::kBinary).ok());
@@ -143,11 +143,13 @@ TEST(ReconstructionIo, LinesAreOptionalButSegmentsMayNotClaimMissingLines) {
   EXPECT_FALSE(info.has_line_files);
   EXPECT_TRUE(read.segments2D.empty());
 
+  // Without lines3D.txt the segments' LINE3D_IDs are tracks still to triangulate: read as such.
   ASSERT_TRUE(WriteModel(dir.path(), model, ModelFormat::kBinary).ok());
   std::filesystem::remove(dir.File("lines3D.txt"));
   const Status status = ReadModel(dir.path(), &read);
-  ASSERT_FALSE(status.ok());
-  EXPECT_NE(status.message().find("lines2D.txt: segment"), std::string::npos) << status.message();
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_TRUE(read.lines3D.empty());
+  EXPECT_EQ(read.segments2D, model.segments2D);
 }
 
 // Like COLMAP, a directory holding both layouts is read from the binary files.
