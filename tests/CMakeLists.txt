@@ -9,6 +9,7 @@ foreach(test_source ${PLUCKER_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings GTest::gtest_main)
-  target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
+  target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}"
+                                                  PLUCKER_CLI="$<TARGET_FILE:plucker>")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()

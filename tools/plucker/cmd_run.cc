@@ -18,9 +18,10 @@ int SimulateInto(const std::string& dir, const colmap::SimulationOptions& option
 namespace {
 
 const char kRunHelp[] =
-    "usage: plucker run --input DIR --output DIR [--lines METHOD] [--format txt|bin] [--overwrite] [--quiet]\n"
+    "usage: plucker run --input DIR --output DIR [--lines METHOD] [--points METHOD] [--format txt|bin]\n"
+    "                   [--overwrite] [--quiet]\n"
     "\n"
-    "The pipeline: triangulate every line track, then (when DIR has a `reference` model beside it, as\n"
+    "The pipeline: triangulate every point and line track, then (when DIR has a `reference` model beside it, as\n"
     "`plucker simulate` and `plucker import-vgg` write) evaluate against it, printing the summary and\n"
     "writing OUTPUT/evaluation.json. Refinement joins once the Ceres layer lands.\n";
 
@@ -59,7 +60,7 @@ int RunPipeline(const std::string& input, const std::string& output, const Trian
 }  // namespace
 
 int RunRun(int argc, char** argv) {
-  Arguments args(argc, argv, {"input", "output", "lines", "format"}, {"overwrite", "quiet", "help"});
+  Arguments args(argc, argv, {"input", "output", "lines", "points", "format"}, {"overwrite", "quiet", "help"});
   if (args.Has("help")) {
     std::cout << kRunHelp;
     return 0;
@@ -73,6 +74,7 @@ int RunRun(int argc, char** argv) {
   }
   TriangulateOptions options;
   options.line_method = args.Get("lines", options.line_method);
+  options.point_method = args.Get("points", options.point_method);
   options.quiet = args.Has("quiet");
   return RunPipeline(args.Get("input", ""), args.Get("output", ""), options, format, args.Has("overwrite"), "run");
 }

@@ -11,17 +11,19 @@ namespace {
 
 const char kHelp[] =
     "usage: plucker triangulate --input DIR --output DIR [--lines lin|lina|opta|opta-enum]\n"
+    "                           [--points trifocal|dlt|two-view|ml|trifocal-dense|none]\n"
     "                           [--format txt|bin] [--overwrite] [--quiet]\n"
     "\n"
     "Reads the model in DIR (COLMAP cameras/images/points3D + lines2D.txt/lines3D.txt), triangulates\n"
     "every line track (segments sharing a LINE3D_ID; cameras and poses fixed) and writes the model with\n"
     "lines3D.txt to the output directory. Tracks that cannot be triangulated are reported and skipped.\n"
-    "Default method: opta (the optimal algebraic line).\n";
+    "Points are re-triangulated from their tracks (failures are reported and removed). Defaults: opta\n"
+    "(the optimal algebraic line) and trifocal (the optimal correction of Kanatani et al.).\n";
 
 }  // namespace
 
 int RunTriangulate(int argc, char** argv) {
-  Arguments args(argc, argv, {"input", "output", "lines", "format"}, {"overwrite", "quiet", "help"});
+  Arguments args(argc, argv, {"input", "output", "lines", "points", "format"}, {"overwrite", "quiet", "help"});
   if (args.Has("help")) {
     std::cout << kHelp;
     return 0;
@@ -45,6 +47,7 @@ int RunTriangulate(int argc, char** argv) {
   if (!ReadModelOrSay(input, &model, "triangulate")) return 1;
   TriangulateOptions options;
   options.line_method = args.Get("lines", options.line_method);
+  options.point_method = args.Get("points", options.point_method);
   options.quiet = args.Has("quiet");
   if (!TriangulateStep(options, &model, "triangulate")) return 2;
   return WriteModelOrSay(output, model, format, "triangulate") ? 0 : 1;

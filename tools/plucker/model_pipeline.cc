@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "plucker/colmap/model_line_triangulation.h"
+#include "plucker/colmap/model_point_triangulation.h"
+#include "plucker/triangulation/point_triangulators.h"
 #include "plucker/triangulation/line_triangulators.h"
 
 namespace plucker::cli {
@@ -85,6 +87,9 @@ Progress* g_progress = nullptr;
 void LineProgress(int done, int total) {
   if (g_progress) g_progress->Update("triangulate lines", done, total);
 }
+void PointProgress(int done, int total) {
+  if (g_progress) g_progress->Update("triangulate points", done, total);
+}
 }  // namespace
 
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command) {
@@ -95,8 +100,26 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
     std::cerr << " )\n";
     return false;
   }
+  const PointTriangulator triangulate_points =
+      options.point_method == "none" ? nullptr : FindPointTriangulator(options.point_method);
+  if (options.point_method != "none" && !triangulate_points) {
+    std::cerr << "plucker " << command << ": unknown --points method '" << options.point_method << "' (none";
+    for (const std::string& name : PointTriangulatorNames()) std::cerr << " " << name;
+    std::cerr << " )\n";
+    return false;
+  }
   Progress progress(options.quiet);
   g_progress = &progress;
+  if (triangulate_points) {
+    const colmap::ModelPointTriangulationReport points =
+        colmap::TriangulateModelPoints(triangulate_points, model, &PointProgress);
+    progress.Done();
+    for (const std::string& skipped : points.skipped) std::cerr << "plucker " << command << ": removed " << skipped << "\n";
+    if (!options.quiet) {
+      std::cerr << "points: " << points.triangulated << " of " << points.tracks << " triangulated with "
+                << options.point_method << "\n";
+    }
+  }
   const colmap::ModelLineTriangulationReport report = colmap::TriangulateModelLines(triangulate, model, &LineProgress);
   g_progress = nullptr;
   progress.Done();

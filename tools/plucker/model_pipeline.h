@@ -33,10 +33,11 @@ class Progress {
 
 struct TriangulateOptions {
   std::string line_method = "opta";
+  std::string point_method = "trifocal";  // "none": keep the input points
   bool quiet = false;
 };
-// Triangulates the model's line tracks in place; prints a summary and each skipped track to stderr.
-// False (with the message printed) for an unknown method.
+// Triangulates the model's line tracks and points in place; prints a summary and each skipped track to
+// stderr. False (with the message printed) for an unknown method.
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command);
 
 void PrintEvaluation(const colmap::ModelEvaluation& evaluation);

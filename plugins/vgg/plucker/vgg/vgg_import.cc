@@ -87,8 +87,13 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
   }
   auto unskew = [&](size_t v, double x, double y) { return Eigen::Vector2d(x - out->skew_over_fy[v] * y, y); };
 
-  // Line tracks: LINE3D_ID = row + 1; rows seen in fewer than two views stay out of every track.
-  std::map<std::pair<colmap::image_t, colmap::segment_t>, colmap::line3D_t> owner;
+  // Line tracks: LINE3D_ID = row + 1; rows seen in fewer than two views stay out of every track. VGG
+  // lets one 2D segment belong to several tracks (collinear 3D lines); a plucker segment names one
+  // line, so such a segment is duplicated under a new SEGMENT_ID (after the view's own rows) for each
+  // further track, and every track keeps all its observations.
+  std::vector<std::vector<colmap::line3D_t>> owner(num_views);
+  std::vector<std::vector<std::pair<int, colmap::line3D_t>>> copies(num_views);  // (source row, line)
+  for (size_t v = 0; v < num_views; ++v) owner[v].assign(data.views[v].segments.size(), colmap::kInvalidLine3DId);
   for (size_t r = 0; r < data.line_tracks.size(); ++r) {
     int seen = 0;
     for (int id : data.line_tracks[r]) seen += id >= 0;
@@ -96,32 +101,37 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
     for (size_t v = 0; v < num_views; ++v) {
       const int id = data.line_tracks[r][v];
       if (id < 0) continue;
-      const auto key = std::make_pair(static_cast<colmap::image_t>(v + 1), static_cast<colmap::segment_t>(id));
-      if (!owner.emplace(key, r + 1).second) {
-        out->warnings.push_back("line track " + std::to_string(r + 1) + ": segment " + std::to_string(id) +
-                                " of view " + std::to_string(v) + " already belongs to line track " +
-                                std::to_string(owner[key]) + "; left there");
+      if (owner[v][id] == colmap::kInvalidLine3DId) {
+        owner[v][id] = r + 1;
+      } else {
+        copies[v].push_back({id, r + 1});
       }
     }
   }
   for (size_t v = 0; v < num_views; ++v) {
-    for (size_t s = 0; s < data.views[v].segments.size(); ++s) {
-      const Eigen::Vector4d& seg = data.views[v].segments[s];
+    const colmap::image_t image_id = static_cast<colmap::image_t>(v + 1);
+    auto add = [&](int source, colmap::segment_t segment_id, colmap::line3D_t line_id) {
+      const Eigen::Vector4d& seg = data.views[v].segments[source];
       colmap::LineSegment2D segment;
-      segment.image_id = static_cast<colmap::image_t>(v + 1);
-      segment.segment_id = static_cast<colmap::segment_t>(s);
+      segment.image_id = image_id;
+      segment.segment_id = segment_id;
       segment.p1 = unskew(v, seg(0), seg(1));
       segment.p2 = unskew(v, seg(2), seg(3));
-      const auto it = owner.find({segment.image_id, segment.segment_id});
-      if (it != owner.end()) segment.line3D_id = it->second;
-      ref.segments2D[{segment.image_id, segment.segment_id}] = segment;
+      segment.line3D_id = line_id;
+      ref.segments2D[{image_id, segment_id}] = segment;
+    };
+    const size_t rows = data.views[v].segments.size();
+    for (size_t s = 0; s < rows; ++s) add(static_cast<int>(s), static_cast<colmap::segment_t>(s), owner[v][s]);
+    for (size_t c = 0; c < copies[v].size(); ++c) {
+      add(copies[v][c].first, static_cast<colmap::segment_t>(rows + c), copies[v][c].second);
     }
   }
   // Reference lines: VGG's segments for every track that has segments here.
   if (data.reference_lines.size() == data.line_tracks.size()) {
-    for (const auto& [key, line_id] : owner) {
-      colmap::Line3D& line = ref.lines3D[line_id];
-      line.line3D_id = line_id;
+    for (const auto& [key, segment] : ref.segments2D) {
+      if (!segment.HasLine3D()) continue;
+      colmap::Line3D& line = ref.lines3D[segment.line3D_id];
+      line.line3D_id = segment.line3D_id;
       line.track.push_back({key.first, key.second});
     }
     for (auto& [line_id, line] : ref.lines3D) {

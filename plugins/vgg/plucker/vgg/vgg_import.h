@@ -20,12 +20,14 @@ namespace plucker::vgg {
 //    PINHOLE calibration, and every observation of that view is mapped by A⁻¹ (u' = u − (s/fy)·v).
 // Then the reference projected through the imported cameras lands exactly where VGG's matrices put it,
 // after the same maps (tested to 1e-6 px). Pixel coordinates are otherwise VGG's (no half-pixel shift).
+// A VGG segment that belongs to several line tracks is written once per track (copies get new
+// SEGMENT_IDs after the view's own rows), since a plucker segment names one 3D line.
 struct VggImport {
   colmap::Reconstruction input;
   colmap::Reconstruction reference;
   bool mirrored_world = false;
   std::vector<double> skew_over_fy;  // per view, the s/fy of A
-  std::vector<std::string> warnings;  // tracks skipped, with the reason
+  std::vector<std::string> warnings;  // observations left out, with the reason
 };
 
 bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error);

@@ -1,0 +1,55 @@
+#include "plucker/colmap/model_point_triangulation.h"
+
+#include "plucker/colmap/model_views.h"
+
+namespace plucker {
+namespace colmap {
+
+ModelPointTriangulationReport TriangulateModelPoints(PointTriangulator triangulate, Reconstruction* model,
+                                                     void (*progress)(int done, int total)) {
+  ModelPointTriangulationReport report;
+  report.tracks = static_cast<int>(model->points3D.size());
+  std::vector<point3D_t> removed;
+  std::vector<PointObservation> views;
+  int done = 0;
+  for (auto& [id, point] : model->points3D) {
+    if (progress && (++done % 1024 == 0 || done == report.tracks)) progress(done, report.tracks);
+    views.clear();
+    for (const TrackElement& element : point.track) {
+      const Image& image = model->images.at(element.image_id);
+      const Camera& camera = model->cameras.at(image.camera_id);
+      PointObservation view;
+      view.P = PinholeProjection(camera, image);
+      view.width = static_cast<double>(camera.width);
+      view.height = static_cast<double>(camera.height);
+      view.point = ToPinholeImage(camera, image.points2D.at(element.point2D_idx).xy);
+      view.image_id = static_cast<int>(element.image_id);
+      views.push_back(view);
+    }
+    const PointTriangulation result = triangulate(views);
+    if (!result.ok()) {
+      report.skipped.push_back("point " + std::to_string(id) + ": " + ToString(result.status) + ": " + result.message);
+      removed.push_back(id);
+      continue;
+    }
+    double sum = 0.0;
+    for (const TrackElement& element : point.track) {
+      const Image& image = model->images.at(element.image_id);
+      const Camera& camera = model->cameras.at(image.camera_id);
+      sum += (camera.ImgFromCam(image.cam_from_world * result.point) - image.points2D[element.point2D_idx].xy).norm();
+    }
+    point.xyz = result.point;
+    point.error = sum / static_cast<double>(point.track.size());
+    ++report.triangulated;
+  }
+  for (point3D_t id : removed) {
+    for (const TrackElement& element : model->points3D.at(id).track) {
+      model->images.at(element.image_id).points2D.at(element.point2D_idx).point3D_id = kInvalidPoint3DId;
+    }
+    model->points3D.erase(id);
+  }
+  return report;
+}
+
+}  // namespace colmap
+}  // namespace plucker

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plucker/colmap/reconstruction.h"
+#include "plucker/triangulation/point_triangulators.h"
+
+namespace plucker {
+namespace colmap {
+
+struct ModelPointTriangulationReport {
+  int tracks = 0;
+  int triangulated = 0;
+  std::vector<std::string> skipped;  // one message per removed point, naming it
+};
+
+// Re-triangulates every 3D point of `model` from its track with `triangulate` (cameras and poses
+// fixed; observations mapped to the pinhole image, see model_views.h) and sets its error to the mean
+// reprojection error in pixels (through the full camera model). A point whose track fails (degenerate,
+// at infinity, behind a camera, invalid) is reported and removed — its keypoints no longer name it —
+// and the rest completes.
+ModelPointTriangulationReport TriangulateModelPoints(PointTriangulator triangulate, Reconstruction* model,
+                                                     void (*progress)(int done, int total) = nullptr);
+
+}  // namespace colmap
+}  // namespace plucker

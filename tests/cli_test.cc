@@ -1,0 +1,167 @@
+// End-to-end tests of the `plucker` command line (build/bin/plucker), run as a user would.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult Plucker(const std::string& args) {
+  CommandResult run;
+  const std::string command = std::string(PLUCKER_CLI) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::map<std::string, std::string> Snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file()) files[entry.path().string()] = Slurp(entry.path());
+  }
+  return files;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("plucker_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(CliTest, DemoRunsThePipelineOnItsDefault) {
+  const CommandResult run = Plucker("demo --quiet");
+  EXPECT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("evaluation"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("40 of 40 matched"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, RunNeverWritesItsInputAndRefusesANonEmptyOutput) {
+  ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
+  const auto before = Snapshot(Path("sim/input"));
+  const CommandResult first = Plucker("run --quiet --input " + Path("sim/input") + " --output " + Path("out"));
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_TRUE(fs::exists(Path("out/lines3D.txt")));
+  EXPECT_TRUE(fs::exists(Path("out/evaluation.json")));
+  EXPECT_EQ(Snapshot(Path("sim/input")), before);
+
+  const CommandResult again = Plucker("run --quiet --input " + Path("sim/input") + " --output " + Path("out"));
+  EXPECT_NE(again.status, 0);
+  EXPECT_NE(again.output.find("is not empty (pass --overwrite"), std::string::npos) << again.output;
+  EXPECT_EQ(Plucker("run --quiet --overwrite --input " + Path("sim/input") + " --output " + Path("out")).status, 0);
+
+  const CommandResult onto_input = Plucker("run --quiet --overwrite --input " + Path("sim/input") + " --output " + Path("sim/input"));
+  EXPECT_NE(onto_input.status, 0);
+  EXPECT_NE(onto_input.output.find("inputs are never written"), std::string::npos) << onto_input.output;
+  EXPECT_EQ(Snapshot(Path("sim/input")), before);
+  // No temporary files are left behind.
+  for (const auto& entry : fs::directory_iterator(Path("out"))) {
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+}
+
+TEST_F(CliTest, CorruptInputNamesTheFileAndLine) {
+  ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
+  std::string cameras = Slurp(Path("sim/input/cameras.txt"));
+  const size_t row = cameras.find("\n1 PINHOLE");
+  ASSERT_NE(row, std::string::npos) << cameras;
+  cameras.replace(row + 1, 9, "1 PINHOLE x");
+  std::ofstream(Path("sim/input/cameras.txt")) << cameras;
+  const CommandResult run = Plucker("run --quiet --input " + Path("sim/input") + " --output " + Path("out"));
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.output.find("cameras.txt:"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(Path("out/lines3D.txt")));
+}
+
+TEST_F(CliTest, UnknownOptionsAndMethodsAreRefused) {
+  CommandResult run = Plucker("run --input a --output b --bogus 1");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("unknown option --bogus"), std::string::npos) << run.output;
+  ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
+  run = Plucker("triangulate --input " + Path("sim/input") + " --output " + Path("out") + " --lines optb");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("unknown --lines method 'optb'"), std::string::npos) << run.output;
+  run = Plucker("nonsense");
+  EXPECT_EQ(run.status, 2);
+  for (const char* sub : {"demo", "simulate", "triangulate", "run", "evaluate", "convert", "import-vgg", "experiment",
+                          "vgg-lines", "vgg-points"}) {
+    EXPECT_EQ(Plucker(std::string(sub) + " --help").status, 0) << sub;
+  }
+}
+
+TEST_F(CliTest, ConvertRoundTripsBinaryAndText) {
+  ASSERT_EQ(Plucker("simulate --quiet --camera OPENCV --output " + Path("sim")).status, 0);
+  ASSERT_EQ(Plucker("convert --input " + Path("sim/input") + " --output " + Path("bin") + " --format bin").status, 0);
+  EXPECT_TRUE(fs::exists(Path("bin/cameras.bin")));
+  ASSERT_EQ(Plucker("convert --input " + Path("bin") + " --output " + Path("txt") + " --format txt").status, 0);
+  for (const char* file : {"cameras.txt", "images.txt", "points3D.txt", "lines2D.txt", "lines3D.txt"}) {
+    EXPECT_EQ(Slurp(Path(std::string("txt/") + file)), Slurp(Path(std::string("sim/input/") + file))) << file;
+  }
+}
+
+TEST_F(CliTest, EvaluateWritesJsonWithTheDocumentedKeys) {
+  ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
+  ASSERT_EQ(Plucker("triangulate --quiet --input " + Path("sim/input") + " --output " + Path("est")).status, 0);
+  const CommandResult run = Plucker("evaluate --reference " + Path("sim/reference") + " --estimate " + Path("est") +
+                          " --frame normalized --json " + Path("e.json"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  const std::string json = Slurp(Path("e.json"));
+  for (const char* key : {"\"frame\": \"normalized\"", "\"lines\"", "\"count\"", "\"rms_qr\"", "\"rms_orth\"",
+                          "\"rms_euclid\"", "\"median_angle_deg\"", "\"per_line\"", "\"d_qr\"", "\"d_orth\"",
+                          "\"d_euclid\"", "\"angle_deg\"", "\"distance\"", "\"points\"", "\"rms_3d\"",
+                          "\"reprojection\"", "\"points_rms_px\"", "\"lines_rms_px\""}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  EXPECT_EQ(json.find("nan"), std::string::npos);
+  EXPECT_EQ(json.find("inf"), std::string::npos);
+}
+
+TEST_F(CliTest, VggSetsRunEndToEnd) {
+  for (const char* set : {"model_house", "corridor"}) {
+    const std::string data = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/" + set;
+    if (!fs::exists(data)) GTEST_SKIP() << "VGG data not found at " << data << " (../shared is absent)";
+    const std::string out = Path(set);
+    CommandResult run = Plucker("import-vgg --quiet --input " + data + " --output " + out);
+    ASSERT_EQ(run.status, 0) << run.output;
+    run = Plucker("run --quiet --input " + out + "/input --output " + out + "/estimate");
+    ASSERT_EQ(run.status, 0) << run.output;
+    std::cout << set << ":\n" << run.output;
+    const std::string json = Slurp(out + "/estimate/evaluation.json");
+    const size_t at = json.find("\"lines_rms_px\": ");
+    ASSERT_NE(at, std::string::npos);
+    const double lines_rms = std::stod(json.substr(at + 16));
+    // VGG's own lines reproject at 0.565 px (house) and 0.309 px (corridor): see the README.
+    EXPECT_LT(lines_rms, std::string(set) == "corridor" ? 0.34 : 0.6) << set;
+  }
+}
+
+}  // namespace
