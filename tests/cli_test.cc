@@ -164,4 +164,27 @@ TEST_F(CliTest, VggSetsRunEndToEnd) {
   }
 }
 
+TEST_F(CliTest, OverlayDrawsTheModelOnModelHouse) {
+  const std::string data = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
+  if (!fs::exists(data)) GTEST_SKIP() << "VGG data not found at " << data << " (../shared is absent)";
+  ASSERT_EQ(Plucker("import-vgg --quiet --input " + data + " --output " + Path("house")).status, 0);
+  ASSERT_EQ(Plucker("run --quiet --input " + Path("house/input") + " --output " + Path("house/est")).status, 0);
+  EXPECT_TRUE(fs::exists(Path("house/est/image_maps.txt")));  // carried from the input
+  const CommandResult run = Plucker("overlay --quiet --model " + Path("house/est") + " --images " + data +
+                                    "/images --output " + Path("overlay"));
+  if (run.output.find("has no OpenCV") != std::string::npos) GTEST_SKIP() << run.output;
+  ASSERT_EQ(run.status, 0) << run.output;
+  for (int v = 0; v < 10; ++v) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "house.%03d.pgm.png", v);
+    const fs::path png = Path("overlay") + "/" + name;
+    ASSERT_TRUE(fs::exists(png)) << png;
+    EXPECT_EQ(Slurp(png).substr(1, 3), "PNG");
+  }
+  const CommandResult missing = Plucker("overlay --quiet --model " + Path("house/est") + " --images " + Path("nowhere") +
+                                        " --output " + Path("overlay2"));
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.output.find("cannot read image"), std::string::npos) << missing.output;
+}
+
 }  // namespace

@@ -32,7 +32,10 @@ int RunConvert(int argc, char** argv) {
   }
   colmap::Reconstruction model;
   if (!ReadModelOrSay(args.Get("input", ""), &model, "convert")) return 1;
-  return WriteModelOrSay(args.Get("output", ""), model, format, "convert") ? 0 : 1;
+  return WriteModelOrSay(args.Get("output", ""), model, format, "convert") &&
+                 CarryImageMaps(args.Get("input", ""), args.Get("output", ""), "convert")
+             ? 0
+             : 1;
 }
 
 }  // namespace plucker::cli

@@ -16,7 +16,8 @@ int RunImportVgg(int argc, char** argv) {
       "*.nview-corners, *.l3d, *.p3d) and writes OUTPUT/input (observations, line tracks to\n"
       "triangulate, DLT points) and OUTPUT/reference (VGG's own 3D lines and points). Cameras become\n"
       "PINHOLE: the skew is removed by an affine map of each view's observations, and the world is\n"
-      "mirrored (z -> -z) when VGG's cameras are mirrored; see plugins/vgg/plucker/vgg/vgg_import.h.\n";
+      "mirrored (z -> -z) when VGG's cameras are mirrored; see plugins/vgg/plucker/vgg/vgg_import.h.\n"
+      "The per-image maps are written to image_maps.txt beside each model, for plucker overlay.\n";
   Arguments args(argc, argv, {"input", "output", "format"}, {"overwrite", "quiet", "help"});
   if (args.Has("help")) {
     std::cout << kHelp;
@@ -49,6 +50,13 @@ int RunImportVgg(int argc, char** argv) {
   if (!WriteModelOrSay(output + "/reference", imported.reference, format, "import-vgg") ||
       !WriteModelOrSay(output + "/input", imported.input, format, "import-vgg")) {
     return 1;
+  }
+  for (const char* model : {"/reference", "/input"}) {
+    const colmap::Status status = colmap::WriteImageMaps(output + model, imported.image_maps);
+    if (!status.ok()) {
+      std::cerr << "plucker import-vgg: " << status.message() << "\n";
+      return 1;
+    }
   }
   if (!args.Has("quiet")) {
     std::cerr << "wrote " << output << "/{input,reference}: " << imported.reference.images.size() << " images, "

@@ -43,7 +43,7 @@ int RunPipeline(const std::string& input, const std::string& output, const Trian
   colmap::Reconstruction model;
   if (!ReadModelOrSay(input, &model, command)) return 1;
   if (!TriangulateStep(options, &model, command)) return 2;
-  if (!WriteModelOrSay(output, model, format, command)) return 1;
+  if (!WriteModelOrSay(output, model, format, command) || !CarryImageMaps(input, output, command)) return 1;
   const std::string reference_dir = ReferenceBeside(input);
   if (reference_dir.empty()) return 0;
   colmap::Reconstruction reference;

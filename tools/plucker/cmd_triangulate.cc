@@ -50,7 +50,7 @@ int RunTriangulate(int argc, char** argv) {
   options.point_method = args.Get("points", options.point_method);
   options.quiet = args.Has("quiet");
   if (!TriangulateStep(options, &model, "triangulate")) return 2;
-  return WriteModelOrSay(output, model, format, "triangulate") ? 0 : 1;
+  return WriteModelOrSay(output, model, format, "triangulate") && CarryImageMaps(input, output, "triangulate") ? 0 : 1;
 }
 
 }  // namespace plucker::cli

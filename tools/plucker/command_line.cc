@@ -1,5 +1,7 @@
 #include "command_line.h"
 
+#include "plucker/colmap/atomic_file.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -77,23 +79,9 @@ double Arguments::GetDouble(const std::string& name, double fallback) {
 }
 
 bool WriteFileAtomically(const std::string& path, const std::string& contents, std::string* error) {
-  const std::string temporary = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << contents;
-    out.close();
-    if (!out) {
-      *error = "cannot write " + temporary + ": " + std::strerror(errno);
-      std::remove(temporary.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    *error = "cannot rename " + temporary + " to " + path + ": " + std::strerror(errno);
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
+  const colmap::Status status = colmap::WriteFilesAtomically({{path, contents}});
+  if (!status.ok()) *error = status.message();
+  return status.ok();
 }
 
 bool MakeDirectories(const std::string& path, std::string* error) {

@@ -13,5 +13,6 @@ int RunConvert(int argc, char** argv);
 int RunRun(int argc, char** argv);
 int RunImportVgg(int argc, char** argv);
 int RunVggPoints(int argc, char** argv);
+int RunOverlay(int argc, char** argv);
 
 }  // namespace plucker::cli

@@ -26,6 +26,8 @@ constexpr Subcommand kSubcommands[] = {
      &plucker::cli::RunEvaluate},
     {"import-vgg", "an Oxford VGG multiview set as DIR/input and DIR/reference model directories",
      &plucker::cli::RunImportVgg},
+    {"overlay", "draw observed and reprojected lines and points over the model's images (PNG)",
+     &plucker::cli::RunOverlay},
     {"convert", "rewrite a model directory as txt or bin", &plucker::cli::RunConvert},
     {"experiment", "Wu et al. (2015) Section 6: LIN / LINa / OPTa against noise and view count",
      &plucker::cli::RunExperiment},

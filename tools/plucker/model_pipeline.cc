@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "plucker/colmap/image_maps.h"
 #include "plucker/colmap/model_line_triangulation.h"
 #include "plucker/colmap/model_point_triangulation.h"
 #include "plucker/triangulation/point_triangulators.h"
@@ -64,6 +65,14 @@ bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const
 bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
                      const char* command) {
   const colmap::Status status = colmap::WriteModel(dir, model, format);
+  if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
+  return status.ok();
+}
+
+bool CarryImageMaps(const std::string& from, const std::string& to, const char* command) {
+  colmap::ImageMaps maps;
+  colmap::Status status = colmap::ReadImageMaps(from, &maps);
+  if (status.ok() && !maps.empty()) status = colmap::WriteImageMaps(to, maps);
   if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
   return status.ok();
 }

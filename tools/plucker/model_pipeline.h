@@ -17,6 +17,8 @@ bool CheckOutputDirectory(const std::string& output, const std::string& input, b
 bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command);
 bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
                      const char* command);
+// Copies image_maps.txt (see plucker/colmap/image_maps.h) from one model directory to another, if any.
+bool CarryImageMaps(const std::string& from, const std::string& to, const char* command);
 
 // One progress line on stderr, rewritten in place: "stage done/total elapsed". Silent when quiet.
 class Progress {

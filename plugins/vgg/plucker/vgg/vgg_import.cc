@@ -69,6 +69,9 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
     K /= lambda;
     const double skew_over_fy = K(0, 1) / K(1, 1);
     out->skew_over_fy.push_back(skew_over_fy);
+    colmap::ImageMap map;
+    map.model_from_original << 1.0, -skew_over_fy, 0.0, 0.0, 1.0, 0.0;
+    out->image_maps[static_cast<colmap::image_t>(v + 1)] = map;
     const colmap::camera_t id = static_cast<colmap::camera_t>(v + 1);
     colmap::Camera camera;
     camera.camera_id = id;

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "plucker/colmap/image_maps.h"
 #include "plucker/colmap/reconstruction.h"
 #include "plucker/vgg/vgg_dataset.h"
 
@@ -27,6 +28,7 @@ struct VggImport {
   colmap::Reconstruction reference;
   bool mirrored_world = false;
   std::vector<double> skew_over_fy;  // per view, the s/fy of A
+  colmap::ImageMaps image_maps;      // the same, as A⁻¹ per image (model = A⁻¹·original), for image_maps.txt
   std::vector<std::string> warnings;  // observations left out, with the reason
 };
 
