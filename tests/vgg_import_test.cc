@@ -10,18 +10,40 @@
 namespace plucker::vgg {
 namespace {
 
-class VggImportTest : public ::testing::TestWithParam<const char*> {};
+class VggImportTest : public ::testing::TestWithParam<const char*> {
+ protected:
+  // Reads and imports the set; false (test skipped or failed) when that is not possible.
+  bool Load() {
+    const std::string dir = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/" + GetParam();
+    if (!std::filesystem::exists(dir)) {
+      skipped_ = "VGG data not found at " + dir + " (../shared is absent)";
+      return false;
+    }
+    std::string error;
+    auto read = ReadVggDataset(dir, &error);
+    EXPECT_TRUE(read) << error;
+    if (!read) return false;
+    data_ = *read;
+    EXPECT_TRUE(ImportVgg(data_, &imported_, &error)) << error;
+    return error.empty();
+  }
+  VggDataset data_;
+  VggImport imported_;
+  std::string skipped_;
+};
+
+#define LOAD_OR_SKIP()                            \
+  if (!Load()) {                                  \
+    if (!skipped_.empty()) GTEST_SKIP() << skipped_; \
+    return;                                       \
+  }
 
 // The reference points and line endpoints projected through the imported COLMAP cameras land where
 // VGG's own matrices put them, after the same image map (the skew removal).
 TEST_P(VggImportTest, ImportedCamerasReproduceTheVggProjectionsExactly) {
-  const std::string dir = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/" + GetParam();
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "VGG data not found at " << dir << " (../shared is absent)";
-  std::string error;
-  const auto data = ReadVggDataset(dir, &error);
-  ASSERT_TRUE(data) << error;
-  VggImport imported;
-  ASSERT_TRUE(ImportVgg(*data, &imported, &error)) << error;
+  LOAD_OR_SKIP();
+  const VggDataset* data = &data_;
+  const VggImport& imported = imported_;
   ASSERT_EQ(imported.reference.images.size(), data->views.size());
   ASSERT_TRUE(colmap::ValidateReconstruction(imported.reference).ok());
   ASSERT_TRUE(colmap::ValidateReconstruction(imported.input).ok());
@@ -53,13 +75,8 @@ TEST_P(VggImportTest, ImportedCamerasReproduceTheVggProjectionsExactly) {
 }
 
 TEST_P(VggImportTest, InputCarriesTracksAndNoReferenceStructure) {
-  const std::string dir = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/" + GetParam();
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "VGG data not found at " << dir << " (../shared is absent)";
-  std::string error;
-  const auto data = ReadVggDataset(dir, &error);
-  ASSERT_TRUE(data) << error;
-  VggImport imported;
-  ASSERT_TRUE(ImportVgg(*data, &imported, &error)) << error;
+  LOAD_OR_SKIP();
+  const VggImport& imported = imported_;
   EXPECT_TRUE(imported.input.lines3D.empty());
   EXPECT_FALSE(imported.reference.lines3D.empty());
   int tracked = 0;

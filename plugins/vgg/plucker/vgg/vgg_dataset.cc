@@ -12,10 +12,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Reads rows of at least `min_columns` numbers (extra columns ignored). False with a message naming
-// the file and line on a short or non-numeric row.
-bool ReadNumberRows(const std::string& path, size_t min_columns, std::vector<std::vector<double>>* rows,
-                    std::string* error) {
+// Calls parse(fields, where) for every line of a whitespace-separated text file, where = "path:line";
+// parse returns false with `error` set to stop. False with a message if the file cannot be opened.
+template <typename Parse>
+bool ForEachFieldRow(const std::string& path, std::string* error, Parse&& parse) {
   std::ifstream in(path);
   if (!in) {
     *error = "cannot open " + path;
@@ -25,45 +25,45 @@ bool ReadNumberRows(const std::string& path, size_t min_columns, std::vector<std
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
-    std::istringstream fields(line);
-    std::vector<double> row;
+    std::istringstream stream(line);
+    std::vector<std::string> fields;
     std::string field;
-    while (fields >> field) {
-      char* end = nullptr;
-      const double value = std::strtod(field.c_str(), &end);
-      if (*end != '\0' || !std::isfinite(value)) {
-        *error = path + ":" + std::to_string(line_number) + ": not a finite number: '" + field + "'";
-        return false;
-      }
-      row.push_back(value);
-    }
-    if (row.empty()) continue;
-    if (row.size() < min_columns) {
-      *error = path + ":" + std::to_string(line_number) + ": expected at least " + std::to_string(min_columns) +
-               " numbers, got " + std::to_string(row.size());
-      return false;
-    }
-    rows->push_back(row);
+    while (stream >> field) fields.push_back(field);
+    if (!fields.empty() && !parse(fields, path + ":" + std::to_string(line_number))) return false;
   }
   return true;
 }
 
-// n-view match file: '*' or -1 for "not seen".
+// Rows of at least `min_columns` finite numbers (extra columns ignored).
+bool ReadNumberRows(const std::string& path, size_t min_columns, std::vector<std::vector<double>>* rows,
+                    std::string* error) {
+  return ForEachFieldRow(path, error, [&](const std::vector<std::string>& fields, const std::string& where) {
+    std::vector<double> row;
+    for (const std::string& field : fields) {
+      char* end = nullptr;
+      const double value = std::strtod(field.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(value)) {
+        *error = where + ": not a finite number: '" + field + "'";
+        return false;
+      }
+      row.push_back(value);
+    }
+    if (row.size() < min_columns) {
+      *error = where + ": expected at least " + std::to_string(min_columns) + " numbers, got " +
+               std::to_string(row.size());
+      return false;
+    }
+    rows->push_back(row);
+    return true;
+  });
+}
+
+// n-view match file: '*' or -1 for "not seen"; one column per view.
 bool ReadTracks(const std::string& path, size_t num_views, std::vector<std::vector<int>>* tracks,
                 std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = "cannot open " + path;
-    return false;
-  }
-  std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    std::istringstream fields(line);
+  return ForEachFieldRow(path, error, [&](const std::vector<std::string>& fields, const std::string& where) {
     std::vector<int> track;
-    std::string field;
-    while (fields >> field) {
+    for (const std::string& field : fields) {
       if (field == "*") {
         track.push_back(-1);
         continue;
@@ -71,20 +71,19 @@ bool ReadTracks(const std::string& path, size_t num_views, std::vector<std::vect
       char* end = nullptr;
       const long id = std::strtol(field.c_str(), &end, 10);
       if (*end != '\0' || id < -1 || id > 10000000) {
-        *error = path + ":" + std::to_string(line_number) + ": bad feature id '" + field + "'";
+        *error = where + ": bad feature id '" + field + "'";
         return false;
       }
       track.push_back(static_cast<int>(id));
     }
-    if (track.empty()) continue;
     if (track.size() != num_views) {
-      *error = path + ":" + std::to_string(line_number) + ": expected " + std::to_string(num_views) +
-               " columns (one per view), got " + std::to_string(track.size());
+      *error = where + ": expected " + std::to_string(num_views) + " columns (one per view), got " +
+               std::to_string(track.size());
       return false;
     }
     tracks->push_back(track);
-  }
-  return true;
+    return true;
+  });
 }
 
 bool ReadPgmSize(const std::string& path, double* width, double* height) {
