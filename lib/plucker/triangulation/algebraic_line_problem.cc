@@ -104,9 +104,13 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
     }
     Matrix36d projection = LineProjectionMatrix(P_norm);
     projection *= 1.0 / projection.norm();
-    A.noalias() += projection.transpose() * scatter * projection;
+    // A += 𝒫ᵀS𝒫, upper triangle only (A is symmetric): half the multiply-adds of the full product.
+    const Matrix36d weighted = scatter * projection;
+    for (int c = 0; c < 6; ++c) {
+      for (int r = 0; r <= c; ++r) A(r, c) += projection.col(r).dot(weighted.col(c));
+    }
   }
-  problem->A = 0.5 * (A + A.transpose());
+  problem->A = A.selfadjointView<Eigen::Upper>();
   problem->num_views = static_cast<int>(views.size());
   problem->scale = mean_distance;
   problem->center = centroid;
