@@ -1,5 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# gmock (for ceres/manifold_test_utils.h): Debian's libgtest-dev ships googlemock's sources but neither
+# the library nor its headers, so build it here from those sources.
+set(PLUCKER_GMOCK_SOURCE_DIR /usr/src/googletest/googlemock CACHE PATH "googlemock sources (libgtest-dev)")
+add_library(plucker_gmock STATIC ${PLUCKER_GMOCK_SOURCE_DIR}/src/gmock-all.cc)
+target_include_directories(plucker_gmock SYSTEM PUBLIC ${PLUCKER_GMOCK_SOURCE_DIR}/include PRIVATE ${PLUCKER_GMOCK_SOURCE_DIR})
+target_link_libraries(plucker_gmock PUBLIC GTest::gtest)
 
 # One test executable per *_test.cc, named after the file (tests/<name>_test.cc -> <name>_test).
 # Tests that read the VGG data find it at PLUCKER_SHARED_DIR and skip with a message without it.
@@ -8,7 +14,7 @@ file(GLOB PLUCKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 foreach(test_source ${PLUCKER_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings plucker_gmock GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -1,0 +1,287 @@
+#pragma once
+
+// Cost functors for points and lines, templated for ceres::AutoDiffCostFunction.
+//
+// Conventions:
+//  - Pose: COLMAP's cam_from_world as two parameter blocks, the rotation quaternion (w, x, y, z) (4,
+//    use ceres::QuaternionManifold) and the translation (3): X_cam = R(q)·X_world + t. The functors
+//    rotate with ceres::UnitQuaternionRotatePoint, so keep q at unit norm (the manifold does).
+//  - Intrinsics: one block with the COLMAP model's parameters (plucker/colmap/camera_models.h), pixels
+//    with COLMAP's origin (upper-left image corner, first pixel centre at (0.5, 0.5)).
+//  - Lines: one block of 5, the orthonormal representation (orthonormal_line_manifold.h), of the line
+//    in a per-line frame given by a LineAnchor (default: the world frame).
+//  - Parameter block order of every pose functor: rotation, translation, point or line, intrinsics
+//    (COLMAP's order). Residuals are in pixels.
+//
+// Line residuals under lens distortion: each observed endpoint is undistorted to the ideal pinhole
+// image of the same camera (same focal lengths and principal point, no distortion), and the residual is
+// the signed perpendicular distance there, in pixels of that pinhole image, to the projection of the 3D
+// line (which is straight in that image). The undistortion is differentiated exactly with respect to the
+// intrinsics: the endpoint's normalised coordinates are first found in double precision with the
+// model's CamFromImg, then one Newton step on ImgFromCam is taken in the Jet type, whose derivative is
+// the implicit-function derivative. So line residuals constrain distortion parameters too.
+// For the pinhole models the observed pixels are used as they are.
+//
+// The heavy instantiations (all models, with Jets) live in cost_functions.cc; use the Create* factories
+// unless you need a functor directly.
+
+#include <ceres/autodiff_cost_function.h>
+#include <ceres/jet.h>
+#include <ceres/rotation.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <cmath>
+#include <type_traits>
+
+#include "plucker/ceres/orthonormal_line_manifold.h"
+#include "plucker/colmap/camera_models.h"
+#include "plucker/geometry/plucker_line.h"
+#include "plucker/types.h"
+
+namespace plucker {
+
+// The frame a line block is expressed in: X_world = scale·X_line + origin. Lines are parameterised in
+// a frame in which their initial estimate is at distance 1 from the origin (θ = π/4), away from the
+// rank drops of the orthonormal update at m = 0 and d = 0, and at the scale of the scene.
+struct LineAnchor {
+  double scale = 1.0;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+};
+
+// An anchor for `line_in_world` (finite, d ≠ 0): origin at distance `scale` from the line, so that in the
+// anchored frame the line is at distance 1. Choose scale ≈ the scene's size (e.g. the camera spread).
+LineAnchor MakeLineAnchor(const PluckerLine& line_in_world, double scale);
+// The line in the anchored frame (unit norm) and back.
+PluckerLine LineInAnchorFrame(const PluckerLine& line_in_world, const LineAnchor& anchor);
+PluckerLine LineInWorldFrame(const PluckerLine& line_in_anchor, const LineAnchor& anchor);
+
+namespace internal {
+
+inline double ScalarValue(double x) { return x; }
+template <typename T, int N>
+double ScalarValue(const ceres::Jet<T, N>& x) {
+  return ScalarValue(x.a);
+}
+
+template <typename CameraModel>
+constexpr bool IsPinholeModel() {
+  return std::is_base_of_v<colmap::internal::PinholeFamilyModel<1>, CameraModel> ||
+         std::is_base_of_v<colmap::internal::PinholeFamilyModel<2>, CameraModel>;
+}
+
+template <typename CameraModel, typename T>
+void FocalLengths(const T* params, T* fx, T* fy) {
+  *fx = params[0];
+  *fy = CameraModel::kNumFocal == 1 ? params[0] : params[1];
+}
+
+// Normalised undistorted coordinates (u, v) of the observed pixel, differentiable in the intrinsics
+// (see the file comment).
+template <typename CameraModel, typename T>
+void NormalizedFromPixel(const T* params, const Eigen::Vector2d& pixel, T* u, T* v) {
+  if constexpr (IsPinholeModel<CameraModel>()) {
+    T fx, fy;
+    FocalLengths<CameraModel>(params, &fx, &fy);
+    const T& cx = params[CameraModel::kNumFocal];
+    const T& cy = params[CameraModel::kNumFocal + 1];
+    *u = (T(pixel.x()) - cx) / fx;
+    *v = (T(pixel.y()) - cy) / fy;
+  } else {
+    double params_value[CameraModel::kNumParams];
+    for (int i = 0; i < CameraModel::kNumParams; ++i) params_value[i] = ScalarValue(params[i]);
+    double u0, v0, w0;
+    CameraModel::CamFromImg(params_value, pixel.x(), pixel.y(), &u0, &v0, &w0);
+    // ∂ImgFromCam/∂(u, v) at the solution, in doubles.
+    using Jet2 = ceres::Jet<double, 2>;
+    Jet2 params_jet[CameraModel::kNumParams];
+    for (int i = 0; i < CameraModel::kNumParams; ++i) params_jet[i] = Jet2(params_value[i]);
+    Jet2 xj, yj;
+    CameraModel::ImgFromCam(params_jet, Jet2(u0, 0), Jet2(v0, 1), Jet2(1.0), &xj, &yj);
+    Eigen::Matrix2d J;
+    J << xj.v(0), xj.v(1), yj.v(0), yj.v(1);
+    const Eigen::Matrix2d J_inv = J.inverse();
+    // One Newton step in T: value unchanged (to rounding), derivative −J⁻¹·∂ImgFromCam/∂params.
+    T x, y;
+    CameraModel::ImgFromCam(params, T(u0), T(v0), T(1.0), &x, &y);
+    const T rx = x - T(pixel.x());
+    const T ry = y - T(pixel.y());
+    *u = T(u0) - (J_inv(0, 0) * rx + J_inv(0, 1) * ry);
+    *v = T(v0) - (J_inv(1, 0) * rx + J_inv(1, 1) * ry);
+  }
+}
+
+// The line's moment in the camera frame (the normal of the plane through the centre and the line),
+// which is the line's image in normalised coordinates.
+template <typename T>
+void LineImageInCam(const T* cam_from_world_rotation, const T* cam_from_world_translation, const T* line,
+                    const LineAnchor& anchor, T* image_line) {
+  T L[6];
+  OrthonormalToPlucker(line, L);
+  // World frame: d_w = d, m_w = s·m + o × d.
+  const T o[3] = {T(anchor.origin.x()), T(anchor.origin.y()), T(anchor.origin.z())};
+  T o_cross_d[3];
+  ceres::CrossProduct(o, L + 3, o_cross_d);
+  const T m_world[3] = {T(anchor.scale) * L[0] + o_cross_d[0], T(anchor.scale) * L[1] + o_cross_d[1],
+                        T(anchor.scale) * L[2] + o_cross_d[2]};
+  // Camera frame: d_c = R d_w, m_c = R m_w + t × d_c.
+  T d_cam[3], m_rot[3], t_cross_d[3];
+  ceres::UnitQuaternionRotatePoint(cam_from_world_rotation, L + 3, d_cam);
+  ceres::UnitQuaternionRotatePoint(cam_from_world_rotation, m_world, m_rot);
+  ceres::CrossProduct(cam_from_world_translation, d_cam, t_cross_d);
+  for (int i = 0; i < 3; ++i) image_line[i] = m_rot[i] + t_cross_d[i];
+}
+
+}  // namespace internal
+
+// Point reprojection: residual = ImgFromCam(R·X + t) − observed, pixels (2 residuals).
+// Blocks: rotation (4), translation (3), point (3, world), intrinsics (CameraModel::kNumParams).
+template <typename CameraModel>
+class PointReprojectionCost {
+ public:
+  explicit PointReprojectionCost(const Eigen::Vector2d& observed) : observed_(observed) {}
+
+  template <typename T>
+  bool operator()(const T* rotation, const T* translation, const T* point, const T* params,
+                  T* residuals) const {
+    T p[3];
+    ceres::UnitQuaternionRotatePoint(rotation, point, p);
+    p[0] += translation[0];
+    p[1] += translation[1];
+    p[2] += translation[2];
+    T x, y;
+    CameraModel::ImgFromCam(params, p[0], p[1], p[2], &x, &y);
+    residuals[0] = x - T(observed_.x());
+    residuals[1] = y - T(observed_.y());
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector2d& observed) {
+    return new ceres::AutoDiffCostFunction<PointReprojectionCost, 2, 4, 3, 3, CameraModel::kNumParams>(
+        new PointReprojectionCost(observed));
+  }
+
+ private:
+  Eigen::Vector2d observed_;
+};
+
+// Line reprojection: the signed perpendicular distances of the observed segment's two endpoints to the
+// projected line, in pixels of the camera's ideal pinhole image (see the file comment), times `weight`
+// (2 residuals). The sign follows the image line's orientation; only |r| has a meaning.
+// Blocks: rotation (4), translation (3), line (5, orthonormal, in `anchor`'s frame), intrinsics.
+template <typename CameraModel>
+class LineReprojectionCost {
+ public:
+  LineReprojectionCost(const Eigen::Vector2d& endpoint1, const Eigen::Vector2d& endpoint2, double weight = 1.0,
+                       const LineAnchor& anchor = LineAnchor())
+      : endpoint1_(endpoint1), endpoint2_(endpoint2), weight_(weight), anchor_(anchor) {}
+
+  template <typename T>
+  bool operator()(const T* rotation, const T* translation, const T* line, const T* params,
+                  T* residuals) const {
+    using std::sqrt;
+    T l[3];
+    internal::LineImageInCam(rotation, translation, line, anchor_, l);
+    T fx, fy;
+    internal::FocalLengths<CameraModel>(params, &fx, &fy);
+    // Unit normal in the pinhole pixel image: K⁻ᵀl has the normal (l₀/fx, l₁/fy).
+    const T nx = l[0] / fx;
+    const T ny = l[1] / fy;
+    const T normal_norm = sqrt(nx * nx + ny * ny);
+    if (!(internal::ScalarValue(normal_norm) > 0.0)) return false;  // the line passes through the centre
+    const T scale = T(weight_) / normal_norm;
+    T u, v;
+    internal::NormalizedFromPixel<CameraModel>(params, endpoint1_, &u, &v);
+    residuals[0] = scale * (l[0] * u + l[1] * v + l[2]);
+    internal::NormalizedFromPixel<CameraModel>(params, endpoint2_, &u, &v);
+    residuals[1] = scale * (l[0] * u + l[1] * v + l[2]);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector2d& endpoint1, const Eigen::Vector2d& endpoint2,
+                                     double weight = 1.0, const LineAnchor& anchor = LineAnchor()) {
+    return new ceres::AutoDiffCostFunction<LineReprojectionCost, 2, 4, 3, kOrthonormalLineAmbientSize,
+                                           CameraModel::kNumParams>(
+        new LineReprojectionCost(endpoint1, endpoint2, weight, anchor));
+  }
+
+ private:
+  Eigen::Vector2d endpoint1_;
+  Eigen::Vector2d endpoint2_;
+  double weight_;
+  LineAnchor anchor_;
+};
+
+// Line reprojection for a fixed general projective camera (plucker/geometry/projective_camera.h): the
+// signed distance, in the camera's pixels, of one measured point to the image line l = 𝓛·L, where 𝓛 is
+// the 3×6 line projection matrix of P in the line block's frame (LineProjectionMatrix(P·T) for
+// X = T·X_frame). One residual. Block: line (5, orthonormal). Used by ML triangulation.
+class GeneralCameraLineCost {
+ public:
+  GeneralCameraLineCost(const Matrix36d& line_projection, const Eigen::Vector2d& point, double weight = 1.0)
+      : line_projection_(line_projection), point_(point), weight_(weight) {}
+
+  template <typename T>
+  bool operator()(const T* line, T* residual) const {
+    using std::sqrt;
+    T L[6];
+    OrthonormalToPlucker(line, L);
+    T l[3];
+    for (int r = 0; r < 3; ++r) {
+      l[r] = T(0);
+      for (int c = 0; c < 6; ++c) l[r] += T(line_projection_(r, c)) * L[c];
+    }
+    const T normal_norm = sqrt(l[0] * l[0] + l[1] * l[1]);
+    if (!(internal::ScalarValue(normal_norm) > 0.0)) return false;
+    residual[0] = T(weight_) * (l[0] * T(point_.x()) + l[1] * T(point_.y()) + l[2]) / normal_norm;
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Matrix36d& line_projection, const Eigen::Vector2d& point,
+                                     double weight = 1.0) {
+    return new ceres::AutoDiffCostFunction<GeneralCameraLineCost, 1, kOrthonormalLineAmbientSize>(
+        new GeneralCameraLineCost(line_projection, point, weight));
+  }
+
+ private:
+  Matrix36d line_projection_;
+  Eigen::Vector2d point_;
+  double weight_;
+};
+
+// The algebraic line cost of plucker/triangulation/algebraic_line_problem.h, LᵀAL for the unit line L
+// of the block (in the track's normalised frame), written as |C·L|² with CᵀC = A (6 residuals), so that
+// the Ceres cost ½|r|² is half the algebraic cost. For comparison with the geometric cost.
+class AlgebraicLineCost {
+ public:
+  // A must be symmetric positive semidefinite (negative eigenvalues from rounding are clamped to 0).
+  explicit AlgebraicLineCost(const Matrix6d& A);
+
+  template <typename T>
+  bool operator()(const T* line, T* residuals) const {
+    T L[6];
+    OrthonormalToPlucker(line, L);
+    for (int r = 0; r < 6; ++r) {
+      residuals[r] = T(0);
+      for (int c = 0; c < 6; ++c) residuals[r] += T(sqrt_A_(r, c)) * L[c];
+    }
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Matrix6d& A) {
+    return new ceres::AutoDiffCostFunction<AlgebraicLineCost, 6, kOrthonormalLineAmbientSize>(
+        new AlgebraicLineCost(A));
+  }
+
+ private:
+  Matrix6d sqrt_A_;
+};
+
+// Factories by COLMAP model id (all 11 models). nullptr for an unknown id. The caller owns the result
+// (or hands it to a ceres::Problem).
+ceres::CostFunction* CreatePointReprojectionCost(int model_id, const Eigen::Vector2d& observed);
+ceres::CostFunction* CreateLineReprojectionCost(int model_id, const Eigen::Vector2d& endpoint1,
+                                                const Eigen::Vector2d& endpoint2, double weight = 1.0,
+                                                const LineAnchor& anchor = LineAnchor());
+
+}  // namespace plucker

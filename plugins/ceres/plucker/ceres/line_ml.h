@@ -1,0 +1,51 @@
+#pragma once
+
+// ML line triangulation (method `ml`): the per-line 4-DOF refinement of the reprojection error, from
+// the OPTa solution, cameras fixed.
+//
+// Cost: ½ Σ over views and measured points of the signed perpendicular pixel distance of the point to
+// the line's image (GeneralCameraLineCost), for the general 3×4 cameras of plucker/triangulation. With
+// Gaussian noise on the measured points this is the maximum-likelihood line.
+// Frame: the track's normalised frame of the foundation issue (algebraic_line_problem.h: camera-centre
+// centroid at the origin, mean distance 1), then translated so that the initial line is at distance 1
+// from the origin (LineAnchor), which keeps the orthonormal update away from its rank drops at m = 0 and
+// d = 0; in raw world coordinates a line far from the origin would be badly conditioned.
+// Guarantee: the returned line's cost is never higher than the starting (OPTa) line's: Levenberg–
+// Marquardt only accepts steps that decrease it, and the start is returned if anything goes wrong.
+// Two views: the start is the intersection of the two back-projected planes (TriangulateTwoViews).
+
+#include <string>
+#include <vector>
+
+#include "plucker/triangulation/line_triangulators.h"
+
+namespace plucker {
+
+struct LineMlOptions {
+  int max_iterations = 50;
+  double function_tolerance = 1e-12;
+  double gradient_tolerance = 1e-14;
+  double parameter_tolerance = 1e-12;
+};
+
+struct LineMlResult {
+  // The refined line (world frame), with the algebraic cost of the normalised frame like every other
+  // method, so that results are comparable. `iterations` counts Ceres iterations.
+  LineTriangulation triangulation;
+  LineTriangulation start;  // the OPTa (or two-view) solution it started from
+  double initial_cost = 0.0;  // ½ Σ r², pixels²
+  double final_cost = 0.0;
+  int num_residuals = 0;
+};
+
+LineMlResult RefineLineMl(const std::vector<LineObservation>& views, const LineMlOptions& options = {});
+
+// The same signature as LineTriangulator (line_triangulators.h).
+LineTriangulation TriangulateLineMl(const std::vector<LineObservation>& views);
+
+// The core registry plus the methods of this plugin ("ml"); the core registry cannot know about Ceres.
+// nullptr for an unknown name.
+LineTriangulator FindLineTriangulatorWithCeres(const std::string& name);
+std::vector<std::string> LineTriangulatorNamesWithCeres();
+
+}  // namespace plucker
