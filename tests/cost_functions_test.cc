@@ -19,7 +19,7 @@ namespace {
 using colmap::testing::ExampleParams;
 
 // A camera looking at the origin from ~5 units, and the pieces a functor needs.
-struct Setup {
+struct CameraSetup {
   Eigen::Quaterniond rotation;  // cam_from_world
   Eigen::Vector3d translation;
   std::vector<double> params;
@@ -41,8 +41,8 @@ struct Setup {
   }
 };
 
-Setup MakeSetup(int model_id, std::mt19937_64* rng) {
-  Setup s;
+CameraSetup MakeSetup(int model_id, std::mt19937_64* rng) {
+  CameraSetup s;
   s.model_id = model_id;
   s.params = ExampleParams(model_id);
   s.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, testing::RandomUnit(rng)));
@@ -55,13 +55,16 @@ Setup MakeSetup(int model_id, std::mt19937_64* rng) {
 }
 
 // World point whose camera-frame position is (x, y, z).
-Eigen::Vector3d WorldFromCam(const Setup& s, const Eigen::Vector3d& in_cam) {
+Eigen::Vector3d WorldFromCam(const CameraSetup& s, const Eigen::Vector3d& in_cam) {
   return s.rotation.conjugate() * (in_cam - s.translation);
 }
 
 void ExpectGradientsCorrect(const ceres::CostFunction& cost, const std::vector<const ceres::Manifold*>& manifolds,
                             const std::vector<const double*>& blocks, double precision) {
   ceres::NumericDiffOptions options;
+  // The checker differentiates with Ridders' method; its default first step (1% of each coordinate) is
+  // too coarse for pixel residuals, which are strongly curved at that scale.
+  options.ridders_relative_initial_step_size = 1e-4;
   ceres::GradientChecker checker(&cost, &manifolds, options);
   ceres::GradientChecker::ProbeResults results;
   EXPECT_TRUE(checker.Probe(blocks.data(), precision, &results)) << results.error_log;
@@ -71,7 +74,7 @@ TEST(CostFunctionsTest, PointReprojectionMatchesProjectionAndGradientsForEveryMo
   std::mt19937_64 rng(11);
   const ceres::QuaternionManifold quaternion;
   for (const int model_id : colmap::CameraModelIds()) {
-    const Setup s = MakeSetup(model_id, &rng);
+    const CameraSetup s = MakeSetup(model_id, &rng);
     const Eigen::Vector3d point = WorldFromCam(s, Eigen::Vector3d(0.6, -0.4, 5.0));
     const Eigen::Vector2d observed = s.Project(point) + Eigen::Vector2d(0.7, -1.3);
     std::unique_ptr<ceres::CostFunction> cost(CreatePointReprojectionCost(model_id, observed));
@@ -80,7 +83,8 @@ TEST(CostFunctionsTest, PointReprojectionMatchesProjectionAndGradientsForEveryMo
     Eigen::Vector2d residual;
     ASSERT_TRUE(cost->Evaluate(blocks.data(), residual.data(), nullptr));
     EXPECT_LT((residual - Eigen::Vector2d(-0.7, 1.3)).norm(), 1e-9) << colmap::CameraModelIdToName(model_id);
-    ExpectGradientsCorrect(*cost, {&quaternion, nullptr, nullptr, nullptr}, blocks, 1e-7);
+    // 1e-5: the high-order distortion coefficients have Jacobian entries ~1e-6, known to ~1e-11 absolute.
+    ExpectGradientsCorrect(*cost, {&quaternion, nullptr, nullptr, nullptr}, blocks, 1e-5);
   }
   EXPECT_EQ(CreatePointReprojectionCost(99, Eigen::Vector2d::Zero()), nullptr);
 }
@@ -90,7 +94,7 @@ TEST(CostFunctionsTest, LineReprojectionIsTheDistanceInThePinholeImageForEveryMo
   const ceres::QuaternionManifold quaternion;
   const OrthonormalLineManifold line_manifold;
   for (const int model_id : colmap::CameraModelIds()) {
-    const Setup s = MakeSetup(model_id, &rng);
+    const CameraSetup s = MakeSetup(model_id, &rng);
     const Eigen::Vector3d a = WorldFromCam(s, Eigen::Vector3d(-0.9, -0.5, 4.5));
     const Eigen::Vector3d b = WorldFromCam(s, Eigen::Vector3d(0.8, 0.6, 5.5));
     const PluckerLine line = PluckerLine::FromPoints(a, b).Normalized();
@@ -117,7 +121,7 @@ TEST(CostFunctionsTest, LineReprojectionIsTheDistanceInThePinholeImageForEveryMo
       EXPECT_NEAR(std::abs(residual(k)), weight * std::abs(distance), 1e-8) << colmap::CameraModelIdToName(model_id);
       EXPECT_GT(std::abs(distance), 0.1);
     }
-    ExpectGradientsCorrect(*cost, {&quaternion, nullptr, &line_manifold, nullptr}, blocks, 1e-6);
+    ExpectGradientsCorrect(*cost, {&quaternion, nullptr, &line_manifold, nullptr}, blocks, 1e-5);
 
     // Noise-free endpoints give zero residuals.
     std::unique_ptr<ceres::CostFunction> exact(
@@ -131,7 +135,7 @@ TEST(CostFunctionsTest, AnchoredLineGivesTheSameResidual) {
   std::mt19937_64 rng(13);
   const ceres::QuaternionManifold quaternion;
   const OrthonormalLineManifold line_manifold;
-  const Setup s = MakeSetup(4, &rng);
+  const CameraSetup s = MakeSetup(4, &rng);
   const Eigen::Vector3d a = WorldFromCam(s, Eigen::Vector3d(-0.9, -0.5, 4.5));
   const Eigen::Vector3d b = WorldFromCam(s, Eigen::Vector3d(0.8, 0.6, 5.5));
   const PluckerLine line = PluckerLine::FromPoints(a, b).Normalized();

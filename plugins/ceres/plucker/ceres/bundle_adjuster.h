@@ -1,0 +1,177 @@
+#pragma once
+
+// Bundle adjustment of a plucker model (plucker/colmap/reconstruction.h): cameras, posed images, 3D
+// points with tracks and 3D lines with tracks of 2D segments, refined together by Ceres.
+//
+// Parameter blocks (all in the world frame of the model):
+//  - per image: cam_from_world rotation (w, x, y, z; ceres::QuaternionManifold) and translation (3);
+//  - per camera: its COLMAP model parameters;
+//  - per point: xyz;
+//  - per line: the orthonormal representation (OrthonormalLineManifold) in the line's own anchor frame
+//    (LineAnchor: origin at distance `scene scale` from the initial line, scale = the scene scale, the
+//    RMS distance of the camera centres from their centroid), so that every line starts at θ = π/4.
+// Residuals: PointReprojectionCost per keypoint of a point track, LineReprojectionCost per segment of a
+// line track (see cost_functions.h for distortion), optionally under a robust loss.
+//
+// Gauge (when poses are free and no constant structure pins the frame): the seven degrees of freedom
+// of a similarity are fixed by holding the first image (lowest id) constant and, for the image whose
+// centre is farthest from it, the one translation coordinate that changes most when the scene is scaled
+// about the first centre (the largest component of R₂·(C₂ − C₁)). This is COLMAP's choice (first pose +
+// one coordinate of a second translation) with the second image and coordinate chosen for conditioning
+// rather than by order. It does not change the minimum cost, only which member of the family of
+// equivalent solutions is returned. GaugeFixing::kNone leaves the gauge to Levenberg–Marquardt's damping.
+//
+// Before anything is built, the model is checked: any NaN/Inf in intrinsics, poses, points, lines or in
+// an observation used by a track is refused with a message naming it, and nothing is solved. Points and
+// lines seen from fewer than two distinct camera centres are not added (they are unobservable); they are
+// listed in the summary and left unchanged.
+//
+// Example:
+//   plucker::BundleAdjustmentOptions options;
+//   options.loss = plucker::RobustLoss::kCauchy;
+//   plucker::OneLineProgress progress(&std::cerr);
+//   options.callbacks.push_back(&progress);
+//   plucker::BundleAdjustmentSummary summary = plucker::AdjustBundle(options, &model);
+//   if (!summary.ok) { std::cerr << summary.message << "\n"; return 1; }
+//   std::cout << summary.Report();
+
+#include <ceres/iteration_callback.h>
+#include <ceres/problem.h>
+#include <ceres/types.h>
+
+#include <array>
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plucker/ceres/cost_functions.h"
+#include "plucker/colmap/reconstruction.h"
+#include "plucker/colmap/status.h"
+
+namespace plucker {
+
+enum class RobustLoss { kNone, kHuber, kCauchy };
+enum class GaugeFixing { kNone, kFirstPoseAndBaseline };
+
+// "none", "huber", "cauchy" (the CLI's values). False for anything else.
+bool ParseRobustLoss(const std::string& name, RobustLoss* loss);
+
+struct BundleAdjustmentOptions {
+  bool constant_poses = false;
+  bool constant_intrinsics = false;
+  bool constant_points = false;
+  bool constant_lines = false;
+  RobustLoss loss = RobustLoss::kNone;
+  double loss_scale_px = 1.0;  // where the robust loss starts to flatten, in pixels
+  GaugeFixing gauge = GaugeFixing::kFirstPoseAndBaseline;
+  // Scale each segment's residuals by √(length / mean length), so that a segment's squared error
+  // counts in proportion to its length.
+  bool weight_lines_by_length = false;
+  // SPARSE_SCHUR for most scenes; ITERATIVE_SCHUR (with the SCHUR_JACOBI preconditioner) for large ones,
+  // where the reduced camera system stops fitting a sparse factorisation. Points and lines are
+  // eliminated first in either case.
+  ceres::LinearSolverType linear_solver = ceres::SPARSE_SCHUR;
+  int num_threads = 1;
+  int max_iterations = 100;
+  double function_tolerance = 1e-6;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-8;
+  // Called after every iteration (not owned), e.g. OneLineProgress.
+  std::vector<ceres::IterationCallback*> callbacks;
+};
+
+struct BundleAdjustmentSummary {
+  bool ok = false;      // solved (a usable solution was written back)
+  std::string message;  // why not, or Ceres' message
+  int num_images = 0;
+  int num_cameras = 0;
+  int num_points = 0;  // added to the problem
+  int num_lines = 0;
+  int num_point_observations = 0;
+  int num_line_observations = 0;  // segments
+  int num_residuals = 0;          // scalar residuals
+  int num_free_parameters = 0;    // tangent-space dimension of the non-constant blocks, gauge removed
+  std::vector<colmap::point3D_t> unobservable_points;
+  std::vector<colmap::line3D_t> unobservable_lines;
+  // Ceres' cost ½ Σ ρ(|r|²) (with the robust loss if any).
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  // Without the loss: points, √(mean |r|²) over observations (the RMS 2D error); lines, √(mean r²) over
+  // segment endpoints (the RMS perpendicular distance). Pixels.
+  double initial_rms_point_px = 0.0;
+  double final_rms_point_px = 0.0;
+  double initial_rms_line_px = 0.0;
+  double final_rms_line_px = 0.0;
+  int iterations = 0;
+  double time_seconds = 0.0;  // Ceres' total time
+  ceres::TerminationType termination = ceres::FAILURE;
+  std::string termination_reason;
+
+  std::string Report() const;  // a few lines for the CLI
+};
+
+class BundleAdjuster {
+ public:
+  explicit BundleAdjuster(BundleAdjustmentOptions options);
+  ~BundleAdjuster();
+  BundleAdjuster(const BundleAdjuster&) = delete;
+  BundleAdjuster& operator=(const BundleAdjuster&) = delete;
+
+  // Checks the model and builds the problem; the model must outlive the adjuster and not change until
+  // Solve() returns. On error nothing is built.
+  colmap::Status Build(colmap::Reconstruction* reconstruction);
+  // The problem (after a successful Build), e.g. to add more residuals before solving.
+  ceres::Problem* problem() { return problem_.get(); }
+  // Solves and writes poses (normalised quaternions), intrinsics, points and lines back into the model;
+  // updates each point's and line's error field (mean reprojection error, pixels).
+  BundleAdjustmentSummary Solve();
+  const BundleAdjustmentSummary& summary() const { return summary_; }
+
+ private:
+  struct PoseBlock {
+    std::array<double, 4> rotation;  // w, x, y, z
+  };
+  struct LineBlock {
+    std::array<double, kOrthonormalLineAmbientSize> x;
+    LineAnchor anchor;
+  };
+  struct Observation {
+    ceres::ResidualBlockId id;
+    colmap::point3D_t element_id;  // point or line id
+  };
+
+  // Raw (no loss) Σ r² of the point and line residuals, and per-element error sums when `write` is set.
+  void EvaluateRms(bool write, double* rms_point, double* rms_line);
+
+  BundleAdjustmentOptions options_;
+  colmap::Reconstruction* reconstruction_ = nullptr;
+  std::unique_ptr<ceres::Problem> problem_;
+  std::map<colmap::image_t, PoseBlock> poses_;
+  std::map<colmap::line3D_t, LineBlock> lines_;
+  std::vector<Observation> point_observations_;
+  std::vector<Observation> line_observations_;
+  BundleAdjustmentSummary summary_;
+};
+
+// Build + Solve. On a Build error, summary.ok is false and summary.message says why.
+BundleAdjustmentSummary AdjustBundle(const BundleAdjustmentOptions& options, colmap::Reconstruction* reconstruction);
+
+// A one-line progress display: rewrites one line of `out` (with '\r') after every iteration, e.g.
+//   iter  12  cost 1.234567e+03  rms 0.9812 px  |Δcost|/cost 3.2e-05  tr 1.0e+04  2.3 s
+// `num_residuals` (scalar residuals) turns the cost into an RMS. Call Finish() for the final newline.
+class OneLineProgress : public ceres::IterationCallback {
+ public:
+  explicit OneLineProgress(std::ostream* out, int num_residuals = 0) : out_(out), num_residuals_(num_residuals) {}
+  void set_num_residuals(int num_residuals) { num_residuals_ = num_residuals; }
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override;
+  void Finish();
+
+ private:
+  std::ostream* out_;
+  int num_residuals_;
+  bool written_ = false;
+};
+
+}  // namespace plucker
