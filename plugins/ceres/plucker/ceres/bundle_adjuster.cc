@@ -1,0 +1,465 @@
+#include "plucker/ceres/bundle_adjuster.h"
+
+#include <ceres/loss_function.h>
+#include <ceres/manifold.h>
+#include <ceres/ordered_groups.h>
+#include <ceres/solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+namespace plucker {
+namespace {
+
+using colmap::Status;
+
+bool AllFinite(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+std::string Str(const Eigen::Vector2d& v) {
+  std::ostringstream out;
+  out << "(" << v.x() << ", " << v.y() << ")";
+  return out.str();
+}
+
+// NaN/Inf anywhere the problem would read. The message names the element.
+Status CheckFinite(const colmap::Reconstruction& model) {
+  for (const auto& [id, camera] : model.cameras) {
+    if (!camera.HasValidParams()) {
+      return Status::Error("camera " + std::to_string(id) + ": unknown model or wrong number of parameters");
+    }
+    if (!AllFinite(camera.params)) return Status::Error("camera " + std::to_string(id) + ": non-finite parameter");
+  }
+  for (const auto& [id, image] : model.images) {
+    const colmap::Rigid3d& pose = image.cam_from_world;
+    if (!pose.rotation.coeffs().allFinite() || !pose.translation.allFinite()) {
+      return Status::Error("image " + std::to_string(id) + ": non-finite cam_from_world");
+    }
+    if (!(pose.rotation.norm() > 0.0)) return Status::Error("image " + std::to_string(id) + ": zero quaternion");
+    if (model.cameras.count(image.camera_id) == 0) {
+      return Status::Error("image " + std::to_string(id) + ": camera " + std::to_string(image.camera_id) +
+                           " does not exist");
+    }
+  }
+  for (const auto& [id, point] : model.points3D) {
+    if (!point.xyz.allFinite()) return Status::Error("point3D " + std::to_string(id) + ": non-finite xyz");
+    for (const colmap::TrackElement& element : point.track) {
+      const auto image = model.images.find(element.image_id);
+      if (image == model.images.end() || element.point2D_idx >= image->second.points2D.size()) {
+        return Status::Error("point3D " + std::to_string(id) + ": track refers to a missing image or keypoint");
+      }
+      const Eigen::Vector2d& xy = image->second.points2D[element.point2D_idx].xy;
+      if (!xy.allFinite()) {
+        return Status::Error("image " + std::to_string(element.image_id) + " keypoint " +
+                             std::to_string(element.point2D_idx) + " (point3D " + std::to_string(id) +
+                             "): non-finite observation " + Str(xy));
+      }
+    }
+  }
+  for (const auto& [id, line] : model.lines3D) {
+    if (!line.line.coords().allFinite() || !(line.line.direction().norm() > 0.0)) {
+      return Status::Error("line3D " + std::to_string(id) + ": non-finite Plücker coordinates or zero direction");
+    }
+    for (const colmap::LineTrackElement& element : line.track) {
+      const auto segment = model.segments2D.find({element.image_id, element.segment_id});
+      if (segment == model.segments2D.end() || model.images.count(element.image_id) == 0) {
+        return Status::Error("line3D " + std::to_string(id) + ": track refers to a missing image or segment");
+      }
+      if (!segment->second.p1.allFinite() || !segment->second.p2.allFinite()) {
+        return Status::Error("image " + std::to_string(element.image_id) + " segment " +
+                             std::to_string(element.segment_id) + " (line3D " + std::to_string(id) +
+                             "): non-finite endpoint");
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+// True if the centres include two that are distinct (relative to the scene scale).
+bool HasTwoDistinctCenters(const std::vector<Eigen::Vector3d>& centers, double scale) {
+  for (size_t i = 1; i < centers.size(); ++i) {
+    if ((centers[i] - centers[0]).norm() > 1e-9 * scale) return true;
+  }
+  return false;
+}
+
+const char* LinearSolverName(ceres::LinearSolverType type) { return ceres::LinearSolverTypeToString(type); }
+
+}  // namespace
+
+bool ParseRobustLoss(const std::string& name, RobustLoss* loss) {
+  if (name == "none") *loss = RobustLoss::kNone;
+  else if (name == "huber") *loss = RobustLoss::kHuber;
+  else if (name == "cauchy") *loss = RobustLoss::kCauchy;
+  else return false;
+  return true;
+}
+
+std::string BundleAdjustmentSummary::Report() const {
+  std::ostringstream out;
+  if (!ok) {
+    out << "bundle adjustment: " << message << "\n";
+    return out.str();
+  }
+  char buffer[512];
+  std::snprintf(buffer, sizeof(buffer),
+                "bundle adjustment: %d images, %d cameras, %d points (%d obs), %d lines (%d segments), %d residuals, "
+                "%d free parameters\n"
+                "  cost %.6e -> %.6e; RMS points %.4f -> %.4f px, lines %.4f -> %.4f px\n"
+                "  %d iterations, %.3f s, %s: %s\n",
+                num_images, num_cameras, num_points, num_point_observations, num_lines, num_line_observations,
+                num_residuals, num_free_parameters, initial_cost, final_cost, initial_rms_point_px,
+                final_rms_point_px, initial_rms_line_px, final_rms_line_px, iterations, time_seconds,
+                ceres::TerminationTypeToString(termination), termination_reason.c_str());
+  out << buffer;
+  if (!unobservable_points.empty() || !unobservable_lines.empty()) {
+    out << "  not adjusted (seen from fewer than two distinct centres): " << unobservable_points.size()
+        << " points, " << unobservable_lines.size() << " lines\n";
+  }
+  return out.str();
+}
+
+BundleAdjuster::BundleAdjuster(BundleAdjustmentOptions options) : options_(std::move(options)) {}
+BundleAdjuster::~BundleAdjuster() = default;
+
+Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
+  summary_ = BundleAdjustmentSummary();
+  problem_.reset();
+  poses_.clear();
+  lines_.clear();
+  point_observations_.clear();
+  line_observations_.clear();
+  Status status = CheckFinite(*reconstruction);
+  if (!status.ok()) {
+    summary_.message = "refusing to adjust: " + status.message();
+    return Status::Error(summary_.message);
+  }
+  if (!(options_.loss_scale_px > 0.0) || !std::isfinite(options_.loss_scale_px)) {
+    summary_.message = "refusing to adjust: the robust loss scale must be a positive number of pixels";
+    return Status::Error(summary_.message);
+  }
+  reconstruction_ = reconstruction;
+  colmap::Reconstruction& model = *reconstruction;
+
+  // Scene scale: RMS distance of the camera centres from their centroid.
+  std::map<colmap::image_t, Eigen::Vector3d> centers;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& [id, image] : model.images) {
+    centers[id] = image.ProjectionCenter();
+    centroid += centers[id];
+  }
+  if (!centers.empty()) centroid /= static_cast<double>(centers.size());
+  double scale = 0.0;
+  for (const auto& [id, center] : centers) scale += (center - centroid).squaredNorm();
+  scale = centers.size() > 1 ? std::sqrt(scale / centers.size()) : 1.0;
+  if (!(scale > 0.0)) scale = 1.0;
+
+  ceres::Problem::Options problem_options;
+  problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
+  problem_options.loss_function_ownership = ceres::TAKE_OWNERSHIP;
+  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  problem_ = std::make_unique<ceres::Problem>(problem_options);
+  ceres::Problem& problem = *problem_;
+
+  ceres::LossFunction* point_loss = nullptr;
+  ceres::LossFunction* line_loss = nullptr;
+  switch (options_.loss) {
+    case RobustLoss::kNone: break;
+    case RobustLoss::kHuber:
+      point_loss = new ceres::HuberLoss(options_.loss_scale_px);
+      line_loss = new ceres::HuberLoss(options_.loss_scale_px);
+      break;
+    case RobustLoss::kCauchy:
+      point_loss = new ceres::CauchyLoss(options_.loss_scale_px);
+      line_loss = new ceres::CauchyLoss(options_.loss_scale_px);
+      break;
+  }
+
+  std::set<colmap::image_t> used_images;
+  std::set<colmap::camera_t> used_cameras;
+  auto pose_block = [&](colmap::image_t image_id) -> PoseBlock& {
+    auto [it, inserted] = poses_.try_emplace(image_id);
+    if (inserted) {
+      const Eigen::Quaterniond q = model.images.at(image_id).cam_from_world.rotation.normalized();
+      it->second.rotation = {q.w(), q.x(), q.y(), q.z()};
+    }
+    return it->second;
+  };
+
+  // Points.
+  for (auto& [id, point] : model.points3D) {
+    std::vector<Eigen::Vector3d> track_centers;
+    for (const colmap::TrackElement& element : point.track) track_centers.push_back(centers.at(element.image_id));
+    if (!HasTwoDistinctCenters(track_centers, scale)) {
+      summary_.unobservable_points.push_back(id);
+      continue;
+    }
+    for (const colmap::TrackElement& element : point.track) {
+      colmap::Image& image = model.images.at(element.image_id);
+      colmap::Camera& camera = model.cameras.at(image.camera_id);
+      PoseBlock& pose = pose_block(element.image_id);
+      ceres::CostFunction* cost =
+          CreatePointReprojectionCost(camera.model_id, image.points2D[element.point2D_idx].xy);
+      const ceres::ResidualBlockId block = problem.AddResidualBlock(
+          cost, point_loss, pose.rotation.data(), image.cam_from_world.translation.data(), point.xyz.data(),
+          camera.params.data());
+      point_observations_.push_back({block, id});
+      used_images.insert(element.image_id);
+      used_cameras.insert(image.camera_id);
+    }
+    ++summary_.num_points;
+  }
+
+  // Lines.
+  double mean_length = 0.0;
+  int num_segments = 0;
+  for (const auto& [id, line] : model.lines3D) {
+    for (const colmap::LineTrackElement& element : line.track) {
+      const colmap::LineSegment2D& segment = model.segments2D.at({element.image_id, element.segment_id});
+      mean_length += (segment.p2 - segment.p1).norm();
+      ++num_segments;
+    }
+  }
+  if (num_segments > 0) mean_length /= num_segments;
+  for (auto& [id, line] : model.lines3D) {
+    std::vector<Eigen::Vector3d> track_centers;
+    for (const colmap::LineTrackElement& element : line.track) track_centers.push_back(centers.at(element.image_id));
+    if (!HasTwoDistinctCenters(track_centers, scale)) {
+      summary_.unobservable_lines.push_back(id);
+      continue;
+    }
+    LineBlock& block = lines_[id];
+    const PluckerLine world_line = line.line.Normalized();
+    block.anchor = MakeLineAnchor(world_line, scale);
+    if (!PluckerToOrthonormal(LineInAnchorFrame(world_line, block.anchor).coords(), block.x.data())) {
+      summary_.message = "refusing to adjust: line3D " + std::to_string(id) + " is not a valid line";
+      problem_.reset();
+      return Status::Error(summary_.message);
+    }
+    problem.AddParameterBlock(block.x.data(), kOrthonormalLineAmbientSize, new OrthonormalLineManifold);
+    for (const colmap::LineTrackElement& element : line.track) {
+      const colmap::LineSegment2D& segment = model.segments2D.at({element.image_id, element.segment_id});
+      colmap::Image& image = model.images.at(element.image_id);
+      colmap::Camera& camera = model.cameras.at(image.camera_id);
+      PoseBlock& pose = pose_block(element.image_id);
+      const double weight = options_.weight_lines_by_length && mean_length > 0.0
+                                ? std::sqrt((segment.p2 - segment.p1).norm() / mean_length)
+                                : 1.0;
+      ceres::CostFunction* cost =
+          CreateLineReprojectionCost(camera.model_id, segment.p1, segment.p2, weight, block.anchor);
+      const ceres::ResidualBlockId residual = problem.AddResidualBlock(
+          cost, line_loss, pose.rotation.data(), image.cam_from_world.translation.data(), block.x.data(),
+          camera.params.data());
+      line_observations_.push_back({residual, id});
+      used_images.insert(element.image_id);
+      used_cameras.insert(image.camera_id);
+    }
+    ++summary_.num_lines;
+  }
+  if (point_loss != nullptr && point_observations_.empty()) delete point_loss;
+  if (line_loss != nullptr && line_observations_.empty()) delete line_loss;
+  summary_.num_images = static_cast<int>(used_images.size());
+  summary_.num_cameras = static_cast<int>(used_cameras.size());
+  summary_.num_point_observations = static_cast<int>(point_observations_.size());
+  summary_.num_line_observations = static_cast<int>(line_observations_.size());
+
+  // Manifolds and constant blocks.
+  for (auto& [image_id, pose] : poses_) {
+    problem.SetManifold(pose.rotation.data(), new ceres::QuaternionManifold);
+    if (options_.constant_poses) {
+      problem.SetParameterBlockConstant(pose.rotation.data());
+      problem.SetParameterBlockConstant(model.images.at(image_id).cam_from_world.translation.data());
+    }
+  }
+  if (options_.constant_intrinsics) {
+    for (const colmap::camera_t id : used_cameras) problem.SetParameterBlockConstant(model.cameras.at(id).params.data());
+  }
+  if (options_.constant_points) {
+    for (auto& [id, point] : model.points3D) {
+      if (problem.HasParameterBlock(point.xyz.data())) problem.SetParameterBlockConstant(point.xyz.data());
+    }
+  }
+  if (options_.constant_lines) {
+    for (auto& [id, block] : lines_) problem.SetParameterBlockConstant(block.x.data());
+  }
+
+  // Gauge: see the header. Needed only when poses are free and no constant structure pins the frame.
+  const bool structure_pins_frame = (options_.constant_points && summary_.num_points > 0) ||
+                                    (options_.constant_lines && summary_.num_lines > 0);
+  if (options_.gauge == GaugeFixing::kFirstPoseAndBaseline && !options_.constant_poses && !structure_pins_frame &&
+      poses_.size() >= 2) {
+    const colmap::image_t first = poses_.begin()->first;
+    problem.SetParameterBlockConstant(poses_.at(first).rotation.data());
+    problem.SetParameterBlockConstant(model.images.at(first).cam_from_world.translation.data());
+    colmap::image_t second = first;
+    double farthest = -1.0;
+    for (const auto& [image_id, pose] : poses_) {
+      const double distance = (centers.at(image_id) - centers.at(first)).norm();
+      if (image_id != first && distance > farthest) {
+        farthest = distance;
+        second = image_id;
+      }
+    }
+    colmap::Image& image = model.images.at(second);
+    const Eigen::Vector3d baseline_in_cam =
+        image.cam_from_world.RotationMatrix() * (centers.at(second) - centers.at(first));
+    Eigen::Index coordinate = 0;
+    baseline_in_cam.cwiseAbs().maxCoeff(&coordinate);
+    problem.SetManifold(image.cam_from_world.translation.data(),
+                        new ceres::SubsetManifold(3, {static_cast<int>(coordinate)}));
+  }
+
+  summary_.num_residuals = problem.NumResiduals();
+  int free_parameters = 0;
+  std::vector<double*> blocks;
+  problem.GetParameterBlocks(&blocks);
+  for (double* block : blocks) {
+    if (!problem.IsParameterBlockConstant(block)) free_parameters += problem.ParameterBlockTangentSize(block);
+  }
+  summary_.num_free_parameters = free_parameters;
+  return Status::Ok();
+}
+
+void BundleAdjuster::EvaluateRms(bool write, double* rms_point, double* rms_line) {
+  colmap::Reconstruction& model = *reconstruction_;
+  std::map<colmap::point3D_t, std::pair<double, int>> point_errors;
+  std::map<colmap::line3D_t, std::pair<double, int>> line_errors;
+  double sum_point = 0.0, sum_line = 0.0;
+  for (const Observation& observation : point_observations_) {
+    double cost = 0.0;
+    double residual[2];
+    problem_->EvaluateResidualBlock(observation.id, false, &cost, residual, nullptr);
+    const double squared = residual[0] * residual[0] + residual[1] * residual[1];
+    sum_point += squared;
+    if (write) {
+      auto& e = point_errors[observation.element_id];
+      e.first += std::sqrt(squared);
+      ++e.second;
+    }
+  }
+  for (const Observation& observation : line_observations_) {
+    double cost = 0.0;
+    double residual[2];
+    problem_->EvaluateResidualBlock(observation.id, false, &cost, residual, nullptr);
+    sum_line += residual[0] * residual[0] + residual[1] * residual[1];
+    if (write) {
+      auto& e = line_errors[observation.element_id];
+      e.first += std::abs(residual[0]) + std::abs(residual[1]);
+      e.second += 2;
+    }
+  }
+  *rms_point = point_observations_.empty() ? 0.0 : std::sqrt(sum_point / point_observations_.size());
+  *rms_line = line_observations_.empty() ? 0.0 : std::sqrt(sum_line / (2.0 * line_observations_.size()));
+  if (write) {
+    for (const auto& [id, e] : point_errors) model.points3D.at(id).error = e.first / e.second;
+    for (const auto& [id, e] : line_errors) model.lines3D.at(id).error = e.first / e.second;
+  }
+}
+
+BundleAdjustmentSummary BundleAdjuster::Solve() {
+  if (problem_ == nullptr) {
+    if (summary_.message.empty()) summary_.message = "Solve() called without a successful Build()";
+    summary_.ok = false;
+    return summary_;
+  }
+  colmap::Reconstruction& model = *reconstruction_;
+  EvaluateRms(false, &summary_.initial_rms_point_px, &summary_.initial_rms_line_px);
+
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = options_.linear_solver;
+  if (options_.linear_solver == ceres::ITERATIVE_SCHUR) solver.preconditioner_type = ceres::SCHUR_JACOBI;
+  solver.num_threads = std::max(1, options_.num_threads);
+  solver.max_num_iterations = options_.max_iterations;
+  solver.function_tolerance = options_.function_tolerance;
+  solver.gradient_tolerance = options_.gradient_tolerance;
+  solver.parameter_tolerance = options_.parameter_tolerance;
+  solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  solver.callbacks = options_.callbacks;
+  if (options_.linear_solver == ceres::SPARSE_SCHUR || options_.linear_solver == ceres::DENSE_SCHUR ||
+      options_.linear_solver == ceres::ITERATIVE_SCHUR) {
+    // Eliminate points and lines first; cameras and intrinsics form the reduced system.
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (auto& [id, point] : model.points3D) {
+      if (problem_->HasParameterBlock(point.xyz.data())) ordering->AddElementToGroup(point.xyz.data(), 0);
+    }
+    for (auto& [id, block] : lines_) ordering->AddElementToGroup(block.x.data(), 0);
+    for (auto& [image_id, pose] : poses_) {
+      ordering->AddElementToGroup(pose.rotation.data(), 1);
+      ordering->AddElementToGroup(model.images.at(image_id).cam_from_world.translation.data(), 1);
+    }
+    for (auto& [id, camera] : model.cameras) {
+      if (problem_->HasParameterBlock(camera.params.data())) ordering->AddElementToGroup(camera.params.data(), 1);
+    }
+    if (ordering->NumElements() > 0 && ordering->GroupSize(0) > 0 && ordering->GroupSize(1) > 0) {
+      solver.linear_solver_ordering = ordering;
+    }
+  }
+  std::string error;
+  if (!solver.IsValid(&error)) {
+    summary_.ok = false;
+    summary_.message = "invalid solver options (" + std::string(LinearSolverName(solver.linear_solver_type)) +
+                       "): " + error;
+    return summary_;
+  }
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(solver, problem_.get(), &ceres_summary);
+  summary_.initial_cost = ceres_summary.initial_cost;
+  summary_.final_cost = ceres_summary.final_cost;
+  summary_.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
+  summary_.time_seconds = ceres_summary.total_time_in_seconds;
+  summary_.termination = ceres_summary.termination_type;
+  summary_.termination_reason = ceres_summary.message;
+  summary_.ok = ceres_summary.IsSolutionUsable();
+  summary_.message = ceres_summary.message;
+
+  // Write back (Ceres leaves the parameters at the best point found).
+  for (auto& [image_id, pose] : poses_) {
+    Eigen::Quaterniond q(pose.rotation[0], pose.rotation[1], pose.rotation[2], pose.rotation[3]);
+    model.images.at(image_id).cam_from_world.rotation = q.normalized();
+  }
+  for (auto& [id, block] : lines_) {
+    colmap::Line3D& line = model.lines3D.at(id);
+    const PluckerLine refined =
+        LineInWorldFrame(PluckerLine(OrthonormalToPluckerVector(block.x.data())), block.anchor).SignAlignedTo(line.line);
+    // Keep the 3D segment: its endpoints moved to the nearest points of the refined line.
+    const Eigen::Vector3d foot = refined.PointClosestToOrigin();
+    const Eigen::Vector3d u = refined.UnitDirection();
+    line.p1 = foot + u.dot(line.p1 - foot) * u;
+    line.p2 = foot + u.dot(line.p2 - foot) * u;
+    line.line = refined;
+  }
+  EvaluateRms(true, &summary_.final_rms_point_px, &summary_.final_rms_line_px);
+  return summary_;
+}
+
+BundleAdjustmentSummary AdjustBundle(const BundleAdjustmentOptions& options, colmap::Reconstruction* reconstruction) {
+  BundleAdjuster adjuster(options);
+  const Status status = adjuster.Build(reconstruction);
+  if (!status.ok()) return adjuster.summary();
+  return adjuster.Solve();
+}
+
+ceres::CallbackReturnType OneLineProgress::operator()(const ceres::IterationSummary& summary) {
+  char buffer[256];
+  const double rms = num_residuals_ > 0 ? std::sqrt(2.0 * summary.cost / num_residuals_) : 0.0;
+  const double relative = summary.cost > 0.0 ? std::abs(summary.cost_change) / summary.cost : 0.0;
+  std::snprintf(buffer, sizeof(buffer), "\riter %3d  cost %.6e  rms %.4f px  |dcost|/cost %.1e  tr %.1e  %.1f s   ",
+                summary.iteration, summary.cost, rms, relative, summary.trust_region_radius,
+                summary.cumulative_time_in_seconds);
+  *out_ << buffer << std::flush;
+  written_ = true;
+  return ceres::SOLVER_CONTINUE;
+}
+
+void OneLineProgress::Finish() {
+  if (written_) *out_ << "\n" << std::flush;
+  written_ = false;
+}
+
+}  // namespace plucker
