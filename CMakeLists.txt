@@ -30,6 +30,7 @@ add_subdirectory(lib)
 add_subdirectory(plugins)
 get_property(PLUCKER_PLUGIN_LIBRARIES GLOBAL PROPERTY PLUCKER_PLUGIN_LIBRARIES)
 add_subdirectory(tools)
+include(cmake/PluckerInstall.cmake)
 
 if(PLUCKER_BUILD_TESTS)
   enable_testing()

@@ -18,3 +18,14 @@ foreach(test_source ${PLUCKER_TEST_SOURCES})
   target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The plug-in use: build a small outside project against the installed package (see tests/downstream/).
+if(TARGET plucker_ceres)
+  add_test(NAME downstream_package_test
+           COMMAND ${CMAKE_COMMAND} -DPLUCKER_BUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DPLUCKER_DOWNSTREAM_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+                   -DPLUCKER_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream_package_test
+                   -DPLUCKER_GENERATOR=${CMAKE_GENERATOR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.cmake)
+  set_tests_properties(downstream_package_test PROPERTIES TIMEOUT 600)
+endif()

@@ -6,5 +6,5 @@ add_library(plucker::colmap ALIAS plucker_colmap)
 target_include_directories(plucker_colmap PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(plucker_colmap PUBLIC plucker_core Eigen3::Eigen PRIVATE plucker_warnings)
+target_link_libraries(plucker_colmap PUBLIC plucker_core Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:plucker_warnings>)
 set_property(GLOBAL APPEND PROPERTY PLUCKER_PLUGIN_LIBRARIES plucker_colmap)
