@@ -1,6 +1,6 @@
 // Bundle adjustment benchmarks that are too slow for a Google Benchmark loop (one measured run each):
 //
-//   plucker_ba_bench colmap [--images N] [--points N] [--threads N] [--work DIR]
+//   plucker_ba_bench colmap [--images N] [--points N] [--threads N] [--work DIR] [--plucker_ftol X]
 //     The same points-only problem (same model files, poses and points free, intrinsics fixed, same
 //     tolerances, all cores) solved by Debian's `colmap bundle_adjuster` (3.8) and by plucker's bundle
 //     adjuster: wall time to convergence and final cost, both costs evaluated by plucker on the two output
@@ -162,7 +162,10 @@ int RunColmapComparison(int argc, char** argv) {
   BundleAdjustmentOptions options;
   options.constant_intrinsics = true;
   options.num_threads = threads;
-  options.function_tolerance = kFunctionTolerance;
+  // --plucker_ftol: a tighter function tolerance for plucker only (to see what reaching COLMAP's last
+  // digits costs); the default is the shared tolerance.
+  const std::string ftol = StringFlag(argc, argv, "--plucker_ftol", "");
+  options.function_tolerance = ftol.empty() ? kFunctionTolerance : std::atof(ftol.c_str());
   options.gradient_tolerance = kGradientTolerance;
   options.parameter_tolerance = kParameterTolerance;
   options.max_iterations = kMaxIterations;
@@ -175,12 +178,12 @@ int RunColmapComparison(int argc, char** argv) {
   }
   const double colmap_cost = PointCost(colmap_result);
   const double ours_cost = PointCost(ours);
-  std::printf("COLMAP 3.8 bundle_adjuster: %d iterations, solver %.3f s, process wall %.3f s (incl. model I/O), "
+  std::printf("COLMAP 3.8 bundle_adjuster (function tolerance %.0e): %d iterations, solver %.3f s, process wall %.3f s (incl. model I/O), "
               "final cost %.6e\n",
-              colmap_iterations, colmap_solver_time, colmap_wall, colmap_cost);
-  std::printf("plucker BundleAdjuster:     %d iterations, solver %.3f s, build+solve wall %.3f s, final cost %.6e\n",
-              summary.iterations, summary.time_seconds, ours_wall, ours_cost);
-  std::printf("time ratio plucker/COLMAP: solver %.3f, wall %.3f; cost ratio %.9f\n",
+              kFunctionTolerance, colmap_iterations, colmap_solver_time, colmap_wall, colmap_cost);
+  std::printf("plucker BundleAdjuster (function tolerance %.0e): %d iterations, solver %.3f s, build+solve wall %.3f s, final cost %.6e\n",
+              options.function_tolerance, summary.iterations, summary.time_seconds, ours_wall, ours_cost);
+  std::printf("plucker/COLMAP: solver time %.3f, wall time %.3f, final cost %.9f\n",
               summary.time_seconds / colmap_solver_time, ours_wall / colmap_wall, ours_cost / colmap_cost);
   return 0;
 }
