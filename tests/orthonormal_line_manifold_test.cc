@@ -2,6 +2,7 @@
 
 #include <ceres/manifold_test_utils.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -115,6 +116,29 @@ TEST(OrthonormalLineManifoldTest, UpdateIsTheBartoliSturmUpdate) {
     expected << W_new(0, 0) * U_new.col(0), W_new(1, 0) * U_new.col(1);
     EXPECT_LT((OrthonormalToPluckerVector(moved.data()) - expected).norm(), 1e-12);
   }
+}
+
+// The checks above are only worth something if they can fail: a manifold whose PlusJacobian is off by
+// 1e-6 must be caught, also at m = 0.
+class SlightlyWrongManifold : public OrthonormalLineManifold {
+ public:
+  bool PlusJacobian(const double* x, double* jacobian) const override {
+    OrthonormalLineManifold::PlusJacobian(x, jacobian);
+    jacobian[2] += 1e-6;
+    return true;
+  }
+};
+
+void CheckSlightlyWrongManifold() {
+  using namespace ceres;  // NOLINT
+  const SlightlyWrongManifold manifold;
+  const Eigen::VectorXd x = Ambient(PluckerLine::FromPointDirection(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY()));
+  const Eigen::VectorXd delta = Eigen::VectorXd::Constant(kOrthonormalLineTangentSize, 0.1);
+  EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD(manifold, x, delta, x, kTolerance);
+}
+
+TEST(OrthonormalLineManifoldTest, TheChecksCatchAWrongJacobian) {
+  EXPECT_NONFATAL_FAILURE(CheckSlightlyWrongManifold(), "");
 }
 
 }  // namespace
