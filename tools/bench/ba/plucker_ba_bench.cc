@@ -5,7 +5,7 @@
 //     tolerances, all cores) solved by Debian's `colmap bundle_adjuster` (3.8) and by plucker's bundle
 //     adjuster: wall time to convergence and final cost, both costs evaluated by plucker on the two output
 //     models. Skips with a message if `colmap` is not on PATH.
-//   plucker_ba_bench scale [--images 200] [--points 50000] [--lines 10000] [--threads N]
+//   plucker_ba_bench scale [--images 200] [--points 50000] [--lines 10000] [--threads N] [--solver sparse|iterative]
 //     A synthetic scene with points and lines (> 1,000,000 residuals): time to convergence and peak memory.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -215,6 +215,7 @@ int RunScale(int argc, char** argv) {
   BundleAdjustmentOptions options;
   options.constant_intrinsics = true;
   options.num_threads = threads;
+  if (StringFlag(argc, argv, "--solver", "sparse") == "iterative") options.linear_solver = ceres::ITERATIVE_SCHUR;
   OneLineProgress progress(&std::cerr);
   options.callbacks.push_back(&progress);
   const Clock::time_point start = Clock::now();
@@ -230,8 +231,8 @@ int RunScale(int argc, char** argv) {
   progress.Finish();
   const double total = Seconds(start);
   std::printf("%s", summary.Report().c_str());
-  std::printf("scale: %d residuals, %d threads: build %.2f s, build+solve %.2f s, peak memory %.2f GiB\n",
-              summary.num_residuals, threads, build_time, total, PeakMemoryGiB());
+  std::printf("scale: %d residuals, %s, %d threads: build %.2f s, build+solve %.2f s, peak memory %.2f GiB\n",
+              summary.num_residuals, ceres::LinearSolverTypeToString(options.linear_solver), threads, build_time, total, PeakMemoryGiB());
   return summary.ok ? 0 : 1;
 }
 
