@@ -3,6 +3,10 @@ include(GoogleTest)
 # gmock (for ceres/manifold_test_utils.h): Debian's libgtest-dev ships googlemock's sources but neither
 # the library nor its headers, so build it here from those sources.
 set(PLUCKER_GMOCK_SOURCE_DIR /usr/src/googletest/googlemock CACHE PATH "googlemock sources (libgtest-dev)")
+if(NOT EXISTS ${PLUCKER_GMOCK_SOURCE_DIR}/src/gmock-all.cc)
+  message(FATAL_ERROR "googlemock sources not found in ${PLUCKER_GMOCK_SOURCE_DIR}: install libgtest-dev "
+                      "(Debian) or set PLUCKER_GMOCK_SOURCE_DIR")
+endif()
 add_library(plucker_gmock STATIC ${PLUCKER_GMOCK_SOURCE_DIR}/src/gmock-all.cc)
 target_include_directories(plucker_gmock SYSTEM PUBLIC ${PLUCKER_GMOCK_SOURCE_DIR}/include PRIVATE ${PLUCKER_GMOCK_SOURCE_DIR})
 target_link_libraries(plucker_gmock PUBLIC GTest::gtest)

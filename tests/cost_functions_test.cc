@@ -11,6 +11,10 @@
 #include "colmap_test_util.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/triangulation/algebraic_line_problem.h"
+#include "plucker/triangulation/line_lina.h"
+#include "plucker/triangulation/line_opta.h"
+#include <ceres/problem.h>
+#include <ceres/solver.h>
 #include "test_scenes.h"
 
 namespace plucker {
@@ -198,6 +202,35 @@ TEST(CostFunctionsTest, AlgebraicLineCostIsLtAL) {
     const Vector6d L = line_in_norm.coords();
     EXPECT_NEAR(residuals.squaredNorm(), L.dot(problem.A * L), 1e-12 * problem.A.trace());
     ExpectGradientsCorrect(*cost, {&line_manifold}, {x}, 1e-7);
+  }
+}
+
+TEST(CostFunctionsTest, MinimisingTheAlgebraicCostOnTheManifoldReachesOpta) {
+  // min LᵀAL on the Klein quadric by Ceres (functor + manifold), from LINa, against OPTa's certified
+  // optimum.
+  std::mt19937_64 rng(16);
+  for (int trial = 0; trial < 20; ++trial) {
+    const testing::RandomTrack track = testing::MakeRandomTrack(&rng, 5, 2.0, 4);
+    AlgebraicLineProblem problem;
+    std::string message;
+    ASSERT_EQ(BuildAlgebraicLineProblem(track.views, &problem, &message), TriangulationStatus::kOk) << message;
+    const LineTriangulation lina = TriangulateLineLina(track.views);
+    ASSERT_TRUE(lina.ok());
+    double x[5];
+    ASSERT_TRUE(PluckerToOrthonormal(problem.ToNormalized(lina.line).coords(), x));
+    ceres::Problem ceres_problem;
+    ceres_problem.AddParameterBlock(x, 5, new OrthonormalLineManifold);
+    ceres_problem.AddResidualBlock(AlgebraicLineCost::Create(problem.A), nullptr, x);
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.function_tolerance = 1e-16;
+    options.gradient_tolerance = 1e-20;
+    options.parameter_tolerance = 1e-14;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &ceres_problem, &summary);
+    const OptaSolution opta = SolveOpta(problem.A);
+    EXPECT_NEAR(2.0 * summary.final_cost, opta.cost, 1e-10 * problem.A.trace());
+    EXPECT_LE(2.0 * summary.final_cost, lina.algebraic_cost * (1.0 + 1e-12));
   }
 }
 
