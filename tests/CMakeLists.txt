@@ -1,5 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# gmock (for ceres/manifold_test_utils.h): Debian's libgtest-dev ships googlemock's sources but neither
+# the library nor its headers, so build it here from those sources.
+set(PLUCKER_GMOCK_SOURCE_DIR /usr/src/googletest/googlemock CACHE PATH "googlemock sources (libgtest-dev)")
+if(NOT EXISTS ${PLUCKER_GMOCK_SOURCE_DIR}/src/gmock-all.cc)
+  message(FATAL_ERROR "googlemock sources not found in ${PLUCKER_GMOCK_SOURCE_DIR}: install libgtest-dev "
+                      "(Debian) or set PLUCKER_GMOCK_SOURCE_DIR")
+endif()
+add_library(plucker_gmock STATIC ${PLUCKER_GMOCK_SOURCE_DIR}/src/gmock-all.cc)
+target_include_directories(plucker_gmock SYSTEM PUBLIC ${PLUCKER_GMOCK_SOURCE_DIR}/include PRIVATE ${PLUCKER_GMOCK_SOURCE_DIR})
+target_link_libraries(plucker_gmock PUBLIC GTest::gtest)
 
 # One test executable per *_test.cc, named after the file (tests/<name>_test.cc -> <name>_test).
 # Tests that read the VGG data find it at PLUCKER_SHARED_DIR and skip with a message without it.
@@ -8,8 +18,19 @@ file(GLOB PLUCKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 foreach(test_source ${PLUCKER_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings plucker_gmock GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}"
                                                   PLUCKER_CLI="$<TARGET_FILE:plucker>")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The plug-in use: build a small outside project against the installed package (see tests/downstream/).
+if(TARGET plucker_ceres)
+  add_test(NAME downstream_package_test
+           COMMAND ${CMAKE_COMMAND} -DPLUCKER_BUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DPLUCKER_DOWNSTREAM_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+                   -DPLUCKER_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream_package_test
+                   -DPLUCKER_GENERATOR=${CMAKE_GENERATOR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.cmake)
+  set_tests_properties(downstream_package_test PROPERTIES TIMEOUT 600)
+endif()
