@@ -164,6 +164,38 @@ TEST_F(CliTest, VggSetsRunEndToEnd) {
   }
 }
 
+TEST_F(CliTest, RunRefinesPerturbedPosesAndEvaluatesAligned) {
+  ASSERT_EQ(Plucker("simulate --quiet --pose-noise 1 --output " + Path("sim")).status, 0);
+  const CommandResult fixed = Plucker("run --quiet --no-refine --input " + Path("sim/input") + " --output " + Path("fixed"));
+  ASSERT_EQ(fixed.status, 0) << fixed.output;
+  const CommandResult refined =
+      Plucker("run --quiet --refine-poses --loss huber:2 --input " + Path("sim/input") + " --output " + Path("refined"));
+  ASSERT_EQ(refined.status, 0) << refined.output;
+  auto number = [](const std::string& json, const std::string& key) {
+    const size_t at = json.find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key;
+    return std::stod(json.substr(at + key.size() + 4));
+  };
+  const std::string before = Slurp(Path("fixed/evaluation.json")), after = Slurp(Path("refined/evaluation.json"));
+  EXPECT_NE(after.find("\"aligned\": true"), std::string::npos);
+  // Refining the 1° pose errors away: reprojection drops below the 0.5 px noise, and the lines get closer.
+  EXPECT_LT(number(after, "lines_rms_px"), 0.5);
+  EXPECT_GT(number(before, "lines_rms_px"), number(after, "lines_rms_px"));
+  EXPECT_LT(number(after, "rms_qr"), number(before, "rms_qr"));
+}
+
+TEST_F(CliTest, RefineRefusesBadOptions) {
+  ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
+  CommandResult run = Plucker("refine --input " + Path("sim/input") + " --output " + Path("out") + " --loss tukey");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("--loss must be none, huber[:PX] or cauchy[:PX]"), std::string::npos) << run.output;
+  run = Plucker("refine --input " + Path("sim/input") + " --output " + Path("out") + " --loss huber:-1");
+  EXPECT_EQ(run.status, 2);
+  run = Plucker("refine --quiet --input " + Path("sim/input") + " --output " + Path("out") + " --loss cauchy:1.5");
+  EXPECT_EQ(run.status, 0) << run.output;
+  EXPECT_TRUE(fs::exists(Path("out/lines3D.txt")));  // untriangulated tracks stay untriangulated: no rows
+}
+
 TEST_F(CliTest, OverlayDrawsTheModelOnModelHouse) {
   const std::string data = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
   if (!fs::exists(data)) GTEST_SKIP() << "VGG data not found at " << data << " (../shared is absent)";

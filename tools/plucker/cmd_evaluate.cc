@@ -11,18 +11,20 @@ namespace {
 
 const char kHelp[] =
     "usage: plucker evaluate --reference DIR --estimate DIR [--json FILE] [--frame world|normalized]\n"
+    "                        [--no-align]\n"
     "\n"
     "Lines matched by LINE3D_ID: d_E, d_o, d_QR, angle (deg) and distance between the infinite lines,\n"
     "endpoint distances; points matched by POINT3D_ID: 3D error; reprojection RMS of the estimate's\n"
     "points and lines. Summaries (count, RMS, median) are printed; --json writes them with the per-line\n"
     "and per-point values. --frame world (default) measures in the world frame as given; normalized\n"
     "first maps both models by the similarity that puts the reference camera centres' centroid at the\n"
-    "origin with mean distance 1.\n";
+    "origin with mean distance 1. The estimate is first aligned to the reference by the similarity that\n"
+    "best maps its camera centres onto the reference's (the gauge of refined poses); --no-align skips it.\n";
 
 }  // namespace
 
 int RunEvaluate(int argc, char** argv) {
-  Arguments args(argc, argv, {"reference", "estimate", "json", "frame"}, {"help"});
+  Arguments args(argc, argv, {"reference", "estimate", "json", "frame"}, {"no-align", "help"});
   if (args.Has("help")) {
     std::cout << kHelp;
     return 0;
@@ -43,7 +45,8 @@ int RunEvaluate(int argc, char** argv) {
     return 1;
   }
   const colmap::ModelEvaluation evaluation = colmap::EvaluateModel(
-      reference, estimate, frame_name == "world" ? colmap::EvaluationFrame::kWorld : colmap::EvaluationFrame::kNormalized);
+      reference, estimate, frame_name == "world" ? colmap::EvaluationFrame::kWorld : colmap::EvaluationFrame::kNormalized,
+      !args.Has("no-align"));
   PrintEvaluation(evaluation);
   if (args.Has("json")) {
     std::string error;

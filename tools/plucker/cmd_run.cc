@@ -18,22 +18,31 @@ int SimulateInto(const std::string& dir, const colmap::SimulationOptions& option
 namespace {
 
 const char kRunHelp[] =
-    "usage: plucker run --input DIR --output DIR [--lines METHOD] [--points METHOD] [--format txt|bin]\n"
-    "                   [--overwrite] [--quiet]\n"
+    "usage: plucker run --input DIR --output DIR [--lines METHOD] [--points METHOD] [--no-refine]\n"
+    "                   [--refine-poses] [--refine-intrinsics] [--loss none|huber[:PX]|cauchy[:PX]]\n"
+    "                   [--threads N] [--format txt|bin] [--overwrite] [--quiet]\n"
     "\n"
-    "The pipeline: triangulate every point and line track, then (when DIR has a `reference` model beside it, as\n"
-    "`plucker simulate` and `plucker import-vgg` write) evaluate against it, printing the summary and\n"
-    "writing OUTPUT/evaluation.json. Refinement joins once the Ceres layer lands.\n";
+    "The pipeline: triangulate every point and line track (see triangulate --help), refine them jointly\n"
+    "(see refine --help; --no-refine skips it), then, when DIR has a `reference` model beside it (as\n"
+    "`plucker simulate` and `plucker import-vgg` write), evaluate against it, printing the summary and\n"
+    "writing OUTPUT/evaluation.json.\n";
 
 const char kDemoHelp[] =
     "usage: plucker demo [--output DIR] [--scene planes|box] [--views N] [--lines N] [--points N]\n"
     "                    [--noise PX] [--seed S] [--quiet]\n"
     "\n"
     "The main job on an embedded default: simulates a scene (default: two orthogonal walls, 8 views,\n"
-    "40 lines, 200 points, 0.5 px noise), runs the pipeline on it and prints the evaluation against the\n"
+    "40 lines, 200 points, 0.5 px noise), runs the pipeline on it (triangulate, refine; poses are refined\n"
+    "too when --pose-noise perturbs them) and prints the evaluation against the\n"
     "ground truth. Without --output it works in a temporary directory that it removes afterwards.\n";
 
-int RunPipeline(const std::string& input, const std::string& output, const TriangulateOptions& options,
+struct PipelineOptions {
+  TriangulateOptions triangulate;
+  bool refine = true;
+  BundleAdjustmentOptions refinement;
+};
+
+int RunPipeline(const std::string& input, const std::string& output, const PipelineOptions& options,
                 colmap::ModelFormat format, bool overwrite, const char* command) {
   std::string error;
   if (!CheckOutputDirectory(output, input, overwrite, &error)) {
@@ -42,7 +51,8 @@ int RunPipeline(const std::string& input, const std::string& output, const Trian
   }
   colmap::Reconstruction model;
   if (!ReadModelOrSay(input, &model, command)) return 1;
-  if (!TriangulateStep(options, &model, command)) return 2;
+  if (!TriangulateStep(options.triangulate, &model, command)) return 2;
+  if (options.refine && !RefineStep(options.refinement, options.triangulate.quiet, &model, command)) return 1;
   if (!WriteModelOrSay(output, model, format, command) || !CarryImageMaps(input, output, command)) return 1;
   const std::string reference_dir = ReferenceBeside(input);
   if (reference_dir.empty()) return 0;
@@ -60,7 +70,8 @@ int RunPipeline(const std::string& input, const std::string& output, const Trian
 }  // namespace
 
 int RunRun(int argc, char** argv) {
-  Arguments args(argc, argv, {"input", "output", "lines", "points", "format"}, {"overwrite", "quiet", "help"});
+  Arguments args(argc, argv, {"input", "output", "lines", "points", "format", "loss", "threads"},
+                 {"overwrite", "quiet", "help", "no-refine", "refine-poses", "refine-intrinsics"});
   if (args.Has("help")) {
     std::cout << kRunHelp;
     return 0;
@@ -72,10 +83,12 @@ int RunRun(int argc, char** argv) {
               << "\n" << kRunHelp;
     return 2;
   }
-  TriangulateOptions options;
-  options.line_method = args.Get("lines", options.line_method);
-  options.point_method = args.Get("points", options.point_method);
-  options.quiet = args.Has("quiet");
+  PipelineOptions options;
+  options.triangulate.line_method = args.Get("lines", options.triangulate.line_method);
+  options.triangulate.point_method = args.Get("points", options.triangulate.point_method);
+  options.triangulate.quiet = args.Has("quiet");
+  options.refine = !args.Has("no-refine");
+  if (!ParseRefineOptions(args, &options.refinement, "run")) return 2;
   return RunPipeline(args.Get("input", ""), args.Get("output", ""), options, format, args.Has("overwrite"), "run");
 }
 
@@ -106,8 +119,10 @@ int RunDemo(int argc, char** argv) {
             << (temporary ? "" : " in " + dir) << "\n";
   int rc = SimulateInto(dir, simulation, colmap::ModelFormat::kText, false, "demo");
   if (rc == 0) {
-    TriangulateOptions options;
-    options.quiet = args.Has("quiet");
+    PipelineOptions options;
+    options.triangulate.quiet = args.Has("quiet");
+    options.refinement.constant_poses = simulation.pose_noise_deg == 0.0;  // perturbed poses get refined
+    options.refinement.constant_intrinsics = true;
     rc = RunPipeline(dir + "/input", dir + "/output", options, colmap::ModelFormat::kText, false, "demo");
   }
   if (temporary) {

@@ -10,15 +10,16 @@ namespace plucker::cli {
 namespace {
 
 const char kHelp[] =
-    "usage: plucker triangulate --input DIR --output DIR [--lines lin|lina|opta|opta-enum]\n"
+    "usage: plucker triangulate --input DIR --output DIR [--lines ml|opta|lina|lin|opta-enum]\n"
     "                           [--points trifocal|dlt|two-view|ml|trifocal-dense|none]\n"
     "                           [--format txt|bin] [--overwrite] [--quiet]\n"
     "\n"
     "Reads the model in DIR (COLMAP cameras/images/points3D + lines2D.txt/lines3D.txt), triangulates\n"
     "every line track (segments sharing a LINE3D_ID; cameras and poses fixed) and writes the model with\n"
     "lines3D.txt to the output directory. Tracks that cannot be triangulated are reported and skipped.\n"
-    "Points are re-triangulated from their tracks (failures are reported and removed). Defaults: opta\n"
-    "(the optimal algebraic line) and trifocal (the optimal correction of Kanatani et al.).\n";
+    "Points are re-triangulated from their tracks (failures are reported and removed). Defaults: ml\n"
+    "(maximum likelihood from the optimal algebraic line OPTa) and trifocal (the optimal correction of\n"
+    "Kanatani et al.).\n";
 
 }  // namespace
 

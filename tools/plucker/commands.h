@@ -14,5 +14,6 @@ int RunRun(int argc, char** argv);
 int RunImportVgg(int argc, char** argv);
 int RunVggPoints(int argc, char** argv);
 int RunOverlay(int argc, char** argv);
+int RunRefine(int argc, char** argv);
 
 }  // namespace plucker::cli

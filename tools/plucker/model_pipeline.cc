@@ -11,6 +11,8 @@
 #include "plucker/colmap/model_line_triangulation.h"
 #include "plucker/colmap/model_point_triangulation.h"
 #include "plucker/triangulation/point_triangulators.h"
+#include "plucker/ceres/bundle_adjuster.h"
+#include "plucker/ceres/line_ml.h"
 #include "plucker/triangulation/line_triangulators.h"
 
 namespace plucker::cli {
@@ -102,10 +104,10 @@ void PointProgress(int done, int total) {
 }  // namespace
 
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command) {
-  const LineTriangulator triangulate = FindLineTriangulator(options.line_method);
+  const LineTriangulator triangulate = FindLineTriangulatorWithCeres(options.line_method);
   if (!triangulate) {
     std::cerr << "plucker " << command << ": unknown --lines method '" << options.line_method << "' (";
-    for (const std::string& name : LineTriangulatorNames()) std::cerr << " " << name;
+    for (const std::string& name : LineTriangulatorNamesWithCeres()) std::cerr << " " << name;
     std::cerr << " )\n";
     return false;
   }
@@ -140,8 +142,63 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
   return true;
 }
 
+bool ParseRefineOptions(Arguments& args, BundleAdjustmentOptions* options, const char* command) {
+  options->constant_poses = !args.Has("refine-poses");
+  options->constant_intrinsics = !args.Has("refine-intrinsics");
+  const std::string loss = args.Get("loss", "none");
+  const size_t colon = loss.find(':');
+  if (!ParseRobustLoss(loss.substr(0, colon), &options->loss)) {
+    std::cerr << "plucker " << command << ": --loss must be none, huber[:PX] or cauchy[:PX], got '" << loss << "'\n";
+    return false;
+  }
+  if (colon != std::string::npos) {
+    char* end = nullptr;
+    const std::string scale = loss.substr(colon + 1);
+    options->loss_scale_px = std::strtod(scale.c_str(), &end);
+    if (scale.empty() || *end != '\0' || !(options->loss_scale_px > 0.0) || !std::isfinite(options->loss_scale_px)) {
+      std::cerr << "plucker " << command << ": --loss scale must be a positive number of pixels, got '" << scale << "'\n";
+      return false;
+    }
+  }
+  options->num_threads = args.GetInt("threads", 2);
+  if (!args.ok() || options->num_threads < 1) {
+    std::cerr << "plucker " << command << ": " << (args.ok() ? "--threads must be at least 1" : args.error()) << "\n";
+    return false;
+  }
+  return true;
+}
+
+bool RefineStep(const BundleAdjustmentOptions& options_in, bool quiet, colmap::Reconstruction* model, const char* command) {
+  BundleAdjustmentOptions options = options_in;
+  OneLineProgress progress(&std::cerr);
+  if (!quiet) options.callbacks.push_back(&progress);
+  BundleAdjuster adjuster(options);
+  BundleAdjustmentSummary summary = adjuster.summary();
+  if (adjuster.Build(model).ok()) {
+    progress.set_num_residuals(adjuster.problem()->NumResiduals());
+    summary = adjuster.Solve();
+  } else {
+    summary = adjuster.summary();
+  }
+  if (!quiet) progress.Finish();
+  if (!summary.ok) {
+    std::cerr << "plucker " << command << ": refinement failed: " << summary.message << "\n";
+    return false;
+  }
+  for (colmap::point3D_t id : summary.unobservable_points) {
+    std::cerr << "plucker " << command << ": point " << id << " is unobservable (fewer than two distinct centres); left as is\n";
+  }
+  for (colmap::line3D_t id : summary.unobservable_lines) {
+    std::cerr << "plucker " << command << ": line " << id << " is unobservable (fewer than two distinct centres); left as is\n";
+  }
+  colmap::UpdateLineExtents(model);  // poses and lines moved: the extents follow the observations again
+  if (!quiet) std::cerr << summary.Report();
+  return true;
+}
+
 void PrintEvaluation(const colmap::ModelEvaluation& e) {
-  std::printf("evaluation (%s frame)\n", e.frame == colmap::EvaluationFrame::kWorld ? "world" : "normalized");
+  std::printf("evaluation (%s frame%s)\n", e.frame == colmap::EvaluationFrame::kWorld ? "world" : "normalized",
+              e.aligned ? ", estimate aligned to the reference cameras" : "");
   std::printf("  lines   %d of %d matched: RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  "
               "RMS distance %.3e  RMS endpoint %.3e\n",
               e.qr.count, e.reference_lines, e.qr.rms, e.orth.rms, e.euclid.rms, e.angle_deg.median, e.distance.rms,
@@ -156,6 +213,8 @@ void PrintEvaluation(const colmap::ModelEvaluation& e) {
 std::string EvaluationJson(const colmap::ModelEvaluation& e) {
   std::ostringstream out;
   out << "{\n  \"frame\": \"" << (e.frame == colmap::EvaluationFrame::kWorld ? "world" : "normalized") << "\",\n";
+  out << "  \"aligned\": " << (e.aligned ? "true" : "false") << ", \"alignment_rms_center\": " << Number(e.alignment_rms_center)
+      << ",\n";
   out << "  \"lines\": {\"count\": " << e.qr.count << ", \"reference_count\": " << e.reference_lines << ", ";
   out << "\"rms_qr\": " << Number(e.qr.rms) << ", \"median_qr\": " << Number(e.qr.median)
       << ", \"rms_orth\": " << Number(e.orth.rms) << ", \"rms_euclid\": " << Number(e.euclid.rms)

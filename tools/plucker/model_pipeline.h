@@ -5,6 +5,8 @@
 // steps, and their printing. The numerical work lives in lib/ and plugins/; this is glue.
 #include <string>
 
+#include "command_line.h"
+#include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/colmap/model_evaluation.h"
 #include "plucker/colmap/reconstruction_io.h"
 
@@ -34,13 +36,20 @@ class Progress {
 };
 
 struct TriangulateOptions {
-  std::string line_method = "opta";
+  std::string line_method = "ml";  // the best: maximum likelihood from OPTa (plugins/ceres)
   std::string point_method = "trifocal";  // "none": keep the input points
   bool quiet = false;
 };
 // Triangulates the model's line tracks and points in place; prints a summary and each skipped track to
 // stderr. False (with the message printed) for an unknown method.
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command);
+
+// --refine-poses, --refine-intrinsics, --loss none|huber[:PX]|cauchy[:PX], --threads N. Points and lines
+// are always refined. False with the message printed on a bad value.
+bool ParseRefineOptions(Arguments& args, BundleAdjustmentOptions* options, const char* command);
+// Runs the bundle adjuster on the model in place with a one-line progress display; prints the summary
+// and the unobservable points and lines. False (message printed) if it refused or failed.
+bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reconstruction* model, const char* command);
 
 void PrintEvaluation(const colmap::ModelEvaluation& evaluation);
 std::string EvaluationJson(const colmap::ModelEvaluation& evaluation);

@@ -36,6 +36,47 @@ Similarity EvaluationSimilarity(const Reconstruction& reference, EvaluationFrame
   return similarity;
 }
 
+// The similarity taking the estimate's camera centres onto the reference's; false if fewer than three
+// shared images or degenerate.
+bool AlignmentSimilarity(const Reconstruction& reference, const Reconstruction& estimate, Eigen::Matrix4d* T,
+                         double* rms) {
+  std::vector<Eigen::Vector3d> from, to;
+  for (const auto& [id, image] : estimate.images) {
+    const auto ref = reference.images.find(id);
+    if (ref == reference.images.end()) continue;
+    from.push_back(image.ProjectionCenter());
+    to.push_back(ref->second.ProjectionCenter());
+  }
+  if (from.size() < 3) return false;
+  Eigen::Matrix3Xd src(3, from.size()), dst(3, to.size());
+  for (size_t i = 0; i < from.size(); ++i) src.col(i) = from[i], dst.col(i) = to[i];
+  const Eigen::Vector3d mean = src.rowwise().mean();
+  if ((src.colwise() - mean).norm() == 0.0) return false;
+  *T = Eigen::umeyama(src, dst, true);
+  if (!T->allFinite()) return false;
+  const Eigen::Matrix3Xd moved = (T->topLeftCorner<3, 3>() * src).colwise() + T->topRightCorner<3, 1>();
+  *rms = std::sqrt((moved - dst).colwise().squaredNorm().mean());
+  return true;
+}
+
+// The estimate's 3D structure under X ↦ T·X (poses are not needed by the comparison).
+Reconstruction Transformed(const Reconstruction& estimate, const Eigen::Matrix4d& T) {
+  Reconstruction out;
+  out.points3D = estimate.points3D;
+  out.lines3D = estimate.lines3D;
+  const Eigen::Matrix3d sR = T.topLeftCorner<3, 3>();
+  const Eigen::Vector3d t = T.topRightCorner<3, 1>();
+  for (auto& [id, point] : out.points3D) point.xyz = sR * point.xyz + t;
+  for (auto& [id, line] : out.lines3D) {
+    line.p1 = sR * line.p1 + t;
+    line.p2 = sR * line.p2 + t;
+    // Through two points of the line, so the moment follows the translation.
+    const Eigen::Vector3d p = sR * line.line.PointClosestToOrigin() + t;
+    line.line = PluckerLine::FromPointDirection(p, sR * line.line.UnitDirection()).Normalized();
+  }
+  return out;
+}
+
 }  // namespace
 
 Summary Summarize(std::vector<double> values) {
@@ -83,10 +124,18 @@ std::vector<double> LineReprojectionErrors(const Reconstruction& model) {
   return errors;
 }
 
-ModelEvaluation EvaluateModel(const Reconstruction& reference, const Reconstruction& estimate,
-                              EvaluationFrame frame) {
+ModelEvaluation EvaluateModel(const Reconstruction& reference, const Reconstruction& estimate_in,
+                              EvaluationFrame frame, bool align) {
   ModelEvaluation evaluation;
   evaluation.frame = frame;
+  Eigen::Matrix4d T;
+  Reconstruction aligned_structure;
+  if (align && AlignmentSimilarity(reference, estimate_in, &T, &evaluation.alignment_rms_center)) {
+    evaluation.aligned = true;
+    aligned_structure = Transformed(estimate_in, T);
+  }
+  // Structure comparisons use the aligned copy; reprojection uses the estimate as it is.
+  const Reconstruction& estimate = evaluation.aligned ? aligned_structure : estimate_in;
   evaluation.reference_lines = static_cast<int>(reference.lines3D.size());
   evaluation.reference_points = static_cast<int>(reference.points3D.size());
   const Similarity to_eval = EvaluationSimilarity(reference, frame);
@@ -130,8 +179,8 @@ ModelEvaluation EvaluateModel(const Reconstruction& reference, const Reconstruct
   evaluation.distance = Summarize(distance);
   evaluation.endpoint = Summarize(endpoint);
   evaluation.point_error = Summarize(point_error);
-  evaluation.points_reprojection_px = Summarize(PointReprojectionErrors(estimate));
-  evaluation.lines_reprojection_px = Summarize(LineReprojectionErrors(estimate));
+  evaluation.points_reprojection_px = Summarize(PointReprojectionErrors(estimate_in));
+  evaluation.lines_reprojection_px = Summarize(LineReprojectionErrors(estimate_in));
   return evaluation;
 }
 

@@ -17,6 +17,11 @@ namespace colmap {
 // distance, endpoint and point errors) are in the units of the chosen frame.
 enum class EvaluationFrame { kWorld, kNormalized };
 
+// Alignment: when the estimate's poses were refined, its world frame is only defined up to the gauge
+// (a similarity), so by default the estimate's 3D structure is first mapped by the least-squares
+// similarity (Umeyama) that takes its camera centres onto the reference's (images matched by id; at
+// least 3 with distinct centres). With exact, shared poses this is the identity to rounding.
+
 struct LineComparison {
   line3D_t id = 0;
   double d_qr = 0.0;
@@ -40,6 +45,8 @@ struct Summary {
 
 struct ModelEvaluation {
   EvaluationFrame frame = EvaluationFrame::kWorld;
+  bool aligned = false;                // the estimate was aligned to the reference (see above)
+  double alignment_rms_center = 0.0;   // RMS camera-centre distance after alignment (reference units)
   std::vector<LineComparison> lines;
   std::vector<PointComparison> points;
   int reference_lines = 0;   // lines in the reference (matched or not)
@@ -51,7 +58,7 @@ struct ModelEvaluation {
 };
 
 ModelEvaluation EvaluateModel(const Reconstruction& reference, const Reconstruction& estimate,
-                              EvaluationFrame frame);
+                              EvaluationFrame frame, bool align = true);
 
 // RMS and median of a set of values (count 0 when empty).
 Summary Summarize(std::vector<double> values);

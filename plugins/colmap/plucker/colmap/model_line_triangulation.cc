@@ -8,6 +8,28 @@
 namespace plucker {
 namespace colmap {
 
+namespace {
+
+// Sets p1, p2 and error from the observations; false if any of them is not finite.
+bool FitExtent(const std::vector<LineObservation>& views, Line3D* line) {
+  const LineFit fit = FitLineToTrack(views, line->line);
+  line->p1 = fit.p1;
+  line->p2 = fit.p2;
+  line->error = fit.mean_error_px;
+  return line->p1.allFinite() && line->p2.allFinite() && std::isfinite(line->error);
+}
+
+}  // namespace
+
+void UpdateLineExtents(Reconstruction* model) {
+  std::vector<LineObservation> views;
+  std::string error;
+  for (auto& [id, line] : model->lines3D) {
+    Line3D updated = line;
+    if (LineTrackObservations(*model, line, &views, &error) && FitExtent(views, &updated)) line = updated;
+  }
+}
+
 std::map<line3D_t, std::vector<LineTrackElement>> LineTracksFromSegments(const Reconstruction& model) {
   std::map<line3D_t, std::vector<LineTrackElement>> tracks;
   for (const auto& [key, segment] : model.segments2D) {
@@ -44,11 +66,7 @@ ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate,
       continue;
     }
     line.line = result.line;
-    const LineFit fit = FitLineToTrack(views, result.line);
-    line.p1 = fit.p1;
-    line.p2 = fit.p2;
-    line.error = fit.mean_error_px;
-    if (!line.p1.allFinite() || !line.p2.allFinite() || !std::isfinite(line.error)) {
+    if (!FitExtent(views, &line)) {
       report.skipped.push_back(name + ": non-finite endpoints or error");
       continue;
     }

@@ -27,5 +27,9 @@ struct ModelLineTriangulationReport {
 ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate, Reconstruction* model,
                                                    void (*progress)(int done, int total) = nullptr);
 
+// Recomputes every 3D line's extent (p1, p2) and mean endpoint error from its track and the current
+// poses, as TriangulateModelLines does; for use after refinement moves poses and lines.
+void UpdateLineExtents(Reconstruction* model);
+
 }  // namespace colmap
 }  // namespace plucker

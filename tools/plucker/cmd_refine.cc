@@ -1,0 +1,49 @@
+// `plucker refine`: the Ceres bundle adjuster on a model directory.
+#include <iostream>
+
+#include "command_line.h"
+#include "commands.h"
+#include "model_pipeline.h"
+
+namespace plucker::cli {
+
+int RunRefine(int argc, char** argv) {
+  static const char kHelp[] =
+      "usage: plucker refine --input DIR --output DIR [--refine-poses] [--refine-intrinsics]\n"
+      "                      [--loss none|huber[:PX]|cauchy[:PX]] [--threads N] [--format txt|bin]\n"
+      "                      [--overwrite] [--quiet]\n"
+      "\n"
+      "Refines the model's 3D points and lines (and, if asked, poses and intrinsics) jointly by\n"
+      "minimising point and line reprojection errors (plugins/ceres/plucker/ceres/bundle_adjuster.h).\n"
+      "With free poses the gauge is fixed by the first image and one coordinate of the farthest one.\n"
+      "Input values that are NaN/Inf are refused before anything runs; points and lines seen from\n"
+      "fewer than two distinct centres are reported and left as they are. Default: no robust loss,\n"
+      "2 threads.\n";
+  Arguments args(argc, argv, {"input", "output", "loss", "threads", "format"},
+                 {"refine-poses", "refine-intrinsics", "overwrite", "quiet", "help"});
+  if (args.Has("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  colmap::ModelFormat format;
+  if (!args.ok() || !args.Has("input") || !args.Has("output") ||
+      !colmap::ParseModelFormat(args.Get("format", "txt"), &format)) {
+    std::cerr << "plucker refine: " << (!args.ok() ? args.error() : "--input and --output are required, --format txt|bin")
+              << "\n" << kHelp;
+    return 2;
+  }
+  BundleAdjustmentOptions options;
+  if (!ParseRefineOptions(args, &options, "refine")) return 2;
+  const std::string input = args.Get("input", ""), output = args.Get("output", "");
+  std::string error;
+  if (!CheckOutputDirectory(output, input, args.Has("overwrite"), &error)) {
+    std::cerr << "plucker refine: " << error << "\n";
+    return 1;
+  }
+  colmap::Reconstruction model;
+  if (!ReadModelOrSay(input, &model, "refine")) return 1;
+  if (!RefineStep(options, args.Has("quiet"), &model, "refine")) return 1;
+  return WriteModelOrSay(output, model, format, "refine") && CarryImageMaps(input, output, "refine") ? 0 : 1;
+}
+
+}  // namespace plucker::cli
