@@ -18,22 +18,12 @@ int RunConvert(int argc, char** argv) {
     std::cout << kHelp;
     return 0;
   }
-  colmap::ModelFormat format;
-  if (!args.ok() || !args.Has("input") || !args.Has("output") || !args.Has("format") ||
-      !colmap::ParseModelFormat(args.Get("format", ""), &format)) {
-    std::cerr << "plucker convert: " << (!args.ok() ? args.error() : "--input, --output and --format txt|bin are required")
-              << "\n" << kHelp;
-    return 2;
-  }
-  std::string error;
-  if (!CheckOutputDirectory(args.Get("output", ""), args.Get("input", ""), args.Has("overwrite"), &error)) {
-    std::cerr << "plucker convert: " << error << "\n";
-    return 1;
-  }
+  ModelPaths paths;
+  if (const int rc = ParseModelPaths(args, "convert", kHelp, &paths, /*format_required=*/true)) return rc;
   colmap::Reconstruction model;
-  if (!ReadModelOrSay(args.Get("input", ""), &model, "convert")) return 1;
-  return WriteModelOrSay(args.Get("output", ""), model, format, "convert") &&
-                 CarryImageMaps(args.Get("input", ""), args.Get("output", ""), "convert")
+  if (!ReadModelOrSay(paths.input, &model, "convert")) return 1;
+  return WriteModelOrSay(paths.output, model, paths.format, "convert") &&
+                 CarryImageMaps(paths.input, paths.output, "convert")
              ? 0
              : 1;
 }

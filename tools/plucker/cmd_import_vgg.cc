@@ -23,20 +23,12 @@ int RunImportVgg(int argc, char** argv) {
     std::cout << kHelp;
     return 0;
   }
-  colmap::ModelFormat format;
-  if (!args.ok() || !args.Has("input") || !args.Has("output") ||
-      !colmap::ParseModelFormat(args.Get("format", "txt"), &format)) {
-    std::cerr << "plucker import-vgg: " << (!args.ok() ? args.error() : "--input and --output are required, --format txt|bin")
-              << "\n" << kHelp;
-    return 2;
-  }
+  ModelPaths paths;
+  if (const int rc = ParseModelPaths(args, "import-vgg", kHelp, &paths)) return rc;
+  const std::string& output = paths.output;
+  const colmap::ModelFormat format = paths.format;
   std::string error;
-  const std::string output = args.Get("output", "");
-  if (!CheckOutputDirectory(output, args.Get("input", ""), args.Has("overwrite"), &error)) {
-    std::cerr << "plucker import-vgg: " << error << "\n";
-    return 1;
-  }
-  const auto data = vgg::ReadVggDataset(args.Get("input", ""), &error);
+  const auto data = vgg::ReadVggDataset(paths.input, &error);
   if (!data) {
     std::cerr << "plucker import-vgg: " << error << "\n";
     return 1;

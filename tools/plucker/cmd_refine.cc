@@ -25,25 +25,16 @@ int RunRefine(int argc, char** argv) {
     std::cout << kHelp;
     return 0;
   }
-  colmap::ModelFormat format;
-  if (!args.ok() || !args.Has("input") || !args.Has("output") ||
-      !colmap::ParseModelFormat(args.Get("format", "txt"), &format)) {
-    std::cerr << "plucker refine: " << (!args.ok() ? args.error() : "--input and --output are required, --format txt|bin")
-              << "\n" << kHelp;
-    return 2;
-  }
   BundleAdjustmentOptions options;
   if (!ParseRefineOptions(args, &options, "refine")) return 2;
-  const std::string input = args.Get("input", ""), output = args.Get("output", "");
-  std::string error;
-  if (!CheckOutputDirectory(output, input, args.Has("overwrite"), &error)) {
-    std::cerr << "plucker refine: " << error << "\n";
-    return 1;
-  }
+  ModelPaths paths;
+  if (const int rc = ParseModelPaths(args, "refine", kHelp, &paths)) return rc;
   colmap::Reconstruction model;
-  if (!ReadModelOrSay(input, &model, "refine")) return 1;
+  if (!ReadModelOrSay(paths.input, &model, "refine")) return 1;
   if (!RefineStep(options, args.Has("quiet"), &model, "refine")) return 1;
-  return WriteModelOrSay(output, model, format, "refine") && CarryImageMaps(input, output, "refine") ? 0 : 1;
+  return WriteModelOrSay(paths.output, model, paths.format, "refine") && CarryImageMaps(paths.input, paths.output, "refine")
+             ? 0
+             : 1;
 }
 
 }  // namespace plucker::cli

@@ -42,13 +42,10 @@ struct PipelineOptions {
   BundleAdjustmentOptions refinement;
 };
 
+// The output policy has been applied by the caller.
 int RunPipeline(const std::string& input, const std::string& output, const PipelineOptions& options,
-                colmap::ModelFormat format, bool overwrite, const char* command) {
+                colmap::ModelFormat format, const char* command) {
   std::string error;
-  if (!CheckOutputDirectory(output, input, overwrite, &error)) {
-    std::cerr << "plucker " << command << ": " << error << "\n";
-    return 1;
-  }
   colmap::Reconstruction model;
   if (!ReadModelOrSay(input, &model, command)) return 1;
   if (!TriangulateStep(options.triangulate, &model, command)) return 2;
@@ -76,20 +73,15 @@ int RunRun(int argc, char** argv) {
     std::cout << kRunHelp;
     return 0;
   }
-  colmap::ModelFormat format;
-  if (!args.ok() || !args.Has("input") || !args.Has("output") ||
-      !colmap::ParseModelFormat(args.Get("format", "txt"), &format)) {
-    std::cerr << "plucker run: " << (!args.ok() ? args.error() : "--input and --output are required, --format txt|bin")
-              << "\n" << kRunHelp;
-    return 2;
-  }
+  ModelPaths paths;
+  if (const int rc = ParseModelPaths(args, "run", kRunHelp, &paths)) return rc;
   PipelineOptions options;
   options.triangulate.line_method = args.Get("lines", options.triangulate.line_method);
   options.triangulate.point_method = args.Get("points", options.triangulate.point_method);
   options.triangulate.quiet = args.Has("quiet");
   options.refine = !args.Has("no-refine");
   if (!ParseRefineOptions(args, &options.refinement, "run")) return 2;
-  return RunPipeline(args.Get("input", ""), args.Get("output", ""), options, format, args.Has("overwrite"), "run");
+  return RunPipeline(paths.input, paths.output, options, paths.format, "run");
 }
 
 int RunDemo(int argc, char** argv) {
@@ -123,7 +115,7 @@ int RunDemo(int argc, char** argv) {
     options.triangulate.quiet = args.Has("quiet");
     options.refinement.constant_poses = simulation.pose_noise_deg == 0.0;  // perturbed poses get refined
     options.refinement.constant_intrinsics = true;
-    rc = RunPipeline(dir + "/input", dir + "/output", options, colmap::ModelFormat::kText, false, "demo");
+    rc = RunPipeline(dir + "/input", dir + "/output", options, colmap::ModelFormat::kText, "demo");
   }
   if (temporary) {
     std::error_code ec;

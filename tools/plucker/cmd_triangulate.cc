@@ -29,29 +29,19 @@ int RunTriangulate(int argc, char** argv) {
     std::cout << kHelp;
     return 0;
   }
-  colmap::ModelFormat format;
-  if (!args.ok() || !args.Has("input") || !args.Has("output") ||
-      !colmap::ParseModelFormat(args.Get("format", "txt"), &format)) {
-    std::cerr << "plucker triangulate: "
-              << (!args.ok() ? args.error() : (!args.Has("input") || !args.Has("output")) ? "--input and --output are required"
-                                                                                            : "--format must be txt or bin")
-              << "\n" << kHelp;
-    return 2;
-  }
-  const std::string input = args.Get("input", ""), output = args.Get("output", "");
-  std::string error;
-  if (!CheckOutputDirectory(output, input, args.Has("overwrite"), &error)) {
-    std::cerr << "plucker triangulate: " << error << "\n";
-    return 1;
-  }
+  ModelPaths paths;
+  if (const int rc = ParseModelPaths(args, "triangulate", kHelp, &paths)) return rc;
   colmap::Reconstruction model;
-  if (!ReadModelOrSay(input, &model, "triangulate")) return 1;
+  if (!ReadModelOrSay(paths.input, &model, "triangulate")) return 1;
   TriangulateOptions options;
   options.line_method = args.Get("lines", options.line_method);
   options.point_method = args.Get("points", options.point_method);
   options.quiet = args.Has("quiet");
   if (!TriangulateStep(options, &model, "triangulate")) return 2;
-  return WriteModelOrSay(output, model, format, "triangulate") && CarryImageMaps(input, output, "triangulate") ? 0 : 1;
+  return WriteModelOrSay(paths.output, model, paths.format, "triangulate") &&
+                 CarryImageMaps(paths.input, paths.output, "triangulate")
+             ? 0
+             : 1;
 }
 
 }  // namespace plucker::cli

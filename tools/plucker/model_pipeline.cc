@@ -58,6 +58,31 @@ bool CheckOutputDirectory(const std::string& output, const std::string& input, b
   return true;
 }
 
+int ParseModelPaths(const Arguments& args, const char* command, const char* help, ModelPaths* paths,
+                    bool format_required) {
+  std::string usage;
+  if (!args.ok()) {
+    usage = args.error();
+  } else if (!args.Has("input") || !args.Has("output")) {
+    usage = "--input and --output are required";
+  } else if ((format_required && !args.Has("format")) ||
+             !colmap::ParseModelFormat(args.Get("format", "txt"), &paths->format)) {
+    usage = "--format must be txt or bin";
+  }
+  if (!usage.empty()) {
+    std::cerr << "plucker " << command << ": " << usage << "\n" << help;
+    return 2;
+  }
+  paths->input = args.Get("input", "");
+  paths->output = args.Get("output", "");
+  std::string error;
+  if (!CheckOutputDirectory(paths->output, paths->input, args.Has("overwrite"), &error)) {
+    std::cerr << "plucker " << command << ": " << error << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command) {
   const colmap::Status status = colmap::ReadModel(dir, model);
   if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";

@@ -16,6 +16,18 @@ namespace plucker::cli {
 // unless `overwrite`. Returns false with a message otherwise.
 bool CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite, std::string* error);
 
+// The --input / --output / --format / --overwrite part shared by the model subcommands: checks that
+// both paths are given, parses the format (default txt unless `format_required`) and applies the
+// output policy. Returns 0 when the command may go on, else its exit code with the message (and the
+// help, for usage errors) printed: 2 for usage, 1 for the output policy.
+struct ModelPaths {
+  std::string input;
+  std::string output;
+  colmap::ModelFormat format = colmap::ModelFormat::kText;
+};
+int ParseModelPaths(const Arguments& args, const char* command, const char* help, ModelPaths* paths,
+                    bool format_required = false);
+
 bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command);
 bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
                      const char* command);

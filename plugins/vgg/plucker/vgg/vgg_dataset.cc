@@ -105,34 +105,67 @@ bool ReadPgmSize(const std::string& path, double* width, double* height) {
   return true;
 }
 
-std::string ViewFile(const std::string& dir, const std::string& prefix, int view, const char* extension) {
-  char name[64];
-  std::snprintf(name, sizeof(name), ".%03d.", view);
-  return dir + "/" + prefix + name + extension;
+// Where a set's files are. Two layouts are published:
+//  standard (Model House, Corridor): 3D/<prefix>.000.P, 2D/<prefix>.000.lines, 2D/<prefix>.nview-lines,
+//    3D/<prefix>.l3d, views from 000;
+//  variant (Merton College I–III, University Library, Wadham College): 2D/001.P, 2D/001.lines,
+//    2D/nview-lines, 3D/l3d, no prefix, views from 001.
+struct Layout {
+  std::string dir2d, dir3d, camera_dir, images_dir;
+  std::string file_prefix;  // "house." or ""
+  int first_view = 0;
+
+  std::string ViewFile(const std::string& dir, int view, const char* extension) const {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%03d.", view + first_view);
+    return dir + "/" + file_prefix + name + extension;
+  }
+  std::string SetFile(const std::string& dir, const char* name) const { return dir + "/" + file_prefix + name; }
+};
+
+bool FindLayout(const std::string& directory, Layout* layout, std::string* prefix, std::string* error) {
+  layout->dir2d = directory + "/2D";
+  layout->dir3d = directory + "/3D";
+  layout->images_dir = directory + "/images";
+  std::error_code ec;
+  bool found = false;
+  for (const auto& entry : fs::directory_iterator(layout->dir2d, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::string suffix = "nview-lines";
+    if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      layout->file_prefix = name.substr(0, name.size() - suffix.size());
+      found = true;
+    }
+  }
+  if (ec || !found) {
+    *error = "no nview-lines file in " + layout->dir2d + (ec ? ": " + ec.message() : "");
+    return false;
+  }
+  *prefix = layout->file_prefix.empty() ? fs::path(directory).lexically_normal().filename().string()
+                                        : layout->file_prefix.substr(0, layout->file_prefix.size() - 1);
+  for (const std::string& dir : {layout->dir3d, layout->dir2d}) {
+    for (int first : {0, 1}) {
+      layout->camera_dir = dir;
+      layout->first_view = first;
+      if (fs::exists(layout->ViewFile(dir, 0, "P"), ec)) return true;
+    }
+  }
+  *error = "no camera files " + layout->file_prefix + "000.P or 001.P in " + layout->dir3d + " or " + layout->dir2d;
+  return false;
 }
 
 }  // namespace
 
 std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::string* error) {
-  const std::string dir2d = directory + "/2D";
-  const std::string dir3d = directory + "/3D";
   VggDataset data;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir2d, ec)) {
-    const std::string name = entry.path().filename().string();
-    const std::string suffix = ".nview-lines";
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-      data.prefix = name.substr(0, name.size() - suffix.size());
-    }
-  }
-  if (ec || data.prefix.empty()) {
-    *error = "no *.nview-lines file in " + dir2d + (ec ? ": " + ec.message() : "");
-    return std::nullopt;
-  }
-  for (int v = 0; fs::exists(ViewFile(dir3d, data.prefix, v, "P")); ++v) {
+  Layout layout;
+  if (!FindLayout(directory, &layout, &data.prefix, error)) return std::nullopt;
+  const std::string& dir2d = layout.dir2d;
+  const std::string& dir3d = layout.dir3d;
+  for (int v = 0; fs::exists(layout.ViewFile(layout.camera_dir, v, "P")); ++v) {
     VggView view;
     std::vector<std::vector<double>> rows;
-    const std::string p_file = ViewFile(dir3d, data.prefix, v, "P");
+    const std::string p_file = layout.ViewFile(layout.camera_dir, v, "P");
     if (!ReadNumberRows(p_file, 4, &rows, error)) return std::nullopt;
     if (rows.size() != 3) {
       *error = p_file + ": expected 3 rows of 4 numbers, got " + std::to_string(rows.size()) + " rows";
@@ -142,19 +175,24 @@ std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::stri
       for (int c = 0; c < 4; ++c) view.P(r, c) = rows[r][c];
     }
     rows.clear();
-    if (!ReadNumberRows(ViewFile(dir2d, data.prefix, v, "lines"), 4, &rows, error)) return std::nullopt;
+    if (!ReadNumberRows(layout.ViewFile(dir2d, v, "lines"), 4, &rows, error)) return std::nullopt;
     for (const auto& row : rows) view.segments.emplace_back(row[0], row[1], row[2], row[3]);
     rows.clear();
-    const std::string corners = ViewFile(dir2d, data.prefix, v, "corners");
+    const std::string corners = layout.ViewFile(dir2d, v, "corners");
     if (fs::exists(corners)) {
       if (!ReadNumberRows(corners, 2, &rows, error)) return std::nullopt;
       for (const auto& row : rows) view.corners.emplace_back(row[0], row[1]);
     }
-    char image[64];
-    std::snprintf(image, sizeof(image), "%s.%03d.pgm", data.prefix.c_str(), v);
-    view.image_name = image;
-    if (!ReadPgmSize(directory + "/images/" + image, &view.width, &view.height)) {
-      // No image: the extent of the features, which is what the normalisation needs.
+    // The image: <prefix>###.pgm (its header gives the size), else .jpg / .png by name only.
+    const std::string stem = fs::path(layout.ViewFile(layout.images_dir, v, "pgm")).stem().string();
+    view.image_name = stem + ".pgm";
+    for (const char* extension : {".jpg", ".png"}) {
+      if (!fs::exists(layout.images_dir + "/" + view.image_name) && fs::exists(layout.images_dir + "/" + stem + extension)) {
+        view.image_name = stem + extension;
+      }
+    }
+    if (!ReadPgmSize(layout.images_dir + "/" + view.image_name, &view.width, &view.height)) {
+      // No PGM: the extent of the features, which is what the normalisation needs.
       double w = 1.0, h = 1.0;
       for (const auto& s : view.segments) w = std::max({w, s(0), s(2)}), h = std::max({h, s(1), s(3)});
       for (const auto& c : view.corners) w = std::max(w, c(0)), h = std::max(h, c(1));
@@ -163,14 +201,9 @@ std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::stri
     }
     data.views.push_back(view);
   }
-  if (data.views.empty()) {
-    *error = "no camera files " + data.prefix + ".###.P in " + dir3d;
-    return std::nullopt;
-  }
-  if (!ReadTracks(dir2d + "/" + data.prefix + ".nview-lines", data.views.size(), &data.line_tracks, error)) {
-    return std::nullopt;
-  }
-  const std::string nview_corners = dir2d + "/" + data.prefix + ".nview-corners";
+  const std::string nview_lines = layout.SetFile(dir2d, "nview-lines");
+  if (!ReadTracks(nview_lines, data.views.size(), &data.line_tracks, error)) return std::nullopt;
+  const std::string nview_corners = layout.SetFile(dir2d, "nview-corners");
   if (fs::exists(nview_corners) && !ReadTracks(nview_corners, data.views.size(), &data.point_tracks, error)) {
     return std::nullopt;
   }
@@ -178,14 +211,14 @@ std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::stri
     for (size_t v = 0; v < data.views.size(); ++v) {
       const int id = data.line_tracks[r][v];
       if (id >= static_cast<int>(data.views[v].segments.size())) {
-        *error = dir2d + "/" + data.prefix + ".nview-lines:" + std::to_string(r + 1) + ": segment " +
+        *error = nview_lines + ":" + std::to_string(r + 1) + ": segment " +
                  std::to_string(id) + " of view " + std::to_string(v) + " does not exist";
         return std::nullopt;
       }
     }
   }
   std::vector<std::vector<double>> rows;
-  const std::string l3d = dir3d + "/" + data.prefix + ".l3d";
+  const std::string l3d = layout.SetFile(dir3d, "l3d");
   if (fs::exists(l3d)) {
     if (!ReadNumberRows(l3d, 6, &rows, error)) return std::nullopt;
     for (const auto& row : rows) {
@@ -195,7 +228,7 @@ std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::stri
     }
   }
   rows.clear();
-  const std::string p3d = dir3d + "/" + data.prefix + ".p3d";
+  const std::string p3d = layout.SetFile(dir3d, "p3d");
   if (fs::exists(p3d)) {
     if (!ReadNumberRows(p3d, 3, &rows, error)) return std::nullopt;
     for (const auto& row : rows) data.reference_points.emplace_back(row[0], row[1], row[2]);

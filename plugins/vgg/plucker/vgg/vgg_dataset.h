@@ -17,7 +17,10 @@ namespace plucker::vgg {
 //   2D/<prefix>.nview-corners  the same for corners
 //   3D/<prefix>.l3d, .p3d      reference segments "x0 y0 z0 x1 y1 z1" and points "x y z"
 //   images/<prefix>.###.pgm    optional; gives the image size
-// Views are numbered from 000. Pixel coordinates are VGG's (those of the P matrices).
+// Views are numbered from 000. The other VGG sets (Merton College I–III, University Library, Wadham
+// College) use a variant layout that is read too: camera matrices in 2D/, no file-name prefix
+// (2D/001.P, 2D/nview-lines, 3D/l3d), views numbered from 001. Either way view v of the result is the
+// v-th camera file. Pixel coordinates are VGG's (those of the P matrices).
 struct VggView {
   Matrix34d P = Matrix34d::Zero();
   double width = 0.0;   // from the PGM header, else the extent of the view's features
@@ -28,7 +31,7 @@ struct VggView {
 };
 
 struct VggDataset {
-  std::string prefix;
+  std::string prefix;  // "house", "bt"; for the variant layout, the directory's name
   std::vector<VggView> views;
   // tracks[r][v] = feature id in view v, or −1.
   std::vector<std::vector<int>> line_tracks;
