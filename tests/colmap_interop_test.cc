@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "colmap_test_util.h"
+#include "plucker/colmap/model_simulation.h"
 #include "plucker/colmap/reconstruction_io.h"
 
 namespace plucker {
@@ -43,6 +44,31 @@ Reconstruction WithoutLines(Reconstruction model) {
   model.segments2D.clear();
   model.lines3D.clear();
   return model;
+}
+
+// `colmap model_analyzer` reads a simulated plucker model (distorted cameras, points with tracks) and
+// counts what plucker wrote.
+TEST(ColmapModelAnalyzer, CountsWhatPluckerWrote) {
+  if (!ColmapOnPath()) GTEST_SKIP() << "colmap is not on PATH: install it (apt-get install colmap) to run this test";
+  const ScratchDirectory dir;
+  SimulationOptions options;
+  options.camera_model = "OPENCV";
+  Reconstruction input, reference;
+  std::string error;
+  ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+  ASSERT_TRUE(WriteModel(dir.File("model"), reference, ModelFormat::kBinary).ok());
+  const std::string log = dir.File("analyzer.log");
+  ASSERT_EQ(std::system(("QT_QPA_PLATFORM=offscreen colmap model_analyzer --path '" + dir.File("model") + "' > '" +
+                         log + "' 2>&1").c_str()),
+            0)
+      << testing::ReadFile(log);
+  const std::string out = testing::ReadFile(log);
+  size_t observations = 0;
+  for (const auto& [id, point] : reference.points3D) observations += point.track.size();
+  EXPECT_NE(out.find("Cameras: " + std::to_string(reference.cameras.size())), std::string::npos) << out;
+  EXPECT_NE(out.find("Registered images: " + std::to_string(reference.images.size())), std::string::npos) << out;
+  EXPECT_NE(out.find("Points: " + std::to_string(reference.points3D.size())), std::string::npos) << out;
+  EXPECT_NE(out.find("Observations: " + std::to_string(observations)), std::string::npos) << out;
 }
 
 class ColmapInterop : public ::testing::TestWithParam<ModelFormat> {
