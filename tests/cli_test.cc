@@ -191,7 +191,11 @@ TEST_F(CliTest, RefineRefusesBadOptions) {
   EXPECT_NE(run.output.find("--loss must be none, huber[:PX] or cauchy[:PX]"), std::string::npos) << run.output;
   run = Plucker("refine --input " + Path("sim/input") + " --output " + Path("out") + " --loss huber:-1");
   EXPECT_EQ(run.status, 2);
-  run = Plucker("refine --quiet --input " + Path("sim/input") + " --output " + Path("out") + " --loss cauchy:1.5");
+  run = Plucker("refine --input " + Path("sim/input") + " --output " + Path("out") + " --solver cholesky");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("--solver must be sparse_schur or iterative_schur"), std::string::npos) << run.output;
+  run = Plucker("refine --quiet --input " + Path("sim/input") + " --output " + Path("out") +
+                " --loss cauchy:1.5 --solver iterative_schur");
   EXPECT_EQ(run.status, 0) << run.output;
   EXPECT_TRUE(fs::exists(Path("out/lines3D.txt")));  // untriangulated tracks stay untriangulated: no rows
 }

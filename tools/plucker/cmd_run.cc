@@ -20,7 +20,8 @@ namespace {
 const char kRunHelp[] =
     "usage: plucker run --input DIR --output DIR [--lines METHOD] [--points METHOD] [--no-refine]\n"
     "                   [--refine-poses] [--refine-intrinsics] [--loss none|huber[:PX]|cauchy[:PX]]\n"
-    "                   [--threads N] [--format txt|bin] [--overwrite] [--quiet]\n"
+    "                   [--solver sparse_schur|iterative_schur] [--threads N] [--format txt|bin]\n"
+    "                   [--overwrite] [--quiet]\n"
     "\n"
     "The pipeline: triangulate every point and line track (see triangulate --help), refine them jointly\n"
     "(see refine --help; --no-refine skips it), then, when DIR has a `reference` model beside it (as\n"
@@ -67,7 +68,7 @@ int RunPipeline(const std::string& input, const std::string& output, const Pipel
 }  // namespace
 
 int RunRun(int argc, char** argv) {
-  Arguments args(argc, argv, {"input", "output", "lines", "points", "format", "loss", "threads"},
+  Arguments args(argc, argv, {"input", "output", "lines", "points", "format", "loss", "solver", "threads"},
                  {"overwrite", "quiet", "help", "no-refine", "refine-poses", "refine-intrinsics"});
   if (args.Has("help")) {
     std::cout << kRunHelp;

@@ -185,6 +185,15 @@ bool ParseRefineOptions(Arguments& args, BundleAdjustmentOptions* options, const
       return false;
     }
   }
+  const std::string solver = args.Get("solver", "sparse_schur");
+  if (solver == "sparse_schur") {
+    options->linear_solver = ceres::SPARSE_SCHUR;
+  } else if (solver == "iterative_schur") {
+    options->linear_solver = ceres::ITERATIVE_SCHUR;
+  } else {
+    std::cerr << "plucker " << command << ": --solver must be sparse_schur or iterative_schur, got '" << solver << "'\n";
+    return false;
+  }
   options->num_threads = args.GetInt("threads", 2);
   if (!args.ok() || options->num_threads < 1) {
     std::cerr << "plucker " << command << ": " << (args.ok() ? "--threads must be at least 1" : args.error()) << "\n";

@@ -56,7 +56,8 @@ struct TriangulateOptions {
 // stderr. False (with the message printed) for an unknown method.
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command);
 
-// --refine-poses, --refine-intrinsics, --loss none|huber[:PX]|cauchy[:PX], --threads N. Points and lines
+// --refine-poses, --refine-intrinsics, --loss none|huber[:PX]|cauchy[:PX], --solver sparse_schur|
+// iterative_schur, --threads N. Points and lines
 // are always refined. False with the message printed on a bad value.
 bool ParseRefineOptions(Arguments& args, BundleAdjustmentOptions* options, const char* command);
 // Runs the bundle adjuster on the model in place with a one-line progress display; prints the summary
