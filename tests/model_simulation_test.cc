@@ -45,9 +45,24 @@ TEST(ModelSimulationTest, BadOptionsAreNamed) {
   options.noise_px = -1.0;
   EXPECT_FALSE(SimulateModels(options, &input, &reference, &error));
   options = SimulationOptions();
-  options.camera_model = "FOV";
+  options.camera_model = "FISHEYE42";
   EXPECT_FALSE(SimulateModels(options, &input, &reference, &error));
   EXPECT_NE(error.find("--camera"), std::string::npos);
+}
+
+TEST(ModelSimulationTest, EveryCameraModelSimulatesExactly) {
+  for (int model_id : CameraModelIds()) {
+    SimulationOptions options;
+    options.camera_model = CameraModelIdToName(model_id);
+    options.noise_px = 0.0;
+    Reconstruction input, reference;
+    std::string error;
+    ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+    ASSERT_TRUE(ValidateReconstruction(reference).ok()) << options.camera_model;
+    EXPECT_GT(reference.points3D.size(), 100u) << options.camera_model;
+    EXPECT_LT(Summarize(PointReprojectionErrors(reference)).rms, 1e-9) << options.camera_model;
+    EXPECT_LT(Summarize(LineReprojectionErrors(reference)).rms, 1e-6) << options.camera_model;
+  }
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace {
 
 const char kHelp[] =
     "usage: plucker simulate --output DIR [--scene planes|box] [--views N] [--lines N] [--points N]\n"
-    "                        [--noise PX] [--pose-noise DEG] [--camera PINHOLE|SIMPLE_RADIAL|OPENCV]\n"
+    "                        [--noise PX] [--pose-noise DEG] [--camera MODEL (any COLMAP model)]\n"
     "                        [--seed S] [--format txt|bin] [--overwrite]\n"
     "\n"
     "Writes DIR/input (noisy observations, perturbed points; line tracks to triangulate) and\n"

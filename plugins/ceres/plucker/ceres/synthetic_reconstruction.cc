@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "plucker/colmap/camera_models.h"
+#include "plucker/colmap/synthetic_camera.h"
 
 namespace plucker {
 namespace {
@@ -15,38 +16,6 @@ namespace {
 Eigen::Vector3d RandomUnit(std::mt19937_64* rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   return Eigen::Vector3d(n(*rng), n(*rng), n(*rng)).normalized();
-}
-
-// cam_from_world for a camera at `center` looking at `target` (COLMAP axes: x right, y down, z forward).
-colmap::Rigid3d LookAt(const Eigen::Vector3d& center, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - center).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Matrix3d R;
-  R.row(0) = x;
-  R.row(1) = y;
-  R.row(2) = z;
-  colmap::Rigid3d pose;
-  pose.rotation = Eigen::Quaterniond(R);
-  pose.translation = -R * center;
-  return pose;
-}
-
-std::vector<double> DefaultParams(int model_id, double focal, double width, double height) {
-  const double cx = width / 2, cy = height / 2;
-  switch (model_id) {
-    case 0: return {focal, cx, cy};
-    case 1: return {focal, focal * 1.01, cx, cy};
-    case 2: return {focal, cx, cy, 0.02};
-    case 3: return {focal, cx, cy, 0.02, -0.005};
-    case 4: return {focal, focal * 1.01, cx, cy, 0.02, -0.005, 0.001, -0.0005};
-    case 5: return {focal, focal, cx, cy, 0.01, -0.002, 0.0005, -0.0001};
-    case 6: return {focal, focal, cx, cy, 0.02, -0.005, 0.001, -0.0005, 0.001, 0.005, -0.001, 0.0002};
-    case 7: return {focal, focal, cx, cy, 0.3};
-    case 8: return {focal, cx, cy, 0.01};
-    case 9: return {focal, cx, cy, 0.01, -0.002};
-    default: return {focal, focal, cx, cy, 0.01, -0.002, 0.0005, -0.0001, 0.0002, -0.0001, 0.0003, -0.0002};
-  }
 }
 
 }  // namespace
@@ -65,7 +34,7 @@ colmap::Reconstruction MakeSyntheticReconstruction(const SyntheticSceneOptions& 
     camera.model_id = options.camera_model_id;
     camera.width = options.width;
     camera.height = options.height;
-    camera.params = DefaultParams(options.camera_model_id, options.focal * (1.0 + 0.02 * c), options.width, options.height);
+    camera.params = colmap::DefaultCameraParams(options.camera_model_id, options.focal * (1.0 + 0.02 * c), options.width, options.height);
     model.cameras[camera.camera_id] = camera;
   }
   std::vector<Eigen::Vector3d> centers;
@@ -78,7 +47,7 @@ colmap::Reconstruction MakeSyntheticReconstruction(const SyntheticSceneOptions& 
     image.image_id = static_cast<colmap::image_t>(i + 1);
     image.name = "image" + std::to_string(i + 1) + ".png";
     image.camera_id = static_cast<colmap::camera_t>(i % options.num_cameras + 1);
-    image.cam_from_world = LookAt(center, target);
+    image.cam_from_world = colmap::LookAtPose(center, target);
     model.images[image.image_id] = image;
     centers.push_back(center);
   }

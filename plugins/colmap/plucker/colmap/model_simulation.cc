@@ -4,7 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "plucker/sim/synthetic_camera.h"
+#include "plucker/colmap/camera_models.h"
+#include "plucker/colmap/synthetic_camera.h"
 
 namespace plucker {
 namespace colmap {
@@ -73,17 +74,6 @@ std::vector<SceneSegment> SceneSegments(const SimulationOptions& o, std::mt19937
   return segments;
 }
 
-Rigid3d PoseFromProjection(const Matrix34d& P) {
-  // LookAtCamera builds P = K·[R | −R·c] with the fixed K below.
-  Eigen::Matrix3d K;
-  K << kFocal, 0, kWidth / 2, 0, kFocal, kHeight / 2, 0, 0, 1;
-  const Matrix34d Rt = K.inverse() * P;
-  Rigid3d pose;
-  pose.rotation = Eigen::Quaterniond(Eigen::Matrix3d(Rt.leftCols<3>()));
-  pose.translation = Rt.col(3);
-  return pose;
-}
-
 Camera MakeCamera(camera_t id, const std::string& model) {
   Camera camera;
   camera.camera_id = id;
@@ -91,9 +81,16 @@ Camera MakeCamera(camera_t id, const std::string& model) {
   camera.width = static_cast<uint64_t>(kWidth);
   camera.height = static_cast<uint64_t>(kHeight);
   const double cx = kWidth / 2, cy = kHeight / 2;
-  if (model == "PINHOLE") camera.params = {kFocal, kFocal, cx, cy};
-  if (model == "SIMPLE_RADIAL") camera.params = {kFocal, cx, cy, -0.05};
-  if (model == "OPENCV") camera.params = {kFocal, kFocal, cx, cy, -0.05, 0.01, 0.001, -0.001};
+  // The three documented defaults; any other model gets the shared mild-distortion parameters.
+  if (model == "PINHOLE") {
+    camera.params = {kFocal, kFocal, cx, cy};
+  } else if (model == "SIMPLE_RADIAL") {
+    camera.params = {kFocal, cx, cy, -0.05};
+  } else if (model == "OPENCV") {
+    camera.params = {kFocal, kFocal, cx, cy, -0.05, 0.01, 0.001, -0.001};
+  } else {
+    camera.params = DefaultCameraParams(camera.model_id, kFocal, kWidth, kHeight);
+  }
   return camera;
 }
 
@@ -115,8 +112,9 @@ bool SimulateModels(const SimulationOptions& o, Reconstruction* input, Reconstru
   if (!(o.noise_px >= 0.0) || !(o.pose_noise_deg >= 0.0) || !(o.pose_noise_frac >= 0.0) || !(o.point_noise_frac >= 0.0)) {
     return *error = "noise levels must be non-negative numbers", false;
   }
-  if (o.camera_model != "PINHOLE" && o.camera_model != "SIMPLE_RADIAL" && o.camera_model != "OPENCV") {
-    return *error = "--camera must be PINHOLE, SIMPLE_RADIAL or OPENCV", false;
+  if (!CameraModelExists(CameraModelNameToId(o.camera_model))) {
+    return *error = "--camera must name a COLMAP camera model (PINHOLE, SIMPLE_RADIAL, OPENCV, ...), got '" +
+                    o.camera_model + "'", false;
   }
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -140,7 +138,7 @@ bool SimulateModels(const SimulationOptions& o, Reconstruction* input, Reconstru
     char name[32];
     std::snprintf(name, sizeof(name), "sim_%04d.png", i);
     image.name = name;
-    image.cam_from_world = PoseFromProjection(LookAtCamera(center, target, kFocal, kWidth, kHeight));
+    image.cam_from_world = LookAtPose(center, target);
     reference->images[id] = image;
   }
   *input = *reference;

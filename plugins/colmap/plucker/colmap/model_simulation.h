@@ -17,8 +17,9 @@ namespace colmap {
 //               only by the segments' LINE3D_IDs (no lines3D rows: they are to be triangulated).
 // Scenes: "planes" — two orthogonal walls (x = 0 and y = 0) seen from a 70° arc in front of them, as in
 // Wu et al. (2015), Section 6; "box" — the edges and faces of a 2×2×1.5 box seen from a full ring.
-// Cameras: one per image, 1024×768, focal 900 px, COLMAP model `camera_model` (PINHOLE,
-// SIMPLE_RADIAL or OPENCV; the latter two with mild distortion). Observations that fall outside the
+// Cameras: one per image, 1024×768, focal 900 px, any COLMAP model `camera_model` (PINHOLE,
+// SIMPLE_RADIAL with k = −0.05 and OPENCV with mild distortion as documented defaults; the others with
+// DefaultCameraParams of synthetic_camera.h). Observations that fall outside the
 // image or behind the camera are dropped; features seen in fewer than two images are dropped.
 struct SimulationOptions {
   std::string scene = "planes";
