@@ -41,7 +41,10 @@ constexpr Subcommand kSubcommands[] = {
 
 void PrintUsage(std::ostream& out) {
   out << "usage: plucker <subcommand> [options]   (plucker <subcommand> --help for its options)\n\n";
-  for (const Subcommand& s : kSubcommands) out << "  " << s.name << "\t" << s.summary << "\n";
+  for (const Subcommand& s : kSubcommands) {
+    const std::string name = s.name;
+    out << "  " << name << std::string(name.size() < 13 ? 13 - name.size() : 1, ' ') << s.summary << "\n";
+  }
 }
 
 }  // namespace
