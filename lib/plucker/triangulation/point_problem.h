@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -30,6 +32,15 @@ struct PointProblem {
   std::vector<Eigen::Vector3d> camera_centers;  // world frame
   std::vector<double> det_sign;                 // sign of det(M_k) of the input P_k times depth_sign
 };
+
+// The stopping rule shared by the optimal corrections (trifocal, trifocal-dense, two-view): Kanatani's
+// E = Σ|x̃|² changed by less than 1e-12 relative, or by less than `floor` (scaled units, 1 ≈ the image
+// size) where E itself sits at rounding level. Each correction caps its iterations at
+// kCorrectionMaxIterations.
+constexpr int kCorrectionMaxIterations = 100;
+inline bool CorrectionConverged(double e, double e_prev, double floor) {
+  return std::abs(e - e_prev) <= 1e-12 * e + floor;
+}
 
 // Validates the track and builds its normalised form. Returns kOk, or a status whose message names the
 // view(s) at fault: fewer than two views, non-finite input, a repeated image id, a camera whose centre

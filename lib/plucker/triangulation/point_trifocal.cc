@@ -12,8 +12,6 @@ namespace plucker {
 
 namespace {
 
-constexpr int kMaxIterations = 100;
-constexpr double kRelativeTolerance = 1e-12;
 // Floor for noise-free input, where E sits at rounding level (scaled units: 1 ≈ the image size).
 constexpr double kAbsoluteTolerance = 1e-26;
 // A pivot of GGᵀ below this fraction of its diagonal means the kept rows are dependent.
@@ -108,7 +106,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
   Eigen::Matrix<double, 4, 1> w2;
   Row6 epipolar = Row6::Zero();  // the extra row e of triple 0 (views 0 and 1)
   double epipolar_rhs = 0.0;     // its right-hand side
-  while (iteration < kMaxIterations) {
+  while (iteration < kCorrectionMaxIterations) {
     ++iteration;
     // Kept rows and right-hand sides W(F + J·x̃), and the block Cholesky of HHᵀ, triple by triple.
     for (int t = 0; t < triples; ++t) {
@@ -202,7 +200,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
     for (int k = 0; k < m; ++k) ws.hat[k].head<2>() = problem.points[k].head<2>() - ws.tilde.segment<2>(2 * k);
     e = ws.tilde.squaredNorm();
     if (!std::isfinite(e)) break;
-    if (std::abs(e - e_prev) <= kRelativeTolerance * e + kAbsoluteTolerance) {
+    if (CorrectionConverged(e, e_prev, kAbsoluteTolerance)) {
       converged = true;
       break;
     }
@@ -210,7 +208,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
   }
   if (!converged) {
     result.status = PointTriangulationStatus::kFailed;
-    result.message = std::isfinite(e) ? "trifocal correction did not converge in " + std::to_string(kMaxIterations) +
+    result.message = std::isfinite(e) ? "trifocal correction did not converge in " + std::to_string(kCorrectionMaxIterations) +
                                             " iterations"
                                       : "trifocal correction diverged";
     return result;

@@ -12,8 +12,6 @@ namespace plucker {
 
 namespace {
 
-constexpr int kMaxIterations = 100;
-constexpr double kRelativeTolerance = 1e-12;
 // Floor for noise-free input, where E sits at rounding level (scaled units: 1 ≈ the image size).
 constexpr double kAbsoluteTolerance = 1e-26;
 
@@ -44,7 +42,7 @@ PointTriangulation TriangulatePointTrifocalDense(const std::vector<PointObservat
   double e = 0.0;
   int iteration = 0;
   bool converged = false;
-  while (iteration < kMaxIterations) {
+  while (iteration < kCorrectionMaxIterations) {
     ++iteration;
     for (int t = 0; t < triples; ++t) {
       LinearizeTrilinear(tensors[t], hat[t], hat[t + 1], hat[t + 2], &f, &block);
@@ -64,7 +62,7 @@ PointTriangulation TriangulatePointTrifocalDense(const std::vector<PointObservat
     for (int k = 0; k < m; ++k) hat[k].head<2>() = problem.points[k].head<2>() - tilde.segment<2>(2 * k);
     e = tilde.squaredNorm();
     if (!std::isfinite(e)) break;
-    if (std::abs(e - e_prev) <= kRelativeTolerance * e + kAbsoluteTolerance) {
+    if (CorrectionConverged(e, e_prev, kAbsoluteTolerance)) {
       converged = true;
       break;
     }

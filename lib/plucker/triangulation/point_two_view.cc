@@ -10,8 +10,6 @@ namespace plucker {
 
 namespace {
 
-constexpr int kMaxIterations = 100;
-constexpr double kRelativeTolerance = 1e-12;
 // Floor for E at rounding level (scaled units, 1 ≈ the image size: 1e-20 ≈ 1e-14 px²): noise-free input,
 // and points next to the baseline, where the epipolar gradient is small and rounding in x̂₁ᵀF x̂₀ is
 // amplified.
@@ -31,7 +29,7 @@ PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& 
   double e = 0.0;
   int iteration = 0;
   bool converged = false;
-  while (iteration < kMaxIterations) {
+  while (iteration < kCorrectionMaxIterations) {
     ++iteration;
     const Eigen::Vector2d g0 = (f.transpose() * xh1).head<2>();  // ∂/∂x̂₀ of x̂₁ᵀF x̂₀
     const Eigen::Vector2d g1 = (f * xh0).head<2>();              // ∂/∂x̂₁
@@ -47,7 +45,7 @@ PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& 
     xh0.head<2>() = x0.head<2>() - xt0;
     xh1.head<2>() = x1.head<2>() - xt1;
     e = xt0.squaredNorm() + xt1.squaredNorm();
-    if (std::abs(e - e_prev) <= kRelativeTolerance * e + kAbsoluteTolerance) {
+    if (CorrectionConverged(e, e_prev, kAbsoluteTolerance)) {
       converged = true;
       break;
     }
@@ -55,7 +53,7 @@ PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& 
   }
   if (!converged) {
     result.status = PointTriangulationStatus::kFailed;
-    result.message = "two-view correction did not converge in " + std::to_string(kMaxIterations) +
+    result.message = "two-view correction did not converge in " + std::to_string(kCorrectionMaxIterations) +
                      " iterations (observations near the epipoles: the point is close to the baseline?)";
     return result;
   }
