@@ -118,16 +118,6 @@ void Progress::Done() {
   shown_ = false;
 }
 
-namespace {
-Progress* g_progress = nullptr;
-void LineProgress(int done, int total) {
-  if (g_progress) g_progress->Update("triangulate lines", done, total);
-}
-void PointProgress(int done, int total) {
-  if (g_progress) g_progress->Update("triangulate points", done, total);
-}
-}  // namespace
-
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command) {
   const LineTriangulator triangulate = FindLineTriangulatorWithCeres(options.line_method);
   if (!triangulate) {
@@ -145,10 +135,12 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
     return false;
   }
   Progress progress(options.quiet);
-  g_progress = &progress;
+  auto stage = [&progress](const char* name) {
+    return [&progress, name](int done, int total) { progress.Update(name, done, total); };
+  };
   if (triangulate_points) {
     const colmap::ModelPointTriangulationReport points =
-        colmap::TriangulateModelPoints(triangulate_points, model, &PointProgress);
+        colmap::TriangulateModelPoints(triangulate_points, model, stage("triangulate points"));
     progress.Done();
     for (const std::string& skipped : points.skipped) std::cerr << "plucker " << command << ": removed " << skipped << "\n";
     if (!options.quiet) {
@@ -156,8 +148,7 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
                 << options.point_method << "\n";
     }
   }
-  const colmap::ModelLineTriangulationReport report = colmap::TriangulateModelLines(triangulate, model, &LineProgress);
-  g_progress = nullptr;
+  const colmap::ModelLineTriangulationReport report = colmap::TriangulateModelLines(triangulate, model, stage("triangulate lines"));
   progress.Done();
   for (const std::string& skipped : report.skipped) std::cerr << "plucker " << command << ": skipped " << skipped << "\n";
   if (!options.quiet) {
@@ -207,13 +198,10 @@ bool RefineStep(const BundleAdjustmentOptions& options_in, bool quiet, colmap::R
   OneLineProgress progress(&std::cerr);
   if (!quiet) options.callbacks.push_back(&progress);
   BundleAdjuster adjuster(options);
-  BundleAdjustmentSummary summary = adjuster.summary();
-  if (adjuster.Build(model).ok()) {
-    progress.set_num_residuals(adjuster.problem()->NumResiduals());
-    summary = adjuster.Solve();
-  } else {
-    summary = adjuster.summary();
-  }
+  // A failed Build leaves its message in the adjuster's summary.
+  const bool built = adjuster.Build(model).ok();
+  if (built) progress.set_num_residuals(adjuster.problem()->NumResiduals());
+  const BundleAdjustmentSummary summary = built ? adjuster.Solve() : adjuster.summary();
   if (!quiet) progress.Finish();
   if (!summary.ok) {
     std::cerr << "plucker " << command << ": refinement failed: " << summary.message << "\n";

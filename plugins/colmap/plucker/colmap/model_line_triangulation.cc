@@ -39,7 +39,7 @@ std::map<line3D_t, std::vector<LineTrackElement>> LineTracksFromSegments(const R
 }
 
 ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate, Reconstruction* model,
-                                                   void (*progress)(int done, int total)) {
+                                                   const std::function<void(int done, int total)>& progress) {
   ModelLineTriangulationReport report;
   const auto tracks = LineTracksFromSegments(*model);
   report.tracks = static_cast<int>(tracks.size());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,9 @@ struct ModelLineTriangulationReport {
 // model->lines3D with the results: line, the 3D extent of the observations (p1, p2), the mean endpoint
 // reprojection error (pixels, pinhole image; see model_views.h) and the track. A track that fails is
 // reported and skipped — its segments keep their LINE3D_ID (an untriangulated track) — and the rest
-// completes. `progress` (may be null) is called with (done, total) now and then.
+// completes. `progress` (may be empty) is called with (done, total) now and then.
 ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate, Reconstruction* model,
-                                                   void (*progress)(int done, int total) = nullptr);
+                                                   const std::function<void(int done, int total)>& progress = {});
 
 // Recomputes every 3D line's extent (p1, p2) and mean endpoint error from its track and the current
 // poses, as TriangulateModelLines does; for use after refinement moves poses and lines.

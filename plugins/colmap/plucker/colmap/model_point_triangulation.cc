@@ -6,7 +6,7 @@ namespace plucker {
 namespace colmap {
 
 ModelPointTriangulationReport TriangulateModelPoints(PointTriangulator triangulate, Reconstruction* model,
-                                                     void (*progress)(int done, int total)) {
+                                                     const std::function<void(int done, int total)>& progress) {
   ModelPointTriangulationReport report;
   report.tracks = static_cast<int>(model->points3D.size());
   std::vector<point3D_t> removed;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ struct ModelPointTriangulationReport {
 // at infinity, behind a camera, invalid) is reported and removed — its keypoints no longer name it —
 // and the rest completes.
 ModelPointTriangulationReport TriangulateModelPoints(PointTriangulator triangulate, Reconstruction* model,
-                                                     void (*progress)(int done, int total) = nullptr);
+                                                     const std::function<void(int done, int total)>& progress = {});
 
 }  // namespace colmap
 }  // namespace plucker
