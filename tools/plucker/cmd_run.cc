@@ -11,9 +11,6 @@
 
 namespace plucker::cli {
 
-bool ParseSimulationOptions(Arguments& args, colmap::SimulationOptions* options);
-int SimulateInto(const std::string& dir, const colmap::SimulationOptions& options, colmap::ModelFormat format,
-                 bool overwrite, const char* command);
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include "command_line.h"
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/colmap/model_evaluation.h"
+#include "plucker/colmap/model_simulation.h"
 #include "plucker/colmap/reconstruction_io.h"
 
 namespace plucker::cli {
@@ -63,6 +64,13 @@ bool ParseRefineOptions(Arguments& args, BundleAdjustmentOptions* options, const
 // Runs the bundle adjuster on the model in place with a one-line progress display; prints the summary
 // and the unobservable points and lines. False (message printed) if it refused or failed.
 bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reconstruction* model, const char* command);
+
+// simulate's options (--scene --views --lines --points --noise --pose-noise --camera --seed), shared with
+// demo; false on a malformed value (args.error() says which).
+bool ParseSimulationOptions(Arguments& args, colmap::SimulationOptions* options);
+// Simulates into DIR/input and DIR/reference under the output policy; returns the exit code.
+int SimulateInto(const std::string& dir, const colmap::SimulationOptions& options, colmap::ModelFormat format,
+                 bool overwrite, const char* command);
 
 void PrintEvaluation(const colmap::ModelEvaluation& evaluation);
 std::string EvaluationJson(const colmap::ModelEvaluation& evaluation);
