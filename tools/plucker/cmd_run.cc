@@ -11,7 +11,6 @@
 
 namespace plucker::cli {
 
-
 namespace {
 
 const char kRunHelp[] =
