@@ -2,11 +2,11 @@
 # PLUCKER_PLUGIN_LIBRARIES so that the tests and tools link it.
 
 # plucker_add_plugin(<name> LINK <public dependencies>...): the library plucker_<name> (alias
-# plucker::<name>, exported as <name>) from the calling folder's plucker/<name>/*.cc, with headers
+# plucker::<name>, exported as <name>) from the calling folder's plucker/<name>/**/*.cc, with headers
 # included as "plucker/<name>/...", linked by the tools and the tests.
 function(plucker_add_plugin name)
   cmake_parse_arguments(ARG "" "" "LINK" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plucker/${name}/*.cc)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plucker/${name}/*.cc)
   add_library(plucker_${name} ${sources})
   add_library(plucker::${name} ALIAS plucker_${name})
   set_target_properties(plucker_${name} PROPERTIES EXPORT_NAME ${name})

@@ -11,13 +11,21 @@ add_library(plucker_gmock STATIC ${PLUCKER_GMOCK_SOURCE_DIR}/src/gmock-all.cc)
 target_include_directories(plucker_gmock SYSTEM PUBLIC ${PLUCKER_GMOCK_SOURCE_DIR}/include PRIVATE ${PLUCKER_GMOCK_SOURCE_DIR})
 target_link_libraries(plucker_gmock PUBLIC GTest::gtest)
 
-# One test executable per *_test.cc, named after the file (tests/<name>_test.cc -> <name>_test).
+# One test executable per *_test.cc, named after the file (tests/<component>/<name>_test.cc -> <name>_test),
+# in folders that mirror the code: core/ (lib/), colmap/, pipeline/, ceres/, vgg/ (plugins/), cli/ (tools/).
+# Shared helpers live in support/ and are included as "support/<helper>.h".
 # Tests that read the VGG data find it at PLUCKER_SHARED_DIR and skip with a message without it.
 set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of the shared data folder")
-file(GLOB PLUCKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+set(PLUCKER_TEST_COMPONENTS core colmap pipeline ceres vgg opencv cli)
+set(PLUCKER_TEST_SOURCES)
+foreach(component ${PLUCKER_TEST_COMPONENTS})
+  file(GLOB component_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/*_test.cc)
+  list(APPEND PLUCKER_TEST_SOURCES ${component_tests})
+endforeach()
 foreach(test_source ${PLUCKER_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
+  target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings plucker_gmock GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}"
                                                   PLUCKER_CLI="$<TARGET_FILE:plucker>")

@@ -8,7 +8,7 @@
 
 #include "plucker/ceres/cost_functions.h"
 #include "plucker/ceres/orthonormal_line_manifold.h"
-#include "plucker/colmap/camera_models.h"
+#include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/geometry/plucker_line.h"
 
 int main() {

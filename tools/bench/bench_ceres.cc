@@ -10,7 +10,7 @@
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/cost_functions.h"
 #include "plucker/ceres/line_ml.h"
-#include "plucker/ceres/synthetic_reconstruction.h"
+#include "plucker/pipeline/synthetic_reconstruction.h"
 #include "plucker/sim/line_scene.h"
 
 namespace plucker {
@@ -28,9 +28,9 @@ BENCHMARK(BM_LineMl)->Arg(2)->Arg(6)->Arg(12)->Unit(benchmark::kMicrosecond);
 
 void BM_CostEvaluation(benchmark::State& state, int model_id, bool line) {
   const colmap::Reconstruction model = [&] {
-    SyntheticSceneOptions options;
+    pipeline::SyntheticSceneOptions options;
     options.camera_model_id = model_id;
-    return MakeSyntheticReconstruction(options);
+    return pipeline::MakeSyntheticReconstruction(options);
   }();
   const colmap::Image& image = model.images.begin()->second;
   const colmap::Camera& camera = model.cameras.at(image.camera_id);
@@ -59,15 +59,15 @@ BENCHMARK_CAPTURE(BM_CostEvaluation, line_pinhole, 1, true);
 BENCHMARK_CAPTURE(BM_CostEvaluation, line_opencv, 4, true);
 
 void BM_BundleAdjustSmall(benchmark::State& state) {
-  SyntheticSceneOptions options;
+  pipeline::SyntheticSceneOptions options;
   options.sigma_px = 0.5;
-  const colmap::Reconstruction truth = MakeSyntheticReconstruction(options);
-  PerturbationOptions perturbation;
+  const colmap::Reconstruction truth = pipeline::MakeSyntheticReconstruction(options);
+  pipeline::PerturbationOptions perturbation;
   perturbation.center_shift = 0.2;
   for (auto _ : state) {
     state.PauseTiming();
     colmap::Reconstruction model = truth;
-    PerturbReconstruction(perturbation, &model);
+    pipeline::PerturbReconstruction(perturbation, &model);
     state.ResumeTiming();
     BundleAdjustmentOptions ba;
     ba.constant_intrinsics = true;

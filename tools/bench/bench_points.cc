@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "../../tests/point_test_helpers.h"
+#include "../../tests/support/point_test_helpers.h"
 #include "plucker/triangulation/point_triangulators.h"
 
 namespace plucker {

@@ -44,8 +44,8 @@ int RunEvaluate(int argc, char** argv) {
       !ReadModelOrSay(args.Get("estimate", ""), &estimate, "evaluate")) {
     return 1;
   }
-  const colmap::ModelEvaluation evaluation = colmap::EvaluateModel(
-      reference, estimate, frame_name == "world" ? colmap::EvaluationFrame::kWorld : colmap::EvaluationFrame::kNormalized,
+  const pipeline::ModelEvaluation evaluation = pipeline::EvaluateModel(
+      reference, estimate, frame_name == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized,
       !args.Has("no-align"));
   PrintEvaluation(evaluation);
   if (args.Has("json")) {

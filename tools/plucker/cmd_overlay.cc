@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "plucker/colmap/image_maps.h"
+#include "plucker/colmap/io/image_maps.h"
 #include "plucker/opencv/model_overlay.h"
 #endif
 

@@ -7,7 +7,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "model_pipeline.h"
-#include "plucker/colmap/model_simulation.h"
+#include "plucker/pipeline/model_simulation.h"
 
 namespace plucker::cli {
 
@@ -52,7 +52,7 @@ int RunPipeline(const std::string& input, const std::string& output, const Pipel
   if (reference_dir.empty()) return 0;
   colmap::Reconstruction reference;
   if (!ReadModelOrSay(reference_dir, &reference, command)) return 1;
-  const colmap::ModelEvaluation evaluation = colmap::EvaluateModel(reference, model, colmap::EvaluationFrame::kWorld);
+  const pipeline::ModelEvaluation evaluation = pipeline::EvaluateModel(reference, model, pipeline::EvaluationFrame::kWorld);
   PrintEvaluation(evaluation);
   if (!WriteFileAtomically(output + "/evaluation.json", EvaluationJson(evaluation), &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";
@@ -88,7 +88,7 @@ int RunDemo(int argc, char** argv) {
     std::cout << kDemoHelp;
     return 0;
   }
-  colmap::SimulationOptions simulation;
+  pipeline::SimulationOptions simulation;
   if (!ParseSimulationOptions(args, &simulation)) {
     std::cerr << "plucker demo: " << args.error() << "\n" << kDemoHelp;
     return 2;

@@ -4,7 +4,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "model_pipeline.h"
-#include "plucker/colmap/model_simulation.h"
+#include "plucker/pipeline/model_simulation.h"
 
 namespace plucker::cli {
 
@@ -21,7 +21,7 @@ const char kHelp[] =
 
 }  // namespace
 
-bool ParseSimulationOptions(Arguments& args, colmap::SimulationOptions* o) {
+bool ParseSimulationOptions(Arguments& args, pipeline::SimulationOptions* o) {
   o->scene = args.Get("scene", o->scene);
   o->views = args.GetInt("views", o->views);
   o->lines = args.GetInt("lines", o->lines);
@@ -33,7 +33,7 @@ bool ParseSimulationOptions(Arguments& args, colmap::SimulationOptions* o) {
   return args.ok();
 }
 
-int SimulateInto(const std::string& dir, const colmap::SimulationOptions& options, colmap::ModelFormat format,
+int SimulateInto(const std::string& dir, const pipeline::SimulationOptions& options, colmap::ModelFormat format,
                  bool overwrite, const char* command) {
   std::string error;
   if (!CheckOutputDirectory(dir, "", overwrite, &error)) {
@@ -41,7 +41,7 @@ int SimulateInto(const std::string& dir, const colmap::SimulationOptions& option
     return 1;
   }
   colmap::Reconstruction input, reference;
-  if (!colmap::SimulateModels(options, &input, &reference, &error)) {
+  if (!pipeline::SimulateModels(options, &input, &reference, &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";
     return 2;
   }
@@ -59,7 +59,7 @@ int RunSimulate(int argc, char** argv) {
     std::cout << kHelp;
     return 0;
   }
-  colmap::SimulationOptions options;
+  pipeline::SimulationOptions options;
   colmap::ModelFormat format;
   if (!ParseSimulationOptions(args, &options) || !args.Has("output") ||
       !colmap::ParseModelFormat(args.Get("format", "txt"), &format)) {

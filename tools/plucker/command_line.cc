@@ -1,6 +1,6 @@
 #include "command_line.h"
 
-#include "plucker/colmap/atomic_file.h"
+#include "plucker/colmap/io/atomic_file.h"
 
 #include <cerrno>
 #include <cmath>

@@ -7,9 +7,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "plucker/colmap/image_maps.h"
-#include "plucker/colmap/model_line_triangulation.h"
-#include "plucker/colmap/model_point_triangulation.h"
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/pipeline/model_line_triangulation.h"
+#include "plucker/pipeline/model_point_triangulation.h"
 #include "plucker/triangulation/point_triangulators.h"
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/line_ml.h"
@@ -33,7 +33,7 @@ std::string Number(double value) {
   return buffer;
 }
 
-void SummaryJson(std::ostringstream& out, const char* prefix, const colmap::Summary& s) {
+void SummaryJson(std::ostringstream& out, const char* prefix, const pipeline::Summary& s) {
   out << "\"" << prefix << "rms\": " << Number(s.rms) << ", \"" << prefix << "median\": " << Number(s.median);
 }
 
@@ -139,8 +139,8 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
     return [&progress, name](int done, int total) { progress.Update(name, done, total); };
   };
   if (triangulate_points) {
-    const colmap::ModelPointTriangulationReport points =
-        colmap::TriangulateModelPoints(triangulate_points, model, stage("triangulate points"));
+    const pipeline::ModelPointTriangulationReport points =
+        pipeline::TriangulateModelPoints(triangulate_points, model, stage("triangulate points"));
     progress.Done();
     for (const std::string& skipped : points.skipped) std::cerr << "plucker " << command << ": removed " << skipped << "\n";
     if (!options.quiet) {
@@ -148,7 +148,7 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
                 << options.point_method << "\n";
     }
   }
-  const colmap::ModelLineTriangulationReport report = colmap::TriangulateModelLines(triangulate, model, stage("triangulate lines"));
+  const pipeline::ModelLineTriangulationReport report = pipeline::TriangulateModelLines(triangulate, model, stage("triangulate lines"));
   progress.Done();
   for (const std::string& skipped : report.skipped) std::cerr << "plucker " << command << ": skipped " << skipped << "\n";
   if (!options.quiet) {
@@ -213,13 +213,13 @@ bool RefineStep(const BundleAdjustmentOptions& options_in, bool quiet, colmap::R
   for (colmap::line3D_t id : summary.unobservable_lines) {
     std::cerr << "plucker " << command << ": line " << id << " is unobservable (fewer than two distinct centres); left as is\n";
   }
-  colmap::UpdateLineExtents(model);  // poses and lines moved: the extents follow the observations again
+  pipeline::UpdateLineExtents(model);  // poses and lines moved: the extents follow the observations again
   if (!quiet) std::cerr << summary.Report();
   return true;
 }
 
-void PrintEvaluation(const colmap::ModelEvaluation& e) {
-  std::printf("evaluation (%s frame%s)\n", e.frame == colmap::EvaluationFrame::kWorld ? "world" : "normalized",
+void PrintEvaluation(const pipeline::ModelEvaluation& e) {
+  std::printf("evaluation (%s frame%s)\n", e.frame == pipeline::EvaluationFrame::kWorld ? "world" : "normalized",
               e.aligned ? ", estimate aligned to the reference cameras" : "");
   std::printf("  lines   %d of %d matched: RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  "
               "RMS distance %.3e  RMS endpoint %.3e\n",
@@ -232,9 +232,9 @@ void PrintEvaluation(const colmap::ModelEvaluation& e) {
               e.lines_reprojection_px.count);
 }
 
-std::string EvaluationJson(const colmap::ModelEvaluation& e) {
+std::string EvaluationJson(const pipeline::ModelEvaluation& e) {
   std::ostringstream out;
-  out << "{\n  \"frame\": \"" << (e.frame == colmap::EvaluationFrame::kWorld ? "world" : "normalized") << "\",\n";
+  out << "{\n  \"frame\": \"" << (e.frame == pipeline::EvaluationFrame::kWorld ? "world" : "normalized") << "\",\n";
   out << "  \"aligned\": " << (e.aligned ? "true" : "false") << ", \"alignment_rms_center\": " << Number(e.alignment_rms_center)
       << ",\n";
   out << "  \"lines\": {\"count\": " << e.qr.count << ", \"reference_count\": " << e.reference_lines << ", ";
@@ -247,7 +247,7 @@ std::string EvaluationJson(const colmap::ModelEvaluation& e) {
   SummaryJson(out, "endpoint_", e.endpoint);
   out << ",\n    \"per_line\": [";
   for (size_t i = 0; i < e.lines.size(); ++i) {
-    const colmap::LineComparison& c = e.lines[i];
+    const pipeline::LineComparison& c = e.lines[i];
     out << (i ? ",\n      " : "\n      ") << "{\"id\": " << c.id << ", \"d_qr\": " << Number(c.d_qr)
         << ", \"d_orth\": " << Number(c.d_orth) << ", \"d_euclid\": " << Number(c.d_euclid)
         << ", \"angle_deg\": " << Number(c.angle_deg) << ", \"distance\": " << Number(c.distance)

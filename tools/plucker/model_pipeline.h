@@ -7,9 +7,9 @@
 
 #include "command_line.h"
 #include "plucker/ceres/bundle_adjuster.h"
-#include "plucker/colmap/model_evaluation.h"
-#include "plucker/colmap/model_simulation.h"
-#include "plucker/colmap/reconstruction_io.h"
+#include "plucker/pipeline/model_evaluation.h"
+#include "plucker/pipeline/model_simulation.h"
+#include "plucker/colmap/io/reconstruction_io.h"
 
 namespace plucker::cli {
 
@@ -32,7 +32,7 @@ int ParseModelPaths(const Arguments& args, const char* command, const char* help
 bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command);
 bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
                      const char* command);
-// Copies image_maps.txt (see plucker/colmap/image_maps.h) from one model directory to another, if any.
+// Copies image_maps.txt (see plucker/colmap/io/image_maps.h) from one model directory to another, if any.
 bool CarryImageMaps(const std::string& from, const std::string& to, const char* command);
 
 // One progress line on stderr, rewritten in place: "stage done/total elapsed". Silent when quiet.
@@ -67,13 +67,13 @@ bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reco
 
 // simulate's options (--scene --views --lines --points --noise --pose-noise --camera --seed), shared with
 // demo; false on a malformed value (args.error() says which).
-bool ParseSimulationOptions(Arguments& args, colmap::SimulationOptions* options);
+bool ParseSimulationOptions(Arguments& args, pipeline::SimulationOptions* options);
 // Simulates into DIR/input and DIR/reference under the output policy; returns the exit code.
-int SimulateInto(const std::string& dir, const colmap::SimulationOptions& options, colmap::ModelFormat format,
+int SimulateInto(const std::string& dir, const pipeline::SimulationOptions& options, colmap::ModelFormat format,
                  bool overwrite, const char* command);
 
-void PrintEvaluation(const colmap::ModelEvaluation& evaluation);
-std::string EvaluationJson(const colmap::ModelEvaluation& evaluation);
+void PrintEvaluation(const pipeline::ModelEvaluation& evaluation);
+std::string EvaluationJson(const pipeline::ModelEvaluation& evaluation);
 
 // The reference model beside an input model directory: <input>/../reference, if it exists.
 std::string ReferenceBeside(const std::string& input);

@@ -24,8 +24,8 @@
 
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/cost_functions.h"
-#include "plucker/ceres/synthetic_reconstruction.h"
-#include "plucker/colmap/reconstruction_io.h"
+#include "plucker/pipeline/synthetic_reconstruction.h"
+#include "plucker/colmap/io/reconstruction_io.h"
 
 namespace plucker {
 namespace {
@@ -82,7 +82,7 @@ int RunColmapComparison(int argc, char** argv) {
     std::printf("SKIPPED: `colmap` is not on PATH (Debian package colmap 3.8)\n");
     return 0;
   }
-  SyntheticSceneOptions scene;
+  pipeline::SyntheticSceneOptions scene;
   scene.num_images = IntFlag(argc, argv, "--images", 100);
   scene.num_points = IntFlag(argc, argv, "--points", 20000);
   scene.num_lines = 0;
@@ -96,13 +96,13 @@ int RunColmapComparison(int argc, char** argv) {
   std::filesystem::create_directories(work / "input");
   std::filesystem::create_directories(work / "colmap");
 
-  colmap::Reconstruction truth = MakeSyntheticReconstruction(scene);
+  colmap::Reconstruction truth = pipeline::MakeSyntheticReconstruction(scene);
   colmap::Reconstruction start = truth;
-  PerturbationOptions perturbation;
+  pipeline::PerturbationOptions perturbation;
   perturbation.rotation_deg = 0.2;
   perturbation.center_shift = 0.05;
   perturbation.point_sigma = 0.02;
-  PerturbReconstruction(perturbation, &start);
+  pipeline::PerturbReconstruction(perturbation, &start);
   colmap::Status status = colmap::WriteModel((work / "input").string(), start, colmap::ModelFormat::kBinary);
   if (!status.ok()) {
     std::fprintf(stderr, "%s\n", status.message().c_str());
@@ -189,7 +189,7 @@ int RunColmapComparison(int argc, char** argv) {
 }
 
 int RunScale(int argc, char** argv) {
-  SyntheticSceneOptions scene;
+  pipeline::SyntheticSceneOptions scene;
   scene.num_images = IntFlag(argc, argv, "--images", 200);
   scene.num_points = IntFlag(argc, argv, "--points", 50000);
   scene.num_lines = IntFlag(argc, argv, "--lines", 10000);
@@ -200,15 +200,15 @@ int RunScale(int argc, char** argv) {
   scene.seed = 12;
   const int threads = IntFlag(argc, argv, "--threads", static_cast<int>(std::thread::hardware_concurrency()));
   const Clock::time_point make_start = Clock::now();
-  const colmap::Reconstruction truth = MakeSyntheticReconstruction(scene);
+  const colmap::Reconstruction truth = pipeline::MakeSyntheticReconstruction(scene);
   colmap::Reconstruction model = truth;
-  PerturbationOptions perturbation;
+  pipeline::PerturbationOptions perturbation;
   perturbation.rotation_deg = 0.2;
   perturbation.center_shift = 0.05;
   perturbation.point_sigma = 0.02;
   perturbation.line_rotation_deg = 0.5;
   perturbation.line_shift = 0.02;
-  PerturbReconstruction(perturbation, &model);
+  pipeline::PerturbReconstruction(perturbation, &model);
   std::printf("scene: %zu images, %zu points, %zu lines (%.1f s to generate)\n", model.images.size(),
               model.points3D.size(), model.lines3D.size(), Seconds(make_start));
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Bundle adjustment of a plucker model (plucker/colmap/reconstruction.h): cameras, posed images, 3D
+// Bundle adjustment of a plucker model (plucker/colmap/scene/reconstruction.h): cameras, posed images, 3D
 // points with tracks and 3D lines with tracks of 2D segments, refined together by Ceres.
 //
 // Parameter blocks (all in the world frame of the model):
@@ -47,7 +47,7 @@
 #include <vector>
 
 #include "plucker/ceres/cost_functions.h"
-#include "plucker/colmap/reconstruction.h"
+#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/colmap/status.h"
 
 namespace plucker {

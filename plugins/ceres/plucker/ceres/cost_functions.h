@@ -6,7 +6,7 @@
 //  - Pose: COLMAP's cam_from_world as two parameter blocks, the rotation quaternion (w, x, y, z) (4,
 //    use ceres::QuaternionManifold) and the translation (3): X_cam = R(q)·X_world + t. The functors
 //    rotate with ceres::UnitQuaternionRotatePoint, so keep q at unit norm (the manifold does).
-//  - Intrinsics: one block with the COLMAP model's parameters (plucker/colmap/camera_models.h), pixels
+//  - Intrinsics: one block with the COLMAP model's parameters (plucker/colmap/sensor/camera_models.h), pixels
 //    with COLMAP's origin (upper-left image corner, first pixel centre at (0.5, 0.5)).
 //  - Lines: one block of 5, the orthonormal representation (orthonormal_line_manifold.h), of the line
 //    in a per-line frame given by a LineAnchor (default: the world frame).
@@ -35,7 +35,7 @@
 #include <type_traits>
 
 #include "plucker/ceres/orthonormal_line_manifold.h"
-#include "plucker/colmap/camera_models.h"
+#include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/geometry/plucker_line.h"
 #include "plucker/types.h"
 

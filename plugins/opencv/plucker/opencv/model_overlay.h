@@ -3,8 +3,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "plucker/colmap/image_maps.h"
-#include "plucker/colmap/reconstruction.h"
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/scene/reconstruction.h"
 
 namespace plucker::opencv {
 

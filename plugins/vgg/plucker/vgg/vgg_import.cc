@@ -3,8 +3,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "plucker/colmap/camera_models.h"
-#include "plucker/colmap/model_views.h"
+#include "plucker/colmap/sensor/camera_models.h"
+#include "plucker/pipeline/model_views.h"
 #include "plucker/triangulation/point_triangulators.h"
 
 namespace plucker::vgg {
@@ -144,7 +144,7 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
       line.line = PluckerLine::FromPoints(line.p1, line.p2).Normalized();
       std::vector<LineObservation> views;
       std::string message;
-      if (colmap::LineTrackObservations(ref, line, &views, &message)) line.error = colmap::FitLineToTrack(views, line.line).mean_error_px;
+      if (pipeline::LineTrackObservations(ref, line, &views, &message)) line.error = pipeline::FitLineToTrack(views, line.line).mean_error_px;
     }
   }
 
@@ -178,7 +178,7 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
       point.track.push_back({static_cast<colmap::image_t>(v + 1), static_cast<colmap::point2D_t>(id)});
       PointObservation obs;
       const colmap::Image& image = ref.images[v + 1];
-      obs.P = colmap::PinholeProjection(ref.cameras[image.camera_id], image);
+      obs.P = pipeline::PinholeProjection(ref.cameras[image.camera_id], image);
       obs.width = static_cast<double>(ref.cameras[image.camera_id].width);
       obs.height = static_cast<double>(ref.cameras[image.camera_id].height);
       obs.point = image.points2D[id].xy;

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "plucker/colmap/image_maps.h"
-#include "plucker/colmap/reconstruction.h"
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/vgg/vgg_dataset.h"
 
 namespace plucker::vgg {

@@ -1,0 +1,122 @@
+#include "plucker/colmap/io/reconstruction_io.h"
+
+#include <filesystem>
+#include <vector>
+
+#include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/io/line_io_text.h"
+#include "plucker/colmap/io/reconstruction_io_binary.h"
+#include "plucker/colmap/io/reconstruction_io_text.h"
+
+namespace plucker {
+namespace colmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Join(const std::string& directory, const std::string& name) { return (fs::path(directory) / name).string(); }
+
+bool IsFile(const std::string& path) {
+  std::error_code ignored;
+  return fs::is_regular_file(path, ignored);
+}
+
+bool HasModelFiles(const std::string& directory, const char* extension) {
+  for (const char* name : {"cameras", "images", "points3D"}) {
+    if (!IsFile(Join(directory, std::string(name) + "." + extension))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ParseModelFormat(const std::string& name, ModelFormat* format) {
+  if (name == "txt") {
+    *format = ModelFormat::kText;
+    return true;
+  }
+  if (name == "bin") {
+    *format = ModelFormat::kBinary;
+    return true;
+  }
+  return false;
+}
+
+const char* ModelFormatName(ModelFormat format) { return format == ModelFormat::kText ? "txt" : "bin"; }
+
+Status ReadModel(const std::string& directory, Reconstruction* reconstruction, ModelReadInfo* info) {
+  ModelReadInfo read_info;
+  if (HasModelFiles(directory, "bin")) {
+    read_info.format = ModelFormat::kBinary;
+  } else if (HasModelFiles(directory, "txt")) {
+    read_info.format = ModelFormat::kText;
+  } else {
+    return Status::Error(directory + ": not a COLMAP model (needs cameras, images and points3D, all .bin or all .txt)");
+  }
+  const std::string extension = ModelFormatName(read_info.format);
+  const std::string cameras = Join(directory, "cameras." + extension);
+  const std::string images = Join(directory, "images." + extension);
+  const std::string points3D = Join(directory, "points3D." + extension);
+
+  Reconstruction model;
+  Status status = read_info.format == ModelFormat::kBinary ? ReadCamerasBinary(cameras, &model)
+                                                           : ReadCamerasText(cameras, &model);
+  if (!status.ok()) return status;
+  status = read_info.format == ModelFormat::kBinary ? ReadImagesBinary(images, &model) : ReadImagesText(images, &model);
+  if (!status.ok()) return status;
+  status = read_info.format == ModelFormat::kBinary ? ReadPoints3DBinary(points3D, &model)
+                                                    : ReadPoints3DText(points3D, &model);
+  if (!status.ok()) return status;
+
+  const std::string lines2D = Join(directory, "lines2D.txt");
+  const std::string lines3D = Join(directory, "lines3D.txt");
+  if (IsFile(lines2D)) {
+    read_info.has_line_files = true;
+    status = ReadLines2DText(lines2D, &model);
+    if (!status.ok()) return status;
+  }
+  if (IsFile(lines3D)) {
+    read_info.has_line_files = true;
+    status = ReadLines3DText(lines3D, &model);
+  } else {
+    // Without lines3D.txt no segment may claim a 3D line.
+    status = internal::CheckSegmentReferences(model, lines2D, lines3D);
+  }
+  if (!status.ok()) return status;
+
+  for (const char* name : {"rigs.txt", "rigs.bin", "frames.txt", "frames.bin"}) {
+    if (IsFile(Join(directory, name))) read_info.has_rig_or_frame_files = true;
+  }
+  *reconstruction = std::move(model);
+  if (info != nullptr) *info = read_info;
+  return Status::Ok();
+}
+
+Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format) {
+  Status status = ValidateReconstruction(reconstruction);
+  if (!status.ok()) return Status::Error(directory + ": refusing to write an invalid model: " + status.message());
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error) return Status::Error(directory + ": cannot create directory: " + error.message());
+
+  const bool binary = format == ModelFormat::kBinary;
+  const std::string extension = ModelFormatName(format);
+  const std::string other_extension = binary ? "txt" : "bin";
+  std::vector<FileContents> files;
+  files.push_back({Join(directory, "cameras." + extension),
+                   binary ? CamerasBinary(reconstruction) : CamerasText(reconstruction)});
+  files.push_back({Join(directory, "images." + extension),
+                   binary ? ImagesBinary(reconstruction) : ImagesText(reconstruction)});
+  files.push_back({Join(directory, "points3D." + extension),
+                   binary ? Points3DBinary(reconstruction) : Points3DText(reconstruction)});
+  files.push_back({Join(directory, "lines2D.txt"), Lines2DText(reconstruction)});
+  files.push_back({Join(directory, "lines3D.txt"), Lines3DText(reconstruction)});
+
+  std::vector<std::string> stale;
+  for (const char* name : {"cameras", "images", "points3D"}) stale.push_back(Join(directory, name + ("." + other_extension)));
+  for (const char* name : {"rigs.txt", "rigs.bin", "frames.txt", "frames.bin"}) stale.push_back(Join(directory, name));
+  return WriteFilesAtomically(files, stale);
+}
+
+}  // namespace colmap
+}  // namespace plucker

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "plucker/colmap/scene/camera.h"
+
+namespace plucker {
+namespace colmap {
+
+using image_t = uint32_t;    // COLMAP's image id type (uint32 in images.bin)
+using point3D_t = uint64_t;  // COLMAP's 3D point id type (uint64 in images.bin / points3D.bin)
+using point2D_t = uint32_t;  // index of a keypoint within its image
+
+// "No 3D point": 2^64 - 1 in binary files, -1 in text files (COLMAP's kInvalidPoint3DId).
+constexpr point3D_t kInvalidPoint3DId = std::numeric_limits<point3D_t>::max();
+
+// A rigid transform. Named by its frames, COLMAP's way: `cam_from_world` maps world coordinates into the
+// camera frame, X_cam = R · X_world + t, with R the rotation of the unit quaternion `rotation`.
+struct Rigid3d {
+  // Stored as read (not re-normalised) so that files round-trip bit-exactly; written in COLMAP's
+  // order QW, QX, QY, QZ. Eigen::Quaterniond(w, x, y, z) takes the same order.
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+
+  Eigen::Matrix3d RotationMatrix() const { return rotation.normalized().toRotationMatrix(); }
+  Eigen::Vector3d operator*(const Eigen::Vector3d& x) const { return RotationMatrix() * x + translation; }
+  bool operator==(const Rigid3d& other) const {
+    return rotation.coeffs() == other.rotation.coeffs() && translation == other.translation;
+  }
+};
+
+struct Point2D {
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();  // pixels, origin at the image's upper-left corner
+  point3D_t point3D_id = kInvalidPoint3DId;
+
+  bool HasPoint3D() const { return point3D_id != kInvalidPoint3DId; }
+  bool operator==(const Point2D& other) const { return xy == other.xy && point3D_id == other.point3D_id; }
+};
+
+// A registered image, as in COLMAP's images.txt/.bin. Names may not contain whitespace (the text
+// format separates fields by spaces).
+struct Image {
+  image_t image_id = 0;
+  std::string name;
+  camera_t camera_id = 0;
+  Rigid3d cam_from_world;
+  std::vector<Point2D> points2D;
+
+  // The camera centre in world coordinates, −Rᵀt.
+  Eigen::Vector3d ProjectionCenter() const {
+    return -(cam_from_world.RotationMatrix().transpose() * cam_from_world.translation);
+  }
+  bool operator==(const Image& other) const {
+    return image_id == other.image_id && name == other.name && camera_id == other.camera_id &&
+           cam_from_world == other.cam_from_world && points2D == other.points2D;
+  }
+};
+
+}  // namespace colmap
+}  // namespace plucker

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/triangulation/point_triangulators.h"
+
+namespace plucker {
+namespace pipeline {
+
+struct ModelPointTriangulationReport {
+  int tracks = 0;
+  int triangulated = 0;
+  std::vector<std::string> skipped;  // one message per removed point, naming it
+};
+
+// Re-triangulates every 3D point of `model` from its track with `triangulate` (cameras and poses
+// fixed; observations mapped to the pinhole image, see model_views.h) and sets its error to the mean
+// reprojection error in pixels (through the full camera model). A point whose track fails (degenerate,
+// at infinity, behind a camera, invalid) is reported and removed — its keypoints no longer name it —
+// and the rest completes.
+ModelPointTriangulationReport TriangulateModelPoints(PointTriangulator triangulate, colmap::Reconstruction* model,
+                                                     const std::function<void(int done, int total)>& progress = {});
+
+}  // namespace pipeline
+}  // namespace plucker

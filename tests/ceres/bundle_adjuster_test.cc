@@ -1,0 +1,275 @@
+#include "plucker/ceres/bundle_adjuster.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <algorithm>
+
+#include "plucker/pipeline/synthetic_reconstruction.h"
+#include "plucker/metrics/line_metrics.h"
+
+namespace plucker {
+namespace {
+
+using colmap::Reconstruction;
+
+// The image farthest from image 1: with image 1 it fixes the gauge (see bundle_adjuster.h), so leaving
+// both unperturbed keeps the adjusted model in the ground truth's frame.
+colmap::image_t FarthestFromFirst(const Reconstruction& model) {
+  const Eigen::Vector3d first = model.images.at(1).ProjectionCenter();
+  colmap::image_t best = 1;
+  double farthest = -1.0;
+  for (const auto& [id, image] : model.images) {
+    const double d = (image.ProjectionCenter() - first).norm();
+    if (id != 1 && d > farthest) {
+      farthest = d;
+      best = id;
+    }
+  }
+  return best;
+}
+
+pipeline::SyntheticSceneOptions SceneOptions(double sigma, int model_id = 2) {
+  pipeline::SyntheticSceneOptions options;
+  options.num_images = 12;
+  options.num_points = 300;
+  options.num_lines = 60;
+  options.camera_model_id = model_id;  // SIMPLE_RADIAL: lines go through the undistortion path
+  options.sigma_px = sigma;
+  options.seed = 5;
+  return options;
+}
+
+Reconstruction Perturbed(const Reconstruction& truth) {
+  Reconstruction model = truth;
+  pipeline::PerturbationOptions perturbation;  // 1°, 5% of the ring diameter (0.05 · 16 ≈ 0.8)
+  perturbation.center_shift = 0.05 * 2.0 * 8.0;
+  perturbation.keep = {1, FarthestFromFirst(truth)};
+  pipeline::PerturbReconstruction(perturbation, &model);
+  return model;
+}
+
+double RmsLineError(const Reconstruction& a, const Reconstruction& b) {
+  double sum = 0.0;
+  for (const auto& [id, line] : a.lines3D) sum += std::pow(QuasiRiemannianLineDistance(line.line, b.lines3D.at(id).line), 2);
+  return std::sqrt(sum / a.lines3D.size());
+}
+
+double RmsPointError(const Reconstruction& a, const Reconstruction& b) {
+  double sum = 0.0;
+  for (const auto& [id, point] : a.points3D) sum += (point.xyz - b.points3D.at(id).xyz).squaredNorm();
+  return std::sqrt(sum / a.points3D.size());
+}
+
+BundleAdjustmentOptions TightOptions() {
+  BundleAdjustmentOptions options;
+  options.constant_intrinsics = true;
+  options.function_tolerance = 1e-15;
+  options.gradient_tolerance = 1e-20;
+  options.parameter_tolerance = 1e-15;
+  options.max_iterations = 200;
+  return options;
+}
+
+TEST(BundleAdjusterTest, NoiseFreeDataConvergesToZeroCost) {
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.0));
+  Reconstruction model = Perturbed(truth);
+  const BundleAdjustmentSummary summary = AdjustBundle(TightOptions(), &model);
+  ASSERT_TRUE(summary.ok) << summary.message;
+  std::printf("%s", summary.Report().c_str());
+  EXPECT_GT(summary.initial_cost, 1e3);
+  EXPECT_LT(summary.final_cost, 1e-18);
+  EXPECT_LT(RmsPointError(model, truth), 1e-8);
+  EXPECT_LT(RmsLineError(model, truth), 1e-8);
+}
+
+TEST(BundleAdjusterTest, NoisyDataIsRecoveredWithinTheNoise) {
+  const double sigma = 0.5;
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(sigma));
+  Reconstruction model = Perturbed(truth);
+  BundleAdjustmentOptions options = TightOptions();
+  options.function_tolerance = 1e-10;
+  const BundleAdjustmentSummary summary = AdjustBundle(options, &model);
+  ASSERT_TRUE(summary.ok) << summary.message;
+  std::printf("%s", summary.Report().c_str());
+  // Free parameters: 6 per pose minus the 7 of the gauge, 3 per point, 4 per line (intrinsics constant).
+  const int p = 6 * static_cast<int>(truth.images.size()) - 7 + 3 * static_cast<int>(truth.points3D.size()) +
+                4 * static_cast<int>(truth.lines3D.size());
+  EXPECT_EQ(summary.num_free_parameters, p);
+  const int n = summary.num_residuals;
+  EXPECT_EQ(n, 2 * summary.num_point_observations + 2 * summary.num_line_observations);
+  const double expected_rms = sigma * std::sqrt(static_cast<double>(n - p) / n);
+  const double rms = std::sqrt(2.0 * summary.final_cost / n);
+  EXPECT_NEAR(rms, expected_rms, 0.1 * expected_rms);
+  // Per kind: a 2D point error has RMS length σ√2, a perpendicular distance σ (before the p correction).
+  EXPECT_NEAR(summary.final_rms_point_px, sigma * std::sqrt(2.0), 0.15 * sigma * std::sqrt(2.0));
+  EXPECT_NEAR(summary.final_rms_line_px, sigma, 0.2 * sigma);
+  // The structure is back at the truth within the noise (the perturbation was 0.05 and 1°).
+  EXPECT_LT(RmsPointError(model, truth), 0.01);
+  EXPECT_LT(RmsLineError(model, truth), 0.01);
+}
+
+TEST(BundleAdjusterTest, RobustLossKeepsOutlierSegmentsFromSpoilingTheLines) {
+  const double sigma = 0.5;
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(sigma));
+  Reconstruction clean = Perturbed(truth);
+  BundleAdjustmentOptions options = TightOptions();
+  options.function_tolerance = 1e-10;
+  ASSERT_TRUE(AdjustBundle(options, &clean).ok);
+  const double clean_error = RmsLineError(clean, truth);
+
+  // 10% of the segments replaced by random segments inside the image.
+  Reconstruction outliers = Perturbed(truth);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> x(0.0, 640.0), y(0.0, 480.0);
+  // A random 10% (not a fixed pattern: every line is seen in every image, so every 10th segment of each
+  // image would be all segments of every 10th line).
+  std::vector<std::pair<colmap::image_t, colmap::segment_t>> keys;
+  for (const auto& [key, segment] : outliers.segments2D) keys.push_back(key);
+  std::shuffle(keys.begin(), keys.end(), rng);
+  keys.resize(keys.size() / 10);
+  for (const auto& key : keys) {
+    colmap::LineSegment2D& segment = outliers.segments2D.at(key);
+    segment.p1 = Eigen::Vector2d(x(rng), y(rng));
+    segment.p2 = Eigen::Vector2d(x(rng), y(rng));
+  }
+  ASSERT_GE(keys.size(), 70u);
+  Reconstruction plain = outliers;
+  ASSERT_TRUE(AdjustBundle(options, &plain).ok);
+  options.loss = RobustLoss::kCauchy;
+  options.loss_scale_px = 1.0;
+  const BundleAdjustmentSummary summary = AdjustBundle(options, &outliers);
+  ASSERT_TRUE(summary.ok) << summary.message;
+  const double robust_error = RmsLineError(outliers, truth);
+  std::printf("RMS d_QR: clean %.3e, outliers + least squares %.3e, outliers + Cauchy %.3e\n", clean_error,
+              RmsLineError(plain, truth), robust_error);
+  EXPECT_LT(robust_error, 2.0 * clean_error);
+}
+
+TEST(BundleAdjusterTest, RefusesNonFiniteInputBeforeRunning) {
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.0));
+  {
+    Reconstruction model = truth;
+    model.images.at(3).points2D.at(0).xy.x() = std::numeric_limits<double>::quiet_NaN();
+    BundleAdjuster adjuster(TightOptions());
+    const colmap::Status status = adjuster.Build(&model);
+    EXPECT_FALSE(status.ok());
+    EXPECT_NE(status.message().find("image 3 keypoint 0"), std::string::npos) << status.message();
+    EXPECT_EQ(adjuster.problem(), nullptr);
+    EXPECT_FALSE(adjuster.Solve().ok);
+  }
+  {
+    Reconstruction model = truth;
+    model.cameras.begin()->second.params[0] = std::numeric_limits<double>::infinity();
+    const BundleAdjustmentSummary summary = AdjustBundle(TightOptions(), &model);
+    EXPECT_FALSE(summary.ok);
+    EXPECT_NE(summary.message.find("camera 1"), std::string::npos) << summary.message;
+  }
+  {
+    Reconstruction model = truth;
+    model.segments2D.begin()->second.p2.y() = std::numeric_limits<double>::quiet_NaN();
+    const BundleAdjustmentSummary summary = AdjustBundle(TightOptions(), &model);
+    EXPECT_FALSE(summary.ok);
+    EXPECT_NE(summary.message.find("segment"), std::string::npos) << summary.message;
+  }
+  {
+    Reconstruction model = truth;
+    model.lines3D.begin()->second.line = PluckerLine(Vector6d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    const BundleAdjustmentSummary summary = AdjustBundle(TightOptions(), &model);
+    EXPECT_FALSE(summary.ok);
+    EXPECT_NE(summary.message.find("line3D"), std::string::npos) << summary.message;
+  }
+}
+
+TEST(BundleAdjusterTest, ReportsUnobservablePointsAndLines) {
+  Reconstruction model = pipeline::MakeSyntheticReconstruction(SceneOptions(0.0));
+  // A second image at the same centre as image 1 (rotated), and a point and a line seen only from there.
+  colmap::Image twin = model.images.at(1);
+  twin.image_id = 100;
+  twin.name = "twin.png";
+  twin.points2D.clear();
+  const Eigen::Vector3d center = twin.ProjectionCenter();
+  twin.cam_from_world.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY())) * twin.cam_from_world.rotation;
+  twin.cam_from_world.translation = -(twin.cam_from_world.RotationMatrix() * center);
+  model.images[100] = twin;
+  colmap::Point3D lonely;
+  lonely.point3D_id = 5000;
+  lonely.xyz = Eigen::Vector3d(0.1, 0.2, 0.3);
+  for (const colmap::image_t id : {1u, 100u}) {
+    colmap::Image& image = model.images.at(id);
+    lonely.track.push_back({id, static_cast<colmap::point2D_t>(image.points2D.size())});
+    colmap::Point2D keypoint;
+    keypoint.xy = Eigen::Vector2d(300, 200);
+    keypoint.point3D_id = 5000;
+    image.points2D.push_back(keypoint);
+  }
+  model.points3D[5000] = lonely;
+  colmap::Line3D lonely_line = model.lines3D.begin()->second;
+  lonely_line.line3D_id = 7000;
+  lonely_line.track.clear();
+  colmap::LineSegment2D segment;
+  segment.image_id = 1;
+  segment.segment_id = 9000;
+  segment.p1 = Eigen::Vector2d(10, 10);
+  segment.p2 = Eigen::Vector2d(200, 100);
+  segment.line3D_id = 7000;
+  model.segments2D[{1, 9000}] = segment;
+  lonely_line.track.push_back({1, 9000});
+  model.lines3D[7000] = lonely_line;
+
+  const Reconstruction before = model;
+  const BundleAdjustmentSummary summary = AdjustBundle(TightOptions(), &model);
+  ASSERT_TRUE(summary.ok) << summary.message;
+  EXPECT_EQ(summary.unobservable_points, std::vector<colmap::point3D_t>{5000});
+  EXPECT_EQ(summary.unobservable_lines, std::vector<colmap::line3D_t>{7000});
+  EXPECT_EQ(model.points3D.at(5000).xyz, before.points3D.at(5000).xyz);
+  EXPECT_EQ(model.lines3D.at(7000).line.coords(), before.lines3D.at(7000).line.coords());
+  EXPECT_NE(summary.Report().find("fewer than two distinct centres"), std::string::npos);
+}
+
+TEST(BundleAdjusterTest, ConstantBlocksIterativeSchurAndProgress) {
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.3, 4));  // OPENCV
+  Reconstruction model = Perturbed(truth);
+  BundleAdjustmentOptions options;
+  options.constant_poses = true;
+  options.constant_intrinsics = true;
+  options.linear_solver = ceres::ITERATIVE_SCHUR;
+  options.loss = RobustLoss::kHuber;
+  options.num_threads = 2;
+  std::ostringstream out;
+  OneLineProgress progress(&out);
+  options.callbacks.push_back(&progress);
+  const BundleAdjustmentSummary summary = AdjustBundle(options, &model);
+  progress.Finish();
+  ASSERT_TRUE(summary.ok) << summary.message;
+  EXPECT_LT(summary.final_cost, summary.initial_cost);
+  for (const auto& [id, image] : model.images) {
+    const Reconstruction perturbed = Perturbed(truth);
+    EXPECT_LT((image.cam_from_world.translation - perturbed.images.at(id).cam_from_world.translation).norm(), 1e-12);
+  }
+  EXPECT_EQ(summary.num_free_parameters, 3 * summary.num_points + 4 * summary.num_lines);
+  EXPECT_NE(out.str().find("iter"), std::string::npos);
+  EXPECT_EQ(out.str().back(), '\n');
+  RobustLoss loss;
+  EXPECT_TRUE(ParseRobustLoss("cauchy", &loss));
+  EXPECT_EQ(loss, RobustLoss::kCauchy);
+  EXPECT_FALSE(ParseRobustLoss("tukey", &loss));
+}
+
+TEST(BundleAdjusterTest, FreeIntrinsicsWithDistortionNoiseFree) {
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.0, 4));  // OPENCV
+  Reconstruction model = Perturbed(truth);
+  for (auto& [id, camera] : model.cameras) camera.params[0] *= 1.01;
+  BundleAdjustmentOptions options = TightOptions();
+  options.constant_intrinsics = false;
+  const BundleAdjustmentSummary summary = AdjustBundle(options, &model);
+  ASSERT_TRUE(summary.ok) << summary.message;
+  EXPECT_LT(summary.final_cost, 1e-18);
+  EXPECT_NEAR(model.cameras.at(1).params[0], truth.cameras.at(1).params[0], 1e-6);
+}
+
+}  // namespace
+}  // namespace plucker
