@@ -8,7 +8,9 @@
 #include <sstream>
 #include <algorithm>
 
-#include "plucker/pipeline/synthetic_reconstruction.h"
+#include "plucker/colmap/sensor/camera_models.h"
+#include "plucker/pipeline/model_perturbation.h"
+#include "plucker/pipeline/model_simulation.h"
 #include "plucker/metrics/line_metrics.h"
 
 namespace plucker {
@@ -32,15 +34,21 @@ colmap::image_t FarthestFromFirst(const Reconstruction& model) {
   return best;
 }
 
-pipeline::SyntheticSceneOptions SceneOptions(double sigma, int model_id = 2) {
-  pipeline::SyntheticSceneOptions options;
-  options.num_images = 12;
-  options.num_points = 300;
-  options.num_lines = 60;
-  options.camera_model_id = model_id;  // SIMPLE_RADIAL: lines go through the undistortion path
-  options.sigma_px = sigma;
+// The "volume" scene (model_simulation.h): 12 images on a ring, 300 points, 60 lines, true structure
+// with noisy observations.
+Reconstruction SimulatedScene(double sigma, int model_id = 2) {
+  pipeline::SimulationOptions options;
+  options.scene = "volume";
+  options.views = 12;
+  options.points = 300;
+  options.lines = 60;
+  options.camera_model = colmap::CameraModelIdToName(model_id);  // SIMPLE_RADIAL: lines go through the undistortion path
+  options.noise_px = sigma;
   options.seed = 5;
-  return options;
+  Reconstruction model;
+  std::string error;
+  EXPECT_TRUE(pipeline::SimulateNoisyScene(options, &model, &error)) << error;
+  return model;
 }
 
 Reconstruction Perturbed(const Reconstruction& truth) {
@@ -75,7 +83,7 @@ BundleAdjustmentOptions TightOptions() {
 }
 
 TEST(BundleAdjusterTest, NoiseFreeDataConvergesToZeroCost) {
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.0));
+  const Reconstruction truth = SimulatedScene(0.0);
   Reconstruction model = Perturbed(truth);
   const BundleAdjustmentSummary summary = AdjustBundle(TightOptions(), &model);
   ASSERT_TRUE(summary.ok) << summary.message;
@@ -88,7 +96,7 @@ TEST(BundleAdjusterTest, NoiseFreeDataConvergesToZeroCost) {
 
 TEST(BundleAdjusterTest, NoisyDataIsRecoveredWithinTheNoise) {
   const double sigma = 0.5;
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(sigma));
+  const Reconstruction truth = SimulatedScene(sigma);
   Reconstruction model = Perturbed(truth);
   BundleAdjustmentOptions options = TightOptions();
   options.function_tolerance = 1e-10;
@@ -114,7 +122,7 @@ TEST(BundleAdjusterTest, NoisyDataIsRecoveredWithinTheNoise) {
 
 TEST(BundleAdjusterTest, RobustLossKeepsOutlierSegmentsFromSpoilingTheLines) {
   const double sigma = 0.5;
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(sigma));
+  const Reconstruction truth = SimulatedScene(sigma);
   Reconstruction clean = Perturbed(truth);
   BundleAdjustmentOptions options = TightOptions();
   options.function_tolerance = 1e-10;
@@ -150,7 +158,7 @@ TEST(BundleAdjusterTest, RobustLossKeepsOutlierSegmentsFromSpoilingTheLines) {
 }
 
 TEST(BundleAdjusterTest, RefusesNonFiniteInputBeforeRunning) {
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.0));
+  const Reconstruction truth = SimulatedScene(0.0);
   {
     Reconstruction model = truth;
     model.images.at(3).points2D.at(0).xy.x() = std::numeric_limits<double>::quiet_NaN();
@@ -185,7 +193,7 @@ TEST(BundleAdjusterTest, RefusesNonFiniteInputBeforeRunning) {
 }
 
 TEST(BundleAdjusterTest, ReportsUnobservablePointsAndLines) {
-  Reconstruction model = pipeline::MakeSyntheticReconstruction(SceneOptions(0.0));
+  Reconstruction model = SimulatedScene(0.0);
   // A second image at the same centre as image 1 (rotated), and a point and a line seen only from there.
   colmap::Image twin = model.images.at(1);
   twin.image_id = 100;
@@ -231,7 +239,7 @@ TEST(BundleAdjusterTest, ReportsUnobservablePointsAndLines) {
 }
 
 TEST(BundleAdjusterTest, ConstantBlocksIterativeSchurAndProgress) {
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.3, 4));  // OPENCV
+  const Reconstruction truth = SimulatedScene(0.3, 4);  // OPENCV
   Reconstruction model = Perturbed(truth);
   BundleAdjustmentOptions options;
   options.constant_poses = true;
@@ -260,7 +268,7 @@ TEST(BundleAdjusterTest, ConstantBlocksIterativeSchurAndProgress) {
 }
 
 TEST(BundleAdjusterTest, FreeIntrinsicsWithDistortionNoiseFree) {
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.0, 4));  // OPENCV
+  const Reconstruction truth = SimulatedScene(0.0, 4);  // OPENCV
   Reconstruction model = Perturbed(truth);
   for (auto& [id, camera] : model.cameras) camera.params[0] *= 1.01;
   BundleAdjustmentOptions options = TightOptions();

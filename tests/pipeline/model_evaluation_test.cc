@@ -4,8 +4,10 @@
 
 #include "plucker/pipeline/model_simulation.h"
 
-namespace plucker::colmap {
+namespace plucker::pipeline {
 namespace {
+
+using colmap::Reconstruction;
 
 Reconstruction Reference() {
   SimulationOptions options;
@@ -99,4 +101,4 @@ TEST(ModelEvaluationTest, SummaryStatistics) {
 }
 
 }  // namespace
-}  // namespace plucker::colmap
+}  // namespace plucker::pipeline

@@ -5,8 +5,11 @@
 #include "plucker/pipeline/model_evaluation.h"
 #include "plucker/pipeline/model_simulation.h"
 
-namespace plucker::colmap {
+namespace plucker::pipeline {
 namespace {
+
+using colmap::Reconstruction;
+using colmap::ValidateReconstruction;
 
 ModelEvaluation SimulateAndTriangulate(double noise, const std::string& camera, const std::string& scene = "planes") {
   SimulationOptions options;
@@ -64,4 +67,4 @@ TEST(ModelLineTriangulationTest, ABadTrackIsReportedAndTheRestCompletes) {
 }
 
 }  // namespace
-}  // namespace plucker::colmap
+}  // namespace plucker::pipeline

@@ -5,8 +5,13 @@
 #include "plucker/pipeline/model_evaluation.h"
 #include "plucker/pipeline/model_simulation.h"
 
-namespace plucker::colmap {
+namespace plucker::pipeline {
 namespace {
+
+using colmap::Reconstruction;
+using colmap::Point3D;
+using colmap::point2D_t;
+using colmap::ValidateReconstruction;
 
 TEST(ModelPointTriangulationTest, NoiseFreePointsAreExactThroughDistortion) {
   for (const char* camera : {"PINHOLE", "SIMPLE_RADIAL", "OPENCV"}) {
@@ -44,4 +49,4 @@ TEST(ModelPointTriangulationTest, ABadTrackIsRemovedAndTheRestCompletes) {
 }
 
 }  // namespace
-}  // namespace plucker::colmap
+}  // namespace plucker::pipeline

@@ -4,8 +4,13 @@
 
 #include "plucker/pipeline/model_evaluation.h"
 
-namespace plucker::colmap {
+namespace plucker::pipeline {
 namespace {
+
+using colmap::Reconstruction;
+using colmap::ValidateReconstruction;
+using colmap::CameraModelIdToName;
+using colmap::CameraModelIds;
 
 TEST(ModelSimulationTest, ReferenceIsExactAndInputNoiseHasTheRequestedSigma) {
   for (const char* scene : {"planes", "box"}) {
@@ -66,4 +71,4 @@ TEST(ModelSimulationTest, EveryCameraModelSimulatesExactly) {
 }
 
 }  // namespace
-}  // namespace plucker::colmap
+}  // namespace plucker::pipeline

@@ -10,7 +10,9 @@
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/cost_functions.h"
 #include "plucker/ceres/line_ml.h"
-#include "plucker/pipeline/synthetic_reconstruction.h"
+#include "plucker/colmap/sensor/camera_models.h"
+#include "plucker/pipeline/model_perturbation.h"
+#include "plucker/pipeline/model_simulation.h"
 #include "plucker/sim/line_scene.h"
 
 namespace plucker {
@@ -28,9 +30,15 @@ BENCHMARK(BM_LineMl)->Arg(2)->Arg(6)->Arg(12)->Unit(benchmark::kMicrosecond);
 
 void BM_CostEvaluation(benchmark::State& state, int model_id, bool line) {
   const colmap::Reconstruction model = [&] {
-    pipeline::SyntheticSceneOptions options;
-    options.camera_model_id = model_id;
-    return pipeline::MakeSyntheticReconstruction(options);
+    pipeline::SimulationOptions options;
+    options.scene = "volume";
+    options.views = 12;
+    options.points = 300;
+    options.camera_model = colmap::CameraModelIdToName(model_id);
+    colmap::Reconstruction truth;
+    std::string error;
+    if (!pipeline::SimulateScene(options, &truth, &error)) std::abort();
+    return truth;
   }();
   const colmap::Image& image = model.images.begin()->second;
   const colmap::Camera& camera = model.cameras.at(image.camera_id);
@@ -59,9 +67,14 @@ BENCHMARK_CAPTURE(BM_CostEvaluation, line_pinhole, 1, true);
 BENCHMARK_CAPTURE(BM_CostEvaluation, line_opencv, 4, true);
 
 void BM_BundleAdjustSmall(benchmark::State& state) {
-  pipeline::SyntheticSceneOptions options;
-  options.sigma_px = 0.5;
-  const colmap::Reconstruction truth = pipeline::MakeSyntheticReconstruction(options);
+  pipeline::SimulationOptions options;
+  options.scene = "volume";
+  options.views = 12;
+  options.points = 300;
+  options.noise_px = 0.5;
+  colmap::Reconstruction truth;
+  std::string error;
+  if (!pipeline::SimulateNoisyScene(options, &truth, &error)) std::abort();
   pipeline::PerturbationOptions perturbation;
   perturbation.center_shift = 0.2;
   for (auto _ : state) {

@@ -24,7 +24,8 @@
 
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/cost_functions.h"
-#include "plucker/pipeline/synthetic_reconstruction.h"
+#include "plucker/pipeline/model_perturbation.h"
+#include "plucker/pipeline/model_simulation.h"
 #include "plucker/colmap/io/reconstruction_io.h"
 
 namespace plucker {
@@ -82,13 +83,14 @@ int RunColmapComparison(int argc, char** argv) {
     std::printf("SKIPPED: `colmap` is not on PATH (Debian package colmap 3.8)\n");
     return 0;
   }
-  pipeline::SyntheticSceneOptions scene;
-  scene.num_images = IntFlag(argc, argv, "--images", 100);
-  scene.num_points = IntFlag(argc, argv, "--points", 20000);
-  scene.num_lines = 0;
+  pipeline::SimulationOptions scene;
+  scene.scene = "volume";
+  scene.views = IntFlag(argc, argv, "--images", 100);
+  scene.points = IntFlag(argc, argv, "--points", 20000);
+  scene.lines = 0;
   scene.max_point_track = 8;
-  scene.camera_model_id = 2;  // SIMPLE_RADIAL, COLMAP's default
-  scene.sigma_px = 0.5;
+  scene.camera_model = "SIMPLE_RADIAL";  // COLMAP's default
+  scene.noise_px = 0.5;
   scene.seed = 11;
   const int threads = IntFlag(argc, argv, "--threads", static_cast<int>(std::thread::hardware_concurrency()));
   const std::filesystem::path work = StringFlag(argc, argv, "--work", "/tmp/plucker_ba_bench_colmap");
@@ -96,7 +98,12 @@ int RunColmapComparison(int argc, char** argv) {
   std::filesystem::create_directories(work / "input");
   std::filesystem::create_directories(work / "colmap");
 
-  colmap::Reconstruction truth = pipeline::MakeSyntheticReconstruction(scene);
+  colmap::Reconstruction truth;
+  std::string error;
+  if (!pipeline::SimulateNoisyScene(scene, &truth, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
   colmap::Reconstruction start = truth;
   pipeline::PerturbationOptions perturbation;
   perturbation.rotation_deg = 0.2;
@@ -189,18 +196,24 @@ int RunColmapComparison(int argc, char** argv) {
 }
 
 int RunScale(int argc, char** argv) {
-  pipeline::SyntheticSceneOptions scene;
-  scene.num_images = IntFlag(argc, argv, "--images", 200);
-  scene.num_points = IntFlag(argc, argv, "--points", 50000);
-  scene.num_lines = IntFlag(argc, argv, "--lines", 10000);
+  pipeline::SimulationOptions scene;
+  scene.scene = "volume";
+  scene.views = IntFlag(argc, argv, "--images", 200);
+  scene.points = IntFlag(argc, argv, "--points", 50000);
+  scene.lines = IntFlag(argc, argv, "--lines", 10000);
   scene.max_point_track = 9;  // 50,000 × 9 × 2 + 10,000 × 10 × 2 = 1,100,000 residuals
   scene.max_line_track = 10;
-  scene.camera_model_id = 2;
-  scene.sigma_px = 0.5;
+  scene.camera_model = "SIMPLE_RADIAL";
+  scene.noise_px = 0.5;
   scene.seed = 12;
   const int threads = IntFlag(argc, argv, "--threads", static_cast<int>(std::thread::hardware_concurrency()));
   const Clock::time_point make_start = Clock::now();
-  const colmap::Reconstruction truth = pipeline::MakeSyntheticReconstruction(scene);
+  colmap::Reconstruction truth;
+  std::string error;
+  if (!pipeline::SimulateNoisyScene(scene, &truth, &error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
   colmap::Reconstruction model = truth;
   pipeline::PerturbationOptions perturbation;
   perturbation.rotation_deg = 0.2;

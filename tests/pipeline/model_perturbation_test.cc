@@ -1,4 +1,5 @@
-#include "plucker/pipeline/synthetic_reconstruction.h"
+#include "plucker/pipeline/model_perturbation.h"
+#include "plucker/pipeline/model_simulation.h"
 
 #include <gtest/gtest.h>
 
@@ -8,11 +9,28 @@
 namespace plucker {
 namespace {
 
-TEST(SyntheticReconstructionTest, NoiseFreeObservationsAreExactProjections) {
-  pipeline::SyntheticSceneOptions options;
-  options.camera_model_id = 4;  // OPENCV
-  options.num_cameras = 2;
-  const colmap::Reconstruction model = pipeline::MakeSyntheticReconstruction(options);
+// The "volume" scene as the bundle-adjustment tests use it: 12 images, 300 points, 40 lines.
+pipeline::SimulationOptions VolumeScene() {
+  pipeline::SimulationOptions options;
+  options.scene = "volume";
+  options.views = 12;
+  options.points = 300;
+  options.lines = 40;
+  return options;
+}
+
+colmap::Reconstruction Simulate(const pipeline::SimulationOptions& options) {
+  colmap::Reconstruction model;
+  std::string error;
+  EXPECT_TRUE(pipeline::SimulateScene(options, &model, &error)) << error;
+  return model;
+}
+
+TEST(ModelSimulationVolumeTest, NoiseFreeObservationsAreExactProjections) {
+  pipeline::SimulationOptions options = VolumeScene();
+  options.camera_model = "OPENCV";
+  options.cameras = 2;
+  const colmap::Reconstruction model = Simulate(options);
   EXPECT_TRUE(colmap::ValidateReconstruction(model).ok()) << colmap::ValidateReconstruction(model).message();
   EXPECT_EQ(model.images.size(), 12u);
   EXPECT_GT(model.points3D.size(), 250u);
@@ -42,8 +60,8 @@ TEST(SyntheticReconstructionTest, NoiseFreeObservationsAreExactProjections) {
   }
 }
 
-TEST(SyntheticReconstructionTest, PerturbationMovesWhatItShould) {
-  const colmap::Reconstruction truth = pipeline::MakeSyntheticReconstruction(pipeline::SyntheticSceneOptions());
+TEST(ModelPerturbationTest, PerturbationMovesWhatItShould) {
+  const colmap::Reconstruction truth = Simulate(VolumeScene());
   colmap::Reconstruction model = truth;
   pipeline::PerturbationOptions perturbation;
   perturbation.keep = {1};
