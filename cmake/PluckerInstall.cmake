@@ -1,22 +1,28 @@
-# `cmake --install` support: the libraries, their headers and a CMake package config, so that another
-# project can `find_package(plucker)` and link the imported targets plucker::core, plucker::colmap and
-# (when Ceres was found) plucker::ceres.
+# `cmake --install` support: every library that was built (plucker::core and each plugin under plugins/:
+# colmap, pipeline, vgg, and ceres / opencv when their dependency was found), their headers, and a CMake
+# package config, so that another project can `find_package(plucker)` and link the imported targets.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(PLUCKER_INSTALL_TARGETS plucker_core plucker_colmap)
 set_target_properties(plucker_core PROPERTIES EXPORT_NAME core)
-set_target_properties(plucker_colmap PROPERTIES EXPORT_NAME colmap)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/plucker DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/colmap/plucker DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.h")
-if(TARGET plucker_ceres)
-  list(APPEND PLUCKER_INSTALL_TARGETS plucker_ceres)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/ceres/plucker DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+set(PLUCKER_INSTALL_TARGETS plucker_core)
+set(PLUCKER_INSTALLED_COMPONENTS core)
+foreach(plugin ${PLUCKER_PLUGIN_LIBRARIES})
+  string(REGEX REPLACE "^plucker_" "" name ${plugin})
+  list(APPEND PLUCKER_INSTALL_TARGETS ${plugin})
+  list(APPEND PLUCKER_INSTALLED_COMPONENTS ${name})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/${name}/plucker DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           FILES_MATCHING PATTERN "*.h")
+endforeach()
+# The config file re-finds the dependencies of what was built.
+set(PLUCKER_WITH_CERES OFF)
+set(PLUCKER_WITH_OPENCV OFF)
+if(TARGET plucker_ceres)
   set(PLUCKER_WITH_CERES ON)
-else()
-  set(PLUCKER_WITH_CERES OFF)
+endif()
+if(TARGET plucker_opencv)
+  set(PLUCKER_WITH_OPENCV ON)
 endif()
 
 install(TARGETS ${PLUCKER_INSTALL_TARGETS} EXPORT plucker-targets

@@ -4,6 +4,15 @@ cmake_minimum_required(VERSION 3.16)
 project(plucker_downstream LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-find_package(plucker 0.1 REQUIRED)
+find_package(plucker 0.1 REQUIRED COMPONENTS core colmap pipeline vgg ceres OPTIONAL_COMPONENTS opencv)
+# Its own Ceres problem with plucker's line block and functors (main.cc).
 add_executable(downstream main.cc)
 target_link_libraries(downstream PRIVATE plucker::ceres)
+# Its own model tooling: plucker's simulator and model I/O (pipeline), and the VGG import (vgg).
+add_executable(downstream_models models.cc)
+target_link_libraries(downstream_models PRIVATE plucker::pipeline plucker::vgg)
+# When plucker was built with OpenCV, its imported target (and the config's find_dependency(OpenCV))
+# must resolve too.
+if(TARGET plucker::opencv)
+  target_link_libraries(downstream_models PRIVATE plucker::opencv)
+endif()

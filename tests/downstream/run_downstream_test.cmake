@@ -23,3 +23,4 @@ run(${CMAKE_COMMAND} -S ${PLUCKER_DOWNSTREAM_SOURCE} -B ${PLUCKER_WORK_DIR}/buil
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} ${launcher})
 run(${CMAKE_COMMAND} --build ${PLUCKER_WORK_DIR}/build -j 1)
 run(${PLUCKER_WORK_DIR}/build/downstream)
+run(${PLUCKER_WORK_DIR}/build/downstream_models ${PLUCKER_WORK_DIR}/models)
