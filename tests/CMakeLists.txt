@@ -28,7 +28,8 @@ foreach(test_source ${PLUCKER_TEST_SOURCES})
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings plucker_gmock GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}"
-                                                  PLUCKER_CLI="$<TARGET_FILE:plucker>")
+                                                  PLUCKER_CLI="$<TARGET_FILE:plucker>"
+                                                  PLUCKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
