@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(plucker VERSION 0.1.0 LANGUAGES CXX)
+project(plucker VERSION 0.2.0 LANGUAGES CXX)
 
 # Release by default: the numbers in the README are measured on Release builds.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -25,6 +25,12 @@ add_library(plucker_warnings INTERFACE)
 target_compile_options(plucker_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The one place the version is defined is project() above; code reads it from the generated
+# plucker/version.h (PLUCKER_VERSION_STRING ...), linked through plucker_version.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/plucker/version.h @ONLY)
+add_library(plucker_version INTERFACE)
+target_include_directories(plucker_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
 add_subdirectory(lib)
 add_subdirectory(plugins)

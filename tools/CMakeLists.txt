@@ -1,6 +1,15 @@
+# The `plucker` command line: main.cc over the static library plucker_cli (the subcommands, their
+# shared option groups and the evaluation JSON), which the tests in tests/cli/ also link.
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 file(GLOB PLUCKER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plucker/*.cc)
-add_executable(plucker ${PLUCKER_CLI_SOURCES})
-target_link_libraries(plucker PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
+list(REMOVE_ITEM PLUCKER_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plucker/main.cc)
+add_library(plucker_cli STATIC ${PLUCKER_CLI_SOURCES})
+target_include_directories(plucker_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(plucker_cli PUBLIC plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_version CLI11::CLI11
+                                         nlohmann_json::nlohmann_json PRIVATE plucker_warnings)
+add_executable(plucker ${CMAKE_CURRENT_SOURCE_DIR}/plucker/main.cc)
+target_link_libraries(plucker PRIVATE plucker_cli plucker_warnings)
 
 if(PLUCKER_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

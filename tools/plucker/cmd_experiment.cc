@@ -1,12 +1,18 @@
-// `plucker experiment` and `plucker demo`: the simulated experiment of Wu et al. (2015), Section 6.
+// `plucker experiment`: the simulated experiment of Wu et al. (2015), Section 6.
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "command_line.h"
+#include <CLI/App.hpp>
+
 #include "commands.h"
+#include "model_pipeline.h"
+#include "option_checks.h"
+#include "options_quiet.h"
+#include "plucker/colmap/io/atomic_file.h"
 #include "plucker/sim/line_experiment.h"
 #include "svg_plot.h"
 
@@ -14,17 +20,11 @@ namespace plucker::cli {
 
 namespace {
 
-const char kHelp[] =
-    "usage: plucker experiment [--output DIR] [--trials N] [--seed S] [--quiet]\n"
-    "\n"
-    "Reproduces Wu et al. (2015), Section 6: 8 lines on two orthogonal planes, 1024x1024 images,\n"
-    "20 noisy points per segment. Fig. 6: 6 views, sigma = 0 ... 3 px in steps of 0.5.\n"
-    "Fig. 7: 4 ... 12 views in steps of 2 at sigma = 1.5 px. Methods LIN, LINa, OPTa.\n"
-    "Writes DIR/experiment.csv and DIR/fig6_*.svg, DIR/fig7_*.svg (default DIR: plucker_experiment)\n"
-    "and prints the table.\n"
-    "  --trials N   independent trials per configuration (default 150)\n"
-    "  --seed S     random seed (default 2015)\n"
-    "  --quiet      print only the summary lines\n";
+struct ExperimentArgs {
+  std::string output = "plucker_experiment";
+  LineExperimentOptions options;
+  bool quiet = false;
+};
 
 struct Figure {
   std::string name;
@@ -65,29 +65,16 @@ bool WriteFigurePlots(const std::string& dir, const Figure& figure, const LineEx
     const std::string svg = RenderLinePlot(figure.name + ": " + measure.label,
                                            figure.by_views ? "number of views" : "noise sigma (px)",
                                            measure.label, series);
-    if (!WriteFileAtomically(dir + "/" + figure.name + "_" + measure.file + ".svg", svg, error)) return false;
+    const colmap::Status status = colmap::WriteFilesAtomically({{dir + "/" + figure.name + "_" + measure.file + ".svg", svg}});
+    if (!status.ok()) return *error = status.message(), false;
   }
   return true;
 }
 
-int RunExperimentWith(int argc, char** argv, const char* command) {
-  Arguments args(argc, argv, {"output", "trials", "seed"}, {"quiet", "help"});
-  if (args.Has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  LineExperimentOptions options;
-  options.trials = args.GetInt("trials", options.trials);
-  options.seed = static_cast<uint64_t>(args.GetInt("seed", static_cast<int>(options.seed)));
-  const std::string dir = args.Get("output", "plucker_experiment");
-  if (!args.ok()) {
-    std::cerr << "plucker " << command << ": " << args.error() << "\n" << kHelp;
-    return 2;
-  }
-  if (options.trials < 1) {
-    std::cerr << "plucker " << command << ": --trials must be at least 1\n";
-    return 2;
-  }
+int Experiment(const ExperimentArgs& args) {
+  const char* command = "experiment";
+  const std::string& dir = args.output;
+  const LineExperimentOptions& options = args.options;
   std::string error;
   if (!MakeDirectories(dir, &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";
@@ -100,7 +87,7 @@ int RunExperimentWith(int argc, char** argv, const char* command) {
   std::cout << "figure views sigma method   lines  rms_d_QR     rms_alg      rms_d_o\n";
   bool expectations_hold = true;
   for (const Figure& figure : figures) {
-    if (!args.Has("quiet")) std::cerr << "experiment: " << figure.name << " ...\n";
+    if (!args.quiet) std::cerr << "experiment: " << figure.name << " ...\n";
     const LineExperimentResult result = RunLineExperiment(figure.views, figure.sigmas, options);
     for (const LineExperimentRow& row : result.rows) {
       csv << figure.name << "," << row.views << "," << row.sigma << "," << row.method << "," << row.lines << ","
@@ -121,8 +108,9 @@ int RunExperimentWith(int argc, char** argv, const char* command) {
       return 1;
     }
   }
-  if (!WriteFileAtomically(dir + "/experiment.csv", csv.str(), &error)) {
-    std::cerr << "plucker " << command << ": " << error << "\n";
+  const colmap::Status status = colmap::WriteFilesAtomically({{dir + "/experiment.csv", csv.str()}});
+  if (!status.ok()) {
+    std::cerr << "plucker " << command << ": " << status.message() << "\n";
     return 1;
   }
   std::cout << "wrote " << dir << "/experiment.csv and " << dir << "/fig{6,7}_*.svg\n";
@@ -132,7 +120,23 @@ int RunExperimentWith(int argc, char** argv, const char* command) {
 
 }  // namespace
 
-int RunExperiment(int argc, char** argv) { return RunExperimentWith(argc, argv, "experiment"); }
-
+Command AddExperiment(CLI::App* plucker) {
+  CLI::App* sub =
+      plucker->add_subcommand("experiment", "Wu et al. (2015) Section 6: LIN / LINa / OPTa against noise and view count");
+  sub->footer(
+      "Reproduces Wu et al. (2015), Section 6: 8 lines on two orthogonal planes, 1024x1024 images,\n"
+      "20 noisy points per segment. Fig. 6: 6 views, sigma = 0 ... 3 px in steps of 0.5.\n"
+      "Fig. 7: 4 ... 12 views in steps of 2 at sigma = 1.5 px. Methods LIN, LINa, OPTa.\n"
+      "Writes DIR/experiment.csv and DIR/fig6_*.svg, DIR/fig7_*.svg and prints the table.");
+  auto args = std::make_shared<ExperimentArgs>();
+  sub->add_option("--output", args->output, "the directory for the CSV and the plots (created if absent)")
+      ->type_name("DIR");
+  sub->add_option("--trials", args->options.trials, "independent trials per configuration")
+      ->type_name("N")
+      ->check(IntegerAtLeast(1));
+  sub->add_option("--seed", args->options.seed, "random seed")->type_name("S")->check(UnsignedInteger());
+  AddQuietFlag(sub, &args->quiet, "(prints only the table)");
+  return {sub, [args] { return Experiment(*args); }};
+}
 
 }  // namespace plucker::cli

@@ -1,44 +1,43 @@
 // `plucker overlay`: the model drawn over its images (OpenCV plugin).
 #include <iostream>
+#include <memory>
 
-#include "command_line.h"
+#include <CLI/App.hpp>
+
 #include "commands.h"
 #include "model_pipeline.h"
+#include "options_quiet.h"
 
 #ifdef PLUCKER_HAVE_OPENCV
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/opencv/model_overlay.h"
 #endif
 
 namespace plucker::cli {
 
-int RunOverlay(int argc, char** argv) {
-  static const char kHelp[] =
-      "usage: plucker overlay --model DIR --images DIR --output DIR [--overwrite] [--quiet]\n"
-      "\n"
-      "For every image of the model found in --images (by its name in the model), writes\n"
-      "OUTPUT/<name>.png with the observed segments and keypoints in green and the reprojected 3D lines\n"
-      "and points in red. Uses image_maps.txt beside the model when present (import-vgg writes it).\n";
-  Arguments args(argc, argv, {"model", "images", "output"}, {"overwrite", "quiet", "help"});
-  if (args.Has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (!args.ok() || !args.Has("model") || !args.Has("images") || !args.Has("output")) {
-    std::cerr << "plucker overlay: " << (!args.ok() ? args.error() : "--model, --images and --output are required")
-              << "\n" << kHelp;
-    return 2;
-  }
+namespace {
+
+struct OverlayArgs {
+  std::string model;
+  std::string images;
+  std::string output;
+  bool overwrite = false;
+  bool quiet = false;
+};
+
+int Overlay(const OverlayArgs& args) {
 #ifndef PLUCKER_HAVE_OPENCV
+  (void)args;
   std::cerr << "plucker overlay: this build has no OpenCV (install libopencv-dev: scripts/setup.sh)\n";
   return 1;
 #else
-  const std::string model_dir = args.Get("model", ""), images = args.Get("images", ""), output = args.Get("output", "");
+  const std::string &model_dir = args.model, &images = args.images, &output = args.output;
   std::string error;
-  if (!CheckOutputDirectory(output, model_dir, args.Has("overwrite"), &error) ||
+  if (!CheckOutputDirectory(output, model_dir, args.overwrite, &error) ||
       !CheckOutputDirectory(output, images, true, &error) || !MakeDirectories(output, &error)) {
     std::cerr << "plucker overlay: " << error << "\n";
     return 1;
@@ -62,15 +61,21 @@ int RunOverlay(int argc, char** argv) {
     }
     cv::Mat canvas = original.clone();
     const auto map = maps.find(id);
-    const opencv::OverlayStats stats = opencv::DrawModelOverlay(model, id, map == maps.end() ? nullptr : &map->second, &canvas);
+    const opencv::OverlayStats stats =
+        opencv::DrawModelOverlay(model, id, map == maps.end() ? nullptr : &map->second, &canvas);
     std::vector<uchar> png;
-    if (!cv::imencode(".png", canvas, png) ||
-        !WriteFileAtomically(output + "/" + image.name + ".png", std::string(png.begin(), png.end()), &error)) {
-      std::cerr << "plucker overlay: " << (error.empty() ? "cannot encode " + image.name : error) << "\n";
+    if (!cv::imencode(".png", canvas, png)) {
+      std::cerr << "plucker overlay: cannot encode " << image.name << "\n";
+      return 1;
+    }
+    const colmap::Status written_status =
+        colmap::WriteFilesAtomically({{output + "/" + image.name + ".png", std::string(png.begin(), png.end())}});
+    if (!written_status.ok()) {
+      std::cerr << "plucker overlay: " << written_status.message() << "\n";
       return 1;
     }
     ++written;
-    if (!args.Has("quiet")) {
+    if (!args.quiet) {
       std::cerr << "overlay: " << image.name << ".png (" << stats.segments << " segments, " << stats.lines
                 << " lines, " << stats.points << " points)\n";
     }
@@ -81,6 +86,27 @@ int RunOverlay(int argc, char** argv) {
   }
   return missing == 0 ? 0 : 1;
 #endif
+}
+
+}  // namespace
+
+Command AddOverlay(CLI::App* plucker) {
+  CLI::App* sub = plucker->add_subcommand(
+      "overlay", "draw observed and reprojected lines and points over the model's images (PNG)");
+  sub->footer(
+      "For every image of the model found in --images (by its name in the model), writes\n"
+      "OUTPUT/<name>.png with the observed segments and keypoints in green and the reprojected 3D lines\n"
+      "and points in red. Uses image_maps.txt beside the model when present (import-vgg writes it).\n"
+      "Needs the OpenCV plugin (plugins/opencv).");
+  auto args = std::make_shared<OverlayArgs>();
+  sub->add_option("--model", args->model, "the model directory to draw")->required()->type_name("DIR");
+  sub->add_option("--images", args->images, "the directory holding the model's images")->required()->type_name("DIR");
+  sub->add_option("--output", args->output, "the directory for the PNGs (must be empty or absent unless --overwrite)")
+      ->required()
+      ->type_name("DIR");
+  sub->add_flag("--overwrite", args->overwrite, "write into a non-empty output directory, replacing its PNGs");
+  AddQuietFlag(sub, &args->quiet);
+  return {sub, [args] { return Overlay(*args); }};
 }
 
 }  // namespace plucker::cli

@@ -3,35 +3,24 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
-#include "command_line.h"
+#include <CLI/App.hpp>
+
 #include "commands.h"
+#include "evaluation_json.h"
 #include "model_pipeline.h"
+#include "options_model_paths.h"
+#include "options_quiet.h"
+#include "options_refine.h"
+#include "options_simulation.h"
+#include "options_triangulation.h"
+#include "plucker/colmap/io/atomic_file.h"
 #include "plucker/pipeline/model_simulation.h"
 
 namespace plucker::cli {
 
 namespace {
-
-const char kRunHelp[] =
-    "usage: plucker run --input DIR --output DIR [--lines METHOD] [--points METHOD] [--no-refine]\n"
-    "                   [--refine-poses] [--refine-intrinsics] [--loss none|huber[:PX]|cauchy[:PX]]\n"
-    "                   [--solver sparse_schur|iterative_schur] [--threads N] [--format txt|bin]\n"
-    "                   [--overwrite] [--quiet]\n"
-    "\n"
-    "The pipeline: triangulate every point and line track (see triangulate --help), refine them jointly\n"
-    "(see refine --help; --no-refine skips it), then, when DIR has a `reference` model beside it (as\n"
-    "`plucker simulate` and `plucker import-vgg` write), evaluate against it, printing the summary and\n"
-    "writing OUTPUT/evaluation.json.\n";
-
-const char kDemoHelp[] =
-    "usage: plucker demo [--output DIR] [--scene planes|box] [--views N] [--lines N] [--points N]\n"
-    "                    [--noise PX] [--seed S] [--quiet]\n"
-    "\n"
-    "The main job on an embedded default: simulates a scene (default: two orthogonal walls, 8 views,\n"
-    "40 lines, 200 points, 0.5 px noise), runs the pipeline on it (triangulate, refine; poses are refined\n"
-    "too when --pose-noise perturbs them) and prints the evaluation against the\n"
-    "ground truth. Without --output it works in a temporary directory that it removes afterwards.\n";
 
 struct PipelineOptions {
   TriangulateOptions triangulate;
@@ -42,7 +31,6 @@ struct PipelineOptions {
 // The output policy has been applied by the caller.
 int RunPipeline(const std::string& input, const std::string& output, const PipelineOptions& options,
                 colmap::ModelFormat format, const char* command) {
-  std::string error;
   colmap::Reconstruction model;
   if (!ReadModelOrSay(input, &model, command)) return 1;
   if (!TriangulateStep(options.triangulate, &model, command)) return 2;
@@ -54,46 +42,39 @@ int RunPipeline(const std::string& input, const std::string& output, const Pipel
   if (!ReadModelOrSay(reference_dir, &reference, command)) return 1;
   const pipeline::ModelEvaluation evaluation = pipeline::EvaluateModel(reference, model, pipeline::EvaluationFrame::kWorld);
   PrintEvaluation(evaluation);
-  if (!WriteFileAtomically(output + "/evaluation.json", EvaluationJson(evaluation), &error)) {
-    std::cerr << "plucker " << command << ": " << error << "\n";
+  const colmap::Status status = colmap::WriteFilesAtomically({{output + "/evaluation.json", EvaluationJson(evaluation)}});
+  if (!status.ok()) {
+    std::cerr << "plucker " << command << ": " << status.message() << "\n";
     return 1;
   }
   return 0;
 }
 
-}  // namespace
+struct RunArgs {
+  ModelPathOptions paths;
+  TriangulateOptions triangulate;
+  bool no_refine = false;
+  RefineFlags refine;
+};
 
-int RunRun(int argc, char** argv) {
-  Arguments args(argc, argv, {"input", "output", "lines", "points", "format", "loss", "solver", "threads"},
-                 {"overwrite", "quiet", "help", "no-refine", "refine-poses", "refine-intrinsics"});
-  if (args.Has("help")) {
-    std::cout << kRunHelp;
-    return 0;
-  }
-  ModelPaths paths;
-  if (const int rc = ParseModelPaths(args, "run", kRunHelp, &paths)) return rc;
+int Run(const RunArgs& args) {
+  if (const int rc = ApplyOutputPolicy(args.paths, "run")) return rc;
   PipelineOptions options;
-  options.triangulate.line_method = args.Get("lines", options.triangulate.line_method);
-  options.triangulate.point_method = args.Get("points", options.triangulate.point_method);
-  options.triangulate.quiet = args.Has("quiet");
-  options.refine = !args.Has("no-refine");
-  if (!ParseRefineOptions(args, &options.refinement, "run")) return 2;
-  return RunPipeline(paths.input, paths.output, options, paths.format, "run");
+  options.triangulate = args.triangulate;
+  options.refine = !args.no_refine;
+  options.refinement = ToBundleAdjustmentOptions(args.refine);
+  return RunPipeline(args.paths.input, args.paths.output, options, args.paths.Format(), "run");
 }
 
-int RunDemo(int argc, char** argv) {
-  Arguments args(argc, argv, {"output", "scene", "views", "lines", "points", "noise", "pose-noise", "camera", "seed"},
-                 {"quiet", "help"});
-  if (args.Has("help")) {
-    std::cout << kDemoHelp;
-    return 0;
-  }
+struct DemoArgs {
+  ModelPathOptions paths;  // --output (optional), --format, --overwrite
   pipeline::SimulationOptions simulation;
-  if (!ParseSimulationOptions(args, &simulation)) {
-    std::cerr << "plucker demo: " << args.error() << "\n" << kDemoHelp;
-    return 2;
-  }
-  std::string dir = args.Get("output", "");
+  bool quiet = false;
+};
+
+int Demo(const DemoArgs& args) {
+  const pipeline::SimulationOptions& simulation = args.simulation;
+  std::string dir = args.paths.output;
   const bool temporary = dir.empty();
   if (temporary) {
     char pattern[] = "/tmp/plucker-demo-XXXXXX";
@@ -106,19 +87,56 @@ int RunDemo(int argc, char** argv) {
   std::cout << "demo: " << simulation.scene << " scene, " << simulation.views << " views, " << simulation.lines
             << " lines, " << simulation.points << " points, noise " << simulation.noise_px << " px"
             << (temporary ? "" : " in " + dir) << "\n";
-  int rc = SimulateInto(dir, simulation, colmap::ModelFormat::kText, false, "demo");
+  int rc = SimulateInto(dir, simulation, args.paths.Format(), args.paths.overwrite, "demo");
   if (rc == 0) {
     PipelineOptions options;
-    options.triangulate.quiet = args.Has("quiet");
+    options.triangulate.quiet = args.quiet;
     options.refinement.constant_poses = simulation.pose_noise_deg == 0.0;  // perturbed poses get refined
     options.refinement.constant_intrinsics = true;
-    rc = RunPipeline(dir + "/input", dir + "/output", options, colmap::ModelFormat::kText, "demo");
+    rc = RunPipeline(dir + "/input", dir + "/output", options, args.paths.Format(), "demo");
   }
   if (temporary) {
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
   }
   return rc;
+}
+
+}  // namespace
+
+Command AddRun(CLI::App* plucker) {
+  CLI::App* sub = plucker->add_subcommand(
+      "run", "the pipeline: triangulate, refine, then evaluate against a reference beside the input");
+  sub->footer(
+      "The pipeline: triangulate every point and line track (as triangulate does), refine them jointly\n"
+      "(as refine does; --no-refine skips it), then, when --input has a `reference` model beside it (as\n"
+      "`plucker simulate` and `plucker import-vgg` write), evaluate against it, printing the summary and\n"
+      "writing OUTPUT/evaluation.json (see evaluate --help).");
+  auto args = std::make_shared<RunArgs>();
+  AddModelPathOptions(sub, &args->paths);
+  AddTriangulationOptions(sub, &args->triangulate);
+  sub->add_flag("--no-refine", args->no_refine, "skip the refinement: triangulate and evaluate only")
+      ->group("Refinement");
+  AddRefineOptions(sub, &args->refine);
+  AddQuietFlag(sub, &args->triangulate.quiet);
+  return {sub, [args] { return Run(*args); }};
+}
+
+Command AddDemo(CLI::App* plucker) {
+  CLI::App* sub = plucker->add_subcommand(
+      "demo", "the main job on an embedded default: simulate a scene, run the pipeline, evaluate");
+  sub->footer(
+      "The main job on an embedded default: simulates a scene (as simulate does, with the options\n"
+      "above), runs the pipeline on it (triangulate, refine; poses are refined too when --pose-noise\n"
+      "perturbs them) and prints the evaluation against the ground truth. With --output it writes\n"
+      "OUTPUT/input, OUTPUT/reference and OUTPUT/output; without, it works in a temporary directory\n"
+      "that it removes afterwards.");
+  auto args = std::make_shared<DemoArgs>();
+  AddModelOutputOptions(sub, &args->paths, /*output_required=*/false,
+                        "keep OUTPUT/input, OUTPUT/reference and OUTPUT/output here (default: a temporary directory)");
+  AddSimulationOptions(sub, &args->simulation);
+  AddQuietFlag(sub, &args->quiet);
+  return {sub, [args] { return Demo(*args); }};
 }
 
 }  // namespace plucker::cli

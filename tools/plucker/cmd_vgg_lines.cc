@@ -1,9 +1,15 @@
 // `plucker vgg-lines`: LIN / LINa / OPTa on an Oxford VGG multiview set.
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
-#include "command_line.h"
+#include <CLI/App.hpp>
+
 #include "commands.h"
+#include "option_checks.h"
+#include "options_quiet.h"
 #include "plucker/triangulation/line_triangulators.h"
 #include "plucker/vgg/vgg_line_report.h"
 
@@ -11,50 +17,44 @@ namespace plucker::cli {
 
 namespace {
 
-const char kHelp[] =
-    "usage: plucker vgg-lines --input DIR [--methods lin,lina,opta]\n"
-    "\n"
-    "Triangulates every line track of the VGG set in DIR (which holds 2D/ and 3D/) seen in at least\n"
-    "two views, and prints the RMS distance (pixels) from the observed segment endpoints to the\n"
-    "reprojected lines per method, with VGG's own reference lines for comparison.\n";
+struct VggLinesArgs {
+  std::string input;
+  std::vector<std::string> methods = {"lin", "lina", "opta"};
+  bool quiet = false;
+};
 
-}  // namespace
-
-int RunVggLines(int argc, char** argv) {
-  Arguments args(argc, argv, {"input", "methods"}, {"help"});
-  if (args.Has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (!args.ok() || !args.Has("input")) {
-    std::cerr << "plucker vgg-lines: " << (args.ok() ? "--input is required" : args.error()) << "\n" << kHelp;
-    return 2;
-  }
-  std::vector<std::string> methods;
-  const std::string list = args.Get("methods", "lin,lina,opta");
-  for (size_t start = 0; start <= list.size();) {
-    const size_t comma = std::min(list.find(',', start), list.size());
-    methods.push_back(list.substr(start, comma - start));
-    start = comma + 1;
-  }
-  for (const std::string& m : methods) {
-    if (!FindLineTriangulator(m)) {
-      std::cerr << "plucker vgg-lines: unknown method '" << m << "'\n";
-      return 2;
-    }
-  }
+int VggLines(const VggLinesArgs& args) {
   std::string error;
-  const auto data = vgg::ReadVggDataset(args.Get("input", ""), &error);
+  const auto data = vgg::ReadVggDataset(args.input, &error);
   if (!data) {
     std::cerr << "plucker vgg-lines: " << error << "\n";
     return 1;
   }
   std::printf("%s: %zu views, %zu line tracks\nmethod      tracks failed  rms_px\n", data->prefix.c_str(),
               data->views.size(), data->line_tracks.size());
-  for (const vgg::LineReportRow& row : vgg::ReportLineReprojection(*data, methods)) {
+  for (const vgg::LineReportRow& row : vgg::ReportLineReprojection(*data, args.methods)) {
     std::printf("%-10s %7d %6d  %.4f\n", row.method.c_str(), row.tracks, row.failed, row.rms_px);
   }
   return 0;
+}
+
+}  // namespace
+
+Command AddVggLines(CLI::App* plucker) {
+  CLI::App* sub = plucker->add_subcommand(
+      "vgg-lines", "LIN / LINa / OPTa on an Oxford VGG multiview set (reprojection error per method)");
+  sub->footer(
+      "Triangulates every line track of the VGG set in --input (which holds 2D/ and 3D/) seen in at least\n"
+      "two views, and prints the RMS distance (pixels) from the observed segment endpoints to the\n"
+      "reprojected lines per method, with VGG's own reference lines for comparison.");
+  auto args = std::make_shared<VggLinesArgs>();
+  sub->add_option("--input", args->input, "the VGG set (a directory holding 2D/ and 3D/)")->required()->type_name("DIR");
+  sub->add_option("--methods", args->methods, "the line methods to compare, comma-separated")
+      ->type_name("METHOD,...")
+      ->delimiter(',')
+      ->check(MethodName("--methods", LineTriangulatorNames()));
+  AddQuietFlag(sub, &args->quiet, "(vgg-lines prints none)");
+  return {sub, [args] { return VggLines(*args); }};
 }
 
 }  // namespace plucker::cli

@@ -3,9 +3,14 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <string>
 
-#include "command_line.h"
+#include <CLI/App.hpp>
+
 #include "commands.h"
+#include "option_checks.h"
+#include "options_quiet.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/triangulation/point_triangulators.h"
 #include "plucker/vgg/vgg_dataset.h"
@@ -14,42 +19,24 @@ namespace plucker::cli {
 
 namespace {
 
-const char kHelp[] =
-    "usage: plucker vgg-points --input DIR [--points NAME] [--tracks]\n"
-    "\n"
-    "Triangulates every point track of the VGG set in DIR (which holds 2D/ and 3D/) seen in at least\n"
-    "two views with the point method NAME (trifocal, dlt, two-view, ml, trifocal-dense; default\n"
-    "trifocal) and prints the mean and RMS reprojection error (pixels) with VGG's reference points\n"
-    "projected through the same cameras for comparison, and the count of each status. Cheirality uses\n"
-    "the camera handedness that puts most reference points in front (VGG's cameras: mirrored, -1).\n"
-    "--tracks also prints one line per track: id, status, X Y Z, views, RMS px, iterations, angle (deg).\n";
+struct VggPointsArgs {
+  std::string input;
+  std::string method = kDefaultPointTriangulator;
+  bool tracks = false;
+  bool quiet = false;
+};
 
-}  // namespace
-
-int RunVggPoints(int argc, char** argv) {
-  Arguments args(argc, argv, {"input", "points"}, {"help", "tracks"});
-  if (args.Has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (!args.ok() || !args.Has("input")) {
-    std::cerr << "plucker vgg-points: " << (args.ok() ? "--input is required" : args.error()) << "\n" << kHelp;
-    return 2;
-  }
-  const std::string method = args.Get("points", kDefaultPointTriangulator);
-  const PointTriangulator triangulate = FindPointTriangulator(method);
-  if (triangulate == nullptr) {
-    std::cerr << "plucker vgg-points: unknown point method '" << method << "'\n";
-    return 2;
-  }
+int VggPoints(const VggPointsArgs& args) {
+  const std::string& method = args.method;
+  const PointTriangulator triangulate = FindPointTriangulator(method);  // checked at parse time
   std::string error;
-  const auto data = vgg::ReadVggDataset(args.Get("input", ""), &error);
+  const auto data = vgg::ReadVggDataset(args.input, &error);
   if (!data) {
     std::cerr << "plucker vgg-points: " << error << "\n";
     return 1;
   }
   const bool have_reference = data->reference_points.size() == data->point_tracks.size();
-  const bool per_track = args.Has("tracks");
+  const bool per_track = args.tracks;
   // Cheirality convention (PointObservation::depth_sign): the one that puts most reference points in
   // front of their cameras; VGG's published cameras have mirrored image axes (−1).
   double depth_sign = 1.0;
@@ -120,6 +107,28 @@ int RunVggPoints(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+Command AddVggPoints(CLI::App* plucker) {
+  CLI::App* sub = plucker->add_subcommand(
+      "vgg-points", "point triangulation of a VGG set (--points trifocal|dlt|two-view|ml|trifocal-dense)");
+  sub->footer(
+      "Triangulates every point track of the VGG set in --input (which holds 2D/ and 3D/) seen in at least\n"
+      "two views with the chosen point method and prints the mean and RMS reprojection error (pixels)\n"
+      "with VGG's reference points projected through the same cameras for comparison, and the count of\n"
+      "each status. Cheirality uses the camera handedness that puts most reference points in front\n"
+      "(VGG's cameras: mirrored, -1).");
+  auto args = std::make_shared<VggPointsArgs>();
+  sub->add_option("--input", args->input, "the VGG set (a directory holding 2D/ and 3D/)")->required()->type_name("DIR");
+  sub->add_option("--points", args->method, "the point method")
+      ->type_name("METHOD")
+      ->check(MethodName("--points", PointTriangulatorNames()));
+  sub->add_flag("--tracks", args->tracks,
+                "also print one line per track: id, status, X Y Z, views, RMS px, iterations, angle (deg)");
+  AddQuietFlag(sub, &args->quiet, "(vgg-points prints none)");
+  return {sub, [args] { return VggPoints(*args); }};
 }
 
 }  // namespace plucker::cli

@@ -1,19 +1,23 @@
 #pragma once
 
+// The subcommands, in the order `plucker --help` lists them (see main.cc). Each adds itself as a
+// subcommand of `plucker` with its one-line summary, its long help (the footer of `--help`) and its
+// options (the shared groups from options_*.h), and returns what runs it.
+#include "command.h"
+
 namespace plucker::cli {
 
-// Each subcommand takes the arguments after its name and returns the process exit code.
-int RunExperiment(int argc, char** argv);
-int RunDemo(int argc, char** argv);
-int RunVggLines(int argc, char** argv);
-int RunSimulate(int argc, char** argv);
-int RunTriangulate(int argc, char** argv);
-int RunEvaluate(int argc, char** argv);
-int RunConvert(int argc, char** argv);
-int RunRun(int argc, char** argv);
-int RunImportVgg(int argc, char** argv);
-int RunVggPoints(int argc, char** argv);
-int RunOverlay(int argc, char** argv);
-int RunRefine(int argc, char** argv);
+Command AddDemo(CLI::App* plucker);
+Command AddSimulate(CLI::App* plucker);
+Command AddTriangulate(CLI::App* plucker);
+Command AddRefine(CLI::App* plucker);
+Command AddRun(CLI::App* plucker);
+Command AddEvaluate(CLI::App* plucker);
+Command AddImportVgg(CLI::App* plucker);
+Command AddOverlay(CLI::App* plucker);
+Command AddConvert(CLI::App* plucker);
+Command AddExperiment(CLI::App* plucker);
+Command AddVggLines(CLI::App* plucker);
+Command AddVggPoints(CLI::App* plucker);
 
 }  // namespace plucker::cli

@@ -1,63 +1,40 @@
-// The `plucker` command line: a thin dispatcher over the subcommands in commands.h.
-#include <cstring>
+// The `plucker` command line: CLI11 over the subcommands in commands.h. Exit codes: 0 done, 1 a
+// runtime failure, 2 a usage error (usage_error.h).
 #include <iostream>
-#include <string>
+#include <vector>
 
+#include <CLI/App.hpp>
+#include <CLI/Formatter.hpp>
+
+#include "build_info.h"
 #include "commands.h"
-
-namespace {
-
-struct Subcommand {
-  const char* name;
-  const char* summary;
-  int (*run)(int, char**);
-};
-
-constexpr Subcommand kSubcommands[] = {
-    {"demo", "the main job on an embedded default: simulate a scene, run the pipeline, evaluate",
-     &plucker::cli::RunDemo},
-    {"simulate", "write a synthetic scene as DIR/input and DIR/reference model directories",
-     &plucker::cli::RunSimulate},
-    {"triangulate", "triangulate every point and line track of a model (--points, --lines)",
-     &plucker::cli::RunTriangulate},
-    {"refine", "bundle adjustment of points, lines (and optionally poses, intrinsics) with Ceres",
-     &plucker::cli::RunRefine},
-    {"run", "the pipeline: triangulate, refine, then evaluate against a reference beside the input",
-     &plucker::cli::RunRun},
-    {"evaluate", "compare an estimated model with a reference (line metrics, point errors, reprojection)",
-     &plucker::cli::RunEvaluate},
-    {"import-vgg", "an Oxford VGG multiview set as DIR/input and DIR/reference model directories",
-     &plucker::cli::RunImportVgg},
-    {"overlay", "draw observed and reprojected lines and points over the model's images (PNG)",
-     &plucker::cli::RunOverlay},
-    {"convert", "rewrite a model directory as txt or bin", &plucker::cli::RunConvert},
-    {"experiment", "Wu et al. (2015) Section 6: LIN / LINa / OPTa against noise and view count",
-     &plucker::cli::RunExperiment},
-    {"vgg-lines", "LIN / LINa / OPTa on an Oxford VGG multiview set (reprojection error per method)",
-     &plucker::cli::RunVggLines},
-    {"vgg-points", "point triangulation of a VGG set (--points trifocal|dlt|two-view|ml|trifocal-dense)",
-     &plucker::cli::RunVggPoints},
-};
-
-void PrintUsage(std::ostream& out) {
-  out << "usage: plucker <subcommand> [options]   (plucker <subcommand> --help for its options)\n\n";
-  for (const Subcommand& s : kSubcommands) {
-    const std::string name = s.name;
-    out << "  " << name << std::string(name.size() < 13 ? 13 - name.size() : 1, ' ') << s.summary << "\n";
-  }
-}
-
-}  // namespace
+#include "usage_error.h"
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
-    PrintUsage(argc < 2 ? std::cerr : std::cout);
-    return argc < 2 ? 2 : 0;
+  using namespace plucker::cli;
+  CLI::App plucker("plucker: 3D lines and points for COLMAP models -- triangulate, refine, evaluate", "plucker");
+  plucker.footer("Run 'plucker <subcommand> --help' for its options.");
+  plucker.set_version_flag("-V,--version", BuildInfo(), "print the version and the libraries it was built against");
+  plucker.set_help_flag("-h,--help", "print this help and exit");
+  plucker.option_defaults()->always_capture_default();  // every option's --help shows its default
+  plucker.get_formatter()->column_width(34);
+  plucker.require_subcommand(0, 1);  // a later word is never taken for a second subcommand
+  const std::vector<Command> commands = {
+      AddDemo(&plucker),     AddSimulate(&plucker), AddTriangulate(&plucker), AddRefine(&plucker),
+      AddRun(&plucker),      AddEvaluate(&plucker), AddImportVgg(&plucker),   AddOverlay(&plucker),
+      AddConvert(&plucker),  AddExperiment(&plucker), AddVggLines(&plucker),  AddVggPoints(&plucker)};
+  if (argc < 2) {
+    std::cerr << plucker.help();
+    return 2;
   }
-  for (const Subcommand& s : kSubcommands) {
-    if (std::strcmp(argv[1], s.name) == 0) return s.run(argc - 2, argv + 2);
+  try {
+    plucker.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return ReportParseError(plucker, error);
   }
-  std::cerr << "plucker: unknown subcommand '" << argv[1] << "'\n";
-  PrintUsage(std::cerr);
+  for (const Command& command : commands) {
+    if (command.app->parsed()) return command.run();
+  }
+  std::cerr << plucker.help();  // options but no subcommand
   return 2;
 }

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/pipeline/model_line_triangulation.h"
@@ -23,18 +22,6 @@ namespace {
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// Numbers for JSON: full precision, and never a NaN or Inf (null instead, though none are expected).
-std::string Number(double value) {
-  if (!std::isfinite(value)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  return buffer;
-}
-
-void SummaryJson(std::ostringstream& out, const char* prefix, const pipeline::Summary& s) {
-  out << "\"" << prefix << "rms\": " << Number(s.rms) << ", \"" << prefix << "median\": " << Number(s.median);
 }
 
 }  // namespace
@@ -58,29 +45,14 @@ bool CheckOutputDirectory(const std::string& output, const std::string& input, b
   return true;
 }
 
-int ParseModelPaths(const Arguments& args, const char* command, const char* help, ModelPaths* paths,
-                    bool format_required) {
-  std::string usage;
-  if (!args.ok()) {
-    usage = args.error();
-  } else if (!args.Has("input") || !args.Has("output")) {
-    usage = "--input and --output are required";
-  } else if ((format_required && !args.Has("format")) ||
-             !colmap::ParseModelFormat(args.Get("format", "txt"), &paths->format)) {
-    usage = "--format must be txt or bin";
+bool MakeDirectories(const std::string& path, std::string* error) {
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec) {
+    *error = "cannot create directory " + path + ": " + ec.message();
+    return false;
   }
-  if (!usage.empty()) {
-    std::cerr << "plucker " << command << ": " << usage << "\n" << help;
-    return 2;
-  }
-  paths->input = args.Get("input", "");
-  paths->output = args.Get("output", "");
-  std::string error;
-  if (!CheckOutputDirectory(paths->output, paths->input, args.Has("overwrite"), &error)) {
-    std::cerr << "plucker " << command << ": " << error << "\n";
-    return 1;
-  }
-  return 0;
+  return true;
 }
 
 bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command) {
@@ -158,41 +130,6 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
   return true;
 }
 
-bool ParseRefineOptions(Arguments& args, BundleAdjustmentOptions* options, const char* command) {
-  options->constant_poses = !args.Has("refine-poses");
-  options->constant_intrinsics = !args.Has("refine-intrinsics");
-  const std::string loss = args.Get("loss", "none");
-  const size_t colon = loss.find(':');
-  if (!ParseRobustLoss(loss.substr(0, colon), &options->loss)) {
-    std::cerr << "plucker " << command << ": --loss must be none, huber[:PX] or cauchy[:PX], got '" << loss << "'\n";
-    return false;
-  }
-  if (colon != std::string::npos) {
-    char* end = nullptr;
-    const std::string scale = loss.substr(colon + 1);
-    options->loss_scale_px = std::strtod(scale.c_str(), &end);
-    if (scale.empty() || *end != '\0' || !(options->loss_scale_px > 0.0) || !std::isfinite(options->loss_scale_px)) {
-      std::cerr << "plucker " << command << ": --loss scale must be a positive number of pixels, got '" << scale << "'\n";
-      return false;
-    }
-  }
-  const std::string solver = args.Get("solver", "sparse_schur");
-  if (solver == "sparse_schur") {
-    options->linear_solver = ceres::SPARSE_SCHUR;
-  } else if (solver == "iterative_schur") {
-    options->linear_solver = ceres::ITERATIVE_SCHUR;
-  } else {
-    std::cerr << "plucker " << command << ": --solver must be sparse_schur or iterative_schur, got '" << solver << "'\n";
-    return false;
-  }
-  options->num_threads = args.GetInt("threads", 2);
-  if (!args.ok() || options->num_threads < 1) {
-    std::cerr << "plucker " << command << ": " << (args.ok() ? "--threads must be at least 1" : args.error()) << "\n";
-    return false;
-  }
-  return true;
-}
-
 bool RefineStep(const BundleAdjustmentOptions& options_in, bool quiet, colmap::Reconstruction* model, const char* command) {
   BundleAdjustmentOptions options = options_in;
   OneLineProgress progress(&std::cerr);
@@ -230,44 +167,6 @@ void PrintEvaluation(const pipeline::ModelEvaluation& e) {
   std::printf("  reprojection RMS: points %.4f px (%d obs), lines %.4f px (%d endpoints)\n",
               e.points_reprojection_px.rms, e.points_reprojection_px.count, e.lines_reprojection_px.rms,
               e.lines_reprojection_px.count);
-}
-
-std::string EvaluationJson(const pipeline::ModelEvaluation& e) {
-  std::ostringstream out;
-  out << "{\n  \"frame\": \"" << (e.frame == pipeline::EvaluationFrame::kWorld ? "world" : "normalized") << "\",\n";
-  out << "  \"aligned\": " << (e.aligned ? "true" : "false") << ", \"alignment_rms_center\": " << Number(e.alignment_rms_center)
-      << ",\n";
-  out << "  \"lines\": {\"count\": " << e.qr.count << ", \"reference_count\": " << e.reference_lines << ", ";
-  out << "\"rms_qr\": " << Number(e.qr.rms) << ", \"median_qr\": " << Number(e.qr.median)
-      << ", \"rms_orth\": " << Number(e.orth.rms) << ", \"rms_euclid\": " << Number(e.euclid.rms)
-      << ", \"median_angle_deg\": " << Number(e.angle_deg.median) << ", \"rms_angle_deg\": " << Number(e.angle_deg.rms)
-      << ", ";
-  SummaryJson(out, "distance_", e.distance);
-  out << ", ";
-  SummaryJson(out, "endpoint_", e.endpoint);
-  out << ",\n    \"per_line\": [";
-  for (size_t i = 0; i < e.lines.size(); ++i) {
-    const pipeline::LineComparison& c = e.lines[i];
-    out << (i ? ",\n      " : "\n      ") << "{\"id\": " << c.id << ", \"d_qr\": " << Number(c.d_qr)
-        << ", \"d_orth\": " << Number(c.d_orth) << ", \"d_euclid\": " << Number(c.d_euclid)
-        << ", \"angle_deg\": " << Number(c.angle_deg) << ", \"distance\": " << Number(c.distance)
-        << ", \"endpoint_distance\": " << Number(c.endpoint_distance) << "}";
-  }
-  out << "]},\n";
-  out << "  \"points\": {\"count\": " << e.point_error.count << ", \"reference_count\": " << e.reference_points
-      << ", \"rms_3d\": " << Number(e.point_error.rms) << ", \"median_3d\": " << Number(e.point_error.median)
-      << ",\n    \"per_point\": [";
-  for (size_t i = 0; i < e.points.size(); ++i) {
-    out << (i ? ", " : "") << "{\"id\": " << e.points[i].id << ", \"error\": " << Number(e.points[i].error) << "}";
-  }
-  out << "]},\n";
-  out << "  \"reprojection\": {\"points_rms_px\": " << Number(e.points_reprojection_px.rms)
-      << ", \"points_median_px\": " << Number(e.points_reprojection_px.median)
-      << ", \"points_observations\": " << e.points_reprojection_px.count
-      << ", \"lines_rms_px\": " << Number(e.lines_reprojection_px.rms)
-      << ", \"lines_median_px\": " << Number(e.lines_reprojection_px.median)
-      << ", \"lines_endpoints\": " << e.lines_reprojection_px.count << "}\n}\n";
-  return out.str();
 }
 
 std::string ReferenceBeside(const std::string& input) {

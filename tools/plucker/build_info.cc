@@ -1,0 +1,27 @@
+#include "build_info.h"
+
+#include <Eigen/Core>
+#include <ceres/version.h>
+
+#ifdef PLUCKER_HAVE_OPENCV
+#include <opencv2/core/version.hpp>
+#endif
+
+#include "plucker/version.h"
+
+namespace plucker::cli {
+
+std::string BuildInfo() {
+  std::string info = "plucker " PLUCKER_VERSION_STRING "\nbuilt against:\n";
+  info += "  Ceres " CERES_VERSION_STRING "\n";
+  info += "  Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+          std::to_string(EIGEN_MINOR_VERSION) + "\n";
+#ifdef PLUCKER_HAVE_OPENCV
+  info += "  OpenCV " CV_VERSION "\n";
+#else
+  info += "  OpenCV: none (plugins/opencv not built; plucker overlay is unavailable)\n";
+#endif
+  return info;
+}
+
+}  // namespace plucker::cli

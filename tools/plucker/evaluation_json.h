@@ -1,0 +1,31 @@
+#pragma once
+
+// The JSON file of `plucker evaluate --json FILE` and `plucker run` (OUTPUT/evaluation.json). Its keys
+// and nesting are a published interface; new keys are added, existing ones are never renamed, moved or
+// reordered:
+//
+//   {"plucker_version": "X.Y.Z",
+//    "frame": "world"|"normalized", "aligned": bool, "alignment_rms_center": number,
+//    "lines": {"count", "reference_count", "rms_qr", "median_qr", "rms_orth", "rms_euclid",
+//              "median_angle_deg", "rms_angle_deg", "distance_rms", "distance_median", "endpoint_rms",
+//              "endpoint_median",
+//              "per_line": [{"id", "d_qr", "d_orth", "d_euclid", "angle_deg", "distance", "endpoint_distance"}]},
+//    "points": {"count", "reference_count", "rms_3d", "median_3d", "per_point": [{"id", "error"}]},
+//    "reprojection": {"points_rms_px", "points_median_px", "points_observations", "lines_rms_px",
+//                     "lines_median_px", "lines_endpoints"}}
+//
+// Units and meanings are those of pipeline::ModelEvaluation (plucker/pipeline/model_evaluation.h).
+// Numbers are written as the shortest decimal that reads back to the same double (bit-exact).
+// NaN and infinity never appear: a non-finite number is written as null, and a sibling string
+// "<key>_reason" says what it was (e.g. "rms_qr": null, "rms_qr_reason": "not a finite number (NaN)").
+// None are expected from EvaluateModel; the rule keeps the file valid JSON whatever happens.
+#include <string>
+
+#include "plucker/pipeline/model_evaluation.h"
+
+namespace plucker::cli {
+
+// The document, indented by two spaces, with a final newline.
+std::string EvaluationJson(const pipeline::ModelEvaluation& evaluation);
+
+}  // namespace plucker::cli

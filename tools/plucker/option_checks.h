@@ -1,0 +1,28 @@
+#pragma once
+
+// CLI11 validators for the subcommands' options. Each checks the text as given, before CLI11 converts
+// it, and quotes the value in its message (CLI11's own numeric checks accept NaN, print their range as
+// a 300-digit number and let "-1" wrap into an unsigned seed). CLI11 reports a failed check as
+// "<option>: <message>"; the messages here either continue the option's name ("must be ...",
+// "expects ...", joined as "--solver must be ...", see usage_error.h) or name it themselves.
+// A validator's description is what `--help` shows after the value's name, e.g.
+// `--views N:NONNEGATIVE=8`, `--format FORMAT:{txt,bin}=txt`.
+#include <string>
+#include <vector>
+
+#include <CLI/Validators.hpp>
+
+namespace plucker::cli {
+
+// A decimal integer in [min, 2^31 - 1].
+CLI::Validator IntegerAtLeast(long min);
+// A decimal integer in [0, 2^64 - 1], digits only (no sign): seeds.
+CLI::Validator UnsignedInteger();
+// A finite number >= min.
+CLI::Validator FiniteAtLeast(double min);
+// One of `names`: "must be a, b or c, got 'x'".
+CLI::Validator OneOf(const std::vector<std::string>& names);
+// A method of a registry: "unknown <option> method 'x' (a, b, c)".
+CLI::Validator MethodName(const std::string& option, const std::vector<std::string>& names);
+
+}  // namespace plucker::cli

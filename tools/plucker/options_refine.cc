@@ -1,0 +1,73 @@
+#include "options_refine.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include <CLI/App.hpp>
+
+#include "option_checks.h"
+
+namespace plucker::cli {
+
+namespace {
+
+const char kSparseSchur[] = "sparse_schur";
+const char kIterativeSchur[] = "iterative_schur";
+
+}  // namespace
+
+bool ParseLossSpec(const std::string& text, RobustLoss* loss, double* scale_px, std::string* error) {
+  const size_t colon = text.find(':');
+  if (!ParseRobustLoss(text.substr(0, colon), loss)) {
+    *error = "must be none, huber[:PX] or cauchy[:PX], got '" + text + "'";
+    return false;
+  }
+  if (colon == std::string::npos) return true;
+  const std::string scale = text.substr(colon + 1);
+  char* end = nullptr;
+  *scale_px = std::strtod(scale.c_str(), &end);
+  if (scale.empty() || *end != '\0' || !(*scale_px > 0.0) || !std::isfinite(*scale_px)) {
+    *error = "--loss scale must be a positive number of pixels, got '" + scale + "'";
+    return false;
+  }
+  return true;
+}
+
+void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
+  const char* group = "Refinement";
+  app->add_flag("--refine-poses", flags->refine_poses,
+                "refine the poses too (the gauge is fixed by the first image and one coordinate of the farthest)")
+      ->group(group);
+  app->add_flag("--refine-intrinsics", flags->refine_intrinsics, "refine the camera intrinsics too")->group(group);
+  const CLI::Validator loss_spec(
+      [](std::string& text) {
+        RobustLoss loss;
+        double scale = 1.0;
+        std::string error;
+        return ParseLossSpec(text, &loss, &scale, &error) ? std::string() : error;
+      },
+      "none|huber[:PX]|cauchy[:PX]");
+  app->add_option("--loss", flags->loss, "robust loss on the reprojection errors; PX: where it flattens (default 1 px)")
+      ->type_name("LOSS")
+      ->check(loss_spec)
+      ->group(group);
+  app->add_option("--solver", flags->solver,
+                  "Ceres linear solver (iterative_schur for very large scenes)")
+      ->type_name("SOLVER")
+      ->check(OneOf({kSparseSchur, kIterativeSchur}))
+      ->group(group);
+  app->add_option("--threads", flags->threads, "Ceres threads")->type_name("N")->check(IntegerAtLeast(1))->group(group);
+}
+
+BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
+  BundleAdjustmentOptions options;
+  options.constant_poses = !flags.refine_poses;
+  options.constant_intrinsics = !flags.refine_intrinsics;
+  std::string error;
+  ParseLossSpec(flags.loss, &options.loss, &options.loss_scale_px, &error);  // checked at parse time
+  options.linear_solver = flags.solver == kIterativeSchur ? ceres::ITERATIVE_SCHUR : ceres::SPARSE_SCHUR;
+  options.num_threads = flags.threads;
+  return options;
+}
+
+}  // namespace plucker::cli

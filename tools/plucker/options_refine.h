@@ -1,0 +1,31 @@
+#pragma once
+
+// The bundle-adjustment options shared by `refine` and `run`: --refine-poses, --refine-intrinsics,
+// --loss none|huber[:PX]|cauchy[:PX], --solver sparse_schur|iterative_schur, --threads N. Points and
+// lines are always refined. Values are checked at parse time, so the conversion cannot fail.
+#include <string>
+
+#include "plucker/ceres/bundle_adjuster.h"
+
+namespace CLI {
+class App;
+}
+
+namespace plucker::cli {
+
+struct RefineFlags {
+  bool refine_poses = false;
+  bool refine_intrinsics = false;
+  std::string loss = "none";
+  std::string solver = "sparse_schur";
+  int threads = 2;
+};
+
+void AddRefineOptions(CLI::App* app, RefineFlags* flags);
+BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags);
+
+// "none", "huber", "cauchy", optionally with ":PX", the scale in pixels (a positive finite number;
+// default 1). False with a message that continues "--loss ..." on anything else.
+bool ParseLossSpec(const std::string& text, RobustLoss* loss, double* scale_px, std::string* error);
+
+}  // namespace plucker::cli

@@ -1,0 +1,31 @@
+#include "options_triangulation.h"
+
+#include <string>
+#include <vector>
+
+#include <CLI/App.hpp>
+
+#include "model_pipeline.h"
+#include "option_checks.h"
+#include "plucker/ceres/line_ml.h"
+#include "plucker/triangulation/point_triangulators.h"
+
+namespace plucker::cli {
+
+void AddTriangulationOptions(CLI::App* app, TriangulateOptions* options) {
+  const char* group = "Triangulation";
+  app->add_option("--lines", options->line_method,
+                  "line method: ml = maximum likelihood from the optimal algebraic line OPTa")
+      ->type_name("METHOD")
+      ->check(MethodName("--lines", LineTriangulatorNamesWithCeres()))
+      ->group(group);
+  std::vector<std::string> point_methods = {"none"};
+  for (const std::string& name : PointTriangulatorNames()) point_methods.push_back(name);
+  app->add_option("--points", options->point_method,
+                  "point method: trifocal = the optimal correction of Kanatani et al.; none keeps the input points")
+      ->type_name("METHOD")
+      ->check(MethodName("--points", point_methods))
+      ->group(group);
+}
+
+}  // namespace plucker::cli
