@@ -30,6 +30,13 @@ foreach(test_source ${PLUCKER_TEST_SOURCES})
   target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}"
                                                   PLUCKER_CLI="$<TARGET_FILE:plucker>"
                                                   PLUCKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # tests/cli/ tests the command line: they may link its library (tools/plucker, plucker_cli).
+  get_filename_component(test_component ${test_source} DIRECTORY)
+  get_filename_component(test_component ${test_component} NAME)
+  if(test_component STREQUAL "cli")
+    target_link_libraries(${test_name} PRIVATE plucker_cli)
+    add_dependencies(${test_name} plucker)
+  endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
 

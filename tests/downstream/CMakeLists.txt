@@ -4,7 +4,7 @@ cmake_minimum_required(VERSION 3.16)
 project(plucker_downstream LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-find_package(plucker 0.1 REQUIRED COMPONENTS core colmap pipeline vgg ceres OPTIONAL_COMPONENTS opencv)
+find_package(plucker 0.2 REQUIRED COMPONENTS core colmap pipeline vgg ceres OPTIONAL_COMPONENTS opencv)
 # Its own Ceres problem with plucker's line block and functors (main.cc).
 add_executable(downstream main.cc)
 target_link_libraries(downstream PRIVATE plucker::ceres)

@@ -17,9 +17,9 @@ std::string BuildInfo() {
   info += "  Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
           std::to_string(EIGEN_MINOR_VERSION) + "\n";
 #ifdef PLUCKER_HAVE_OPENCV
-  info += "  OpenCV " CV_VERSION "\n";
+  info += "  OpenCV " CV_VERSION;
 #else
-  info += "  OpenCV: none (plugins/opencv not built; plucker overlay is unavailable)\n";
+  info += "  OpenCV: none (plugins/opencv not built; plucker overlay is unavailable)";
 #endif
   return info;
 }

@@ -1,7 +1,7 @@
 // `plucker convert`: a model directory between the text and binary layouts.
 #include <memory>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "model_pipeline.h"

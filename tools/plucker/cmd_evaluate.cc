@@ -2,7 +2,7 @@
 #include <iostream>
 #include <memory>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "evaluation_json.h"

@@ -1,7 +1,7 @@
 // `plucker refine`: the Ceres bundle adjuster on a model directory.
 #include <memory>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "model_pipeline.h"

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <memory>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "evaluation_json.h"
@@ -133,7 +133,7 @@ Command AddDemo(CLI::App* plucker) {
       "that it removes afterwards.");
   auto args = std::make_shared<DemoArgs>();
   AddModelOutputOptions(sub, &args->paths, /*output_required=*/false,
-                        "keep OUTPUT/input, OUTPUT/reference and OUTPUT/output here (default: a temporary directory)");
+                        "where to keep OUTPUT/input, /reference and /output (default: a temporary directory, removed)");
   AddSimulationOptions(sub, &args->simulation);
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return Demo(*args); }};

@@ -1,7 +1,7 @@
 // `plucker triangulate`: every point and line track of a model, with the chosen methods.
 #include <memory>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "model_pipeline.h"

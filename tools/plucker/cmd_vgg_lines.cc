@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "option_checks.h"
@@ -52,7 +52,7 @@ Command AddVggLines(CLI::App* plucker) {
   sub->add_option("--methods", args->methods, "the line methods to compare, comma-separated")
       ->type_name("METHOD,...")
       ->delimiter(',')
-      ->check(MethodName("--methods", LineTriangulatorNames()));
+      ->check(MethodName("line", LineTriangulatorNames()));
   AddQuietFlag(sub, &args->quiet, "(vgg-lines prints none)");
   return {sub, [args] { return VggLines(*args); }};
 }

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "option_checks.h"

@@ -3,8 +3,7 @@
 #include <iostream>
 #include <vector>
 
-#include <CLI/App.hpp>
-#include <CLI/Formatter.hpp>
+#include <CLI/CLI.hpp>
 
 #include "build_info.h"
 #include "commands.h"

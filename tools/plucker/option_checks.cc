@@ -87,11 +87,11 @@ CLI::Validator OneOf(const std::vector<std::string>& names) {
       SetDescription(names));
 }
 
-CLI::Validator MethodName(const std::string& option, const std::vector<std::string>& names) {
+CLI::Validator MethodName(const std::string& kind, const std::vector<std::string>& names) {
   return CLI::Validator(
-      [option, names](std::string& text) -> std::string {
+      [kind, names](std::string& text) -> std::string {
         if (Contains(names, text)) return "";
-        return "unknown " + option + " method '" + text + "' (" + Joined(names, ", ", ", ") + ")";
+        return "unknown " + kind + " method '" + text + "' (" + Joined(names, ", ", ", ") + ")";
       },
       SetDescription(names));
 }

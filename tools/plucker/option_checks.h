@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/Validators.hpp>
+#include <CLI/CLI.hpp>
 
 namespace plucker::cli {
 
@@ -22,7 +22,7 @@ CLI::Validator UnsignedInteger();
 CLI::Validator FiniteAtLeast(double min);
 // One of `names`: "must be a, b or c, got 'x'".
 CLI::Validator OneOf(const std::vector<std::string>& names);
-// A method of a registry: "unknown <option> method 'x' (a, b, c)".
-CLI::Validator MethodName(const std::string& option, const std::vector<std::string>& names);
+// A method of a registry: "unknown <kind> method 'x' (a, b, c)", `kind` e.g. "--lines" or "line".
+CLI::Validator MethodName(const std::string& kind, const std::vector<std::string>& names);
 
 }  // namespace plucker::cli

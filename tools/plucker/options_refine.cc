@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "option_checks.h"
 

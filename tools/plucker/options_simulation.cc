@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "option_checks.h"
 #include "plucker/colmap/sensor/camera_models.h"
@@ -23,10 +23,10 @@ std::vector<std::string> CameraModelNames() {
 void AddSimulationOptions(CLI::App* app, pipeline::SimulationOptions* o) {
   const char* group = "Simulation";
   app->add_option("--scene", o->scene,
-                  "planes: two orthogonal walls seen from a 70 deg arc (Wu et al. 2015, Sec. 6); "
-                  "box: a 2x2x1.5 box seen from a full ring")
+                  "planes: two walls (Wu et al. 2015, Sec. 6); box: a box seen from a ring; "
+                  "volume: a cube of points and segments (the bundle-adjustment tests' scene)")
       ->type_name("SCENE")
-      ->check(OneOf({"planes", "box"}))
+      ->check(OneOf({"planes", "box", "volume"}))
       ->group(group);
   app->add_option("--views", o->views, "images")->type_name("N")->check(IntegerAtLeast(0))->group(group);
   app->add_option("--lines", o->lines, "3D lines")->type_name("N")->check(IntegerAtLeast(0))->group(group);

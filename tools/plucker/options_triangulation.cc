@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/App.hpp>
+#include <CLI/CLI.hpp>
 
 #include "model_pipeline.h"
 #include "option_checks.h"

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/App.hpp>
-#include <CLI/Error.hpp>
+#include <CLI/CLI.hpp>
+#include <CLI/CLI.hpp>
 
 namespace plucker::cli {
 
@@ -44,8 +44,10 @@ int ReportParseError(const CLI::App& plucker, const CLI::ParseError& error) {
   const CLI::App& app = selected.empty() ? plucker : *selected.front();
   const std::string command = selected.empty() ? "plucker" : "plucker " + app.get_name();
   std::string message = error.what();
-  if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
-    message = ExtrasMessage(app.remaining(), selected.empty());
+  // Leftovers first, whatever CLI11 stopped at: "--inptu a" explains "--input is required".
+  const std::vector<std::string> extras = app.remaining();
+  if (!extras.empty()) {
+    message = ExtrasMessage(extras, selected.empty());
   } else if (dynamic_cast<const CLI::ValidationError*>(&error) != nullptr) {
     message = ValidationMessage(message);
   }

@@ -1,0 +1,40 @@
+#pragma once
+
+// Running the `plucker` executable (PLUCKER_CLI, the build's bin/plucker) from a test, as a user would.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace plucker::testing {
+
+struct CommandResult {
+  int status = -1;     // the exit code; -1 if it did not exit normally
+  std::string output;  // stdout and stderr, interleaved
+};
+
+// `args` is passed through the shell: no quoting is done, so keep paths free of spaces.
+inline CommandResult RunPlucker(const std::string& args) {
+  CommandResult run;
+  const std::string command = std::string(PLUCKER_CLI) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+inline std::string SlurpFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace plucker::testing
