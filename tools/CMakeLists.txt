@@ -5,7 +5,8 @@ find_package(nlohmann_json 3 REQUIRED)
 file(GLOB PLUCKER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plucker/*.cc)
 list(REMOVE_ITEM PLUCKER_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plucker/main.cc)
 add_library(plucker_cli STATIC ${PLUCKER_CLI_SOURCES})
-target_include_directories(plucker_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Tests include its headers as "tools/plucker/<name>.h".
+target_include_directories(plucker_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(plucker_cli PUBLIC plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_version CLI11::CLI11
                                          nlohmann_json::nlohmann_json PRIVATE plucker_warnings)
 add_executable(plucker ${CMAKE_CURRENT_SOURCE_DIR}/plucker/main.cc)

@@ -1,0 +1,140 @@
+// The generated --help of `plucker` and every subcommand, read as a script would (support/cli_help.h):
+// every subcommand listed by `plucker --help` has a help, and every option a help lists is accepted
+// when given once with a valid value (its shown default, its first allowed value, or a path into a
+// scratch directory with small simulated models made by `plucker simulate`).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+
+#include "support/cli_help.h"
+#include "support/cli_runner.h"
+
+namespace plucker::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The subcommands that read an Oxford VGG set (or, for overlay, a model with its images).
+const std::set<std::string> kNeedVgg = {"import-vgg", "vgg-lines", "vgg-points", "overlay"};
+
+class CliHelpTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scratch_ = fs::temp_directory_path() / ("plucker_cli_help_" + std::to_string(::getpid()));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_ / "out");
+    const std::string small = " --views 4 --lines 8 --points 30";
+    setup_ = RunPlucker("simulate --quiet" + small + " --output " + Path("sim"));
+    if (setup_.status == 0) {
+      setup_ = RunPlucker("triangulate --quiet --input " + Path("sim/input") + " --output " + Path("est"));
+    }
+    vgg_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
+    have_vgg_ = fs::exists(vgg_);
+    if (setup_.status == 0 && have_vgg_) {
+      setup_ = RunPlucker("import-vgg --quiet --input " + vgg_ + " --output " + Path("house"));
+      if (setup_.status == 0) {
+        setup_ = RunPlucker("run --quiet --no-refine --input " + Path("house/input") + " --output " + Path("house/est"));
+      }
+    }
+  }
+  static void TearDownTestSuite() { fs::remove_all(scratch_); }
+  static std::string Path(const std::string& name) { return (scratch_ / name).string(); }
+
+  // A valid value for `option` of `sub` that the help cannot give: paths (a fresh output per run) and
+  // sizes that keep the runs short. Empty when the help's default or allowed values will do.
+  static std::string ContextValue(const std::string& sub, const std::string& option, int run) {
+    const std::string fresh = Path("out/" + sub + "-" + std::to_string(run));
+    const bool vgg_input = sub == "import-vgg" || sub == "vgg-lines" || sub == "vgg-points";
+    if (option == "--output") return fresh;
+    if (option == "--json") return fresh + ".json";
+    if (option == "--input") return vgg_input ? (have_vgg_ ? vgg_ : Path("no-vgg-data")) : Path("sim/input");
+    if (option == "--reference") return Path("sim/reference");
+    if (option == "--estimate") return Path("est");
+    if (option == "--model") return have_vgg_ ? Path("house/est") : Path("est");
+    if (option == "--images") return have_vgg_ ? vgg_ + "/images" : Path("no-images");
+    if (sub == "demo" || sub == "simulate") {
+      if (option == "--views") return "4";
+      if (option == "--lines") return "8";
+      if (option == "--points") return "30";
+    }
+    if (sub == "experiment" && option == "--trials") return "1";
+    return "";
+  }
+
+  // The value `option` is given: the context's, else the help's default, else its first allowed value.
+  static std::string ValueOf(const std::string& sub, const HelpOption& option, int run) {
+    std::string value = ContextValue(sub, option.name, run);
+    if (value.empty()) value = option.default_value;
+    if (value.empty() && !option.allowed.empty()) value = option.allowed.front();
+    return value;
+  }
+
+  static fs::path scratch_;
+  static CommandResult setup_;
+  static std::string vgg_;
+  static bool have_vgg_;
+};
+
+fs::path CliHelpTest::scratch_;
+CommandResult CliHelpTest::setup_;
+std::string CliHelpTest::vgg_;
+bool CliHelpTest::have_vgg_ = false;
+
+TEST_F(CliHelpTest, EverySubcommandListedHasItsOwnHelp) {
+  const CommandResult top = RunPlucker("--help");
+  ASSERT_EQ(top.status, 0) << top.output;
+  const std::vector<std::string> subs = HelpSubcommands(top.output);
+  EXPECT_GE(subs.size(), 12u) << top.output;
+  for (const std::string& sub : subs) {
+    const CommandResult help = RunPlucker(sub + " --help");
+    EXPECT_EQ(help.status, 0) << sub << ":\n" << help.output;
+    EXPECT_NE(help.output.find("Usage: plucker " + sub + " [OPTIONS]"), std::string::npos) << help.output;
+    EXPECT_FALSE(HelpOptions(help.output).empty()) << sub;
+  }
+}
+
+TEST_F(CliHelpTest, EveryListedOptionIsAcceptedOnce) {
+  ASSERT_EQ(setup_.status, 0) << setup_.output;
+  const std::vector<std::string> subs = HelpSubcommands(RunPlucker("--help").output);
+  ASSERT_FALSE(subs.empty());
+  int runs = 0;
+  for (const std::string& sub : subs) {
+    const std::vector<HelpOption> options = HelpOptions(RunPlucker(sub + " --help").output);
+    // What every run of `sub` is given: its required options and the context's paths and sizes.
+    std::map<std::string, std::string> base;
+    for (const HelpOption& option : options) {
+      if (option.required || (!ContextValue(sub, option.name, 0).empty() && option.name != "--json")) {
+        base[option.name] = "";
+        EXPECT_FALSE(ValueOf(sub, option, 0).empty()) << sub << " " << option.name << ": give it a value in ContextValue";
+      }
+    }
+    const bool expect_success = !kNeedVgg.count(sub) || have_vgg_;
+    for (const HelpOption& option : options) {
+      if (option.name == "--help") continue;
+      ++runs;
+      std::map<std::string, std::string> args = base;
+      args[option.name] = "";
+      for (auto& [name, value] : args) value = ValueOf(sub, *FindHelpOption(options, name), runs);  // fresh outputs
+      ASSERT_TRUE(!option.takes_value || !args[option.name].empty())
+          << sub << " " << option.name << ": no default or allowed value in its help; give one in ContextValue";
+      std::string line = sub;
+      for (const auto& [name, v] : args) line += " " + name + (FindHelpOption(options, name)->takes_value ? " " + v : "");
+      const CommandResult run = RunPlucker(line);
+      const std::string context = "plucker " + line + "\n" + run.output;
+      EXPECT_NE(run.status, 2) << context;  // 2: a usage error
+      EXPECT_EQ(run.output.find("unknown option"), std::string::npos) << context;
+      if (expect_success && run.output.find("has no OpenCV") == std::string::npos) {
+        EXPECT_EQ(run.status, 0) << context;
+      } else {
+        EXPECT_EQ(run.status, 1) << context;  // no data: a runtime failure, after the options were accepted
+      }
+    }
+  }
+  EXPECT_GT(runs, 60);
+}
+
+}  // namespace
+}  // namespace plucker::testing
