@@ -41,7 +41,7 @@ CLI::Validator IntegerAtLeast(long min) {
         char* end = nullptr;
         errno = 0;
         const long long value = std::strtoll(text.c_str(), &end, 10);
-        if (text.empty() || *end != '\0' || errno != 0 || value > INT_MAX) {
+        if (text.empty() || *end != '\0' || errno != 0 || value > INT_MAX || value < INT_MIN) {
           return "expects an integer, got '" + text + "'";
         }
         if (value < min) return "must be at least " + std::to_string(min) + ", got " + text;

@@ -14,7 +14,7 @@
 
 namespace plucker::cli {
 
-// A decimal integer in [min, 2^31 - 1].
+// A decimal integer in [min, 2^31 - 1] (an int).
 CLI::Validator IntegerAtLeast(long min);
 // A decimal integer in [0, 2^64 - 1], digits only (no sign): seeds.
 CLI::Validator UnsignedInteger();
