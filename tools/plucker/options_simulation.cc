@@ -39,9 +39,46 @@ void AddSimulationOptions(CLI::App* app, pipeline::SimulationOptions* o) {
       ->type_name("DEG")
       ->check(FiniteAtLeast(0.0))
       ->group(group);
+  app->add_option("--pose-shift", o->pose_noise_frac,
+                  "input camera centres moved by 2 x this (the scene is ~2 across; 0: exact)")
+      ->type_name("FRAC")
+      ->check(FiniteAtLeast(0.0))
+      ->group(group);
+  app->add_option("--point-noise", o->point_noise_frac, "input points: Gaussian offsets of RMS 2 x this")
+      ->type_name("FRAC")
+      ->check(FiniteAtLeast(0.0))
+      ->group(group);
   app->add_option("--camera", o->camera_model, "the COLMAP camera model of every image")
       ->type_name("MODEL")
       ->check(OneOf(CameraModelNames()))
+      ->group(group);
+  app->add_option("--cameras", o->cameras, "distinct cameras, the images cycling through them (0: one per image)")
+      ->type_name("N")
+      ->check(IntegerAtLeast(0))
+      ->group(group);
+  app->add_option("--width", o->width, "image width (0: the scene's default, 1024 or 640 for volume)")
+      ->type_name("PX")
+      ->check(IntegerAtLeast(0))
+      ->group(group);
+  app->add_option("--height", o->height, "image height (0: the scene's default, 768 or 480 for volume)")
+      ->type_name("PX")
+      ->check(IntegerAtLeast(0))
+      ->group(group);
+  app->add_option("--focal", o->focal, "focal length (0: the scene's default, 900 or 500 for volume)")
+      ->type_name("PX")
+      ->check(FiniteAtLeast(0.0))
+      ->group(group);
+  // One flag for both caps: a real model's point and line tracks are both shorter than "every view".
+  app->add_option_function<int>(
+         "--max-track-length",
+         [o](const int& n) {
+           o->max_point_track = n;
+           o->max_line_track = n;
+         },
+         "keep each point's and line's observations in the N nearest images that see it (0: all)")
+      ->type_name("N")
+      ->default_str("0")
+      ->check(IntegerAtLeast(0))
       ->group(group);
   app->add_option("--seed", o->seed, "random seed")->type_name("S")->check(UnsignedInteger())->group(group);
 }
