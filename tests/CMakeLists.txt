@@ -50,3 +50,12 @@ if(TARGET plucker_ceres)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.cmake)
   set_tests_properties(downstream_package_test PROPERTIES TIMEOUT 600)
 endif()
+
+# An incompatible version request is refused when a downstream project configures (see tests/downstream/).
+add_test(NAME downstream_version_check
+         COMMAND ${CMAKE_COMMAND} -DPLUCKER_BUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DPLUCKER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream/version_check
+                 -DPLUCKER_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream_version_check
+                 -DPLUCKER_GENERATOR=${CMAKE_GENERATOR} -DPLUCKER_VERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_version_check.cmake)
+set_tests_properties(downstream_version_check PROPERTIES TIMEOUT 300)
