@@ -12,8 +12,6 @@ namespace pipeline {
 
 namespace {
 
-constexpr double kRadToDeg = 57.295779513082320876798;
-
 // X_eval = scale·X + shift: identity for kWorld, the reference-normalising similarity otherwise.
 struct Similarity {
   double scale = 1.0;
@@ -36,64 +34,22 @@ Similarity EvaluationSimilarity(const colmap::Reconstruction& reference, Evaluat
   return similarity;
 }
 
-// The similarity taking the estimate's camera centres onto the reference's; false if fewer than three
-// shared images or degenerate.
-bool AlignmentSimilarity(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate, Eigen::Matrix4d* T,
-                         double* rms) {
-  std::vector<Eigen::Vector3d> from, to;
+// RMS distance of the shared images' camera centres after X ↦ T·X (0 when none are shared).
+double CameraCentreRms(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,
+                       const Eigen::Matrix4d& T) {
+  double sum_sq = 0.0;
+  int count = 0;
   for (const auto& [id, image] : estimate.images) {
     const auto ref = reference.images.find(id);
     if (ref == reference.images.end()) continue;
-    from.push_back(image.ProjectionCenter());
-    to.push_back(ref->second.ProjectionCenter());
+    const Eigen::Vector3d moved = T.topLeftCorner<3, 3>() * image.ProjectionCenter() + T.topRightCorner<3, 1>();
+    sum_sq += (moved - ref->second.ProjectionCenter()).squaredNorm();
+    ++count;
   }
-  if (from.size() < 3) return false;
-  Eigen::Matrix3Xd src(3, from.size()), dst(3, to.size());
-  for (size_t i = 0; i < from.size(); ++i) src.col(i) = from[i], dst.col(i) = to[i];
-  const Eigen::Vector3d mean = src.rowwise().mean();
-  if ((src.colwise() - mean).norm() == 0.0) return false;
-  *T = Eigen::umeyama(src, dst, true);
-  if (!T->allFinite()) return false;
-  const Eigen::Matrix3Xd moved = (T->topLeftCorner<3, 3>() * src).colwise() + T->topRightCorner<3, 1>();
-  *rms = std::sqrt((moved - dst).colwise().squaredNorm().mean());
-  return true;
-}
-
-// The estimate's 3D structure under X ↦ T·X (poses are not needed by the comparison).
-colmap::Reconstruction Transformed(const colmap::Reconstruction& estimate, const Eigen::Matrix4d& T) {
-  colmap::Reconstruction out;
-  out.points3D = estimate.points3D;
-  out.lines3D = estimate.lines3D;
-  const Eigen::Matrix3d sR = T.topLeftCorner<3, 3>();
-  const Eigen::Vector3d t = T.topRightCorner<3, 1>();
-  for (auto& [id, point] : out.points3D) point.xyz = sR * point.xyz + t;
-  for (auto& [id, line] : out.lines3D) {
-    line.p1 = sR * line.p1 + t;
-    line.p2 = sR * line.p2 + t;
-    // Through two points of the line, so the moment follows the translation.
-    const Eigen::Vector3d p = sR * line.line.PointClosestToOrigin() + t;
-    line.line = PluckerLine::FromPointDirection(p, sR * line.line.UnitDirection()).Normalized();
-  }
-  return out;
+  return count > 0 ? std::sqrt(sum_sq / count) : 0.0;
 }
 
 }  // namespace
-
-Summary Summarize(std::vector<double> values) {
-  Summary summary;
-  summary.count = static_cast<int>(values.size());
-  if (values.empty()) return summary;
-  double sum_sq = 0.0;
-  for (double v : values) sum_sq += v * v;
-  summary.rms = std::sqrt(sum_sq / values.size());
-  const size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + mid, values.end());
-  summary.median = values[mid];
-  if (values.size() % 2 == 0) {
-    summary.median = 0.5 * (summary.median + *std::max_element(values.begin(), values.begin() + mid));
-  }
-  return summary;
-}
 
 std::vector<double> PointReprojectionErrors(const colmap::Reconstruction& model) {
   std::vector<double> errors;
@@ -124,44 +80,67 @@ std::vector<double> LineReprojectionErrors(const colmap::Reconstruction& model) 
   return errors;
 }
 
-ModelEvaluation EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate_in,
-                              EvaluationFrame frame, bool align) {
+bool ParseLineMatching(const std::string& name, LineMatching* matching) {
+  if (name == "auto") *matching = LineMatching::kAuto;
+  else if (name == "ids") *matching = LineMatching::kIds;
+  else if (name == "geometric") *matching = LineMatching::kGeometric;
+  else return false;
+  return true;
+}
+
+const char* LineMatchingName(LineMatching matching) {
+  switch (matching) {
+    case LineMatching::kAuto: return "auto";
+    case LineMatching::kIds: return "ids";
+    case LineMatching::kGeometric: return "geometric";
+  }
+  return "auto";
+}
+
+bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate_in,
+                   const EvaluationOptions& options, ModelEvaluation* out, std::string* error) {
   ModelEvaluation evaluation;
-  evaluation.frame = frame;
-  Eigen::Matrix4d T;
+  evaluation.frame = options.frame;
+  evaluation.alignment = options.alignment;
+  const Alignment alignment = AlignEstimate(reference, estimate_in, options.alignment);
   colmap::Reconstruction aligned_structure;
-  if (align && AlignmentSimilarity(reference, estimate_in, &T, &evaluation.alignment_rms_center)) {
+  if (alignment.applied) {
     evaluation.aligned = true;
-    aligned_structure = Transformed(estimate_in, T);
+    evaluation.alignment_correspondences = alignment.correspondences;
+    evaluation.alignment_rms = alignment.rms;
+    evaluation.alignment_rms_center = options.alignment == AlignmentMethod::kCameras
+                                          ? alignment.rms
+                                          : CameraCentreRms(reference, estimate_in, alignment.reference_from_estimate);
+    aligned_structure = TransformedStructure(estimate_in, alignment.reference_from_estimate);
   }
   // Structure comparisons use the aligned copy; reprojection uses the estimate as it is.
   const colmap::Reconstruction& estimate = evaluation.aligned ? aligned_structure : estimate_in;
   evaluation.reference_lines = static_cast<int>(reference.lines3D.size());
   evaluation.reference_points = static_cast<int>(reference.points3D.size());
-  const Similarity to_eval = EvaluationSimilarity(reference, frame);
+  const Similarity to_eval = EvaluationSimilarity(reference, options.frame);
+  evaluation.line_matching = options.matching;
+  if (options.matching == LineMatching::kAuto) {
+    evaluation.line_matching = LineIdsShared(reference, estimate_in) ? LineMatching::kIds : LineMatching::kGeometric;
+  }
   std::vector<double> qr, orth, euclid, angle, distance, endpoint, point_error;
-  for (const auto& [id, ref] : reference.lines3D) {
-    const auto est = estimate.lines3D.find(id);
-    if (est == estimate.lines3D.end()) continue;
-    const PluckerLine a = TransformLine(ref.line, to_eval.scale, to_eval.shift);
-    const PluckerLine b = TransformLine(est->second.line, to_eval.scale, to_eval.shift);
-    LineComparison c;
-    c.id = id;
-    c.d_qr = QuasiRiemannianLineDistance(a, b);
-    c.d_orth = OrthogonalLineDistance(a, b);
-    c.d_euclid = EuclideanLineDistance(a, b);
-    c.angle_deg = LineAngle(a, b) * kRadToDeg;
-    c.distance = LineDistance(a, b);
-    const Eigen::Vector3d r1 = to_eval(ref.p1), r2 = to_eval(ref.p2);
-    const Eigen::Vector3d e1 = to_eval(est->second.p1), e2 = to_eval(est->second.p2);
-    c.endpoint_distance = 0.5 * std::min((r1 - e1).norm() + (r2 - e2).norm(), (r1 - e2).norm() + (r2 - e1).norm());
-    evaluation.lines.push_back(c);
-    qr.push_back(c.d_qr);
-    orth.push_back(c.d_orth);
-    euclid.push_back(c.d_euclid);
-    angle.push_back(c.angle_deg);
-    distance.push_back(c.distance);
-    endpoint.push_back(c.endpoint_distance);
+  if (evaluation.line_matching == LineMatching::kGeometric) {
+    if (!EvaluateLinesGeometrically(reference, estimate, to_eval.scale, to_eval.shift, options.geometric,
+                                    &evaluation.geometric, error)) {
+      return false;
+    }
+  } else {
+    for (const auto& [id, ref] : reference.lines3D) {
+      const auto est = estimate.lines3D.find(id);
+      if (est == estimate.lines3D.end()) continue;
+      const LineComparison c = CompareLines(ref, est->second, to_eval.scale, to_eval.shift);
+      evaluation.lines.push_back(c);
+      qr.push_back(c.d_qr);
+      orth.push_back(c.d_orth);
+      euclid.push_back(c.d_euclid);
+      angle.push_back(c.angle_deg);
+      distance.push_back(c.distance);
+      endpoint.push_back(c.endpoint_distance);
+    }
   }
   for (const auto& [id, ref] : reference.points3D) {
     const auto est = estimate.points3D.find(id);
@@ -181,6 +160,19 @@ ModelEvaluation EvaluateModel(const colmap::Reconstruction& reference, const col
   evaluation.point_error = Summarize(point_error);
   evaluation.points_reprojection_px = Summarize(PointReprojectionErrors(estimate_in));
   evaluation.lines_reprojection_px = Summarize(LineReprojectionErrors(estimate_in));
+  *out = std::move(evaluation);
+  return true;
+}
+
+ModelEvaluation EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,
+                              EvaluationFrame frame, bool align) {
+  EvaluationOptions options;
+  options.frame = frame;
+  options.alignment = align ? AlignmentMethod::kCameras : AlignmentMethod::kNone;
+  options.matching = LineMatching::kIds;
+  ModelEvaluation evaluation;
+  std::string unused;
+  EvaluateModel(reference, estimate, options, &evaluation, &unused);  // by id: cannot fail
   return evaluation;
 }
 
