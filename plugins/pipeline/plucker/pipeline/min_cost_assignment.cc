@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
-#include <limits>
-#include <numeric>
 #include <queue>
 #include <utility>
 
@@ -13,166 +12,126 @@ namespace pipeline {
 
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-int Find(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+// A cost in Z × R, ordered lexicographically: `unmatched` counts unmatched rows, `cost` the real cost.
+struct Lex {
+  int64_t unmatched = 0;
+  double cost = 0.0;
+};
+Lex operator+(const Lex& a, const Lex& b) { return {a.unmatched + b.unmatched, a.cost + b.cost}; }
+Lex operator-(const Lex& a, const Lex& b) { return {a.unmatched - b.unmatched, a.cost - b.cost}; }
+bool operator<(const Lex& a, const Lex& b) {
+  return a.unmatched != b.unmatched ? a.unmatched < b.unmatched : a.cost < b.cost;
+}
+// Reduced costs are ≥ 0 in exact arithmetic; rounding may leave −1e-17 in the real part.
+Lex ClampNonNegative(Lex x) {
+  if (x.unmatched < 0) x = Lex{};
+  if (x.unmatched == 0 && x.cost < 0.0) x.cost = 0.0;
   return x;
 }
 
-// One connected component, vertices renumbered: left 0..L-1, right 0..R-1, adjacency of the left side.
-struct Component {
-  std::vector<int> left_ids, right_ids;  // original ids
-  std::vector<std::vector<std::pair<int, double>>> adjacency;  // left → (right, cost)
-};
+class Hungarian {
+ public:
+  Hungarian(int rows, int columns, std::vector<std::vector<std::pair<int, double>>> adjacency)
+      : rows_(rows), real_columns_(columns), adjacency_(std::move(adjacency)),
+        row_potential_(rows), column_potential_(columns + rows),
+        row_match_(rows, -1), column_match_(columns + rows, -1),
+        distance_(columns + rows), reached_(columns + rows, 0), done_(columns + rows, 0), via_row_(columns + rows, -1) {}
 
-// Successive shortest paths on one component. match_left[i] = right or −1.
-std::vector<int> SolveComponent(const Component& c) {
-  const int L = static_cast<int>(c.left_ids.size()), R = static_cast<int>(c.right_ids.size());
-  std::vector<int> match_left(L, -1), match_right(R, -1);
-  // Potentials: free left vertices keep potential 0 (their only incoming residual arc is from the
-  // source), so every reduced arc cost c + π(u) − π(v) stays ≥ 0 after each update π += d.
-  std::vector<double> pot_left(L, 0.0), pot_right(R, 0.0);
-  std::vector<double> dist_left(L), dist_right(R);
-  std::vector<int> parent_right(R);  // the left vertex a right vertex was reached from
-  using Item = std::pair<double, int>;  // (distance, node): node < L left, else right (node − L)
-  for (;;) {
-    std::fill(dist_left.begin(), dist_left.end(), kInfinity);
-    std::fill(dist_right.begin(), dist_right.end(), kInfinity);
-    std::fill(parent_right.begin(), parent_right.end(), -1);
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    for (int u = 0; u < L; ++u) {
-      if (match_left[u] < 0) {
-        dist_left[u] = 0.0;
-        queue.push({0.0, u});
-      }
-    }
+  void AssignRow(int source) {
+    using Item = std::pair<Lex, int>;  // (distance, column)
+    auto greater = [](const Item& a, const Item& b) { return b.first < a.first || (!(a.first < b.first) && b.second < a.second); };
+    std::priority_queue<Item, std::vector<Item>, decltype(greater)> queue(greater);
+    touched_.clear();
+    rows_seen_.clear();
+    auto relax_from = [&](int row, const Lex& row_distance) {
+      rows_seen_.push_back({row, row_distance});
+      auto relax = [&](int column, const Lex& cost) {
+        if (done_[column]) return;
+        const Lex d = row_distance + ClampNonNegative(cost - row_potential_[row] - column_potential_[column]);
+        if (reached_[column] && !(d < distance_[column])) return;
+        if (!reached_[column]) touched_.push_back(column);
+        reached_[column] = 1;
+        distance_[column] = d;
+        via_row_[column] = row;
+        queue.push({d, column});
+      };
+      for (const auto& [column, cost] : adjacency_[row]) relax(column, Lex{0, cost});
+      relax(real_columns_ + row, Lex{1, 0.0});  // this row's own "unmatched" column
+    };
+    relax_from(source, Lex{});
+    int end = -1;
+    Lex delta;
     while (!queue.empty()) {
-      const auto [d, node] = queue.top();
+      const auto [d, column] = queue.top();
       queue.pop();
-      if (node < L) {
-        if (d > dist_left[node]) continue;
-        for (const auto& [v, cost] : c.adjacency[node]) {
-          if (match_left[node] == v) continue;  // the matched arc runs right → left only
-          const double reduced = std::max(0.0, cost + pot_left[node] - pot_right[v]);
-          if (d + reduced < dist_right[v]) {
-            dist_right[v] = d + reduced;
-            parent_right[v] = node;
-            queue.push({dist_right[v], L + v});
-          }
-        }
-      } else {
-        const int v = node - L;
-        if (d > dist_right[v]) continue;
-        const int u = match_right[v];
-        if (u < 0) continue;  // free: a path end, nothing beyond
-        // Arc v → u of cost −c(u, v): reduced −c + π(v) − π(u) = 0 on a matched arc at optimum; clamp.
-        double cost = 0.0;
-        for (const auto& [w, edge_cost] : c.adjacency[u]) {
-          if (w == v) cost = edge_cost;
-        }
-        const double reduced = std::max(0.0, -cost + pot_right[v] - pot_left[u]);
-        if (d + reduced < dist_left[u]) {
-          dist_left[u] = d + reduced;
-          queue.push({dist_left[u], u});
-        }
+      if (done_[column] || distance_[column] < d) continue;
+      done_[column] = 1;
+      if (column_match_[column] < 0) {
+        end = column;
+        delta = d;
+        break;
       }
+      relax_from(column_match_[column], d);
     }
-    // The shortest augmenting path ends at the free right vertex of least true distance d + π(v).
-    int best = -1;
-    double best_distance = kInfinity;
-    for (int v = 0; v < R; ++v) {
-      if (match_right[v] >= 0 || dist_right[v] == kInfinity) continue;
-      const double true_distance = dist_right[v] + pot_right[v];
-      if (true_distance < best_distance) {
-        best_distance = true_distance;
-        best = v;
-      }
+    // Dual update: rows reached at distance r gain δ − r, finished columns at distance d lose δ − d.
+    for (const auto& [row, r] : rows_seen_) row_potential_[row] = row_potential_[row] + (delta - r);
+    for (int column : touched_) {
+      if (done_[column]) column_potential_[column] = column_potential_[column] - (delta - distance_[column]);
     }
-    if (best < 0) break;
-    for (int u = 0; u < L; ++u) {
-      if (dist_left[u] < kInfinity) pot_left[u] += dist_left[u];
+    // Augment along the path back to the source.
+    for (int column = end;;) {
+      const int row = via_row_[column];
+      const int previous = row_match_[row];
+      row_match_[row] = column;
+      column_match_[column] = row;
+      if (row == source) break;
+      column = previous;
     }
-    for (int v = 0; v < R; ++v) {
-      if (dist_right[v] < kInfinity) pot_right[v] += dist_right[v];
-    }
-    // Augment: flip the path from `best` back to its free left start.
-    for (int v = best; v >= 0;) {
-      const int u = parent_right[v];
-      const int previous = match_left[u];
-      match_left[u] = v;
-      match_right[v] = u;
-      v = previous;
-    }
+    for (int column : touched_) reached_[column] = done_[column] = 0;
   }
-  return match_left;
-}
+
+  std::vector<int> RealMatches() const {
+    std::vector<int> match(rows_, -1);
+    for (int row = 0; row < rows_; ++row) {
+      if (row_match_[row] >= 0 && row_match_[row] < real_columns_) match[row] = row_match_[row];
+    }
+    return match;
+  }
+
+ private:
+  int rows_, real_columns_;
+  std::vector<std::vector<std::pair<int, double>>> adjacency_;
+  std::vector<Lex> row_potential_, column_potential_;
+  std::vector<int> row_match_, column_match_;
+  std::vector<Lex> distance_;
+  std::vector<char> reached_, done_;
+  std::vector<int> via_row_;
+  std::vector<int> touched_;
+  std::vector<std::pair<int, Lex>> rows_seen_;
+};
 
 }  // namespace
 
 std::vector<int> MinCostMaximumMatching(int num_left, int num_right, const std::vector<AssignmentEdge>& edges) {
-  std::vector<int> match(std::max(num_left, 0), -1);
-  if (num_left <= 0 || num_right <= 0) return match;
-  std::vector<AssignmentEdge> valid;
-  valid.reserve(edges.size());
+  if (num_left <= 0) return {};
+  if (num_right <= 0) return std::vector<int>(num_left, -1);
+  std::vector<std::vector<std::pair<int, double>>> adjacency(num_left);
   for (const AssignmentEdge& e : edges) {
     if (e.left < 0 || e.left >= num_left || e.right < 0 || e.right >= num_right) continue;
     if (!std::isfinite(e.cost) || e.cost < 0.0) continue;
-    valid.push_back(e);
+    adjacency[e.left].push_back({e.right, e.cost});
   }
-  // Components by union–find over left ids 0..L-1 and right ids L..L+R-1.
-  std::vector<int> parent(num_left + num_right);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const AssignmentEdge& e : valid) {
-    const int a = Find(parent, e.left), b = Find(parent, num_left + e.right);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  for (auto& row : adjacency) {
+    std::sort(row.begin(), row.end());
+    // Parallel edges: the cheapest (first after sorting) stays.
+    row.erase(std::unique(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+              row.end());
   }
-  std::vector<int> component_of(num_left + num_right, -1);
-  std::vector<Component> components;
-  std::vector<int> local(num_left + num_right, -1);  // index within its component
-  auto component = [&](int vertex) -> Component& {
-    const int root = Find(parent, vertex);
-    if (component_of[root] < 0) {
-      component_of[root] = static_cast<int>(components.size());
-      components.emplace_back();
-    }
-    return components[component_of[root]];
-  };
-  std::vector<std::vector<std::pair<int, double>>> by_left(num_left);
-  for (const AssignmentEdge& e : valid) by_left[e.left].push_back({e.right, e.cost});
-  for (int u = 0; u < num_left; ++u) {
-    if (by_left[u].empty()) continue;
-    std::sort(by_left[u].begin(), by_left[u].end());
-    Component& c = component(u);
-    local[u] = static_cast<int>(c.left_ids.size());
-    c.left_ids.push_back(u);
-    c.adjacency.emplace_back();
+  Hungarian hungarian(num_left, num_right, adjacency);
+  for (int row = 0; row < num_left; ++row) {
+    if (!adjacency[row].empty()) hungarian.AssignRow(row);  // a row without edges stays unmatched
   }
-  std::vector<char> right_used(num_right, 0);
-  for (const AssignmentEdge& e : valid) right_used[e.right] = 1;
-  for (int v = 0; v < num_right; ++v) {
-    if (!right_used[v]) continue;
-    Component& c = component(num_left + v);
-    local[num_left + v] = static_cast<int>(c.right_ids.size());
-    c.right_ids.push_back(v);
-  }
-  for (int u = 0; u < num_left; ++u) {
-    if (by_left[u].empty()) continue;
-    Component& c = component(u);
-    auto& adjacency = c.adjacency[local[u]];
-    for (const auto& [v, cost] : by_left[u]) {
-      // Parallel edges: keep the cheapest.
-      if (!adjacency.empty() && adjacency.back().first == local[num_left + v]) continue;
-      adjacency.push_back({local[num_left + v], cost});
-    }
-  }
-  for (const Component& c : components) {
-    const std::vector<int> local_match = SolveComponent(c);
-    for (size_t i = 0; i < local_match.size(); ++i) {
-      if (local_match[i] >= 0) match[c.left_ids[i]] = c.right_ids[local_match[i]];
-    }
-  }
-  return match;
+  return hungarian.RealMatches();
 }
 
 }  // namespace pipeline
