@@ -41,6 +41,7 @@ TEST(SegmentIndexTest, CandidatesIncludeEverySegmentWithinTheRadius) {
   for (double cell : {0.05, 0.3, 2.0}) {
     const auto segments = RandomSegments(&rng, 400, 2.0, 1.5);
     const SegmentIndex index(segments, cell);
+    SegmentIndex::Query query(index);
     const auto queries = RandomSegments(&rng, 100, 2.5, 1.5);
     size_t total_candidates = 0, total_within = 0;
     for (const auto& q : queries) {
@@ -48,6 +49,9 @@ TEST(SegmentIndexTest, CandidatesIncludeEverySegmentWithinTheRadius) {
         const std::vector<int> candidates = index.Candidates(q.p1, q.p2, radius);
         EXPECT_TRUE(std::is_sorted(candidates.begin(), candidates.end()));
         EXPECT_EQ(std::adjacent_find(candidates.begin(), candidates.end()), candidates.end());
+        std::vector<int> reused = query.Candidates(q.p1, q.p2, radius);  // the allocation-free form
+        std::sort(reused.begin(), reused.end());
+        EXPECT_EQ(reused, candidates);
         for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
           if (SegmentDistance(q, segments[i]) > radius) continue;
           ++total_within;

@@ -23,6 +23,10 @@ bool IsFinite(const MapLine& line) { return line.line.IsFinite() && line.p1.allF
 
 bool AllowedLinePair(const MapLine& reference, const MapLine& estimate, const LineAssociationOptions& options,
                      LinePair* pair) {
+  // A cheap cosine test first (most candidates fail it), the exact angle only for those that pass.
+  const double cosine = std::abs(reference.line.direction().dot(estimate.line.direction())) /
+                        (reference.line.direction().norm() * estimate.line.direction().norm());
+  if (!(cosine >= std::cos(options.max_angle_deg * kDegToRad) * (1.0 - 1e-12))) return false;
   const double angle = LineAngle(reference.line, estimate.line);
   if (!(angle <= options.max_angle_deg * kDegToRad)) return false;
   const Eigen::Vector3d span = reference.p2 - reference.p1;
@@ -81,8 +85,9 @@ bool AssociateLines(const std::vector<MapLine>& reference, const std::vector<Map
 
   std::vector<AssignmentEdge> edges;
   std::vector<LinePair> allowed;
+  SegmentIndex::Query query(index);
   for (int j = 0; j < static_cast<int>(estimate.size()); ++j) {
-    for (int i : index.Candidates(estimate[j].p1, estimate[j].p2, options.max_distance)) {
+    for (int i : query.Candidates(estimate[j].p1, estimate[j].p2, options.max_distance)) {
       LinePair pair;
       if (!AllowedLinePair(reference[i], estimate[j], options, &pair)) continue;
       pair.reference = i;

@@ -42,10 +42,11 @@ void CoveredLengthsWithIndex(const std::vector<MapLine>& lines, const std::vecto
   covered->assign(lines.size(), 0.0);
   touched->assign(lines.size(), 0);
   std::vector<std::pair<double, double>> intervals;
+  SegmentIndex::Query query(index);
   for (size_t i = 0; i < lines.size(); ++i) {
     const MapLine& a = lines[i];
     intervals.clear();
-    for (int j : index.Candidates(a.p1, a.p2, tau)) {
+    for (int j : query.Candidates(a.p1, a.p2, tau)) {
       double t0, t1;
       if (ParametersWithin(a.p1, a.p2, by[j].p1, by[j].p2, tau, &t0, &t1)) intervals.emplace_back(t0, t1);
     }

@@ -78,9 +78,9 @@ Eigen::Array3i SegmentIndex::CellOf(const Eigen::Vector3d& x) const {
   return cell;
 }
 
-std::vector<int> SegmentIndex::Candidates(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) const {
-  std::vector<int> found;
-  if (segments_.empty() || !(radius >= 0.0) || !a.allFinite() || !b.allFinite()) return found;
+template <typename F>
+void SegmentIndex::ForEachEntryNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, F&& f) const {
+  if (segments_.empty() || !(radius >= 0.0) || !a.allFinite() || !b.allFinite()) return;
   const Eigen::Vector3d grid_lo = origin_;
   const Eigen::Vector3d grid_hi = origin_ + cell_ * cells_.cast<double>().matrix();
   ForEachPiece(a, b, cell_, [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
@@ -90,17 +90,36 @@ std::vector<int> SegmentIndex::Candidates(const Eigen::Vector3d& a, const Eigen:
     const Eigen::Array3i c0 = CellOf(lo), c1 = CellOf(hi);
     for (int x = c0[0]; x <= c1[0]; ++x) {
       for (int y = c0[1]; y <= c1[1]; ++y) {
-        for (int z = c0[2]; z <= c1[2]; ++z) {
-          const CellKey key = Key(x, y, z);
-          auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(key, -1));
-          for (; it != entries_.end() && it->first == key; ++it) found.push_back(it->second);
-        }
+        // Cells along z are consecutive keys: one search for the run.
+        auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(Key(x, y, c0[2]), -1));
+        const CellKey last = Key(x, y, c1[2]);
+        for (; it != entries_.end() && it->first <= last; ++it) f(it->second);
       }
     }
   });
+}
+
+std::vector<int> SegmentIndex::Candidates(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) const {
+  std::vector<int> found;
+  ForEachEntryNear(a, b, radius, [&](int index) { found.push_back(index); });
   std::sort(found.begin(), found.end());
   found.erase(std::unique(found.begin(), found.end()), found.end());
   return found;
+}
+
+const std::vector<int>& SegmentIndex::Query::Candidates(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                                        double radius) {
+  found_.clear();
+  if (++current_ == 0) {  // wrapped around: forget all stamps
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    current_ = 1;
+  }
+  index_.ForEachEntryNear(a, b, radius, [&](int index) {
+    if (stamp_[index] == current_) return;
+    stamp_[index] = current_;
+    found_.push_back(index);
+  });
+  return found_;
 }
 
 }  // namespace pipeline

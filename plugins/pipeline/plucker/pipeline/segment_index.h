@@ -35,6 +35,21 @@ class SegmentIndex {
   // `radius` of the segment a–b; a superset of those that do.
   std::vector<int> Candidates(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) const;
 
+  // The same for many queries without sorting or allocating per query: each Query owns its scratch
+  // (one stamp per segment), so one per thread. Candidates come each once, in no particular order, and
+  // stay valid until the next call.
+  class Query {
+   public:
+    explicit Query(const SegmentIndex& index) : index_(index), stamp_(index.size(), 0) {}
+    const std::vector<int>& Candidates(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius);
+
+   private:
+    const SegmentIndex& index_;
+    std::vector<uint32_t> stamp_;
+    uint32_t current_ = 0;
+    std::vector<int> found_;
+  };
+
   size_t size() const { return segments_.size(); }
   size_t entries() const { return entries_.size(); }
   double cell_size() const { return cell_; }
@@ -43,6 +58,9 @@ class SegmentIndex {
   using CellKey = uint64_t;
   CellKey Key(int64_t x, int64_t y, int64_t z) const;
   Eigen::Array3i CellOf(const Eigen::Vector3d& x) const;  // clamped to the grid
+  // Calls f(segment index) for every entry in the cells near a–b (with repeats).
+  template <typename F>
+  void ForEachEntryNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, F&& f) const;
 
   std::vector<Segment> segments_;
   double cell_ = 1.0;
