@@ -19,6 +19,9 @@ set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of t
 set(PLUCKER_TEST_COMPONENTS core colmap pipeline ceres vgg opencv cli)
 set(PLUCKER_TEST_SOURCES)
 foreach(component ${PLUCKER_TEST_COMPONENTS})
+  if(component STREQUAL "opencv" AND NOT TARGET plucker_opencv)
+    continue()  # OpenCV not found: plugins/opencv is not built
+  endif()
   file(GLOB component_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/*_test.cc)
   list(APPEND PLUCKER_TEST_SOURCES ${component_tests})
 endforeach()

@@ -1,0 +1,143 @@
+#include "plucker/opencv/line_map_render.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "plucker/colmap/sensor/camera_models.h"
+
+namespace plucker::opencv {
+namespace {
+
+using colmap::Reconstruction;
+
+// One 200 × 100 PINHOLE camera (f = 100, principal point at the centre) at the origin looking along
+// +z (identity pose), and two segments 5 in front of it: a horizontal one (track length 2) and a
+// vertical one (track length 5).
+Reconstruction Scene() {
+  Reconstruction model;
+  colmap::Camera camera;
+  camera.camera_id = 1;
+  camera.model_id = colmap::CameraModelNameToId("PINHOLE");
+  camera.width = 200;
+  camera.height = 100;
+  camera.params = {100.0, 100.0, 100.0, 50.0};
+  model.cameras[1] = camera;
+  colmap::Image image;
+  image.image_id = 1;
+  image.name = "a.png";
+  image.camera_id = 1;
+  model.images[1] = image;
+  auto add_line = [&](colmap::line3D_t id, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int track) {
+    colmap::Line3D line;
+    line.line3D_id = id;
+    line.p1 = a;
+    line.p2 = b;
+    line.line = PluckerLine::FromPoints(a, b).Normalized();
+    line.error = 0.1 * id;
+    for (int k = 0; k < track; ++k) line.track.push_back({1, static_cast<colmap::segment_t>(10 * id + k)});
+    model.lines3D[id] = line;
+  };
+  add_line(1, {-0.8, 0.0, 5.0}, {0.8, 0.0, 5.0}, 2);
+  add_line(2, {0.5, -0.3, 5.0}, {0.5, 0.3, 5.0}, 5);
+  return model;
+}
+
+// The turbo colour map at t ∈ [0.1, 1] (the range the renderer uses), computed here independently.
+cv::Vec3b Turbo(double t) {
+  cv::Mat one(1, 1, CV_8UC1, cv::Scalar(static_cast<int>(std::lround(255.0 * t)))), coloured;
+  cv::applyColorMap(one, coloured, cv::COLORMAP_TURBO);
+  return coloured.at<cv::Vec3b>(0, 0);
+}
+
+bool Near(const cv::Vec3b& a, const cv::Vec3b& b, int tolerance) {
+  for (int c = 0; c < 3; ++c) {
+    if (std::abs(a[c] - b[c]) > tolerance) return false;
+  }
+  return true;
+}
+
+TEST(LineMapRenderTest, CameraViewPutsSegmentsWhereTheCameraProjectsThem) {
+  RenderOptions options;
+  ASSERT_TRUE(ParseRenderView("camera:1", &options));
+  options.width = 400;  // twice the camera's size
+  cv::Mat image;
+  RenderStats stats;
+  std::string error;
+  ASSERT_TRUE(RenderLineMap(Scene(), options, &image, &stats, &error)) << error;
+  EXPECT_EQ(image.cols, 400);
+  EXPECT_EQ(image.rows, 200);
+  EXPECT_EQ(stats.lines, 2);
+  // Line 1 projects to v = 50, u ∈ [84, 116] (COLMAP pixels), i.e. row 99.5 and columns 167.5–231.5 at
+  // scale 2 in OpenCV's pixel centres; line 2 to u = 110, v ∈ [44, 56]: column 219.5, rows 87.5–111.5.
+  EXPECT_TRUE(Near(image.at<cv::Vec3b>(100, 190), Turbo(0.1), 30)) << image.at<cv::Vec3b>(100, 190);
+  EXPECT_TRUE(Near(image.at<cv::Vec3b>(92, 220), Turbo(1.0), 30)) << image.at<cv::Vec3b>(92, 220);
+  const cv::Vec3b background = image.at<cv::Vec3b>(150, 60);
+  EXPECT_TRUE(Near(background, cv::Vec3b(28, 28, 28), 0));
+  EXPECT_TRUE(Near(image.at<cv::Vec3b>(100, 150), background, 0)) << "left of line 1's start";
+  EXPECT_TRUE(Near(image.at<cv::Vec3b>(120, 220), background, 0)) << "below line 2's end";
+}
+
+TEST(LineMapRenderTest, FrontViewLooksAlongTheCamerasAndTopViewFromAbove) {
+  // The camera's up is world −y and it looks along +z: the front view shows world x to the right and
+  // −y up, so line 1 (along x) is horizontal and line 2 (along y) vertical; from the top, line 2 runs
+  // along the viewing direction and shrinks to (almost) a dot, line 1 stays horizontal.
+  const Reconstruction model = Scene();
+  for (RenderView view : {RenderView::kFront, RenderView::kTop}) {
+    RenderOptions options;
+    options.view = view;
+    options.cameras = false;
+    cv::Mat image;
+    RenderStats stats;
+    std::string error;
+    ASSERT_TRUE(RenderLineMap(model, options, &image, &stats, &error)) << error;
+    cv::Mat mask;
+    cv::inRange(image, cv::Scalar(Turbo(1.0)) - cv::Scalar(30, 30, 30), cv::Scalar(Turbo(1.0)) + cv::Scalar(30, 30, 30), mask);
+    mask(cv::Rect(image.cols - 250, 0, 250, image.rows)).setTo(0);  // not the colour bar
+    const cv::Rect line2 = cv::boundingRect(mask);
+    cv::inRange(image, cv::Scalar(Turbo(0.1)) - cv::Scalar(30, 30, 30), cv::Scalar(Turbo(0.1)) + cv::Scalar(30, 30, 30), mask);
+    mask(cv::Rect(image.cols - 250, 0, 250, image.rows)).setTo(0);
+    const cv::Rect line1 = cv::boundingRect(mask);
+    EXPECT_GT(line1.width, 10 * line1.height);
+    if (view == RenderView::kFront) {
+      EXPECT_GT(line2.height, 5 * line2.width);
+      EXPECT_NEAR(static_cast<double>(line2.height) / line1.width, 0.6 / 1.6, 0.02);
+    } else {
+      EXPECT_LT(line2.height, 12);
+      EXPECT_LT(line2.width, 12);
+    }
+  }
+}
+
+TEST(LineMapRenderTest, ColoursByErrorAndRefusesBadInput) {
+  RenderOptions options;
+  ASSERT_TRUE(ParseRenderColour("error", &options.colour));
+  cv::Mat image;
+  RenderStats stats;
+  std::string error;
+  ASSERT_TRUE(RenderLineMap(Scene(), options, &image, &stats, &error)) << error;
+  EXPECT_DOUBLE_EQ(stats.colour_min, 0.1);
+  EXPECT_DOUBLE_EQ(stats.colour_max, 0.2);
+  EXPECT_EQ(stats.cameras, 1);
+
+  ASSERT_TRUE(ParseRenderView("camera:7", &options));
+  EXPECT_FALSE(RenderLineMap(Scene(), options, &image, &stats, &error));
+  EXPECT_EQ(error, "image 7 is not in the model");
+  options.view = RenderView::kTop;
+  EXPECT_FALSE(RenderLineMap(Reconstruction(), options, &image, &stats, &error));
+  EXPECT_EQ(error, "the model has no 3D lines or points: nothing to draw");
+  Reconstruction bad = Scene();
+  bad.lines3D.at(2).p1.x() = NAN;
+  EXPECT_FALSE(RenderLineMap(bad, options, &image, &stats, &error));
+  EXPECT_EQ(error, "3D line 2 has non-finite endpoints");
+  options.width = 10;
+  EXPECT_FALSE(RenderLineMap(Scene(), options, &image, &stats, &error));
+  for (const char* wrong : {"camera:", "camera:x", "bottom", "camera:99999999999"}) {
+    EXPECT_FALSE(ParseRenderView(wrong, &options)) << wrong;
+  }
+  RenderColour colour;
+  EXPECT_FALSE(ParseRenderColour("depth", &colour));
+}
+
+}  // namespace
+}  // namespace plucker::opencv
