@@ -72,19 +72,24 @@ TEST(EvaluationJsonTest, KeysAndNestingAreThePublishedOnesInTheirOrder) {
   const Json json = Json::parse(EvaluationJson(Sample()));
   std::vector<std::string> paths;
   KeyPaths(json, "", &paths);
-  // The keys and order of the hand-written writer of plucker 0.1.0, with plucker_version added first.
+  // The keys and order of the hand-written writer of plucker 0.1.0, with plucker_version added first,
+  // and the keys of geometric matching (issue 10) after them: lines.match, then alignment*.
   const std::vector<std::string> expected = {
       "plucker_version", "frame", "aligned", "alignment_rms_center", "lines", "lines.count",
       "lines.reference_count", "lines.rms_qr", "lines.median_qr", "lines.rms_orth", "lines.rms_euclid",
       "lines.median_angle_deg", "lines.rms_angle_deg", "lines.distance_rms", "lines.distance_median",
       "lines.endpoint_rms", "lines.endpoint_median", "lines.per_line", "lines.per_line[].id",
       "lines.per_line[].d_qr", "lines.per_line[].d_orth", "lines.per_line[].d_euclid",
-      "lines.per_line[].angle_deg", "lines.per_line[].distance", "lines.per_line[].endpoint_distance", "points",
+      "lines.per_line[].angle_deg", "lines.per_line[].distance", "lines.per_line[].endpoint_distance",
+      "lines.match", "points",
       "points.count", "points.reference_count", "points.rms_3d", "points.median_3d", "points.per_point",
       "points.per_point[].id", "points.per_point[].error", "reprojection", "reprojection.points_rms_px",
       "reprojection.points_median_px", "reprojection.points_observations", "reprojection.lines_rms_px",
-      "reprojection.lines_median_px", "reprojection.lines_endpoints"};
+      "reprojection.lines_median_px", "reprojection.lines_endpoints", "alignment", "alignment_correspondences",
+      "alignment_rms"};
   EXPECT_EQ(paths, expected);
+  EXPECT_EQ(json["lines"]["match"], "ids");
+  EXPECT_FALSE(json["lines"].contains("geometric"));
   EXPECT_EQ(json["plucker_version"], PLUCKER_VERSION_STRING);
   EXPECT_EQ(json["frame"], "normalized");
   EXPECT_EQ(json["aligned"], true);
@@ -154,6 +159,54 @@ TEST(EvaluationJsonTest, NonFiniteNumbersAreNullWithAReason) {
   EXPECT_EQ(text.find("nan"), std::string::npos);
   EXPECT_EQ(text.find("inf"), std::string::npos);
   EXPECT_EQ(text.find("Infinity"), std::string::npos);
+}
+
+TEST(EvaluationJsonTest, GeometricMatchHasTheIssuesKeysUnderLinesGeometric) {
+  pipeline::ModelEvaluation e = Sample();
+  e.lines.clear();
+  e.qr = {};
+  e.line_matching = pipeline::LineMatching::kGeometric;
+  e.alignment = pipeline::AlignmentMethod::kPoints;
+  pipeline::GeometricLineEvaluation& g = e.geometric;
+  pipeline::LinePairComparison pair;
+  pair.reference_id = 3;
+  pair.estimate_id = 17;
+  pair.metrics.d_qr = 1.0 / 3.0;
+  pair.gate_distance = 0.25;
+  pair.overlap = 0.75;
+  g.pairs = {pair};
+  g.unmatched_reference = {5};
+  g.unmatched_estimate = {18, 19};
+  g.qr = {1, 0.1 + 0.2, 0.3};
+  g.coverage.tau = {0.001, 0.01};
+  g.coverage.recall = {1.5, 2.5};
+  g.coverage.recall_fraction = {0.5, std::numeric_limits<double>::quiet_NaN()};
+  g.coverage.precision = {0.25, 0.75};
+  g.coverage.inliers = {1, 2};
+  g.scene_scale = 2.0;
+  const Json json = Json::parse(EvaluationJson(e));
+  EXPECT_EQ(json["lines"]["match"], "geometric");
+  EXPECT_EQ(json["alignment"], "points");
+  const Json& geometric = json["lines"]["geometric"];
+  for (const char* key : {"matched", "unmatched_reference", "unmatched_estimate", "rms_qr", "rms_orth",
+                          "median_angle_deg", "recall", "precision", "tau", "per_pair"}) {
+    EXPECT_TRUE(geometric.contains(key)) << key;  // the keys the issue lists
+  }
+  EXPECT_EQ(geometric["matched"], 1);
+  EXPECT_EQ(geometric["unmatched_reference"], Json::array({5}));
+  EXPECT_EQ(geometric["unmatched_estimate"], Json::array({18, 19}));
+  EXPECT_EQ(Bits(geometric["rms_qr"].get<double>()), Bits(0.1 + 0.2));
+  EXPECT_EQ(geometric["tau"], Json::array({0.001, 0.01}));
+  EXPECT_EQ(geometric["recall"], Json::array({1.5, 2.5}));
+  EXPECT_EQ(geometric["precision"], Json::array({0.25, 0.75}));
+  EXPECT_EQ(geometric["inliers"], Json::array({1, 2}));
+  EXPECT_TRUE(geometric["recall_fraction"][1].is_null());
+  EXPECT_EQ(geometric["recall_fraction_reason"]["1"], "not a finite number (NaN)");
+  ASSERT_EQ(geometric["per_pair"].size(), 1u);
+  EXPECT_EQ(geometric["per_pair"][0]["reference_id"], 3);
+  EXPECT_EQ(geometric["per_pair"][0]["estimate_id"], 17);
+  EXPECT_EQ(geometric["per_pair"][0]["overlap"], 0.75);
+  EXPECT_EQ(json["lines"]["count"], 0);
 }
 
 TEST(EvaluationJsonTest, EmptyEvaluationIsValidJsonWithEmptyArrays) {

@@ -20,7 +20,12 @@ struct EvaluateArgs {
   std::string estimate;
   std::string json;
   std::string frame = "world";
+  std::string align = "cameras";
   bool no_align = false;
+  std::string match = "auto";
+  std::vector<double> tau;
+  double max_angle_deg = 15.0;
+  double max_distance = 0.0;
   bool quiet = false;
 };
 
@@ -29,9 +34,35 @@ int Evaluate(const EvaluateArgs& args) {
   if (!ReadModelOrSay(args.reference, &reference, "evaluate") || !ReadModelOrSay(args.estimate, &estimate, "evaluate")) {
     return 1;
   }
-  const pipeline::EvaluationFrame frame =
-      args.frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized;
-  const pipeline::ModelEvaluation evaluation = pipeline::EvaluateModel(reference, estimate, frame, !args.no_align);
+  pipeline::EvaluationOptions options;
+  options.frame = args.frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized;
+  pipeline::ParseAlignmentMethod(args.no_align ? "none" : args.align, &options.alignment);  // checked at parse time
+  pipeline::ParseLineMatching(args.match, &options.matching);
+  options.geometric.tau = args.tau;
+  options.geometric.max_angle_deg = args.max_angle_deg;
+  options.geometric.max_distance = args.max_distance;
+  if (options.matching == pipeline::LineMatching::kAuto) {
+    options.matching = pipeline::LineIdsShared(reference, estimate) ? pipeline::LineMatching::kIds
+                                                                    : pipeline::LineMatching::kGeometric;
+  }
+  if (options.matching == pipeline::LineMatching::kGeometric) {
+    // The maps a geometric match cannot work on, named by their directory.
+    for (const auto& [dir, model, side] : {std::tuple{args.reference, &reference, "reference"},
+                                           std::tuple{args.estimate, &estimate, "estimate"}}) {
+      if (model->lines3D.empty()) {
+        std::cerr << "plucker evaluate: " << dir << ": the " << side
+                  << " has no 3D lines (no rows in lines3D.txt, or no such file): nothing to match by geometry\n";
+        return 1;
+      }
+    }
+  }
+  pipeline::ModelEvaluation evaluation;
+  std::string error;
+  if (!pipeline::EvaluateModel(reference, estimate, options, &evaluation, &error)) {
+    std::cerr << "plucker evaluate: " << error << " (reference " << args.reference << ", estimate " << args.estimate
+              << ")\n";
+    return 1;
+  }
   PrintEvaluation(evaluation);
   if (args.json.empty()) return 0;
   const colmap::Status status = colmap::WriteFilesAtomically({{args.json, EvaluationJson(evaluation)}});
@@ -46,16 +77,24 @@ int Evaluate(const EvaluateArgs& args) {
 
 Command AddEvaluate(CLI::App* plucker) {
   CLI::App* sub = plucker->add_subcommand(
-      "evaluate", "compare an estimated model with a reference (line metrics, point errors, reprojection)");
+      "evaluate", "compare an estimated model with a reference (line metrics, coverage, point errors, reprojection)");
   sub->footer(
-      "Lines matched by LINE3D_ID: d_E, d_o, d_QR, angle (deg) and distance between the infinite lines,\n"
-      "endpoint distances; points matched by POINT3D_ID: 3D error; reprojection RMS of the estimate's\n"
-      "points and lines. Summaries (count, RMS, median) are printed; --json writes them with the per-line\n"
-      "and per-point values (keys: tools/plucker/evaluation_json.h; a non-finite number is written as null\n"
-      "with a \"<key>_reason\" string). --frame world measures in the world frame as given; normalized\n"
-      "first maps both models by the similarity that puts the reference camera centres' centroid at the\n"
-      "origin with mean distance 1. The estimate is first aligned to the reference by the similarity that\n"
-      "best maps its camera centres onto the reference's (the gauge of refined poses); --no-align skips it.");
+      "Lines are paired by LINE3D_ID (--match ids) or, when the two maps share no ids, by geometry\n"
+      "(--match geometric: a least-cost one-to-one assignment by d_QR among pairs within --max-angle and\n"
+      "--max-distance that overlap along the line); --match auto (default) uses ids when the maps' common\n"
+      "LINE3D_IDs name the same observations, geometry otherwise, and says which. Per pair: d_E, d_o,\n"
+      "d_QR, angle (deg) and distance between the infinite lines, endpoint distances; by geometry also the\n"
+      "unmatched lines of each side and the coverage at each --tau: recall (reference length within tau of\n"
+      "an estimated segment), precision (share of estimated length within tau of a reference segment),\n"
+      "inliers. Defaults scale with the scene: S = RMS distance of the reference camera centres from their\n"
+      "centroid (of its segment endpoints without cameras); --max-distance 0.2 S, --tau S x 0.001,0.005,0.01.\n"
+      "Points matched by POINT3D_ID: 3D error; reprojection RMS of the estimate's points and lines.\n"
+      "The estimate is first aligned to the reference (--align: the similarity between their camera\n"
+      "centres, or their 3D points by POINT3D_ID, or none; --no-align = --align none), and everything is\n"
+      "measured in the reference's frame: --frame world as given, normalized after the similarity that puts\n"
+      "the reference camera centres' centroid at the origin with mean distance 1. Summaries are printed;\n"
+      "--json writes them with the per-item values (keys: tools/plucker/evaluation_json.h; a non-finite\n"
+      "number is written as null with a \"<key>_reason\" string).");
   auto args = std::make_shared<EvaluateArgs>();
   sub->add_option("--reference", args->reference, "the reference model directory")->required()->type_name("DIR");
   sub->add_option("--estimate", args->estimate, "the estimated model directory")->required()->type_name("DIR");
@@ -63,7 +102,24 @@ Command AddEvaluate(CLI::App* plucker) {
   sub->add_option("--frame", args->frame, "the frame the metrics are measured in")
       ->type_name("FRAME")
       ->check(OneOf({"world", "normalized"}));
-  sub->add_flag("--no-align", args->no_align, "compare the estimate as it is, without the similarity alignment");
+  sub->add_option("--match", args->match, "how lines are paired")->type_name("MATCH")->check(OneOf({"auto", "ids", "geometric"}));
+  sub->add_option("--tau", args->tau, "coverage distances, comma-separated (reference units; default 0.001,0.005,0.01 S)")
+      ->type_name("D,...")
+      ->delimiter(',')
+      ->default_str("")
+      ->check(FinitePositive());
+  sub->add_option("--max-angle", args->max_angle_deg, "geometric match: the largest angle between paired lines")
+      ->type_name("DEG")
+      ->check(FiniteInRange(0.0, 90.0));
+  sub->add_option("--max-distance", args->max_distance,
+                  "geometric match: the largest distance of the estimate from the reference line over their overlap "
+                  "(reference units; 0: 0.2 S)")
+      ->type_name("D")
+      ->check(FiniteAtLeast(0.0));
+  CLI::Option* align = sub->add_option("--align", args->align, "how the estimate is brought into the reference's frame")
+                           ->type_name("ALIGN")
+                           ->check(OneOf({"cameras", "points", "none"}));
+  sub->add_flag("--no-align", args->no_align, "the same as --align none")->excludes(align);
   AddQuietFlag(sub, &args->quiet, "(evaluate prints none)");
   return {sub, [args] { return Evaluate(*args); }};
 }

@@ -23,6 +23,65 @@ void PutNumber(Json& object, const std::string& key, double value) {
       std::string("not a finite number (") + (std::isnan(value) ? "NaN" : value > 0 ? "+Inf" : "-Inf") + ")";
 }
 
+// An array of numbers; a non-finite one is null, and "<key>_reason" lists the reasons by index.
+void PutNumbers(Json& object, const std::string& key, const std::vector<double>& values) {
+  Json array = Json::array(), reasons = Json::object();
+  for (size_t i = 0; i < values.size(); ++i) {
+    Json slot = Json::object();
+    PutNumber(slot, "v", values[i]);
+    array.push_back(slot["v"]);
+    if (slot.contains("v_reason")) reasons[std::to_string(i)] = slot["v_reason"];
+  }
+  object[key] = std::move(array);
+  if (!reasons.empty()) object[key + "_reason"] = std::move(reasons);
+}
+
+Json GeometricJson(const pipeline::GeometricLineEvaluation& g) {
+  Json out = Json::object();
+  out["matched"] = g.pairs.size();
+  out["unmatched_reference"] = g.unmatched_reference;
+  out["unmatched_estimate"] = g.unmatched_estimate;
+  PutNumber(out, "rms_qr", g.qr.rms);
+  PutNumber(out, "median_qr", g.qr.median);
+  PutNumber(out, "rms_orth", g.orth.rms);
+  PutNumber(out, "rms_euclid", g.euclid.rms);
+  PutNumber(out, "median_angle_deg", g.angle_deg.median);
+  PutNumber(out, "rms_angle_deg", g.angle_deg.rms);
+  PutNumber(out, "distance_rms", g.distance.rms);
+  PutNumber(out, "distance_median", g.distance.median);
+  PutNumber(out, "endpoint_rms", g.endpoint.rms);
+  PutNumber(out, "endpoint_median", g.endpoint.median);
+  PutNumbers(out, "tau", g.coverage.tau);
+  PutNumbers(out, "recall", g.coverage.recall);
+  PutNumbers(out, "recall_fraction", g.coverage.recall_fraction);
+  PutNumbers(out, "precision", g.coverage.precision);
+  out["inliers"] = g.coverage.inliers;
+  PutNumber(out, "reference_length", g.coverage.reference_length);
+  PutNumber(out, "estimate_length", g.coverage.estimate_length);
+  PutNumber(out, "scene_scale", g.scene_scale);
+  out["scene_scale_from"] = g.scale_from_cameras ? "cameras" : "segments";
+  PutNumber(out, "max_angle_deg", g.max_angle_deg);
+  PutNumber(out, "max_distance", g.max_distance);
+  out["allowed_pairs"] = g.allowed_pairs;
+  Json per_pair = Json::array();
+  for (const pipeline::LinePairComparison& p : g.pairs) {
+    Json pair = Json::object();
+    pair["reference_id"] = p.reference_id;
+    pair["estimate_id"] = p.estimate_id;
+    PutNumber(pair, "d_qr", p.metrics.d_qr);
+    PutNumber(pair, "d_orth", p.metrics.d_orth);
+    PutNumber(pair, "d_euclid", p.metrics.d_euclid);
+    PutNumber(pair, "angle_deg", p.metrics.angle_deg);
+    PutNumber(pair, "distance", p.metrics.distance);
+    PutNumber(pair, "endpoint_distance", p.metrics.endpoint_distance);
+    PutNumber(pair, "gate_distance", p.gate_distance);
+    PutNumber(pair, "overlap", p.overlap);
+    per_pair.push_back(std::move(pair));
+  }
+  out["per_pair"] = std::move(per_pair);
+  return out;
+}
+
 Json LinesJson(const pipeline::ModelEvaluation& e) {
   Json lines = Json::object();
   lines["count"] = e.qr.count;
@@ -50,6 +109,8 @@ Json LinesJson(const pipeline::ModelEvaluation& e) {
     per_line.push_back(std::move(line));
   }
   lines["per_line"] = std::move(per_line);
+  lines["match"] = pipeline::LineMatchingName(e.line_matching);
+  if (e.line_matching == pipeline::LineMatching::kGeometric) lines["geometric"] = GeometricJson(e.geometric);
   return lines;
 }
 
@@ -92,6 +153,9 @@ std::string EvaluationJson(const pipeline::ModelEvaluation& e) {
   root["lines"] = LinesJson(e);
   root["points"] = PointsJson(e);
   root["reprojection"] = ReprojectionJson(e);
+  root["alignment"] = pipeline::AlignmentMethodName(e.alignment);
+  root["alignment_correspondences"] = e.alignment_correspondences;
+  PutNumber(root, "alignment_rms", e.alignment_rms);
   return root.dump(2) + "\n";
 }
 

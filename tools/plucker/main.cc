@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   plucker.require_subcommand(0, 1);  // a later word is never taken for a second subcommand
   const std::vector<Command> commands = {
       AddDemo(&plucker),     AddSimulate(&plucker), AddTriangulate(&plucker), AddRefine(&plucker),
-      AddRun(&plucker),      AddEvaluate(&plucker), AddImportVgg(&plucker),   AddOverlay(&plucker),
+      AddRun(&plucker),      AddEvaluate(&plucker), AddExport(&plucker),      AddImportLines(&plucker),
+      AddRender(&plucker),   AddImportVgg(&plucker), AddOverlay(&plucker),
       AddConvert(&plucker),  AddExperiment(&plucker), AddVggLines(&plucker),  AddVggPoints(&plucker)};
   if (argc < 2) {
     std::cerr << plucker.help();

@@ -45,6 +45,30 @@ bool CheckOutputDirectory(const std::string& output, const std::string& input, b
   return true;
 }
 
+bool CheckOutputFile(const std::string& output, const std::string& input, bool overwrite, std::string* error) {
+  std::error_code ec;
+  if (fs::is_directory(output, ec)) {
+    *error = "--output " + output + " is a directory; give a file name";
+    return false;
+  }
+  const fs::path out(output);
+  const std::string name = out.filename().string();
+  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  const bool in_input = !input.empty() && fs::exists(input, ec) && fs::equivalent(parent, input, ec);
+  for (const char* model_file : {"cameras.txt", "cameras.bin", "images.txt", "images.bin", "points3D.txt", "points3D.bin",
+                                 "lines2D.txt", "lines3D.txt", "image_maps.txt"}) {
+    if (in_input && name == model_file) {
+      *error = "--output " + output + " is a file of the input model; inputs are never written";
+      return false;
+    }
+  }
+  if (fs::exists(output, ec) && !overwrite) {
+    *error = "--output " + output + " exists (pass --overwrite to replace it)";
+    return false;
+  }
+  return true;
+}
+
 bool MakeDirectories(const std::string& path, std::string* error) {
   std::error_code ec;
   fs::create_directories(path, ec);
@@ -156,12 +180,31 @@ bool RefineStep(const BundleAdjustmentOptions& options_in, bool quiet, colmap::R
 }
 
 void PrintEvaluation(const pipeline::ModelEvaluation& e) {
-  std::printf("evaluation (%s frame%s)\n", e.frame == pipeline::EvaluationFrame::kWorld ? "world" : "normalized",
-              e.aligned ? ", estimate aligned to the reference cameras" : "");
-  std::printf("  lines   %d of %d matched: RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  "
-              "RMS distance %.3e  RMS endpoint %.3e\n",
-              e.qr.count, e.reference_lines, e.qr.rms, e.orth.rms, e.euclid.rms, e.angle_deg.median, e.distance.rms,
-              e.endpoint.rms);
+  const char* aligned = !e.aligned                                           ? ""
+                        : e.alignment == pipeline::AlignmentMethod::kPoints ? ", estimate aligned to the reference points"
+                                                                             : ", estimate aligned to the reference cameras";
+  std::printf("evaluation (%s frame%s)\n", e.frame == pipeline::EvaluationFrame::kWorld ? "world" : "normalized", aligned);
+  if (e.line_matching == pipeline::LineMatching::kGeometric) {
+    const pipeline::GeometricLineEvaluation& g = e.geometric;
+    std::printf("  lines   matched by geometry: %zu pairs; unmatched %zu of %zu reference, %zu of %zu estimated "
+                "(gates %.3g deg, %.3e; scene scale %.4g from %s)\n",
+                g.pairs.size(), g.unmatched_reference.size(), g.unmatched_reference.size() + g.pairs.size(),
+                g.unmatched_estimate.size(), g.unmatched_estimate.size() + g.pairs.size(), g.max_angle_deg, g.max_distance,
+                g.scene_scale, g.scale_from_cameras ? "cameras" : "segments");
+    std::printf("          RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  RMS distance %.3e  RMS endpoint %.3e\n",
+                g.qr.rms, g.orth.rms, g.euclid.rms, g.angle_deg.median, g.distance.rms, g.endpoint.rms);
+    for (size_t k = 0; k < g.coverage.tau.size(); ++k) {
+      std::printf("  coverage tau %.3e: recall %.4g (%.1f %% of %.4g)  precision %.1f %%  inliers %d of %zu\n",
+                  g.coverage.tau[k], g.coverage.recall[k], 100.0 * g.coverage.recall_fraction[k],
+                  g.coverage.reference_length, 100.0 * g.coverage.precision[k], g.coverage.inliers[k],
+                  g.unmatched_estimate.size() + g.pairs.size());
+    }
+  } else {
+    std::printf("  lines   %d of %d matched by LINE3D_ID: RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  "
+                "RMS distance %.3e  RMS endpoint %.3e\n",
+                e.qr.count, e.reference_lines, e.qr.rms, e.orth.rms, e.euclid.rms, e.angle_deg.median, e.distance.rms,
+                e.endpoint.rms);
+  }
   std::printf("  points  %d of %d matched: RMS 3D error %.3e  median %.3e\n", e.point_error.count, e.reference_points,
               e.point_error.rms, e.point_error.median);
   std::printf("  reprojection RMS: points %.4f px (%d obs), lines %.4f px (%d endpoints)\n",

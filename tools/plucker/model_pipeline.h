@@ -17,6 +17,10 @@ namespace plucker::cli {
 // unless `overwrite`. Returns false with a message otherwise.
 bool CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite, std::string* error);
 
+// Output policy for a single file (export, render): not a directory, not one of the model files of
+// the input directory `input` (inputs are never written), and absent unless `overwrite`.
+bool CheckOutputFile(const std::string& output, const std::string& input, bool overwrite, std::string* error);
+
 // Creates a directory (and parents). Returns false with a message naming it on failure.
 bool MakeDirectories(const std::string& path, std::string* error);
 

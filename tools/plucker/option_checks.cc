@@ -78,6 +78,35 @@ CLI::Validator FiniteAtLeast(double min) {
       BoundDescription(bound));
 }
 
+CLI::Validator FinitePositive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(value)) return "expects a finite number, got '" + text + "'";
+        if (!(value > 0.0)) return "must be positive, got " + text;
+        return "";
+      },
+      "POSITIVE");
+}
+
+CLI::Validator FiniteInRange(double above, double at_most) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "(%g, %g]", above, at_most);
+  const std::string range = buffer;
+  std::snprintf(buffer, sizeof(buffer), "(%g,%g]", above, at_most);  // --help shows no spaces in a type
+  const std::string description = buffer;
+  return CLI::Validator(
+      [above, at_most, range](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(value)) return "expects a finite number, got '" + text + "'";
+        if (!(value > above && value <= at_most)) return "must be in " + range + ", got " + text;
+        return "";
+      },
+      description);
+}
+
 CLI::Validator OneOf(const std::vector<std::string>& names) {
   return CLI::Validator(
       [names](std::string& text) -> std::string {

@@ -20,6 +20,10 @@ CLI::Validator IntegerAtLeast(long min);
 CLI::Validator UnsignedInteger();
 // A finite number >= min.
 CLI::Validator FiniteAtLeast(double min);
+// A finite number > 0 ("POSITIVE" in --help).
+CLI::Validator FinitePositive();
+// A finite number in (above, at_most]: "must be in (0, 90], got 120".
+CLI::Validator FiniteInRange(double above, double at_most);
 // One of `names`: "must be a, b or c, got 'x'".
 CLI::Validator OneOf(const std::vector<std::string>& names);
 // A method of a registry: "unknown <kind> method 'x' (a, b, c)", `kind` e.g. "--lines" or "line".
