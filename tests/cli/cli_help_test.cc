@@ -31,6 +31,9 @@ class CliHelpTest : public ::testing::Test {
     if (setup_.status == 0) {
       setup_ = RunPlucker("triangulate --quiet --input " + Path("sim/input") + " --output " + Path("est"));
     }
+    if (setup_.status == 0) {  // a line map file for import-lines
+      setup_ = RunPlucker("export --quiet --input " + Path("est") + " --output " + Path("est.obj"));
+    }
     vgg_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
     have_vgg_ = fs::exists(vgg_);
     if (setup_.status == 0 && have_vgg_) {
@@ -48,6 +51,16 @@ class CliHelpTest : public ::testing::Test {
   static std::string ContextValue(const std::string& sub, const std::string& option, int run) {
     const std::string fresh = Path("out/" + sub + "-" + std::to_string(run));
     const bool vgg_input = sub == "import-vgg" || sub == "vgg-lines" || sub == "vgg-points";
+    // The line map subcommands read and write files, and need triangulated lines.
+    if (sub == "export" || sub == "render") {
+      if (option == "--input") return Path("est");
+      if (option == "--output") return fresh + (sub == "render" ? ".png" : ".obj");
+    }
+    if (sub == "import-lines") {
+      if (option == "--input") return Path("est.obj");
+      if (option == "--format") return "obj";
+    }
+    if (sub == "evaluate" && option == "--tau") return "0.01,0.05";
     if (option == "--output") return fresh;
     if (option == "--json") return fresh + ".json";
     if (option == "--input") return vgg_input ? (have_vgg_ ? vgg_ : Path("no-vgg-data")) : Path("sim/input");

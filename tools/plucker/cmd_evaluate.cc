@@ -119,9 +119,15 @@ Command AddEvaluate(CLI::App* plucker) {
   CLI::Option* align = sub->add_option("--align", args->align, "how the estimate is brought into the reference's frame")
                            ->type_name("ALIGN")
                            ->check(OneOf({"cameras", "points", "none"}));
-  sub->add_flag("--no-align", args->no_align, "the same as --align none")->excludes(align);
+  sub->add_flag("--no-align", args->no_align, "the same as --align none");
   AddQuietFlag(sub, &args->quiet, "(evaluate prints none)");
-  return {sub, [args] { return Evaluate(*args); }};
+  return {sub, [args, align] {
+            if (args->no_align && align->count() > 0) {  // (CLI11's excludes() would clutter --help)
+              std::cerr << "plucker evaluate: give --align or --no-align, not both\n";
+              return 2;
+            }
+            return Evaluate(*args);
+          }};
 }
 
 }  // namespace plucker::cli
