@@ -156,7 +156,9 @@ TEST_F(LineMapCliTest, RenderWritesAPngOfTheRequestedView) {
     const cv::Mat image = cv::imread(png, cv::IMREAD_COLOR);
     ASSERT_FALSE(image.empty()) << png;
     EXPECT_EQ(image.cols, 640);
-    if (view[0] != 'c') EXPECT_EQ(image.rows, 480);
+    if (view[0] != 'c') {
+      EXPECT_EQ(image.rows, 480);
+    }
   }
   CommandResult run = RunPlucker("render --quiet --input " + Path("est") + " --output " + Path("view_top.png"));
   EXPECT_EQ(run.status, 1) << "exists: needs --overwrite";

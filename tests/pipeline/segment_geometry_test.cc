@@ -91,7 +91,9 @@ TEST(SegmentGeometryTest, IntervalMatchesDenseSamplingOnRandomPairs) {
     const bool any = ParametersWithin(a1, a2, b1, b2, tau, &t0, &t1);
     if (inside == 0) {
       // Dense sampling can miss an interval shorter than a step.
-      if (any) EXPECT_LT(t1 - t0, 2.0 / n);
+      if (any) {
+        EXPECT_LT(t1 - t0, 2.0 / n);
+      }
       continue;
     }
     ASSERT_TRUE(any);
