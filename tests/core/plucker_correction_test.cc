@@ -91,7 +91,12 @@ TEST(PluckerCorrectionTest, Lemma1LinAndLinaAgreeOnTriangulationProblems) {
     const testing::RandomTrack track = testing::MakeRandomTrack(&rng, views, 2.0, 4);
     AlgebraicLineProblem problem;
     std::string message;
-    ASSERT_EQ(BuildAlgebraicLineProblem(track.views, &problem, &message), TriangulationStatus::kOk) << message;
+    // Lemma 1 is about the correction, whatever the geometry: keep the near-degenerate tracks (planes
+    // closer than the default 1°, which triangulation refuses) in the sample.
+    LineTriangulationOptions all_tracks;
+    all_tracks.min_plane_angle_deg = 0.0;
+    ASSERT_EQ(BuildAlgebraicLineProblem(track.views, all_tracks, &problem, &message), TriangulationStatus::kOk)
+        << message;
     // Lemma 1 is about the correction: apply both to the same smallest eigenvector.
     const Vector6d l_bar = Eigen::SelfAdjointEigenSolver<Matrix6d>(problem.A).eigenvectors().col(0);
     EXPECT_LT(SignAlignedDifference(SvdCorrection(l_bar), LinaCorrection(l_bar)), 1e-10);

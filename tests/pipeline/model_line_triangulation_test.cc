@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "plucker/ceres/line_ml.h"
+#include "plucker/metrics/line_metrics.h"
 #include "plucker/pipeline/model_evaluation.h"
 #include "plucker/pipeline/model_simulation.h"
+#include "plucker/sim/trajectory_scene.h"
 
 namespace plucker::pipeline {
 namespace {
@@ -64,6 +69,73 @@ TEST(ModelLineTriangulationTest, ABadTrackIsReportedAndTheRestCompletes) {
   EXPECT_EQ(report.triangulated, report.tracks - 1);
   EXPECT_EQ(input.lines3D.count(3), 0u);
   EXPECT_TRUE(ValidateReconstruction(input).ok());  // the segments keep their id: an untriangulated track
+}
+
+// A model of a straight camera path (lib/plucker/sim/trajectory_scene.h) with SIMPLE_RADIAL cameras:
+// the scene's poses, its segments observed through the distortion, one track per segment (LINE3D_ID =
+// index + 1).
+Reconstruction TrajectoryModel(const TrajectoryScene& scene) {
+  Reconstruction model;
+  Camera camera;
+  camera.camera_id = 1;
+  camera.model_id = CameraModelNameToId("SIMPLE_RADIAL");
+  camera.width = 640;
+  camera.height = 480;
+  camera.params = {400.0, 320.0, 240.0, 0.05};
+  model.cameras[1] = camera;
+  Eigen::Matrix3d K;
+  K << 400.0, 0.0, 320.0, 0.0, 400.0, 240.0, 0.0, 0.0, 1.0;
+  for (size_t i = 0; i < scene.cameras.size(); ++i) {
+    const Matrix34d Rt = K.inverse() * scene.cameras[i].P;
+    Image image;
+    image.image_id = static_cast<image_t>(i + 1);
+    image.name = "frame" + std::to_string(i) + ".png";
+    image.camera_id = 1;
+    image.cam_from_world.rotation = Eigen::Quaterniond(Eigen::Matrix3d(Rt.leftCols<3>()));
+    image.cam_from_world.translation = Rt.col(3);
+    model.images[image.image_id] = image;
+  }
+  for (size_t k = 0; k < scene.segments.size(); ++k) {
+    for (const auto& [image_id, image] : model.images) {
+      LineSegment2D segment;
+      segment.image_id = image_id;
+      segment.segment_id = static_cast<segment_t>(k);
+      segment.p1 = camera.ImgFromCam(image.cam_from_world * scene.segments[k].start);
+      segment.p2 = camera.ImgFromCam(image.cam_from_world * scene.segments[k].end);
+      segment.line3D_id = k + 1;
+      model.segments2D[{image_id, segment.segment_id}] = segment;
+    }
+  }
+  return model;
+}
+
+TEST(ModelLineTriangulationTest, CollinearCentresRecoverTheLinesAndReportTheDegenerateOnesById) {
+  constexpr double kOneDegree = 3.14159265358979323846 / 180.0;
+  for (TrajectoryKind kind : {TrajectoryKind::kSideways, TrajectoryKind::kForward, TrajectoryKind::kAlongOpticalAxis}) {
+    const TrajectoryScene scene = MakeTrajectoryScene(kind, 6, 30, 8, 21);
+    std::vector<line3D_t> expected_degenerate;  // coplanar with the path, or nearly (plane spread < 1°)
+    for (size_t k = 0; k < scene.segments.size(); ++k) {
+      if (PlaneAngleSpread(scene, scene.segments[k].Line()) < kOneDegree) expected_degenerate.push_back(k + 1);
+    }
+    ASSERT_GE(expected_degenerate.size(), 8u);
+    for (const char* method : {"lin", "lina", "opta", "opta-enum", "ml"}) {
+      Reconstruction model = TrajectoryModel(scene);
+      const ModelLineTriangulationReport report = TriangulateModelLines(FindLineTriangulatorWithCeres(method), &model);
+      const std::string where = std::string(method) + " " + ToString(kind);
+      EXPECT_EQ(report.degenerate, expected_degenerate) << where;
+      EXPECT_EQ(report.triangulated + static_cast<int>(report.degenerate.size()), report.tracks) << where;
+      for (size_t i = 0; i < report.degenerate.size(); ++i) {
+        EXPECT_NE(report.skipped[i].find("line track " + std::to_string(report.degenerate[i])), std::string::npos)
+            << where << ": " << report.skipped[i];
+      }
+      EXPECT_FALSE(report.notes.empty()) << where;  // the algebraic optimum was the path for most tracks
+      for (const auto& [id, line] : model.lines3D) {
+        EXPECT_LT(QuasiRiemannianLineDistance(line.line, scene.segments[id - 1].Line()), 1e-8) << where << " line " << id;
+        EXPECT_LT(line.error, 1e-6) << where << " line " << id;
+      }
+      EXPECT_TRUE(ValidateReconstruction(model).ok()) << where;
+    }
+  }
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,18 @@ struct LineObservation {
 //     measurements are the normalised homogeneous points N·x.
 //  A = Σᵢ 𝒫ᵢᵀ (Σⱼ xᵢⱼ xᵢⱼᵀ) 𝒫ᵢ. LIN, LINa and OPTa solve min LᵀAL s.t. LᵀKL = 0, |L| = 1 in that
 //  frame; ToWorld() maps the solution back.
+// Options shared by every line method (lin, lina, opta, opta-enum, ml).
+struct LineTriangulationOptions {
+  // Degenerate tracks. Each view's back-projected plane holds the line and the view's camera centre;
+  // where those planes are (nearly) one plane for all views, the line lies in that plane with the camera
+  // centres (it is parallel to, or meets, a straight camera path) and the data do not fix its position
+  // in the plane. A track is kDegenerate unless two of its views' back-projected planes are at least
+  // this many degrees apart — the line counterpart of COLMAP's triangulation angle (1.5° for points);
+  // 1° is LIMAP's line_tri_angle_threshold. With 1 px noise on a 100 px segment a plane is uncertain by
+  // ~0.5°: below 1° the line's depth is mostly noise.
+  double min_plane_angle_deg = 1.0;
+};
+
 struct AlgebraicLineProblem {
   Matrix6d A = Matrix6d::Zero();
   int num_views = 0;
@@ -42,18 +56,49 @@ struct AlgebraicLineProblem {
   double scale = 1.0;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
 
+  // Per view, the camera centre (world frame).
+  const Eigen::Vector3d& camera_center(int view) const {
+    return num_views <= kStackViews ? stack_centers_[view] : heap_centers_[view];
+  }
+  // The camera path: the line through the centres' centroid (`center`, the origin of the normalised
+  // frame) along `path_direction` (unit, towards the centre farthest from the centroid).
+  Eigen::Vector3d path_direction = Eigen::Vector3d::UnitX();
+  // The largest distance of a centre from the path (normalised units: the centres' mean distance from
+  // their centroid is 1), or the first one found ≥ `enough`. Zero when the centres are collinear: then
+  // the path passes through every centre, every view projects it to nothing, and it has zero algebraic
+  // cost (see line_centre_guard.h).
+  double PathDeviation(double enough = std::numeric_limits<double>::infinity()) const;
+
   PluckerLine ToWorld(const PluckerLine& line_in_norm) const {
     return TransformLine(line_in_norm, scale, center);
   }
   // The inverse of ToWorld: a world line expressed in the normalised frame, unit norm.
   PluckerLine ToNormalized(const PluckerLine& line_in_world) const;
+
+  // Storage for the centres without a heap allocation for typical tracks.
+  static constexpr int kStackViews = 32;
+  Eigen::Vector3d* MutableCenters(int num);
+
+ private:
+  Eigen::Vector3d stack_centers_[kStackViews];
+  std::vector<Eigen::Vector3d> heap_centers_;
 };
 
 // Builds the problem. Returns kOk, or a status whose message names the view at fault: fewer than two
 // views, non-finite input, a view with fewer than two distinct points (it saw the line as a point, as
-// when the line passes through its centre), coincident camera centres, or a camera at infinity.
+// when the line passes through its centre), coincident camera centres, a camera at infinity, or — as
+// kDegenerate — back-projected planes all within options.min_plane_angle_deg of each other.
+TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views,
+                                              const LineTriangulationOptions& options,
+                                              AlgebraicLineProblem* problem, std::string* message);
+// With the default options.
 TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views,
                                               AlgebraicLineProblem* problem, std::string* message);
+
+// The largest angle (radians) between two views' back-projected planes — of each view's total-least-
+// squares image line — as the degeneracy test measures it: the angle the camera centres subtend around
+// the line (exactly, on noise-free data). O(n²).
+double BackProjectedPlaneSpread(const std::vector<LineObservation>& views);
 
 }  // namespace plucker
 
@@ -66,15 +111,22 @@ LineTriangulation MakeLineTriangulation(const AlgebraicLineProblem& problem, con
 // Two views: the intersection of the back-projected least-squares planes (see first_planes).
 LineTriangulation TriangulateTwoViews(const AlgebraicLineProblem& problem);
 
-// Runs `solve` (Matrix6d A → normalised-frame line in `result`) on the problem built from `views`.
+// Checks a method's solution against the camera centres and replaces or refuses it (line_centre_guard.h):
+// not through a centre, and not the path of collinear centres.
+LineTriangulation CheckAgainstCameraCenters(const std::vector<LineObservation>& views,
+                                            const AlgebraicLineProblem& problem, LineTriangulation solution);
+
+// Runs `solve` (problem → a LineTriangulation from MakeLineTriangulation) on the problem built from
+// `views` (the two-view intersection with two views), then CheckAgainstCameraCenters on its solution.
 template <typename Solver>
-LineTriangulation TriangulateWith(const std::vector<LineObservation>& views, Solver&& solve) {
+LineTriangulation TriangulateWith(const std::vector<LineObservation>& views, const LineTriangulationOptions& options,
+                                  Solver&& solve) {
   AlgebraicLineProblem problem;
   LineTriangulation result;
-  result.status = BuildAlgebraicLineProblem(views, &problem, &result.message);
+  result.status = BuildAlgebraicLineProblem(views, options, &problem, &result.message);
   if (result.status != TriangulationStatus::kOk) return result;
-  if (problem.num_views == 2) return TriangulateTwoViews(problem);
-  return solve(problem);
+  return CheckAgainstCameraCenters(views, problem,
+                                   problem.num_views == 2 ? TriangulateTwoViews(problem) : solve(problem));
 }
 
 }  // namespace plucker

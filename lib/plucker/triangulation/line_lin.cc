@@ -12,7 +12,11 @@ Vector6d SolveLin(const Matrix6d& A) {
 }
 
 LineTriangulation TriangulateLineLin(const std::vector<LineObservation>& views) {
-  return TriangulateWith(views, [](const AlgebraicLineProblem& problem) {
+  return TriangulateLineLin(views, LineTriangulationOptions());
+}
+
+LineTriangulation TriangulateLineLin(const std::vector<LineObservation>& views, const LineTriangulationOptions& options) {
+  return TriangulateWith(views, options, [](const AlgebraicLineProblem& problem) {
     return MakeLineTriangulation(problem, SolveLin(problem.A));
   });
 }

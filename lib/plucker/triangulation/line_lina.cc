@@ -11,7 +11,11 @@ Vector6d SolveLina(const Matrix6d& A) {
 }
 
 LineTriangulation TriangulateLineLina(const std::vector<LineObservation>& views) {
-  return TriangulateWith(views, [](const AlgebraicLineProblem& problem) {
+  return TriangulateLineLina(views, LineTriangulationOptions());
+}
+
+LineTriangulation TriangulateLineLina(const std::vector<LineObservation>& views, const LineTriangulationOptions& options) {
+  return TriangulateWith(views, options, [](const AlgebraicLineProblem& problem) {
     return MakeLineTriangulation(problem, SolveLina(problem.A));
   });
 }

@@ -101,7 +101,11 @@ OptaSolution SolveOpta(const Matrix6d& A) {
 }
 
 LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views) {
-  return TriangulateWith(views, [](const AlgebraicLineProblem& problem) {
+  return TriangulateLineOpta(views, LineTriangulationOptions());
+}
+
+LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views, const LineTriangulationOptions& options) {
+  return TriangulateWith(views, options, [](const AlgebraicLineProblem& problem) {
     const OptaSolution solution = SolveOpta(problem.A);
     LineTriangulation result = MakeLineTriangulation(problem, solution.line);
     const double trace = problem.A.trace();

@@ -29,5 +29,6 @@ struct OptaSolution {
 
 OptaSolution SolveOpta(const Matrix6d& A);
 LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views);
+LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views, const LineTriangulationOptions& options);
 
 }  // namespace plucker

@@ -277,7 +277,12 @@ const OptaCandidate& SelectBestCandidate(const OptaCandidates& candidates) {
 }
 
 LineTriangulation TriangulateLineOptaEnumerate(const std::vector<LineObservation>& views) {
-  return TriangulateWith(views, [](const AlgebraicLineProblem& problem) {
+  return TriangulateLineOptaEnumerate(views, LineTriangulationOptions());
+}
+
+LineTriangulation TriangulateLineOptaEnumerate(const std::vector<LineObservation>& views,
+                                               const LineTriangulationOptions& options) {
+  return TriangulateWith(views, options, [](const AlgebraicLineProblem& problem) {
     const OptaCandidates candidates = EnumerateOptaCandidates(problem.A);
     if (!candidates.ok) {
       LineTriangulation failed;

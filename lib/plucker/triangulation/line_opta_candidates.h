@@ -42,5 +42,7 @@ const OptaCandidate& SelectBestCandidate(const OptaCandidates& candidates);
 
 // OPTa by enumeration (method name "opta-enum").
 LineTriangulation TriangulateLineOptaEnumerate(const std::vector<LineObservation>& views);
+LineTriangulation TriangulateLineOptaEnumerate(const std::vector<LineObservation>& views,
+                                               const LineTriangulationOptions& options);
 
 }  // namespace plucker

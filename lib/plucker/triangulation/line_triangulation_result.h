@@ -29,6 +29,9 @@ struct LineTriangulation {
   // OPTa only: primal cost minus the dual bound λ_min(A − α*K), relative to trace(A). ≥ 0 by weak duality.
   double duality_gap = 0.0;
   int iterations = 0;
+  // Set (with status kOk) when the method's own solution was not used and says why, e.g. when the
+  // algebraic optimum was the camera path itself (collinear camera centres, line_centre_guard.h).
+  std::string note;
 
   bool ok() const { return status == TriangulationStatus::kOk; }
 };

@@ -13,12 +13,12 @@ namespace plucker {
 LineMlResult RefineLineMl(const std::vector<LineObservation>& views, const LineMlOptions& options) {
   LineMlResult result;
   AlgebraicLineProblem problem;
-  result.start.status = BuildAlgebraicLineProblem(views, &problem, &result.start.message);
+  result.start.status = BuildAlgebraicLineProblem(views, options.triangulation, &problem, &result.start.message);
   if (result.start.status != TriangulationStatus::kOk) {
     result.triangulation = result.start;
     return result;
   }
-  result.start = TriangulateLineOpta(views);  // the two-view solution with two views
+  result.start = TriangulateLineOpta(views, options.triangulation);  // the two-view solution with two views
   result.triangulation = result.start;
   if (!result.start.ok()) return result;
 
@@ -61,6 +61,7 @@ LineMlResult RefineLineMl(const std::vector<LineObservation>& views, const LineM
   LineTriangulation refined = MakeLineTriangulation(problem, refined_in_norm.coords());
   if (!refined.ok()) return result;
   refined.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  refined.note = result.start.note;
   result.final_cost = summary.final_cost;
   result.triangulation = refined;
   return result;

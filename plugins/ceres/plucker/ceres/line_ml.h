@@ -13,6 +13,9 @@
 // Guarantee: the returned line's cost is never higher than the starting (OPTa) line's: Levenberg–
 // Marquardt only accepts steps that decrease it, and the start is returned if anything goes wrong.
 // Two views: the start is the intersection of the two back-projected planes (TriangulateTwoViews).
+// Collinear camera centres: the start is OPTa's, which is kept clear of the camera path
+// (line_centre_guard.h); the reprojection error of a line through a centre is unbounded, so the
+// refinement cannot move towards one.
 
 #include <string>
 #include <vector>
@@ -22,6 +25,8 @@
 namespace plucker {
 
 struct LineMlOptions {
+  // The start's options (degenerate tracks; see algebraic_line_problem.h and line_centre_guard.h).
+  LineTriangulationOptions triangulation;
   int max_iterations = 50;
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-14;

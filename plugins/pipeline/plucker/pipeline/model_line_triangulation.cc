@@ -58,6 +58,7 @@ ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate,
       continue;
     }
     const LineTriangulation result = triangulate(views);
+    if (result.status == TriangulationStatus::kDegenerate) report.degenerate.push_back(line3D_id);
     if (!result.ok()) {
       // View indices in the message are positions in the track: name the image instead.
       report.skipped.push_back(name + " (images " + std::to_string(track.front().image_id) + "…" +
@@ -65,6 +66,7 @@ ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate,
                                ": " + result.message);
       continue;
     }
+    if (!result.note.empty()) report.notes.push_back(name + ": " + result.note);
     line.line = result.line;
     if (!FitExtent(views, &line)) {
       report.skipped.push_back(name + ": non-finite endpoints or error");

@@ -18,6 +18,12 @@ struct ModelLineTriangulationReport {
   int triangulated = 0;  // written to lines3D
   // One message per skipped track, naming it: too few views, degenerate, failed.
   std::vector<std::string> skipped;
+  // The skipped tracks whose status was kDegenerate (e.g. a line coplanar with a straight camera path,
+  // see plucker/triangulation/line_centre_guard.h), by LINE3D_ID.
+  std::vector<colmap::line3D_t> degenerate;
+  // One message per triangulated track whose method departed from its own solution (the result's note,
+  // e.g. the algebraic optimum was the camera path of collinear centres), naming the track.
+  std::vector<std::string> notes;
 };
 
 // Triangulates every line track of `model` with `triangulate` (cameras and poses fixed) and replaces
