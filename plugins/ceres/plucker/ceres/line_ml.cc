@@ -19,6 +19,9 @@ LineMlResult RefineLineMl(const std::vector<LineObservation>& views, const LineM
     return result;
   }
   result.start = TriangulateLineOpta(views, options.triangulation);  // the two-view solution with two views
+  if (result.start.ok() && options.start.has_value()) {
+    result.start = MakeLineTriangulation(problem, problem.ToNormalized(*options.start).coords());
+  }
   result.triangulation = result.start;
   if (!result.start.ok()) return result;
 

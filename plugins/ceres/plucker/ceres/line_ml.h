@@ -17,6 +17,7 @@
 // (line_centre_guard.h); the reprojection error of a line through a centre is unbounded, so the
 // refinement cannot move towards one.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ namespace plucker {
 struct LineMlOptions {
   // The start's options (degenerate tracks; see algebraic_line_problem.h and line_centre_guard.h).
   LineTriangulationOptions triangulation;
+  // When set, the refinement starts from this world line instead of OPTa's solution (e.g. a prior, or
+  // the true line in an experiment); the track's checks still run and must pass.
+  std::optional<PluckerLine> start;
   int max_iterations = 50;
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-14;
