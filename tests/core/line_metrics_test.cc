@@ -163,6 +163,98 @@ TEST(LineMetricsTest, NearbyLinesKeepFullPrecision) {
   EXPECT_NEAR(QuasiRiemannianLineDistance(a, b) / euclid, 1.0, 1e-3);
 }
 
+// An independent high-precision d_QR: the length of the Klein projection of the chord (Eq. 96–97a) as a
+// fine polyline in __float128 (113-bit mantissa), with Richardson extrapolation, on the branch of the
+// sign that makes X0ᵀX1 ≥ 0 (the other branch is at least π/2 long for nearby lines).
+using Quad = __float128;
+
+Quad QuadSqrt(Quad x) {
+  if (x <= 0) return 0;
+  Quad r = std::sqrt(static_cast<double>(x));
+  for (int i = 0; i < 3; ++i) r = 0.5 * (r + x / r);  // Newton: doubles the digits each step
+  return r;
+}
+
+using Quad6 = std::array<Quad, 6>;
+
+Quad Norm(const Quad* v, int n) {
+  Quad sum = 0;
+  for (int i = 0; i < n; ++i) sum += v[i] * v[i];
+  return QuadSqrt(sum);
+}
+
+// Eq. (18a) in quad precision: the nearest unit Klein point.
+Quad6 QuadKleinProjection(const Quad6& l) {
+  const Quad n = Norm(l.data(), 6);
+  Quad a[3], b[3];
+  for (int i = 0; i < 3; ++i) a[i] = (l[i] + l[i + 3]) / n, b[i] = (l[i] - l[i + 3]) / n;
+  const Quad na = Norm(a, 3);
+  const Quad nb = Norm(b, 3);
+  Quad6 out;
+  for (int i = 0; i < 3; ++i) {
+    out[i] = 0.5 * (a[i] / na + b[i] / nb);
+    out[i + 3] = 0.5 * (a[i] / na - b[i] / nb);
+  }
+  return out;
+}
+
+Quad QuadPolyline(const Quad6& x0, const Quad6& x1, int n) {
+  Quad length = 0;
+  Quad6 previous = QuadKleinProjection(x0);
+  for (int k = 1; k <= n; ++k) {
+    const Quad t = static_cast<Quad>(k) / n;
+    Quad6 point;
+    for (int i = 0; i < 6; ++i) point[i] = (1 - t) * x0[i] + t * x1[i];
+    const Quad6 current = QuadKleinProjection(point);
+    Quad step[6];
+    for (int i = 0; i < 6; ++i) step[i] = current[i] - previous[i];
+    length += Norm(step, 6);
+    previous = current;
+  }
+  return length;
+}
+
+double HighPrecisionQr(const PluckerLine& a, const PluckerLine& b) {
+  Quad6 x0, x1;
+  for (int i = 0; i < 6; ++i) x0[i] = a.coords()(i), x1[i] = b.coords()(i);
+  const Quad6 k0 = QuadKleinProjection(x0);
+  Quad6 k1 = QuadKleinProjection(x1);
+  Quad dot = 0;
+  for (int i = 0; i < 6; ++i) dot += k0[i] * k1[i];
+  if (dot < 0) {
+    for (Quad& v : k1) v = -v;
+  }
+  return static_cast<double>(2 * QuadPolyline(k0, k1, 512) - QuadPolyline(k0, k1, 256));
+}
+
+TEST(LineMetricsTest, NearbyLinesAgreeWithAHighPrecisionComputation) {
+  // Distinct lines closer than d_E ≈ 2e-8, where q± of the opposite sign round to exactly 2: rigid
+  // motions of 1e-10 … 1e-6 rad about random axes through random points.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> exponent(-10.0, -6.0);
+  int zeros = 0;
+  double worst = 0.0;
+  for (int pair = 0; pair < 40; ++pair) {
+    const PluckerLine a = RandomLine(&rng, 2.0);
+    const double angle = std::pow(10.0, exponent(rng));
+    const Eigen::Vector3d pivot = 2.0 * testing::RandomUnit(&rng);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, testing::RandomUnit(&rng)).toRotationMatrix();
+    const Eigen::Vector3d p = R * (a.PointClosestToOrigin() - pivot) + pivot;
+    const PluckerLine b = PluckerLine::FromPointDirection(p, R * a.UnitDirection()).Normalized();
+    const double d_qr = QuasiRiemannianLineDistance(a, b);
+    const double reference = HighPrecisionQr(a, b);
+    zeros += d_qr == 0.0;
+    ASSERT_GT(reference, 0.0) << pair;
+    worst = std::max(worst, std::abs(d_qr - reference));
+    // Relative 1e-6, or 1e-16 absolute: the inputs' own rounding (1e-16 of |L| = 1) bounds what any
+    // double computation can resolve.
+    EXPECT_NEAR(d_qr, reference, 1e-6 * reference + 1e-16) << "pair " << pair << ": rotation " << angle << " rad, d_QR " << d_qr
+                                             << ", reference " << reference;
+  }
+  std::cout << "nearby lines: " << zeros << " of 40 d_QR exactly 0; worst absolute error " << worst << "\n";
+  EXPECT_EQ(zeros, 0);
+}
+
 TEST(LineMetricsTest, DocumentsWhetherTheTriangleInequalityFailsForQuasiRiemannian) {
   // d_QR is a length of one particular curve, not an infimum over curves, so nothing guarantees the
   // triangle inequality. Search random triples; the outcome is printed and pinned here: it does fail, rarely.

@@ -96,23 +96,27 @@ double AdaptiveIntegral(double lo, double hi, double a, double b, double toleran
          AdaptiveIntegral(mid, hi, a, b, 0.5 * tolerance, depth + 1);
 }
 
-// The parameter of Eq. (98) from q±.
-double QrParameter(double q) { return q > 0.0 ? (2.0 - q) / (4.0 * q) : 0.0; }
-
 // d_K(X0, X1) of Eq. (97) for unit Klein points.
 double KleinChordLength(const Vector6d& x0, const Vector6d& x1) {
-  // With Δ = X1 − X0 and X0, X1 unit and on the quadric: 1 − X0ᵀX1 = |Δ|²/2 and X0ᵀKX1 = −ΔᵀKΔ/2, so
-  //   q± = 1 − (X0ᵀX1 ± X0ᵀKX1) = |Δu ± Δv|²/2,
-  // free of the cancellation that would cap the precision of nearby lines at √ε ≈ 1e-8.
+  // With Δ = X1 − X0 and Σ = X1 + X0, X0 and X1 unit and on the quadric: 1 − X0ᵀX1 = |Δ|²/2 and
+  // X0ᵀKX1 = −ΔᵀKΔ/2 = ΣᵀKΣ/2, so
+  //   q± = 1 − (X0ᵀX1 ± X0ᵀKX1) = |Δu ± Δv|²/2   and   2 − q± = |Σu ± Σv|²/2,
+  // and Eq. (98)'s parameter (2 − q)/(4q) is the ratio of the two, each free of cancellation. (Taking
+  // 2 − q by subtraction rounds it to 0 when q is within an ulp of 2 — on the chord between a line and
+  // the negative of a line within ~2e-8 of it — which turned that branch's length, really ≈ π, into 0.)
   const Vector6d delta = x1 - x0;
-  const double q_plus = std::min(2.0, 0.5 * (delta.head<3>() + delta.tail<3>()).squaredNorm());
-  const double q_minus = std::min(2.0, 0.5 * (delta.head<3>() - delta.tail<3>()).squaredNorm());
+  const Vector6d sum = x1 + x0;
+  const double q_plus = 0.5 * (delta.head<3>() + delta.tail<3>()).squaredNorm();
+  const double q_minus = 0.5 * (delta.head<3>() - delta.tail<3>()).squaredNorm();
+  const double p_plus = 0.5 * (sum.head<3>() + sum.tail<3>()).squaredNorm();
+  const double p_minus = 0.5 * (sum.head<3>() - sum.tail<3>()).squaredNorm();
   if (KleinProduct(x0, x1) == 0.0) {
     // Eq. (80): coplanar lines, the chord stays on K(1); arccos(X0ᵀX1) = 2·asin(|Δ|/2).
     return 2.0 * std::asin(std::min(1.0, 0.5 * delta.norm()));
   }
-  const double a = QrParameter(q_plus);
-  const double b = QrParameter(q_minus);
+  // q = 0: that component does not move, and its term vanishes (a → ∞).
+  const double a = q_plus > 0.0 ? p_plus / (4.0 * q_plus) : 0.0;
+  const double b = q_minus > 0.0 ? p_minus / (4.0 * q_minus) : 0.0;
   // The integrand peaks at t = 0 with widths √a and √b: split there so the quadrature sees each scale.
   double breaks[4] = {0.0, std::min(0.5, std::sqrt(std::min(a, b))), std::min(0.5, std::sqrt(std::max(a, b))),
                       0.5};
@@ -140,8 +144,15 @@ double OrthogonalLineDistance(const PluckerLine& a, const PluckerLine& b) {
 
 double QuasiRiemannianLineDistance(const PluckerLine& a, const PluckerLine& b) {
   const Vector6d x = OnUnitKlein(a);
-  const Vector6d y = OnUnitKlein(b);
-  return std::min(KleinChordLength(x, y), KleinChordLength(x, -y));
+  Vector6d y = OnUnitKlein(b);
+  // The shorter chord first. A chord's projection is a curve on the unit sphere between its ends, so
+  // its length is at least their great-circle distance 2·asin(|X1 − X0|/2): the other sign is evaluated
+  // only when that bound does not already rule it out (for nearby lines it is ≈ π).
+  if (x.dot(y) < 0.0) y = -y;
+  const double shorter = KleinChordLength(x, y);
+  const double other_bound = 2.0 * std::asin(std::min(1.0, 0.5 * (x + y).norm()));
+  if (other_bound >= shorter) return shorter;
+  return std::min(shorter, KleinChordLength(x, -y));
 }
 
 }  // namespace plucker
