@@ -27,6 +27,25 @@ TEST(PointTwoViewTest, RejectsOtherViewCounts) {
   EXPECT_NE(result.message.find("exactly 2"), std::string::npos);
 }
 
+TEST(PointTwoViewTest, BestConditionedViewPairHasTheLargestAngleAtThePoint) {
+  // Independent: on noise-free tracks the angle between two viewing rays is the angle at the point
+  // between the directions to the two camera centres.
+  std::mt19937 rng(63);
+  for (int trial = 0; trial < 200; ++trial) {
+    const testing::SyntheticTrack track = testing::RandomTrack(rng, 3 + trial % 8, 0.0);
+    double best = -1.0;
+    std::pair<int, int> expected;
+    for (size_t i = 0; i < track.views.size(); ++i) {
+      for (size_t j = i + 1; j < track.views.size(); ++j) {
+        const Eigen::Vector3d a = (CameraCenter(track.views[i].P) - track.point).normalized();
+        const Eigen::Vector3d b = (CameraCenter(track.views[j].P) - track.point).normalized();
+        if (a.cross(b).norm() > best) best = a.cross(b).norm(), expected = {static_cast<int>(i), static_cast<int>(j)};
+      }
+    }
+    EXPECT_EQ(BestConditionedViewPair(track.views), expected) << trial;
+  }
+}
+
 // The optimum by an independent route (ML over X), and the epipolar constraint at the corrected points,
 // checked with F from the original cameras.
 TEST(PointTwoViewTest, MatchesMlAndSatisfiesTheEpipolarConstraint) {

@@ -34,18 +34,77 @@ TEST(ModelPointTriangulationTest, ABadTrackIsRemovedAndTheRestCompletes) {
   Reconstruction input, reference;
   std::string error;
   ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
-  // Point 5 observed twice in the same image: invalid.
+  // Point 5 keeps one observation: a track of one view cannot be triangulated.
   Point3D& bad = input.points3D.at(5);
-  bad.track.push_back(bad.track.front());
-  input.images.at(bad.track.front().image_id).points2D.push_back(
-      input.images.at(bad.track.front().image_id).points2D.at(bad.track.front().point2D_idx));
-  bad.track.back().point2D_idx = static_cast<point2D_t>(input.images.at(bad.track.front().image_id).points2D.size() - 1);
+  for (size_t k = 1; k < bad.track.size(); ++k) {
+    input.images.at(bad.track[k].image_id).points2D.at(bad.track[k].point2D_idx).point3D_id = kInvalidPoint3DId;
+  }
+  bad.track.resize(1);
   const ModelPointTriangulationReport report = TriangulateModelPoints(FindPointTriangulator("trifocal"), &input);
   ASSERT_EQ(report.skipped.size(), 1u);
   EXPECT_NE(report.skipped[0].find("point 5"), std::string::npos) << report.skipped[0];
+  EXPECT_NE(report.skipped[0].find("at least 2 views"), std::string::npos) << report.skipped[0];
   EXPECT_EQ(input.points3D.count(5), 0u);
   EXPECT_EQ(report.triangulated, report.tracks - 1);
   EXPECT_TRUE(ValidateReconstruction(input).ok()) << ValidateReconstruction(input).message();
+}
+
+// A keypoint of `image_id` at `xy` naming `point_id`, added to the point's track at `position`.
+void AddObservation(Reconstruction* model, point3D_t point_id, image_t image_id, const Eigen::Vector2d& xy,
+                    size_t position) {
+  Image& image = model->images.at(image_id);
+  image.points2D.push_back({xy, point_id});
+  Point3D& point = model->points3D.at(point_id);
+  point.track.insert(point.track.begin() + static_cast<long>(position),
+                     {image_id, static_cast<point2D_t>(image.points2D.size() - 1)});
+}
+
+TEST(ModelPointTriangulationTest, TracksThatSeeAnImageTwiceAreKept) {
+  // COLMAP keeps them. Point 5 gets a second, 6 px-off observation in the image of its first one,
+  // listed before the true one; point 9 a second, exact one. Both are kept; point 5 is triangulated from
+  // its true observation (the one closest to the point), exactly, and the note names it.
+  SimulationOptions options;
+  options.noise_px = 0.0;
+  Reconstruction input, reference;
+  std::string error;
+  ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+  const TrackElement first = input.points3D.at(5).track.front();
+  const Eigen::Vector2d xy = input.images.at(first.image_id).points2D.at(first.point2D_idx).xy;
+  AddObservation(&input, 5, first.image_id, xy + Eigen::Vector2d(6.0, 0.0), 0);
+  const TrackElement first9 = input.points3D.at(9).track.front();
+  AddObservation(&input, 9, first9.image_id, input.images.at(first9.image_id).points2D.at(first9.point2D_idx).xy, 1);
+  ASSERT_TRUE(ValidateReconstruction(input).ok()) << ValidateReconstruction(input).message();
+
+  const ModelPointTriangulationReport report = TriangulateModelPoints(FindPointTriangulator("trifocal"), &input);
+  EXPECT_TRUE(report.skipped.empty()) << report.skipped.front();
+  EXPECT_EQ(report.triangulated, report.tracks);
+  ASSERT_EQ(report.notes.size(), 2u);
+  const std::string expected = "image " + std::to_string(first.image_id) + " keypoint " + std::to_string(first.point2D_idx);
+  EXPECT_NE(report.notes[0].find("point 5"), std::string::npos) << report.notes[0];
+  EXPECT_NE(report.notes[0].find(expected + ")"), std::string::npos) << report.notes[0];
+  EXPECT_LT((input.points3D.at(5).xyz - reference.points3D.at(5).xyz).norm(), 1e-9);
+  EXPECT_LT((input.points3D.at(9).xyz - reference.points3D.at(9).xyz).norm(), 1e-9);
+  // The error is over the whole track: the 6 px-off observation counts.
+  EXPECT_NEAR(input.points3D.at(5).error, 6.0 / input.points3D.at(5).track.size(), 1e-6);
+  EXPECT_TRUE(ValidateReconstruction(input).ok());
+}
+
+TEST(ModelPointTriangulationTest, TwoViewUsesTheBestConditionedPairOfLongerTracksAndSaysSo) {
+  SimulationOptions options;
+  options.noise_px = 0.0;
+  Reconstruction input, reference;
+  std::string error;
+  ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+  int longer = 0;
+  for (const auto& [id, point] : input.points3D) longer += point.track.size() > 2;
+  ASSERT_GT(longer, 0);
+  const ModelPointTriangulationReport report = TriangulateModelPoints(FindPointTriangulator("two-view"), &input);
+  EXPECT_TRUE(report.skipped.empty()) << report.skipped.front();
+  EXPECT_EQ(report.triangulated, report.tracks);
+  ASSERT_EQ(report.notes.size(), 1u);
+  EXPECT_NE(report.notes[0].find("two-view: " + std::to_string(longer) + " points"), std::string::npos) << report.notes[0];
+  const ModelEvaluation e = EvaluateModel(reference, input, EvaluationFrame::kWorld);
+  EXPECT_LT(e.point_error.rms, 1e-9);
 }
 
 }  // namespace

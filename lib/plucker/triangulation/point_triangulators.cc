@@ -32,6 +32,10 @@ PointTriangulator FindPointTriangulator(const std::string& name) {
   return nullptr;
 }
 
+bool PointTriangulatorTakesExactlyTwoViews(PointTriangulator triangulate) {
+  return triangulate == static_cast<PointTriangulator>(&TriangulatePointTwoView);
+}
+
 std::vector<std::string> PointTriangulatorNames() {
   std::vector<std::string> names;
   for (const Entry& entry : kRegistry) names.emplace_back(entry.name);

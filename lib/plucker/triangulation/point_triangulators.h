@@ -19,6 +19,9 @@ constexpr const char* kDefaultPointTriangulator = "trifocal";
 
 // nullptr for an unknown name.
 PointTriangulator FindPointTriangulator(const std::string& name);
+// True for the methods that take exactly two views ("two-view"): callers with longer tracks choose the
+// views (e.g. BestConditionedViewPair, point_two_view.h).
+bool PointTriangulatorTakesExactlyTwoViews(PointTriangulator triangulate);
 std::vector<std::string> PointTriangulatorNames();
 
 }  // namespace plucker

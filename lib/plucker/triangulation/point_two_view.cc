@@ -1,5 +1,6 @@
 #include "plucker/triangulation/point_two_view.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 
@@ -67,6 +68,23 @@ PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& 
     for (int k = 0; k < 2; ++k) (*corrected)[k] = hat[k].head<2>() * problem.f0 + problem.image_centers[k];
   }
   return result;
+}
+
+std::pair<int, int> BestConditionedViewPair(const std::vector<PointObservation>& views) {
+  std::vector<Eigen::Vector3d> rays;
+  for (const PointObservation& view : views) {
+    // The ray direction M⁻¹·x̃ (any sign: only the sine of the angle matters).
+    rays.push_back(view.P.leftCols<3>().lu().solve(view.point.homogeneous()).normalized());
+  }
+  std::pair<int, int> best(0, 1);
+  double best_sine = -1.0;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    for (size_t j = i + 1; j < rays.size(); ++j) {
+      const double sine = rays[i].cross(rays[j]).norm();
+      if (sine > best_sine) best_sine = sine, best = {static_cast<int>(i), static_cast<int>(j)};
+    }
+  }
+  return best;
 }
 
 PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& views) {
