@@ -186,6 +186,25 @@ TEST_F(ReconstructionIoTextBadInput, NaNAndInf) {
   EXPECT_NE(inf.find("points3D.txt:4: Y (field 3): 'inf' is not finite"), std::string::npos) << inf;
 }
 
+TEST_F(ReconstructionIoTextBadInput, QuaternionsWhoseNormOverflowsOrUnderflowsGiveTheirRotation) {
+  // QW = QX = 1e300: |q| overflows to inf, and a plain normalisation gave the identity.
+  const Eigen::Matrix3d expected = Eigen::Quaterniond(1.0, 1.0, 0.0, 0.0).normalized().toRotationMatrix();
+  for (const char* q : {"1e300 1e300 0 0", "1e-300 1e-300 0 0", "4.9e-324 4.9e-324 0 0"}) {
+    std::string contents = ReadFile(dir_.File("images.txt"));
+    const size_t at = contents.find("\n2 1 0 0 0");
+    ASSERT_NE(at, std::string::npos);
+    contents.replace(at + 3, 7, q);
+    WriteFile(dir_.File("images.txt"), contents);
+    Reconstruction model;
+    const Status status = ReadAll(dir_, &model);
+    ASSERT_TRUE(status.ok()) << status.message();
+    EXPECT_LT((model.images.at(2).cam_from_world.RotationMatrix() - expected).norm(), 1e-15) << q;
+    WriteAll(dir_, model_);
+  }
+  const std::string zero = ReadWithLine("images.txt", "2 1 0", "2 0 0 0 0 0 0 0 1 a.jpg");
+  EXPECT_NE(zero.find("images.txt:5: quaternion (QW, QX, QY, QZ) is zero"), std::string::npos) << zero;
+}
+
 TEST_F(ReconstructionIoTextBadInput, DuplicateId) {
   std::string contents = ReadFile(dir_.File("cameras.txt"));
   contents += "1 SIMPLE_PINHOLE 640 480 500 320 240\n";

@@ -40,7 +40,7 @@ Status CheckFinite(const colmap::Reconstruction& model) {
     if (!pose.rotation.coeffs().allFinite() || !pose.translation.allFinite()) {
       return Status::Error("image " + std::to_string(id) + ": non-finite cam_from_world");
     }
-    if (!(pose.rotation.norm() > 0.0)) return Status::Error("image " + std::to_string(id) + ": zero quaternion");
+    if (pose.HasZeroRotation()) return Status::Error("image " + std::to_string(id) + ": zero quaternion");
     if (model.cameras.count(image.camera_id) == 0) {
       return Status::Error("image " + std::to_string(id) + ": camera " + std::to_string(image.camera_id) +
                            " does not exist");
@@ -185,7 +185,7 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   auto pose_block = [&](colmap::image_t image_id) -> PoseBlock& {
     auto [it, inserted] = poses_.try_emplace(image_id);
     if (inserted) {
-      const Eigen::Quaterniond q = model.images.at(image_id).cam_from_world.rotation.normalized();
+      const Eigen::Quaterniond q = model.images.at(image_id).cam_from_world.UnitRotation();
       it->second.rotation = {q.w(), q.x(), q.y(), q.z()};
     }
     return it->second;

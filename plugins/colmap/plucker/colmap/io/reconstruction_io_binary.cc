@@ -61,7 +61,7 @@ void ParseImages(BinaryFile& file, Reconstruction* reconstruction) {
     const double qy = file.FiniteDouble("qy");
     const double qz = file.FiniteDouble("qz");
     image.cam_from_world.rotation = Eigen::Quaterniond(qw, qx, qy, qz);
-    if (image.cam_from_world.rotation.norm() == 0.0) file.FailAt(pose_offset, "quaternion is zero");
+    if (image.cam_from_world.HasZeroRotation()) file.FailAt(pose_offset, "quaternion is zero");
     const double tx = file.FiniteDouble("tx");
     const double ty = file.FiniteDouble("ty");
     const double tz = file.FiniteDouble("tz");

@@ -58,7 +58,7 @@ void ParseImages(TextFile& file, Reconstruction* reconstruction) {
     const double qy = fields.Double(3, "QY");
     const double qz = fields.Double(4, "QZ");
     image.cam_from_world.rotation = Eigen::Quaterniond(qw, qx, qy, qz);
-    if (image.cam_from_world.rotation.norm() == 0.0) fields.Fail("quaternion (QW, QX, QY, QZ) is zero");
+    if (image.cam_from_world.HasZeroRotation()) fields.Fail("quaternion (QW, QX, QY, QZ) is zero");
     image.cam_from_world.translation = {fields.Double(5, "TX"), fields.Double(6, "TY"), fields.Double(7, "TZ")};
     image.camera_id = static_cast<camera_t>(fields.Unsigned(8, "CAMERA_ID", kMaxU32));
     if (reconstruction->cameras.count(image.camera_id) == 0) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -27,7 +28,17 @@ struct Rigid3d {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 
-  Eigen::Matrix3d RotationMatrix() const { return rotation.normalized().toRotationMatrix(); }
+  // `rotation` at unit norm, normalised safely: divided by its largest coefficient first, so that a
+  // quaternion whose norm overflows (1e300 1e300 0 0) or underflows (1e-300 ...) still gives its
+  // rotation instead of the identity. The identity for an all-zero quaternion, which the readers and
+  // ValidateReconstruction refuse (HasZeroRotation).
+  Eigen::Quaterniond UnitRotation() const {
+    const double largest = rotation.coeffs().cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) return Eigen::Quaterniond::Identity();
+    return Eigen::Quaterniond(rotation.coeffs() / largest).normalized();
+  }
+  bool HasZeroRotation() const { return rotation.coeffs().cwiseAbs().maxCoeff() == 0.0; }
+  Eigen::Matrix3d RotationMatrix() const { return UnitRotation().toRotationMatrix(); }
   Eigen::Vector3d operator*(const Eigen::Vector3d& x) const { return RotationMatrix() * x + translation; }
   bool operator==(const Rigid3d& other) const {
     return rotation.coeffs() == other.rotation.coeffs() && translation == other.translation;

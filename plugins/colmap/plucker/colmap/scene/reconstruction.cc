@@ -117,7 +117,7 @@ Status ValidateReconstruction(const Reconstruction& reconstruction) {
       return Status::Error(name + ": camera " + std::to_string(image.camera_id) + " does not exist");
     }
     if (!image.cam_from_world.rotation.coeffs().allFinite() || !image.cam_from_world.translation.allFinite() ||
-        image.cam_from_world.rotation.norm() == 0.0) {
+        image.cam_from_world.HasZeroRotation()) {
       return Status::Error(name + ": cam_from_world is not finite or has a zero quaternion");
     }
     for (size_t idx = 0; idx < image.points2D.size(); ++idx) {
