@@ -38,5 +38,27 @@ TEST(ImageMapsTest, RoundTripAndInverse) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ImageMapsTest, ExtraFieldsAndIdsNotInTheModelAreRefused) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "plucker_image_maps_bad";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ImageMaps read;
+  std::ofstream(dir / "image_maps.txt") << "# header\n3 1 0 0 0 1 0 7\n";
+  Status status = ReadImageMaps(dir.string(), &read);
+  EXPECT_NE(status.message().find("image_maps.txt:2: unexpected field '7'"), std::string::npos) << status.message();
+  Reconstruction model;
+  model.images[3].image_id = 3;
+  std::ofstream(dir / "image_maps.txt") << "# header\n3 1 0 0 0 1 0\n8 1 0 0 0 1 0\n";
+  EXPECT_TRUE(ReadImageMaps(dir.string(), &read).ok());  // without the model, any id
+  status = ReadImageMaps(dir.string(), model, &read);
+  EXPECT_NE(status.message().find("image_maps.txt:3: IMAGE_ID 8 is not an image of the model"), std::string::npos)
+      << status.message();
+  EXPECT_TRUE(read.empty());
+  model.images[8].image_id = 8;
+  EXPECT_TRUE(ReadImageMaps(dir.string(), model, &read).ok());
+  EXPECT_EQ(read.size(), 2u);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace plucker::colmap

@@ -96,9 +96,20 @@ TEST(ReconstructionIo, InvalidModelIsNotWritten) {
   model.images.begin()->second.name = "has space.jpg";
   Status status = WriteModel(dir.path(), model, ModelFormat::kText);
   ASSERT_FALSE(status.ok());
-  EXPECT_NE(status.message().find("name 'has space.jpg' is empty or contains whitespace"), std::string::npos)
+  // The image is named, and the format is blamed, not the output directory.
+  EXPECT_NE(status.message().find("image " + std::to_string(model.images.begin()->first) +
+                                  ": name 'has space.jpg' contains whitespace, which COLMAP's text layout cannot hold"),
+            std::string::npos)
       << status.message();
+  EXPECT_NE(status.message().find("--format bin"), std::string::npos) << status.message();
   EXPECT_TRUE(FilesIn(dir.path()).empty());
+  EXPECT_FALSE(CheckWritable(model, ModelFormat::kText).ok());
+  // The binary layout holds it (NUL-terminated names), and reads it back.
+  ASSERT_TRUE(CheckWritable(model, ModelFormat::kBinary).ok());
+  ASSERT_TRUE(WriteModel(dir.File("bin"), model, ModelFormat::kBinary).ok());
+  Reconstruction read;
+  ASSERT_TRUE(ReadModel(dir.File("bin"), &read).ok());
+  EXPECT_EQ(read.images.begin()->second.name, "has space.jpg");
 
   model = testing::MakeModelWithEveryCameraModel();
   model.cameras.begin()->second.params.pop_back();
@@ -109,7 +120,7 @@ TEST(ReconstructionIo, InvalidModelIsNotWritten) {
   model = testing::MakeModelWithEveryCameraModel();
   model.points3D.begin()->second.xyz.x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(WriteModel(dir.path(), model, ModelFormat::kBinary).ok());
-  EXPECT_TRUE(FilesIn(dir.path()).empty());
+  EXPECT_EQ(FilesIn(dir.path()), std::set<std::string>{"bin"});  // only the valid binary model above
 }
 
 // A failed read leaves the output untouched and never writes to the input.

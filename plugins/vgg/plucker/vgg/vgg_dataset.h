@@ -23,7 +23,8 @@ namespace plucker::vgg {
 // v-th camera file. Pixel coordinates are VGG's (those of the P matrices).
 struct VggView {
   Matrix34d P = Matrix34d::Zero();
-  double width = 0.0;   // from the PGM header, else the extent of the view's features
+  std::string camera_file;  // where P was read from (for messages)
+  double width = 0.0;   // from the PGM header, else the extent of the view's features (≥ 1)
   double height = 0.0;
   std::string image_name;  // "<prefix>.###.pgm"
   std::vector<Eigen::Vector4d> segments;  // x0 y0 x1 y1
@@ -38,10 +39,29 @@ struct VggDataset {
   std::vector<std::vector<int>> point_tracks;
   std::vector<Eigen::Matrix<double, 6, 1>> reference_lines;  // x0 y0 z0 x1 y1 z1
   std::vector<Eigen::Vector3d> reference_points;
+  std::string line_tracks_file;   // where the tracks were read from (for messages)
+  std::string point_tracks_file;  // empty without an nview-corners file
 };
 
+// Numbers the reader accepts: pixel coordinates within ±kMaxVggPixel (far beyond any image, but small
+// enough that sizes and distances stay exact), camera entries and 3D coordinates within
+// ±kMaxVggMagnitude (their products — determinants, cross products — stay finite).
+constexpr double kMaxVggPixel = 1e7;
+constexpr double kMaxVggMagnitude = 1e100;
+// The largest image side taken from a PGM header.
+constexpr long long kMaxVggImageSide = 1 << 20;
+
 // Reads the set in `directory` (which holds 2D/ and 3D/). The prefix is found from the *.nview-lines
-// file. On failure returns nothing and sets `error` to a message naming the file and line.
+// file. On failure returns nothing and sets `error` to a message naming the file and line: a missing or
+// unreadable file, a field that is not a finite number or is out of range, a camera whose left 3×3
+// block is singular (not a finite camera), a PGM header whose size is not positive, a track that names
+// a segment or corner the view does not have.
 std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::string* error);
+
+// Writes `data` in the standard layout under `directory`: 3D/<prefix>.###.P, 2D/<prefix>.###.lines and
+// .corners, 2D/<prefix>.nview-lines and .nview-corners (−1 → '*'), 3D/<prefix>.l3d and .p3d (when
+// non-empty), 17 significant digits; no images. ReadVggDataset reads it back exactly (sizes from the
+// features). Used for tests and the fuzzers' seed corpus. False with `error` set on a write failure.
+bool WriteVggDataset(const std::string& directory, const VggDataset& data, std::string* error);
 
 }  // namespace plucker::vgg

@@ -46,13 +46,34 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
   // det M < 0 then, and that must hold for all views alike.
   std::vector<Matrix34d> cameras(num_views);
   int mirrored = 0;
+  int first_mirrored = -1;
+  int first_proper = -1;
   for (size_t v = 0; v < num_views; ++v) {
-    cameras[v] = SceneSide(data.views[v].P, data) * data.views[v].P;
-    if (cameras[v].leftCols<3>().determinant() < 0.0) ++mirrored;
+    const VggView& view = data.views[v];
+    const std::string name = view.camera_file.empty() ? "view " + std::to_string(v) : view.camera_file;
+    const double m_norm = view.P.leftCols<3>().norm();
+    if (!view.P.allFinite() || !(std::abs(view.P.leftCols<3>().determinant()) > 1e-12 * m_norm * m_norm * m_norm)) {
+      *error = name + ": the camera matrix is not finite or its left 3x3 block is singular: not a finite camera";
+      return false;
+    }
+    if (!(view.width >= 1.0 && view.height >= 1.0 && view.width <= 1e9 && view.height <= 1e9)) {
+      *error = name + ": image size " + std::to_string(view.width) + " x " + std::to_string(view.height) +
+               " is not a positive number of pixels";
+      return false;
+    }
+    cameras[v] = SceneSide(view.P, data) * view.P;
+    if (cameras[v].leftCols<3>().determinant() < 0.0) {
+      ++mirrored;
+      if (first_mirrored < 0) first_mirrored = static_cast<int>(v);
+    } else if (first_proper < 0) {
+      first_proper = static_cast<int>(v);
+    }
   }
   if (mirrored != 0 && mirrored != static_cast<int>(num_views)) {
     *error = "VGG cameras disagree on handedness (" + std::to_string(mirrored) + " of " + std::to_string(num_views) +
-             " mirrored): not a consistent Euclidean reconstruction";
+             " mirrored, e.g. " + data.views[first_mirrored].camera_file + " is and " +
+             data.views[first_proper].camera_file +
+             " is not, with the scene in front of both): not a consistent Euclidean reconstruction";
     return false;
   }
   out->mirrored_world = mirrored != 0;
@@ -73,6 +94,10 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
     map.model_from_original << 1.0, -skew_over_fy, 0.0, 0.0, 1.0, 0.0;
     out->image_maps[static_cast<colmap::image_t>(v + 1)] = map;
     const colmap::camera_t id = static_cast<colmap::camera_t>(v + 1);
+    if (!K.allFinite() || !R.allFinite() || !(K(0, 0) > 0.0 && K(1, 1) > 0.0) || !P.col(3).allFinite()) {
+      *error = data.views[v].camera_file + ": the camera does not decompose into finite intrinsics and pose";
+      return false;
+    }
     colmap::Camera camera;
     camera.camera_id = id;
     camera.model_id = colmap::CameraModelNameToId("PINHOLE");
@@ -86,6 +111,10 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
     image.name = data.views[v].image_name;
     image.cam_from_world.rotation = Eigen::Quaterniond(R);
     image.cam_from_world.translation = K.inverse() * P.col(3) / lambda;
+    if (!image.cam_from_world.translation.allFinite() || !image.cam_from_world.rotation.coeffs().allFinite()) {
+      *error = data.views[v].camera_file + ": the camera does not decompose into finite intrinsics and pose";
+      return false;
+    }
     ref.images[id] = image;
   }
   auto unskew = [&](size_t v, double x, double y) { return Eigen::Vector2d(x - out->skew_over_fy[v] * y, y); };
@@ -142,6 +171,11 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
       line.p1 = to_world(s.head<3>());
       line.p2 = to_world(s.tail<3>());
       line.line = PluckerLine::FromPoints(line.p1, line.p2).Normalized();
+      if (!line.line.IsFinite() || !(line.line.direction().norm() > 0.0)) {
+        *error = "reference line " + std::to_string(line_id) + " (row " + std::to_string(line_id) +
+                 " of the l3d file): its endpoints coincide or are out of range";
+        return false;
+      }
       std::vector<LineObservation> views;
       std::string message;
       if (pipeline::LineTrackObservations(ref, line, &views, &message)) line.error = pipeline::FitLineToTrack(views, line.line).mean_error_px;
@@ -166,8 +200,9 @@ bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
       const int id = data.point_tracks[r][v];
       if (id < 0) continue;
       if (id >= static_cast<int>(data.views[v].corners.size())) {
-        *error = "nview-corners row " + std::to_string(r + 1) + ": corner " + std::to_string(id) + " of view " +
-                 std::to_string(v) + " does not exist";
+        *error = (data.point_tracks_file.empty() ? std::string("nview-corners") : data.point_tracks_file) + ": row " +
+                 std::to_string(r + 1) + ": corner " + std::to_string(id) + " of view " + std::to_string(v) +
+                 " does not exist";
         return false;
       }
       if (ref.images[v + 1].points2D[id].HasPoint3D()) {

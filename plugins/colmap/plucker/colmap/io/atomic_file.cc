@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "plucker/colmap/io/write_fault.h"
+
 namespace plucker {
 namespace colmap {
 namespace {
@@ -37,19 +39,14 @@ Status WriteFilesAtomically(const std::vector<FileContents>& files, const std::v
   std::vector<std::string> temporaries;
   for (const FileContents& file : files) {
     const std::string temporary = TemporaryPathFor(file.path);
-    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-    if (!stream) {
+    std::string error;
+    if (!internal::WriteNewFile(temporary, file.contents, &error)) {
       RemoveQuietly(temporaries);
-      return Status::Error(file.path + ": cannot create temporary file " + temporary + ": " +
-                           std::strerror(errno));
+      const bool created = error.find(": cannot create:") == std::string::npos;
+      return Status::Error(file.path + (created ? ": cannot write temporary file " : ": cannot create temporary file ") +
+                           error);
     }
     temporaries.push_back(temporary);
-    stream.write(file.contents.data(), static_cast<std::streamsize>(file.contents.size()));
-    stream.close();
-    if (!stream) {
-      RemoveQuietly(temporaries);
-      return Status::Error(file.path + ": write to temporary file " + temporary + " failed");
-    }
   }
   for (const std::string& stale : stale_paths) {
     std::error_code error;
@@ -61,7 +58,11 @@ Status WriteFilesAtomically(const std::vector<FileContents>& files, const std::v
   }
   for (size_t i = 0; i < files.size(); ++i) {
     std::error_code error;
-    fs::rename(temporaries[i], files[i].path, error);
+    if (!internal::CheckWriteStep(internal::WriteStep::kRename, files[i].path)) {
+      error = std::error_code(errno, std::generic_category());
+    } else {
+      fs::rename(temporaries[i], files[i].path, error);
+    }
     if (error) {
       RemoveQuietly(std::vector<std::string>(temporaries.begin() + static_cast<long>(i), temporaries.end()));
       return Status::Error(files[i].path + ": cannot rename " + temporaries[i] + " into place: " +

@@ -10,13 +10,9 @@
 namespace plucker {
 namespace colmap {
 
-namespace {
-constexpr const char* kFileName = "image_maps.txt";
-}  // namespace
-
 Status ReadImageMaps(const std::string& directory, ImageMaps* maps) {
   maps->clear();
-  const std::string path = directory + "/" + kFileName;
+  const std::string path = directory + "/" + kImageMapsFileName;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return Status::Ok();
   std::string contents;
@@ -40,6 +36,11 @@ Status ReadImageMaps(const std::string& directory, ImageMaps* maps) {
         return Status::Error(path + ":" + std::to_string(number) + ": expected 6 finite numbers after IMAGE_ID");
       }
     }
+    std::string extra;
+    if (fields >> extra) {
+      return Status::Error(path + ":" + std::to_string(number) + ": unexpected field '" + extra.substr(0, 40) +
+                           "' after the 6 numbers (IMAGE_ID A11 A12 A13 A21 A22 A23)");
+    }
     map.model_from_original << a[0], a[1], a[2], a[3], a[4], a[5];
     if (std::abs(map.model_from_original.leftCols<2>().determinant()) < 1e-12) {
       return Status::Error(path + ":" + std::to_string(number) + ": the map is not invertible");
@@ -51,7 +52,36 @@ Status ReadImageMaps(const std::string& directory, ImageMaps* maps) {
   return Status::Ok();
 }
 
-Status WriteImageMaps(const std::string& directory, const ImageMaps& maps) {
+Status ReadImageMaps(const std::string& directory, const Reconstruction& model, ImageMaps* maps) {
+  Status status = ReadImageMaps(directory, maps);
+  if (!status.ok()) return status;
+  if (maps->empty()) return status;
+  // Error path only: find the line of the first unknown id.
+  for (const auto& [id, map] : *maps) {
+    if (model.images.count(id) != 0) continue;
+    std::string contents;
+    const std::string path = directory + "/" + kImageMapsFileName;
+    int line_number = 0;
+    if (ReadWholeFile(path, &contents).ok()) {
+      std::istringstream in(contents);
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n) {
+        std::istringstream fields(line);
+        long long row_id = -1;
+        if (!line.empty() && line[0] != '#' && (fields >> row_id) && row_id == static_cast<long long>(id)) {
+          line_number = n;
+          break;
+        }
+      }
+    }
+    maps->clear();
+    return Status::Error(path + ":" + std::to_string(line_number) + ": IMAGE_ID " + std::to_string(id) +
+                         " is not an image of the model");
+  }
+  return status;
+}
+
+std::string ImageMapsText(const ImageMaps& maps) {
   std::ostringstream out;
   out << "# Per image: the affine map from the original image's pixels to this model's pixels.\n"
          "# IMAGE_ID A11 A12 A13 A21 A22 A23   (model = [A11 A12; A21 A22] * original + (A13, A23))\n";
@@ -66,7 +96,11 @@ Status WriteImageMaps(const std::string& directory, const ImageMaps& maps) {
     }
     out << "\n";
   }
-  return WriteFilesAtomically({{directory + "/" + kFileName, out.str()}});
+  return out.str();
+}
+
+Status WriteImageMaps(const std::string& directory, const ImageMaps& maps) {
+  return WriteFilesAtomically({{directory + "/" + kImageMapsFileName, ImageMapsText(maps)}});
 }
 
 }  // namespace colmap

@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-#include "plucker/colmap/scene/image.h"
+#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/colmap/status.h"
 
 namespace plucker {
@@ -24,8 +24,16 @@ struct ImageMap {
 
 using ImageMaps = std::map<image_t, ImageMap>;
 
-// Missing file: empty maps, ok. Malformed rows: an error naming the file and line.
+constexpr const char* kImageMapsFileName = "image_maps.txt";
+
+// Missing file: empty maps, ok. Malformed rows (not exactly an id and six finite numbers, a map that is
+// not invertible, a repeated id): an error naming the file and line.
 Status ReadImageMaps(const std::string& directory, ImageMaps* maps);
+// The same, and every IMAGE_ID must be an image of `model` (else an error naming the file and line).
+Status ReadImageMaps(const std::string& directory, const Reconstruction& model, ImageMaps* maps);
+// The file's contents (17 significant digits, round trip exact); write it with a model as one unit
+// (reconstruction_io.h) or alone with WriteImageMaps.
+std::string ImageMapsText(const ImageMaps& maps);
 Status WriteImageMaps(const std::string& directory, const ImageMaps& maps);
 
 }  // namespace colmap

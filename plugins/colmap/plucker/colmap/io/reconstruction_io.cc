@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <vector>
 
+#include "plucker/colmap/io/atomic_directory.h"
 #include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/io/io_util.h"
 #include "plucker/colmap/io/line_io_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
@@ -92,30 +94,41 @@ Status ReadModel(const std::string& directory, Reconstruction* reconstruction, M
   return Status::Ok();
 }
 
-Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format) {
-  Status status = ValidateReconstruction(reconstruction);
-  if (!status.ok()) return Status::Error(directory + ": refusing to write an invalid model: " + status.message());
-  std::error_code error;
-  fs::create_directories(directory, error);
-  if (error) return Status::Error(directory + ": cannot create directory: " + error.message());
+const std::vector<std::string> kSupersededFiles = {
+    "cameras.txt", "images.txt", "points3D.txt", "cameras.bin", "images.bin", "points3D.bin",
+    "rigs.txt", "rigs.bin", "frames.txt", "frames.bin",
+    "lines2D.txt", "lines3D.txt", "lines2D_descriptors.bin", "image_maps.txt", "evaluation.json"};
 
+Status CheckWritable(const Reconstruction& reconstruction, ModelFormat format) {
+  const Status status = ValidateReconstruction(reconstruction);
+  if (!status.ok()) return status;
+  if (format == ModelFormat::kText) {
+    for (const auto& [image_id, image] : reconstruction.images) {
+      if (!internal::IsSingleField(image.name)) {
+        return Status::Error("image " + std::to_string(image_id) + ": name '" + image.name +
+                             "' contains whitespace, which COLMAP's text layout cannot hold (images.txt separates "
+                             "its fields by spaces): write the binary layout (--format bin) or rename the image");
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format,
+                  const std::vector<FileContents>& extra_files) {
+  const Status status = CheckWritable(reconstruction, format);
+  if (!status.ok()) return Status::Error("refusing to write " + directory + ": " + status.message());
   const bool binary = format == ModelFormat::kBinary;
   const std::string extension = ModelFormatName(format);
-  const std::string other_extension = binary ? "txt" : "bin";
-  std::vector<FileContents> files;
-  files.push_back({Join(directory, "cameras." + extension),
-                   binary ? CamerasBinary(reconstruction) : CamerasText(reconstruction)});
-  files.push_back({Join(directory, "images." + extension),
-                   binary ? ImagesBinary(reconstruction) : ImagesText(reconstruction)});
-  files.push_back({Join(directory, "points3D." + extension),
-                   binary ? Points3DBinary(reconstruction) : Points3DText(reconstruction)});
-  files.push_back({Join(directory, "lines2D.txt"), Lines2DText(reconstruction)});
-  files.push_back({Join(directory, "lines3D.txt"), Lines3DText(reconstruction)});
-
-  std::vector<std::string> stale;
-  for (const char* name : {"cameras", "images", "points3D"}) stale.push_back(Join(directory, name + ("." + other_extension)));
-  for (const char* name : {"rigs.txt", "rigs.bin", "frames.txt", "frames.bin"}) stale.push_back(Join(directory, name));
-  return WriteFilesAtomically(files, stale);
+  DirectoryContents contents;
+  contents.files.push_back({"cameras." + extension, binary ? CamerasBinary(reconstruction) : CamerasText(reconstruction)});
+  contents.files.push_back({"images." + extension, binary ? ImagesBinary(reconstruction) : ImagesText(reconstruction)});
+  contents.files.push_back({"points3D." + extension, binary ? Points3DBinary(reconstruction) : Points3DText(reconstruction)});
+  contents.files.push_back({"lines2D.txt", Lines2DText(reconstruction)});
+  contents.files.push_back({"lines3D.txt", Lines3DText(reconstruction)});
+  contents.files.insert(contents.files.end(), extra_files.begin(), extra_files.end());
+  contents.superseded = kSupersededFiles;
+  return WriteDirectoryAtomically(directory, contents);
 }
 
 }  // namespace colmap

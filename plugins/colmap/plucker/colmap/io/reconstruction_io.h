@@ -8,16 +8,22 @@
 // images.* the same cam_from_world poses that its frames imply, and plucker takes the poses from there.
 // Reading never writes anything.
 //
-// Writing validates the model first (ValidateReconstruction), then writes the three model files in the
-// chosen format plus both line files, each to a temporary file in the directory that is renamed into
-// place only when all are complete. It also deletes, before the renames, files that would contradict
-// the new ones: the model files of the other format (COLMAP would read stale .bin over new .txt) and
-// COLMAP 4.x's rigs.{txt,bin} and frames.{txt,bin} (COLMAP 4.x takes image poses from frames.*).
+// Writing checks the model first (CheckWritable), then writes the whole directory as one unit
+// (atomic_directory.h): the three model files in the chosen format, both line files and any extra files
+// of the caller (image_maps.txt, evaluation.json, ...) go into a temporary sibling directory that
+// replaces the directory atomically, so a reader sees the old model or the complete new one, never a
+// mix. Files that would contradict the new ones do not survive: the model files of the other format
+// (COLMAP would read stale .bin over new .txt), COLMAP 4.x's rigs.{txt,bin} and frames.{txt,bin}
+// (COLMAP 4.x takes image poses from frames.*), and plucker's own companions the caller does not write
+// again (kSupersededFiles). Other entries of the directory are kept.
 // plucker writes no rig or frame files: without them COLMAP 4.x builds one trivial rig per camera and
 // one frame per image from images.*, which is exactly the model plucker wrote.
 
 #include <string>
 
+#include <vector>
+
+#include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/colmap/status.h"
 
@@ -38,8 +44,19 @@ struct ModelReadInfo {
 
 // Replaces `*reconstruction` on success; leaves it untouched on failure.
 Status ReadModel(const std::string& directory, Reconstruction* reconstruction, ModelReadInfo* info = nullptr);
-// Creates `directory` if needed.
-Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format);
+
+// What WriteModel checks before it writes anything: ValidateReconstruction, and what the format can hold
+// — COLMAP's text layout separates fields by whitespace, so an image name with a space (readable from
+// images.bin) can be written as binary only; the message names the image and says so.
+Status CheckWritable(const Reconstruction& reconstruction, ModelFormat format);
+
+// Companion files of a model directory that a rewrite replaces or drops (never keeps from the old one).
+extern const std::vector<std::string> kSupersededFiles;
+
+// Writes the model directory as one unit (see above), with `extra_files` (names relative to the
+// directory) beside the model. Creates `directory` and its parents if needed.
+Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format,
+                  const std::vector<FileContents>& extra_files = {});
 
 }  // namespace colmap
 }  // namespace plucker

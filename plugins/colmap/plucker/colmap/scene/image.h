@@ -53,8 +53,8 @@ struct Point2D {
   bool operator==(const Point2D& other) const { return xy == other.xy && point3D_id == other.point3D_id; }
 };
 
-// A registered image, as in COLMAP's images.txt/.bin. Names may not contain whitespace (the text
-// format separates fields by spaces).
+// A registered image, as in COLMAP's images.txt/.bin. A name with whitespace can be read from images.bin
+// and written back as binary, but not as text (the text layout separates fields by spaces).
 struct Image {
   image_t image_id = 0;
   std::string name;

@@ -110,8 +110,9 @@ Status ValidateReconstruction(const Reconstruction& reconstruction) {
   for (const auto& [image_id, image] : reconstruction.images) {
     const std::string name = "image " + std::to_string(image_id);
     if (image.image_id != image_id) return Status::Error(name + ": image_id field differs from its key");
-    if (!internal::IsSingleField(image.name)) {
-      return Status::Error(name + ": name '" + image.name + "' is empty or contains whitespace");
+    // Names are NUL-terminated in images.bin; whitespace is a matter of the text layout (CheckWritable).
+    if (image.name.empty() || image.name.find('\0') != std::string::npos) {
+      return Status::Error(name + ": name is empty or contains a NUL character");
     }
     if (reconstruction.cameras.count(image.camera_id) == 0) {
       return Status::Error(name + ": camera " + std::to_string(image.camera_id) + " does not exist");

@@ -40,7 +40,8 @@ namespace colmap {
 
 // Checks what the file formats require, so that a written model reads back: ids match keys; camera
 // models are known with the right number of parameters; images name an existing camera and have a
-// non-empty name without whitespace; all numbers are finite; point and line tracks refer to existing
+// non-empty name without NUL (the text layout's rule against whitespace is CheckWritable's,
+// reconstruction_io.h); all numbers are finite; point and line tracks refer to existing
 // images / keypoints / segments that refer back to them (and nothing else does). The message names
 // the offending element.
 Status ValidateReconstruction(const Reconstruction& reconstruction);
