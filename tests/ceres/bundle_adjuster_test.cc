@@ -7,6 +7,11 @@
 #include <random>
 #include <sstream>
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+#include <ceres/autodiff_cost_function.h>
+#include <unistd.h>
 
 #include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/pipeline/model_perturbation.h"
@@ -277,6 +282,113 @@ TEST(BundleAdjusterTest, FreeIntrinsicsWithDistortionNoiseFree) {
   ASSERT_TRUE(summary.ok) << summary.message;
   EXPECT_LT(summary.final_cost, 1e-18);
   EXPECT_NEAR(model.cameras.at(1).params[0], truth.cameras.at(1).params[0], 1e-6);
+}
+
+// COLMAP's granularity: which parameter indices move, camera by camera, for each combination.
+TEST(BundleAdjusterTest, IntrinsicsRefineFocalPrincipalPointAndExtraSeparately) {
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.3, 4));  // OPENCV
+  struct Case {
+    bool focal, principal, extra;
+  };
+  for (const Case c : {Case{true, false, true}, Case{true, false, false}, Case{false, true, false},
+                       Case{false, false, true}, Case{true, true, true}, Case{false, false, false}}) {
+    Reconstruction model = Perturbed(truth);
+    for (auto& [id, camera] : model.cameras) {
+      for (double& p : camera.params) p *= 1.002;  // every parameter off, so every free one moves
+    }
+    const Reconstruction start = model;
+    BundleAdjustmentOptions options = TightOptions();
+    options.constant_poses = true;
+    options.constant_intrinsics = false;
+    options.refine_focal_length = c.focal;
+    options.refine_principal_point = c.principal;
+    options.refine_extra_params = c.extra;
+    BundleAdjuster adjuster(options);
+    ASSERT_TRUE(adjuster.Build(&model).ok());
+    const int free_intrinsics = (c.focal ? 2 : 0) + (c.principal ? 2 : 0) + (c.extra ? 4 : 0);
+    const BundleAdjustmentSummary summary = adjuster.Solve();
+    ASSERT_TRUE(summary.ok) << summary.message;
+    EXPECT_EQ(summary.num_free_parameters,
+              3 * summary.num_points + 4 * summary.num_lines + free_intrinsics * summary.num_cameras);
+    for (const auto& [id, camera] : model.cameras) {
+      const std::vector<double>& before = start.cameras.at(id).params;
+      for (size_t i = 0; i < camera.params.size(); ++i) {
+        const bool free = i < 2 ? c.focal : i < 4 ? c.principal : c.extra;
+        if (free) {
+          EXPECT_NE(camera.params[i], before[i]) << "camera " << id << " parameter " << i;
+        } else {
+          EXPECT_EQ(camera.params[i], before[i]) << "camera " << id << " parameter " << i;
+        }
+      }
+    }
+  }
+  // The default (refine intrinsics = COLMAP's default): focal and extra parameters, principal point held.
+  const BundleAdjustmentOptions defaults;
+  EXPECT_TRUE(defaults.refine_focal_length && defaults.refine_extra_params && !defaults.refine_principal_point);
+}
+
+TEST(BundleAdjusterTest, UnusableIntrinsicsAreRefusedNamingTheCamera) {
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.3, 4));  // OPENCV
+  for (double focal : {0.0, -1.0, 1e300}) {
+    Reconstruction model = truth;
+    model.cameras.begin()->second.params[0] = focal;
+    const BundleAdjustmentSummary summary = AdjustBundle(BundleAdjustmentOptions(), &model);
+    EXPECT_FALSE(summary.ok);
+    EXPECT_NE(summary.message.find("camera " + std::to_string(model.cameras.begin()->first) + " (OPENCV"),
+              std::string::npos)
+        << summary.message;
+    EXPECT_NE(summary.message.find("focal length"), std::string::npos) << summary.message;
+  }
+  Reconstruction model = truth;
+  model.cameras.begin()->second.params[4] = -3.0;  // k1 that folds the image over
+  const BundleAdjustmentSummary summary = AdjustBundle(BundleAdjustmentOptions(), &model);
+  EXPECT_NE(summary.message.find("outside the model's valid range"), std::string::npos) << summary.message;
+}
+
+// A residual that evaluates to NaN (as every one did with a focal length of 0) makes Ceres dump the
+// block through glog — thousands of lines on a real model: silent by default, there with `verbose`.
+struct NanCost {
+  template <typename T>
+  bool operator()(const T* x, T* residual) const {
+    residual[0] = x[0] * std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+};
+
+std::string StderrOfSolve(bool verbose) {
+  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.3, 4));
+  Reconstruction model = Perturbed(truth);
+  BundleAdjustmentOptions options = TightOptions();
+  options.constant_poses = true;
+  options.verbose = verbose;
+  BundleAdjuster adjuster(options);
+  EXPECT_TRUE(adjuster.Build(&model).ok());
+  // On a block already in the problem (a point), so that the solver's ordering covers it.
+  adjuster.problem()->AddResidualBlock(new ceres::AutoDiffCostFunction<NanCost, 1, 3>(new NanCost), nullptr,
+                                       model.points3D.begin()->second.xyz.data());
+  std::fflush(stderr);
+  char path[] = "/tmp/plucker_ba_stderr_XXXXXX";
+  const int capture = ::mkstemp(path);
+  const int saved = ::dup(2);
+  ::dup2(capture, 2);
+  const BundleAdjustmentSummary summary = adjuster.Solve();
+  std::fflush(stderr);
+  ::dup2(saved, 2);
+  ::close(saved);
+  ::close(capture);
+  std::ifstream in(path);
+  const std::string captured((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ::unlink(path);
+  EXPECT_FALSE(summary.ok);
+  return captured;
+}
+
+TEST(BundleAdjusterTest, CeresLoggingIsOffUnlessVerbose) {
+  const std::string quiet = StderrOfSolve(false);
+  EXPECT_TRUE(quiet.empty()) << quiet.substr(0, 2000);
+  const std::string verbose = StderrOfSolve(true);
+  EXPECT_FALSE(verbose.empty());
+  std::cout << "verbose Ceres log: " << std::count(verbose.begin(), verbose.end(), '\n') << " lines\n";
 }
 
 }  // namespace

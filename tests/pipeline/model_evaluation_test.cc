@@ -100,5 +100,30 @@ TEST(ModelEvaluationTest, SummaryStatistics) {
   EXPECT_EQ(Summarize({}).count, 0);
 }
 
+TEST(ModelEvaluationTest, InputsThatWouldGiveNaNOrInfAreRefusedNamingTheElement) {
+  const Reconstruction reference = Reference();
+  ASSERT_TRUE(CheckEvaluationInputs(reference, reference).ok());
+  const camera_t camera_id = reference.cameras.begin()->first;
+  for (double focal : {0.0, 1e300}) {
+    Reconstruction estimate = reference;
+    estimate.cameras.at(camera_id).params[0] = focal;
+    const Status status = CheckEvaluationInputs(reference, estimate);
+    ASSERT_FALSE(status.ok()) << focal;
+    EXPECT_NE(status.message().find("estimate: camera " + std::to_string(camera_id)), std::string::npos)
+        << status.message();
+    EXPECT_NE(status.message().find("focal length"), std::string::npos) << status.message();
+    // Why: evaluated anyway, the reprojection summaries are not finite.
+    const ModelEvaluation e = EvaluateModel(reference, estimate, EvaluationFrame::kWorld);
+    EXPECT_FALSE(std::isfinite(e.points_reprojection_px.rms) && std::isfinite(e.lines_reprojection_px.rms)) << focal;
+  }
+  Reconstruction far = reference;
+  far.points3D.begin()->second.xyz.x() = 1e300;
+  const Status status = CheckEvaluationInputs(far, reference);
+  EXPECT_NE(status.message().find("reference: 3D point " + std::to_string(far.points3D.begin()->first) +
+                                  ": a coordinate of magnitude 1e+300 is out of range"),
+            std::string::npos)
+      << status.message();
+}
+
 }  // namespace
 }  // namespace plucker::pipeline

@@ -4,6 +4,7 @@
 #include <ceres/manifold.h>
 #include <ceres/ordered_groups.h>
 #include <ceres/solver.h>
+#include <glog/logging.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,8 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+
+#include "plucker/colmap/scene/camera_checks.h"
 
 namespace plucker {
 namespace {
@@ -34,6 +37,8 @@ Status CheckFinite(const colmap::Reconstruction& model) {
       return Status::Error("camera " + std::to_string(id) + ": unknown model or wrong number of parameters");
     }
     if (!AllFinite(camera.params)) return Status::Error("camera " + std::to_string(id) + ": non-finite parameter");
+    const Status usable = colmap::CheckCameraIntrinsics(camera);
+    if (!usable.ok()) return usable;
   }
   for (const auto& [id, image] : model.images) {
     const colmap::Rigid3d& pose = image.cam_from_world;
@@ -89,6 +94,36 @@ bool HasTwoDistinctCenters(const std::vector<Eigen::Vector3d>& centers, double s
 }
 
 const char* LinearSolverName(ceres::LinearSolverType type) { return ceres::LinearSolverTypeToString(type); }
+
+// Raises glog's threshold for the scope (Ceres logs through glog), unless verbose; restores it after.
+class CeresLogScope {
+ public:
+  explicit CeresLogScope(bool verbose) : saved_(FLAGS_minloglevel) {
+    if (!verbose) FLAGS_minloglevel = google::GLOG_FATAL;
+  }
+  ~CeresLogScope() { FLAGS_minloglevel = saved_; }
+  CeresLogScope(const CeresLogScope&) = delete;
+  CeresLogScope& operator=(const CeresLogScope&) = delete;
+
+ private:
+  int saved_;
+};
+
+// The parameter indices of a camera model that stay constant under the options (focal lengths first,
+// then the principal point, then the extra parameters).
+std::vector<int> ConstantIntrinsics(int model_id, const BundleAdjustmentOptions& options) {
+  const int num_params = colmap::CameraModelNumParams(model_id);
+  const int num_focal = colmap::CameraModelNumFocalParams(model_id);
+  std::vector<int> constant;
+  for (int i = 0; i < num_params; ++i) {
+    const bool refined = options.constant_intrinsics ? false
+                         : i < num_focal              ? options.refine_focal_length
+                         : i < num_focal + 2          ? options.refine_principal_point
+                                                      : options.refine_extra_params;
+    if (!refined) constant.push_back(i);
+  }
+  return constant;
+}
 
 }  // namespace
 
@@ -276,8 +311,14 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
       problem.SetParameterBlockConstant(model.images.at(image_id).cam_from_world.translation.data());
     }
   }
-  if (options_.constant_intrinsics) {
-    for (const colmap::camera_t id : used_cameras) problem.SetParameterBlockConstant(model.cameras.at(id).params.data());
+  for (const colmap::camera_t id : used_cameras) {
+    colmap::Camera& camera = model.cameras.at(id);
+    const std::vector<int> constant = ConstantIntrinsics(camera.model_id, options_);
+    if (constant.size() == camera.params.size()) {
+      problem.SetParameterBlockConstant(camera.params.data());
+    } else if (!constant.empty()) {
+      problem.SetManifold(camera.params.data(), new ceres::SubsetManifold(static_cast<int>(camera.params.size()), constant));
+    }
   }
   if (options_.constant_points) {
     for (auto& [id, point] : model.points3D) {
@@ -378,7 +419,7 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   solver.function_tolerance = options_.function_tolerance;
   solver.gradient_tolerance = options_.gradient_tolerance;
   solver.parameter_tolerance = options_.parameter_tolerance;
-  solver.logging_type = ceres::SILENT;
+  solver.logging_type = options_.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   solver.callbacks = options_.callbacks;
   if (options_.linear_solver == ceres::SPARSE_SCHUR || options_.linear_solver == ceres::DENSE_SCHUR ||
@@ -408,7 +449,10 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
     return summary_;
   }
   ceres::Solver::Summary ceres_summary;
-  ceres::Solve(solver, problem_.get(), &ceres_summary);
+  {
+    const CeresLogScope log_scope(options_.verbose);
+    ceres::Solve(solver, problem_.get(), &ceres_summary);
+  }
   summary_.initial_cost = ceres_summary.initial_cost;
   summary_.final_cost = ceres_summary.final_cost;
   summary_.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;

@@ -22,7 +22,9 @@
 // equivalent solutions is returned. GaugeFixing::kNone leaves the gauge to Levenberg–Marquardt's damping.
 //
 // Before anything is built, the model is checked: any NaN/Inf in intrinsics, poses, points, lines or in
-// an observation used by a track is refused with a message naming it, and nothing is solved. Points and
+// an observation used by a track, and intrinsics that are not a usable camera (a focal length of 0, a
+// distortion outside the model's valid range: colmap::CheckCameraIntrinsics), are refused with a message
+// naming the element, and nothing is solved. Points and
 // lines seen from fewer than two distinct camera centres are not added (they are unobservable); they are
 // listed in the summary and left unchanged.
 //
@@ -60,7 +62,15 @@ bool ParseRobustLoss(const std::string& name, RobustLoss* loss);
 
 struct BundleAdjustmentOptions {
   bool constant_poses = false;
+  // Intrinsics, with COLMAP's granularity and defaults (its BundleAdjustmentOptions::refine_focal_length,
+  // refine_principal_point, refine_extra_params): the focal length(s) and the extra (distortion)
+  // parameters are refined, the principal point is held — it is barely constrained by real data and
+  // drifts (14 px on the VGG house, dragging k1 with it). A camera with only some of its parameters
+  // refined gets a ceres::SubsetManifold over the others. constant_intrinsics holds them all.
   bool constant_intrinsics = false;
+  bool refine_focal_length = true;
+  bool refine_principal_point = false;
+  bool refine_extra_params = true;
   bool constant_points = false;
   bool constant_lines = false;
   RobustLoss loss = RobustLoss::kNone;
@@ -80,6 +90,10 @@ struct BundleAdjustmentOptions {
   double parameter_tolerance = 1e-8;
   // Called after every iteration (not owned), e.g. OneLineProgress.
   std::vector<ceres::IterationCallback*> callbacks;
+  // Ceres' own log (glog warnings and errors, e.g. a dump of every residual block that fails to
+  // evaluate: thousands of lines on a bad model) is silenced during Solve unless this is set; with it,
+  // Ceres also logs every iteration (stderr). Fatal errors always show.
+  bool verbose = false;
 };
 
 struct BundleAdjustmentSummary {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plucker/colmap/scene/model_checks.h"
 #include "plucker/pipeline/model_views.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/metrics/line_metrics.h"
@@ -78,6 +79,14 @@ std::vector<double> LineReprojectionErrors(const colmap::Reconstruction& model) 
     }
   }
   return errors;
+}
+
+colmap::Status CheckEvaluationInputs(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate) {
+  colmap::Status status = colmap::CheckModelForComputation(reference);
+  if (!status.ok()) return colmap::Status::Error("reference: " + status.message());
+  status = colmap::CheckModelForComputation(estimate);
+  if (!status.ok()) return colmap::Status::Error("estimate: " + status.message());
+  return colmap::Status::Ok();
 }
 
 bool ParseLineMatching(const std::string& name, LineMatching* matching) {

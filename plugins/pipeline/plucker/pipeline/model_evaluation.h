@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/colmap/status.h"
 #include "plucker/pipeline/geometric_line_evaluation.h"
 #include "plucker/pipeline/line_comparison.h"
 #include "plucker/pipeline/model_alignment.h"
@@ -67,12 +68,17 @@ struct ModelEvaluation {
 };
 
 // False with a message when geometric matching cannot run (see EvaluateLinesGeometrically); by id
-// it always succeeds.
+// it always succeeds. Both models must pass CheckEvaluationInputs (else values can be NaN or Inf: a
+// focal length of 0, a point at 1e300); every value of the result is then finite.
 bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,
                    const EvaluationOptions& options, ModelEvaluation* evaluation, std::string* error);
 // Lines by id; alignment by cameras (align) or none.
 ModelEvaluation EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,
                               EvaluationFrame frame, bool align = true);
+
+// colmap::CheckModelForComputation on both models, the message prefixed by "reference: " or
+// "estimate: ". Run it before EvaluateModel; refuse to evaluate otherwise.
+colmap::Status CheckEvaluationInputs(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate);
 
 // Reprojection residuals of a model against its own observations: one value per observation (points:
 // pixel distance; lines: perpendicular distance of each segment endpoint, pinhole image).
