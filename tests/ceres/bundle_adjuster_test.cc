@@ -286,7 +286,7 @@ TEST(BundleAdjusterTest, FreeIntrinsicsWithDistortionNoiseFree) {
 
 // COLMAP's granularity: which parameter indices move, camera by camera, for each combination.
 TEST(BundleAdjusterTest, IntrinsicsRefineFocalPrincipalPointAndExtraSeparately) {
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.3, 4));  // OPENCV
+  const Reconstruction truth = SimulatedScene(0.3, 4);  // OPENCV
   struct Case {
     bool focal, principal, extra;
   };
@@ -328,7 +328,7 @@ TEST(BundleAdjusterTest, IntrinsicsRefineFocalPrincipalPointAndExtraSeparately) 
 }
 
 TEST(BundleAdjusterTest, UnusableIntrinsicsAreRefusedNamingTheCamera) {
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.3, 4));  // OPENCV
+  const Reconstruction truth = SimulatedScene(0.3, 4);  // OPENCV
   for (double focal : {0.0, -1.0, 1e300}) {
     Reconstruction model = truth;
     model.cameras.begin()->second.params[0] = focal;
@@ -356,7 +356,7 @@ struct NanCost {
 };
 
 std::string StderrOfSolve(bool verbose) {
-  const Reconstruction truth = pipeline::MakeSyntheticReconstruction(SceneOptions(0.3, 4));
+  const Reconstruction truth = SimulatedScene(0.3, 4);
   Reconstruction model = Perturbed(truth);
   BundleAdjustmentOptions options = TightOptions();
   options.constant_poses = true;

@@ -103,11 +103,11 @@ TEST(ModelEvaluationTest, SummaryStatistics) {
 TEST(ModelEvaluationTest, InputsThatWouldGiveNaNOrInfAreRefusedNamingTheElement) {
   const Reconstruction reference = Reference();
   ASSERT_TRUE(CheckEvaluationInputs(reference, reference).ok());
-  const camera_t camera_id = reference.cameras.begin()->first;
+  const colmap::camera_t camera_id = reference.cameras.begin()->first;
   for (double focal : {0.0, 1e300}) {
     Reconstruction estimate = reference;
     estimate.cameras.at(camera_id).params[0] = focal;
-    const Status status = CheckEvaluationInputs(reference, estimate);
+    const colmap::Status status = CheckEvaluationInputs(reference, estimate);
     ASSERT_FALSE(status.ok()) << focal;
     EXPECT_NE(status.message().find("estimate: camera " + std::to_string(camera_id)), std::string::npos)
         << status.message();
@@ -118,7 +118,7 @@ TEST(ModelEvaluationTest, InputsThatWouldGiveNaNOrInfAreRefusedNamingTheElement)
   }
   Reconstruction far = reference;
   far.points3D.begin()->second.xyz.x() = 1e300;
-  const Status status = CheckEvaluationInputs(far, reference);
+  const colmap::Status status = CheckEvaluationInputs(far, reference);
   EXPECT_NE(status.message().find("reference: 3D point " + std::to_string(far.points3D.begin()->first) +
                                   ": a coordinate of magnitude 1e+300 is out of range"),
             std::string::npos)

@@ -14,6 +14,13 @@ namespace plucker::pipeline {
 namespace {
 
 using colmap::Reconstruction;
+using colmap::Camera;
+using colmap::CameraModelNameToId;
+using colmap::Image;
+using colmap::image_t;
+using colmap::LineSegment2D;
+using colmap::segment_t;
+using colmap::line3D_t;
 using colmap::ValidateReconstruction;
 
 ModelEvaluation SimulateAndTriangulate(double noise, const std::string& camera, const std::string& scene = "planes") {

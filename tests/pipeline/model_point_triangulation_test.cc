@@ -9,6 +9,11 @@ namespace plucker::pipeline {
 namespace {
 
 using colmap::Reconstruction;
+using colmap::kInvalidPoint3DId;
+using colmap::point3D_t;
+using colmap::image_t;
+using colmap::Image;
+using colmap::TrackElement;
 using colmap::Point3D;
 using colmap::point2D_t;
 using colmap::ValidateReconstruction;

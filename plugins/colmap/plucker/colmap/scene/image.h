@@ -33,6 +33,10 @@ struct Rigid3d {
   // rotation instead of the identity. The identity for an all-zero quaternion, which the readers and
   // ValidateReconstruction refuse (HasZeroRotation).
   Eigen::Quaterniond UnitRotation() const {
+    // The plain normalisation where |q|² is a normal, finite number (every realistic quaternion: the
+    // result is bit-identical to Eigen's); the scaled one only where it would overflow or underflow.
+    const double squared = rotation.squaredNorm();
+    if (squared >= 1e-290 && squared <= 1e290) return rotation.normalized();
     const double largest = rotation.coeffs().cwiseAbs().maxCoeff();
     if (!(largest > 0.0) || !std::isfinite(largest)) return Eigen::Quaterniond::Identity();
     return Eigen::Quaterniond(rotation.coeffs() / largest).normalized();
