@@ -18,13 +18,12 @@ struct ConvertArgs {
 };
 
 int Convert(const ConvertArgs& args) {
-  if (const int rc = ApplyOutputPolicy(args.paths, "convert")) return rc;
-  colmap::Reconstruction model;
-  if (!ReadModelOrSay(args.paths.input, &model, "convert")) return 1;
-  return WriteModelOrSay(args.paths.output, model, args.paths.Format(), "convert") &&
-                 CarryImageMaps(args.paths.input, args.paths.output, "convert")
-             ? 0
-             : 1;
+  colmap::DirectoryLock lock;
+  if (const int rc = ApplyOutputPolicy(args.paths, "convert", &lock)) return rc;
+  ModelInput input;
+  // Only what the layout needs: a conversion does not compute with the values.
+  if (!ReadInputOrSay(args.paths.input, InputChecks::kFormat, args.paths.Format(), &input, "convert")) return 1;
+  return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "convert", input.maps) ? 0 : 1;
 }
 
 }  // namespace

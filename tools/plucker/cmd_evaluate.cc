@@ -34,6 +34,14 @@ int Evaluate(const EvaluateArgs& args) {
   if (!ReadModelOrSay(args.reference, &reference, "evaluate") || !ReadModelOrSay(args.estimate, &estimate, "evaluate")) {
     return 1;
   }
+  // Values that would make the metrics NaN or Inf (a focal length of 0, a point at 1e300) are refused.
+  const colmap::Status usable = pipeline::CheckEvaluationInputs(reference, estimate);
+  if (!usable.ok()) {
+    const bool reference_side = usable.message().rfind("reference: ", 0) == 0;
+    std::cerr << "plucker evaluate: " << (reference_side ? args.reference : args.estimate) << ": "
+              << usable.message().substr(usable.message().find(": ") + 2) << "\n";
+    return 1;
+  }
   pipeline::EvaluationOptions options;
   options.frame = args.frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized;
   pipeline::ParseAlignmentMethod(args.no_align ? "none" : args.align, &options.alignment);  // checked at parse time

@@ -45,6 +45,8 @@ int ImportLines(const ImportLinesArgs& args) {
     return 2;
   }
   std::string error;
+  colmap::DirectoryLock lock;
+  if (!LockOutputOrSay(args.output, &lock, "import-lines")) return 1;
   if (!CheckOutputDirectory(args.output, "", args.overwrite, &error)) {
     std::cerr << "plucker import-lines: " << error << "\n";
     return 1;

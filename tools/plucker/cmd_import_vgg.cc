@@ -21,7 +21,8 @@ struct ImportVggArgs {
 };
 
 int ImportVgg(const ImportVggArgs& args) {
-  if (const int rc = ApplyOutputPolicy(args.paths, "import-vgg")) return rc;
+  colmap::DirectoryLock lock;
+  if (const int rc = ApplyOutputPolicy(args.paths, "import-vgg", &lock)) return rc;
   const std::string& output = args.paths.output;
   const colmap::ModelFormat format = args.paths.Format();
   std::string error;
@@ -36,16 +37,10 @@ int ImportVgg(const ImportVggArgs& args) {
     return 1;
   }
   for (const std::string& warning : imported.warnings) std::cerr << "plucker import-vgg: " << warning << "\n";
-  if (!WriteModelOrSay(output + "/reference", imported.reference, format, "import-vgg") ||
-      !WriteModelOrSay(output + "/input", imported.input, format, "import-vgg")) {
+  // Each model with its image maps, as one unit.
+  if (!WriteModelOrSay(output + "/reference", imported.reference, format, "import-vgg", imported.image_maps) ||
+      !WriteModelOrSay(output + "/input", imported.input, format, "import-vgg", imported.image_maps)) {
     return 1;
-  }
-  for (const char* model : {"/reference", "/input"}) {
-    const colmap::Status status = colmap::WriteImageMaps(output + model, imported.image_maps);
-    if (!status.ok()) {
-      std::cerr << "plucker import-vgg: " << status.message() << "\n";
-      return 1;
-    }
   }
   if (!args.quiet) {
     std::cerr << "wrote " << output << "/{input,reference}: " << imported.reference.images.size() << " images, "

@@ -20,14 +20,12 @@ struct RefineArgs {
 };
 
 int Refine(const RefineArgs& args) {
-  if (const int rc = ApplyOutputPolicy(args.paths, "refine")) return rc;
-  colmap::Reconstruction model;
-  if (!ReadModelOrSay(args.paths.input, &model, "refine")) return 1;
-  if (!RefineStep(ToBundleAdjustmentOptions(args.refine), args.quiet, &model, "refine")) return 1;
-  return WriteModelOrSay(args.paths.output, model, args.paths.Format(), "refine") &&
-                 CarryImageMaps(args.paths.input, args.paths.output, "refine")
-             ? 0
-             : 1;
+  colmap::DirectoryLock lock;
+  if (const int rc = ApplyOutputPolicy(args.paths, "refine", &lock)) return rc;
+  ModelInput input;
+  if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, "refine")) return 1;
+  if (!RefineStep(ToBundleAdjustmentOptions(args.refine), args.quiet, &input.model, "refine")) return 1;
+  return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "refine", input.maps) ? 0 : 1;
 }
 
 }  // namespace
@@ -39,8 +37,13 @@ Command AddRefine(CLI::App* plucker) {
       "Refines the model's 3D points and lines (and, if asked, poses and intrinsics) jointly by\n"
       "minimising point and line reprojection errors (plugins/ceres/plucker/ceres/bundle_adjuster.h).\n"
       "With free poses the gauge is fixed by the first image and one coordinate of the farthest one.\n"
-      "Input values that are NaN/Inf are refused before anything runs; points and lines seen from\n"
-      "fewer than two distinct centres are reported and left as they are.");
+      "Input values that are NaN/Inf, intrinsics that are not a usable camera (a focal length of 0, a\n"
+      "distortion that folds the image over) and coordinates beyond 1e100 are refused, naming the camera\n"
+      "or element, before anything runs; points and lines seen from fewer than two distinct centres are\n"
+      "reported and left as they are. Intrinsics follow COLMAP: --refine-intrinsics refines the focal\n"
+      "length and the distortion (extra) parameters and holds the principal point; --refine-focal,\n"
+      "--refine-principal-point and --refine-extra-params choose them one by one. Ceres' own log stays\n"
+      "off unless --verbose.");
   auto args = std::make_shared<RefineArgs>();
   AddModelPathOptions(sub, &args->paths);
   AddRefineOptions(sub, &args->refine);

@@ -16,6 +16,7 @@
 #include "options_simulation.h"
 #include "options_triangulation.h"
 #include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/scene/model_checks.h"
 #include "plucker/pipeline/model_simulation.h"
 
 namespace plucker::cli {
@@ -28,25 +29,40 @@ struct PipelineOptions {
   BundleAdjustmentOptions refinement;
 };
 
-// The output policy has been applied by the caller.
-int RunPipeline(const std::string& input, const std::string& output, const PipelineOptions& options,
+// The output is locked and its policy applied by the caller. Every input — the model, its image maps,
+// the reference beside it — is read and checked before any work, and the model, its image maps and
+// evaluation.json are written as one unit at the end: a failure at any point leaves no output (or the
+// old one, with --overwrite) and never half of one.
+int RunPipeline(const std::string& input_dir, const std::string& output, const PipelineOptions& options,
                 colmap::ModelFormat format, const char* command) {
-  colmap::Reconstruction model;
-  if (!ReadModelOrSay(input, &model, command)) return 1;
+  ModelInput input;
+  if (!ReadInputOrSay(input_dir, InputChecks::kComputation, format, &input, command)) return 1;
+  const std::string reference_dir = ReferenceBeside(input_dir);
+  colmap::Reconstruction reference;
+  if (!reference_dir.empty()) {
+    if (!ReadModelOrSay(reference_dir, &reference, command)) return 1;
+    const colmap::Status status = colmap::CheckModelForComputation(reference);
+    if (!status.ok()) {
+      std::cerr << "plucker " << command << ": " << reference_dir << ": " << status.message() << "\n";
+      return 1;
+    }
+  }
+  colmap::Reconstruction& model = input.model;
   if (!TriangulateStep(options.triangulate, &model, command)) return 2;
   if (options.refine && !RefineStep(options.refinement, options.triangulate.quiet, &model, command)) return 1;
-  if (!WriteModelOrSay(output, model, format, command) || !CarryImageMaps(input, output, command)) return 1;
-  const std::string reference_dir = ReferenceBeside(input);
-  if (reference_dir.empty()) return 0;
-  colmap::Reconstruction reference;
-  if (!ReadModelOrSay(reference_dir, &reference, command)) return 1;
-  const pipeline::ModelEvaluation evaluation = pipeline::EvaluateModel(reference, model, pipeline::EvaluationFrame::kWorld);
-  PrintEvaluation(evaluation);
-  const colmap::Status status = colmap::WriteFilesAtomically({{output + "/evaluation.json", EvaluationJson(evaluation)}});
-  if (!status.ok()) {
-    std::cerr << "plucker " << command << ": " << status.message() << "\n";
-    return 1;
+  std::vector<colmap::FileContents> extra;
+  pipeline::ModelEvaluation evaluation;
+  if (!reference_dir.empty()) {
+    const colmap::Status status = pipeline::CheckEvaluationInputs(reference, model);
+    if (!status.ok()) {
+      std::cerr << "plucker " << command << ": cannot evaluate: " << status.message() << "\n";
+      return 1;
+    }
+    evaluation = pipeline::EvaluateModel(reference, model, pipeline::EvaluationFrame::kWorld);
+    extra.push_back({"evaluation.json", EvaluationJson(evaluation)});
   }
+  if (!WriteModelOrSay(output, model, format, command, input.maps, extra)) return 1;
+  if (!reference_dir.empty()) PrintEvaluation(evaluation);
   return 0;
 }
 
@@ -58,7 +74,8 @@ struct RunArgs {
 };
 
 int Run(const RunArgs& args) {
-  if (const int rc = ApplyOutputPolicy(args.paths, "run")) return rc;
+  colmap::DirectoryLock lock;
+  if (const int rc = ApplyOutputPolicy(args.paths, "run", &lock)) return rc;
   PipelineOptions options;
   options.triangulate = args.triangulate;
   options.refine = !args.no_refine;
@@ -111,7 +128,10 @@ Command AddRun(CLI::App* plucker) {
       "The pipeline: triangulate every point and line track (as triangulate does), refine them jointly\n"
       "(as refine does; --no-refine skips it), then, when --input has a `reference` model beside it (as\n"
       "`plucker simulate` and `plucker import-vgg` write), evaluate against it, printing the summary and\n"
-      "writing OUTPUT/evaluation.json (see evaluate --help).");
+      "writing OUTPUT/evaluation.json (see evaluate --help). Every input is checked before any work, and\n"
+      "the output directory — model, image_maps.txt, evaluation.json — appears as one unit when all is\n"
+      "done: a failure leaves no output (or, with --overwrite, the old one). A second plucker writing the\n"
+      "same --output meanwhile is refused.");
   auto args = std::make_shared<RunArgs>();
   AddModelPathOptions(sub, &args->paths);
   AddTriangulationOptions(sub, &args->triangulate);

@@ -16,6 +16,8 @@ namespace plucker::cli {
 int SimulateInto(const std::string& dir, const pipeline::SimulationOptions& options, colmap::ModelFormat format,
                  bool overwrite, const char* command) {
   std::string error;
+  colmap::DirectoryLock lock;
+  if (!LockOutputOrSay(dir, &lock, command)) return 1;
   if (!CheckOutputDirectory(dir, "", overwrite, &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";
     return 1;

@@ -19,14 +19,12 @@ struct TriangulateArgs {
 };
 
 int Triangulate(const TriangulateArgs& args) {
-  if (const int rc = ApplyOutputPolicy(args.paths, "triangulate")) return rc;
-  colmap::Reconstruction model;
-  if (!ReadModelOrSay(args.paths.input, &model, "triangulate")) return 1;
-  if (!TriangulateStep(args.triangulate, &model, "triangulate")) return 2;
-  return WriteModelOrSay(args.paths.output, model, args.paths.Format(), "triangulate") &&
-                 CarryImageMaps(args.paths.input, args.paths.output, "triangulate")
-             ? 0
-             : 1;
+  colmap::DirectoryLock lock;
+  if (const int rc = ApplyOutputPolicy(args.paths, "triangulate", &lock)) return rc;
+  ModelInput input;
+  if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, "triangulate")) return 1;
+  if (!TriangulateStep(args.triangulate, &input.model, "triangulate")) return 2;
+  return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "triangulate", input.maps) ? 0 : 1;
 }
 
 }  // namespace

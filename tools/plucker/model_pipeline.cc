@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/scene/model_checks.h"
 #include "plucker/pipeline/model_line_triangulation.h"
 #include "plucker/pipeline/model_point_triangulation.h"
 #include "plucker/triangulation/point_triangulators.h"
@@ -38,11 +39,18 @@ bool CheckOutputDirectory(const std::string& output, const std::string& input, b
       return false;
     }
     if (!fs::is_empty(output, ec) && !overwrite) {
-      *error = "--output " + output + " is not empty (pass --overwrite to replace its model files)";
+      *error = "--output " + output + " is not empty (pass --overwrite to replace it; files plucker did not write "
+               "are kept)";
       return false;
     }
   }
   return true;
+}
+
+bool LockOutputOrSay(const std::string& output, colmap::DirectoryLock* lock, const char* command) {
+  const colmap::Status status = colmap::DirectoryLock::Acquire(output, lock);
+  if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
+  return status.ok();
 }
 
 bool CheckOutputFile(const std::string& output, const std::string& input, bool overwrite, std::string* error) {
@@ -85,20 +93,41 @@ bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const
   return status.ok();
 }
 
+bool ReadInputOrSay(const std::string& dir, InputChecks checks, colmap::ModelFormat output_format, ModelInput* input,
+                    const char* command) {
+  if (!ReadModelOrSay(dir, &input->model, command)) return false;
+  colmap::Status status = colmap::ReadImageMaps(dir, input->model, &input->maps);
+  if (status.ok() && checks == InputChecks::kComputation) status = colmap::CheckModelForComputation(input->model);
+  if (status.ok()) status = colmap::CheckWritable(input->model, output_format);
+  if (!status.ok()) {
+    // Messages from the readers name their file already; the model checks name an element of `dir`.
+    const bool names_file = status.message().rfind(dir, 0) == 0;
+    std::cerr << "plucker " << command << ": " << (names_file ? "" : dir + ": ") << status.message() << "\n";
+  }
+  return status.ok();
+}
+
 bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
-                     const char* command) {
-  const colmap::Status status = colmap::WriteModel(dir, model, format);
+                     const char* command, const colmap::ImageMaps& maps,
+                     const std::vector<colmap::FileContents>& extra_files) {
+  std::vector<colmap::FileContents> files = extra_files;
+  if (!maps.empty()) files.push_back({colmap::kImageMapsFileName, colmap::ImageMapsText(maps)});
+  const colmap::Status status = colmap::WriteModel(dir, model, format, files);
   if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
   return status.ok();
 }
 
-bool CarryImageMaps(const std::string& from, const std::string& to, const char* command) {
-  colmap::ImageMaps maps;
-  colmap::Status status = colmap::ReadImageMaps(from, &maps);
-  if (status.ok() && !maps.empty()) status = colmap::WriteImageMaps(to, maps);
-  if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
-  return status.ok();
+namespace {
+
+// At most `limit` of `lines`, then how many more there are.
+void PrintSome(const std::vector<std::string>& lines, const char* command, const char* prefix, size_t limit = 10) {
+  for (size_t i = 0; i < lines.size() && i < limit; ++i) std::cerr << "plucker " << command << ": " << prefix << lines[i] << "\n";
+  if (lines.size() > limit) {
+    std::cerr << "plucker " << command << ": ... and " << lines.size() - limit << " more like these\n";
+  }
 }
+
+}  // namespace
 
 Progress::Progress(bool quiet) : quiet_(quiet), start_(Now()) {}
 
@@ -139,6 +168,7 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
         pipeline::TriangulateModelPoints(triangulate_points, model, stage("triangulate points"));
     progress.Done();
     for (const std::string& skipped : points.skipped) std::cerr << "plucker " << command << ": removed " << skipped << "\n";
+    PrintSome(points.notes, command, "");
     if (!options.quiet) {
       std::cerr << "points: " << points.triangulated << " of " << points.tracks << " triangulated with "
                 << options.point_method << "\n";
@@ -147,9 +177,17 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
   const pipeline::ModelLineTriangulationReport report = pipeline::TriangulateModelLines(triangulate, model, stage("triangulate lines"));
   progress.Done();
   for (const std::string& skipped : report.skipped) std::cerr << "plucker " << command << ": skipped " << skipped << "\n";
+  PrintSome(report.notes, command, "", 5);
   if (!options.quiet) {
     std::cerr << "lines: " << report.triangulated << " of " << report.tracks << " tracks triangulated with "
-              << options.line_method << "\n";
+              << options.line_method;
+    if (!report.degenerate.empty()) {
+      std::cerr << "; " << report.degenerate.size() << " degenerate (skipped, named above)";
+    }
+    if (!report.notes.empty()) {
+      std::cerr << "; " << report.notes.size() << " kept clear of the camera centres";
+    }
+    std::cerr << "\n";
   }
   return true;
 }

@@ -6,7 +6,12 @@
 // options are declared in options_*.h.
 #include <string>
 
+#include <vector>
+
 #include "plucker/ceres/bundle_adjuster.h"
+#include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/io/directory_lock.h"
+#include "plucker/colmap/io/image_maps.h"
 #include "plucker/pipeline/model_evaluation.h"
 #include "plucker/pipeline/model_simulation.h"
 #include "plucker/colmap/io/reconstruction_io.h"
@@ -17,6 +22,11 @@ namespace plucker::cli {
 // unless `overwrite`. Returns false with a message otherwise.
 bool CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite, std::string* error);
 
+// The lock on an output directory (colmap::DirectoryLock): taken before the output policy is checked and
+// held until the subcommand returns, so that a second plucker writing the same --output is refused with
+// a message instead of replacing (or mixing with) the first one's result. False with the message printed.
+bool LockOutputOrSay(const std::string& output, colmap::DirectoryLock* lock, const char* command);
+
 // Output policy for a single file (export, render): not a directory, not one of the model files of
 // the input directory `input` (inputs are never written), and absent unless `overwrite`.
 bool CheckOutputFile(const std::string& output, const std::string& input, bool overwrite, std::string* error);
@@ -25,10 +35,26 @@ bool CheckOutputFile(const std::string& output, const std::string& input, bool o
 bool MakeDirectories(const std::string& path, std::string* error);
 
 bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command);
+
+// A model directory read for a subcommand that writes a model: the model and its image_maps.txt, all
+// checked before any work starts, so that nothing is computed (or written) from an input that cannot
+// be used: the image maps name images of the model and have exactly their fields; the output format can
+// hold the model (colmap::CheckWritable: e.g. image names with spaces need --format bin); and, for
+// kComputation, the values can be computed with (colmap::CheckModelForComputation: usable intrinsics,
+// coordinates in range). False with the message, naming the file or element, printed.
+struct ModelInput {
+  colmap::Reconstruction model;
+  colmap::ImageMaps maps;
+};
+enum class InputChecks { kFormat, kComputation };
+bool ReadInputOrSay(const std::string& dir, InputChecks checks, colmap::ModelFormat output_format, ModelInput* input,
+                    const char* command);
+
+// Writes the model directory as one unit (colmap::WriteModel): the model, its image maps (when any) and
+// `extra_files` (e.g. evaluation.json) appear together or not at all.
 bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
-                     const char* command);
-// Copies image_maps.txt (see plucker/colmap/io/image_maps.h) from one model directory to another, if any.
-bool CarryImageMaps(const std::string& from, const std::string& to, const char* command);
+                     const char* command, const colmap::ImageMaps& maps = {},
+                     const std::vector<colmap::FileContents>& extra_files = {});
 
 // One progress line on stderr, rewritten in place: "stage done/total elapsed". Silent when quiet.
 class Progress {
@@ -48,8 +74,9 @@ struct TriangulateOptions {
   std::string point_method = "trifocal";  // "none": keep the input points
   bool quiet = false;
 };
-// Triangulates the model's line tracks and points in place; prints a summary and each skipped track to
-// stderr. False (with the message printed) for an unknown method.
+// Triangulates the model's line tracks and points in place; prints a summary, each skipped track and
+// what was done differently (degenerate tracks, solutions through camera centres, repeated images,
+// two-view pairs) to stderr. False (with the message printed) for an unknown method.
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command);
 
 // Runs the bundle adjuster on the model in place with a one-line progress display; prints the summary

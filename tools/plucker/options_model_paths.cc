@@ -34,11 +34,13 @@ void AddModelOutputOptions(CLI::App* app, ModelPathOptions* paths, bool output_r
       app->add_option("--format", paths->format, "the COLMAP layout of the written models: text or binary");
   format_option->type_name("FORMAT")->check(OneOf({"txt", "bin"}))->group("Model paths");
   if (format == FormatOption::kRequired) format_option->required()->default_str("");
-  app->add_flag("--overwrite", paths->overwrite, "write into a non-empty output directory, replacing its model files")
+  app->add_flag("--overwrite", paths->overwrite,
+                "replace a non-empty output directory (as a whole, atomically; files plucker did not write are kept)")
       ->group("Model paths");
 }
 
-int ApplyOutputPolicy(const ModelPathOptions& paths, const char* command) {
+int ApplyOutputPolicy(const ModelPathOptions& paths, const char* command, colmap::DirectoryLock* lock) {
+  if (!LockOutputOrSay(paths.output, lock, command)) return 1;
   std::string error;
   if (!CheckOutputDirectory(paths.output, paths.input, paths.overwrite, &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";

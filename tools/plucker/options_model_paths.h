@@ -5,6 +5,7 @@
 // CheckOutputDirectory) is applied after parsing, by ApplyOutputPolicy.
 #include <string>
 
+#include "plucker/colmap/io/directory_lock.h"
 #include "plucker/colmap/io/reconstruction_io.h"
 
 namespace CLI {
@@ -31,7 +32,8 @@ void AddModelPathOptions(CLI::App* app, ModelPathOptions* paths, FormatOption fo
 void AddModelOutputOptions(CLI::App* app, ModelPathOptions* paths, bool output_required,
                            const std::string& output_description, FormatOption format = FormatOption::kOptional);
 
-// The output policy for paths.output against paths.input; 0, or 1 with the message printed.
-int ApplyOutputPolicy(const ModelPathOptions& paths, const char* command);
+// Locks paths.output (held by `lock` until it goes out of scope: a second writer is refused) and
+// applies the output policy for it against paths.input; 0, or 1 with the message printed.
+int ApplyOutputPolicy(const ModelPathOptions& paths, const char* command, colmap::DirectoryLock* lock);
 
 }  // namespace plucker::cli

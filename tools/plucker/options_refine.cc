@@ -38,7 +38,16 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
   app->add_flag("--refine-poses", flags->refine_poses,
                 "refine the poses too (the gauge is fixed by the first image and one coordinate of the farthest)")
       ->group(group);
-  app->add_flag("--refine-intrinsics", flags->refine_intrinsics, "refine the camera intrinsics too")->group(group);
+  app->add_flag("--refine-intrinsics", flags->refine_intrinsics,
+                "refine the intrinsics as COLMAP does by default: focal length and distortion, principal point held")
+      ->group(group);
+  app->add_flag("--refine-focal", flags->refine_focal, "refine the focal length(s)")->group(group);
+  app->add_flag("--refine-principal-point", flags->refine_principal_point,
+                "refine the principal point (barely constrained by real data: it drifts)")
+      ->group(group);
+  app->add_flag("--refine-extra-params", flags->refine_extra_params, "refine the distortion (extra) parameters")
+      ->group(group);
+  app->add_flag("--verbose", flags->verbose, "let Ceres' own log through (every iteration, warnings)")->group(group);
   const CLI::Validator loss_spec(
       [](std::string& text) {
         RobustLoss loss;
@@ -62,7 +71,12 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
 BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
   BundleAdjustmentOptions options;
   options.constant_poses = !flags.refine_poses;
-  options.constant_intrinsics = !flags.refine_intrinsics;
+  options.refine_focal_length = flags.refine_intrinsics || flags.refine_focal;
+  options.refine_principal_point = flags.refine_principal_point;
+  options.refine_extra_params = flags.refine_intrinsics || flags.refine_extra_params;
+  options.constant_intrinsics =
+      !(options.refine_focal_length || options.refine_principal_point || options.refine_extra_params);
+  options.verbose = flags.verbose;
   std::string error;
   ParseLossSpec(flags.loss, &options.loss, &options.loss_scale_px, &error);  // checked at parse time
   options.linear_solver = flags.solver == kIterativeSchur ? ceres::ITERATIVE_SCHUR : ceres::SPARSE_SCHUR;

@@ -1,8 +1,9 @@
 #pragma once
 
-// The bundle-adjustment options shared by `refine` and `run`: --refine-poses, --refine-intrinsics,
-// --loss none|huber[:PX]|cauchy[:PX], --solver sparse_schur|iterative_schur, --threads N. Points and
-// lines are always refined. Values are checked at parse time, so the conversion cannot fail.
+// The bundle-adjustment options shared by `refine` and `run`: --refine-poses, --refine-intrinsics (COLMAP's
+// default: focal length and extra parameters, principal point held), --refine-focal,
+// --refine-principal-point, --refine-extra-params, --loss none|huber[:PX]|cauchy[:PX], --solver
+// sparse_schur|iterative_schur, --threads N, --verbose (Ceres' own log). Points and lines are always refined. Values are checked at parse time, so the conversion cannot fail.
 #include <string>
 
 #include "plucker/ceres/bundle_adjuster.h"
@@ -16,6 +17,10 @@ namespace plucker::cli {
 struct RefineFlags {
   bool refine_poses = false;
   bool refine_intrinsics = false;
+  bool refine_focal = false;
+  bool refine_principal_point = false;
+  bool refine_extra_params = false;
+  bool verbose = false;
   std::string loss = "none";
   std::string solver = "sparse_schur";
   int threads = 2;
