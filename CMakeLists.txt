@@ -18,7 +18,11 @@ if(PLUCKER_CCACHE)
 endif()
 
 option(PLUCKER_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(PLUCKER_BUILD_BENCHMARKS "Build plucker_bench (Google Benchmark)" ON)
+option(PLUCKER_BUILD_BENCHMARKS "Build plucker_bench (Google Benchmark) and the one-shot benchmarks" ON)
+# The sanitizer configuration (scripts/fuzz.sh: clang, ASan + UBSan, build-fuzz/): the libFuzzer
+# harnesses of tests/fuzz/, and no tests that build outside projects against the instrumented libraries.
+option(PLUCKER_BUILD_FUZZERS "Build the libFuzzer harnesses (tests/fuzz; clang only)" OFF)
+option(PLUCKER_SANITIZE "The build is instrumented with sanitizers (set by scripts/fuzz.sh)" OFF)
 
 # Warnings for our own targets only (Eigen and Ceres headers are system headers).
 add_library(plucker_warnings INTERFACE)
@@ -41,4 +45,7 @@ include(cmake/PluckerInstall.cmake)
 if(PLUCKER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PLUCKER_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

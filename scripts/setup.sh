@@ -9,6 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev  # tools/plucker: the argument parser and the evaluation JSON (header-only)
   libopencv-dev  # plugins/opencv: plucker overlay
   colmap  # only for tests/colmap_interop_test.cc (skipped without it): COLMAP 3.8 converts plucker's models
+  clang libfuzzer-14-dev libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer harnesses, ASan + UBSan build
 )
 
 missing=()

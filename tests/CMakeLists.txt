@@ -43,6 +43,20 @@ foreach(test_source ${PLUCKER_TEST_SOURCES})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The fuzzers' seed corpus is what plucker writes (tests/fuzz/make_fuzz_seeds.cc): checked here, in every
+# configuration; the harnesses themselves are built by scripts/fuzz.sh (PLUCKER_BUILD_FUZZERS).
+add_executable(make_fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_fuzz_seeds.cc)
+target_include_directories(make_fuzz_seeds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(make_fuzz_seeds PRIVATE plucker_core plucker_colmap plucker_pipeline plucker_vgg plucker_warnings)
+add_test(NAME fuzz_seeds_are_what_plucker_writes
+         COMMAND make_fuzz_seeds --check ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+
+# Instrumented builds (PLUCKER_SANITIZE) skip the tests below: they build an outside project with its
+# own flags against these libraries.
+if(PLUCKER_SANITIZE)
+  return()
+endif()
+
 # The plug-in use: build a small outside project against the installed package (see tests/downstream/).
 if(TARGET plucker_ceres)
   add_test(NAME downstream_package_test

@@ -20,13 +20,13 @@ if(PLUCKER_BUILD_BENCHMARKS)
 endif()
 
 # Line triangulation with collinear camera centres: recovery with noise (README table).
-if(TARGET plucker_ceres)
+if(TARGET plucker_ceres AND PLUCKER_BUILD_BENCHMARKS)
   add_executable(plucker_collinear_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/collinear/plucker_collinear_bench.cc)
   target_link_libraries(plucker_collinear_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
 endif()
 
 # One-shot bundle adjustment benchmarks (COLMAP comparison, scale run); see tools/bench/ba/.
-if(TARGET plucker_ceres)
+if(TARGET plucker_ceres AND PLUCKER_BUILD_BENCHMARKS)
   add_executable(plucker_ba_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/ba/plucker_ba_bench.cc)
   target_link_libraries(plucker_ba_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
 endif()

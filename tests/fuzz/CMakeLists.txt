@@ -1,0 +1,16 @@
+# libFuzzer harnesses, one per reader: tests/fuzz/<name>_fuzzer.cc -> bin/<name>_fuzzer, seeds in
+# tests/fuzz/corpus/<name>/. Built only in the sanitizer configuration (scripts/fuzz.sh), where
+# CMAKE_CXX_FLAGS instrument everything with ASan + UBSan and -fsanitize=fuzzer-no-link (coverage); the
+# harnesses add libFuzzer's main.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "PLUCKER_BUILD_FUZZERS needs clang (libFuzzer); run scripts/fuzz.sh")
+endif()
+file(GLOB PLUCKER_FUZZERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzzer.cc)
+foreach(source ${PLUCKER_FUZZERS})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE plucker_core plucker_colmap plucker_pipeline plucker_vgg plucker_warnings)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endforeach()

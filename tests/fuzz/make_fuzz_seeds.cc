@@ -1,0 +1,141 @@
+// The fuzzers' seed corpus (tests/fuzz/corpus/<harness>/), made by plucker itself: the files plucker
+// writes for the base model (fuzz_support.h) and a few variants, the VGG test set's files.
+//   make_fuzz_seeds DIR           writes the corpus into DIR
+//   make_fuzz_seeds --check DIR   fails (exit 1, naming the file) unless DIR holds exactly that corpus
+// CTest runs the check on the committed corpus (fuzz_seeds_are_what_plucker_writes).
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "fuzz_support.h"
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/io/line_io_text.h"
+#include "plucker/colmap/io/reconstruction_io_binary.h"
+#include "plucker/colmap/io/reconstruction_io_text.h"
+#include "support/vgg_test_set.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace plucker;
+
+using Corpus = std::map<std::string, std::string>;  // relative path → contents
+
+// One camera of each of COLMAP's 11 models, with realistic parameters.
+colmap::Reconstruction EveryCameraModel() {
+  const std::vector<std::vector<double>> params = {
+      {500, 320, 240},
+      {510, 490, 321, 239},
+      {500, 320, 240, 0.05},
+      {500, 320, 240, 0.05, -0.01},
+      {510, 490, 321, 239, 0.05, -0.01, 0.001, -0.0005},
+      {300, 301, 320, 240, 0.02, -0.005, 0.001, -0.0002},
+      {510, 490, 321, 239, 0.05, -0.01, 0.001, -0.0005, 0.002, 0.01, -0.002, 0.0005},
+      {400, 401, 320, 240, 0.8},
+      {300, 320, 240, 0.02},
+      {300, 320, 240, 0.02, -0.003},
+      {300, 301, 320, 240, 0.02, -0.005, 0.001, -0.0005, 0.0005, -0.0001, 0.001, -0.0007}};
+  colmap::Reconstruction model;
+  for (int id = 0; id < 11; ++id) {
+    colmap::Camera camera;
+    camera.camera_id = static_cast<colmap::camera_t>(id + 1);
+    camera.model_id = id;
+    camera.width = 640;
+    camera.height = 480;
+    camera.params = params[id];
+    model.cameras[camera.camera_id] = camera;
+  }
+  return model;
+}
+
+Corpus MakeCorpus() {
+  Corpus corpus;
+  const colmap::Reconstruction base = fuzz::BaseModel();
+  colmap::Reconstruction untriangulated = base;  // line tracks to triangulate: no lines3D rows
+  untriangulated.lines3D.clear();
+  corpus["cameras_text/base"] = colmap::CamerasText(base);
+  corpus["cameras_text/every_model"] = colmap::CamerasText(EveryCameraModel());
+  corpus["cameras_binary/base"] = colmap::CamerasBinary(base);
+  corpus["cameras_binary/every_model"] = colmap::CamerasBinary(EveryCameraModel());
+  corpus["images_text/base"] = colmap::ImagesText(base);
+  corpus["images_binary/base"] = colmap::ImagesBinary(base);
+  corpus["points3d_text/base"] = colmap::Points3DText(base);
+  corpus["points3d_binary/base"] = colmap::Points3DBinary(base);
+  corpus["lines2d_text/base"] = colmap::Lines2DText(base);
+  corpus["lines3d_text/base"] = colmap::Lines3DText(base);
+  corpus["lines3d_text/none"] = colmap::Lines3DText(untriangulated);
+  colmap::ImageMaps maps;
+  for (const auto& [id, image] : base.images) {
+    maps[id].model_from_original << 1.0, -0.0125 * id, 0.0, 0.0, 1.0, 0.0;
+  }
+  corpus["image_maps/base"] = colmap::ImageMapsText(maps);
+  // The VGG set: one seed per file, its index (in sorted order, as the harness picks it) first.
+  const std::string vgg_dir = fuzz::ScratchDirectory() + "/seed_vgg";
+  fs::remove_all(vgg_dir);
+  std::string error;
+  if (!vgg::WriteVggDataset(vgg_dir, vgg::testing::MakeSyntheticVggSet(), &error)) {
+    std::cerr << "make_fuzz_seeds: " << error << "\n";
+    std::exit(1);
+  }
+  fs::create_directories(vgg_dir + "/images");
+  std::ofstream(vgg_dir + "/images/toy.000.pgm") << "P5\n320 240\n255\n";
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& entry : fs::recursive_directory_iterator(vgg_dir)) {
+    if (!entry.is_regular_file()) continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    files.emplace_back(entry.path().lexically_relative(vgg_dir).string(),
+                       std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+  }
+  std::sort(files.begin(), files.end());
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::string name = files[i].first;
+    std::replace(name.begin(), name.end(), '/', '_');
+    corpus["vgg_dataset/" + name] = std::string(1, static_cast<char>(i)) + files[i].second;
+  }
+  fs::remove_all(vgg_dir);
+  return corpus;
+}
+
+std::string Read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool check = argc == 3 && std::string(argv[1]) == "--check";
+  if (!(argc == 2 || check)) {
+    std::cerr << "usage: make_fuzz_seeds DIR | make_fuzz_seeds --check DIR\n";
+    return 2;
+  }
+  const fs::path dir = argv[argc - 1];
+  const Corpus corpus = MakeCorpus();
+  if (!check) {
+    for (const auto& [name, contents] : corpus) {
+      fs::create_directories((dir / name).parent_path());
+      std::ofstream(dir / name, std::ios::binary | std::ios::trunc) << contents;
+    }
+    return 0;
+  }
+  int problems = 0;
+  for (const auto& [name, contents] : corpus) {
+    if (!fs::exists(dir / name) || Read(dir / name) != contents) {
+      std::cerr << "make_fuzz_seeds: " << (dir / name).string() << " is not what plucker writes now; regenerate the "
+                << "corpus: build/bin/make_fuzz_seeds tests/fuzz/corpus\n";
+      ++problems;
+    }
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file() && corpus.count(entry.path().lexically_relative(dir).string()) == 0) {
+      std::cerr << "make_fuzz_seeds: " << entry.path().string() << " is not part of the corpus plucker writes\n";
+      ++problems;
+    }
+  }
+  return problems == 0 ? 0 : 1;
+}
