@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/colmap/io/line_io_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
@@ -92,9 +93,17 @@ Status ReadModel(const std::string& directory, Reconstruction* reconstruction, M
   return Status::Ok();
 }
 
-Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format) {
+Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format,
+                  const LineDescriptors* descriptors) {
   Status status = ValidateReconstruction(reconstruction);
   if (!status.ok()) return Status::Error(directory + ": refusing to write an invalid model: " + status.message());
+  std::string descriptor_bytes;
+  if (descriptors != nullptr) {
+    status = LineDescriptorsBinary(reconstruction, *descriptors, &descriptor_bytes);
+    if (!status.ok()) {
+      return Status::Error(Join(directory, kLineDescriptorsFileName) + ": refusing to write: " + status.message());
+    }
+  }
   std::error_code error;
   fs::create_directories(directory, error);
   if (error) return Status::Error(directory + ": cannot create directory: " + error.message());
@@ -111,8 +120,10 @@ Status WriteModel(const std::string& directory, const Reconstruction& reconstruc
                    binary ? Points3DBinary(reconstruction) : Points3DText(reconstruction)});
   files.push_back({Join(directory, "lines2D.txt"), Lines2DText(reconstruction)});
   files.push_back({Join(directory, "lines3D.txt"), Lines3DText(reconstruction)});
+  if (descriptors != nullptr) files.push_back({Join(directory, kLineDescriptorsFileName), std::move(descriptor_bytes)});
 
   std::vector<std::string> stale;
+  if (descriptors == nullptr) stale.push_back(Join(directory, kLineDescriptorsFileName));
   for (const char* name : {"cameras", "images", "points3D"}) stale.push_back(Join(directory, name + ("." + other_extension)));
   for (const char* name : {"rigs.txt", "rigs.bin", "frames.txt", "frames.bin"}) stale.push_back(Join(directory, name));
   return WriteFilesAtomically(files, stale);

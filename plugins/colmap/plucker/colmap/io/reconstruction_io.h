@@ -15,9 +15,13 @@
 // COLMAP 4.x's rigs.{txt,bin} and frames.{txt,bin} (COLMAP 4.x takes image poses from frames.*).
 // plucker writes no rig or frame files: without them COLMAP 4.x builds one trivial rig per camera and
 // one frame per image from images.*, which is exactly the model plucker wrote.
+// With `descriptors`, lines2D_descriptors.bin (line_descriptors_io.h) is written in the same batch;
+// without, a lines2D_descriptors.bin in the directory is deleted as stale (it describes the segments of
+// a lines2D.txt that is being replaced).
 
 #include <string>
 
+#include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/colmap/status.h"
 
@@ -39,7 +43,8 @@ struct ModelReadInfo {
 // Replaces `*reconstruction` on success; leaves it untouched on failure.
 Status ReadModel(const std::string& directory, Reconstruction* reconstruction, ModelReadInfo* info = nullptr);
 // Creates `directory` if needed.
-Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format);
+Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format,
+                  const LineDescriptors* descriptors = nullptr);
 
 }  // namespace colmap
 }  // namespace plucker
