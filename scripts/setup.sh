@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache
   libeigen3-dev libceres-dev libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev  # tools/plucker: the argument parser and the evaluation JSON (header-only)
-  libopencv-dev  # plugins/opencv: plucker overlay
+  libopencv-dev libopencv-contrib-dev  # plugins/opencv: detect-lines (ximgproc, line_descriptor), overlay
   colmap  # only for tests/colmap_interop_test.cc (skipped without it): COLMAP 3.8 converts plucker's models
 )
 

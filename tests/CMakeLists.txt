@@ -16,7 +16,10 @@ target_link_libraries(plucker_gmock PUBLIC GTest::gtest)
 # Shared helpers live in support/ and are included as "support/<helper>.h".
 # Tests that read the VGG data find it at PLUCKER_SHARED_DIR and skip with a message without it.
 set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of the shared data folder")
-set(PLUCKER_TEST_COMPONENTS core colmap pipeline ceres vgg opencv cli)
+set(PLUCKER_TEST_COMPONENTS core colmap pipeline ceres vgg cli)
+if(TARGET plucker_opencv)
+  list(APPEND PLUCKER_TEST_COMPONENTS opencv)  # plugins/opencv is optional (see its CMakeLists.txt)
+endif()
 set(PLUCKER_TEST_SOURCES)
 foreach(component ${PLUCKER_TEST_COMPONENTS})
   if(component STREQUAL "opencv" AND NOT TARGET plucker_opencv)

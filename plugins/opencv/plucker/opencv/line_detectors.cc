@@ -1,0 +1,84 @@
+#include "plucker/opencv/line_detectors.h"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "plucker/opencv/pixel_convention.h"
+
+namespace plucker::opencv {
+namespace {
+
+// Detectors that report OpenCV pixel coordinates of the image they were given.
+std::vector<ImageSegment> FromOpenCv(const std::vector<cv::Vec4f>& lines) {
+  std::vector<ImageSegment> segments;
+  segments.reserve(lines.size());
+  for (const cv::Vec4f& l : lines) segments.push_back({FromOpenCvPixel(l[0], l[1]), FromOpenCvPixel(l[2], l[3])});
+  return segments;
+}
+
+std::vector<ImageSegment> DetectLsd(const cv::Mat& gray, double /*min_length_px*/) {
+  // LSD works on a copy resized by kScale (its authors' default, a Gaussian subsampling against
+  // aliasing and noise) and divides the coordinates it finds there by kScale. In OpenCV's convention
+  // that division is not the inverse of the resize (pixel_convention.h): a point at x in the copy is
+  // at (x + 0.5)/kScale − 0.5 in the image, not x/kScale. So LSD's output is off by
+  // 0.5/kScale − 0.5 = 0.125 px towards the origin, and plucker's point is LSD's + 0.5/kScale (tested:
+  // without this the synthetic edges come back 0.125 px off).
+  constexpr double kScale = 0.8;
+  cv::Ptr<cv::LineSegmentDetector> lsd = cv::createLineSegmentDetector(cv::LSD_REFINE_STD, kScale);
+  std::vector<cv::Vec4f> lines;
+  lsd->detect(gray, lines);
+  std::vector<ImageSegment> segments;
+  segments.reserve(lines.size());
+  const Eigen::Vector2d shift = Eigen::Vector2d::Constant(0.5 / kScale);
+  for (const cv::Vec4f& l : lines) {
+    segments.push_back({Eigen::Vector2d(l[0], l[1]) + shift, Eigen::Vector2d(l[2], l[3]) + shift});
+  }
+  return segments;
+}
+
+std::vector<ImageSegment> DetectFld(const cv::Mat& gray, double min_length_px) {
+  // OpenCV's defaults (Canny 50/50, aperture 3, no merging), except the length threshold.
+  const int length_threshold = std::max(10, static_cast<int>(std::floor(min_length_px)));
+  cv::Ptr<cv::ximgproc::FastLineDetector> fld = cv::ximgproc::createFastLineDetector(length_threshold);
+  std::vector<cv::Vec4f> lines;
+  fld->detect(gray, lines);
+  return FromOpenCv(lines);
+}
+
+std::vector<ImageSegment> DetectEdlines(const cv::Mat& gray, double min_length_px) {
+  cv::Ptr<cv::ximgproc::EdgeDrawing> ed = cv::ximgproc::createEdgeDrawing();
+  // OpenCV's defaults, except the length threshold: EdgeDrawing's own (-1) derives one from the image
+  // size; ours is the caller's, but never below the 9 px it refuses anyway.
+  ed->params.MinLineLength = std::max(9, static_cast<int>(std::floor(min_length_px)));
+  ed->detectEdges(gray);
+  std::vector<cv::Vec4f> lines;
+  ed->detectLines(lines);
+  return FromOpenCv(lines);
+}
+
+}  // namespace
+
+const std::vector<LineDetectorInfo>& LineDetectors() {
+  static const std::vector<LineDetectorInfo> kDetectors = {
+      {"lsd", "LSD (OpenCV imgproc), sub-pixel", &DetectLsd},
+      {"fld", "Fast Line Detector (OpenCV ximgproc), pixel-accurate", &DetectFld},
+      {"edlines", "EDLines / EdgeDrawing (OpenCV ximgproc)", &DetectEdlines},
+  };
+  return kDetectors;
+}
+
+const LineDetectorInfo* FindLineDetector(const std::string& name) {
+  for (const LineDetectorInfo& detector : LineDetectors()) {
+    if (name == detector.name) return &detector;
+  }
+  return nullptr;
+}
+
+std::string LineDetectorNames() {
+  std::string names;
+  for (const LineDetectorInfo& detector : LineDetectors()) names += (names.empty() ? "" : "|") + std::string(detector.name);
+  return names;
+}
+
+}  // namespace plucker::opencv

@@ -1,0 +1,51 @@
+#pragma once
+
+// The 2D line segment detectors plucker can use, by name (the --detector values): small functions
+// behind one registry, so that adding a detector touches one list (line_detectors.cc).
+//
+//   lsd      cv::createLineSegmentDetector (imgproc): LSD, von Gioi et al. 2012, sub-pixel, a-contrario
+//            validated; the default.
+//   fld      cv::ximgproc::createFastLineDetector (contrib): Lee et al. 2014, Canny edges + line fits.
+//   edlines  cv::ximgproc::EdgeDrawing (contrib): EDLines, Akinlar & Topal 2011, edge chains + line fits,
+//            NFA validated.
+//
+// Every detector takes an 8-bit single-channel image and returns segments in plucker's pixel
+// convention of that image (pixel_convention.h: first pixel centre at (0.5, 0.5)); each one's own
+// convention is converted in its function and tested on synthetic edges (tests/opencv/
+// line_detectors_test.cc). Measured there on straight step edges rendered at known sub-pixel
+// positions: LSD is within ~0.1 px, EDLines within ~0.06 px except for axis-aligned edges (those come
+// back on the nearest pixel centre, up to 0.5 px), FLD is pixel-accurate (up to 0.5 px, and biased by
+// ~0.2-0.3 px on oblique edges: its Canny chains are staircases).
+// Output order is the detector's own (deterministic for a given image); the caller filters and sorts.
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace plucker::opencv {
+
+struct ImageSegment {
+  Eigen::Vector2d p1 = Eigen::Vector2d::Zero();
+  Eigen::Vector2d p2 = Eigen::Vector2d::Zero();
+  double Length() const { return (p2 - p1).norm(); }
+};
+
+// `min_length_px` lets a detector skip shorter segments early where it has such a parameter; the
+// caller filters by length again, so a detector may return shorter ones.
+using LineDetectorFunction = std::vector<ImageSegment> (*)(const cv::Mat& gray, double min_length_px);
+
+struct LineDetectorInfo {
+  const char* name;
+  const char* description;
+  LineDetectorFunction detect;
+};
+
+// All detectors, in the order of the help text; the first is the default.
+const std::vector<LineDetectorInfo>& LineDetectors();
+// Null for an unknown name.
+const LineDetectorInfo* FindLineDetector(const std::string& name);
+// "lsd|fld|edlines", for help texts and messages.
+std::string LineDetectorNames();
+
+}  // namespace plucker::opencv

@@ -1,0 +1,212 @@
+#include "plucker/opencv/model_line_detection.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "plucker/opencv/lbd_descriptors.h"
+
+namespace plucker::opencv {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+colmap::Status CheckOptions(const LineDetectionOptions& options) {
+  if (FindLineDetector(options.detector) == nullptr) {
+    return colmap::Status::Error("unknown line detector '" + options.detector + "' (" + LineDetectorNames() + ")");
+  }
+  if (!(options.min_length_px >= 0.0) || !std::isfinite(options.min_length_px)) {
+    return colmap::Status::Error("the minimum segment length must be a finite number of pixels >= 0");
+  }
+  if (options.max_segments < 0) return colmap::Status::Error("the maximum number of segments must be >= 0");
+  if (options.max_image_size < 0) return colmap::Status::Error("the maximum image size must be >= 0");
+  return colmap::Status::Ok();
+}
+
+// Detection views are built once per camera (per image for images with an image map), on first use.
+class ViewCache {
+ public:
+  ViewCache(const colmap::ImageMaps& maps, int max_image_size) : maps_(maps), max_image_size_(max_image_size) {}
+
+  std::shared_ptr<const DetectionView> Get(const colmap::Camera& camera, colmap::image_t image_id) {
+    const auto map = maps_.find(image_id);
+    const Key key{camera.camera_id, map == maps_.end() ? -1 : static_cast<int64_t>(image_id)};
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::shared_ptr<const DetectionView>& view = views_[key];
+    if (view == nullptr) {
+      view = std::make_shared<DetectionView>(camera, map == maps_.end() ? nullptr : &map->second, max_image_size_);
+    }
+    return view;
+  }
+
+ private:
+  using Key = std::pair<colmap::camera_t, int64_t>;
+  const colmap::ImageMaps& maps_;
+  const int max_image_size_;
+  std::mutex mutex_;
+  std::map<Key, std::shared_ptr<const DetectionView>> views_;
+};
+
+struct ImageResult {
+  std::vector<ImageSegment> segments;
+  std::vector<colmap::LineDescriptor> descriptors;
+  ImageDetectionReport report;
+};
+
+std::string SizeText(int width, int height) { return std::to_string(width) + " x " + std::to_string(height) + " px"; }
+
+void DetectOneImage(const colmap::Reconstruction& model, const colmap::Image& image, const std::string& images_dir,
+                    const LineDetectionOptions& options, ViewCache* views, ImageResult* result) {
+  const Clock::time_point start = Clock::now();
+  result->report.image_id = image.image_id;
+  const std::string path = (fs::path(images_dir) / image.name).string();
+  const std::string what = path + " (image " + std::to_string(image.image_id) + ")";
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    result->report.skipped = what + ": no such file";
+    return;
+  }
+  const cv::Mat original = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
+  if (original.empty()) {
+    result->report.skipped = what + ": OpenCV cannot decode it";
+    return;
+  }
+  const colmap::Camera& camera = model.cameras.at(image.camera_id);
+  if (static_cast<uint64_t>(original.cols) != camera.width || static_cast<uint64_t>(original.rows) != camera.height) {
+    result->report.skipped = what + ": the image is " + SizeText(original.cols, original.rows) + ", but its camera " +
+                             std::to_string(camera.camera_id) + " is " +
+                             SizeText(static_cast<int>(camera.width), static_cast<int>(camera.height));
+    return;
+  }
+  const std::shared_ptr<const DetectionView> view = views->Get(camera, image.image_id);
+  std::string error;
+  if (!DetectImageLines(original, *view, options, &result->segments,
+                        options.compute_descriptors ? &result->descriptors : nullptr, &error)) {
+    result->segments.clear();
+    result->descriptors.clear();
+    result->report.skipped = what + ": " + error;
+    return;
+  }
+  result->report.segments = static_cast<int>(result->segments.size());
+  result->report.milliseconds = MillisecondsSince(start);
+}
+
+}  // namespace
+
+bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const LineDetectionOptions& options,
+                      std::vector<ImageSegment>* segments, std::vector<colmap::LineDescriptor>* descriptors,
+                      std::string* error) {
+  const LineDetectorInfo* detector = FindLineDetector(options.detector);
+  const cv::Mat canvas = view.Render(original);
+  // Segments in the canvas, with their length in full-resolution pinhole pixels.
+  struct Candidate {
+    ImageSegment canvas;
+    ImageSegment model;
+    double length = 0.0;
+  };
+  std::vector<Candidate> candidates;
+  for (ImageSegment segment : detector->detect(canvas, options.min_length_px * view.scale())) {
+    if (!segment.p1.allFinite() || !segment.p2.allFinite()) continue;
+    if (!view.ClipToValid(&segment.p1, &segment.p2)) continue;
+    const double length = (view.ToPinhole(segment.p2) - view.ToPinhole(segment.p1)).norm();
+    if (!(length >= options.min_length_px) || !(length > 0.0)) continue;
+    OrientSegment(canvas, &segment);
+    const ImageSegment in_model{view.ToModel(segment.p1), view.ToModel(segment.p2)};
+    if (!in_model.p1.allFinite() || !in_model.p2.allFinite()) continue;
+    candidates.push_back({segment, in_model, length});
+  }
+  // Longest first; ties keep the detector's order, so the order is a function of the image alone.
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.length > b.length; });
+  if (options.max_segments > 0 && candidates.size() > static_cast<size_t>(options.max_segments)) {
+    candidates.resize(static_cast<size_t>(options.max_segments));
+  }
+  std::vector<ImageSegment> in_canvas;
+  in_canvas.reserve(candidates.size());
+  for (const Candidate& c : candidates) in_canvas.push_back(c.canvas);
+  if (descriptors != nullptr && !ComputeLbdDescriptors(canvas, in_canvas, descriptors, error)) return false;
+  segments->clear();
+  segments->reserve(candidates.size());
+  for (const Candidate& c : candidates) segments->push_back(c.model);
+  return true;
+}
+
+colmap::Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
+                                const colmap::ImageMaps& maps, const LineDetectionOptions& options,
+                                ModelLines* lines, LineDetectionReport* report,
+                                const std::function<void(int done, int total)>& progress) {
+  const Clock::time_point start = Clock::now();
+  colmap::Status status = CheckOptions(options);
+  if (!status.ok()) return status;
+  std::error_code ec;
+  if (!fs::is_directory(images_dir, ec)) {
+    return colmap::Status::Error(images_dir + ": the images directory does not exist (or is not a directory)");
+  }
+  std::vector<const colmap::Image*> images;
+  for (const auto& [id, image] : model.images) images.push_back(&image);
+  std::vector<ImageResult> results(images.size());
+  ViewCache views(maps, options.max_image_size);
+
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::max(1, std::min(options.num_threads > 0 ? options.num_threads : hardware,
+                                           static_cast<int>(images.size())));
+  std::atomic<size_t> next{0};
+  std::mutex progress_mutex;
+  int done = 0;
+  auto work = [&] {
+    for (size_t i = next++; i < images.size(); i = next++) {
+      DetectOneImage(model, *images[i], images_dir, options, &views, &results[i]);
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      if (progress) progress(done, static_cast<int>(images.size()));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+
+  LineDetectionReport out_report;
+  ModelLines out;
+  for (ImageResult& result : results) {
+    out_report.images.push_back(result.report);
+    if (!result.report.skipped.empty()) {
+      ++out_report.images_skipped;
+      continue;
+    }
+    ++out_report.images_detected;
+    const colmap::image_t image_id = result.report.image_id;
+    for (size_t k = 0; k < result.segments.size(); ++k) {
+      colmap::LineSegment2D segment;
+      segment.image_id = image_id;
+      segment.segment_id = static_cast<colmap::segment_t>(k);
+      segment.p1 = result.segments[k].p1;
+      segment.p2 = result.segments[k].p2;
+      out.segments2D.emplace(std::make_pair(image_id, segment.segment_id), segment);
+      if (options.compute_descriptors) out.descriptors[image_id][segment.segment_id] = result.descriptors[k];
+    }
+    out_report.segments += result.segments.size();
+  }
+  out_report.seconds = MillisecondsSince(start) / 1000.0;
+  *report = out_report;
+  if (out_report.images_detected == 0 && !images.empty()) {
+    return colmap::Status::Error("no image of the model could be used from " + images_dir + " (first: " +
+                                 out_report.images.front().skipped + ")");
+  }
+  *lines = std::move(out);
+  return colmap::Status::Ok();
+}
+
+}  // namespace plucker::opencv

@@ -1,0 +1,95 @@
+#pragma once
+
+// Line segments and their LBD descriptors for every image of a COLMAP model: the detection half of
+// `plucker detect-lines` (and of map-lines), one library call so that the CLI and other callers run
+// the same code.
+//
+//   colmap::ImageMaps maps;  // image_maps.txt beside the model, if any
+//   colmap::ReadImageMaps(model_dir, &maps);
+//   opencv::ModelLines lines;
+//   opencv::LineDetectionReport report;
+//   colmap::Status status = opencv::DetectModelLines(model, "images/", maps, {}, &lines, &report);
+//   model.segments2D = lines.segments2D;  // LINE3D_ID -1
+//   model.lines3D.clear();
+//   colmap::WriteModel(out_dir, model, colmap::ModelFormat::kText, &lines.descriptors);
+//
+// Per image: the image file is found by the image's NAME under `images_dir` (as COLMAP does; any
+// format OpenCV decodes, read as 8-bit grey, EXIF orientation ignored as COLMAP ignores it) and must
+// have its camera's width × height. Lines are detected in the camera's pinhole image (the original
+// resampled through plucker's own camera model so that straight lines are straight; image_maps.txt
+// applied; detection_view.h), clipped to where that image shows the original, filtered by length,
+// oriented with the darker side on the left (lbd_descriptors.h), sorted longest first and numbered
+// SEGMENT_ID 0, 1, … in that order, described with LBD on the image they were detected in, and their
+// endpoints mapped back to the model's raw pixels. A straight segment in the pinhole image is thus
+// stored by its two endpoints in raw pixels, exactly what plucker's line residuals expect
+// (ToPinholeImage of each endpoint gives the straight segment back).
+//
+// Images that are missing, do not decode or have the wrong size are reported (by file name and
+// IMAGE_ID) and skipped; the others complete. Output does not depend on the number of threads.
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/scene/line_descriptor.h"
+#include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/colmap/status.h"
+#include "plucker/opencv/detection_view.h"
+#include "plucker/opencv/line_detectors.h"
+
+namespace plucker::opencv {
+
+struct LineDetectionOptions {
+  std::string detector = "lsd";  // line_detectors.h
+  // Shortest segment kept, in pixels of the pinhole image at full resolution.
+  double min_length_px = 20.0;
+  // Per image, keep only the longest this many (0: all).
+  int max_segments = 0;
+  // Detect on a copy whose longer side is at most this many pixels (0: full resolution); endpoints
+  // are scaled back.
+  int max_image_size = 0;
+  bool compute_descriptors = true;
+  // Images processed in parallel (0: one per hardware thread).
+  int num_threads = 0;
+};
+
+struct ModelLines {
+  std::map<std::pair<colmap::image_t, colmap::segment_t>, colmap::LineSegment2D> segments2D;
+  colmap::LineDescriptors descriptors;  // one per segment, when compute_descriptors
+};
+
+struct ImageDetectionReport {
+  colmap::image_t image_id = 0;
+  int segments = 0;
+  double milliseconds = 0.0;  // read + resample + detect + describe
+  std::string skipped;        // why the image was skipped; empty if it was not
+};
+
+struct LineDetectionReport {
+  std::vector<ImageDetectionReport> images;  // ascending IMAGE_ID
+  int images_detected = 0;
+  int images_skipped = 0;
+  size_t segments = 0;
+  double seconds = 0.0;  // wall time
+};
+
+// Fails (nothing in `lines`) on bad options, when `images_dir` is not a directory, or when no image
+// could be used; the message names the option, directory or first skipped image. Otherwise ok, with
+// every skipped image in `report`. `progress` (may be empty) is called with (done, total) after
+// each image, from the worker threads but never concurrently.
+colmap::Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
+                                const colmap::ImageMaps& maps, const LineDetectionOptions& options,
+                                ModelLines* lines, LineDetectionReport* report,
+                                const std::function<void(int done, int total)>& progress = {});
+
+// The per-image step, for callers that hold the image already (tests, benchmarks): detects on
+// `original` (8-bit, one channel, the camera's size) through `view` and returns the segments in the
+// model's raw pixels, longest first, with their descriptors (when `descriptors` is not null).
+// `options.detector` must be a known name. False with a message if LBD fails.
+bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const LineDetectionOptions& options,
+                      std::vector<ImageSegment>* segments, std::vector<colmap::LineDescriptor>* descriptors,
+                      std::string* error);
+
+}  // namespace plucker::opencv

@@ -1,0 +1,61 @@
+#pragma once
+
+// Shared by the plucker_opencv tests: images rendered with exactly known edges, in plucker's pixel
+// convention (pixel (c, r) covers [c, c+1) × [r, r+1); its centre is (c + 0.5, r + 0.5)).
+
+#include <Eigen/Core>
+#include <cmath>
+#include <functional>
+#include <opencv2/core.hpp>
+
+namespace plucker::opencv::testing {
+
+// An 8-bit image whose pixel values are the area-weighted mean of `inside` over each pixel
+// (supersampled `samples` × `samples`): `dark` where false, `bright` where true. `at` maps a point of
+// the image to the point where `inside` is evaluated (identity by default), so that a scene defined
+// in one frame can be rendered through a camera's distortion.
+inline cv::Mat RenderRegion(int width, int height, const std::function<bool(const Eigen::Vector2d&)>& inside,
+                            int samples = 8, int dark = 50, int bright = 200,
+                            const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {}) {
+  cv::Mat image(height, width, CV_8U);
+  for (int r = 0; r < height; ++r) {
+    for (int c = 0; c < width; ++c) {
+      int hits = 0;
+      for (int sy = 0; sy < samples; ++sy) {
+        for (int sx = 0; sx < samples; ++sx) {
+          const Eigen::Vector2d p(c + (sx + 0.5) / samples, r + (sy + 0.5) / samples);
+          if (inside(at ? at(p) : p)) ++hits;
+        }
+      }
+      const double f = static_cast<double>(hits) / (samples * samples);
+      image.at<uchar>(r, c) = static_cast<uchar>(std::lround(dark + (bright - dark) * f));
+    }
+  }
+  return image;
+}
+
+// The half-plane n·(x − centre) > offset, n = (cos θ, sin θ), bright on that side.
+inline cv::Mat RenderHalfPlane(int width, int height, double angle_rad, double offset, bool bright_on_normal_side = true) {
+  const Eigen::Vector2d n(std::cos(angle_rad), std::sin(angle_rad));
+  const Eigen::Vector2d centre(width / 2.0, height / 2.0);
+  return RenderRegion(width, height, [&](const Eigen::Vector2d& p) {
+    return (n.dot(p - centre) > offset) == bright_on_normal_side;
+  });
+}
+
+// An axis-parallel rectangle [x0, x1] × [y0, y1], bright inside.
+inline cv::Mat RenderRectangle(int width, int height, double x0, double y0, double x1, double y1,
+                               const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {}) {
+  return RenderRegion(
+      width, height, [&](const Eigen::Vector2d& p) { return p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1; }, 8,
+      50, 200, at);
+}
+
+// Distance from p to the infinite line through a and b.
+inline double DistanceToLine(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = (b - a).normalized();
+  const Eigen::Vector2d v = p - a;
+  return std::abs(v.x() * d.y() - v.y() * d.x());
+}
+
+}  // namespace plucker::opencv::testing
