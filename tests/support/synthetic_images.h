@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
+#include <vector>
 #include <opencv2/core.hpp>
 
 namespace plucker::opencv::testing {
@@ -13,18 +14,31 @@ namespace plucker::opencv::testing {
 // An 8-bit image whose pixel values are the area-weighted mean of `inside` over each pixel
 // (supersampled `samples` × `samples`): `dark` where false, `bright` where true. `at` maps a point of
 // the image to the point where `inside` is evaluated (identity by default), so that a scene defined
-// in one frame can be rendered through a camera's distortion.
+// in one frame can be rendered through a camera's distortion; it is evaluated at the pixel corners
+// and interpolated bilinearly inside each pixel (smooth maps only: ~1e-4 px for lens distortion).
 inline cv::Mat RenderRegion(int width, int height, const std::function<bool(const Eigen::Vector2d&)>& inside,
                             int samples = 8, int dark = 50, int bright = 200,
                             const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {}) {
+  std::vector<Eigen::Vector2d> corners;
+  if (at) {
+    corners.reserve(static_cast<size_t>(width + 1) * (height + 1));
+    for (int r = 0; r <= height; ++r) {
+      for (int c = 0; c <= width; ++c) corners.push_back(at(Eigen::Vector2d(c, r)));
+    }
+  }
+  auto corner = [&](int c, int r) -> const Eigen::Vector2d& { return corners[static_cast<size_t>(r) * (width + 1) + c]; };
   cv::Mat image(height, width, CV_8U);
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c) {
       int hits = 0;
       for (int sy = 0; sy < samples; ++sy) {
         for (int sx = 0; sx < samples; ++sx) {
-          const Eigen::Vector2d p(c + (sx + 0.5) / samples, r + (sy + 0.5) / samples);
-          if (inside(at ? at(p) : p)) ++hits;
+          const double fx = (sx + 0.5) / samples, fy = (sy + 0.5) / samples;
+          const Eigen::Vector2d p =
+              at ? Eigen::Vector2d((1 - fy) * ((1 - fx) * corner(c, r) + fx * corner(c + 1, r)) +
+                                   fy * ((1 - fx) * corner(c, r + 1) + fx * corner(c + 1, r + 1)))
+                 : Eigen::Vector2d(c + fx, r + fy);
+          if (inside(p)) ++hits;
         }
       }
       const double f = static_cast<double>(hits) / (samples * samples);
@@ -32,6 +46,20 @@ inline cv::Mat RenderRegion(int width, int height, const std::function<bool(cons
     }
   }
   return image;
+}
+
+// The position of the edge crossed by row `row` of `image` between columns `from` and `to`: the
+// centroid of the absolute intensity differences between neighbouring pixels (the difference of
+// pixels c and c + 1 sits at their shared border, x = c + 1 in plucker's convention). Unbiased for a
+// symmetric blur of the edge.
+inline double EdgeColumn(const cv::Mat& image, int row, int from, int to) {
+  double sum = 0.0, weighted = 0.0;
+  for (int c = from; c < to; ++c) {
+    const double d = std::abs(static_cast<double>(image.at<uchar>(row, c + 1)) - image.at<uchar>(row, c));
+    sum += d;
+    weighted += d * (c + 1);
+  }
+  return weighted / sum;
 }
 
 // The half-plane n·(x − centre) > offset, n = (cos θ, sin θ), bright on that side.
@@ -47,8 +75,8 @@ inline cv::Mat RenderHalfPlane(int width, int height, double angle_rad, double o
 inline cv::Mat RenderRectangle(int width, int height, double x0, double y0, double x1, double y1,
                                const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {}) {
   return RenderRegion(
-      width, height, [&](const Eigen::Vector2d& p) { return p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1; }, 8,
-      50, 200, at);
+      width, height, [&](const Eigen::Vector2d& p) { return p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1; },
+      8, 50, 200, at);
 }
 
 // Distance from p to the infinite line through a and b.

@@ -18,6 +18,8 @@ constexpr double kRoundTripTolerancePx = 1e-3;
 // The canvas is never larger than this multiple of the camera's image per side (fisheye borders can
 // unproject very far out).
 constexpr double kMaxCanvasExtent = 2.0;
+// Spacing of the grid on which the round trip is checked, in canvas pixels.
+constexpr int kGridPx = 8;
 
 bool IsUndistortedModel(int model_id) {
   return model_id == colmap::SimplePinholeCameraModel::kModelId || model_id == colmap::PinholeCameraModel::kModelId;
@@ -74,23 +76,42 @@ DetectionView::DetectionView(const colmap::Camera& camera, const colmap::ImageMa
 }
 
 void DetectionView::BuildRemap() {
-  cv::Mat map(canvas_size_, CV_32FC2);
-  valid_.create(canvas_size_, CV_8U);
   const Eigen::Matrix2d original_from_model = model_from_original_.leftCols<2>().inverse();
   const Eigen::Vector2d offset = model_from_original_.col(2);
   const double width = static_cast<double>(camera_.width);
   const double height = static_cast<double>(camera_.height);
+  auto inside = [&](const Eigen::Vector2d& raw) {
+    return raw.allFinite() && raw.x() >= 0.0 && raw.x() <= width && raw.y() >= 0.0 && raw.y() <= height;
+  };
+  // Where the projection is single-valued (no fold-back of the distortion polynomial), checked by the
+  // round trip on a grid every kGridPx canvas pixels (unprojection is an iterative solve, up to ~8 µs
+  // per point for the fisheye models); a pixel is valid when all four nodes of its cell are.
+  const int grid_cols = canvas_size_.width / kGridPx + 2, grid_rows = canvas_size_.height / kGridPx + 2;
+  cv::Mat single_valued(grid_rows, grid_cols, CV_8U);
+  cv::parallel_for_(cv::Range(0, grid_rows), [&](const cv::Range& rows) {
+    for (int gy = rows.start; gy < rows.end; ++gy) {
+      for (int gx = 0; gx < grid_cols; ++gx) {
+        const Eigen::Vector2d canvas(gx * kGridPx, gy * kGridPx);
+        const Eigen::Vector2d raw = ToModel(canvas);
+        const bool ok = raw.allFinite() &&
+                        (pipeline::ToPinholeImage(camera_, raw) - ToPinhole(canvas)).norm() < kRoundTripTolerancePx;
+        single_valued.at<uchar>(gy, gx) = ok ? 1 : 0;
+      }
+    }
+  });
+  cv::Mat map(canvas_size_, CV_32FC2);
+  valid_.create(canvas_size_, CV_8U);
   cv::parallel_for_(cv::Range(0, canvas_size_.height), [&](const cv::Range& rows) {
     for (int row = rows.start; row < rows.end; ++row) {
       cv::Vec2f* out = map.ptr<cv::Vec2f>(row);
       uchar* valid = valid_.ptr<uchar>(row);
+      const int gy = row / kGridPx;
       for (int col = 0; col < canvas_size_.width; ++col) {
-        const Eigen::Vector2d canvas(col + 0.5, row + 0.5);
-        const Eigen::Vector2d pinhole = ToPinhole(canvas);
-        const Eigen::Vector2d raw = ToModel(canvas);
-        bool ok = raw.allFinite() && raw.x() >= 0.0 && raw.x() <= width && raw.y() >= 0.0 && raw.y() <= height;
-        ok = ok && (pipeline::ToPinholeImage(camera_, raw) - pinhole).norm() < kRoundTripTolerancePx;
-        valid[col] = ok ? 255 : 0;
+        const Eigen::Vector2d raw = ToModel(Eigen::Vector2d(col + 0.5, row + 0.5));
+        const int gx = col / kGridPx;
+        const bool cell_ok = single_valued.at<uchar>(gy, gx) && single_valued.at<uchar>(gy, gx + 1) &&
+                             single_valued.at<uchar>(gy + 1, gx) && single_valued.at<uchar>(gy + 1, gx + 1);
+        valid[col] = inside(raw) && cell_ok ? 255 : 0;
         Eigen::Vector2d original = original_from_model * (raw - offset);
         if (!original.allFinite()) original.setConstant(-1e6);  // replicated border
         out[col] = cv::Vec2f(static_cast<float>(original.x() * source_scale_x_ - 0.5),

@@ -17,8 +17,10 @@
 // (resized) original: each canvas pixel samples the original at A⁻¹ · ImgFromCam(K⁻¹ · pinhole), the
 // camera's own projection, so that ToModel is exactly the inverse of ToPinholeImage (tested to 1e-9 px).
 // Canvas pixels with no image behind them — outside the original, or where the distortion polynomial
-// folds back (ToPinholeImage(ToModel(p)) ≠ p) — are marked invalid (IsValid) and filled by
-// replicating the border; detected segments are clipped to the valid part (ClipToValid).
+// folds back (ToPinholeImage(ToModel(p)) ≠ p, checked every 8 px) — are marked invalid (IsValid) and
+// filled by replicating the border; detected segments are clipped to the valid part (ClipToValid).
+// The canvas extends at most half the image size beyond each side of the camera's own frame: the
+// parts of a fisheye image that unproject farther out are not searched.
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
