@@ -1,0 +1,357 @@
+#include "plucker/opencv/model_line_detection.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "plucker/colmap/io/line_descriptors_io.h"
+#include "plucker/pipeline/model_views.h"
+#include "support/colmap_test_util.h"
+#include "support/synthetic_images.h"
+
+namespace plucker::opencv {
+namespace {
+
+namespace fs = std::filesystem;
+using colmap::testing::ScratchDirectory;
+
+constexpr int kWidth = 480, kHeight = 360;
+
+// Three nested rectangles of different grey levels, straight in the pinhole image of every camera:
+// 12 edges whose lines are known exactly.
+struct Rect {
+  double x0, y0, x1, y1;
+  int level;
+};
+const std::vector<Rect> kRects = {{60.3, 50.6, 420.2, 310.4, 90}, {120.7, 100.2, 360.5, 260.9, 170}, {200.4, 150.8, 290.1, 210.3, 240}};
+
+struct TrueEdge {
+  Eigen::Vector2d a, b;
+};
+std::vector<TrueEdge> TrueEdges() {
+  std::vector<TrueEdge> edges;
+  for (const Rect& r : kRects) {
+    const Eigen::Vector2d c00(r.x0, r.y0), c10(r.x1, r.y0), c11(r.x1, r.y1), c01(r.x0, r.y1);
+    edges.push_back({c00, c10});
+    edges.push_back({c10, c11});
+    edges.push_back({c11, c01});
+    edges.push_back({c01, c00});
+  }
+  return edges;
+}
+
+// Renders the scene as `camera` sees it through its distortion, in the original image's pixels
+// (model = A · original when `map` is given).
+cv::Mat RenderScene(const colmap::Camera& camera, const colmap::ImageMap* map = nullptr) {
+  auto to_pinhole = [&](const Eigen::Vector2d& original) {
+    const Eigen::Vector2d raw =
+        map ? Eigen::Vector2d(map->model_from_original.leftCols<2>() * original + map->model_from_original.col(2))
+            : original;
+    return pipeline::ToPinholeImage(camera, raw);
+  };
+  // Grey levels by coverage: one binary render per level boundary, summed.
+  cv::Mat sum(kHeight, kWidth, CV_32F, cv::Scalar(30.0));
+  int previous = 30;
+  for (const Rect& r : kRects) {
+    const cv::Mat inside = testing::RenderRegion(
+        kWidth, kHeight, [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; },
+        8, 0, 255, to_pinhole);
+    cv::Mat f;
+    inside.convertTo(f, CV_32F, (r.level - previous) / 255.0);
+    sum += f;
+    previous = r.level;
+  }
+  cv::Mat image;
+  sum.convertTo(image, CV_8U);
+  return image;
+}
+
+colmap::Camera MakeCamera(colmap::camera_t id, int model_id, std::vector<double> params) {
+  colmap::Camera camera;
+  camera.camera_id = id;
+  camera.model_id = model_id;
+  camera.width = kWidth;
+  camera.height = kHeight;
+  camera.params = std::move(params);
+  return camera;
+}
+
+colmap::ImageMap SkewMap() {
+  colmap::ImageMap map;
+  map.model_from_original << 1.0, -0.015, 0.0, 0.0, 1.0, 0.0;
+  return map;
+}
+
+// A model without points (detection does not need them): PINHOLE, SIMPLE_RADIAL with strong barrel
+// distortion, OPENCV, and a PINHOLE image with a skew map (as import-vgg writes). Images as PNG, one in
+// a subfolder and one as JPEG, found by name.
+class ModelLineDetection : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // ScratchDirectory needs a running test; the suite's images are shared by all tests.
+    dir_ = new fs::path(fs::temp_directory_path() / ("plucker_model_line_detection_" + std::to_string(::getpid())));
+    fs::remove_all(*dir_);
+    model_ = new colmap::Reconstruction();
+    maps_ = new colmap::ImageMaps();
+    colmap::Reconstruction& model = *model_;
+    model.cameras[1] = MakeCamera(1, colmap::PinholeCameraModel::kModelId, {400.0, 410.0, 240.0, 180.0});
+    model.cameras[2] = MakeCamera(2, colmap::SimpleRadialCameraModel::kModelId, {400.0, 240.0, 180.0, -0.25});
+    model.cameras[3] = MakeCamera(3, colmap::OpenCVCameraModel::kModelId, {400.0, 410.0, 241.0, 179.0, 0.1, -0.05, 0.001, -0.002});
+    const std::vector<std::tuple<colmap::image_t, colmap::camera_t, std::string>> images = {
+        {1, 1, "a.png"}, {2, 2, "sub/b.png"}, {5, 3, "c.png"}, {7, 1, "d.jpg"}, {9, 1, "skewed.png"}};
+    fs::create_directories(File("images/sub"));
+    (*maps_)[9] = SkewMap();
+    for (const auto& [id, camera_id, name] : images) {
+      colmap::Image image;
+      image.image_id = id;
+      image.camera_id = camera_id;
+      image.name = name;
+      model.images[id] = image;
+      const auto map = maps_->find(id);
+      cv::imwrite(File("images/" + name),
+                  RenderScene(model.cameras[camera_id], map == maps_->end() ? nullptr : &map->second));
+    }
+  }
+  static void TearDownTestSuite() {
+    std::error_code ignored;
+    fs::remove_all(*dir_, ignored);
+    delete dir_;
+    delete model_;
+    delete maps_;
+  }
+
+  static std::string File(const std::string& name) { return (*dir_ / name).string(); }
+  static std::string Images() { return File("images"); }
+
+  static ModelLines Detect(const LineDetectionOptions& options, LineDetectionReport* report = nullptr) {
+    ModelLines lines;
+    LineDetectionReport local;
+    const colmap::Status status = DetectModelLines(*model_, Images(), *maps_, options, &lines, report ? report : &local);
+    EXPECT_TRUE(status.ok()) << status.message();
+    return lines;
+  }
+
+  static fs::path* dir_;
+  static colmap::Reconstruction* model_;
+  static colmap::ImageMaps* maps_;
+};
+fs::path* ModelLineDetection::dir_ = nullptr;
+colmap::Reconstruction* ModelLineDetection::model_ = nullptr;
+colmap::ImageMaps* ModelLineDetection::maps_ = nullptr;
+
+// Every detected segment, taken to the pinhole image by plucker's own ToPinholeImage, lies on one of
+// the scene's straight edges, and every edge is found: distortion, skew maps and the pixel convention
+// are all undone exactly.
+TEST_F(ModelLineDetection, SegmentsLieOnTheTrueEdgesInThePinholeImage) {
+  // (distance to the edge line in px, fraction of edges found) per detector, see line_detectors.h.
+  const std::map<std::string, std::pair<double, double>> bounds = {{"lsd", {0.3, 1.0}}, {"fld", {0.7, 1.0}}, {"edlines", {0.6, 1.0}}};
+  const std::vector<TrueEdge> edges = TrueEdges();
+  for (const LineDetectorInfo& detector : LineDetectors()) {
+    for (int max_image_size : {0, 240}) {
+      LineDetectionOptions options;
+      options.detector = detector.name;
+      options.max_image_size = max_image_size;
+      const ModelLines lines = Detect(options);
+      const double scale = max_image_size == 0 ? 1.0 : 2.0;  // pixels of the full image per detection pixel
+      for (const auto& [image_id, image] : model_->images) {
+        SCOPED_TRACE(std::string(detector.name) + " " + image.name + " max " + std::to_string(max_image_size));
+        const colmap::Camera& camera = model_->cameras.at(image.camera_id);
+        std::vector<double> covered(edges.size(), 0.0);
+        int segments = 0;
+        for (auto it = lines.segments2D.lower_bound({image_id, 0});
+             it != lines.segments2D.end() && it->first.first == image_id; ++it, ++segments) {
+          const Eigen::Vector2d a = pipeline::ToPinholeImage(camera, it->second.p1);
+          const Eigen::Vector2d b = pipeline::ToPinholeImage(camera, it->second.p2);
+          double best = 1e9;
+          size_t best_edge = 0;
+          for (size_t e = 0; e < edges.size(); ++e) {
+            const double d = std::max(testing::DistanceToLine(a, edges[e].a, edges[e].b),
+                                      testing::DistanceToLine(b, edges[e].a, edges[e].b));
+            if (d < best) {
+              best = d;
+              best_edge = e;
+            }
+          }
+          EXPECT_LT(best, bounds.at(detector.name).first * scale) << "segment " << it->first.second;
+          const Eigen::Vector2d d = (edges[best_edge].b - edges[best_edge].a).normalized();
+          const double length = (edges[best_edge].b - edges[best_edge].a).norm();
+          const double t0 = std::clamp(std::min(d.dot(a - edges[best_edge].a), d.dot(b - edges[best_edge].a)), 0.0, length);
+          const double t1 = std::clamp(std::max(d.dot(a - edges[best_edge].a), d.dot(b - edges[best_edge].a)), 0.0, length);
+          covered[best_edge] = std::max(covered[best_edge], (t1 - t0) / length);
+        }
+        EXPECT_GE(segments, 12);
+        int found = 0;
+        for (double c : covered) found += c >= 0.8;
+        EXPECT_GE(found, bounds.at(detector.name).second * edges.size());
+      }
+    }
+  }
+}
+
+TEST_F(ModelLineDetection, SegmentsAreNumberedLongestFirstWithOneDescriptorEach) {
+  LineDetectionReport report;
+  const ModelLines lines = Detect({}, &report);
+  EXPECT_EQ(report.images_detected, 5);
+  EXPECT_EQ(report.images_skipped, 0);
+  EXPECT_EQ(report.segments, lines.segments2D.size());
+  ASSERT_EQ(report.images.size(), 5u);
+  colmap::Reconstruction with_lines = *model_;
+  with_lines.segments2D = lines.segments2D;
+  EXPECT_TRUE(colmap::CheckLineDescriptors(with_lines, lines.descriptors).ok());
+  EXPECT_TRUE(colmap::ValidateReconstruction(with_lines).ok());
+  for (const ImageDetectionReport& image : report.images) {
+    double previous = 1e9;
+    colmap::segment_t expected_id = 0;
+    for (auto it = lines.segments2D.lower_bound({image.image_id, 0});
+         it != lines.segments2D.end() && it->first.first == image.image_id; ++it, ++expected_id) {
+      EXPECT_EQ(it->first.second, expected_id);
+      EXPECT_EQ(it->second.segment_id, expected_id);
+      EXPECT_FALSE(it->second.HasLine3D());
+      const colmap::Camera& camera = model_->cameras.at(model_->images.at(image.image_id).camera_id);
+      const double length =
+          (pipeline::ToPinholeImage(camera, it->second.p2) - pipeline::ToPinholeImage(camera, it->second.p1)).norm();
+      EXPECT_GE(length, 20.0);  // the default minimum
+      EXPECT_LE(length, previous + 1e-9);
+      previous = length;
+    }
+    EXPECT_EQ(static_cast<int>(expected_id), image.segments);
+  }
+}
+
+// --max-segments keeps the longest (the first of the unlimited run), --min-length drops the short.
+TEST_F(ModelLineDetection, MaxSegmentsAndMinLength) {
+  const ModelLines all = Detect({});
+  LineDetectionOptions options;
+  options.max_segments = 5;
+  const ModelLines five = Detect(options);
+  options.max_segments = 0;
+  options.min_length_px = 150.0;
+  const ModelLines long_ones = Detect(options);
+  for (const auto& [image_id, image] : model_->images) {
+    const colmap::Camera& camera = model_->cameras.at(image.camera_id);
+    size_t n_all = 0, n_five = 0, n_long = 0;
+    for (const auto& [key, segment] : all.segments2D) {
+      if (key.first != image_id) continue;
+      ++n_all;
+      const auto in_five = five.segments2D.find(key);
+      if (key.second < 5) {
+        ASSERT_NE(in_five, five.segments2D.end());
+        EXPECT_EQ(in_five->second, segment);
+        EXPECT_EQ(five.descriptors.at(image_id).at(key.second), all.descriptors.at(image_id).at(key.second));
+        ++n_five;
+      } else {
+        EXPECT_EQ(in_five, five.segments2D.end());
+      }
+      const double length = (pipeline::ToPinholeImage(camera, segment.p2) - pipeline::ToPinholeImage(camera, segment.p1)).norm();
+      const auto in_long = long_ones.segments2D.find(key);
+      if (length >= 150.0) {
+        ASSERT_NE(in_long, long_ones.segments2D.end());
+        EXPECT_EQ(in_long->second, segment);
+        ++n_long;
+      } else {
+        EXPECT_EQ(in_long, long_ones.segments2D.end());
+      }
+    }
+    EXPECT_GT(n_all, 5u);
+    EXPECT_EQ(n_five, 5u);
+    EXPECT_GT(n_long, 0u);
+    EXPECT_LT(n_long, n_all);
+  }
+}
+
+TEST_F(ModelLineDetection, OutputDoesNotDependOnTheNumberOfThreads) {
+  for (const LineDetectorInfo& detector : LineDetectors()) {
+    LineDetectionOptions options;
+    options.detector = detector.name;
+    options.num_threads = 1;
+    const ModelLines one = Detect(options);
+    for (int threads : {2, 3, 8}) {
+      options.num_threads = threads;
+      const ModelLines many = Detect(options);
+      EXPECT_TRUE(many.segments2D == one.segments2D) << detector.name << " with " << threads << " threads";
+      EXPECT_TRUE(many.descriptors == one.descriptors) << detector.name << " with " << threads << " threads";
+    }
+  }
+}
+
+TEST_F(ModelLineDetection, ProgressCountsEveryImage) {
+  std::vector<int> done;
+  ModelLines lines;
+  LineDetectionReport report;
+  LineDetectionOptions options;
+  options.num_threads = 3;
+  ASSERT_TRUE(DetectModelLines(*model_, Images(), *maps_, options, &lines, &report, [&](int d, int total) {
+                done.push_back(d);
+                EXPECT_EQ(total, 5);
+              }).ok());
+  EXPECT_EQ(done, (std::vector<int>{1, 2, 3, 4, 5}));
+}
+
+// Images that are missing, do not decode or have the wrong size are named and skipped; the rest completes.
+TEST_F(ModelLineDetection, BadImagesAreNamedAndSkipped) {
+  const ScratchDirectory bad;
+  fs::create_directories(bad.File("images/sub"));
+  fs::copy_file(File("images/a.png"), bad.File("images/a.png"));
+  fs::copy_file(File("images/skewed.png"), bad.File("images/skewed.png"));
+  colmap::testing::WriteFile(bad.File("images/sub/b.png"), "this is not a PNG");
+  cv::imwrite(bad.File("images/c.png"), cv::Mat(80, 100, CV_8U, cv::Scalar(7)));
+  // d.jpg is missing.
+  ModelLines lines;
+  LineDetectionReport report;
+  const colmap::Status status = DetectModelLines(*model_, bad.File("images"), *maps_, {}, &lines, &report);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(report.images_detected, 2);
+  EXPECT_EQ(report.images_skipped, 3);
+  std::map<colmap::image_t, std::string> skipped;
+  for (const ImageDetectionReport& image : report.images) skipped[image.image_id] = image.skipped;
+  EXPECT_EQ(skipped[1], "");
+  EXPECT_EQ(skipped[2], bad.File("images") + "/sub/b.png (image 2): OpenCV cannot decode it");
+  EXPECT_EQ(skipped[5], bad.File("images") + "/c.png (image 5): the image is 100 x 80 px, but its camera 3 is 480 x 360 px");
+  EXPECT_EQ(skipped[7], bad.File("images") + "/d.jpg (image 7): no such file");
+  EXPECT_EQ(skipped[9], "");
+  for (const auto& [key, segment] : lines.segments2D) EXPECT_TRUE(key.first == 1 || key.first == 9);
+  EXPECT_GT(lines.segments2D.size(), 20u);
+  EXPECT_EQ(lines.descriptors.size(), 2u);
+}
+
+TEST_F(ModelLineDetection, RefusesBadOptionsAndMissingImageFolders) {
+  ModelLines lines;
+  LineDetectionReport report;
+  auto message = [&](const std::string& images, const LineDetectionOptions& options) {
+    const colmap::Status status = DetectModelLines(*model_, images, *maps_, options, &lines, &report);
+    EXPECT_FALSE(status.ok());
+    return status.message();
+  };
+  EXPECT_EQ(message(File("no_images"), {}),
+            File("no_images") + ": the images directory does not exist (or is not a directory)");
+  const ScratchDirectory empty;
+  EXPECT_EQ(message(empty.path(), {}), "no image of the model could be used from " + empty.path() + " (first: " +
+                                           empty.path() + "/a.png (image 1): no such file)");
+  LineDetectionOptions options;
+  options.detector = "hough";
+  EXPECT_EQ(message(Images(), options), "unknown line detector 'hough' (lsd|fld|edlines)");
+  options = {};
+  options.min_length_px = -1.0;
+  EXPECT_NE(message(Images(), options).find("minimum segment length"), std::string::npos);
+  options = {};
+  options.max_segments = -3;
+  EXPECT_NE(message(Images(), options).find("maximum number of segments"), std::string::npos);
+  options = {};
+  options.max_image_size = -1;
+  EXPECT_NE(message(Images(), options).find("maximum image size"), std::string::npos);
+  EXPECT_TRUE(lines.segments2D.empty());
+}
+
+TEST_F(ModelLineDetection, WithoutDescriptorsOnlySegments) {
+  LineDetectionOptions options;
+  options.compute_descriptors = false;
+  const ModelLines lines = Detect(options);
+  EXPECT_TRUE(lines.descriptors.empty());
+  EXPECT_TRUE(lines.segments2D == Detect({}).segments2D);
+}
+
+}  // namespace
+}  // namespace plucker::opencv
