@@ -32,6 +32,9 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/ge
 add_library(plucker_version INTERFACE)
 target_include_directories(plucker_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 
+# The shared data folder (VGG sets) read by some tests and benchmarks, which skip with a message without it.
+set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of the shared data folder")
+
 add_subdirectory(lib)
 add_subdirectory(plugins)
 get_property(PLUCKER_PLUGIN_LIBRARIES GLOBAL PROPERTY PLUCKER_PLUGIN_LIBRARIES)

@@ -14,8 +14,7 @@ target_link_libraries(plucker_gmock PUBLIC GTest::gtest)
 # One test executable per *_test.cc, named after the file (tests/<component>/<name>_test.cc -> <name>_test),
 # in folders that mirror the code: core/ (lib/), colmap/, pipeline/, ceres/, vgg/ (plugins/), cli/ (tools/).
 # Shared helpers live in support/ and are included as "support/<helper>.h".
-# Tests that read the VGG data find it at PLUCKER_SHARED_DIR and skip with a message without it.
-set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of the shared data folder")
+# Tests that read the VGG data find it at PLUCKER_SHARED_DIR (top-level CMakeLists.txt) and skip with a message without it.
 set(PLUCKER_TEST_COMPONENTS core colmap pipeline ceres vgg cli)
 if(TARGET plucker_opencv)
   list(APPEND PLUCKER_TEST_COMPONENTS opencv)  # plugins/opencv is optional (see its CMakeLists.txt)

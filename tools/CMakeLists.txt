@@ -17,6 +17,8 @@ if(PLUCKER_BUILD_BENCHMARKS)
   file(GLOB PLUCKER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
   add_executable(plucker_bench ${PLUCKER_BENCH_SOURCES})
   target_link_libraries(plucker_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings benchmark::benchmark)
+  # bench_detection.cc reads the VGG house from there (and skips without it).
+  target_compile_definitions(plucker_bench PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
 endif()
 
 # One-shot bundle adjustment benchmarks (COLMAP comparison, scale run); see tools/bench/ba/.

@@ -15,7 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 TEST(LineDetectors, RegistryNamesEveryDetector) {
   EXPECT_EQ(LineDetectorNames(), "lsd|fld|edlines");
   ASSERT_NE(FindLineDetector("lsd"), nullptr);
-  EXPECT_EQ(FindLineDetector("lsd"), &LineDetectors().front());  // the default
+  EXPECT_NE(FindLineDetector(kDefaultLineDetector), nullptr);
   EXPECT_NE(FindLineDetector("fld"), nullptr);
   EXPECT_NE(FindLineDetector("edlines"), nullptr);
   EXPECT_EQ(FindLineDetector("LSD"), nullptr);
@@ -43,7 +43,7 @@ EdgeErrors MeasureEdge(const LineDetectorInfo& detector, double angle_deg) {
     for (bool bright_on_normal_side : {true, false}) {
       const cv::Mat image = testing::RenderHalfPlane(kWidth, kHeight, angle, offset, bright_on_normal_side);
       bool found = false;
-      for (const ImageSegment& s : detector.detect(image, 10.0)) {
+      for (const ImageSegment& s : detector.detect(image)) {
         // The edge's segments: long, and parallel to it within 2°.
         const Eigen::Vector2d d = (s.p2 - s.p1).normalized();
         if (s.Length() < 30.0 || std::abs(d.dot(n)) > std::sin(2.0 * kPi / 180.0)) continue;

@@ -17,7 +17,7 @@ std::vector<ImageSegment> FromOpenCv(const std::vector<cv::Vec4f>& lines) {
   return segments;
 }
 
-std::vector<ImageSegment> DetectLsd(const cv::Mat& gray, double /*min_length_px*/) {
+std::vector<ImageSegment> DetectLsd(const cv::Mat& gray) {
   // LSD works on a copy resized by kScale (its authors' default, a Gaussian subsampling against
   // aliasing and noise) and divides the coordinates it finds there by kScale. In OpenCV's convention
   // that division is not the inverse of the resize (pixel_convention.h): a point at x in the copy is
@@ -37,20 +37,18 @@ std::vector<ImageSegment> DetectLsd(const cv::Mat& gray, double /*min_length_px*
   return segments;
 }
 
-std::vector<ImageSegment> DetectFld(const cv::Mat& gray, double min_length_px) {
-  // OpenCV's defaults (Canny 50/50, aperture 3, no merging), except the length threshold.
-  const int length_threshold = std::max(10, static_cast<int>(std::floor(min_length_px)));
-  cv::Ptr<cv::ximgproc::FastLineDetector> fld = cv::ximgproc::createFastLineDetector(length_threshold);
+std::vector<ImageSegment> DetectFld(const cv::Mat& gray) {
+  // OpenCV's defaults: length threshold 10 px, Canny 50/50, aperture 3, no merging.
+  cv::Ptr<cv::ximgproc::FastLineDetector> fld = cv::ximgproc::createFastLineDetector();
   std::vector<cv::Vec4f> lines;
   fld->detect(gray, lines);
   return FromOpenCv(lines);
 }
 
-std::vector<ImageSegment> DetectEdlines(const cv::Mat& gray, double min_length_px) {
+std::vector<ImageSegment> DetectEdlines(const cv::Mat& gray) {
+  // OpenCV's defaults (Prewitt gradient, threshold 20, NFA validation, minimum length from the image
+  // size, at least 9 px).
   cv::Ptr<cv::ximgproc::EdgeDrawing> ed = cv::ximgproc::createEdgeDrawing();
-  // OpenCV's defaults, except the length threshold: EdgeDrawing's own (-1) derives one from the image
-  // size; ours is the caller's, but never below the 9 px it refuses anyway.
-  ed->params.MinLineLength = std::max(9, static_cast<int>(std::floor(min_length_px)));
   ed->detectEdges(gray);
   std::vector<cv::Vec4f> lines;
   ed->detectLines(lines);

@@ -4,10 +4,16 @@
 // behind one registry, so that adding a detector touches one list (line_detectors.cc).
 //
 //   lsd      cv::createLineSegmentDetector (imgproc): LSD, von Gioi et al. 2012, sub-pixel, a-contrario
-//            validated; the default.
+//            validated.
 //   fld      cv::ximgproc::createFastLineDetector (contrib): Lee et al. 2014, Canny edges + line fits.
 //   edlines  cv::ximgproc::EdgeDrawing (contrib): EDLines, Akinlar & Topal 2011, edge chains + line fits,
-//            NFA validated.
+//            NFA validated; the default.
+//
+// Why edlines by default (measured on VGG's model house, tests/opencv/vgg_house_detection_test.cc and
+// tools/bench/bench_detection.cc): it finds the most of VGG's tracked segments (97 %, against 92 % for
+// fld and 83 % for lsd), all 26 of VGG's lines in 3 or more views, and is among the fastest. LSD is the most accurate on clean step edges, but on
+// the house's soft, wide edges it places many segments 2-3 px from where edge-based detectors (and
+// VGG's own) put them, and covers only 23 of VGG's 26 lines in 3 or more views.
 //
 // Every detector takes an 8-bit single-channel image and returns segments in plucker's pixel
 // convention of that image (pixel_convention.h: first pixel centre at (0.5, 0.5)); each one's own
@@ -31,9 +37,10 @@ struct ImageSegment {
   double Length() const { return (p2 - p1).norm(); }
 };
 
-// `min_length_px` lets a detector skip shorter segments early where it has such a parameter; the
-// caller filters by length again, so a detector may return shorter ones.
-using LineDetectorFunction = std::vector<ImageSegment> (*)(const cv::Mat& gray, double min_length_px);
+// Each runs with its authors' / OpenCV's default parameters. The caller's length filter is applied
+// afterwards and only filters: passing it to FLD's or EdgeDrawing's own length threshold would change
+// which segments they build, not just which they return. (Neither returns segments shorter than ~10 px.)
+using LineDetectorFunction = std::vector<ImageSegment> (*)(const cv::Mat& gray);
 
 struct LineDetectorInfo {
   const char* name;
@@ -41,7 +48,9 @@ struct LineDetectorInfo {
   LineDetectorFunction detect;
 };
 
-// All detectors, in the order of the help text; the first is the default.
+constexpr const char* kDefaultLineDetector = "edlines";
+
+// All detectors, in the order of the help text.
 const std::vector<LineDetectorInfo>& LineDetectors();
 // Null for an unknown name.
 const LineDetectorInfo* FindLineDetector(const std::string& name);

@@ -117,7 +117,7 @@ bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const 
     double length = 0.0;
   };
   std::vector<Candidate> candidates;
-  for (ImageSegment segment : detector->detect(canvas, options.min_length_px * view.scale())) {
+  for (ImageSegment segment : detector->detect(canvas)) {
     if (!segment.p1.allFinite() || !segment.p2.allFinite()) continue;
     if (!view.ClipToValid(&segment.p1, &segment.p2)) continue;
     const double length = (view.ToPinhole(segment.p2) - view.ToPinhole(segment.p1)).norm();

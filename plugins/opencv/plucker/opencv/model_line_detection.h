@@ -42,7 +42,7 @@
 namespace plucker::opencv {
 
 struct LineDetectionOptions {
-  std::string detector = "lsd";  // line_detectors.h
+  std::string detector = kDefaultLineDetector;  // line_detectors.h
   // Shortest segment kept, in pixels of the pinhole image at full resolution.
   double min_length_px = 20.0;
   // Per image, keep only the longest this many (0: all).
