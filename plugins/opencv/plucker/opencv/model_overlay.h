@@ -8,17 +8,30 @@
 
 namespace plucker::opencv {
 
-// Draws one image's view of a model so that a person sees at a glance where the reconstruction and the
-// image disagree: observed segments in green, the reprojected 3D lines (their 3D extent P1–P2, sampled
-// so lens distortion bends them as it should) in red; observed keypoints of triangulated points as
-// green circles and the reprojected points as red crosses. `map` (may be null) takes model pixels back
-// to the original image's pixels (see image_maps.h; import-vgg writes one).
+// Draws one image's view of a model so that a person sees what was matched and where the
+// reconstruction and the image disagree:
+//  - segments in a line track in the track's colour (2 px, the same colour for a LINE3D_ID in every
+//    image, TrackColor) with the LINE3D_ID written at their middle, whether or not the track is
+//    triangulated yet (match-lines writes tracks without lines3D rows);
+//  - segments in no track (LINE3D_ID -1) thin and light grey on a dark halo;
+//  - each triangulated line's 3D extent P1–P2 reprojected, 1 px in its track's colour, sampled so
+//    that lens distortion bends it as it should;
+//  - observed keypoints of triangulated points as green circles, the reprojected points as red crosses.
+// `map` (may be null) takes model pixels back to the original image's pixels (image_maps.h; import-vgg
+// writes one), so `bgr` is the original image.
 struct OverlayStats {
   int segments = 0;
-  int lines = 0;
+  int tracked_segments = 0;
+  int lines = 0;  // reprojected 3D lines
   int points = 0;
 };
 OverlayStats DrawModelOverlay(const colmap::Reconstruction& model, colmap::image_t image_id,
                               const colmap::ImageMap* map, cv::Mat* bgr);
+
+// A bright, saturated BGR colour that depends on the id alone (a hash of it), so that a track has one
+// colour in every image and in every run; neighbouring ids get unrelated hues.
+cv::Scalar TrackColor(colmap::line3D_t line3D_id);
+// The colour of segments in no track.
+inline const cv::Scalar kUntrackedColor(210, 210, 210);
 
 }  // namespace plucker::opencv
