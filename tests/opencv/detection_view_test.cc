@@ -53,6 +53,11 @@ TEST(DetectionView, UndistortedCamerasUseTheOriginalScaled) {
   const Eigen::Vector2d original(2.0 * 100.0, 2.0 * 50.0);
   EXPECT_LT((skewed.ToModel({100.0, 50.0}) - Eigen::Vector2d(original.x() - 0.01 * original.y(), original.y())).norm(),
             1e-12);
+  EXPECT_EQ(half.ToOriginal({100.0, 50.0}), Eigen::Vector2d(200.0, 100.0));
+  EXPECT_TRUE(half.IsInterior({10.0, 100.0}, 5.0));
+  EXPECT_FALSE(half.IsInterior({2.0, 100.0}, 5.0));   // 4 px from the left edge of the original
+  EXPECT_FALSE(half.IsInterior({100.0, 238.0}, 5.0));  // 4 px from the bottom
+  EXPECT_TRUE(half.IsInterior({3.0, 100.0}, 5.0));
   EXPECT_TRUE(skewed.IsValid({0.0, 0.0}));
   EXPECT_FALSE(skewed.IsValid({320.0, 10.0}));
   EXPECT_FALSE(skewed.IsValid({-0.1, 10.0}));
@@ -159,6 +164,20 @@ TEST(DetectionView, ClipsSegmentsToThePartThatShowsTheImage) {
   EXPECT_EQ(a, centre);
   EXPECT_TRUE(view.IsValid(b));
   EXPECT_FALSE(view.IsValid(b + (corner - centre).normalized() * 1.5));  // clipped at the edge of the image
+  EXPECT_TRUE(view.IsInterior(centre, 5.0));
+  EXPECT_FALSE(view.IsInterior(b, 5.0));  // at the edge of the valid region
+  // Interior: at least 5 px of the original image away from its edges.
+  int interior = 0;
+  for (double back = 0.0; back < 30.0; back += 0.5) {
+    const Eigen::Vector2d q = b - (corner - centre).normalized() * back;
+    const Eigen::Vector2d o = view.ToOriginal(q);
+    EXPECT_LT((o - view.ToModel(q)).norm(), 1e-12);  // no image map
+    const bool expected = view.IsValid(q) && std::min({o.x(), o.y(), 640.0 - o.x(), 480.0 - o.y()}) >= 5.0;
+    EXPECT_EQ(view.IsInterior(q, 5.0), expected) << back;
+    interior += expected;
+  }
+  EXPECT_GT(interior, 10);
+  EXPECT_LT(interior, 55);
   Eigen::Vector2d c = corner, d = corner + Eigen::Vector2d(3.0, 0.0);
   EXPECT_FALSE(view.ClipToValid(&c, &d));
   Eigen::Vector2d e = centre, f = centre + Eigen::Vector2d(50.0, 20.0);

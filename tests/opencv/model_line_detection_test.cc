@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/pipeline/model_views.h"
@@ -343,6 +344,45 @@ TEST_F(ModelLineDetection, RefusesBadOptionsAndMissingImageFolders) {
   options.max_image_size = -1;
   EXPECT_NE(message(Images(), options).find("maximum image size"), std::string::npos);
   EXPECT_TRUE(lines.segments2D.empty());
+}
+
+// A scanned image's dark frame (VGG's images have one) is not a line of the scene.
+TEST_F(ModelLineDetection, TheEdgeOfTheFrameIsNotASegment) {
+  const ScratchDirectory dir;
+  fs::create_directories(dir.File("images"));
+  colmap::Reconstruction model;
+  model.cameras[1] = model_->cameras.at(1);
+  model.cameras[2] = model_->cameras.at(2);
+  for (colmap::image_t id : {1u, 2u}) {
+    colmap::Image image;
+    image.image_id = id;
+    image.camera_id = id;
+    image.name = "framed" + std::to_string(id) + ".png";
+    model.images[id] = image;
+    cv::Mat framed = RenderScene(model.cameras.at(id));
+    framed(cv::Rect(0, 0, kWidth, kHeight)).setTo(cv::Scalar(160));  // a bright background ...
+    cv::Mat scene = RenderScene(model.cameras.at(id));
+    scene(cv::Rect(40, 40, kWidth - 80, kHeight - 80)).copyTo(framed(cv::Rect(40, 40, kWidth - 80, kHeight - 80)));
+    cv::rectangle(framed, cv::Rect(0, 0, kWidth, kHeight), cv::Scalar(0), 3);  // ... in a 3 px black frame
+    cv::imwrite(dir.File("images/" + image.name), framed);
+  }
+  for (const LineDetectorInfo& detector : LineDetectors()) {
+    LineDetectionOptions options;
+    options.detector = detector.name;
+    ModelLines lines;
+    LineDetectionReport report;
+    ASSERT_TRUE(DetectModelLines(model, dir.File("images"), {}, options, &lines, &report).ok());
+    int near_frame = 0;
+    for (const auto& [key, segment] : lines.segments2D) {
+      const colmap::Camera& camera = model.cameras.at(key.first);
+      auto near = [&](const Eigen::Vector2d& p) {
+        return std::min({p.x(), p.y(), camera.width - p.x(), camera.height - p.y()}) < 8.0;
+      };
+      near_frame += near(segment.p1) && near(segment.p2);
+    }
+    EXPECT_GT(lines.segments2D.size(), 10u) << detector.name;
+    EXPECT_EQ(near_frame, 0) << detector.name;
+  }
 }
 
 TEST_F(ModelLineDetection, WithoutDescriptorsOnlySegments) {

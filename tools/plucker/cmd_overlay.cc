@@ -76,8 +76,8 @@ int Overlay(const OverlayArgs& args) {
     }
     ++written;
     if (!args.quiet) {
-      std::cerr << "overlay: " << image.name << ".png (" << stats.segments << " segments, " << stats.lines
-                << " lines, " << stats.points << " points)\n";
+      std::cerr << "overlay: " << image.name << ".png (" << stats.segments << " segments, " << stats.tracked_segments
+                << " in tracks, " << stats.lines << " lines, " << stats.points << " points)\n";
     }
   }
   if (written == 0) {
@@ -95,8 +95,11 @@ Command AddOverlay(CLI::App* plucker) {
       "overlay", "draw observed and reprojected lines and points over the model's images (PNG)");
   sub->footer(
       "For every image of the model found in --images (by its name in the model), writes\n"
-      "OUTPUT/<name>.png with the observed segments and keypoints in green and the reprojected 3D lines\n"
-      "and points in red. Uses image_maps.txt beside the model when present (import-vgg writes it).\n"
+      "OUTPUT/<name>.png with the segments of line tracks in their track's colour (one colour per LINE3D_ID\n"
+      "in every image, the id written beside them), the reprojected 3D lines thin in the same colour,\n"
+      "segments in no track (as detect-lines writes them) in grey, observed keypoints as green circles and\n"
+      "reprojected points as red crosses. Uses image_maps.txt beside the model when present (import-vgg\n"
+      "writes it).\n"
       "Needs the OpenCV plugin (plugins/opencv).");
   auto args = std::make_shared<OverlayArgs>();
   sub->add_option("--model", args->model, "the model directory to draw")->required()->type_name("DIR");

@@ -17,6 +17,7 @@ Command AddExport(CLI::App* plucker);
 Command AddImportLines(CLI::App* plucker);
 Command AddRender(CLI::App* plucker);
 Command AddImportVgg(CLI::App* plucker);
+Command AddDetectLines(CLI::App* plucker);
 Command AddOverlay(CLI::App* plucker);
 Command AddConvert(CLI::App* plucker);
 Command AddExperiment(CLI::App* plucker);

@@ -156,6 +156,19 @@ bool DetectionView::IsValid(const Eigen::Vector2d& canvas) const {
   return valid_.at<uchar>(static_cast<int>(canvas.y()), static_cast<int>(canvas.x())) != 0;
 }
 
+Eigen::Vector2d DetectionView::ToOriginal(const Eigen::Vector2d& canvas) const {
+  if (!resamples_) return {canvas.x() / source_scale_x_, canvas.y() / source_scale_y_};
+  return model_from_original_.leftCols<2>().inverse() * (ToModel(canvas) - model_from_original_.col(2));
+}
+
+bool DetectionView::IsInterior(const Eigen::Vector2d& canvas, double margin_px) const {
+  if (!IsValid(canvas)) return false;
+  const Eigen::Vector2d original = ToOriginal(canvas);
+  return original.x() >= margin_px && original.y() >= margin_px &&
+         original.x() <= static_cast<double>(camera_.width) - margin_px &&
+         original.y() <= static_cast<double>(camera_.height) - margin_px;
+}
+
 bool DetectionView::ClipToValid(Eigen::Vector2d* a, Eigen::Vector2d* b) const {
   constexpr double kStepPx = 0.5;
   const int steps = std::max(1, static_cast<int>(std::ceil((*b - *a).norm() / kStepPx)));

@@ -54,6 +54,11 @@ class DetectionView {
   // The longest part of the segment (a, b) on which IsValid holds, sampled every half pixel. False if
   // no sample is valid.
   bool ClipToValid(Eigen::Vector2d* a, Eigen::Vector2d* b) const;
+  // Whether the canvas shows the image at this point, at least `margin_px` pixels of the original image
+  // away from its edges.
+  bool IsInterior(const Eigen::Vector2d& canvas, double margin_px) const;
+  // A canvas point in the original image's pixels.
+  Eigen::Vector2d ToOriginal(const Eigen::Vector2d& canvas) const;
 
  private:
   void BuildRemap();

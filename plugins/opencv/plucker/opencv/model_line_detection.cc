@@ -19,6 +19,20 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// Segments that run within this many pixels of the edge of the image over their whole length are the
+// edge of the frame (scanned images such as VGG's have a dark border), not lines of the scene.
+constexpr double kFrameMarginPx = 5.0;
+
+bool RunsAlongTheFrame(const DetectionView& view, const ImageSegment& segment) {
+  const int samples = std::max(2, static_cast<int>(std::ceil(segment.Length())));
+  for (int k = 0; k <= samples; ++k) {
+    if (view.IsInterior(segment.p1 + (segment.p2 - segment.p1) * (static_cast<double>(k) / samples), kFrameMarginPx)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 double MillisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -119,7 +133,7 @@ bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const 
   std::vector<Candidate> candidates;
   for (ImageSegment segment : detector->detect(canvas)) {
     if (!segment.p1.allFinite() || !segment.p2.allFinite()) continue;
-    if (!view.ClipToValid(&segment.p1, &segment.p2)) continue;
+    if (!view.ClipToValid(&segment.p1, &segment.p2) || RunsAlongTheFrame(view, segment)) continue;
     const double length = (view.ToPinhole(segment.p2) - view.ToPinhole(segment.p1)).norm();
     if (!(length >= options.min_length_px) || !(length > 0.0)) continue;
     OrientSegment(canvas, &segment);

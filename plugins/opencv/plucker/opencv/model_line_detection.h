@@ -17,7 +17,8 @@
 // format OpenCV decodes, read as 8-bit grey, EXIF orientation ignored as COLMAP ignores it) and must
 // have its camera's width × height. Lines are detected in the camera's pinhole image (the original
 // resampled through plucker's own camera model so that straight lines are straight; image_maps.txt
-// applied; detection_view.h), clipped to where that image shows the original, filtered by length,
+// applied; detection_view.h), clipped to where that image shows the original, dropped if they run
+// along the edge of the frame (within 5 px of it over their whole length), filtered by length,
 // oriented with the darker side on the left (lbd_descriptors.h), sorted longest first and numbered
 // SEGMENT_ID 0, 1, … in that order, described with LBD on the image they were detected in, and their
 // endpoints mapped back to the model's raw pixels. A straight segment in the pinhole image is thus

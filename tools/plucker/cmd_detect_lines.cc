@@ -1,0 +1,163 @@
+// `plucker detect-lines`: 2D line segments and their LBD descriptors for every image of a model
+// (OpenCV plugin, plucker/opencv/model_line_detection.h).
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "model_pipeline.h"
+#include "option_checks.h"
+#include "options_model_paths.h"
+#include "options_quiet.h"
+
+#ifdef PLUCKER_HAVE_OPENCV
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/io/line_descriptors_io.h"
+#include "plucker/opencv/line_detectors.h"
+#include "plucker/opencv/model_line_detection.h"
+#endif
+
+namespace plucker::cli {
+
+namespace {
+
+struct DetectLinesArgs {
+  ModelPathOptions paths;
+  std::string images;
+  std::string detector = "edlines";  // opencv::kDefaultLineDetector (checked in Add, below)
+  double min_length = 20.0;
+  int max_segments = 0;
+  int max_image_size = 0;
+  int threads = 0;
+  bool quiet = false;
+};
+
+#ifdef PLUCKER_HAVE_OPENCV
+void PrintSummary(const opencv::LineDetectionReport& report, const DetectLinesArgs& args) {
+  int fewest = -1, most = 0;
+  for (const opencv::ImageDetectionReport& image : report.images) {
+    if (!image.skipped.empty()) continue;
+    fewest = fewest < 0 ? image.segments : std::min(fewest, image.segments);
+    most = std::max(most, image.segments);
+  }
+  std::fprintf(stderr, "detect-lines: %d images, %zu segments (%.1f per image, %d to %d), %s, %.2f s\n",
+               report.images_detected, report.segments,
+               report.images_detected > 0 ? static_cast<double>(report.segments) / report.images_detected : 0.0,
+               std::max(fewest, 0), most, args.detector.c_str(), report.seconds);
+  std::fprintf(stderr, "detect-lines: wrote %s (lines2D.txt with LINE3D_ID -1, %s)\n", args.paths.output.c_str(),
+               colmap::kLineDescriptorsFileName);
+}
+#endif
+
+int DetectLines(const DetectLinesArgs& args) {
+#ifndef PLUCKER_HAVE_OPENCV
+  (void)args;
+  std::cerr << "plucker detect-lines: this build has no OpenCV (install libopencv-dev and libopencv-contrib-dev: "
+               "scripts/setup.sh)\n";
+  return 1;
+#else
+  if (const int rc = ApplyOutputPolicy(args.paths, "detect-lines")) return rc;
+  colmap::Reconstruction model;
+  if (!ReadModelOrSay(args.paths.input, &model, "detect-lines")) return 1;
+  colmap::ImageMaps maps;
+  const colmap::Status maps_status = colmap::ReadImageMaps(args.paths.input, &maps);
+  if (!maps_status.ok()) {
+    std::cerr << "plucker detect-lines: " << maps_status.message() << "\n";
+    return 1;
+  }
+  if (!args.quiet && (!model.segments2D.empty() || !model.lines3D.empty())) {
+    std::cerr << "detect-lines: the input's " << model.segments2D.size() << " segments and " << model.lines3D.size()
+              << " 3D lines are replaced by the detected segments\n";
+  }
+  opencv::LineDetectionOptions options;
+  options.detector = args.detector;
+  options.min_length_px = args.min_length;
+  options.max_segments = args.max_segments;
+  options.max_image_size = args.max_image_size;
+  options.num_threads = args.threads;
+  opencv::ModelLines lines;
+  opencv::LineDetectionReport report;
+  Progress progress(args.quiet);
+  const colmap::Status status =
+      opencv::DetectModelLines(model, args.images, maps, options, &lines, &report,
+                               [&](int done, int total) { progress.Update("detect-lines images", done, total); });
+  progress.Done();
+  // Skipped images are warnings: printed even with --quiet.
+  for (const opencv::ImageDetectionReport& image : report.images) {
+    if (!image.skipped.empty()) std::cerr << "plucker detect-lines: skipped " << image.skipped << "\n";
+  }
+  if (!status.ok()) {
+    std::cerr << "plucker detect-lines: " << status.message() << "\n";
+    return 1;
+  }
+  model.segments2D = std::move(lines.segments2D);
+  model.lines3D.clear();
+  const colmap::Status written = colmap::WriteModel(args.paths.output, model, args.paths.Format(), &lines.descriptors);
+  if (!written.ok()) {
+    std::cerr << "plucker detect-lines: " << written.message() << "\n";
+    return 1;
+  }
+  if (!CarryImageMaps(args.paths.input, args.paths.output, "detect-lines")) return 1;
+  if (!args.quiet) PrintSummary(report, args);
+  if (report.images_skipped > 0) {
+    std::cerr << "plucker detect-lines: " << report.images_skipped << " of " << report.images.size()
+              << " images were skipped (above); the model was written without segments for them\n";
+    return 1;
+  }
+  return 0;
+#endif
+}
+
+}  // namespace
+
+Command AddDetectLines(CLI::App* plucker) {
+  CLI::App* sub = plucker->add_subcommand(
+      "detect-lines", "detect 2D line segments and their LBD descriptors in every image of a model");
+  sub->footer(
+      "Finds each image of the model in --images by its name (as COLMAP does; any format OpenCV reads),\n"
+      "detects line segments in the camera's undistorted pinhole image (image_maps.txt applied), and writes\n"
+      "the model to --output with lines2D.txt (raw pixels, LINE3D_ID -1, SEGMENT_ID 0 = the longest) and\n"
+      "lines2D_descriptors.bin (one 32-byte LBD descriptor per segment) for match-lines. The input's own\n"
+      "segments and 3D lines are replaced. Images that are missing, do not decode or differ in size from\n"
+      "their camera are named and skipped (exit code 1, the rest is written). Needs the OpenCV plugin.");
+  auto args = std::make_shared<DetectLinesArgs>();
+  AddModelPathOptions(sub, &args->paths, FormatOption::kOptional,
+                      "the output model directory (the input model with the detected segments)");
+  sub->add_option("--images", args->images, "the directory holding the model's images")->required()->type_name("DIR");
+  const char* group = "Detection";
+#ifdef PLUCKER_HAVE_OPENCV
+  std::vector<std::string> detectors;
+  for (const opencv::LineDetectorInfo& detector : opencv::LineDetectors()) detectors.push_back(detector.name);
+  args->detector = opencv::kDefaultLineDetector;
+#else
+  const std::vector<std::string> detectors = {"edlines", "lsd", "fld"};
+#endif
+  sub->add_option("--detector", args->detector,
+                  "line detector: edlines = EDLines (EdgeDrawing), lsd = LSD, fld = Fast Line Detector")
+      ->type_name("NAME")
+      ->check(MethodName("--detector", detectors))
+      ->group(group);
+  sub->add_option("--min-length", args->min_length, "shortest segment kept, in pixels of the undistorted image")
+      ->type_name("PX")
+      ->check(FiniteAtLeast(0.0))
+      ->group(group);
+  sub->add_option("--max-segments", args->max_segments, "per image, keep only the N longest segments (0: all)")
+      ->type_name("N")
+      ->check(IntegerAtLeast(0))
+      ->group(group);
+  sub->add_option("--max-image-size", args->max_image_size,
+                  "detect on a copy whose longer side is at most PX pixels, endpoints scaled back (0: full size)")
+      ->type_name("PX")
+      ->check(IntegerAtLeast(0))
+      ->group(group);
+  sub->add_option("--threads", args->threads, "images processed in parallel (0: one per hardware thread)")
+      ->type_name("N")
+      ->check(IntegerAtLeast(0))
+      ->group(group);
+  AddQuietFlag(sub, &args->quiet);
+  return {sub, [args] { return DetectLines(*args); }};
+}
+
+}  // namespace plucker::cli
