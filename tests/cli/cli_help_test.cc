@@ -17,8 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The subcommands that read an Oxford VGG set (or, for overlay, a model with its images).
-const std::set<std::string> kNeedVgg = {"import-vgg", "vgg-lines", "vgg-points", "overlay"};
+// The subcommands that read an Oxford VGG set (or, for overlay and detect-lines, a model with its images).
+const std::set<std::string> kNeedVgg = {"import-vgg", "vgg-lines", "vgg-points", "overlay", "detect-lines"};
 
 class CliHelpTest : public ::testing::Test {
  protected:
@@ -63,6 +63,7 @@ class CliHelpTest : public ::testing::Test {
     if (sub == "evaluate" && option == "--tau") return "0.01,0.05";
     if (option == "--output") return fresh;
     if (option == "--json") return fresh + ".json";
+    if (option == "--input" && sub == "detect-lines") return have_vgg_ ? Path("house/input") : Path("sim/input");
     if (option == "--input") return vgg_input ? (have_vgg_ ? vgg_ : Path("no-vgg-data")) : Path("sim/input");
     if (option == "--reference") return Path("sim/reference");
     if (option == "--estimate") return Path("est");

@@ -206,4 +206,75 @@ TEST_F(CliTest, OverlayDrawsTheModelOnModelHouse) {
   EXPECT_NE(missing.output.find("cannot read image"), std::string::npos) << missing.output;
 }
 
+TEST_F(CliTest, DetectLinesOnModelHouse) {
+  const std::string data = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
+  if (!fs::exists(data)) GTEST_SKIP() << "VGG data not found at " << data << " (../shared is absent)";
+  ASSERT_EQ(Plucker("import-vgg --quiet --input " + data + " --output " + Path("house")).status, 0);
+  const auto input_before = Snapshot(Path("house/input"));
+  const CommandResult run = Plucker("detect-lines --input " + Path("house/input") + " --images " + data +
+                                    "/images --output " + Path("det") + " --threads 2");
+  if (run.output.find("has no OpenCV") != std::string::npos) GTEST_SKIP() << run.output;
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("detect-lines: 10 images, "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("the input's 1031 segments (30 line tracks, 0 triangulated) are replaced"), std::string::npos)
+      << run.output;  // VGG's own segments
+  EXPECT_TRUE(Snapshot(Path("house/input")) == input_before);  // the input is never written
+  for (const char* file : {"cameras.txt", "images.txt", "points3D.txt", "lines2D.txt", "lines3D.txt",
+                           "lines2D_descriptors.bin", "image_maps.txt"}) {
+    EXPECT_TRUE(fs::exists(Path("det/") + file)) << file;
+  }
+  // Every segment is in no track, and there are many per image.
+  std::istringstream lines2D(Slurp(Path("det/lines2D.txt")));
+  std::string row;
+  int segments = 0;
+  while (std::getline(lines2D, row)) {
+    if (row.empty() || row[0] == '#') continue;
+    ++segments;
+    EXPECT_EQ(row.substr(row.rfind(' ') + 1), "-1") << row;
+  }
+  EXPECT_GT(segments, 1000);
+  EXPECT_EQ(Slurp(Path("det/lines2D_descriptors.bin")).substr(0, 8), "PLKLBD2D");
+  // The next steps read it: triangulate (no tracks yet) and overlay.
+  EXPECT_EQ(Plucker("triangulate --quiet --input " + Path("det") + " --output " + Path("tri")).status, 0);
+  EXPECT_EQ(Plucker("overlay --quiet --model " + Path("det") + " --images " + data + "/images --output " + Path("ov")).status,
+            0);
+  // Binary layout on request.
+  ASSERT_EQ(Plucker("detect-lines --quiet --format bin --detector lsd --max-segments 50 --max-image-size 400 --input " +
+                    Path("house/input") + " --images " + data + "/images --output " + Path("det_bin"))
+                .status,
+            0);
+  EXPECT_TRUE(fs::exists(Path("det_bin/images.bin")));
+  EXPECT_FALSE(fs::exists(Path("det_bin/images.txt")));
+}
+
+TEST_F(CliTest, DetectLinesNamesMissingAndBrokenImagesAndWritesTheRest) {
+  const std::string data = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
+  if (!fs::exists(data)) GTEST_SKIP() << "VGG data not found at " << data << " (../shared is absent)";
+  ASSERT_EQ(Plucker("import-vgg --quiet --input " + data + " --output " + Path("house")).status, 0);
+  fs::create_directories(Path("images"));
+  for (int v = 0; v < 8; ++v) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "house.%03d.pgm", v);
+    fs::copy_file(data + "/images/" + name, Path("images/") + name);
+  }
+  std::ofstream(Path("images/house.008.pgm")) << "P5\n768 576\n255\n";  // header only: does not decode
+  const CommandResult run = Plucker("detect-lines --quiet --input " + Path("house/input") + " --images " +
+                                    Path("images") + " --output " + Path("det"));
+  if (run.output.find("has no OpenCV") != std::string::npos) GTEST_SKIP() << run.output;
+  EXPECT_EQ(run.status, 1) << run.output;
+  EXPECT_NE(run.output.find("skipped " + Path("images") + "/house.008.pgm (image 9): OpenCV cannot decode it"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("skipped " + Path("images") + "/house.009.pgm (image 10): no such file"), std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("2 of 10 images were skipped"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::exists(Path("det/lines2D_descriptors.bin")));
+  const CommandResult none = Plucker("detect-lines --quiet --input " + Path("house/input") + " --images " +
+                                     Path("nowhere") + " --output " + Path("det2"));
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.output.find(Path("nowhere") + ": the images directory does not exist"), std::string::npos)
+      << none.output;
+  EXPECT_FALSE(fs::exists(Path("det2/cameras.txt")));
+}
+
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include <CLI/CLI.hpp>
 
@@ -68,8 +69,12 @@ int DetectLines(const DetectLinesArgs& args) {
     return 1;
   }
   if (!args.quiet && (!model.segments2D.empty() || !model.lines3D.empty())) {
-    std::cerr << "detect-lines: the input's " << model.segments2D.size() << " segments and " << model.lines3D.size()
-              << " 3D lines are replaced by the detected segments\n";
+    std::set<colmap::line3D_t> tracks;
+    for (const auto& [key, segment] : model.segments2D) {
+      if (segment.HasLine3D()) tracks.insert(segment.line3D_id);
+    }
+    std::cerr << "detect-lines: the input's " << model.segments2D.size() << " segments (" << tracks.size()
+              << " line tracks, " << model.lines3D.size() << " triangulated) are replaced by the detected ones\n";
   }
   opencv::LineDetectionOptions options;
   options.detector = args.detector;
