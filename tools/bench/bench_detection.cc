@@ -1,6 +1,6 @@
 // Line detection timings on VGG's model house (10 views, 768 x 576, grey): milliseconds per image
-// for each detector, with and without LBD descriptors, the image already decoded; and the whole
-// DetectModelLines (decoding included) on 1 and 2 threads. Skipped with a message without the data
+// for each detector, with and without LBD descriptors, the image already decoded, on one thread; and
+// the whole DetectModelLines (decoding included) on 1 and 2 threads. Skipped with a message without the data
 // (PLUCKER_SHARED_DIR, ../shared by default).
 #include <benchmark/benchmark.h>
 
@@ -55,6 +55,10 @@ void BM_DetectLines(benchmark::State& state, const char* detector, bool lbd) {
   }
   opencv::LineDetectionOptions options;
   options.detector = detector;
+  // One thread, OpenCV's own included: the time of one image on one core (detect-lines runs images in
+  // parallel).
+  const int opencv_threads = cv::getNumThreads();
+  cv::setNumThreads(1);
   size_t i = 0, segments = 0;
   std::string error;
   for (auto _ : state) {
@@ -68,6 +72,7 @@ void BM_DetectLines(benchmark::State& state, const char* detector, bool lbd) {
     segments += found.size();
     benchmark::DoNotOptimize(descriptors);
   }
+  cv::setNumThreads(opencv_threads);
   state.counters["segments/image"] = static_cast<double>(segments) / static_cast<double>(state.iterations());
 }
 
