@@ -239,7 +239,7 @@ TEST_F(CliTest, DetectLinesOnModelHouse) {
   EXPECT_EQ(Plucker("overlay --quiet --model " + Path("det") + " --images " + data + "/images --output " + Path("ov")).status,
             0);
   // Binary layout on request.
-  ASSERT_EQ(Plucker("detect-lines --quiet --format bin --detector lsd --max-segments 50 --max-image-size 400 --input " +
+  ASSERT_EQ(Plucker("detect-lines --quiet --format bin --detector lsd --max-segments 50 --max-image-size 400 --subpixel --input " +
                     Path("house/input") + " --images " + data + "/images --output " + Path("det_bin"))
                 .status,
             0);

@@ -9,7 +9,10 @@
 #include <set>
 #include <sstream>
 
+#include "plucker/ceres/line_ml.h"
 #include "plucker/opencv/model_line_detection.h"
+#include "plucker/pipeline/model_line_triangulation.h"
+#include "plucker/pipeline/model_views.h"
 #include "plucker/vgg/vgg_dataset.h"
 #include "plucker/vgg/vgg_import.h"
 
@@ -133,6 +136,45 @@ class VggHouseDetection : public ::testing::Test {
     return c;
   }
 
+  // VGG's line tracks (rows of nview-lines, not merged) rebuilt from detected segments: per row and view
+  // the longest detected segment lying on VGG's segment (each detected segment in one track at most),
+  // triangulated with `ml`. Returns the RMS of the endpoints' distances to their reprojected lines
+  // (pixels, pinhole image) and the number of lines triangulated.
+  double TrackRms(const colmap::Reconstruction& with_segments, int* lines) const {
+    colmap::Reconstruction model = with_segments;
+    model.lines3D.clear();
+    for (auto& [key, segment] : model.segments2D) segment.line3D_id = colmap::kInvalidLine3DId;
+    for (size_t r = 0; r < data_.line_tracks.size(); ++r) {
+      for (size_t v = 0; v < data_.line_tracks[r].size(); ++v) {
+        const int row = data_.line_tracks[r][v];
+        if (row < 0) continue;
+        const colmap::image_t image_id = static_cast<colmap::image_t>(v + 1);
+        const colmap::LineSegment2D& vgg = imported_.input.segments2D.at({image_id, static_cast<colmap::segment_t>(row)});
+        colmap::LineSegment2D* best = nullptr;
+        for (auto it = model.segments2D.lower_bound({image_id, 0});
+             it != model.segments2D.end() && it->first.first == image_id; ++it) {
+          colmap::LineSegment2D& d = it->second;
+          if (d.HasLine3D() || !LiesOn(d.p1, d.p2, vgg.p1, vgg.p2)) continue;
+          if (best == nullptr || (d.p2 - d.p1).norm() > (best->p2 - best->p1).norm()) best = &d;
+        }
+        if (best != nullptr) best->line3D_id = r + 1;
+      }
+    }
+    pipeline::TriangulateModelLines(FindLineTriangulatorWithCeres("ml"), &model);
+    double sum = 0.0;
+    int endpoints = 0;
+    for (const auto& [id, line] : model.lines3D) {
+      std::vector<LineObservation> views;
+      std::string error;
+      EXPECT_TRUE(pipeline::LineTrackObservations(model, line, &views, &error)) << error;
+      const pipeline::LineFit fit = pipeline::FitLineToTrack(views, line.line);
+      sum += fit.rms_error_px * fit.rms_error_px * fit.endpoints;
+      endpoints += fit.endpoints;
+    }
+    *lines = static_cast<int>(model.lines3D.size());
+    return endpoints > 0 ? std::sqrt(sum / endpoints) : 0.0;
+  }
+
   std::string dir_;
   vgg::VggDataset data_;
   vgg::VggImport imported_;
@@ -168,6 +210,40 @@ TEST_F(VggHouseDetection, CoverageOfVggsSegmentsPerDetector) {
     }
     EXPECT_GE(c.lines_in_2_views, 24) << detector.name;
     RecordProperty(std::string(detector.name) + "_coverage", std::to_string(c.all));
+  }
+  std::cout << table.str();
+}
+
+// How consistent the detected segments are across views: VGG's line tracks rebuilt from them and
+// triangulated (cameras fixed) reproject with an RMS close to VGG's own segments' — the bound the
+// issue sets for the final map (0.6 px) is met by the default detector before any refinement.
+TEST_F(VggHouseDetection, DetectedSegmentsOfVggsTracksTriangulateConsistently) {
+  std::ostringstream table;
+  table << std::fixed << std::setprecision(3);
+  int vgg_lines = 0;
+  const double vgg_rms = TrackRms(imported_.input, &vgg_lines);
+  table << "VGG's own segments: " << vgg_lines << " lines, RMS " << vgg_rms << " px\n";
+  EXPECT_EQ(vgg_lines, 30);
+  for (const LineDetectorInfo& detector : LineDetectors()) {
+    for (bool subpixel : {false, true}) {
+      LineDetectionOptions options;
+      options.detector = detector.name;
+      options.subpixel = subpixel;
+      options.compute_descriptors = false;
+      ModelLines lines;
+      LineDetectionReport report;
+      ASSERT_TRUE(DetectModelLines(imported_.input, dir_ + "/images", imported_.image_maps, options, &lines, &report).ok());
+      colmap::Reconstruction model = imported_.input;
+      model.segments2D = lines.segments2D;
+      int triangulated = 0;
+      const double rms = TrackRms(model, &triangulated);
+      table << std::setw(8) << detector.name << (subpixel ? " --subpixel" : "           ") << ": " << triangulated
+            << " lines, RMS " << rms << " px\n";
+      if (std::string(detector.name) == kDefaultLineDetector && !subpixel) {
+        EXPECT_GE(triangulated, 28);
+        EXPECT_LE(rms, 0.6);
+      }
+    }
   }
   std::cout << table.str();
 }

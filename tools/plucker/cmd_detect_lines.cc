@@ -32,6 +32,7 @@ struct DetectLinesArgs {
   int max_segments = 0;
   int max_image_size = 0;
   int threads = 0;
+  bool subpixel = false;
   bool quiet = false;
 };
 
@@ -82,6 +83,7 @@ int DetectLines(const DetectLinesArgs& args) {
   options.max_segments = args.max_segments;
   options.max_image_size = args.max_image_size;
   options.num_threads = args.threads;
+  options.subpixel = args.subpixel;
   opencv::ModelLines lines;
   opencv::LineDetectionReport report;
   Progress progress(args.quiet);
@@ -156,6 +158,9 @@ Command AddDetectLines(CLI::App* plucker) {
                   "detect on a copy whose longer side is at most PX pixels, endpoints scaled back (0: full size)")
       ->type_name("PX")
       ->check(IntegerAtLeast(0))
+      ->group(group);
+  sub->add_flag("--subpixel", args->subpixel,
+                "move each segment onto the centre of its edge's intensity step (exact on clean edges)")
       ->group(group);
   sub->add_option("--threads", args->threads, "images processed in parallel (0: one per hardware thread)")
       ->type_name("N")

@@ -47,8 +47,11 @@ std::vector<ImageSegment> DetectFld(const cv::Mat& gray) {
 
 std::vector<ImageSegment> DetectEdlines(const cv::Mat& gray) {
   // OpenCV's defaults (Prewitt gradient, threshold 20, NFA validation, minimum length from the image
-  // size, at least 9 px).
+  // size and at least 9 px, line fit error 1 px) but one, chosen on VGG's model house
+  // (line_detectors.h): no joining of collinear pieces. OpenCV joins pieces of an edge chain whose ends
+  // are up to 6 px apart into one segment, longer but less accurate.
   cv::Ptr<cv::ximgproc::EdgeDrawing> ed = cv::ximgproc::createEdgeDrawing();
+  ed->params.MaxDistanceBetweenTwoLines = 0.0;
   ed->detectEdges(gray);
   std::vector<cv::Vec4f> lines;
   ed->detectLines(lines);

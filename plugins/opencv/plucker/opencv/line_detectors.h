@@ -7,13 +7,17 @@
 //            validated.
 //   fld      cv::ximgproc::createFastLineDetector (contrib): Lee et al. 2014, Canny edges + line fits.
 //   edlines  cv::ximgproc::EdgeDrawing (contrib): EDLines, Akinlar & Topal 2011, edge chains + line fits,
-//            NFA validated; the default.
+//            NFA validated, without joining collinear pieces; the default.
 //
 // Why edlines by default (measured on VGG's model house, tests/opencv/vgg_house_detection_test.cc and
-// tools/bench/bench_detection.cc): it finds the most of VGG's tracked segments (97 %, against 92 % for
-// fld and 83 % for lsd), all 26 of VGG's lines in 3 or more views, and is among the fastest. LSD is the most accurate on clean step edges, but on
-// the house's soft, wide edges it places many segments 2-3 px from where edge-based detectors (and
-// VGG's own) put them, and covers only 23 of VGG's 26 lines in 3 or more views.
+// tools/bench/bench_detection.cc): it finds the most of VGG's tracked segments (95 %, against 92 % for
+// fld and 83 % for lsd), 25 of VGG's 26 lines in 3 or more views, VGG's tracks rebuilt from its
+// segments reproject with 0.55 px RMS (VGG's own segments: 0.54), and it is among the fastest (10 ms
+// per image). OpenCV's EdgeDrawing joins collinear pieces of an edge up to 6 px apart by default:
+// that covered one more line (26) but the tracks reprojected with 0.66 px, so plucker does not join.
+// LSD is the most accurate on clean step edges, but on the house's soft, wide edges it places many
+// segments 2-3 px from where edge-based detectors (and VGG's own) put them, and covers only 23 of
+// VGG's 26 lines in 3 or more views.
 //
 // Every detector takes an 8-bit single-channel image and returns segments in plucker's pixel
 // convention of that image (pixel_convention.h: first pixel centre at (0.5, 0.5)); each one's own
@@ -21,7 +25,8 @@
 // line_detectors_test.cc). Measured there on straight step edges rendered at known sub-pixel
 // positions: LSD is within ~0.1 px, EDLines within ~0.06 px except for axis-aligned edges (those come
 // back on the nearest pixel centre, up to 0.5 px), FLD is pixel-accurate (up to 0.5 px, and biased by
-// ~0.2-0.3 px on oblique edges: its Canny chains are staircases).
+// ~0.2-0.3 px on oblique edges: its Canny chains are staircases); subpixel_refinement.h brings all
+// three within 0.1 px there.
 // Output order is the detector's own (deterministic for a given image); the caller filters and sorts.
 
 #include <Eigen/Core>

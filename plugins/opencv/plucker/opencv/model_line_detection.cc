@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "plucker/opencv/lbd_descriptors.h"
+#include "plucker/opencv/subpixel_refinement.h"
 
 namespace plucker::opencv {
 namespace {
@@ -134,9 +135,10 @@ bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const 
   for (ImageSegment segment : detector->detect(canvas)) {
     if (!segment.p1.allFinite() || !segment.p2.allFinite()) continue;
     if (!view.ClipToValid(&segment.p1, &segment.p2) || RunsAlongTheFrame(view, segment)) continue;
+    OrientSegment(canvas, &segment);
+    if (options.subpixel) RefineSegmentToSubpixel(canvas, &segment);
     const double length = (view.ToPinhole(segment.p2) - view.ToPinhole(segment.p1)).norm();
     if (!(length >= options.min_length_px) || !(length > 0.0)) continue;
-    OrientSegment(canvas, &segment);
     const ImageSegment in_model{view.ToModel(segment.p1), view.ToModel(segment.p2)};
     if (!in_model.p1.allFinite() || !in_model.p2.allFinite()) continue;
     candidates.push_back({segment, in_model, length});

@@ -18,8 +18,9 @@
 // have its camera's width × height. Lines are detected in the camera's pinhole image (the original
 // resampled through plucker's own camera model so that straight lines are straight; image_maps.txt
 // applied; detection_view.h), clipped to where that image shows the original, dropped if they run
-// along the edge of the frame (within 5 px of it over their whole length), filtered by length,
-// oriented with the darker side on the left (lbd_descriptors.h), sorted longest first and numbered
+// along the edge of the frame (within 5 px of it over their whole length), oriented with the darker
+// side on the left (lbd_descriptors.h), optionally refined to sub-pixel (subpixel_refinement.h),
+// filtered by length, sorted longest first and numbered
 // SEGMENT_ID 0, 1, … in that order, described with LBD on the image they were detected in, and their
 // endpoints mapped back to the model's raw pixels. A straight segment in the pinhole image is thus
 // stored by its two endpoints in raw pixels, exactly what plucker's line residuals expect
@@ -52,6 +53,9 @@ struct LineDetectionOptions {
   // are scaled back.
   int max_image_size = 0;
   bool compute_descriptors = true;
+  // Move each segment onto the centre of its edge's intensity step (subpixel_refinement.h). Off by
+  // default: exact on clean step edges, but no better on VGG's house (see the README).
+  bool subpixel = false;
   // Images processed in parallel (0: one per hardware thread).
   int num_threads = 0;
 };
