@@ -39,7 +39,8 @@ class VggImportTest : public ::testing::TestWithParam<const char*> {
   }
 
 // The reference points and line endpoints projected through the imported COLMAP cameras land where
-// VGG's own matrices put them, after the same image map (the skew removal).
+// VGG's own matrices put them, after the same image map (the skew removal) and the half-pixel shift
+// from VGG's pixel convention to COLMAP's.
 TEST_P(VggImportTest, ImportedCamerasReproduceTheVggProjectionsExactly) {
   LOAD_OR_SKIP();
   const VggDataset* data = &data_;
@@ -56,7 +57,7 @@ TEST_P(VggImportTest, ImportedCamerasReproduceTheVggProjectionsExactly) {
     const colmap::Image& image = imported.reference.images.at(v + 1);
     const colmap::Camera& camera = imported.reference.cameras.at(image.camera_id);
     for (const Eigen::Vector3d& X : scene) {
-      const Eigen::Vector2d vgg = ProjectPoint(data->views[v].P, X);
+      const Eigen::Vector2d vgg = ProjectPoint(data->views[v].P, X) + Eigen::Vector2d::Constant(kVggToColmapPixelShift);
       const Eigen::Vector2d expected(vgg.x() - imported.skew_over_fy[v] * vgg.y(), vgg.y());
       const Eigen::Vector3d in_cam = image.cam_from_world * Eigen::Vector3d(mirror.cwiseProduct(X));
       in_front += in_cam.z() > 0.0;

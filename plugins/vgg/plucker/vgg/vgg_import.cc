@@ -37,10 +37,27 @@ double SceneSide(const Matrix34d& P, const VggDataset& data) {
   return votes >= 0.0 ? 1.0 : -1.0;
 }
 
+// VGG's pixel coordinates put the first pixel's centre at (0, 0); COLMAP's (and plucker's) at (0.5, 0.5).
+// Shown by the data: on the model house, edges detected in the images (with the convention converted,
+// plugins/opencv) lie 0.47 px right of and 0.41 px below VGG's segments (median over ~300 segments each
+// way). So every 2D coordinate moves by +0.5 and every camera by the same translation of its image.
+VggDataset ToColmapPixels(const VggDataset& vgg) {
+  VggDataset data = vgg;
+  Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+  shift(0, 2) = shift(1, 2) = kVggToColmapPixelShift;
+  for (VggView& view : data.views) {
+    view.P = shift * view.P;
+    for (Eigen::Vector4d& s : view.segments) s += Eigen::Vector4d::Constant(kVggToColmapPixelShift);
+    for (Eigen::Vector2d& c : view.corners) c += Eigen::Vector2d::Constant(kVggToColmapPixelShift);
+  }
+  return data;
+}
+
 }  // namespace
 
-bool ImportVgg(const VggDataset& data, VggImport* out, std::string* error) {
+bool ImportVgg(const VggDataset& vgg, VggImport* out, std::string* error) {
   *out = VggImport();
+  const VggDataset data = ToColmapPixels(vgg);
   const size_t num_views = data.views.size();
   // Per view: choose the sign of P that puts the scene in front (w > 0); the cameras are mirrored when
   // det M < 0 then, and that must hold for all views alike.
