@@ -85,5 +85,24 @@ TEST(PluckerLineTest, TransformMatchesTransformedPoints) {
   }
 }
 
+TEST(PluckerLineTest, RotatingTransformMatchesTransformedPoints) {
+  std::mt19937_64 rng(12);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Vector3d x = 2.0 * RandomUnit(&rng);
+    const Eigen::Vector3d y = x + RandomUnit(&rng);
+    const double s = 0.1 + 5.0 * std::uniform_real_distribution<double>(0, 1)(rng);
+    const Eigen::Vector3d t = 10.0 * RandomUnit(&rng);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(3.0 * RandomUnit(&rng).x(), RandomUnit(&rng)).toRotationMatrix();
+    const PluckerLine moved = TransformLine(PluckerLine::FromPoints(x, y), R, s, t);
+    const PluckerLine expected =
+        PluckerLine::FromPoints(Eigen::Vector3d(s * R * x + t), Eigen::Vector3d(s * R * y + t)).Normalized();
+    EXPECT_LT((moved.SignAlignedTo(expected).coords() - expected.coords()).norm(), 1e-12);
+    // With R = I it is the translation-and-scale form.
+    const PluckerLine plain = TransformLine(PluckerLine::FromPoints(x, y), s, t);
+    const PluckerLine identity = TransformLine(PluckerLine::FromPoints(x, y), Eigen::Matrix3d::Identity(), s, t);
+    EXPECT_LT((plain.coords() - identity.coords()).norm(), 1e-15);
+  }
+}
+
 }  // namespace
 }  // namespace plucker

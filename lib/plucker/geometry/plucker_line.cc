@@ -88,4 +88,13 @@ PluckerLine TransformLine(const PluckerLine& line, double scale, const Eigen::Ve
   return PluckerLine(coords.normalized());
 }
 
+PluckerLine TransformLine(const PluckerLine& line, const Eigen::Matrix3d& rotation, double scale,
+                          const Eigen::Vector3d& translation) {
+  // For x' = s·R·x + t: d' = s·R·d and m' = x' × y' = s²·R·m + s·(t × R·d); divide by s.
+  const Eigen::Vector3d d = rotation * line.direction();
+  Vector6d coords;
+  coords << scale * (rotation * line.moment()) + translation.cross(d), d;
+  return PluckerLine(coords.normalized());
+}
+
 }  // namespace plucker

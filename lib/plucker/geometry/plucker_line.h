@@ -64,5 +64,9 @@ double LineAngle(const PluckerLine& a, const PluckerLine& b);
 // The Plücker coordinates of a line after the points move by X' = s·X + c (a similarity without rotation,
 // the normalising transform used by the triangulators). Returned at unit norm.
 PluckerLine TransformLine(const PluckerLine& line, double scale, const Eigen::Vector3d& translation);
+// The same for a similarity with rotation, X' = s·R·X + t (e.g. a pose cam_from_world with s = 1):
+// L' = (s·R·m + t × R·d ; R·d), returned at unit norm. `rotation` must be a rotation matrix.
+PluckerLine TransformLine(const PluckerLine& line, const Eigen::Matrix3d& rotation, double scale,
+                          const Eigen::Vector3d& translation);
 
 }  // namespace plucker
