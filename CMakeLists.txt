@@ -19,6 +19,8 @@ endif()
 
 option(PLUCKER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PLUCKER_BUILD_BENCHMARKS "Build plucker_bench (Google Benchmark)" ON)
+# The Python package (plugins/python; nanobind). `pip install .` turns it on; the C++ build needs no Python.
+option(PLUCKER_PYTHON "Build the Python module plucker._ext (needs Python 3 and nanobind)" OFF)
 
 # Warnings for our own targets only (Eigen and Ceres headers are system headers).
 add_library(plucker_warnings INTERFACE)

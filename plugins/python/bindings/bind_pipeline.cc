@@ -1,0 +1,438 @@
+// The model-level steps: triangulate(model), refine(model, options), evaluate(reference, estimate),
+// simulate(...), and the views of one track (line_track_views, point_track_views) for the core
+// triangulators. Each step does exactly what the CLI's step does (tools/plucker/model_pipeline.cc), so
+// that the same input gives the same model bit for bit.
+#include "opaque_types.h"  // first: see there
+
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
+#include <nanobind/stl/vector.h>
+
+#include <ceres/types.h>
+
+#include <cmath>
+#include <optional>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "errors.h"
+#include "plucker/ceres/bundle_adjuster.h"
+#include "plucker/ceres/line_ml.h"
+#include "plucker/pipeline/model_evaluation.h"
+#include "plucker/pipeline/model_line_triangulation.h"
+#include "plucker/pipeline/model_point_triangulation.h"
+#include "plucker/pipeline/model_simulation.h"
+#include "plucker/pipeline/model_views.h"
+#include "plucker/triangulation/point_triangulators.h"
+
+namespace plucker::python {
+
+namespace {
+
+using namespace nb::literals;
+using colmap::Reconstruction;
+
+// ---------------------------------------------------------------------------------------------------
+// triangulate
+
+struct TriangulationReport {
+  int line_tracks = 0;
+  int lines_triangulated = 0;
+  std::vector<std::string> lines_skipped;
+  int point_tracks = 0;
+  int points_triangulated = 0;
+  std::vector<std::string> points_removed;
+};
+
+TriangulationReport Triangulate(Reconstruction* model, const std::string& lines, const std::optional<std::string>& points) {
+  const LineTriangulator triangulate_lines = FindLineTriangulatorWithCeres(lines);
+  if (!triangulate_lines) {
+    std::string names;
+    for (const std::string& name : LineTriangulatorNamesWithCeres()) names += (names.empty() ? "" : ", ") + name;
+    throw nb::value_error(("lines: unknown line triangulation method '" + lines + "' (" + names + ")").c_str());
+  }
+  PointTriangulator triangulate_points = nullptr;
+  if (points) {
+    triangulate_points = FindPointTriangulator(*points);
+    if (!triangulate_points) {
+      std::string names;
+      for (const std::string& name : PointTriangulatorNames()) names += (names.empty() ? "" : ", ") + name;
+      throw nb::value_error(("points: unknown point triangulation method '" + *points + "' (None, " + names + ")").c_str());
+    }
+  }
+  TriangulationReport report;
+  colmap::Status valid = colmap::Status::Ok();
+  {
+    nb::gil_scoped_release release;
+    valid = colmap::ValidateReconstruction(*model);
+    if (valid.ok()) {
+      // Points first, then lines: the CLI's order.
+      if (triangulate_points) {
+        const pipeline::ModelPointTriangulationReport r = pipeline::TriangulateModelPoints(triangulate_points, model);
+        report.point_tracks = r.tracks;
+        report.points_triangulated = r.triangulated;
+        report.points_removed = r.skipped;
+      }
+      const pipeline::ModelLineTriangulationReport r = pipeline::TriangulateModelLines(triangulate_lines, model);
+      report.line_tracks = r.tracks;
+      report.lines_triangulated = r.triangulated;
+      report.lines_skipped = r.skipped;
+    }
+  }
+  ThrowIfError(valid);
+  return report;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// refine
+
+std::string LossName(RobustLoss loss) {
+  switch (loss) {
+    case RobustLoss::kHuber: return "huber";
+    case RobustLoss::kCauchy: return "cauchy";
+    default: return "none";
+  }
+}
+
+std::string SolverName(ceres::LinearSolverType solver) {
+  return solver == ceres::ITERATIVE_SCHUR ? "iterative_schur" : solver == ceres::SPARSE_SCHUR ? "sparse_schur"
+                                                                                               : ceres::LinearSolverTypeToString(solver);
+}
+
+void SetSolver(BundleAdjustmentOptions& options, const std::string& name) {
+  if (name == "sparse_schur") options.linear_solver = ceres::SPARSE_SCHUR;
+  else if (name == "iterative_schur") options.linear_solver = ceres::ITERATIVE_SCHUR;
+  else throw nb::value_error(("linear_solver: expected \"sparse_schur\" or \"iterative_schur\", got '" + name + "'").c_str());
+}
+
+BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<BundleAdjustmentOptions>& options_in) {
+  BundleAdjustmentOptions options = options_in ? *options_in : BundleAdjustmentOptions();
+  options.callbacks.clear();
+  BundleAdjustmentSummary summary;
+  {
+    nb::gil_scoped_release release;
+    summary = AdjustBundle(options, model);
+    // Poses and lines moved: the extents follow the observations again (as the CLI's refine step).
+    if (summary.ok) pipeline::UpdateLineExtents(model);
+  }
+  if (!summary.ok) throw ModelError("refine: " + summary.message);
+  return summary;
+}
+
+void BindRefine(nb::module_& m) {
+  nb::class_<BundleAdjustmentOptions>(m, "BundleAdjustmentOptions", R"doc(
+Options of the Ceres bundle adjuster (plucker/ceres/bundle_adjuster.h). By default everything is
+refined — poses, intrinsics, points and lines — with the gauge fixed by the first pose and one
+coordinate of a second (as COLMAP does). The CLI's `refine` keeps poses and intrinsics constant unless
+--refine-poses / --refine-intrinsics: set constant_poses / constant_intrinsics for the same.)doc")
+      .def(nb::init<>())
+      .def("__init__",
+           [](BundleAdjustmentOptions* self, nb::kwargs kwargs) {
+             // Set the attributes on a separate instance (self is not initialised yet), then copy it.
+             nb::object options = nb::cast(BundleAdjustmentOptions());
+             for (auto [key, value] : kwargs) {
+               if (!nb::hasattr(options, key)) {
+                 throw nb::type_error(("BundleAdjustmentOptions: no option '" + nb::cast<std::string>(key) + "'").c_str());
+               }
+               nb::setattr(options, key, value);
+             }
+             new (self) BundleAdjustmentOptions(nb::cast<const BundleAdjustmentOptions&>(options));
+           },
+           "kwargs"_a, "Any of the attributes as keywords, e.g. BundleAdjustmentOptions(constant_poses=True, loss='huber').")
+      .def_rw("constant_poses", &BundleAdjustmentOptions::constant_poses)
+      .def_rw("constant_intrinsics", &BundleAdjustmentOptions::constant_intrinsics)
+      .def_rw("constant_points", &BundleAdjustmentOptions::constant_points)
+      .def_rw("constant_lines", &BundleAdjustmentOptions::constant_lines)
+      .def_prop_rw("loss", [](const BundleAdjustmentOptions& o) { return LossName(o.loss); },
+                   [](BundleAdjustmentOptions& o, const std::string& name) {
+                     if (!ParseRobustLoss(name, &o.loss)) {
+                       throw nb::value_error(("loss: expected \"none\", \"huber\" or \"cauchy\", got '" + name + "'").c_str());
+                     }
+                   },
+                   "\"none\", \"huber\" or \"cauchy\" (scale: loss_scale_px).")
+      .def_rw("loss_scale_px", &BundleAdjustmentOptions::loss_scale_px, "Where the robust loss flattens, pixels.")
+      .def_prop_rw("fix_gauge", [](const BundleAdjustmentOptions& o) { return o.gauge == GaugeFixing::kFirstPoseAndBaseline; },
+                   [](BundleAdjustmentOptions& o, bool fix) { o.gauge = fix ? GaugeFixing::kFirstPoseAndBaseline : GaugeFixing::kNone; },
+                   "Fix the 7 gauge freedoms when poses are free (first pose + one baseline coordinate).")
+      .def_rw("weight_lines_by_length", &BundleAdjustmentOptions::weight_lines_by_length,
+              "Scale each segment's residuals by √(length / mean length).")
+      .def_prop_rw("linear_solver", [](const BundleAdjustmentOptions& o) { return SolverName(o.linear_solver); }, &SetSolver,
+                   "\"sparse_schur\" (default) or \"iterative_schur\" (large scenes).")
+      .def_rw("num_threads", &BundleAdjustmentOptions::num_threads)
+      .def_rw("max_iterations", &BundleAdjustmentOptions::max_iterations)
+      .def_rw("function_tolerance", &BundleAdjustmentOptions::function_tolerance)
+      .def_rw("gradient_tolerance", &BundleAdjustmentOptions::gradient_tolerance)
+      .def_rw("parameter_tolerance", &BundleAdjustmentOptions::parameter_tolerance);
+
+  nb::class_<BundleAdjustmentSummary>(m, "BundleAdjustmentSummary", "What refine() did (costs are Ceres' ½Σρ(r²); RMS in pixels).")
+      .def_ro("num_images", &BundleAdjustmentSummary::num_images)
+      .def_ro("num_cameras", &BundleAdjustmentSummary::num_cameras)
+      .def_ro("num_points", &BundleAdjustmentSummary::num_points)
+      .def_ro("num_lines", &BundleAdjustmentSummary::num_lines)
+      .def_ro("num_point_observations", &BundleAdjustmentSummary::num_point_observations)
+      .def_ro("num_line_observations", &BundleAdjustmentSummary::num_line_observations)
+      .def_ro("num_residuals", &BundleAdjustmentSummary::num_residuals)
+      .def_ro("num_free_parameters", &BundleAdjustmentSummary::num_free_parameters)
+      .def_ro("unobservable_points", &BundleAdjustmentSummary::unobservable_points, "Ids left unchanged (< 2 distinct centres).")
+      .def_ro("unobservable_lines", &BundleAdjustmentSummary::unobservable_lines, "Ids left unchanged (< 2 distinct centres).")
+      .def_ro("initial_cost", &BundleAdjustmentSummary::initial_cost)
+      .def_ro("final_cost", &BundleAdjustmentSummary::final_cost)
+      .def_ro("initial_rms_point_px", &BundleAdjustmentSummary::initial_rms_point_px)
+      .def_ro("final_rms_point_px", &BundleAdjustmentSummary::final_rms_point_px)
+      .def_ro("initial_rms_line_px", &BundleAdjustmentSummary::initial_rms_line_px)
+      .def_ro("final_rms_line_px", &BundleAdjustmentSummary::final_rms_line_px)
+      .def_ro("iterations", &BundleAdjustmentSummary::iterations)
+      .def_ro("time_seconds", &BundleAdjustmentSummary::time_seconds)
+      .def_prop_ro("termination", [](const BundleAdjustmentSummary& s) { return std::string(ceres::TerminationTypeToString(s.termination)); })
+      .def_ro("termination_reason", &BundleAdjustmentSummary::termination_reason)
+      .def_ro("message", &BundleAdjustmentSummary::message)
+      .def("report", &BundleAdjustmentSummary::Report, "The few lines the CLI prints.")
+      .def("__repr__", &BundleAdjustmentSummary::Report);
+
+  m.def("refine", &Refine, "model"_a, "options"_a = nb::none(), R"doc(
+Refines the model in place with the Ceres bundle adjuster (points, lines and, unless the options hold
+them constant, poses and intrinsics), then recomputes every 3D line's extent and error from its track,
+as the CLI's refine step does. Returns the BundleAdjustmentSummary. Points and lines seen from fewer
+than two distinct centres are left unchanged and listed in the summary. Raises ModelError (with the
+C++ message naming the element) when the model is refused (NaN/Inf, bad references) or Ceres fails.
+The GIL is released while it runs.)doc");
+}
+
+// ---------------------------------------------------------------------------------------------------
+// evaluate: the dict of the CLI's evaluation JSON (plucker evaluate --json, run's evaluation.json).
+
+nb::object Number(double value) { return std::isfinite(value) ? nb::object(nb::float_(value)) : nb::none(); }
+
+nb::dict EvaluationDict(const pipeline::ModelEvaluation& e) {
+  nb::dict root;
+  root["frame"] = e.frame == pipeline::EvaluationFrame::kWorld ? "world" : "normalized";
+  root["aligned"] = e.aligned;
+  root["alignment_rms_center"] = Number(e.alignment_rms_center);
+  nb::dict lines;
+  lines["count"] = e.qr.count;
+  lines["reference_count"] = e.reference_lines;
+  lines["rms_qr"] = Number(e.qr.rms);
+  lines["median_qr"] = Number(e.qr.median);
+  lines["rms_orth"] = Number(e.orth.rms);
+  lines["rms_euclid"] = Number(e.euclid.rms);
+  lines["median_angle_deg"] = Number(e.angle_deg.median);
+  lines["rms_angle_deg"] = Number(e.angle_deg.rms);
+  lines["distance_rms"] = Number(e.distance.rms);
+  lines["distance_median"] = Number(e.distance.median);
+  lines["endpoint_rms"] = Number(e.endpoint.rms);
+  lines["endpoint_median"] = Number(e.endpoint.median);
+  nb::list per_line;
+  for (const pipeline::LineComparison& c : e.lines) {
+    nb::dict line;
+    line["id"] = c.id;
+    line["d_qr"] = Number(c.d_qr);
+    line["d_orth"] = Number(c.d_orth);
+    line["d_euclid"] = Number(c.d_euclid);
+    line["angle_deg"] = Number(c.angle_deg);
+    line["distance"] = Number(c.distance);
+    line["endpoint_distance"] = Number(c.endpoint_distance);
+    per_line.append(line);
+  }
+  lines["per_line"] = per_line;
+  root["lines"] = lines;
+  nb::dict points;
+  points["count"] = e.point_error.count;
+  points["reference_count"] = e.reference_points;
+  points["rms_3d"] = Number(e.point_error.rms);
+  points["median_3d"] = Number(e.point_error.median);
+  nb::list per_point;
+  for (const pipeline::PointComparison& c : e.points) {
+    nb::dict point;
+    point["id"] = c.id;
+    point["error"] = Number(c.error);
+    per_point.append(point);
+  }
+  points["per_point"] = per_point;
+  root["points"] = points;
+  nb::dict reprojection;
+  reprojection["points_rms_px"] = Number(e.points_reprojection_px.rms);
+  reprojection["points_median_px"] = Number(e.points_reprojection_px.median);
+  reprojection["points_observations"] = e.points_reprojection_px.count;
+  reprojection["lines_rms_px"] = Number(e.lines_reprojection_px.rms);
+  reprojection["lines_median_px"] = Number(e.lines_reprojection_px.median);
+  reprojection["lines_endpoints"] = e.lines_reprojection_px.count;
+  root["reprojection"] = reprojection;
+  return root;
+}
+
+nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimate, const std::string& frame, bool align) {
+  if (frame != "world" && frame != "normalized") {
+    throw nb::value_error(("frame: expected \"world\" or \"normalized\", got '" + frame + "'").c_str());
+  }
+  ThrowIfError(colmap::ValidateReconstruction(reference));
+  ThrowIfError(colmap::ValidateReconstruction(estimate));
+  pipeline::ModelEvaluation evaluation;
+  {
+    nb::gil_scoped_release release;
+    evaluation = pipeline::EvaluateModel(
+        reference, estimate, frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized, align);
+  }
+  return EvaluationDict(evaluation);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// simulate
+
+std::tuple<Reconstruction, Reconstruction> Simulate(const std::string& scene, int views, int lines, int points,
+                                                    double noise_px, double pose_noise_deg, const std::string& camera_model,
+                                                    int max_line_track, int max_point_track, uint64_t seed) {
+  pipeline::SimulationOptions options;
+  options.scene = scene;
+  options.views = views;
+  options.lines = lines;
+  options.points = points;
+  options.noise_px = noise_px;
+  options.pose_noise_deg = pose_noise_deg;
+  options.camera_model = camera_model;
+  options.max_line_track = max_line_track;
+  options.max_point_track = max_point_track;
+  options.seed = seed;
+  Reconstruction input, reference;
+  std::string error;
+  bool ok = false;
+  {
+    nb::gil_scoped_release release;
+    ok = pipeline::SimulateModels(options, &input, &reference, &error);
+  }
+  if (!ok) throw nb::value_error(("simulate: " + error).c_str());
+  return {std::move(input), std::move(reference)};
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The views of one track, as the pipeline builds them.
+
+const colmap::Camera& CameraOf(const Reconstruction& model, const colmap::Image& image) {
+  auto camera = model.cameras.find(image.camera_id);
+  if (camera == model.cameras.end() || !camera->second.HasValidParams()) {
+    throw ModelError("image " + std::to_string(image.image_id) + ": camera " + std::to_string(image.camera_id) +
+                     " is missing or has invalid parameters");
+  }
+  return camera->second;
+}
+
+std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> LineTrackViews(const Reconstruction& model,
+                                                                                colmap::line3D_t id) {
+  colmap::Line3D line;
+  auto found = model.lines3D.find(id);
+  if (found != model.lines3D.end()) {
+    line = found->second;
+  } else {
+    const auto tracks = pipeline::LineTracksFromSegments(model);
+    auto track = tracks.find(id);
+    if (track == tracks.end()) throw nb::key_error(("line " + std::to_string(id) + ": no such 3D line or track").c_str());
+    line.line3D_id = id;
+    line.track = track->second;
+  }
+  std::vector<LineObservation> views;
+  std::string error;
+  if (!pipeline::LineTrackObservations(model, line, &views, &error)) throw ModelError(error);
+  const size_t n = views.size();
+  double *cameras, *sizes, *points;
+  ArrayOut<double> cameras_out = NewArray<double>({n, 3, 4}, &cameras);
+  ArrayOut<double> sizes_out = NewArray<double>({n, 2}, &sizes);
+  ArrayOut<double> points_out = NewArray<double>({n, 2, 2}, &points);
+  for (size_t i = 0; i < n; ++i) {
+    Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(cameras + 12 * i) = views[i].P;
+    sizes[2 * i] = views[i].width;
+    sizes[2 * i + 1] = views[i].height;
+    if (views[i].points.size() != 2) throw ModelError("line " + std::to_string(id) + ": a view without two endpoints");
+    for (int k = 0; k < 2; ++k) Eigen::Map<Eigen::Vector2d>(points + 4 * i + 2 * k) = views[i].points[k];
+  }
+  return {cameras_out, sizes_out, points_out};
+}
+
+std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> PointTrackViews(const Reconstruction& model,
+                                                                                 colmap::point3D_t id) {
+  auto point = model.points3D.find(id);
+  if (point == model.points3D.end()) throw nb::key_error(("point " + std::to_string(id) + ": no such 3D point").c_str());
+  const size_t n = point->second.track.size();
+  double *cameras, *sizes, *points;
+  ArrayOut<double> cameras_out = NewArray<double>({n, 3, 4}, &cameras);
+  ArrayOut<double> sizes_out = NewArray<double>({n, 2}, &sizes);
+  ArrayOut<double> points_out = NewArray<double>({n, 2}, &points);
+  for (size_t i = 0; i < n; ++i) {
+    const colmap::TrackElement& element = point->second.track[i];
+    auto image = model.images.find(element.image_id);
+    if (image == model.images.end() || element.point2D_idx >= image->second.points2D.size()) {
+      throw ModelError("point " + std::to_string(id) + ": track element (" + std::to_string(element.image_id) + ", " +
+                       std::to_string(element.point2D_idx) + ") is not in the model");
+    }
+    const colmap::Camera& camera = CameraOf(model, image->second);
+    Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(cameras + 12 * i) = pipeline::PinholeProjection(camera, image->second);
+    sizes[2 * i] = static_cast<double>(camera.width);
+    sizes[2 * i + 1] = static_cast<double>(camera.height);
+    Eigen::Map<Eigen::Vector2d>(points + 2 * i) = pipeline::ToPinholeImage(camera, image->second.points2D[element.point2D_idx].xy);
+  }
+  return {cameras_out, sizes_out, points_out};
+}
+
+}  // namespace
+
+void BindPipeline(nb::module_& m) {
+  nb::class_<TriangulationReport>(m, "TriangulationReport", "What triangulate() did.")
+      .def_ro("line_tracks", &TriangulationReport::line_tracks, "Line tracks considered (≥ 1 segment).")
+      .def_ro("lines_triangulated", &TriangulationReport::lines_triangulated)
+      .def_ro("lines_skipped", &TriangulationReport::lines_skipped, "One message per skipped track, naming it.")
+      .def_ro("point_tracks", &TriangulationReport::point_tracks)
+      .def_ro("points_triangulated", &TriangulationReport::points_triangulated)
+      .def_ro("points_removed", &TriangulationReport::points_removed, "One message per removed point, naming it.")
+      .def("__repr__", [](const TriangulationReport& r) {
+        return "TriangulationReport(lines " + std::to_string(r.lines_triangulated) + "/" + std::to_string(r.line_tracks) +
+               ", points " + std::to_string(r.points_triangulated) + "/" + std::to_string(r.point_tracks) + ")";
+      });
+
+  m.def("triangulate", &Triangulate, "model"_a, "lines"_a = "ml", "points"_a = kDefaultPointTriangulator, R"doc(
+Triangulates the model in place, cameras and poses fixed, as the CLI's `triangulate` does: first every
+3D point from its track with `points` ("trifocal" default, "dlt", "two-view", "ml", "trifocal-dense";
+None keeps the points), removing those that fail; then every line track (segments sharing a
+LINE3D_ID) with `lines` ("ml" default: maximum likelihood from OPTa; "opta", "lina", "lin",
+"opta-enum"), replacing lines3D with the results (line, extent p1/p2, mean endpoint error in pixels).
+Observations of distorted cameras are first mapped to the pinhole image. A track that fails is reported
+by id in the returned TriangulationReport and skipped; the rest completes. ModelError if the model is
+invalid. The GIL is released while it runs.)doc");
+
+  BindRefine(m);
+
+  m.def("evaluate", &Evaluate, "reference"_a, "estimate"_a, "frame"_a = "world", "align"_a = true, R"doc(
+Compares an estimated model with a reference, as `plucker evaluate --json` does, and returns the same
+document as a dict (same keys and nesting; numbers that are not finite are None):
+  frame, aligned, alignment_rms_center,
+  lines: count, reference_count, rms_qr, median_qr, rms_orth, rms_euclid, median_angle_deg,
+         rms_angle_deg, distance_rms, distance_median, endpoint_rms, endpoint_median,
+         per_line: [{id, d_qr, d_orth, d_euclid, angle_deg, distance, endpoint_distance}],
+  points: count, reference_count, rms_3d, median_3d, per_point: [{id, error}],
+  reprojection: points_rms_px, points_median_px, points_observations, lines_rms_px, lines_median_px,
+                lines_endpoints.
+Lines are matched by LINE3D_ID, points by POINT3D_ID. d_qr, d_orth in radians, angles in degrees,
+distances in world units (frame="world") or in the reference's normalised frame (frame="normalized":
+camera centres' centroid at the origin, mean distance 1), reprojection in pixels. With align=True the
+estimate is first mapped by the similarity that best takes its camera centres onto the reference's
+(the gauge of refined poses; the identity for shared poses).)doc");
+
+  m.def("simulate", &Simulate, nb::kw_only(), "scene"_a = "planes", "views"_a = 8, "lines"_a = 40, "points"_a = 200,
+        "noise_px"_a = 0.5, "pose_noise_deg"_a = 0.0, "camera_model"_a = "PINHOLE", "max_line_track"_a = 0,
+        "max_point_track"_a = 0, "seed"_a = 1, R"doc(
+A simulated model pair, as `plucker simulate` writes it: returns (input, reference). reference is the
+exact scene; input has noise_px of Gaussian noise on every keypoint and segment endpoint, perturbed
+points (and poses with pose_noise_deg), and its line tracks carried by the segments' LINE3D_IDs only
+(to be triangulated). scene "planes" (the paper's two walls), "box" or "volume".)doc");
+
+  m.def("line_track_views", &LineTrackViews, "model"_a, "line3D_id"_a, R"doc(
+The views of one line track as the pipeline gives them to the triangulators: (cameras (N, 3, 4),
+image_sizes (N, 2), observations (N, 2, 2) segment endpoints), with P = K·[R | t] and the endpoints
+mapped to the pinhole image of distorted cameras. triangulate_line(*line_track_views(model, id), method)
+returns what triangulate(model) computes for that track. The track comes from lines3D, else from the
+segments naming the id.)doc");
+  m.def("point_track_views", &PointTrackViews, "model"_a, "point3D_id"_a, R"doc(
+The views of one point track as the pipeline gives them to the triangulators: (cameras (N, 3, 4),
+image_sizes (N, 2), observations (N, 2) in the pinhole image). Pass them as
+triangulate_point(cameras, observations, image_sizes, method).)doc");
+}
+
+}  // namespace plucker::python

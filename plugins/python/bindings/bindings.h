@@ -1,0 +1,14 @@
+#pragma once
+
+// One function per part of the module, each in its own bind_*.cc; module.cc calls them in order.
+#include <nanobind/nanobind.h>
+
+namespace plucker::python {
+
+void BindLines(nanobind::module_& m);     // PluckerLine, triangulate_line, triangulate_lines
+void BindPoints(nanobind::module_& m);    // triangulate_point, triangulate_points
+void BindMetrics(nanobind::module_& m);   // d_qr, d_orth, d_euclid, line_angle, line_distance
+void BindModel(nanobind::module_& m);     // Reconstruction and its elements, model files
+void BindPipeline(nanobind::module_& m);  // triangulate, refine, evaluate, simulate, track views
+
+}  // namespace plucker::python

@@ -1,0 +1,16 @@
+// plucker._ext: the compiled part of the Python package (see plugins/python/README.md).
+#include <nanobind/nanobind.h>
+
+#include "bindings.h"
+#include "errors.h"
+
+NB_MODULE(_ext, m) {
+  m.doc() = "plucker's C++ core, COLMAP model layer, pipeline and Ceres refinement (import plucker instead).";
+  m.attr("__version__") = PLUCKER_PYTHON_VERSION;
+  nanobind::exception<plucker::python::ModelError>(m, "ModelError");
+  plucker::python::BindLines(m);
+  plucker::python::BindPoints(m);
+  plucker::python::BindMetrics(m);
+  plucker::python::BindModel(m);
+  plucker::python::BindPipeline(m);
+}

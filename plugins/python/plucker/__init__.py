@@ -1,0 +1,72 @@
+"""plucker: 3D line and point triangulation, refinement and line-map metrics for COLMAP models.
+
+The Python face of plucker's C++ library (Wu et al. 2015, *Algebraic Error Based Triangulation and
+Metric of Lines*; Kanatani et al. 2010, *Optimization without Search*). Everything numerical runs in
+C++; arrays go in and out as numpy float64.
+
+Conventions (the same as the C++ library and the CLI):
+  * Plücker order L = (m; d): moment first, then direction (m = x × y, d = y − x for points x, y);
+    unit norm, sign free; every comparison is sign invariant.
+  * Cameras: 3×4 projection matrices P (x ∝ P·X), any scale and sign. Poses (COLMAP): cam_from_world,
+    X_cam = R·X_world + t, quaternions (w, x, y, z).
+  * Pixels: origin at the upper-left image corner, first pixel centre at (0.5, 0.5).
+  * Angles in radians (d_qr, d_orth, line_angle) except where a name says _deg.
+
+Errors: ValueError for malformed arguments (shapes, names, NaN/Inf), ModelError for models that cannot
+be read, written or used (the message names the file and line, or the element). A track that cannot be
+triangulated is not an error: its result has a status and a message.
+"""
+
+from ._ext import (
+    __version__,
+    # lines
+    PluckerLine,
+    LineTriangulation,
+    LineBatch,
+    triangulate_line,
+    triangulate_lines,
+    line_methods,
+    # points
+    PointTriangulation,
+    PointBatch,
+    triangulate_point,
+    triangulate_points,
+    point_methods,
+    # metrics
+    d_qr,
+    d_orth,
+    d_euclid,
+    line_angle,
+    line_distance,
+    # models
+    ModelError,
+    Reconstruction,
+    Camera,
+    Rigid3d,
+    Image,
+    Point2D,
+    Points2D,
+    Point3D,
+    Track,
+    TrackElement,
+    LineSegment2D,
+    Line3D,
+    LineTrack,
+    LineTrackElement,
+    camera_model_names,
+    INVALID_POINT3D_ID,
+    INVALID_LINE3D_ID,
+    # pipeline
+    triangulate,
+    TriangulationReport,
+    refine,
+    BundleAdjustmentOptions,
+    BundleAdjustmentSummary,
+    evaluate,
+    simulate,
+    line_track_views,
+    point_track_views,
+)
+from ._pycolmap import from_pycolmap, to_pycolmap
+
+__all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]
