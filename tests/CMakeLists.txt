@@ -45,6 +45,9 @@ foreach(test_source ${PLUCKER_TEST_SOURCES})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The Python package: pip install . into a fresh venv, then pytest (tests/python/).
+add_subdirectory(python)
+
 # The plug-in use: build a small outside project against the installed package (see tests/downstream/).
 if(TARGET plucker_ceres)
   add_test(NAME downstream_package_test

@@ -323,13 +323,13 @@ void BindLines(nb::module_& m) {
       });
 
   nb::class_<LineBatch>(m, "LineBatch", "The outcome of triangulate_lines: arrays with one row per track.")
-      .def_ro("lines", &LineBatch::lines, "(T, 6) unit (m; d) per track; NaN rows where not ok.")
-      .def_ro("algebraic_cost", &LineBatch::algebraic_cost, "(T,) LᵀAL in each track's normalised frame.")
-      .def_ro("klein_residual", &LineBatch::klein_residual, "(T,)")
-      .def_ro("duality_gap", &LineBatch::duality_gap, "(T,) OPTa's certified gap (0 for other methods).")
-      .def_ro("iterations", &LineBatch::iterations, "(T,) int32")
-      .def_ro("status", &LineBatch::status, "(T,) int8: 0 ok, 1 degenerate, 2 failed.")
-      .def_ro("ok", &LineBatch::ok, "(T,) bool")
+      .def_prop_ro("lines", [](const LineBatch& b) { return b.lines; }, nb::rv_policy::move, "(T, 6) unit (m; d) per track; NaN rows where not ok.")
+      .def_prop_ro("algebraic_cost", [](const LineBatch& b) { return b.algebraic_cost; }, nb::rv_policy::move, "(T,) LᵀAL in each track's normalised frame.")
+      .def_prop_ro("klein_residual", [](const LineBatch& b) { return b.klein_residual; }, nb::rv_policy::move, "(T,)")
+      .def_prop_ro("duality_gap", [](const LineBatch& b) { return b.duality_gap; }, nb::rv_policy::move, "(T,) OPTa's certified gap (0 for other methods).")
+      .def_prop_ro("iterations", [](const LineBatch& b) { return b.iterations; }, nb::rv_policy::move, "(T,) int32")
+      .def_prop_ro("status", [](const LineBatch& b) { return b.status; }, nb::rv_policy::move, "(T,) int8: 0 ok, 1 degenerate, 2 failed.")
+      .def_prop_ro("ok", [](const LineBatch& b) { return b.ok; }, nb::rv_policy::move, "(T,) bool")
       .def_ro("messages", &LineBatch::messages, "T strings: why a track is not ok (names the view); \"\" where ok.")
       .def("__len__", [](const LineBatch& b) { return b.messages.size(); });
 

@@ -88,6 +88,7 @@ image, first pixel centre at (0.5, 0.5). The camera frame has x right, y down, z
       .def_rw("height", &Camera::height, "pixels")
       .def_prop_rw("params", [](const Camera& camera) { return VectorToArray(camera.params); },
                    [](Camera& camera, const ArrayLike& params) { camera.params = ParamsFrom(params); },
+                   nb::for_getter(nb::rv_policy::move),
                    "The model's parameters (P,), in the order of params_info (a copy: assign to change).")
       .def_prop_ro("params_info", [](const Camera& camera) { return colmap::CameraModelParamsInfo(camera.model_id); })
       .def("calibration_matrix",
@@ -189,7 +190,7 @@ void BindImage(nb::module_& m) {
       .def_rw("point3D_id", &Point2D::point3D_id)
       .def_prop_ro("has_point3D", &Point2D::HasPoint3D)
       .def("__eq__", [](const Point2D& a, const Point2D& b) { return a == b; });
-  nb::bind_vector<std::vector<Point2D>>(m, "Points2D");
+  nb::bind_vector<std::vector<Point2D>, nb::rv_policy::reference_internal>(m, "Points2D");
 
   nb::class_<Image>(m, "Image", "A registered image as in COLMAP's images.txt: its pose cam_from_world and keypoints.")
       .def(nb::init<>())
@@ -216,6 +217,7 @@ void BindImage(nb::module_& m) {
                      for (size_t i = 0; i < image.points2D.size(); ++i) Eigen::Map<Eigen::Vector2d>(out + 2 * i) = image.points2D[i].xy;
                      return xy;
                    },
+                   nb::rv_policy::move,
                    "The keypoints' pixels (K, 2) (a copy).")
       .def_prop_ro("point3D_ids",
                    [](const Image& image) {
@@ -223,6 +225,7 @@ void BindImage(nb::module_& m) {
                      for (const Point2D& p : image.points2D) ids.push_back(p.point3D_id);
                      return VectorToArray(ids);
                    },
+                   nb::rv_policy::move,
                    "The keypoints' 3D point ids (K,) uint64 (a copy).")
       .def("__eq__", [](const Image& a, const Image& b) { return a == b; })
       .def("__repr__", [](const Image& image) {
@@ -239,7 +242,7 @@ void BindStructure(nb::module_& m) {
       .def_rw("image_id", &TrackElement::image_id)
       .def_rw("point2D_idx", &TrackElement::point2D_idx)
       .def("__eq__", [](const TrackElement& a, const TrackElement& b) { return a == b; });
-  nb::bind_vector<std::vector<TrackElement>>(m, "Track");
+  nb::bind_vector<std::vector<TrackElement>, nb::rv_policy::reference_internal>(m, "Track");
 
   nb::class_<Point3D>(m, "Point3D", "A triangulated point as in COLMAP's points3D.txt (world frame).")
       .def(nb::init<>())
@@ -278,7 +281,7 @@ id of the 3D line whose track it belongs to (INVALID_LINE3D_ID for none).)doc")
       .def_rw("image_id", &LineTrackElement::image_id)
       .def_rw("segment_id", &LineTrackElement::segment_id)
       .def("__eq__", [](const LineTrackElement& a, const LineTrackElement& b) { return a == b; });
-  nb::bind_vector<std::vector<LineTrackElement>>(m, "LineTrack");
+  nb::bind_vector<std::vector<LineTrackElement>, nb::rv_policy::reference_internal>(m, "LineTrack");
 
   nb::class_<Line3D>(m, "Line3D", R"doc(
 A triangulated 3D line (a row of lines3D.txt), world frame: .line the unit-norm Plücker coordinates
@@ -328,11 +331,11 @@ colmap::ModelFormat FormatOrRaise(const std::string& name) {
 }
 
 void BindReconstruction(nb::module_& m) {
-  nb::bind_map<std::map<colmap::camera_t, Camera>>(m, "CameraMap");
-  nb::bind_map<std::map<colmap::image_t, Image>>(m, "ImageMap");
-  nb::bind_map<std::map<colmap::point3D_t, Point3D>>(m, "Point3DMap");
-  nb::bind_map<std::map<std::pair<colmap::image_t, colmap::segment_t>, LineSegment2D>>(m, "Segment2DMap");
-  nb::bind_map<std::map<colmap::line3D_t, Line3D>>(m, "Line3DMap");
+  nb::bind_map<std::map<colmap::camera_t, Camera>, nb::rv_policy::reference_internal>(m, "CameraMap");
+  nb::bind_map<std::map<colmap::image_t, Image>, nb::rv_policy::reference_internal>(m, "ImageMap");
+  nb::bind_map<std::map<colmap::point3D_t, Point3D>, nb::rv_policy::reference_internal>(m, "Point3DMap");
+  nb::bind_map<std::map<std::pair<colmap::image_t, colmap::segment_t>, LineSegment2D>, nb::rv_policy::reference_internal>(m, "Segment2DMap");
+  nb::bind_map<std::map<colmap::line3D_t, Line3D>, nb::rv_policy::reference_internal>(m, "Line3DMap");
 
   nb::class_<Reconstruction>(m, "Reconstruction", R"doc(
 A plucker model: a COLMAP sparse model (cameras, images, points3D) plus 2D line segments and 3D lines,

@@ -213,7 +213,7 @@ void BindPoints(nb::module_& m) {
                    "The world point (3,), or None unless computed (ok or behind-camera).")
       .def_prop_ro("point_homogeneous", [](const PointTriangulation& r) -> Eigen::Vector4d { return r.point_homogeneous; },
                    "Unit-norm homogeneous point (4,), also for at-infinity (the direction).")
-      .def_prop_ro("reprojection_errors", [](const PointTriangulation& r) { return VectorToArray(r.reprojection_errors); },
+      .def_prop_ro("reprojection_errors", [](const PointTriangulation& r) { return VectorToArray(r.reprojection_errors); }, nb::rv_policy::move,
                    "|P_k·X − x_k| per view, pixels (N,).")
       .def_ro("squared_error", &PointTriangulation::squared_error, "Σ reprojection_errors², pixels².")
       .def_ro("scaled_error", &PointTriangulation::scaled_error, "The method's own objective (Kanatani's E).")
@@ -232,14 +232,14 @@ void BindPoints(nb::module_& m) {
       });
 
   nb::class_<PointBatch>(m, "PointBatch", "The outcome of triangulate_points: arrays with one row per track.")
-      .def_ro("points", &PointBatch::points, "(T, 3); NaN rows where no point was computed.")
-      .def_ro("points_homogeneous", &PointBatch::points_homogeneous, "(T, 4) unit norm.")
-      .def_ro("reprojection_errors", &PointBatch::reprojection_errors, "(T, V) pixels.")
-      .def_ro("squared_error", &PointBatch::squared_error, "(T,) pixels².")
-      .def_ro("triangulation_angle", &PointBatch::triangulation_angle, "(T,) radians.")
-      .def_ro("iterations", &PointBatch::iterations, "(T,) int32")
-      .def_ro("status", &PointBatch::status, "(T,) int8: 0 ok, 1 behind-camera, 2 at-infinity, 3 degenerate, 4 failed.")
-      .def_ro("ok", &PointBatch::ok, "(T,) bool")
+      .def_prop_ro("points", [](const PointBatch& b) { return b.points; }, nb::rv_policy::move, "(T, 3); NaN rows where no point was computed.")
+      .def_prop_ro("points_homogeneous", [](const PointBatch& b) { return b.points_homogeneous; }, nb::rv_policy::move, "(T, 4) unit norm.")
+      .def_prop_ro("reprojection_errors", [](const PointBatch& b) { return b.reprojection_errors; }, nb::rv_policy::move, "(T, V) pixels.")
+      .def_prop_ro("squared_error", [](const PointBatch& b) { return b.squared_error; }, nb::rv_policy::move, "(T,) pixels².")
+      .def_prop_ro("triangulation_angle", [](const PointBatch& b) { return b.triangulation_angle; }, nb::rv_policy::move, "(T,) radians.")
+      .def_prop_ro("iterations", [](const PointBatch& b) { return b.iterations; }, nb::rv_policy::move, "(T,) int32")
+      .def_prop_ro("status", [](const PointBatch& b) { return b.status; }, nb::rv_policy::move, "(T,) int8: 0 ok, 1 behind-camera, 2 at-infinity, 3 degenerate, 4 failed.")
+      .def_prop_ro("ok", [](const PointBatch& b) { return b.ok; }, nb::rv_policy::move, "(T,) bool")
       .def_ro("messages", &PointBatch::messages, "T strings; \"\" where ok.")
       .def("__len__", [](const PointBatch& b) { return b.messages.size(); });
 

@@ -66,13 +66,13 @@ def to_pycolmap(model: _ext.Reconstruction):
         py_image = pycolmap.Image(name=image.name, points2D=points2D, camera_id=image.camera_id, image_id=image_id)
         rec.add_image_with_trivial_frame(py_image, cam_from_world)
     for point3D_id, point in model.points3D.items():
-        track = pycolmap.Track()
+        py_point = pycolmap.Point3D()
+        py_point.xyz = np.array(point.xyz, dtype=np.float64)
+        py_point.color = np.array(point.rgb, dtype=np.uint8)
+        py_point.error = point.error
         for element in point.track:
-            track.add_element(element.image_id, element.point2D_idx)
-        rec.add_point3D_with_id(
-            point3D_id, np.array(point.xyz, dtype=np.float64), track, np.array(point.rgb, dtype=np.uint8)
-        )
-        rec.point3D(point3D_id).error = point.error
+            py_point.track.add_element(element.image_id, element.point2D_idx)
+        rec.add_point3D_with_id(point3D_id, py_point)
     return rec
 
 

@@ -1,0 +1,13 @@
+# python_package_test: builds the Python package with `pip install .` into a fresh virtual environment
+# and runs the pytest suite of this folder (run_python_tests.sh says how). Registered whether or not a
+# Python 3 is found: without one (or without venv / pip / PyPI) the script prints why and CTest reports
+# the test as skipped. Only this test looks for Python; the C++ build does not.
+find_package(Python3 3.9 QUIET COMPONENTS Interpreter)
+if(NOT Python3_FOUND)
+  message(STATUS "python_package_test will skip: no Python 3.9+ interpreter found")
+endif()
+add_test(NAME python_package_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_python_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 "${Python3_EXECUTABLE}" $<TARGET_FILE:plucker>
+                 $<$<TARGET_EXISTS:plucker_bench>:$<TARGET_FILE:plucker_bench>>)
+set_tests_properties(python_package_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 2400)

@@ -1,0 +1,67 @@
+"""The pipeline steps give the C++ command line's models and evaluation, bit for bit."""
+
+import json
+
+import numpy as np
+import pytest
+
+import plucker
+
+
+def test_triangulate_equals_the_cli(planes_input, cli, tmp_path):
+    cli("triangulate", "--input", planes_input, "--output", tmp_path / "cpp", "--quiet")
+    model = plucker.Reconstruction.read(str(planes_input))
+    report = plucker.triangulate(model)  # ml lines, trifocal points: the CLI's defaults
+    assert (report.lines_triangulated, report.line_tracks) == (40, 40)
+    assert (report.points_triangulated, report.point_tracks) == (200, 200)
+    assert model == plucker.Reconstruction.read(str(tmp_path / "cpp"))
+
+
+def test_refine_equals_the_cli(planes_input, cli, tmp_path):
+    cli("triangulate", "--input", planes_input, "--output", tmp_path / "tri", "--lines", "opta", "--quiet")
+    cli("refine", "--input", tmp_path / "tri", "--output", tmp_path / "cpp", "--threads", "1", "--quiet")
+    model = plucker.Reconstruction.read(str(tmp_path / "tri"))
+    options = plucker.BundleAdjustmentOptions(constant_poses=True, constant_intrinsics=True, num_threads=1)
+    summary = plucker.refine(model, options)
+    assert summary.num_lines == 40 and summary.final_cost <= summary.initial_cost
+    assert summary.final_rms_line_px < summary.initial_rms_line_px
+    assert model == plucker.Reconstruction.read(str(tmp_path / "cpp"))
+
+
+def test_evaluate_returns_the_cli_json(planes_input, planes_reference, cli, tmp_path):
+    cli("triangulate", "--input", planes_input, "--output", tmp_path / "est", "--quiet")
+    for frame, extra in (("world", []), ("normalized", ["--no-align"])):
+        cli("evaluate", "--reference", planes_reference, "--estimate", tmp_path / "est", "--frame", frame,
+            "--json", tmp_path / f"{frame}.json", *extra)
+        expected = json.loads((tmp_path / f"{frame}.json").read_text())
+        evaluation = plucker.evaluate(plucker.Reconstruction.read(str(planes_reference)),
+                                      plucker.Reconstruction.read(str(tmp_path / "est")), frame=frame, align=not extra)
+        assert evaluation == expected  # same keys, same nesting, the same doubles
+        assert len(evaluation["lines"]["per_line"]) == 40
+
+
+def test_errors_are_exceptions_with_the_cpp_message():
+    model, _ = plucker.simulate(lines=5, points=20)
+    with pytest.raises(ValueError, match="unknown line triangulation method 'best'"):
+        plucker.triangulate(model, lines="best")
+    plucker.triangulate(model, lines="opta")
+    first = int(model.point3D_ids()[0])
+    model.points3D[first].xyz = np.array([np.nan, 0.0, 0.0])
+    with pytest.raises(plucker.ModelError, match=f"point3D {first}: non-finite"):
+        plucker.refine(model)
+    with pytest.raises(ValueError, match="coordinates are not finite"):
+        plucker.PluckerLine([np.nan, 0, 0], [1, 0, 0])
+    with pytest.raises(ValueError, match="frame"):
+        plucker.evaluate(model, model, frame="camera")
+    with pytest.raises(ValueError, match="--views"):
+        plucker.simulate(views=1)
+
+
+def test_simulated_pipeline_recovers_the_scene():
+    estimate, reference = plucker.simulate(seed=3)
+    plucker.triangulate(estimate)
+    plucker.refine(estimate, plucker.BundleAdjustmentOptions(constant_poses=True, constant_intrinsics=True))
+    evaluation = plucker.evaluate(reference, estimate)
+    assert evaluation["lines"]["count"] == 40
+    assert evaluation["lines"]["rms_qr"] < 0.05
+    assert evaluation["reprojection"]["lines_rms_px"] < 1.0
