@@ -4,20 +4,21 @@
 #   2. pip installs the build requirements declared in pyproject.toml, numpy and pytest, and (optional,
 #      for the tests that need them) pycolmap and matplotlib;
 #   3. `pip install .` from the repository root (scikit-build-core runs CMake with -DPLUCKER_PYTHON=ON);
-#   4. pytest tests/python, with the C++ CLI and benchmark named in the environment so that the tests
+#   4. pytest tests/python, with the C++ CLI named in the environment (PLUCKER_CLI) so that the tests
 #      can compare Python's results with the C++ ones.
 # Exit 77 (CTest: skipped) with a message when Python 3, venv or pip are missing or PyPI cannot be
 # reached; any other failure fails the test.
 #
 # Speed: the wheel's CMake build directory is BUILD-python, beside BUILD and at the same depth, and
-# build isolation is off (the venv path is stable), so that ccache serves the libraries compiled by
-# the C++ build and the bindings of the previous run; -j2 like the rest of the build.
+# build isolation is off (the venv path is stable), and the compiler is the C++ build's, so that ccache
+# serves the libraries compiled by the C++ build and the bindings of the previous run; -j2 like the
+# rest of the build.
 set -euo pipefail
 source_dir=$1
 build_dir=$2
 python=${3:-}
 cli=${4:-}
-bench=${5:-}
+compiler=${5:-}
 
 skip() {
   echo "python_package_test: SKIPPED: $*"
@@ -59,6 +60,7 @@ PY
 setup_time=$(elapsed "$start")
 
 start=$(seconds)
+CMAKE_ARGS="${CMAKE_ARGS:-} ${compiler:+-DCMAKE_CXX_COMPILER=$compiler}" \
 CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} \
   "$venv_python" -m pip install --no-build-isolation -C build-dir="$wheel_build" "$source_dir"
 install_time=$(elapsed "$start")
@@ -66,7 +68,7 @@ install_time=$(elapsed "$start")
 start=$(seconds)
 cd "$work"  # not the source tree: the tests must import the installed package
 status=0
-PLUCKER_CLI=$cli PLUCKER_BENCH=$bench PLUCKER_SOURCE_DIR=$source_dir MPLBACKEND=Agg \
+PLUCKER_CLI=$cli PLUCKER_SOURCE_DIR=$source_dir MPLBACKEND=Agg \
   "$venv_python" -m pytest -p no:cacheprovider -q "$source_dir/tests/python" || status=$?
 echo "python_package_test: venv + requirements ${setup_time} s, pip install . ${install_time} s," \
      "pytest $(elapsed "$start") s"

@@ -3,10 +3,13 @@
 #include <nanobind/eigen/dense.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
 #include <cmath>
 #include <optional>
+#include <random>
+#include <tuple>
 #include <sstream>
 
 #include "arrays.h"
@@ -14,6 +17,7 @@
 #include "parallel.h"
 #include "plucker/ceres/line_ml.h"
 #include "plucker/geometry/plucker_line.h"
+#include "plucker/sim/line_scene.h"
 
 namespace plucker::python {
 
@@ -295,6 +299,37 @@ triangulate_line per track or triangulate(model).
 
 const char* StatusName(TriangulationStatus status) { return ToString(status); }
 
+// The tracks of plucker_bench's line benchmarks (tools/bench/bench_lines.cc): track i observes segment
+// i mod 8 of the paper's scene, drawn in order from one generator, so that the first 64 tracks with
+// seed 7, 20 points and σ = 1 are the benchmark's.
+std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> PaperLineTracks(
+    int views, long tracks, int points_per_view, double sigma, uint64_t seed) {
+  if (views < 2) throw nb::value_error("views: at least 2");
+  if (tracks < 0 || points_per_view < 2) throw nb::value_error("tracks must be ≥ 0 and points_per_view ≥ 2");
+  const LineScene scene = MakeTwoPlaneScene(views);
+  std::mt19937_64 rng(seed);
+  double *cameras, *sizes, *observations, *truth;
+  const size_t v = static_cast<size_t>(views), k = static_cast<size_t>(points_per_view), t = static_cast<size_t>(tracks);
+  ArrayOut<double> cameras_out = NewArray<double>({v, 3, 4}, &cameras);
+  ArrayOut<double> sizes_out = NewArray<double>({v, 2}, &sizes);
+  ArrayOut<double> observations_out = NewArray<double>({t, v, k, 2}, &observations);
+  ArrayOut<double> truth_out = NewArray<double>({t, 6}, &truth);
+  for (size_t i = 0; i < v; ++i) {
+    Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>{cameras + 12 * i} = scene.cameras[i].P;
+    sizes[2 * i] = scene.cameras[i].width;
+    sizes[2 * i + 1] = scene.cameras[i].height;
+  }
+  for (size_t i = 0; i < t; ++i) {
+    const Segment3D& segment = scene.segments[i % scene.segments.size()];
+    const std::vector<LineObservation> track = ObserveSegment(scene, segment, points_per_view, sigma, &rng);
+    for (size_t j = 0; j < v; ++j) {
+      for (size_t p = 0; p < k; ++p) Eigen::Map<Eigen::Vector2d>{observations + 2 * (k * (v * i + j) + p)} = track[j].points[p];
+    }
+    Eigen::Map<Vector6d>{truth + 6 * i} = segment.Line().coords();
+  }
+  return {cameras_out, sizes_out, observations_out, truth_out};
+}
+
 }  // namespace
 
 void BindLines(nb::module_& m) {
@@ -341,6 +376,15 @@ void BindLines(nb::module_& m) {
   m.def("triangulate_lines", &TriangulateLines, "cameras"_a, "image_sizes"_a, "observations"_a, "method"_a = "opta",
         "num_threads"_a = 0, kTriangulateLinesDoc);
   m.def("line_methods", &LineTriangulatorNamesWithCeres, "The names triangulate_line's `method` accepts.");
+  m.def("paper_line_tracks", &PaperLineTracks, nb::kw_only(), "views"_a = 6, "tracks"_a = 64, "points_per_view"_a = 20,
+        "sigma"_a = 1.0, "seed"_a = 7, R"doc(
+Line tracks of the simulated setup of Wu et al. (2015), Section 6: eight segments on two orthogonal
+walls seen by `views` 1024×1024 cameras (focal 1000 px) on an arc 6 units away; track i observes
+segment i mod 8 with `points_per_view` evenly spaced points per view plus Gaussian noise of `sigma`
+pixels. The defaults give exactly the 64 tracks of plucker_bench's line benchmarks.
+
+Returns (cameras (V, 3, 4), image_sizes (V, 2), observations (T, V, K, 2), true_lines (T, 6)), ready for
+triangulate_lines(cameras, image_sizes, observations).)doc");
 }
 
 }  // namespace plucker::python

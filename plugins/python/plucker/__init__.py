@@ -26,6 +26,7 @@ from ._ext import (
     triangulate_line,
     triangulate_lines,
     line_methods,
+    paper_line_tracks,
     # points
     PointTriangulation,
     PointBatch,

@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""The Python package's overhead over the C++ it calls, measured in one run beside plucker_bench.
+
+    python tools/bench/python/bench_python.py --bench build/bin/plucker_bench [--tracks 10000]
+
+1. Runs `plucker_bench --benchmark_filter=BM_LineTriangulation/(lin|lina|opta)/6` (the C++ per-line
+   figure: the 64 tracks of the paper's scene, 6 views, 20 points per view, σ = 1 px).
+2. Times plucker.triangulate_lines over `--tracks` tracks of the same scene and noise (the first 64 are
+   the benchmark's; paper_line_tracks), on 1 thread and on all hardware threads: per-line time and
+   its ratio to the C++ figure.
+3. Per-call overhead of the scalar forms: triangulate_line on one track minus the batch's per-line
+   time; triangulate_point likewise (5 views); d_qr / d_euclid on two PluckerLines; PluckerLine
+   construction.
+Prints a markdown table (best of --repeats runs for each Python figure).
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+import plucker
+
+
+def cpp_figures(bench, methods):
+    pattern = "BM_LineTriangulation/(" + "|".join(methods) + ")/6$"
+    out = subprocess.run([bench, f"--benchmark_filter={pattern}", "--benchmark_format=json",
+                          "--benchmark_min_time=0.5s"], check=True, capture_output=True, text=True).stdout
+    figures = {}
+    for entry in json.loads(out)["benchmarks"]:
+        method = entry["name"].split("/")[1]
+        scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3}[entry["time_unit"]]
+        figures[method] = entry["real_time"] * scale
+    return figures
+
+
+def best_of(repeats, function):
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def per_call(repeats, calls, function):
+    return best_of(repeats, lambda: [function() for _ in range(calls)]) / calls
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--bench", default="build/bin/plucker_bench")
+    parser.add_argument("--tracks", type=int, default=10000)
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--methods", default="lin,lina,opta")
+    args = parser.parse_args()
+    methods = args.methods.split(",")
+    threads = os.cpu_count() or 1
+
+    cpp = cpp_figures(args.bench, methods)
+    cameras, sizes, observations, _ = plucker.paper_line_tracks(views=6, tracks=args.tracks)
+
+    print(f"plucker {plucker.__version__}, {args.tracks} tracks x 6 views x 20 points, best of {args.repeats}; "
+          f"{threads} hardware threads\n")
+    print(f"| method | C++ plucker_bench | Python batch, 1 thread | ratio | Python batch, {threads} threads | ratio | "
+          f"scalar triangulate_line | per-call overhead |")
+    print("|---|---|---|---|---|---|---|---|")
+    for method in methods:
+        one = best_of(args.repeats, lambda: plucker.triangulate_lines(cameras, sizes, observations, method=method,
+                                                                     num_threads=1)) / args.tracks
+        many = best_of(args.repeats, lambda: plucker.triangulate_lines(cameras, sizes, observations, method=method,
+                                                                      num_threads=threads)) / args.tracks
+        track = observations[0]
+        scalar = per_call(args.repeats, 2000, lambda: plucker.triangulate_line(cameras, sizes, track, method=method))
+        print(f"| {method} | {cpp[method] * 1e6:.2f} µs | {one * 1e6:.2f} µs | {one / cpp[method]:.2f}x | "
+              f"{many * 1e6:.2f} µs | {many / cpp[method]:.2f}x | {scalar * 1e6:.2f} µs | {(scalar - one) * 1e6:.2f} µs |")
+
+    # Points: 5 views of the same cameras.
+    rng = np.random.default_rng(1)
+    X = rng.uniform(-0.5, 0.5, size=(args.tracks, 3))
+    P = cameras[:5]
+    homogeneous = np.einsum("vij,tj->tvi", P, np.hstack([X, np.ones((args.tracks, 1))]))
+    points = homogeneous[..., :2] / homogeneous[..., 2:] + rng.normal(scale=1.0, size=(args.tracks, 5, 2))
+    batch = best_of(args.repeats, lambda: plucker.triangulate_points(P, points, sizes[:5], num_threads=1)) / args.tracks
+    scalar = per_call(args.repeats, 2000, lambda: plucker.triangulate_point(P, points[0], sizes[:5]))
+    a = plucker.PluckerLine.from_points([0, 0, 0], [1, 0, 0])
+    b = plucker.PluckerLine.from_points([0, 1, 0], [0, 1, 1])
+    lines_a = np.tile(a.coords, (args.tracks, 1))
+    lines_b = np.tile(b.coords, (args.tracks, 1))
+    d_qr_batch = best_of(args.repeats, lambda: plucker.d_qr(lines_a, lines_b)) / args.tracks
+    d_qr_scalar = per_call(args.repeats, 20000, lambda: plucker.d_qr(a, b))
+    d_e_batch = best_of(args.repeats, lambda: plucker.d_euclid(lines_a, lines_b)) / args.tracks
+    d_e_scalar = per_call(args.repeats, 20000, lambda: plucker.d_euclid(a, b))
+    x, y = np.zeros(3), np.ones(3)
+    construct = per_call(args.repeats, 20000, lambda: plucker.PluckerLine.from_points(x, y))
+    print("\n| scalar call | per call | vectorised, per element | overhead |")
+    print("|---|---|---|---|")
+    print(f"| triangulate_point (trifocal, 5 views) | {scalar * 1e6:.2f} µs | {batch * 1e6:.2f} µs | {(scalar - batch) * 1e6:.2f} µs |")
+    print(f"| d_qr(PluckerLine, PluckerLine) | {d_qr_scalar * 1e6:.2f} µs | {d_qr_batch * 1e6:.3f} µs | {(d_qr_scalar - d_qr_batch) * 1e6:.2f} µs |")
+    print(f"| d_euclid(PluckerLine, PluckerLine) | {d_e_scalar * 1e6:.2f} µs | {d_e_batch * 1e6:.3f} µs | {(d_e_scalar - d_e_batch) * 1e6:.2f} µs |")
+    print(f"| PluckerLine.from_points(ndarray, ndarray) | {construct * 1e6:.2f} µs | | |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
