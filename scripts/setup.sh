@@ -9,6 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev  # tools/plucker: the argument parser and the evaluation JSON (header-only)
   libopencv-dev libopencv-contrib-dev  # plugins/opencv: detect-lines (ximgproc, line_descriptor), overlay
   colmap  # only for tests/colmap_interop_test.cc (skipped without it): COLMAP 3.8 converts plucker's models
+  python3-dev python3-venv  # only for the Python package (pip install .) and its test (skipped without them)
 )
 
 missing=()

@@ -23,14 +23,17 @@ if(NOT nanobind_DIR AND NOT nanobind_ROOT)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+# evaluate() returns the CLI's evaluation JSON document itself (tools/plucker/evaluation_json.cc, one
+# definition of its keys), parsed by Python's json module: nlohmann_json as for the CLI.
+find_package(nlohmann_json 3 REQUIRED)
 
 set(PLUCKER_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/plucker)
 file(GLOB PLUCKER_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cc)
 # NOMINSIZE: the batch loops live in the bindings, so they get -O3 like the libraries, not -Os.
-nanobind_add_module(_ext NB_STATIC NOMINSIZE ${PLUCKER_PYTHON_BINDINGS})
-target_link_libraries(_ext PRIVATE plucker_core plucker_colmap plucker_pipeline plucker_ceres Threads::Threads
-                                   plucker_warnings)
-target_compile_definitions(_ext PRIVATE PLUCKER_PYTHON_VERSION="${PROJECT_VERSION}")
+nanobind_add_module(_ext NB_STATIC NOMINSIZE ${PLUCKER_PYTHON_BINDINGS} ${PROJECT_SOURCE_DIR}/tools/plucker/evaluation_json.cc)
+target_include_directories(_ext PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(_ext PRIVATE plucker_core plucker_colmap plucker_pipeline plucker_ceres plucker_version
+                                   nlohmann_json::nlohmann_json Threads::Threads plucker_warnings)
 # The module's symbol table: only PyInit__ext, not the static libraries' (no clash with pycolmap's).
 target_link_options(_ext PRIVATE -Wl,--exclude-libs,ALL)
 set_target_properties(_ext PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PLUCKER_PYTHON_PACKAGE_DIR})

@@ -25,6 +25,7 @@
 #include "plucker/pipeline/model_simulation.h"
 #include "plucker/pipeline/model_views.h"
 #include "plucker/triangulation/point_triangulators.h"
+#include "tools/plucker/evaluation_json.h"
 
 namespace plucker::python {
 
@@ -200,68 +201,11 @@ The GIL is released while it runs.)doc");
 }
 
 // ---------------------------------------------------------------------------------------------------
-// evaluate: the dict of the CLI's evaluation JSON (plucker evaluate --json, run's evaluation.json).
+// evaluate: the CLI's evaluation JSON (plucker evaluate --json, run's evaluation.json), produced by the
+// CLI's own writer and parsed by Python's json module, so that the keys, their order and the numbers
+// (shortest round-trip decimals) are the file's.
 
-nb::object Number(double value) { return std::isfinite(value) ? nb::object(nb::float_(value)) : nb::none(); }
-
-nb::dict EvaluationDict(const pipeline::ModelEvaluation& e) {
-  nb::dict root;
-  root["frame"] = e.frame == pipeline::EvaluationFrame::kWorld ? "world" : "normalized";
-  root["aligned"] = e.aligned;
-  root["alignment_rms_center"] = Number(e.alignment_rms_center);
-  nb::dict lines;
-  lines["count"] = e.qr.count;
-  lines["reference_count"] = e.reference_lines;
-  lines["rms_qr"] = Number(e.qr.rms);
-  lines["median_qr"] = Number(e.qr.median);
-  lines["rms_orth"] = Number(e.orth.rms);
-  lines["rms_euclid"] = Number(e.euclid.rms);
-  lines["median_angle_deg"] = Number(e.angle_deg.median);
-  lines["rms_angle_deg"] = Number(e.angle_deg.rms);
-  lines["distance_rms"] = Number(e.distance.rms);
-  lines["distance_median"] = Number(e.distance.median);
-  lines["endpoint_rms"] = Number(e.endpoint.rms);
-  lines["endpoint_median"] = Number(e.endpoint.median);
-  nb::list per_line;
-  for (const pipeline::LineComparison& c : e.lines) {
-    nb::dict line;
-    line["id"] = c.id;
-    line["d_qr"] = Number(c.d_qr);
-    line["d_orth"] = Number(c.d_orth);
-    line["d_euclid"] = Number(c.d_euclid);
-    line["angle_deg"] = Number(c.angle_deg);
-    line["distance"] = Number(c.distance);
-    line["endpoint_distance"] = Number(c.endpoint_distance);
-    per_line.append(line);
-  }
-  lines["per_line"] = per_line;
-  root["lines"] = lines;
-  nb::dict points;
-  points["count"] = e.point_error.count;
-  points["reference_count"] = e.reference_points;
-  points["rms_3d"] = Number(e.point_error.rms);
-  points["median_3d"] = Number(e.point_error.median);
-  nb::list per_point;
-  for (const pipeline::PointComparison& c : e.points) {
-    nb::dict point;
-    point["id"] = c.id;
-    point["error"] = Number(c.error);
-    per_point.append(point);
-  }
-  points["per_point"] = per_point;
-  root["points"] = points;
-  nb::dict reprojection;
-  reprojection["points_rms_px"] = Number(e.points_reprojection_px.rms);
-  reprojection["points_median_px"] = Number(e.points_reprojection_px.median);
-  reprojection["points_observations"] = e.points_reprojection_px.count;
-  reprojection["lines_rms_px"] = Number(e.lines_reprojection_px.rms);
-  reprojection["lines_median_px"] = Number(e.lines_reprojection_px.median);
-  reprojection["lines_endpoints"] = e.lines_reprojection_px.count;
-  root["reprojection"] = reprojection;
-  return root;
-}
-
-nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimate, const std::string& frame, bool align) {
+nb::object Evaluate(const Reconstruction& reference, const Reconstruction& estimate, const std::string& frame, bool align) {
   if (frame != "world" && frame != "normalized") {
     throw nb::value_error(("frame: expected \"world\" or \"normalized\", got '" + frame + "'").c_str());
   }
@@ -273,16 +217,24 @@ nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimat
     evaluation = pipeline::EvaluateModel(
         reference, estimate, frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized, align);
   }
-  return EvaluationDict(evaluation);
+  return nb::module_::import_("json").attr("loads")(cli::EvaluationJson(evaluation));
 }
 
 // ---------------------------------------------------------------------------------------------------
 // simulate
 
 std::tuple<Reconstruction, Reconstruction> Simulate(const std::string& scene, int views, int lines, int points,
-                                                    double noise_px, double pose_noise_deg, const std::string& camera_model,
-                                                    int max_line_track, int max_point_track, uint64_t seed) {
+                                                    double noise_px, double pose_noise_deg, double pose_noise_frac,
+                                                    double point_noise_frac, const std::string& camera_model, int cameras,
+                                                    int width, int height, double focal, int max_line_track,
+                                                    int max_point_track, uint64_t seed) {
   pipeline::SimulationOptions options;
+  options.pose_noise_frac = pose_noise_frac;
+  options.point_noise_frac = point_noise_frac;
+  options.cameras = cameras;
+  options.width = width;
+  options.height = height;
+  options.focal = focal;
   options.scene = scene;
   options.views = views;
   options.lines = lines;
@@ -400,9 +352,10 @@ invalid. The GIL is released while it runs.)doc");
   BindRefine(m);
 
   m.def("evaluate", &Evaluate, "reference"_a, "estimate"_a, "frame"_a = "world", "align"_a = true, R"doc(
-Compares an estimated model with a reference, as `plucker evaluate --json` does, and returns the same
-document as a dict (same keys and nesting; numbers that are not finite are None):
-  frame, aligned, alignment_rms_center,
+Compares an estimated model with a reference, as `plucker evaluate --json` does, and returns that
+document as a dict (the CLI's writer, parsed: same keys, order and numbers; a number that is not
+finite is None with a sibling "<key>_reason" string):
+  plucker_version, frame, aligned, alignment_rms_center,
   lines: count, reference_count, rms_qr, median_qr, rms_orth, rms_euclid, median_angle_deg,
          rms_angle_deg, distance_rms, distance_median, endpoint_rms, endpoint_median,
          per_line: [{id, d_qr, d_orth, d_euclid, angle_deg, distance, endpoint_distance}],
@@ -416,12 +369,17 @@ estimate is first mapped by the similarity that best takes its camera centres on
 (the gauge of refined poses; the identity for shared poses).)doc");
 
   m.def("simulate", &Simulate, nb::kw_only(), "scene"_a = "planes", "views"_a = 8, "lines"_a = 40, "points"_a = 200,
-        "noise_px"_a = 0.5, "pose_noise_deg"_a = 0.0, "camera_model"_a = "PINHOLE", "max_line_track"_a = 0,
-        "max_point_track"_a = 0, "seed"_a = 1, R"doc(
+        "noise_px"_a = 0.5, "pose_noise_deg"_a = 0.0, "pose_noise_frac"_a = 0.0, "point_noise_frac"_a = 0.02,
+        "camera_model"_a = "PINHOLE", "cameras"_a = 0, "width"_a = 0, "height"_a = 0, "focal"_a = 0.0,
+        "max_line_track"_a = 0, "max_point_track"_a = 0, "seed"_a = 1, R"doc(
 A simulated model pair, as `plucker simulate` writes it: returns (input, reference). reference is the
 exact scene; input has noise_px of Gaussian noise on every keypoint and segment endpoint, perturbed
 points (and poses with pose_noise_deg), and its line tracks carried by the segments' LINE3D_IDs only
-(to be triangulated). scene "planes" (the paper's two walls), "box" or "volume".)doc");
+(to be triangulated). scene "planes" (the paper's two walls), "box" or "volume". The options are
+SimulationOptions' (plucker/pipeline/model_simulation.h): pose_noise_frac moves the input camera centres
+by 2× it, point_noise_frac offsets the input points (RMS 2× it), cameras = N > 0 shares N cameras among
+the images, width/height/focal 0 take the scene's defaults, max_*_track = N > 0 keeps the N nearest
+images of each track. ValueError names a bad option (as its CLI flag).)doc");
 
   m.def("line_track_views", &LineTrackViews, "model"_a, "line3D_id"_a, R"doc(
 The views of one line track as the pipeline gives them to the triangulators: (cameras (N, 3, 4),

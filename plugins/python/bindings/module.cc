@@ -3,10 +3,11 @@
 
 #include "bindings.h"
 #include "errors.h"
+#include "plucker/version.h"
 
 NB_MODULE(_ext, m) {
   m.doc() = "plucker's C++ core, COLMAP model layer, pipeline and Ceres refinement (import plucker instead).";
-  m.attr("__version__") = PLUCKER_PYTHON_VERSION;
+  m.attr("__version__") = PLUCKER_VERSION_STRING;  // project(plucker VERSION ...), as `plucker --version`
   nanobind::exception<plucker::python::ModelError>(m, "ModelError");
   plucker::python::BindLines(m);
   plucker::python::BindPoints(m);
