@@ -4,13 +4,14 @@
     python tools/bench/python/bench_python.py --bench build/bin/plucker_bench [--tracks 10000]
 
 1. Runs `plucker_bench --benchmark_filter=BM_LineTriangulation/(lin|lina|opta)/6` (the C++ per-line
-   figure: the 64 tracks of the paper's scene, 6 views, 20 points per view, σ = 1 px).
+   figure: the 64 tracks of the paper's scene, 6 views, 20 points per view, σ = 1 px), best of
+   --repeats repetitions like every Python figure here.
 2. Times plucker.triangulate_lines over `--tracks` tracks of the same scene and noise (the first 64 are
    the benchmark's; paper_line_tracks), on 1 thread and on all hardware threads: per-line time and
    its ratio to the C++ figure.
-3. Per-call overhead of the scalar forms: triangulate_line on one track minus the batch's per-line
-   time; triangulate_point likewise (5 views); d_qr / d_euclid on two PluckerLines; PluckerLine
-   construction.
+3. Per-call overhead of the scalar forms: triangulate_line cycling over the benchmark's 64 tracks
+   minus the batch's per-line time; triangulate_point likewise (5 views); d_qr / d_euclid on two
+   PluckerLines minus their vectorised per-element time; PluckerLine construction.
 Prints a markdown table (best of --repeats runs for each Python figure).
 """
 
@@ -26,15 +27,19 @@ import numpy as np
 import plucker
 
 
-def cpp_figures(bench, methods):
+def cpp_figures(bench, methods, repeats):
+    """Seconds per line of plucker_bench, the best of `repeats` repetitions (as the Python figures)."""
     pattern = "BM_LineTriangulation/(" + "|".join(methods) + ")/6$"
     out = subprocess.run([bench, f"--benchmark_filter={pattern}", "--benchmark_format=json",
-                          "--benchmark_min_time=0.5s"], check=True, capture_output=True, text=True).stdout
+                          "--benchmark_min_time=0.2", f"--benchmark_repetitions={repeats}"],
+                         check=True, capture_output=True, text=True).stdout
     figures = {}
     for entry in json.loads(out)["benchmarks"]:
+        if entry.get("run_type") == "aggregate":
+            continue
         method = entry["name"].split("/")[1]
         scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3}[entry["time_unit"]]
-        figures[method] = entry["real_time"] * scale
+        figures[method] = min(figures.get(method, float("inf")), entry["real_time"] * scale)
     return figures
 
 
@@ -61,7 +66,7 @@ def main():
     methods = args.methods.split(",")
     threads = os.cpu_count() or 1
 
-    cpp = cpp_figures(args.bench, methods)
+    cpp = cpp_figures(args.bench, methods, args.repeats)
     cameras, sizes, observations, _ = plucker.paper_line_tracks(views=6, tracks=args.tracks)
 
     print(f"plucker {plucker.__version__}, {args.tracks} tracks x 6 views x 20 points, best of {args.repeats}; "
@@ -74,8 +79,10 @@ def main():
                                                                      num_threads=1)) / args.tracks
         many = best_of(args.repeats, lambda: plucker.triangulate_lines(cameras, sizes, observations, method=method,
                                                                       num_threads=threads)) / args.tracks
-        track = observations[0]
-        scalar = per_call(args.repeats, 2000, lambda: plucker.triangulate_line(cameras, sizes, track, method=method))
+        # Cycling over the benchmark's 64 tracks, as plucker_bench does.
+        tracks = [observations[i] for i in range(64)]
+        scalar = per_call(args.repeats, 30, lambda: [plucker.triangulate_line(cameras, sizes, t, method=method)
+                                                     for t in tracks]) / len(tracks)
         print(f"| {method} | {cpp[method] * 1e6:.2f} µs | {one * 1e6:.2f} µs | {one / cpp[method]:.2f}x | "
               f"{many * 1e6:.2f} µs | {many / cpp[method]:.2f}x | {scalar * 1e6:.2f} µs | {(scalar - one) * 1e6:.2f} µs |")
 
@@ -86,7 +93,8 @@ def main():
     homogeneous = np.einsum("vij,tj->tvi", P, np.hstack([X, np.ones((args.tracks, 1))]))
     points = homogeneous[..., :2] / homogeneous[..., 2:] + rng.normal(scale=1.0, size=(args.tracks, 5, 2))
     batch = best_of(args.repeats, lambda: plucker.triangulate_points(P, points, sizes[:5], num_threads=1)) / args.tracks
-    scalar = per_call(args.repeats, 2000, lambda: plucker.triangulate_point(P, points[0], sizes[:5]))
+    first = [points[i] for i in range(64)]
+    scalar = per_call(args.repeats, 30, lambda: [plucker.triangulate_point(P, x, sizes[:5]) for x in first]) / len(first)
     a = plucker.PluckerLine.from_points([0, 0, 0], [1, 0, 0])
     b = plucker.PluckerLine.from_points([0, 1, 0], [0, 1, 1])
     lines_a = np.tile(a.coords, (args.tracks, 1))
