@@ -59,6 +59,11 @@ PY
   echo "python_package_test: matplotlib could not be installed; the example's test will skip"
 setup_time=$(elapsed "$start")
 
+# A compiler change makes CMake drop the cache (and the wheel's options with it): start that build afresh.
+if [ -n "$compiler" ] && [ -f "$wheel_build/CMakeCache.txt" ] &&
+   ! grep -qx "CMAKE_CXX_COMPILER:[A-Z]*=$compiler" "$wheel_build/CMakeCache.txt"; then
+  rm -rf "$wheel_build"
+fi
 start=$(seconds)
 CMAKE_ARGS="${CMAKE_ARGS:-} ${compiler:+-DCMAKE_CXX_COMPILER=$compiler}" \
 CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} \
