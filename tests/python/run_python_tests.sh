@@ -53,10 +53,12 @@ PY
 # shellcheck disable=SC2086
 "$venv_python" -m pip install -q $requirements numpy pytest ||
   skip "pip could not install the build requirements ($requirements numpy pytest) from PyPI"
-"$venv_python" -m pip install -q "pycolmap>=4,<5" ||
-  echo "python_package_test: pycolmap could not be installed; its round-trip tests will skip"
-"$venv_python" -m pip install -q matplotlib ||
-  echo "python_package_test: matplotlib could not be installed; the example's test will skip"
+"$venv_python" -m pip install -q "pycolmap>=4,<5" matplotlib || {
+  "$venv_python" -m pip install -q "pycolmap>=4,<5" ||
+    echo "python_package_test: pycolmap could not be installed; its round-trip tests will skip"
+  "$venv_python" -m pip install -q matplotlib ||
+    echo "python_package_test: matplotlib could not be installed; the example's test will skip"
+}
 setup_time=$(elapsed "$start")
 
 # A compiler change makes CMake drop the cache (and the wheel's options with it): start that build afresh.
