@@ -12,7 +12,8 @@
 3. Per-call overhead of the scalar forms: triangulate_line cycling over the benchmark's 64 tracks
    minus the batch's per-line time; triangulate_point likewise (5 views); d_qr / d_euclid on two
    PluckerLines minus their vectorised per-element time; PluckerLine construction.
-Prints a markdown table (best of --repeats runs for each Python figure).
+Prints markdown tables: best of --repeats runs; CPU time of the calling thread for everything compared
+with the C++ (Google Benchmark's cpu_time), wall time for the threaded runs and their speed-up.
 """
 
 import argparse
@@ -39,16 +40,19 @@ def cpp_figures(bench, methods, repeats):
             continue
         method = entry["name"].split("/")[1]
         scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3}[entry["time_unit"]]
-        figures[method] = min(figures.get(method, float("inf")), entry["real_time"] * scale)
+        figures[method] = min(figures.get(method, float("inf")), entry["cpu_time"] * scale)
     return figures
 
 
-def best_of(repeats, function):
+def best_of(repeats, function, clock=time.thread_time):
+    """The best of `repeats` runs. CPU time of this thread by default: the figures compared with the C++
+    one (Google Benchmark's cpu_time) run on the calling thread, and on a shared machine CPU time is far
+    less disturbed by other processes than wall time. Threaded runs are timed by the wall clock."""
     times = []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = clock()
         function()
-        times.append(time.perf_counter() - start)
+        times.append(clock() - start)
     return min(times)
 
 
@@ -71,20 +75,23 @@ def main():
 
     print(f"plucker {plucker.__version__}, {args.tracks} tracks x 6 views x 20 points, best of {args.repeats}; "
           f"{threads} hardware threads\n")
-    print(f"| method | C++ plucker_bench | Python batch, 1 thread | ratio | Python batch, {threads} threads | ratio | "
-          f"scalar triangulate_line | per-call overhead |")
-    print("|---|---|---|---|---|---|---|---|")
+    print(f"| method | C++ plucker_bench (CPU) | Python batch, 1 thread (CPU) | ratio | 1 thread (wall) | "
+          f"{threads} threads (wall) | speed-up | scalar triangulate_line (CPU) | per-call overhead |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for method in methods:
         one = best_of(args.repeats, lambda: plucker.triangulate_lines(cameras, sizes, observations, method=method,
                                                                      num_threads=1)) / args.tracks
+        one_wall = best_of(args.repeats, lambda: plucker.triangulate_lines(cameras, sizes, observations, method=method,
+                                                                          num_threads=1), time.perf_counter) / args.tracks
         many = best_of(args.repeats, lambda: plucker.triangulate_lines(cameras, sizes, observations, method=method,
-                                                                      num_threads=threads)) / args.tracks
+                                                                      num_threads=threads), time.perf_counter) / args.tracks
         # Cycling over the benchmark's 64 tracks, as plucker_bench does.
         tracks = [observations[i] for i in range(64)]
         scalar = per_call(args.repeats, 30, lambda: [plucker.triangulate_line(cameras, sizes, t, method=method)
                                                      for t in tracks]) / len(tracks)
         print(f"| {method} | {cpp[method] * 1e6:.2f} µs | {one * 1e6:.2f} µs | {one / cpp[method]:.2f}x | "
-              f"{many * 1e6:.2f} µs | {many / cpp[method]:.2f}x | {scalar * 1e6:.2f} µs | {(scalar - one) * 1e6:.2f} µs |")
+              f"{one_wall * 1e6:.2f} µs | {many * 1e6:.2f} µs | {one_wall / many:.2f}x | {scalar * 1e6:.2f} µs | "
+              f"{(scalar - one) * 1e6:.2f} µs |")
 
     # Points: 5 views of the same cameras.
     rng = np.random.default_rng(1)
