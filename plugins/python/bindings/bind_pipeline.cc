@@ -205,7 +205,7 @@ The GIL is released while it runs.)doc");
 // CLI's own writer and parsed by Python's json module, so that the keys, their order and the numbers
 // (shortest round-trip decimals) are the file's.
 
-nb::object Evaluate(const Reconstruction& reference, const Reconstruction& estimate, const std::string& frame, bool align) {
+nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimate, const std::string& frame, bool align) {
   if (frame != "world" && frame != "normalized") {
     throw nb::value_error(("frame: expected \"world\" or \"normalized\", got '" + frame + "'").c_str());
   }
@@ -217,7 +217,7 @@ nb::object Evaluate(const Reconstruction& reference, const Reconstruction& estim
     evaluation = pipeline::EvaluateModel(
         reference, estimate, frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized, align);
   }
-  return nb::module_::import_("json").attr("loads")(cli::EvaluationJson(evaluation));
+  return nb::cast<nb::dict>(nb::module_::import_("json").attr("loads")(cli::EvaluationJson(evaluation)));
 }
 
 // ---------------------------------------------------------------------------------------------------
