@@ -30,14 +30,18 @@ def test_refine_equals_the_cli(planes_input, cli, tmp_path):
 
 def test_evaluate_returns_the_cli_json(planes_input, planes_reference, cli, tmp_path):
     cli("triangulate", "--input", planes_input, "--output", tmp_path / "est", "--quiet")
-    for frame, extra in (("world", []), ("normalized", ["--no-align"])):
+    reference = plucker.Reconstruction.read(str(planes_reference))
+    estimate = plucker.Reconstruction.read(str(tmp_path / "est"))
+    cases = [("world", "cameras", "auto"), ("normalized", "none", "ids"), ("world", "points", "geometric")]
+    for frame, align, match in cases:
+        out = tmp_path / f"{frame}-{align}-{match}.json"
         cli("evaluate", "--reference", planes_reference, "--estimate", tmp_path / "est", "--frame", frame,
-            "--json", tmp_path / f"{frame}.json", *extra)
-        expected = json.loads((tmp_path / f"{frame}.json").read_text())
-        evaluation = plucker.evaluate(plucker.Reconstruction.read(str(planes_reference)),
-                                      plucker.Reconstruction.read(str(tmp_path / "est")), frame=frame, align=not extra)
+            "--align", align, "--match", match, "--json", out)
+        expected = json.loads(out.read_text())
+        evaluation = plucker.evaluate(reference, estimate, frame=frame, align=align, match=match)
         assert evaluation == expected  # same keys, same nesting, the same doubles
-        assert len(evaluation["lines"]["per_line"]) == 40
+        assert list(evaluation) == list(expected)  # in the same order
+    assert len(plucker.evaluate(reference, estimate)["lines"]["per_line"]) == 40
 
 
 def test_errors_are_exceptions_with_the_cpp_message():
@@ -53,6 +57,13 @@ def test_errors_are_exceptions_with_the_cpp_message():
         plucker.PluckerLine([np.nan, 0, 0], [1, 0, 0])
     with pytest.raises(ValueError, match="frame"):
         plucker.evaluate(model, model, frame="camera")
+    with pytest.raises(ValueError, match="match"):
+        plucker.evaluate(model, model, match="nearest")
+    lines, _ = plucker.simulate(lines=5, points=20)
+    no_lines = lines.copy()  # its tracks are not triangulated: no lines3D
+    plucker.triangulate(lines, lines="opta")
+    with pytest.raises(plucker.ModelError, match="the estimate has no 3D lines"):
+        plucker.evaluate(lines, no_lines, match="geometric")
     with pytest.raises(ValueError, match="--views"):
         plucker.simulate(views=1)
 

@@ -7,6 +7,7 @@
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/tuple.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/vector.h>
 
 #include <ceres/types.h>
@@ -19,6 +20,8 @@
 #include "errors.h"
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/line_ml.h"
+#include "plucker/pipeline/geometric_line_evaluation.h"
+#include "plucker/pipeline/model_alignment.h"
 #include "plucker/pipeline/model_evaluation.h"
 #include "plucker/pipeline/model_line_triangulation.h"
 #include "plucker/pipeline/model_point_triangulation.h"
@@ -205,18 +208,50 @@ The GIL is released while it runs.)doc");
 // CLI's own writer and parsed by Python's json module, so that the keys, their order and the numbers
 // (shortest round-trip decimals) are the file's.
 
-nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimate, const std::string& frame, bool align) {
+nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimate, const std::string& frame,
+                  const std::string& align, const std::string& match, double max_angle_deg, double max_distance,
+                  const std::vector<double>& tau) {
+  // The options as `plucker evaluate` builds them from its flags (tools/plucker/cmd_evaluate.cc).
+  pipeline::EvaluationOptions options;
   if (frame != "world" && frame != "normalized") {
     throw nb::value_error(("frame: expected \"world\" or \"normalized\", got '" + frame + "'").c_str());
   }
+  options.frame = frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized;
+  if (!pipeline::ParseAlignmentMethod(align, &options.alignment)) {
+    throw nb::value_error(("align: expected \"cameras\", \"points\" or \"none\", got '" + align + "'").c_str());
+  }
+  if (!pipeline::ParseLineMatching(match, &options.matching)) {
+    throw nb::value_error(("match: expected \"auto\", \"ids\" or \"geometric\", got '" + match + "'").c_str());
+  }
+  if (!(max_angle_deg > 0.0 && max_angle_deg <= 90.0)) throw nb::value_error("max_angle_deg: expected (0, 90]");
+  if (!std::isfinite(max_distance) || max_distance < 0.0) throw nb::value_error("max_distance: expected ≥ 0 (0: 0.2 S)");
+  for (double t : tau) {
+    if (!(t > 0.0) || !std::isfinite(t)) throw nb::value_error("tau: expected positive distances");
+  }
+  options.geometric.max_angle_deg = max_angle_deg;
+  options.geometric.max_distance = max_distance;
+  options.geometric.tau = tau;
   ThrowIfError(colmap::ValidateReconstruction(reference));
   ThrowIfError(colmap::ValidateReconstruction(estimate));
+  if (options.matching == pipeline::LineMatching::kAuto) {
+    options.matching = pipeline::LineIdsShared(reference, estimate) ? pipeline::LineMatching::kIds
+                                                                    : pipeline::LineMatching::kGeometric;
+  }
+  if (options.matching == pipeline::LineMatching::kGeometric) {
+    for (const auto& [model, side] : {std::pair{&reference, "reference"}, std::pair{&estimate, "estimate"}}) {
+      if (model->lines3D.empty()) {
+        throw ModelError(std::string("evaluate: the ") + side + " has no 3D lines: nothing to match by geometry");
+      }
+    }
+  }
   pipeline::ModelEvaluation evaluation;
+  std::string error;
+  bool ok = false;
   {
     nb::gil_scoped_release release;
-    evaluation = pipeline::EvaluateModel(
-        reference, estimate, frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized, align);
+    ok = pipeline::EvaluateModel(reference, estimate, options, &evaluation, &error);
   }
+  if (!ok) throw ModelError("evaluate: " + error);
   return nb::cast<nb::dict>(nb::module_::import_("json").attr("loads")(cli::EvaluationJson(evaluation)));
 }
 
@@ -351,22 +386,25 @@ invalid. The GIL is released while it runs.)doc");
 
   BindRefine(m);
 
-  m.def("evaluate", &Evaluate, "reference"_a, "estimate"_a, "frame"_a = "world", "align"_a = true, R"doc(
-Compares an estimated model with a reference, as `plucker evaluate --json` does, and returns that
-document as a dict (the CLI's writer, parsed: same keys, order and numbers; a number that is not
-finite is None with a sibling "<key>_reason" string):
-  plucker_version, frame, aligned, alignment_rms_center,
-  lines: count, reference_count, rms_qr, median_qr, rms_orth, rms_euclid, median_angle_deg,
-         rms_angle_deg, distance_rms, distance_median, endpoint_rms, endpoint_median,
-         per_line: [{id, d_qr, d_orth, d_euclid, angle_deg, distance, endpoint_distance}],
-  points: count, reference_count, rms_3d, median_3d, per_point: [{id, error}],
-  reprojection: points_rms_px, points_median_px, points_observations, lines_rms_px, lines_median_px,
-                lines_endpoints.
-Lines are matched by LINE3D_ID, points by POINT3D_ID. d_qr, d_orth in radians, angles in degrees,
-distances in world units (frame="world") or in the reference's normalised frame (frame="normalized":
-camera centres' centroid at the origin, mean distance 1), reprojection in pixels. With align=True the
-estimate is first mapped by the similarity that best takes its camera centres onto the reference's
-(the gauge of refined poses; the identity for shared poses).)doc");
+  m.def("evaluate", &Evaluate, "reference"_a, "estimate"_a, "frame"_a = "world", "align"_a = "cameras",
+        "match"_a = "auto", "max_angle_deg"_a = 15.0, "max_distance"_a = 0.0, "tau"_a = std::vector<double>(), R"doc(
+Compares an estimated model with a reference, as `plucker evaluate --json` does (same options, same
+defaults), and returns that document as a dict: the CLI's writer, parsed, so the keys, their order and
+the numbers are the file's (plucker_version, frame, aligned, alignment_rms_center, lines {count,
+reference_count, rms_qr, median_qr, ..., per_line [{id, d_qr, d_orth, d_euclid, angle_deg, distance,
+endpoint_distance}], match, geometric}, points {..., per_point}, reprojection {...}, alignment, ...;
+a number that is not finite is None with a sibling "<key>_reason").
+
+frame:  "world" (as given, like the paper's Table 4) or "normalized" (the reference's camera centres'
+        centroid at the origin, mean distance 1).
+align:  "cameras" (default: the similarity that best maps the estimate's camera centres onto the
+        reference's — the gauge of refined poses), "points" (by POINT3D_ID) or "none".
+match:  "auto" (default: by LINE3D_ID when the maps share ids, else by geometry), "ids" or "geometric"
+        (a least-cost one-to-one assignment by d_QR among pairs within max_angle_deg and max_distance
+        (0: 0.2 S, S the scene scale) that overlap; then coverage at each tau (default S × 0.001, 0.005,
+        0.01)).
+Units: d_qr, d_orth in radians, angles in degrees, distances in the frame's units, reprojection in
+pixels. ModelError for invalid models or a geometric match without lines.)doc");
 
   m.def("simulate", &Simulate, nb::kw_only(), "scene"_a = "planes", "views"_a = 8, "lines"_a = 40, "points"_a = 200,
         "noise_px"_a = 0.5, "pose_noise_deg"_a = 0.0, "pose_noise_frac"_a = 0.0, "point_noise_frac"_a = 0.02,
