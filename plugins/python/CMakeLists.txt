@@ -29,9 +29,17 @@ find_package(nlohmann_json 3 REQUIRED)
 
 set(PLUCKER_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/plucker)
 file(GLOB PLUCKER_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cc)
+# Line detection needs plugins/opencv (OpenCV with contrib); without it plucker.detect_lines is absent.
+if(NOT TARGET plucker_opencv)
+  list(REMOVE_ITEM PLUCKER_PYTHON_BINDINGS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/bind_detection.cc)
+endif()
 # NOMINSIZE: the batch loops live in the bindings, so they get -O3 like the libraries, not -Os.
 nanobind_add_module(_ext NB_STATIC NOMINSIZE ${PLUCKER_PYTHON_BINDINGS} ${PROJECT_SOURCE_DIR}/tools/plucker/evaluation_json.cc)
 target_include_directories(_ext PRIVATE ${PROJECT_SOURCE_DIR})
+if(TARGET plucker_opencv)
+  target_link_libraries(_ext PRIVATE plucker_opencv)
+  target_compile_definitions(_ext PRIVATE PLUCKER_PYTHON_WITH_OPENCV=1)
+endif()
 target_link_libraries(_ext PRIVATE plucker_core plucker_colmap plucker_pipeline plucker_ceres plucker_version
                                    nlohmann_json::nlohmann_json Threads::Threads plucker_warnings)
 # The module's symbol table: only PyInit__ext, not the static libraries' (no clash with pycolmap's).

@@ -10,5 +10,6 @@ void BindPoints(nanobind::module_& m);    // triangulate_point, triangulate_poin
 void BindMetrics(nanobind::module_& m);   // d_qr, d_orth, d_euclid, line_angle, line_distance
 void BindModel(nanobind::module_& m);     // Reconstruction and its elements, model files
 void BindPipeline(nanobind::module_& m);  // triangulate, refine, evaluate, simulate, track views
+void BindDetection(nanobind::module_& m); // detect_lines (only with plugins/opencv)
 
 }  // namespace plucker::python

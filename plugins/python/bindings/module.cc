@@ -14,4 +14,7 @@ NB_MODULE(_ext, m) {
   plucker::python::BindMetrics(m);
   plucker::python::BindModel(m);
   plucker::python::BindPipeline(m);
+#ifdef PLUCKER_PYTHON_WITH_OPENCV
+  plucker::python::BindDetection(m);
+#endif
 }

@@ -70,4 +70,9 @@ from ._ext import (
 )
 from ._pycolmap import from_pycolmap, to_pycolmap
 
+try:  # line detection: only when plucker was built with plugins/opencv (OpenCV with contrib)
+    from ._ext import ImageDetectionReport, LineDetectionResult, detect_lines, line_detectors
+except ImportError:  # pragma: no cover
+    pass
+
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

@@ -1,0 +1,104 @@
+// plucker.detect_lines: 2D line segments (and LBD descriptors) for every image of a model, exactly as
+// `plucker detect-lines` finds them (plugins/opencv/plucker/opencv/model_line_detection.h). Built only
+// when plugins/opencv is (OpenCV with contrib); plucker.detect_lines is absent otherwise.
+#include "opaque_types.h"  // first: see there
+
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <optional>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "errors.h"
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/opencv/line_detectors.h"
+#include "plucker/opencv/model_line_detection.h"
+
+namespace plucker::python {
+
+namespace {
+
+using namespace nb::literals;
+
+struct DetectionResult {
+  opencv::LineDetectionReport report;
+  ArrayOut<uint8_t> descriptors;  // (S, 32), in segments2D order
+};
+
+DetectionResult DetectLines(colmap::Reconstruction* model, const std::string& images_dir,
+                            const std::optional<std::string>& image_maps_dir, const std::string& detector,
+                            double min_length_px, int max_segments, int max_image_size, bool subpixel,
+                            bool compute_descriptors, int num_threads) {
+  ThrowIfError(colmap::ValidateReconstruction(*model));
+  colmap::ImageMaps maps;
+  if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(*image_maps_dir, &maps));
+  opencv::LineDetectionOptions options;
+  options.detector = detector;
+  options.min_length_px = min_length_px;
+  options.max_segments = max_segments;
+  options.max_image_size = max_image_size;
+  options.subpixel = subpixel;
+  options.compute_descriptors = compute_descriptors;
+  options.num_threads = num_threads;
+  DetectionResult result;
+  opencv::ModelLines lines;
+  colmap::Status status = colmap::Status::Ok();
+  {
+    nb::gil_scoped_release release;
+    status = opencv::DetectModelLines(*model, images_dir, maps, options, &lines, &result.report);
+  }
+  ThrowIfError(status);
+  // As the CLI: the detections replace the model's segments, and its 3D lines (their tracks are gone).
+  model->segments2D = std::move(lines.segments2D);
+  model->lines3D.clear();
+  uint8_t* out = nullptr;
+  const size_t count = compute_descriptors ? model->segments2D.size() : 0;
+  result.descriptors = NewArray<uint8_t>({count, 32}, &out);
+  if (compute_descriptors) {
+    size_t row = 0;
+    for (const auto& [key, segment] : model->segments2D) {
+      const colmap::LineDescriptor& d = lines.descriptors.at(key.first).at(key.second);
+      std::copy(d.begin(), d.end(), out + 32 * row++);
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+void BindDetection(nb::module_& m) {
+  nb::class_<opencv::ImageDetectionReport>(m, "ImageDetectionReport", "One image of detect_lines.")
+      .def_ro("image_id", &opencv::ImageDetectionReport::image_id)
+      .def_ro("segments", &opencv::ImageDetectionReport::segments)
+      .def_ro("milliseconds", &opencv::ImageDetectionReport::milliseconds, "read + resample + detect + describe")
+      .def_ro("skipped", &opencv::ImageDetectionReport::skipped, "Why the image was skipped; empty if it was not.");
+  nb::class_<DetectionResult>(m, "LineDetectionResult", "What detect_lines did.")
+      .def_prop_ro("images", [](const DetectionResult& r) { return r.report.images; }, "Per image, ascending IMAGE_ID.")
+      .def_prop_ro("images_detected", [](const DetectionResult& r) { return r.report.images_detected; })
+      .def_prop_ro("images_skipped", [](const DetectionResult& r) { return r.report.images_skipped; })
+      .def_prop_ro("segments", [](const DetectionResult& r) { return r.report.segments; })
+      .def_prop_ro("seconds", [](const DetectionResult& r) { return r.report.seconds; }, "wall time")
+      .def_prop_ro("descriptors", [](const DetectionResult& r) { return r.descriptors; }, nb::rv_policy::move,
+                   "(S, 32) uint8 LBD descriptors (OpenCV's byte order), one row per segment in segments2D order.");
+
+  m.def("detect_lines", &DetectLines, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),
+        "detector"_a = opencv::kDefaultLineDetector, "min_length_px"_a = 20.0, "max_segments"_a = 0,
+        "max_image_size"_a = 0, "subpixel"_a = false, "compute_descriptors"_a = true, "num_threads"_a = 0,
+        R"doc(
+Detects 2D line segments in every image of `model`, as `plucker detect-lines` does, and replaces the
+model's segments2D with them (LINE3D_ID none; lines3D is cleared, their tracks being gone).
+
+Each image is found by its NAME under `images_dir` (any format OpenCV reads) and must have its camera's
+size. Lines are detected in the camera's pinhole image (undistorted through plucker's camera model;
+image_maps.txt from `image_maps_dir` applied), oriented with the darker side on the left, filtered by
+length (min_length_px, pinhole pixels), sorted longest first and numbered SEGMENT_ID 0, 1, ...; the
+endpoints are stored in the model's raw pixels (COLMAP's convention). detector: "edlines" (default),
+"fld" or "lsd". Images that are missing or of the wrong size are reported in the result and skipped;
+ModelError when none could be used or an option is bad. The GIL is released; the output does not
+depend on num_threads (0: one per hardware thread).)doc");
+  m.attr("line_detectors") = opencv::LineDetectorNames();
+}
+
+}  // namespace plucker::python
