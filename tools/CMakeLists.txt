@@ -25,4 +25,6 @@ endif()
 if(TARGET plucker_ceres)
   add_executable(plucker_ba_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/ba/plucker_ba_bench.cc)
   target_link_libraries(plucker_ba_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
+  # pycolmap_ba.py is found beside the sources.
+  target_compile_definitions(plucker_ba_bench PRIVATE PLUCKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

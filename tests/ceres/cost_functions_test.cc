@@ -125,7 +125,31 @@ TEST(CostFunctionsTest, LineReprojectionIsTheDistanceInThePinholeImageForEveryMo
       EXPECT_NEAR(std::abs(residual(k)), weight * std::abs(distance), 1e-8) << colmap::CameraModelIdToName(model_id);
       EXPECT_GT(std::abs(distance), 0.1);
     }
-    ExpectGradientsCorrect(*cost, {&quaternion, nullptr, &line_manifold, nullptr}, blocks, 1e-5);
+    // The functor's own derivatives (autodiff) against the checker; the analytic cost that
+    // CreateLineReprojectionCost returns must equal them (and passes the checker itself in
+    // line_reprojection_cost_test.cc, at other configurations: at this one the checker's numeric
+    // derivative of the tiny k4 entry of OPENCV_FISHEYE is only good to 1.5e-5 relative).
+    std::unique_ptr<ceres::CostFunction> autodiff(CreateAutoDiffLineReprojectionCost(model_id, p1, p2, weight));
+    ExpectGradientsCorrect(*autodiff, {&quaternion, nullptr, &line_manifold, nullptr}, blocks, 1e-5);
+    {
+      std::vector<std::vector<double>> ja, jb;
+      std::vector<double*> pa, pb;
+      for (const int32_t size : cost->parameter_block_sizes()) {
+        ja.emplace_back(2 * size);
+        jb.emplace_back(2 * size);
+      }
+      for (size_t b = 0; b < ja.size(); ++b) {
+        pa.push_back(ja[b].data());
+        pb.push_back(jb[b].data());
+      }
+      Eigen::Vector2d ra, rb;
+      ASSERT_TRUE(autodiff->Evaluate(blocks.data(), ra.data(), pa.data()));
+      ASSERT_TRUE(cost->Evaluate(blocks.data(), rb.data(), pb.data()));
+      EXPECT_LT((ra - rb).norm(), 1e-12 * (1.0 + ra.norm()));
+      for (size_t b = 0; b < ja.size(); ++b) {
+        for (size_t i = 0; i < ja[b].size(); ++i) EXPECT_NEAR(jb[b][i], ja[b][i], 1e-10 * (1.0 + std::abs(ja[b][i])));
+      }
+    }
 
     // Noise-free endpoints give zero residuals.
     std::unique_ptr<ceres::CostFunction> exact(

@@ -1,11 +1,13 @@
 // Bundle adjustment benchmarks that are too slow for a Google Benchmark loop (one measured run each):
 //
-//   plucker_ba_bench colmap [--images N] [--points N] [--threads N] [--work DIR] [--plucker_ftol X]
+//   plucker_ba_bench colmap [--scene dense|sparse] [--images N] [--points N] [--threads N] [--solver S]
+//                           [--python PYTHON] [--work DIR] [--plucker_ftol X]
 //     The same points-only problem (same model files, poses and points free, intrinsics fixed, same
-//     tolerances, all cores) solved by Debian's `colmap bundle_adjuster` (3.8) and by plucker's bundle
-//     adjuster: wall time to convergence and final cost, both costs evaluated by plucker on the two output
-//     models. Skips with a message if `colmap` is not on PATH.
-//   plucker_ba_bench scale [--images 200] [--points 50000] [--lines 10000] [--threads N] [--solver sparse|iterative]
+//     tolerances, all cores) solved by plucker's bundle adjuster, pycolmap's bundle adjustment
+//     (tools/bench/ba/pycolmap_ba.py run by PYTHON, e.g. a venv with pycolmap 4.2) and Debian's
+//     `colmap bundle_adjuster` (3.8): wall time to convergence and final cost, every cost evaluated by
+//     plucker on the output models. A peer that is missing is skipped with a message.
+//   plucker_ba_bench scale [--images 200] [--points 50000] [--lines 10000] [--threads N] [--solver auto|sparse_schur|dense_schur|iterative_schur]
 //     A synthetic scene with points and lines (> 1,000,000 residuals): time to convergence and peak memory.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -78,25 +80,64 @@ constexpr double kGradientTolerance = 1e-10;
 constexpr double kParameterTolerance = 1e-8;
 constexpr int kMaxIterations = 100;
 
-int RunColmapComparison(int argc, char** argv) {
-  if (!HaveColmap()) {
-    std::printf("SKIPPED: `colmap` is not on PATH (Debian package colmap 3.8)\n");
-    return 0;
-  }
+// The two comparison scenes of issue 12: "dense" (60 images, 4,000 points, every point in every view)
+// and "sparse" (150 images, 20,000 points, tracks of 4–12 views); --images / --points override.
+pipeline::SimulationOptions ComparisonScene(int argc, char** argv) {
   pipeline::SimulationOptions scene;
   scene.scene = "volume";
-  scene.views = IntFlag(argc, argv, "--images", 100);
-  scene.points = IntFlag(argc, argv, "--points", 20000);
+  const std::string preset = StringFlag(argc, argv, "--scene", "dense");
+  if (preset == "sparse") {
+    scene.views = 150;
+    scene.points = 20000;
+    scene.min_point_track = 4;
+    scene.max_point_track = 12;
+  } else {
+    scene.views = 60;
+    scene.points = 4000;
+  }
+  scene.views = IntFlag(argc, argv, "--images", scene.views);
+  scene.points = IntFlag(argc, argv, "--points", scene.points);
   scene.lines = 0;
-  scene.max_point_track = 8;
   scene.camera_model = "SIMPLE_RADIAL";  // COLMAP's default
   scene.noise_px = 0.5;
   scene.seed = 11;
+  return scene;
+}
+
+// "Time : <s> [s]", "Iterations : <n>" from COLMAP 3.8's log.
+void ParseColmapLog(const std::filesystem::path& path, double* time, int* iterations) {
+  std::ifstream log(path);
+  std::string line;
+  while (std::getline(log, line)) {
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    if (line.find("Time") != std::string::npos) *time = std::atof(line.c_str() + colon + 1);
+    if (line.find("Iterations") != std::string::npos) *iterations = std::atoi(line.c_str() + colon + 1);
+  }
+}
+
+// A number from pycolmap_ba.py's JSON line ("key": value); -1 if absent.
+double JsonNumber(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  return at == std::string::npos ? -1.0 : std::atof(json.c_str() + at + key.size() + 3);
+}
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int RunColmapComparison(int argc, char** argv) {
+  const pipeline::SimulationOptions scene = ComparisonScene(argc, argv);
   const int threads = IntFlag(argc, argv, "--threads", static_cast<int>(std::thread::hardware_concurrency()));
   const std::filesystem::path work = StringFlag(argc, argv, "--work", "/tmp/plucker_ba_bench_colmap");
+  // The interpreter that has pycolmap (a benchmark-only venv); the script is found beside this source.
+  const std::string python = StringFlag(argc, argv, "--python", "python3");
+  const std::string script = StringFlag(argc, argv, "--pycolmap-script", PLUCKER_SOURCE_DIR "/tools/bench/ba/pycolmap_ba.py");
   std::filesystem::remove_all(work);
-  std::filesystem::create_directories(work / "input");
-  std::filesystem::create_directories(work / "colmap");
+  for (const char* dir : {"input", "colmap", "pycolmap"}) std::filesystem::create_directories(work / dir);
 
   colmap::Reconstruction truth;
   std::string error;
@@ -115,7 +156,7 @@ int RunColmapComparison(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", status.message().c_str());
     return 1;
   }
-  // Both solvers start from the same files.
+  // Every solver starts from the same files.
   colmap::Reconstruction ours;
   status = colmap::ReadModel((work / "input").string(), &ours);
   if (!status.ok()) {
@@ -124,51 +165,79 @@ int RunColmapComparison(int argc, char** argv) {
   }
   int num_observations = 0;
   for (const auto& [id, point] : ours.points3D) num_observations += static_cast<int>(point.track.size());
-  std::printf("problem: %zu images, %zu points, %d observations (%d residuals), SIMPLE_RADIAL, intrinsics fixed\n",
-              ours.images.size(), ours.points3D.size(), num_observations, 2 * num_observations);
+  std::printf("problem: %zu images, %zu points, %d observations (%d residuals), SIMPLE_RADIAL, intrinsics fixed, %d threads\n",
+              ours.images.size(), ours.points3D.size(), num_observations, 2 * num_observations, threads);
   std::printf("initial cost (plucker's evaluation): %.6e\n", PointCost(ours));
 
-  // COLMAP.
-  std::ostringstream command;
-  command << "colmap bundle_adjuster --input_path " << (work / "input") << " --output_path " << (work / "colmap")
-          << " --BundleAdjustment.max_num_iterations " << kMaxIterations
-          << " --BundleAdjustment.function_tolerance " << kFunctionTolerance
-          << " --BundleAdjustment.gradient_tolerance " << kGradientTolerance
-          << " --BundleAdjustment.parameter_tolerance " << kParameterTolerance
-          << " --BundleAdjustment.refine_focal_length 0 --BundleAdjustment.refine_principal_point 0"
-          << " --BundleAdjustment.refine_extra_params 0 --BundleAdjustment.refine_extrinsics 1 > "
-          << (work / "colmap.log") << " 2>&1";
-  const Clock::time_point colmap_start = Clock::now();
-  const int colmap_status = std::system(command.str().c_str());
-  const double colmap_wall = Seconds(colmap_start);
-  if (colmap_status != 0) {
-    std::fprintf(stderr, "colmap failed (%d); see %s\n", colmap_status, (work / "colmap.log").c_str());
-    return 1;
-  }
-  // COLMAP's own report: "Time : <s> [s]", "Iterations : <n>".
-  double colmap_solver_time = -1.0;
+  // COLMAP 3.8.
+  double colmap_solver_time = -1.0, colmap_wall = -1.0, colmap_cost = -1.0;
   int colmap_iterations = -1;
-  {
-    std::ifstream log(work / "colmap.log");
-    std::string line;
-    while (std::getline(log, line)) {
-      const auto colon = line.find(':');
-      if (colon == std::string::npos) continue;
-      if (line.find("Time") != std::string::npos) colmap_solver_time = std::atof(line.c_str() + colon + 1);
-      if (line.find("Iterations") != std::string::npos) colmap_iterations = std::atoi(line.c_str() + colon + 1);
+  if (HaveColmap()) {
+    std::ostringstream command;
+    command << "colmap bundle_adjuster --input_path " << (work / "input") << " --output_path " << (work / "colmap")
+            << " --BundleAdjustment.max_num_iterations " << kMaxIterations
+            << " --BundleAdjustment.function_tolerance " << kFunctionTolerance
+            << " --BundleAdjustment.gradient_tolerance " << kGradientTolerance
+            << " --BundleAdjustment.parameter_tolerance " << kParameterTolerance
+            << " --BundleAdjustment.refine_focal_length 0 --BundleAdjustment.refine_principal_point 0"
+            << " --BundleAdjustment.refine_extra_params 0 --BundleAdjustment.refine_extrinsics 1 > "
+            << (work / "colmap.log") << " 2>&1";
+    const Clock::time_point colmap_start = Clock::now();
+    const int colmap_status = std::system(command.str().c_str());
+    colmap_wall = Seconds(colmap_start);
+    if (colmap_status != 0) {
+      std::fprintf(stderr, "colmap failed (%d); see %s\n", colmap_status, (work / "colmap.log").c_str());
+      return 1;
     }
+    ParseColmapLog(work / "colmap.log", &colmap_solver_time, &colmap_iterations);
+    colmap::Reconstruction colmap_result;
+    status = colmap::ReadModel((work / "colmap").string(), &colmap_result);
+    if (!status.ok()) {
+      std::fprintf(stderr, "%s\n", status.message().c_str());
+      return 1;
+    }
+    colmap_cost = PointCost(colmap_result);
+  } else {
+    std::printf("COLMAP 3.8: SKIPPED (`colmap` is not on PATH; Debian package colmap)\n");
   }
-  colmap::Reconstruction colmap_result;
-  status = colmap::ReadModel((work / "colmap").string(), &colmap_result);
-  if (!status.ok()) {
-    std::fprintf(stderr, "%s\n", status.message().c_str());
-    return 1;
+
+  // pycolmap.
+  double pycolmap_wall = -1.0, pycolmap_solver = -1.0, pycolmap_cost = -1.0;
+  int pycolmap_iterations = -1;
+  {
+    std::ostringstream command;
+    command << python << " " << script << " " << (work / "input") << " " << (work / "pycolmap") << " --threads " << threads
+            << " --function-tolerance " << kFunctionTolerance << " --gradient-tolerance " << kGradientTolerance
+            << " --parameter-tolerance " << kParameterTolerance << " --max-iterations " << kMaxIterations << " > "
+            << (work / "pycolmap.json") << " 2> " << (work / "pycolmap.log");
+    const int rc = std::system(command.str().c_str());
+    const std::string json = ReadFile(work / "pycolmap.json");
+    if (rc != 0 || json.rfind("SKIPPED", 0) == 0 || json.empty()) {
+      std::printf("pycolmap: SKIPPED (%s)\n", rc != 0 ? ("see " + (work / "pycolmap.log").string()).c_str()
+                                                      : json.empty() ? "no output" : json.substr(0, json.find('\n')).c_str());
+    } else {
+      pycolmap_wall = JsonNumber(json, "wall_s");
+      pycolmap_solver = JsonNumber(json, "total_time_in_seconds");
+      pycolmap_iterations = static_cast<int>(JsonNumber(json, "num_iterations"));
+      colmap::Reconstruction result;
+      status = colmap::ReadModel((work / "pycolmap").string(), &result);
+      if (!status.ok()) {
+        std::fprintf(stderr, "%s\n", status.message().c_str());
+        return 1;
+      }
+      pycolmap_cost = PointCost(result);
+    }
   }
 
   // plucker.
   BundleAdjustmentOptions options;
   options.constant_intrinsics = true;
   options.num_threads = threads;
+  const std::string solver = StringFlag(argc, argv, "--solver", "auto");
+  if (!ParseLinearSolver(solver, &options.linear_solver)) {
+    std::fprintf(stderr, "unknown --solver %s\n", solver.c_str());
+    return 2;
+  }
   // --plucker_ftol: a tighter function tolerance for plucker only (to see what reaching COLMAP's last
   // digits costs); the default is the shared tolerance.
   const std::string ftol = StringFlag(argc, argv, "--plucker_ftol", "");
@@ -183,15 +252,20 @@ int RunColmapComparison(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", summary.message.c_str());
     return 1;
   }
-  const double colmap_cost = PointCost(colmap_result);
   const double ours_cost = PointCost(ours);
-  std::printf("COLMAP 3.8 bundle_adjuster (function tolerance %.0e): %d iterations, solver %.3f s, process wall %.3f s (incl. model I/O), "
-              "final cost %.6e\n",
-              kFunctionTolerance, colmap_iterations, colmap_solver_time, colmap_wall, colmap_cost);
-  std::printf("plucker BundleAdjuster (function tolerance %.0e): %d iterations, solver %.3f s, build+solve wall %.3f s, final cost %.6e\n",
-              options.function_tolerance, summary.iterations, summary.time_seconds, ours_wall, ours_cost);
-  std::printf("plucker/COLMAP: solver time %.3f, wall time %.3f, final cost %.9f\n",
-              summary.time_seconds / colmap_solver_time, ours_wall / colmap_wall, ours_cost / colmap_cost);
+  std::printf("%-34s %10s %12s %12s %16s %10s %14s\n", "solver", "iterations", "solver s", "wall s", "final cost",
+              "wall ratio", "cost rel. diff");
+  auto row = [&](const char* name, int iterations, double solver_s, double wall_s, double cost) {
+    if (wall_s < 0.0) return;
+    std::printf("%-34s %10d %12.3f %12.3f %16.9e %10.3f %14.2e\n", name, iterations, solver_s, wall_s, cost,
+                ours_wall / wall_s, (ours_cost - cost) / cost);
+  };
+  const std::string ours_name = std::string("plucker (") + summary.linear_solver + ")";
+  row(ours_name.c_str(), summary.iterations, summary.time_seconds, ours_wall, ours_cost);
+  row("pycolmap 4.2 (build+solve)", pycolmap_iterations, pycolmap_solver, pycolmap_wall, pycolmap_cost);
+  row("COLMAP 3.8 bundle_adjuster (proc)", colmap_iterations, colmap_solver_time, colmap_wall, colmap_cost);
+  std::printf("(wall ratio = plucker's build+solve wall / the row's; cost rel. diff = (plucker - row) / row; COLMAP's "
+              "wall includes its process start and model I/O, its solver time does not)\n");
   return 0;
 }
 
@@ -228,7 +302,10 @@ int RunScale(int argc, char** argv) {
   BundleAdjustmentOptions options;
   options.constant_intrinsics = true;
   options.num_threads = threads;
-  if (StringFlag(argc, argv, "--solver", "sparse") == "iterative") options.linear_solver = ceres::ITERATIVE_SCHUR;
+  if (!ParseLinearSolver(StringFlag(argc, argv, "--solver", "auto"), &options.linear_solver)) {
+    std::fprintf(stderr, "--solver must be auto, sparse_schur, dense_schur or iterative_schur\n");
+    return 2;
+  }
   OneLineProgress progress(&std::cerr);
   options.callbacks.push_back(&progress);
   const Clock::time_point start = Clock::now();
@@ -245,7 +322,7 @@ int RunScale(int argc, char** argv) {
   const double total = Seconds(start);
   std::printf("%s", summary.Report().c_str());
   std::printf("scale: %d residuals, %s, %d threads: build %.2f s, build+solve %.2f s, peak memory %.2f GiB\n",
-              summary.num_residuals, ceres::LinearSolverTypeToString(options.linear_solver), threads, build_time, total, PeakMemoryGiB());
+              summary.num_residuals, summary.linear_solver.c_str(), threads, build_time, total, PeakMemoryGiB());
   return summary.ok ? 0 : 1;
 }
 

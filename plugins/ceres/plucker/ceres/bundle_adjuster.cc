@@ -3,6 +3,7 @@
 #include <ceres/loss_function.h>
 #include <ceres/manifold.h>
 #include <ceres/ordered_groups.h>
+#include <ceres/product_manifold.h>
 #include <ceres/solver.h>
 
 #include <algorithm>
@@ -11,6 +12,9 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <thread>
+
+#include "plucker/ceres/line_reprojection_cost.h"
 
 namespace plucker {
 namespace {
@@ -90,7 +94,26 @@ bool HasTwoDistinctCenters(const std::vector<Eigen::Vector3d>& centers, double s
 
 const char* LinearSolverName(ceres::LinearSolverType type) { return ceres::LinearSolverTypeToString(type); }
 
+using PoseManifold = ceres::ProductManifold<ceres::QuaternionManifold, ceres::EuclideanManifold<3>>;
+using GaugePoseManifold = ceres::ProductManifold<ceres::QuaternionManifold, ceres::SubsetManifold>;
+
 }  // namespace
+
+bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolverType>* solver) {
+  if (name == "auto") solver->reset();
+  else if (name == "sparse_schur") *solver = ceres::SPARSE_SCHUR;
+  else if (name == "dense_schur") *solver = ceres::DENSE_SCHUR;
+  else if (name == "iterative_schur") *solver = ceres::ITERATIVE_SCHUR;
+  else return false;
+  return true;
+}
+
+ceres::LinearSolverType ChooseLinearSolver(const LinearSolverStats& stats) {
+  const double mean_track = stats.observations > 0.0 ? stats.squared_tracks / stats.observations : 0.0;
+  if (stats.free_camera_blocks > kIterativeCameraBlocks || mean_track > kIterativeMeanTrack) return ceres::ITERATIVE_SCHUR;
+  if (stats.free_camera_blocks <= kDenseCameraBlocks) return ceres::DENSE_SCHUR;
+  return ceres::SPARSE_SCHUR;
+}
 
 bool ParseRobustLoss(const std::string& name, RobustLoss* loss) {
   if (name == "none") *loss = RobustLoss::kNone;
@@ -111,11 +134,11 @@ std::string BundleAdjustmentSummary::Report() const {
                 "bundle adjustment: %d images, %d cameras, %d points (%d obs), %d lines (%d segments), %d residuals, "
                 "%d free parameters\n"
                 "  cost %.6e -> %.6e; RMS points %.4f -> %.4f px, lines %.4f -> %.4f px\n"
-                "  %d iterations, %.3f s, %s: %s\n",
+                "  %d iterations, %.3f s (%s, %d threads), %s: %s\n",
                 num_images, num_cameras, num_points, num_point_observations, num_lines, num_line_observations,
                 num_residuals, num_free_parameters, initial_cost, final_cost, initial_rms_point_px,
                 final_rms_point_px, initial_rms_line_px, final_rms_line_px, iterations, time_seconds,
-                ceres::TerminationTypeToString(termination), termination_reason.c_str());
+                linear_solver.c_str(), num_threads, ceres::TerminationTypeToString(termination), termination_reason.c_str());
   out << buffer;
   if (!unobservable_points.empty() || !unobservable_lines.empty()) {
     out << "  not adjusted (seen from fewer than two distinct centres): " << unobservable_points.size()
@@ -185,11 +208,16 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   auto pose_block = [&](colmap::image_t image_id) -> PoseBlock& {
     auto [it, inserted] = poses_.try_emplace(image_id);
     if (inserted) {
-      const Eigen::Quaterniond q = model.images.at(image_id).cam_from_world.rotation.normalized();
-      it->second.rotation = {q.w(), q.x(), q.y(), q.z()};
+      const colmap::Rigid3d& cam_from_world = model.images.at(image_id).cam_from_world;
+      const Eigen::Quaterniond q = cam_from_world.rotation.normalized();
+      const Eigen::Vector3d& t = cam_from_world.translation;
+      it->second.pose = {q.w(), q.x(), q.y(), q.z(), t.x(), t.y(), t.z()};
     }
     return it->second;
   };
+  // With constant intrinsics the cost functions hold them (no intrinsics block; see the header).
+  const bool intrinsics_in_costs = options_.constant_intrinsics;
+  solver_stats_ = LinearSolverStats();
 
   // Points.
   for (auto& [id, point] : model.points3D) {
@@ -203,16 +231,21 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
       colmap::Image& image = model.images.at(element.image_id);
       colmap::Camera& camera = model.cameras.at(image.camera_id);
       PoseBlock& pose = pose_block(element.image_id);
-      ceres::CostFunction* cost =
-          CreatePointReprojectionCost(camera.model_id, image.points2D[element.point2D_idx].xy);
-      const ceres::ResidualBlockId block = problem.AddResidualBlock(
-          cost, point_loss, pose.rotation.data(), image.cam_from_world.translation.data(), point.xyz.data(),
-          camera.params.data());
+      const Eigen::Vector2d& observed = image.points2D[element.point2D_idx].xy;
+      const ceres::ResidualBlockId block =
+          intrinsics_in_costs
+              ? problem.AddResidualBlock(
+                    CreatePosePointReprojectionCost(camera.model_id, observed, camera.params.data()), point_loss,
+                    pose.pose.data(), point.xyz.data())
+              : problem.AddResidualBlock(CreatePosePointReprojectionCost(camera.model_id, observed), point_loss,
+                                         pose.pose.data(), point.xyz.data(), camera.params.data());
       point_observations_.push_back({block, id});
       used_images.insert(element.image_id);
       used_cameras.insert(image.camera_id);
     }
     ++summary_.num_points;
+    solver_stats_.observations += static_cast<double>(point.track.size());
+    solver_stats_.squared_tracks += static_cast<double>(point.track.size()) * static_cast<double>(point.track.size());
   }
 
   // Lines.
@@ -251,15 +284,19 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
                                 ? std::sqrt((segment.p2 - segment.p1).norm() / mean_length)
                                 : 1.0;
       ceres::CostFunction* cost =
-          CreateLineReprojectionCost(camera.model_id, segment.p1, segment.p2, weight, block.anchor);
-      const ceres::ResidualBlockId residual = problem.AddResidualBlock(
-          cost, line_loss, pose.rotation.data(), image.cam_from_world.translation.data(), block.x.data(),
-          camera.params.data());
+          CreateAnalyticLineReprojectionCost(camera.model_id, PoseLayout::kPose, segment.p1, segment.p2, weight,
+                                             block.anchor, intrinsics_in_costs ? camera.params.data() : nullptr);
+      const ceres::ResidualBlockId residual =
+          intrinsics_in_costs
+              ? problem.AddResidualBlock(cost, line_loss, pose.pose.data(), block.x.data())
+              : problem.AddResidualBlock(cost, line_loss, pose.pose.data(), block.x.data(), camera.params.data());
       line_observations_.push_back({residual, id});
       used_images.insert(element.image_id);
       used_cameras.insert(image.camera_id);
     }
     ++summary_.num_lines;
+    solver_stats_.observations += static_cast<double>(line.track.size());
+    solver_stats_.squared_tracks += static_cast<double>(line.track.size()) * static_cast<double>(line.track.size());
   }
   if (point_loss != nullptr && point_observations_.empty()) delete point_loss;
   if (line_loss != nullptr && line_observations_.empty()) delete line_loss;
@@ -270,14 +307,8 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
 
   // Manifolds and constant blocks.
   for (auto& [image_id, pose] : poses_) {
-    problem.SetManifold(pose.rotation.data(), new ceres::QuaternionManifold);
-    if (options_.constant_poses) {
-      problem.SetParameterBlockConstant(pose.rotation.data());
-      problem.SetParameterBlockConstant(model.images.at(image_id).cam_from_world.translation.data());
-    }
-  }
-  if (options_.constant_intrinsics) {
-    for (const colmap::camera_t id : used_cameras) problem.SetParameterBlockConstant(model.cameras.at(id).params.data());
+    problem.SetManifold(pose.pose.data(), new PoseManifold);
+    if (options_.constant_poses) problem.SetParameterBlockConstant(pose.pose.data());
   }
   if (options_.constant_points) {
     for (auto& [id, point] : model.points3D) {
@@ -294,8 +325,7 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   if (options_.gauge == GaugeFixing::kFirstPoseAndBaseline && !options_.constant_poses && !structure_pins_frame &&
       poses_.size() >= 2) {
     const colmap::image_t first = poses_.begin()->first;
-    problem.SetParameterBlockConstant(poses_.at(first).rotation.data());
-    problem.SetParameterBlockConstant(model.images.at(first).cam_from_world.translation.data());
+    problem.SetParameterBlockConstant(poses_.at(first).pose.data());
     colmap::image_t second = first;
     double farthest = -1.0;
     for (const auto& [image_id, pose] : poses_) {
@@ -310,8 +340,9 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
         image.cam_from_world.RotationMatrix() * (centers.at(second) - centers.at(first));
     Eigen::Index coordinate = 0;
     baseline_in_cam.cwiseAbs().maxCoeff(&coordinate);
-    problem.SetManifold(image.cam_from_world.translation.data(),
-                        new ceres::SubsetManifold(3, {static_cast<int>(coordinate)}));
+    problem.SetManifold(poses_.at(second).pose.data(),
+                        new GaugePoseManifold(ceres::QuaternionManifold(),
+                                              ceres::SubsetManifold(3, {static_cast<int>(coordinate)})));
   }
 
   summary_.num_residuals = problem.NumResiduals();
@@ -322,6 +353,14 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
     if (!problem.IsParameterBlockConstant(block)) free_parameters += problem.ParameterBlockTangentSize(block);
   }
   summary_.num_free_parameters = free_parameters;
+  for (const auto& [image_id, pose] : poses_) {
+    if (!problem.IsParameterBlockConstant(pose.pose.data())) ++solver_stats_.free_camera_blocks;
+  }
+  if (!intrinsics_in_costs) {
+    for (const colmap::camera_t id : used_cameras) {
+      if (!problem.IsParameterBlockConstant(model.cameras.at(id).params.data())) ++solver_stats_.free_camera_blocks;
+    }
+  }
   return Status::Ok();
 }
 
@@ -371,9 +410,10 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   EvaluateRms(false, &summary_.initial_rms_point_px, &summary_.initial_rms_line_px);
 
   ceres::Solver::Options solver;
-  solver.linear_solver_type = options_.linear_solver;
-  if (options_.linear_solver == ceres::ITERATIVE_SCHUR) solver.preconditioner_type = ceres::SCHUR_JACOBI;
-  solver.num_threads = std::max(1, options_.num_threads);
+  solver.linear_solver_type = options_.linear_solver.value_or(ChooseLinearSolver(solver_stats_));
+  if (solver.linear_solver_type == ceres::ITERATIVE_SCHUR) solver.preconditioner_type = ceres::SCHUR_JACOBI;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  solver.num_threads = options_.num_threads > 0 ? options_.num_threads : std::max(1, cores);
   solver.max_num_iterations = options_.max_iterations;
   solver.function_tolerance = options_.function_tolerance;
   solver.gradient_tolerance = options_.gradient_tolerance;
@@ -381,18 +421,15 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   solver.callbacks = options_.callbacks;
-  if (options_.linear_solver == ceres::SPARSE_SCHUR || options_.linear_solver == ceres::DENSE_SCHUR ||
-      options_.linear_solver == ceres::ITERATIVE_SCHUR) {
+  if (solver.linear_solver_type == ceres::SPARSE_SCHUR || solver.linear_solver_type == ceres::DENSE_SCHUR ||
+      solver.linear_solver_type == ceres::ITERATIVE_SCHUR) {
     // Eliminate points and lines first; cameras and intrinsics form the reduced system.
     auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
     for (auto& [id, point] : model.points3D) {
       if (problem_->HasParameterBlock(point.xyz.data())) ordering->AddElementToGroup(point.xyz.data(), 0);
     }
     for (auto& [id, block] : lines_) ordering->AddElementToGroup(block.x.data(), 0);
-    for (auto& [image_id, pose] : poses_) {
-      ordering->AddElementToGroup(pose.rotation.data(), 1);
-      ordering->AddElementToGroup(model.images.at(image_id).cam_from_world.translation.data(), 1);
-    }
+    for (auto& [image_id, pose] : poses_) ordering->AddElementToGroup(pose.pose.data(), 1);
     for (auto& [id, camera] : model.cameras) {
       if (problem_->HasParameterBlock(camera.params.data())) ordering->AddElementToGroup(camera.params.data(), 1);
     }
@@ -413,15 +450,20 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   summary_.final_cost = ceres_summary.final_cost;
   summary_.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
   summary_.time_seconds = ceres_summary.total_time_in_seconds;
+  summary_.linear_solver = ceres::LinearSolverTypeToString(ceres_summary.linear_solver_type_used);
+  summary_.num_threads = solver.num_threads;
   summary_.termination = ceres_summary.termination_type;
   summary_.termination_reason = ceres_summary.message;
   summary_.ok = ceres_summary.IsSolutionUsable();
   summary_.message = ceres_summary.message;
 
   // Write back (Ceres leaves the parameters at the best point found).
-  for (auto& [image_id, pose] : poses_) {
-    Eigen::Quaterniond q(pose.rotation[0], pose.rotation[1], pose.rotation[2], pose.rotation[3]);
-    model.images.at(image_id).cam_from_world.rotation = q.normalized();
+  for (auto& [image_id, block] : poses_) {
+    const std::array<double, 7>& pose = block.pose;
+    colmap::Rigid3d& cam_from_world = model.images.at(image_id).cam_from_world;
+    if (problem_->IsParameterBlockConstant(pose.data())) continue;  // bit-exact as read
+    cam_from_world.rotation = Eigen::Quaterniond(pose[0], pose[1], pose[2], pose[3]).normalized();
+    cam_from_world.translation = Eigen::Vector3d(pose[4], pose[5], pose[6]);
   }
   for (auto& [id, block] : lines_) {
     colmap::Line3D& line = model.lines3D.at(id);

@@ -4,19 +4,25 @@
 // points with tracks and 3D lines with tracks of 2D segments, refined together by Ceres.
 //
 // Parameter blocks (all in the world frame of the model):
-//  - per image: cam_from_world rotation (w, x, y, z; ceres::QuaternionManifold) and translation (3);
-//  - per camera: its COLMAP model parameters;
+//  - per image: one pose block, cam_from_world = (q_w, q_x, q_y, q_z, t_x, t_y, t_z) on
+//    ceres::ProductManifold<QuaternionManifold, EuclideanManifold<3>> (one block, not two: the Schur
+//    elimination then handles a quarter as many camera-pair cells, and its 6-wide blocks hit Ceres'
+//    fixed-size kernels);
+//  - per camera, unless the intrinsics are constant: its COLMAP model parameters (with constant
+//    intrinsics the cost functions hold them instead, and line endpoints are undistorted once);
 //  - per point: xyz;
 //  - per line: the orthonormal representation (OrthonormalLineManifold) in the line's own anchor frame
 //    (LineAnchor: origin at distance `scene scale` from the initial line, scale = the scene scale, the
 //    RMS distance of the camera centres from their centroid), so that every line starts at θ = π/4.
-// Residuals: PointReprojectionCost per keypoint of a point track, LineReprojectionCost per segment of a
-// line track (see cost_functions.h for distortion), optionally under a robust loss.
+// Residuals: PosePointReprojectionCost (autodiff) per keypoint of a point track, the analytic line
+// reprojection cost (line_reprojection_cost.h) per segment of a line track (see cost_functions.h for
+// distortion), optionally under a robust loss.
 //
 // Gauge (when poses are free and no constant structure pins the frame): the seven degrees of freedom
 // of a similarity are fixed by holding the first image (lowest id) constant and, for the image whose
 // centre is farthest from it, the one translation coordinate that changes most when the scene is scaled
-// about the first centre (the largest component of R₂·(C₂ − C₁)). This is COLMAP's choice (first pose +
+// about the first centre (the largest component of R₂·(C₂ − C₁)), held by a SubsetManifold inside that
+// image's pose manifold. This is COLMAP's choice (first pose +
 // one coordinate of a second translation) with the second image and coordinate chosen for conditioning
 // rather than by order. It does not change the minimum cost, only which member of the family of
 // equivalent solutions is returned. GaugeFixing::kNone leaves the gauge to Levenberg–Marquardt's damping.
@@ -34,6 +40,17 @@
 //   plucker::BundleAdjustmentSummary summary = plucker::AdjustBundle(options, &model);
 //   if (!summary.ok) { std::cerr << summary.message << "\n"; return 1; }
 //   std::cout << summary.Report();
+//
+// Linear solver (options.linear_solver unset = automatic, ChooseLinearSolver below): points and lines are
+// always eliminated first (Schur). The rule, measured in docs/ceres.md ("Choosing the linear solver"):
+//  - ITERATIVE_SCHUR + SCHUR_JACOBI when tracks are long: forming the reduced camera matrix costs
+//    Σ (track length)² block products, an implicit Schur product Σ track length, so when the
+//    observation-weighted mean track length exceeds kIterativeMeanTrack the conjugate gradients win;
+//    also when there are more than kIterativeCameraBlocks free camera blocks (the factorisation no longer
+//    fits comfortably);
+//  - DENSE_SCHUR when the reduced camera matrix is small (≤ kDenseCameraBlocks free blocks) — a dense
+//    Cholesky of at most a few hundred rows, and none of the sparse structure's bookkeeping;
+//  - SPARSE_SCHUR otherwise.
 
 #include <ceres/iteration_callback.h>
 #include <ceres/problem.h>
@@ -43,6 +60,7 @@
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +75,19 @@ enum class GaugeFixing { kNone, kFirstPoseAndBaseline };
 
 // "none", "huber", "cauchy" (the CLI's values). False for anything else.
 bool ParseRobustLoss(const std::string& name, RobustLoss* loss);
+// "auto" (unset), "sparse_schur", "dense_schur", "iterative_schur" (the CLI's values). False for anything else.
+bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolverType>* solver);
+
+// What the automatic linear solver choice looks at (counted by BundleAdjuster::Build).
+struct LinearSolverStats {
+  int free_camera_blocks = 0;     // non-constant pose and intrinsics blocks (the reduced system's blocks)
+  double observations = 0.0;      // residual blocks on eliminated (point / line) blocks
+  double squared_tracks = 0.0;    // Σ over points and lines of (track length)²
+};
+constexpr int kDenseCameraBlocks = 200;
+constexpr int kIterativeCameraBlocks = 2000;
+constexpr double kIterativeMeanTrack = 40.0;
+ceres::LinearSolverType ChooseLinearSolver(const LinearSolverStats& stats);
 
 struct BundleAdjustmentOptions {
   bool constant_poses = false;
@@ -69,11 +100,10 @@ struct BundleAdjustmentOptions {
   // Scale each segment's residuals by √(length / mean length), so that a segment's squared error
   // counts in proportion to its length.
   bool weight_lines_by_length = false;
-  // SPARSE_SCHUR for most scenes; ITERATIVE_SCHUR (with the SCHUR_JACOBI preconditioner) for large ones,
-  // where the reduced camera system stops fitting a sparse factorisation. Points and lines are
-  // eliminated first in either case.
-  ceres::LinearSolverType linear_solver = ceres::SPARSE_SCHUR;
-  int num_threads = 1;
+  // Unset: ChooseLinearSolver (above). SPARSE_SCHUR, DENSE_SCHUR or ITERATIVE_SCHUR (with the
+  // SCHUR_JACOBI preconditioner); points and lines are eliminated first in each case.
+  std::optional<ceres::LinearSolverType> linear_solver;
+  int num_threads = 0;  // 0: the machine's cores (std::thread::hardware_concurrency)
   int max_iterations = 100;
   double function_tolerance = 1e-6;
   double gradient_tolerance = 1e-10;
@@ -106,6 +136,8 @@ struct BundleAdjustmentSummary {
   double final_rms_line_px = 0.0;
   int iterations = 0;
   double time_seconds = 0.0;  // Ceres' total time
+  std::string linear_solver;  // the one used, e.g. "SPARSE_SCHUR"
+  int num_threads = 0;
   ceres::TerminationType termination = ceres::FAILURE;
   std::string termination_reason;
 
@@ -131,7 +163,7 @@ class BundleAdjuster {
 
  private:
   struct PoseBlock {
-    std::array<double, 4> rotation;  // w, x, y, z
+    std::array<double, 7> pose;  // q_w, q_x, q_y, q_z, t_x, t_y, t_z (cam_from_world)
   };
   struct LineBlock {
     std::array<double, kOrthonormalLineAmbientSize> x;
@@ -152,6 +184,7 @@ class BundleAdjuster {
   std::map<colmap::line3D_t, LineBlock> lines_;
   std::vector<Observation> point_observations_;
   std::vector<Observation> line_observations_;
+  LinearSolverStats solver_stats_;
   BundleAdjustmentSummary summary_;
 };
 

@@ -5,6 +5,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "plucker/ceres/line_reprojection_cost.h"
+
 namespace plucker {
 
 LineAnchor MakeLineAnchor(const PluckerLine& line_in_world, double scale) {
@@ -55,13 +57,47 @@ ceres::CostFunction* CreatePointReprojectionCost(int model_id, const Eigen::Vect
   }
 }
 
+ceres::CostFunction* CreatePosePointReprojectionCost(int model_id, const Eigen::Vector2d& observed,
+                                                     const double* constant_intrinsics) {
+  switch (model_id) {
+#define PLUCKER_POSE_POINT_CASE(Model)                                                            \
+  case colmap::Model::kModelId:                                                                  \
+    return constant_intrinsics != nullptr                                                        \
+               ? FixedIntrinsicsPointReprojectionCost<colmap::Model>::Create(observed, constant_intrinsics) \
+               : PosePointReprojectionCost<colmap::Model>::Create(observed);
+    PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_POSE_POINT_CASE)
+#undef PLUCKER_POSE_POINT_CASE
+    default:
+      return nullptr;
+  }
+}
+
+template <typename CameraModel>
+ceres::CostFunction* LineReprojectionCost<CameraModel>::Create(const Eigen::Vector2d& endpoint1,
+                                                               const Eigen::Vector2d& endpoint2, double weight,
+                                                               const LineAnchor& anchor) {
+  return CreateAnalyticLineReprojectionCost(CameraModel::kModelId, PoseLayout::kRotationTranslation, endpoint1,
+                                            endpoint2, weight, anchor);
+}
+
+#define PLUCKER_LINE_INSTANTIATION(Model) template class LineReprojectionCost<colmap::Model>;
+PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_LINE_INSTANTIATION)
+#undef PLUCKER_LINE_INSTANTIATION
+
 ceres::CostFunction* CreateLineReprojectionCost(int model_id, const Eigen::Vector2d& endpoint1,
                                                 const Eigen::Vector2d& endpoint2, double weight,
                                                 const LineAnchor& anchor) {
+  return CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kRotationTranslation, endpoint1, endpoint2, weight,
+                                            anchor);
+}
+
+ceres::CostFunction* CreateAutoDiffLineReprojectionCost(int model_id, const Eigen::Vector2d& endpoint1,
+                                                        const Eigen::Vector2d& endpoint2, double weight,
+                                                        const LineAnchor& anchor) {
   switch (model_id) {
 #define PLUCKER_LINE_CASE(Model) \
   case colmap::Model::kModelId:  \
-    return LineReprojectionCost<colmap::Model>::Create(endpoint1, endpoint2, weight, anchor);
+    return LineReprojectionCost<colmap::Model>::CreateAutoDiff(endpoint1, endpoint2, weight, anchor);
     PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_LINE_CASE)
 #undef PLUCKER_LINE_CASE
     default:

@@ -165,6 +165,55 @@ class PointReprojectionCost {
   Eigen::Vector2d observed_;
 };
 
+// Point reprojection with the pose as one block (the bundle adjuster's layout):
+// pose = (q_w, q_x, q_y, q_z, t_x, t_y, t_z), cam_from_world, for ceres::ProductManifold<
+// QuaternionManifold, EuclideanManifold<3>>. Blocks: pose (7), point (3), intrinsics. Same residual as
+// PointReprojectionCost.
+template <typename CameraModel>
+class PosePointReprojectionCost {
+ public:
+  explicit PosePointReprojectionCost(const Eigen::Vector2d& observed) : observed_(observed) {}
+
+  template <typename T>
+  bool operator()(const T* pose, const T* point, const T* params, T* residuals) const {
+    return PointReprojectionCost<CameraModel>(observed_)(pose, pose + 4, point, params, residuals);
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector2d& observed) {
+    return new ceres::AutoDiffCostFunction<PosePointReprojectionCost, 2, 7, 3, CameraModel::kNumParams>(
+        new PosePointReprojectionCost(observed));
+  }
+
+ private:
+  Eigen::Vector2d observed_;
+};
+
+// The same with constant intrinsics held by the functor (blocks: pose (7), point (3)): narrower Jets when
+// the intrinsics are not refined.
+template <typename CameraModel>
+class FixedIntrinsicsPointReprojectionCost {
+ public:
+  FixedIntrinsicsPointReprojectionCost(const Eigen::Vector2d& observed, const double* params) : observed_(observed) {
+    for (int i = 0; i < CameraModel::kNumParams; ++i) params_[i] = params[i];
+  }
+
+  template <typename T>
+  bool operator()(const T* pose, const T* point, T* residuals) const {
+    T params[CameraModel::kNumParams];
+    for (int i = 0; i < CameraModel::kNumParams; ++i) params[i] = T(params_[i]);
+    return PointReprojectionCost<CameraModel>(observed_)(pose, pose + 4, point, params, residuals);
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector2d& observed, const double* params) {
+    return new ceres::AutoDiffCostFunction<FixedIntrinsicsPointReprojectionCost, 2, 7, 3>(
+        new FixedIntrinsicsPointReprojectionCost(observed, params));
+  }
+
+ private:
+  Eigen::Vector2d observed_;
+  double params_[CameraModel::kNumParams];
+};
+
 // Line reprojection: the signed perpendicular distances of the observed segment's two endpoints to the
 // projected line, in pixels of the camera's ideal pinhole image (see the file comment), times `weight`
 // (2 residuals). The sign follows the image line's orientation; only |r| has a meaning.
@@ -198,8 +247,12 @@ class LineReprojectionCost {
     return true;
   }
 
+  // Analytic Jacobians (line_reprojection_cost.h), the same blocks and residuals as this functor.
   static ceres::CostFunction* Create(const Eigen::Vector2d& endpoint1, const Eigen::Vector2d& endpoint2,
-                                     double weight = 1.0, const LineAnchor& anchor = LineAnchor()) {
+                                     double weight = 1.0, const LineAnchor& anchor = LineAnchor());
+  // The functor under ceres::AutoDiffCostFunction (the reference the analytic version is tested against).
+  static ceres::CostFunction* CreateAutoDiff(const Eigen::Vector2d& endpoint1, const Eigen::Vector2d& endpoint2,
+                                             double weight = 1.0, const LineAnchor& anchor = LineAnchor()) {
     return new ceres::AutoDiffCostFunction<LineReprojectionCost, 2, 4, 3, kOrthonormalLineAmbientSize,
                                            CameraModel::kNumParams>(
         new LineReprojectionCost(endpoint1, endpoint2, weight, anchor));
@@ -278,10 +331,18 @@ class AlgebraicLineCost {
 };
 
 // Factories by COLMAP model id (all 11 models). nullptr for an unknown id. The caller owns the result
-// (or hands it to a ceres::Problem).
+// (or hands it to a ceres::Problem). CreateLineReprojectionCost has analytic Jacobians
+// (line_reprojection_cost.h); CreateAutoDiffLineReprojectionCost is the autodiff functor.
 ceres::CostFunction* CreatePointReprojectionCost(int model_id, const Eigen::Vector2d& observed);
 ceres::CostFunction* CreateLineReprojectionCost(int model_id, const Eigen::Vector2d& endpoint1,
                                                 const Eigen::Vector2d& endpoint2, double weight = 1.0,
                                                 const LineAnchor& anchor = LineAnchor());
+ceres::CostFunction* CreateAutoDiffLineReprojectionCost(int model_id, const Eigen::Vector2d& endpoint1,
+                                                        const Eigen::Vector2d& endpoint2, double weight = 1.0,
+                                                        const LineAnchor& anchor = LineAnchor());
+// The pose-block layout (pose (7), point (3), intrinsics), or (pose, point) with `constant_intrinsics`
+// (the model's parameters, copied).
+ceres::CostFunction* CreatePosePointReprojectionCost(int model_id, const Eigen::Vector2d& observed,
+                                                     const double* constant_intrinsics = nullptr);
 
 }  // namespace plucker

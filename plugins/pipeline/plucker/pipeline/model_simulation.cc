@@ -40,6 +40,9 @@ bool CheckOptions(const SimulationOptions& o, std::string* error) {
   if (o.max_point_track < 0 || o.max_line_track < 0 || o.max_point_track == 1 || o.max_line_track == 1) {
     return *error = "--max-track-length must be 0 (every view) or at least 2", false;
   }
+  if (o.min_point_track < 0 || o.min_point_track == 1 || (o.min_point_track > 0 && o.min_point_track > o.max_point_track)) {
+    return *error = "--min-track-length must be 0 or in 2…max-track-length", false;
+  }
   return true;
 }
 
@@ -110,13 +113,16 @@ void KeepNearest(int max_track, std::vector<std::pair<double, Observation>>* see
 
 void AddPoints(const SimulationOptions& o, const SimulatedScene& scene, colmap::Reconstruction* model) {
   colmap::point3D_t next_id = 1;
+  // Its own stream, so that the track lengths do not shift the scene's other random numbers.
+  std::mt19937_64 track_rng(o.seed * 2 + 3);
+  std::uniform_int_distribution<int> track_length(o.min_point_track, std::max(o.min_point_track, o.max_point_track));
   for (const Eigen::Vector3d& X : scene.points) {
     std::vector<std::pair<double, std::pair<colmap::image_t, Eigen::Vector2d>>> seen;
     for (const auto& [id, image] : model->images) {
       Eigen::Vector2d x;
       if (Observe(*model, image, X, &x)) seen.push_back({(image.ProjectionCenter() - X).norm(), {id, x}});
     }
-    KeepNearest(o.max_point_track, &seen);
+    KeepNearest(o.min_point_track > 0 ? track_length(track_rng) : o.max_point_track, &seen);
     if (seen.size() < 2) continue;
     colmap::Point3D point;
     point.point3D_id = next_id++;

@@ -20,7 +20,8 @@
 // projects inside the image; a segment needs both endpoints inside and (planes, box) a projected length
 // ≥ 20 px.
 // With max_point_track / max_line_track = N > 0 only the N images nearest to the feature that see it keep
-// their observation (as a real model's tracks are shorter than "every view"). Features seen in fewer than
+// their observation (as a real model's tracks are shorter than "every view"); with min_point_track > 0
+// each point's cap is drawn from [min_point_track, max_point_track]. Features seen in fewer than
 // two images are dropped. Ids start at 1 and are consecutive.
 
 #include <cstdint>
@@ -46,6 +47,9 @@ struct SimulationOptions {
   int height = 0;
   double focal = 0.0;
   int max_point_track = 0;        // 0: every image that sees the point
+  // With max_point_track > 0: each point keeps a track length drawn uniformly from
+  // [min_point_track, max_point_track] (0: exactly max_point_track), as in a real model.
+  int min_point_track = 0;
   int max_line_track = 0;
   uint64_t seed = 1;
 };
