@@ -1,10 +1,14 @@
 #include "plucker/ceres/line_ml.h"
 
+#include <ceres/problem.h>
+#include <ceres/solver.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "plucker/ceres/cost_functions.h"
+#include "plucker/ceres/orthonormal_line_manifold.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/metrics/line_metrics.h"
 #include "plucker/sim/line_scene.h"
@@ -23,6 +27,66 @@ double ReprojectionCost(const std::vector<LineObservation>& views, const Plucker
     for (const Eigen::Vector2d& x : view.points) cost += 0.5 * std::pow(l.dot(x.homogeneous()), 2);
   }
   return cost;
+}
+
+// The same ML problem solved by Ceres (GeneralCameraLineCost on OrthonormalLineManifold, DENSE_QR, the
+// tolerances of LineMlOptions), from the same start in the same frame: what `ml` was before it had its
+// own Levenberg–Marquardt. Returns the final cost, ½ Σ r² in pixels².
+double CeresMlCost(const std::vector<LineObservation>& views, const PluckerLine& start) {
+  AlgebraicLineProblem problem;
+  std::string message;
+  EXPECT_EQ(BuildAlgebraicLineProblem(views, &problem, &message), TriangulationStatus::kOk);
+  const PluckerLine start_in_norm = problem.ToNormalized(start);
+  const LineAnchor anchor = MakeLineAnchor(start_in_norm, 1.0);
+  Eigen::Matrix4d world_from_anchor = Eigen::Matrix4d::Identity();
+  world_from_anchor.topLeftCorner<3, 3>() *= problem.scale;
+  world_from_anchor.topRightCorner<3, 1>() = problem.scale * anchor.origin + problem.center;
+  double x[kOrthonormalLineAmbientSize];
+  EXPECT_TRUE(PluckerToOrthonormal(LineInAnchorFrame(start_in_norm, anchor).coords(), x));
+  ceres::Problem::Options problem_options;
+  problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem ceres_problem(problem_options);
+  ceres_problem.AddParameterBlock(x, kOrthonormalLineAmbientSize, new OrthonormalLineManifold);
+  for (const LineObservation& view : views) {
+    const Matrix36d line_projection = LineProjectionMatrix(view.P * world_from_anchor);
+    for (const Eigen::Vector2d& point : view.points) {
+      ceres_problem.AddResidualBlock(GeneralCameraLineCost::Create(line_projection, point), nullptr, x);
+    }
+  }
+  const LineMlOptions defaults;
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = defaults.max_iterations;
+  options.function_tolerance = defaults.function_tolerance;
+  options.gradient_tolerance = defaults.gradient_tolerance;
+  options.parameter_tolerance = defaults.parameter_tolerance;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &ceres_problem, &summary);
+  EXPECT_TRUE(summary.IsSolutionUsable());
+  return summary.final_cost;
+}
+
+TEST(LineMlTest, SameMinimumAsCeres) {
+  std::mt19937_64 rng(25);
+  double worst = 0.0;
+  for (const int num_views : {3, 6, 12}) {
+    const LineScene scene = MakeTwoPlaneScene(num_views);
+    for (int trial = 0; trial < 5; ++trial) {
+      for (const Segment3D& segment : scene.segments) {
+        const std::vector<LineObservation> views = ObserveSegment(scene, segment, 20, 1.5, &rng);
+        const LineMlResult ml = RefineLineMl(views);
+        ASSERT_TRUE(ml.triangulation.ok()) << ml.triangulation.message;
+        const double ceres_cost = CeresMlCost(views, ml.start.line);
+        const double relative = std::abs(ml.final_cost - ceres_cost) / ceres_cost;
+        worst = std::max(worst, relative);
+        EXPECT_LT(relative, 1e-9) << num_views << " views: plucker " << ml.final_cost << ", Ceres " << ceres_cost;
+        // And the reported cost is the cost of the returned line (independent evaluation).
+        EXPECT_NEAR(ml.final_cost, ReprojectionCost(views, ml.triangulation.line), 1e-9 * ml.final_cost);
+      }
+    }
+  }
+  std::printf("worst relative difference of the final cost from Ceres': %.2e\n", worst);
 }
 
 TEST(LineMlTest, LowerRms3dErrorThanOptaAndNeverAHigherCost) {

@@ -1,7 +1,7 @@
 // Bundle adjustment benchmarks that are too slow for a Google Benchmark loop (one measured run each):
 //
 //   plucker_ba_bench colmap [--scene dense|sparse] [--images N] [--points N] [--threads N] [--solver S]
-//                           [--python PYTHON] [--work DIR] [--plucker_ftol X]
+//                           [--python PYTHON] [--peers yes|no] [--work DIR] [--plucker_ftol X]
 //     The same points-only problem (same model files, poses and points free, intrinsics fixed, same
 //     tolerances, all cores) solved by plucker's bundle adjuster, pycolmap's bundle adjustment
 //     (tools/bench/ba/pycolmap_ba.py run by PYTHON, e.g. a venv with pycolmap 4.2) and Debian's
@@ -172,7 +172,8 @@ int RunColmapComparison(int argc, char** argv) {
   // COLMAP 3.8.
   double colmap_solver_time = -1.0, colmap_wall = -1.0, colmap_cost = -1.0;
   int colmap_iterations = -1;
-  if (HaveColmap()) {
+  const bool peers = StringFlag(argc, argv, "--peers", "yes") != "no";
+  if (peers && HaveColmap()) {
     std::ostringstream command;
     command << "colmap bundle_adjuster --input_path " << (work / "input") << " --output_path " << (work / "colmap")
             << " --BundleAdjustment.max_num_iterations " << kMaxIterations
@@ -198,13 +199,13 @@ int RunColmapComparison(int argc, char** argv) {
     }
     colmap_cost = PointCost(colmap_result);
   } else {
-    std::printf("COLMAP 3.8: SKIPPED (`colmap` is not on PATH; Debian package colmap)\n");
+    std::printf("COLMAP 3.8: SKIPPED (%s)\n", peers ? "`colmap` is not on PATH; Debian package colmap" : "--peers no");
   }
 
   // pycolmap.
   double pycolmap_wall = -1.0, pycolmap_solver = -1.0, pycolmap_cost = -1.0;
   int pycolmap_iterations = -1;
-  {
+  if (peers) {
     std::ostringstream command;
     command << python << " " << script << " " << (work / "input") << " " << (work / "pycolmap") << " --threads " << threads
             << " --function-tolerance " << kFunctionTolerance << " --gradient-tolerance " << kGradientTolerance
@@ -253,6 +254,7 @@ int RunColmapComparison(int argc, char** argv) {
     return 1;
   }
   const double ours_cost = PointCost(ours);
+  if (StringFlag(argc, argv, "--verbose", "no") == "yes") std::printf("%s\n", summary.ceres_report.c_str());
   std::printf("%-34s %10s %12s %12s %16s %10s %14s\n", "solver", "iterations", "solver s", "wall s", "final cost",
               "wall ratio", "cost rel. diff");
   auto row = [&](const char* name, int iterations, double solver_s, double wall_s, double cost) {

@@ -57,7 +57,10 @@ def main():
 
     result = {"version": pycolmap.__version__, "build_s": built - start, "wall_s": done - start}
     ceres_summary = getattr(summary, "ceres_summary", None) or summary
-    for key in ("num_iterations", "num_successful_steps", "total_time_in_seconds", "final_cost",
+    steps = [getattr(ceres_summary, k, None) for k in ("num_successful_steps", "num_unsuccessful_steps")]
+    if None not in steps:
+        result["num_iterations"] = steps[0] + steps[1]
+    for key in ("num_successful_steps", "total_time_in_seconds", "final_cost",
                 "initial_cost", "linear_solver_type_used", "termination_type"):
         value = getattr(ceres_summary, key, None)
         if value is not None:

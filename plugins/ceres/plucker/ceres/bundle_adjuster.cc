@@ -95,7 +95,46 @@ bool HasTwoDistinctCenters(const std::vector<Eigen::Vector3d>& centers, double s
 const char* LinearSolverName(ceres::LinearSolverType type) { return ceres::LinearSolverTypeToString(type); }
 
 using PoseManifold = ceres::ProductManifold<ceres::QuaternionManifold, ceres::EuclideanManifold<3>>;
-using GaugePoseManifold = ceres::ProductManifold<ceres::QuaternionManifold, ceres::SubsetManifold>;
+
+// The gauge image's pose: PoseManifold with one translation coordinate held, as a tangent space of 6
+// whose `held` direction does nothing (its PlusJacobian column is zero). Why not
+// ProductManifold<QuaternionManifold, SubsetManifold> (tangent 5): one 5-wide block among 6-wide ones
+// makes Ceres fall back from its fixed-size Schur kernels (<2, 3, 6>) to dynamic ones, which measured
+// ~1.5× slower. The solution is the same: the held direction has zero Jacobian and zero gradient, and
+// Levenberg–Marquardt's diagonal damping keeps the normal equations positive definite, so its step is 0
+// and the other steps are those of the reduced problem. It is not a Ceres manifold in the strict sense
+// (Minus∘Plus drops the held component), which nothing in the solve relies on.
+class GaugePoseManifold final : public ceres::Manifold {
+ public:
+  explicit GaugePoseManifold(int held) : held_(3 + held) {}
+  int AmbientSize() const override { return 7; }
+  int TangentSize() const override { return 6; }
+  bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
+    double d[6];
+    std::copy(delta, delta + 6, d);
+    d[held_] = 0.0;
+    return pose_.Plus(x, d, x_plus_delta);
+  }
+  bool PlusJacobian(const double* x, double* jacobian) const override {
+    if (!pose_.PlusJacobian(x, jacobian)) return false;
+    for (int row = 0; row < 7; ++row) jacobian[row * 6 + held_] = 0.0;
+    return true;
+  }
+  bool Minus(const double* y, const double* x, double* y_minus_x) const override {
+    if (!pose_.Minus(y, x, y_minus_x)) return false;
+    y_minus_x[held_] = 0.0;
+    return true;
+  }
+  bool MinusJacobian(const double* x, double* jacobian) const override {
+    if (!pose_.MinusJacobian(x, jacobian)) return false;
+    for (int col = 0; col < 7; ++col) jacobian[held_ * 7 + col] = 0.0;
+    return true;
+  }
+
+ private:
+  int held_;  // tangent index
+  PoseManifold pose_;
+};
 
 }  // namespace
 
@@ -320,6 +359,7 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   }
 
   // Gauge: see the header. Needed only when poses are free and no constant structure pins the frame.
+  int gauge_held_coordinates = 0;
   const bool structure_pins_frame = (options_.constant_points && summary_.num_points > 0) ||
                                     (options_.constant_lines && summary_.num_lines > 0);
   if (options_.gauge == GaugeFixing::kFirstPoseAndBaseline && !options_.constant_poses && !structure_pins_frame &&
@@ -340,9 +380,8 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
         image.cam_from_world.RotationMatrix() * (centers.at(second) - centers.at(first));
     Eigen::Index coordinate = 0;
     baseline_in_cam.cwiseAbs().maxCoeff(&coordinate);
-    problem.SetManifold(poses_.at(second).pose.data(),
-                        new GaugePoseManifold(ceres::QuaternionManifold(),
-                                              ceres::SubsetManifold(3, {static_cast<int>(coordinate)})));
+    problem.SetManifold(poses_.at(second).pose.data(), new GaugePoseManifold(static_cast<int>(coordinate)));
+    gauge_held_coordinates = 1;
   }
 
   summary_.num_residuals = problem.NumResiduals();
@@ -352,7 +391,7 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   for (double* block : blocks) {
     if (!problem.IsParameterBlockConstant(block)) free_parameters += problem.ParameterBlockTangentSize(block);
   }
-  summary_.num_free_parameters = free_parameters;
+  summary_.num_free_parameters = free_parameters - gauge_held_coordinates;
   for (const auto& [image_id, pose] : poses_) {
     if (!problem.IsParameterBlockConstant(pose.pose.data())) ++solver_stats_.free_camera_blocks;
   }
@@ -452,6 +491,7 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   summary_.time_seconds = ceres_summary.total_time_in_seconds;
   summary_.linear_solver = ceres::LinearSolverTypeToString(ceres_summary.linear_solver_type_used);
   summary_.num_threads = solver.num_threads;
+  summary_.ceres_report = ceres_summary.FullReport();
   summary_.termination = ceres_summary.termination_type;
   summary_.termination_reason = ceres_summary.message;
   summary_.ok = ceres_summary.IsSolutionUsable();

@@ -21,8 +21,8 @@
 // Gauge (when poses are free and no constant structure pins the frame): the seven degrees of freedom
 // of a similarity are fixed by holding the first image (lowest id) constant and, for the image whose
 // centre is farthest from it, the one translation coordinate that changes most when the scene is scaled
-// about the first centre (the largest component of R₂·(C₂ − C₁)), held by a SubsetManifold inside that
-// image's pose manifold. This is COLMAP's choice (first pose +
+// about the first centre (the largest component of R₂·(C₂ − C₁)), held by that image's pose manifold
+// (a 6-wide tangent space with that direction inert; why not a 5-wide one: bundle_adjuster.cc). This is COLMAP's choice (first pose +
 // one coordinate of a second translation) with the second image and coordinate chosen for conditioning
 // rather than by order. It does not change the minimum cost, only which member of the family of
 // equivalent solutions is returned. GaugeFixing::kNone leaves the gauge to Levenberg–Marquardt's damping.
@@ -86,7 +86,7 @@ struct LinearSolverStats {
 };
 constexpr int kDenseCameraBlocks = 200;
 constexpr int kIterativeCameraBlocks = 2000;
-constexpr double kIterativeMeanTrack = 40.0;
+constexpr double kIterativeMeanTrack = 100.0;
 ceres::LinearSolverType ChooseLinearSolver(const LinearSolverStats& stats);
 
 struct BundleAdjustmentOptions {
@@ -137,6 +137,7 @@ struct BundleAdjustmentSummary {
   int iterations = 0;
   double time_seconds = 0.0;  // Ceres' total time
   std::string linear_solver;  // the one used, e.g. "SPARSE_SCHUR"
+  std::string ceres_report;   // Ceres' FullReport (times per phase, problem structure)
   int num_threads = 0;
   ceres::TerminationType termination = ceres::FAILURE;
   std::string termination_reason;

@@ -10,6 +10,13 @@
 // centroid at the origin, mean distance 1), then translated so that the initial line is at distance 1
 // from the origin (LineAnchor), which keeps the orthonormal update away from its rank drops at m = 0 and
 // d = 0; in raw world coordinates a line far from the origin would be badly conditioned.
+// Solver: a dedicated 4-parameter Levenberg–Marquardt on the orthonormal representation (the update of
+// OrthonormalLineManifold, U ← U·exp([δ₁₋₃]ₓ), θ ← θ + δ₄) with analytic Jacobians, accumulating the 4×4
+// normal equations view by view — no ceres::Problem per line. Its trust-region bookkeeping and stopping
+// rules are Ceres' (initial radius 1e4, diagonal damping, function / gradient / parameter tolerances), and
+// it reaches the same minimum as Ceres' DENSE_QR solve of the GeneralCameraLineCost problem (to < 1e-12
+// relative in cost on the paper's scene, tests/ceres/line_ml_test.cc). It uses no Ceres at all (it could
+// move to lib/; it stays here beside the functor it reproduces and the registry the CLI uses).
 // Guarantee: the returned line's cost is never higher than the starting (OPTa) line's: Levenberg–
 // Marquardt only accepts steps that decrease it, and the start is returned if anything goes wrong.
 // Two views: the start is the intersection of the two back-projected planes (TriangulateTwoViews).
@@ -30,7 +37,7 @@ struct LineMlOptions {
 
 struct LineMlResult {
   // The refined line (world frame), with the algebraic cost of the normalised frame like every other
-  // method, so that results are comparable. `iterations` counts Ceres iterations.
+  // method, so that results are comparable. `iterations` counts Levenberg–Marquardt iterations.
   LineTriangulation triangulation;
   LineTriangulation start;  // the OPTa (or two-view) solution it started from
   double initial_cost = 0.0;  // ½ Σ r², pixels²
