@@ -21,8 +21,11 @@ namespace {
 void BM_LineMl(benchmark::State& state) {
   const LineScene scene = MakeTwoPlaneScene(static_cast<int>(state.range(0)));
   std::mt19937_64 rng(7);
+  // The same tracks as BM_LineTriangulation (bench_lines.cc), so that ml / opta is a like-for-like ratio.
   std::vector<std::vector<LineObservation>> tracks;
-  for (const Segment3D& segment : scene.segments) tracks.push_back(ObserveSegment(scene, segment, 20, 1.0, &rng));
+  for (int repeat = 0; repeat < 8; ++repeat) {
+    for (const Segment3D& segment : scene.segments) tracks.push_back(ObserveSegment(scene, segment, 20, 1.0, &rng));
+  }
   size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(TriangulateLineMl(tracks[i++ % tracks.size()]));
 }

@@ -100,15 +100,18 @@ OptaSolution SolveOpta(const Matrix6d& A) {
   return solution;
 }
 
+LineTriangulation TriangulateLineOpta(const AlgebraicLineProblem& problem) {
+  if (problem.num_views == 2) return TriangulateTwoViews(problem);
+  const OptaSolution solution = SolveOpta(problem.A);
+  LineTriangulation result = MakeLineTriangulation(problem, solution.line);
+  const double trace = problem.A.trace();
+  result.duality_gap = trace > 0.0 ? (solution.cost - solution.dual_bound) / trace : 0.0;
+  result.iterations = solution.iterations;
+  return result;
+}
+
 LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views) {
-  return TriangulateWith(views, [](const AlgebraicLineProblem& problem) {
-    const OptaSolution solution = SolveOpta(problem.A);
-    LineTriangulation result = MakeLineTriangulation(problem, solution.line);
-    const double trace = problem.A.trace();
-    result.duality_gap = trace > 0.0 ? (solution.cost - solution.dual_bound) / trace : 0.0;
-    result.iterations = solution.iterations;
-    return result;
-  });
+  return TriangulateWith(views, [](const AlgebraicLineProblem& problem) { return TriangulateLineOpta(problem); });
 }
 
 }  // namespace plucker

@@ -29,5 +29,8 @@ struct OptaSolution {
 
 OptaSolution SolveOpta(const Matrix6d& A);
 LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views);
+// The same on a problem already built (two views: TriangulateTwoViews), for callers that need the
+// problem too (ML refinement) and should not build it twice.
+LineTriangulation TriangulateLineOpta(const AlgebraicLineProblem& problem);
 
 }  // namespace plucker

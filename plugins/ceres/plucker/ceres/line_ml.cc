@@ -17,11 +17,37 @@ using Matrix4d = Eigen::Matrix4d;
 using Vector4d = Eigen::Vector4d;
 using Matrix64 = Eigen::Matrix<double, 6, 4>;
 
-// One view in the line block's frame: its line projection matrix and measured points.
+// One view in the line block's frame, reduced to what the cost needs. With e = l·x̃ the algebraic
+// distance of a measured point x̃ = (x, y, 1) and N = |(l₀, l₁)|, the view's cost is Σ e²/N² = lᵀSl/N²
+// with S = Σ x̃x̃ᵀ, and since ∂r/∂l = M x̃ the Gauss–Newton sums Σ ∂r ∂rᵀ and Σ r ∂r are M S Mᵀ and M S l / N, with
+// M = (I − (l₀, l₁, 0)ᵀ lᵀ / N²) / N: so one iteration costs O(views), not O(points). The points are
+// taken relative to their centroid c (and l to l' = (l₀, l₁, l₂ + l₀c_x + l₁c_y), folded into the
+// projection matrix), which keeps lᵀSl free of cancellation to ~(segment length / residual)² ε.
 struct MlView {
-  Matrix36d line_projection;
-  const std::vector<Eigen::Vector2d>* points;
+  Matrix36d line_projection;  // centred: l' = C·𝓛·L
+  Eigen::Matrix3d scatter;    // Σ (x − c, y − c, 1)(…)ᵀ
 };
+
+MlView MakeMlView(const Matrix36d& line_projection, const std::vector<Eigen::Vector2d>& points) {
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& x : points) centroid += x;
+  centroid /= static_cast<double>(points.size());
+  MlView view;
+  view.line_projection = line_projection;
+  view.line_projection.row(2) += centroid.x() * line_projection.row(0) + centroid.y() * line_projection.row(1);
+  // Scalar sums (the 3×3 accumulation through memory was this function's bottleneck).
+  double xx = 0.0, xy = 0.0, yy = 0.0, sx = 0.0, sy = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    const double dx = p.x() - centroid.x(), dy = p.y() - centroid.y();
+    xx += dx * dx;
+    xy += dx * dy;
+    yy += dy * dy;
+    sx += dx;
+    sy += dy;
+  }
+  view.scatter << xx, xy, sx, xy, yy, sy, sx, sy, static_cast<double>(points.size());
+  return view;
+}
 
 // The line in orthonormal form: U ∈ SO(3) (as a unit quaternion) and θ, L = (cos θ·U e₁; sin θ·U e₂).
 struct OrthonormalLine {
@@ -57,19 +83,15 @@ struct OrthonormalLine {
   }
 };
 
-// ½ Σ r² with r = (l·x̃)/|l₀₁|, l = 𝓛·L, over every measured point; false if a view's image line is
-// undefined (the line passes through its centre).
+// ½ Σ r² with r = (l·x̃)/|l₀₁| over every measured point; false if a view's image line is undefined
+// (the line passes through its centre).
 bool Cost(const std::vector<MlView>& views, const Vector6d& L, double* cost) {
   double sum = 0.0;
   for (const MlView& view : views) {
     const Eigen::Vector3d l = view.line_projection * L;
     const double norm2 = l(0) * l(0) + l(1) * l(1);
     if (!(norm2 > 0.0)) return false;
-    const double inv_norm2 = 1.0 / norm2;
-    for (const Eigen::Vector2d& x : *view.points) {
-      const double e = l(0) * x.x() + l(1) * x.y() + l(2);
-      sum += e * e * inv_norm2;
-    }
+    sum += l.dot(view.scatter * l) / norm2;
   }
   *cost = 0.5 * sum;
   return std::isfinite(*cost);
@@ -87,23 +109,16 @@ bool Linearize(const std::vector<MlView>& views, const OrthonormalLine& line, do
     const double norm2 = l(0) * l(0) + l(1) * l(1);
     if (!(norm2 > 0.0)) return false;
     const double inv_norm = 1.0 / std::sqrt(norm2);
+    Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+    M.row(0) -= (l(0) / norm2) * l.transpose();
+    M.row(1) -= (l(1) / norm2) * l.transpose();
+    M *= inv_norm;
+    const Eigen::Vector3d Sl = view.scatter * l;
+    sum += l.dot(Sl) / norm2;
     const Eigen::Matrix<double, 3, 4> dl = view.line_projection * dL;
-    // r = e/N with e = l·x̃, N = |l₀₁|: ∂r/∂l = x̃/N − e·(l₀, l₁, 0)/N³. Accumulated per view as
-    // Σ ∂r/∂l (3-vectors) so that the 3×4 product is done once per view.
-    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();  // Σ (∂r/∂l)(∂r/∂l)ᵀ
-    Eigen::Vector3d gradient = Eigen::Vector3d::Zero();  // Σ r·∂r/∂l
-    for (const Eigen::Vector2d& x : *view.points) {
-      const double e = l(0) * x.x() + l(1) * x.y() + l(2);
-      const double r = e * inv_norm;
-      const double k = e * inv_norm * inv_norm * inv_norm;
-      const Eigen::Vector3d dr(x.x() * inv_norm - k * l(0), x.y() * inv_norm - k * l(1), inv_norm);
-      sum += r * r;
-      outer.selfadjointView<Eigen::Lower>().rankUpdate(dr);
-      gradient += r * dr;
-    }
-    outer.triangularView<Eigen::StrictlyUpper>() = outer.transpose();
-    *g += dl.transpose() * gradient;
-    *H += dl.transpose() * outer * dl;
+    const Eigen::Matrix<double, 3, 4> Mdl = M.transpose() * dl;  // ∂r/∂δ = x̃ᵀ·Mᵀ·dl per point
+    *g += Mdl.transpose() * (Sl * inv_norm);
+    *H += Mdl.transpose() * view.scatter * Mdl;
   }
   *cost = 0.5 * sum;
   return std::isfinite(*cost) && g->allFinite() && H->allFinite();
@@ -148,14 +163,15 @@ LmOutcome Minimize(const std::vector<MlView>& views, const LineMlOptions& option
       const double rho = (cost - trial_cost) / model_decrease;
       const double relative_decrease = (cost - trial_cost) / cost;
       *line = trial;
+      outcome.final_cost = trial_cost;
+      // Ceres' order: the function tolerance is checked before the next linearisation.
+      if (relative_decrease <= options.function_tolerance) break;
       if (!Linearize(views, *line, &cost, &g, &H)) {
         outcome.ok = false;
         return outcome;
       }
-      outcome.final_cost = cost;
       radius = std::min(1e16, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
       decrease_factor = 2.0;
-      if (relative_decrease <= options.function_tolerance) break;
     } else {
       radius /= decrease_factor;
       decrease_factor *= 2.0;
@@ -175,7 +191,7 @@ LineMlResult RefineLineMl(const std::vector<LineObservation>& views, const LineM
     result.triangulation = result.start;
     return result;
   }
-  result.start = TriangulateLineOpta(views);  // the two-view solution with two views
+  result.start = TriangulateLineOpta(problem);  // the two-view solution with two views
   result.triangulation = result.start;
   if (!result.start.ok()) return result;
 
@@ -195,7 +211,7 @@ LineMlResult RefineLineMl(const std::vector<LineObservation>& views, const LineM
   std::vector<MlView> ml_views;
   ml_views.reserve(views.size());
   for (const LineObservation& view : views) {
-    ml_views.push_back({LineProjectionMatrix(view.P * world_from_anchor), &view.points});
+    ml_views.push_back(MakeMlView(LineProjectionMatrix(view.P * world_from_anchor), view.points));
     result.num_residuals += static_cast<int>(view.points.size());
   }
   const LmOutcome outcome = Minimize(ml_views, options, &line);
