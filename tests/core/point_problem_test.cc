@@ -30,6 +30,48 @@ TEST(PointProblemTest, NormalisedFrameIsConsistent) {
   }
 }
 
+// The repeated-image check names the same pair as a scan of all pairs, also on long tracks (where it
+// sorts instead of comparing every pair).
+TEST(PointProblemTest, RepeatedImageIsNamedOnShortAndLongTracks) {
+  std::mt19937 rng(92);
+  for (const int m : {8, 40}) {
+    testing::SyntheticTrack track = testing::RandomTrack(rng, m, 0.0);
+    for (int k = 0; k < m; ++k) track.views[k].image_id = 100 + k;
+    PointProblem problem;
+    std::string message;
+    ASSERT_EQ(BuildPointProblem(track.views, &problem, &message), PointTriangulationStatus::kOk) << message;
+    // Three views of image 102 and a later pair: the first repeat is view 4 (of view 2).
+    track.views[4].image_id = 102;
+    track.views[m - 1].image_id = 102;
+    track.views[m - 2].image_id = 101;
+    ASSERT_EQ(BuildPointProblem(track.views, &problem, &message), PointTriangulationStatus::kFailed);
+    EXPECT_NE(message.find("views 2 and 4 are the same image (id 102)"), std::string::npos) << m << ": " << message;
+    // Brute force agrees on random repeats.
+    std::uniform_int_distribution<int> id(0, m);
+    for (int trial = 0; trial < 50; ++trial) {
+      for (int k = 0; k < m; ++k) track.views[k].image_id = id(rng) - 1;  // -1: unknown, never repeats
+      int j_expected = -1, k_expected = -1;
+      for (int k = 1; k < m && k_expected < 0; ++k) {
+        for (int j = 0; j < k && track.views[k].image_id >= 0; ++j) {
+          if (track.views[j].image_id == track.views[k].image_id) {
+            j_expected = j;
+            k_expected = k;
+            break;
+          }
+        }
+      }
+      const PointTriangulationStatus status = BuildPointProblem(track.views, &problem, &message);
+      if (k_expected < 0) {
+        EXPECT_EQ(status, PointTriangulationStatus::kOk) << message;
+      } else {
+        EXPECT_NE(message.find("views " + std::to_string(j_expected) + " and " + std::to_string(k_expected) + " "),
+                  std::string::npos)
+            << message;
+      }
+    }
+  }
+}
+
 TEST(PointProblemTest, FallsBackWithoutImageSize) {
   std::mt19937 rng(91);
   testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 0.0);

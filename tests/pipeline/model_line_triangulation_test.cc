@@ -66,5 +66,29 @@ TEST(ModelLineTriangulationTest, ABadTrackIsReportedAndTheRestCompletes) {
   EXPECT_TRUE(ValidateReconstruction(input).ok());  // the segments keep their id: an untriangulated track
 }
 
+TEST(ModelLineTriangulationTest, SameResultForAnyThreadCount) {
+  SimulationOptions options;
+  options.scene = "box";
+  options.views = 12;
+  options.lines = 200;
+  options.camera_model = "SIMPLE_RADIAL";
+  Reconstruction input, reference;
+  std::string error;
+  ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+  for (auto& [key, segment] : input.segments2D) {
+    if (segment.line3D_id == 5) segment.p2 = segment.p1;  // one bad track in the comparison
+  }
+  Reconstruction one = input;
+  const ModelLineTriangulationReport report_one = TriangulateModelLines(FindLineTriangulator("opta"), &one, {}, 1);
+  ASSERT_EQ(report_one.skipped.size(), 1u);
+  for (const int threads : {2, 3, 8}) {
+    Reconstruction many = input;
+    const ModelLineTriangulationReport report = TriangulateModelLines(FindLineTriangulator("opta"), &many, {}, threads);
+    EXPECT_TRUE(many == one) << threads << " threads";
+    EXPECT_EQ(report.skipped, report_one.skipped);
+    EXPECT_EQ(report.triangulated, report_one.triangulated);
+  }
+}
+
 }  // namespace
 }  // namespace plucker::pipeline

@@ -48,5 +48,31 @@ TEST(ModelPointTriangulationTest, ABadTrackIsRemovedAndTheRestCompletes) {
   EXPECT_TRUE(ValidateReconstruction(input).ok()) << ValidateReconstruction(input).message();
 }
 
+TEST(ModelPointTriangulationTest, SameResultForAnyThreadCount) {
+  SimulationOptions options;
+  options.scene = "box";
+  options.views = 12;
+  options.points = 600;
+  options.camera_model = "OPENCV";
+  Reconstruction input, reference;
+  std::string error;
+  ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+  // One bad track, so that the removal path is part of the comparison.
+  input.points3D.at(7).track.push_back(input.points3D.at(7).track.front());
+  Reconstruction one = input;
+  const ModelPointTriangulationReport report_one = TriangulateModelPoints(FindPointTriangulator("trifocal"), &one, {}, 1);
+  ASSERT_EQ(report_one.skipped.size(), 1u);
+  for (const int threads : {2, 3, 8}) {
+    Reconstruction many = input;
+    int last_done = 0;
+    const ModelPointTriangulationReport report =
+        TriangulateModelPoints(FindPointTriangulator("trifocal"), &many, [&](int done, int) { last_done = done; }, threads);
+    EXPECT_TRUE(many == one) << threads << " threads";
+    EXPECT_EQ(report.skipped, report_one.skipped);
+    EXPECT_EQ(report.triangulated, report_one.triangulated);
+    EXPECT_EQ(last_done, report.tracks);
+  }
+}
+
 }  // namespace
 }  // namespace plucker::pipeline

@@ -18,6 +18,44 @@ constexpr double kCoincidentThreshold = 1e-9;
 
 std::string ViewName(int k) { return "view " + std::to_string(k); }
 
+// The first view k (in order) that repeats an earlier view's image id (ids < 0 are unknown and never
+// repeat), with that earlier view j: what a scan of all pairs j < k would find first, in O(M log M)
+// (a track seen in every image of a large model is long). False if no image repeats.
+bool FirstRepeatedImage(const std::vector<PointObservation>& views, int* j_out, int* k_out) {
+  const int m = static_cast<int>(views.size());
+  if (m <= 16) {
+    for (int k = 1; k < m; ++k) {
+      if (views[k].image_id < 0) continue;
+      for (int j = 0; j < k; ++j) {
+        if (views[j].image_id == views[k].image_id) {
+          *j_out = j;
+          *k_out = k;
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+  thread_local std::vector<std::pair<int, int>> ids;  // (image id, view index)
+  ids.clear();
+  for (int k = 0; k < m; ++k) {
+    if (views[k].image_id >= 0) ids.push_back({views[k].image_id, k});
+  }
+  std::sort(ids.begin(), ids.end());
+  bool found = false;
+  for (size_t i = 1; i < ids.size(); ++i) {
+    // The second member of a group of equal ids: its first repeat (j = the group's first member).
+    if (ids[i].first == ids[i - 1].first && (i < 2 || ids[i - 2].first != ids[i].first)) {
+      if (!found || ids[i].second < *k_out) {
+        *j_out = ids[i - 1].second;
+        *k_out = ids[i].second;
+        found = true;
+      }
+    }
+  }
+  return found;
+}
+
 }  // namespace
 
 PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& views, PointProblem* problem,
@@ -28,6 +66,8 @@ PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& 
     *message = "a point track needs at least 2 views, got " + std::to_string(m);
     return PointTriangulationStatus::kFailed;
   }
+  int repeat_j = -1, repeat_k = m;
+  FirstRepeatedImage(views, &repeat_j, &repeat_k);
   for (int k = 0; k < m; ++k) {
     if (!views[k].P.allFinite()) {
       *message = ViewName(k) + ": non-finite camera matrix";
@@ -41,14 +81,10 @@ PointTriangulationStatus BuildPointProblem(const std::vector<PointObservation>& 
       *message = ViewName(k) + ": non-finite image size";
       return PointTriangulationStatus::kFailed;
     }
-    if (views[k].image_id >= 0) {
-      for (int j = 0; j < k; ++j) {
-        if (views[j].image_id == views[k].image_id) {
-          *message = "views " + std::to_string(j) + " and " + std::to_string(k) + " are the same image (id " +
-                     std::to_string(views[k].image_id) + ")";
-          return PointTriangulationStatus::kFailed;
-        }
-      }
+    if (k == repeat_k) {
+      *message = "views " + std::to_string(repeat_j) + " and " + std::to_string(k) + " are the same image (id " +
+                 std::to_string(views[k].image_id) + ")";
+      return PointTriangulationStatus::kFailed;
     }
   }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "plucker/pipeline/model_views.h"
+#include "plucker/pipeline/parallel_for.h"
 
 namespace plucker {
 namespace pipeline {
@@ -22,11 +23,12 @@ bool FitExtent(const std::vector<LineObservation>& views, colmap::Line3D* line) 
 }  // namespace
 
 void UpdateLineExtents(colmap::Reconstruction* model) {
+  const ImageProjections projections = MakeImageProjections(*model);
   std::vector<LineObservation> views;
   std::string error;
   for (auto& [id, line] : model->lines3D) {
     colmap::Line3D updated = line;
-    if (LineTrackObservations(*model, line, &views, &error) && FitExtent(views, &updated)) line = updated;
+    if (LineTrackObservations(*model, projections, line, &views, &error) && FitExtent(views, &updated)) line = updated;
   }
 }
 
@@ -39,38 +41,62 @@ std::map<colmap::line3D_t, std::vector<colmap::LineTrackElement>> LineTracksFrom
 }
 
 ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate, colmap::Reconstruction* model,
-                                                   const std::function<void(int done, int total)>& progress) {
+                                                   const std::function<void(int done, int total)>& progress,
+                                                   int num_threads) {
   ModelLineTriangulationReport report;
-  const auto tracks = LineTracksFromSegments(*model);
-  report.tracks = static_cast<int>(tracks.size());
-  std::map<colmap::line3D_t, colmap::Line3D> lines;
-  int done = 0;
-  for (const auto& [line3D_id, track] : tracks) {
-    if (progress && (++done % 256 == 0 || done == report.tracks)) progress(done, report.tracks);
-    const std::string name = "line track " + std::to_string(line3D_id);
+  const auto track_map = LineTracksFromSegments(*model);
+  report.tracks = static_cast<int>(track_map.size());
+  std::vector<std::pair<colmap::line3D_t, const std::vector<colmap::LineTrackElement>*>> tracks;
+  tracks.reserve(track_map.size());
+  for (const auto& [line3D_id, track] : track_map) tracks.push_back({line3D_id, &track});
+  const ImageProjections projections = MakeImageProjections(*model);
+
+  // Per track, in parallel: the line or the reason it was skipped. Reads the model only.
+  struct TrackResult {
+    bool ok = false;
     colmap::Line3D line;
-    line.line3D_id = line3D_id;
-    line.track = track;
-    std::vector<LineObservation> views;
-    std::string error;
-    if (!LineTrackObservations(*model, line, &views, &error)) {
-      report.skipped.push_back(error);
+    std::string skipped;
+  };
+  std::vector<TrackResult> results(tracks.size());
+  ParallelFor(
+      static_cast<int>(tracks.size()), num_threads,
+      [&](int i) {
+        const auto& [line3D_id, track] = tracks[i];
+        TrackResult& out = results[i];
+        const std::string name = "line track " + std::to_string(line3D_id);
+        out.line.line3D_id = line3D_id;
+        out.line.track = *track;
+        thread_local std::vector<LineObservation> views;
+        std::string error;
+        if (!LineTrackObservations(*model, projections, out.line, &views, &error)) {
+          out.skipped = error;
+          return;
+        }
+        const LineTriangulation result = triangulate(views);
+        if (!result.ok()) {
+          // View indices in the message are positions in the track: name the image instead.
+          out.skipped = name + " (images " + std::to_string(track->front().image_id) + "…" +
+                        std::to_string(track->back().image_id) + "): " + ToString(result.status) + ": " +
+                        result.message;
+          return;
+        }
+        out.line.line = result.line;
+        if (!FitExtent(views, &out.line)) {
+          out.skipped = name + ": non-finite endpoints or error";
+          return;
+        }
+        out.ok = true;
+      },
+      progress);
+
+  // Assembled in id order, on this thread.
+  std::map<colmap::line3D_t, colmap::Line3D> lines;
+  for (TrackResult& result : results) {
+    if (!result.ok) {
+      report.skipped.push_back(std::move(result.skipped));
       continue;
     }
-    const LineTriangulation result = triangulate(views);
-    if (!result.ok()) {
-      // View indices in the message are positions in the track: name the image instead.
-      report.skipped.push_back(name + " (images " + std::to_string(track.front().image_id) + "…" +
-                               std::to_string(track.back().image_id) + "): " + ToString(result.status) +
-                               ": " + result.message);
-      continue;
-    }
-    line.line = result.line;
-    if (!FitExtent(views, &line)) {
-      report.skipped.push_back(name + ": non-finite endpoints or error");
-      continue;
-    }
-    lines[line3D_id] = line;
+    lines.emplace_hint(lines.end(), result.line.line3D_id, std::move(result.line));
     ++report.triangulated;
   }
   model->lines3D = std::move(lines);

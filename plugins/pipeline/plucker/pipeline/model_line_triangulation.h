@@ -24,9 +24,13 @@ struct ModelLineTriangulationReport {
 // model->lines3D with the results: line, the 3D extent of the observations (p1, p2), the mean endpoint
 // reprojection error (pixels, pinhole image; see model_views.h) and the track. A track that fails is
 // reported and skipped — its segments keep their LINE3D_ID (an untriangulated track) — and the rest
-// completes. `progress` (may be empty) is called with (done, total) now and then.
+// completes. `progress` (may be empty) is called with (done, total) now and then, from the calling thread.
+// Tracks are triangulated in parallel on `num_threads` threads (0: the machine's cores), each from its
+// own observations only, and assembled in id order: the result is the same for any thread count.
+// `triangulate` must be safe to call concurrently (every registered method is).
 ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate, colmap::Reconstruction* model,
-                                                   const std::function<void(int done, int total)>& progress = {});
+                                                   const std::function<void(int done, int total)>& progress = {},
+                                                   int num_threads = 0);
 
 // Recomputes every 3D line's extent (p1, p2) and mean endpoint error from its track and the current
 // poses, as TriangulateModelLines does; for use after refinement moves poses and lines.

@@ -21,8 +21,13 @@ struct ModelPointTriangulationReport {
 // reprojection error in pixels (through the full camera model). A point whose track fails (degenerate,
 // at infinity, behind a camera, invalid) is reported and removed — its keypoints no longer name it —
 // and the rest completes.
+// Tracks are triangulated in parallel on `num_threads` threads (0: the machine's cores); each track's
+// result depends on that track alone and results are applied in id order, so the model and the report
+// are the same for any thread count. `triangulate` must be safe to call concurrently (every registered
+// method is). `progress` (may be empty) is called from the calling thread.
 ModelPointTriangulationReport TriangulateModelPoints(PointTriangulator triangulate, colmap::Reconstruction* model,
-                                                     const std::function<void(int done, int total)>& progress = {});
+                                                     const std::function<void(int done, int total)>& progress = {},
+                                                     int num_threads = 0);
 
 }  // namespace pipeline
 }  // namespace plucker

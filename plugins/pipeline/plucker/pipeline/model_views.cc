@@ -19,28 +19,60 @@ Eigen::Vector2d ToPinholeImage(const colmap::Camera& camera, const Eigen::Vector
   return (camera.CalibrationMatrix() * camera.CamFromImg(pixel)).hnormalized();
 }
 
-bool LineTrackObservations(const colmap::Reconstruction& model, const colmap::Line3D& line, std::vector<LineObservation>* views,
-                           std::string* error) {
+ImageProjections MakeImageProjections(const colmap::Reconstruction& model) {
+  ImageProjections projections;
+  projections.reserve(model.images.size());
+  for (const auto& [id, image] : model.images) {
+    const auto camera = model.cameras.find(image.camera_id);
+    if (camera == model.cameras.end()) continue;
+    ImageProjection& projection = projections[id];
+    projection.R = image.cam_from_world.RotationMatrix();
+    projection.t = image.cam_from_world.translation;
+    Matrix34d Rt;
+    Rt << projection.R, projection.t;
+    projection.P = camera->second.CalibrationMatrix() * Rt;
+    projection.camera = &camera->second;
+  }
+  return projections;
+}
+
+bool LineTrackObservations(const colmap::Reconstruction& model, const ImageProjections& projections,
+                           const colmap::Line3D& line, std::vector<LineObservation>* views, std::string* error) {
   views->clear();
   for (const colmap::LineTrackElement& element : line.track) {
-    const auto image = model.images.find(element.image_id);
+    const auto image = projections.find(element.image_id);
     const auto segment = model.segments2D.find({element.image_id, element.segment_id});
-    if (image == model.images.end() || segment == model.segments2D.end()) {
+    if (image == projections.end() || segment == model.segments2D.end()) {
       *error = "line " + std::to_string(line.line3D_id) + ": track references " +
-               (image == model.images.end() ? "missing image " + std::to_string(element.image_id)
-                                             : "missing segment " + std::to_string(element.segment_id) +
-                                                   " of image " + std::to_string(element.image_id));
+               (image == projections.end() ? "missing image " + std::to_string(element.image_id)
+                                           : "missing segment " + std::to_string(element.segment_id) +
+                                                 " of image " + std::to_string(element.image_id));
       return false;
     }
-    const colmap::Camera& camera = model.cameras.at(image->second.camera_id);
+    const colmap::Camera& camera = *image->second.camera;
     LineObservation view;
-    view.P = PinholeProjection(camera, image->second);
+    view.P = image->second.P;
     view.width = static_cast<double>(camera.width);
     view.height = static_cast<double>(camera.height);
     view.points = {ToPinholeImage(camera, segment->second.p1), ToPinholeImage(camera, segment->second.p2)};
     views->push_back(view);
   }
   return true;
+}
+
+bool LineTrackObservations(const colmap::Reconstruction& model, const colmap::Line3D& line, std::vector<LineObservation>* views,
+                           std::string* error) {
+  ImageProjections projections;
+  for (const colmap::LineTrackElement& element : line.track) {
+    const auto image = model.images.find(element.image_id);
+    if (image == model.images.end() || projections.count(element.image_id) > 0) continue;
+    const auto camera = model.cameras.find(image->second.camera_id);
+    if (camera == model.cameras.end()) continue;
+    ImageProjection& projection = projections[element.image_id];
+    projection.P = PinholeProjection(camera->second, image->second);
+    projection.camera = &camera->second;
+  }
+  return LineTrackObservations(model, projections, line, views, error);
 }
 
 LineFit FitLineToTrack(const std::vector<LineObservation>& views, const PluckerLine& line) {
