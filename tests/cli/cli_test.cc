@@ -147,6 +147,19 @@ TEST_F(CliTest, VggSetsRunEndToEnd) {
   }
 }
 
+TEST_F(CliTest, RunSkipsARefinementThatWouldMoveNothingAndSaysSo) {
+  ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
+  CommandResult run = Plucker("run --input " + Path("sim/input") + " --output " + Path("skipped"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("refinement skipped: it would move nothing"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("bundle adjustment:"), std::string::npos) << run.output;
+  // A robust loss changes each point's and line's minimum: then it refines.
+  run = Plucker("run --loss huber --input " + Path("sim/input") + " --output " + Path("refined"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_EQ(run.output.find("refinement skipped"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("bundle adjustment:"), std::string::npos) << run.output;
+}
+
 TEST_F(CliTest, RunRefinesPerturbedPosesAndEvaluatesAligned) {
   ASSERT_EQ(Plucker("simulate --quiet --pose-noise 1 --output " + Path("sim")).status, 0);
   const CommandResult fixed = Plucker("run --quiet --no-refine --input " + Path("sim/input") + " --output " + Path("fixed"));
@@ -176,7 +189,8 @@ TEST_F(CliTest, RefineRefusesBadOptions) {
   EXPECT_EQ(run.status, 2);
   run = Plucker("refine --input " + Path("sim/input") + " --output " + Path("out") + " --solver cholesky");
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.output.find("--solver must be sparse_schur or iterative_schur"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--solver must be auto, sparse_schur, dense_schur or iterative_schur"), std::string::npos)
+      << run.output;
   run = Plucker("refine --quiet --input " + Path("sim/input") + " --output " + Path("out") +
                 " --loss cauchy:1.5 --solver iterative_schur");
   EXPECT_EQ(run.status, 0) << run.output;

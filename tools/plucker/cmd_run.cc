@@ -34,7 +34,17 @@ int RunPipeline(const std::string& input, const std::string& output, const Pipel
   colmap::Reconstruction model;
   if (!ReadModelOrSay(input, &model, command)) return 1;
   if (!TriangulateStep(options.triangulate, &model, command)) return 2;
-  if (options.refine && !RefineStep(options.refinement, options.triangulate.quiet, &model, command)) return 1;
+  // With poses and intrinsics fixed, refinement only re-solves each point's and line's own problem,
+  // which trifocal / ml have just solved: skip it (it cost ~40 % of the run) and say so.
+  const bool points_at_optimum = options.triangulate.point_method == "trifocal" || options.triangulate.point_method == "ml";
+  const bool lines_at_optimum = options.triangulate.line_method == "ml";
+  const std::string no_op =
+      options.refine ? NoOpRefinementReason(options.refinement, model, points_at_optimum, lines_at_optimum) : "";
+  if (!no_op.empty()) {
+    if (!options.triangulate.quiet) std::cerr << "refinement skipped: it would move nothing: " << no_op << "\n";
+  } else if (options.refine && !RefineStep(options.refinement, options.triangulate.quiet, &model, command)) {
+    return 1;
+  }
   if (!WriteModelOrSay(output, model, format, command) || !CarryImageMaps(input, output, command)) return 1;
   const std::string reference_dir = ReferenceBeside(input);
   if (reference_dir.empty()) return 0;
@@ -111,7 +121,10 @@ Command AddRun(CLI::App* plucker) {
       "The pipeline: triangulate every point and line track (as triangulate does), refine them jointly\n"
       "(as refine does; --no-refine skips it), then, when --input has a `reference` model beside it (as\n"
       "`plucker simulate` and `plucker import-vgg` write), evaluate against it, printing the summary and\n"
-      "writing OUTPUT/evaluation.json (see evaluate --help).");
+      "writing OUTPUT/evaluation.json (see evaluate --help).\n"
+      "When poses and intrinsics are fixed, no robust loss is asked for and the points (trifocal or ml,\n"
+      "undistorted cameras) and lines (ml) are already at their own reprojection-error minimum, the\n"
+      "refinement would move nothing: it is skipped, with a message saying so.");
   auto args = std::make_shared<RunArgs>();
   AddModelPathOptions(sub, &args->paths);
   AddTriangulationOptions(sub, &args->triangulate);

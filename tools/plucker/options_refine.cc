@@ -11,7 +11,9 @@ namespace plucker::cli {
 
 namespace {
 
+const char kAuto[] = "auto";
 const char kSparseSchur[] = "sparse_schur";
+const char kDenseSchur[] = "dense_schur";
 const char kIterativeSchur[] = "iterative_schur";
 
 }  // namespace
@@ -52,11 +54,15 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
       ->check(loss_spec)
       ->group(group);
   app->add_option("--solver", flags->solver,
-                  "Ceres linear solver (iterative_schur for very large scenes)")
+                  "Ceres linear solver; auto: dense_schur for up to 200 free camera blocks, iterative_schur for "
+                  "very long tracks or over 2000 blocks, else sparse_schur (default auto)")
       ->type_name("SOLVER")
-      ->check(OneOf({kSparseSchur, kIterativeSchur}))
+      ->check(OneOf({kAuto, kSparseSchur, kDenseSchur, kIterativeSchur}))
       ->group(group);
-  app->add_option("--threads", flags->threads, "Ceres threads")->type_name("N")->check(IntegerAtLeast(1))->group(group);
+  app->add_option("--threads", flags->threads, "Ceres threads (default 0: all cores)")
+      ->type_name("N")
+      ->check(IntegerAtLeast(0))
+      ->group(group);
 }
 
 BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
@@ -65,7 +71,7 @@ BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
   options.constant_intrinsics = !flags.refine_intrinsics;
   std::string error;
   ParseLossSpec(flags.loss, &options.loss, &options.loss_scale_px, &error);  // checked at parse time
-  options.linear_solver = flags.solver == kIterativeSchur ? ceres::ITERATIVE_SCHUR : ceres::SPARSE_SCHUR;
+  ParseLinearSolver(flags.solver, &options.linear_solver);  // checked at parse time
   options.num_threads = flags.threads;
   return options;
 }

@@ -1,7 +1,7 @@
 #pragma once
 
 // The bundle-adjustment options shared by `refine` and `run`: --refine-poses, --refine-intrinsics,
-// --loss none|huber[:PX]|cauchy[:PX], --solver sparse_schur|iterative_schur, --threads N. Points and
+// --loss none|huber[:PX]|cauchy[:PX], --solver auto|sparse_schur|dense_schur|iterative_schur, --threads N. Points and
 // lines are always refined. Values are checked at parse time, so the conversion cannot fail.
 #include <string>
 
@@ -17,8 +17,8 @@ struct RefineFlags {
   bool refine_poses = false;
   bool refine_intrinsics = false;
   std::string loss = "none";
-  std::string solver = "sparse_schur";
-  int threads = 2;
+  std::string solver = "auto";  // ChooseLinearSolver (plucker/ceres/bundle_adjuster.h)
+  int threads = 0;              // 0: the machine's cores
 };
 
 void AddRefineOptions(CLI::App* app, RefineFlags* flags);

@@ -189,6 +189,17 @@ class BundleAdjuster {
   BundleAdjustmentSummary summary_;
 };
 
+// Why a solve with `options` would leave `model` where it is, or "" if it might move something. With
+// poses and intrinsics constant the problem is block diagonal — every point and every line is its own
+// small least-squares problem — so points and lines that are already at their own reprojection-error
+// minimum stay there. The caller says whether they are (`points_at_optimum`, `lines_at_optimum`: fresh
+// from `trifocal` / `ml`, which minimise the same errors to a tighter tolerance). Points count as optimal
+// only under undistorted (pinhole-family) cameras: trifocal minimises the error in the pinhole image,
+// the point residual is measured in the distorted one. Any robust loss or length weighting changes the
+// minimum, so then refinement is not a no-op.
+std::string NoOpRefinementReason(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model,
+                                 bool points_at_optimum, bool lines_at_optimum);
+
 // Build + Solve. On a Build error, summary.ok is false and summary.message says why.
 BundleAdjustmentSummary AdjustBundle(const BundleAdjustmentOptions& options, colmap::Reconstruction* reconstruction);
 

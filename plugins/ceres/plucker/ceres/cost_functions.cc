@@ -45,6 +45,18 @@ AlgebraicLineCost::AlgebraicLineCost(const Matrix6d& A) {
   sqrt_A_ = sqrt_values.asDiagonal() * eigen.eigenvectors().transpose();
 }
 
+bool internal::IsUndistortedModel(int model_id) {
+  switch (model_id) {
+#define PLUCKER_UNDISTORTED_CASE(Model) \
+  case colmap::Model::kModelId:         \
+    return IsPinholeModel<colmap::Model>();
+    PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_UNDISTORTED_CASE)
+#undef PLUCKER_UNDISTORTED_CASE
+    default:
+      return false;
+  }
+}
+
 ceres::CostFunction* CreatePointReprojectionCost(int model_id, const Eigen::Vector2d& observed) {
   switch (model_id) {
 #define PLUCKER_POINT_CASE(Model) \

@@ -70,6 +70,9 @@ constexpr bool IsPinholeModel() {
          std::is_base_of_v<colmap::internal::PinholeFamilyModel<2>, CameraModel>;
 }
 
+// By model id: true for the pinhole family (SIMPLE_PINHOLE, PINHOLE), whose pixels need no undistortion.
+bool IsUndistortedModel(int model_id);
+
 template <typename CameraModel, typename T>
 void FocalLengths(const T* params, T* fx, T* fy) {
   *fx = params[0];
