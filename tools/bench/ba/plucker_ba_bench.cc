@@ -246,9 +246,12 @@ int RunColmapComparison(int argc, char** argv) {
   options.gradient_tolerance = kGradientTolerance;
   options.parameter_tolerance = kParameterTolerance;
   options.max_iterations = kMaxIterations;
+  // Build + solve, as pycolmap_ba.py times pycolmap (the adjuster's teardown is outside both).
+  auto adjuster = std::make_unique<BundleAdjuster>(options);
   const Clock::time_point ours_start = Clock::now();
-  const BundleAdjustmentSummary summary = AdjustBundle(options, &ours);
+  BundleAdjustmentSummary summary = adjuster->Build(&ours).ok() ? adjuster->Solve() : adjuster->summary();
   const double ours_wall = Seconds(ours_start);
+  adjuster.reset();
   if (!summary.ok) {
     std::fprintf(stderr, "%s\n", summary.message.c_str());
     return 1;

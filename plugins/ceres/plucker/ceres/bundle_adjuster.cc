@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "plucker/ceres/line_reprojection_cost.h"
+#include "plucker/ceres/point_reprojection_cost.h"
 
 namespace plucker {
 namespace {
@@ -274,9 +275,9 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
       const ceres::ResidualBlockId block =
           intrinsics_in_costs
               ? problem.AddResidualBlock(
-                    CreatePosePointReprojectionCost(camera.model_id, observed, camera.params.data()), point_loss,
+                    CreateAnalyticPointReprojectionCost(camera.model_id, observed, camera.params.data()), point_loss,
                     pose.pose.data(), point.xyz.data())
-              : problem.AddResidualBlock(CreatePosePointReprojectionCost(camera.model_id, observed), point_loss,
+              : problem.AddResidualBlock(CreateAnalyticPointReprojectionCost(camera.model_id, observed), point_loss,
                                          pose.pose.data(), point.xyz.data(), camera.params.data());
       point_observations_.push_back({block, id});
       used_images.insert(element.image_id);
@@ -405,29 +406,37 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
 
 void BundleAdjuster::EvaluateRms(bool write, double* rms_point, double* rms_line) {
   colmap::Reconstruction& model = *reconstruction_;
+  // One multithreaded evaluation of the raw residuals (no loss) per kind; residuals come back in the
+  // order of the blocks, two per observation.
+  auto raw_residuals = [&](const std::vector<Observation>& observations, std::vector<double>* residuals) {
+    ceres::Problem::EvaluateOptions evaluate;
+    evaluate.apply_loss_function = false;
+    evaluate.num_threads = std::max(1, num_threads_);
+    evaluate.residual_blocks.reserve(observations.size());
+    for (const Observation& observation : observations) evaluate.residual_blocks.push_back(observation.id);
+    residuals->clear();
+    if (!observations.empty()) problem_->Evaluate(evaluate, nullptr, residuals, nullptr, nullptr);
+  };
+  std::vector<double> residuals;
   std::map<colmap::point3D_t, std::pair<double, int>> point_errors;
   std::map<colmap::line3D_t, std::pair<double, int>> line_errors;
   double sum_point = 0.0, sum_line = 0.0;
-  for (const Observation& observation : point_observations_) {
-    double cost = 0.0;
-    double residual[2];
-    problem_->EvaluateResidualBlock(observation.id, false, &cost, residual, nullptr);
-    const double squared = residual[0] * residual[0] + residual[1] * residual[1];
+  raw_residuals(point_observations_, &residuals);
+  for (size_t i = 0; i < point_observations_.size() && 2 * i + 1 < residuals.size(); ++i) {
+    const double squared = residuals[2 * i] * residuals[2 * i] + residuals[2 * i + 1] * residuals[2 * i + 1];
     sum_point += squared;
     if (write) {
-      auto& e = point_errors[observation.element_id];
+      auto& e = point_errors[point_observations_[i].element_id];
       e.first += std::sqrt(squared);
       ++e.second;
     }
   }
-  for (const Observation& observation : line_observations_) {
-    double cost = 0.0;
-    double residual[2];
-    problem_->EvaluateResidualBlock(observation.id, false, &cost, residual, nullptr);
-    sum_line += residual[0] * residual[0] + residual[1] * residual[1];
+  raw_residuals(line_observations_, &residuals);
+  for (size_t i = 0; i < line_observations_.size() && 2 * i + 1 < residuals.size(); ++i) {
+    sum_line += residuals[2 * i] * residuals[2 * i] + residuals[2 * i + 1] * residuals[2 * i + 1];
     if (write) {
-      auto& e = line_errors[observation.element_id];
-      e.first += std::abs(residual[0]) + std::abs(residual[1]);
+      auto& e = line_errors[line_observations_[i].element_id];
+      e.first += std::abs(residuals[2 * i]) + std::abs(residuals[2 * i + 1]);
       e.second += 2;
     }
   }
@@ -446,13 +455,14 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
     return summary_;
   }
   colmap::Reconstruction& model = *reconstruction_;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  num_threads_ = options_.num_threads > 0 ? options_.num_threads : std::max(1, cores);
   EvaluateRms(false, &summary_.initial_rms_point_px, &summary_.initial_rms_line_px);
 
   ceres::Solver::Options solver;
   solver.linear_solver_type = options_.linear_solver.value_or(ChooseLinearSolver(solver_stats_));
   if (solver.linear_solver_type == ceres::ITERATIVE_SCHUR) solver.preconditioner_type = ceres::SCHUR_JACOBI;
-  const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  solver.num_threads = options_.num_threads > 0 ? options_.num_threads : std::max(1, cores);
+  solver.num_threads = num_threads_;
   solver.max_num_iterations = options_.max_iterations;
   solver.function_tolerance = options_.function_tolerance;
   solver.gradient_tolerance = options_.gradient_tolerance;

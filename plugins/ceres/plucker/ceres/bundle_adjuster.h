@@ -14,8 +14,8 @@
 //  - per line: the orthonormal representation (OrthonormalLineManifold) in the line's own anchor frame
 //    (LineAnchor: origin at distance `scene scale` from the initial line, scale = the scene scale, the
 //    RMS distance of the camera centres from their centroid), so that every line starts at θ = π/4.
-// Residuals: PosePointReprojectionCost (autodiff) per keypoint of a point track, the analytic line
-// reprojection cost (line_reprojection_cost.h) per segment of a line track (see cost_functions.h for
+// Residuals: the analytic point reprojection cost (point_reprojection_cost.h) per keypoint of a point
+// track, the analytic line reprojection cost (line_reprojection_cost.h) per segment of a line track (see cost_functions.h for
 // distortion), optionally under a robust loss.
 //
 // Gauge (when poses are free and no constant structure pins the frame): the seven degrees of freedom
@@ -186,6 +186,7 @@ class BundleAdjuster {
   std::vector<Observation> point_observations_;
   std::vector<Observation> line_observations_;
   LinearSolverStats solver_stats_;
+  int num_threads_ = 1;
   BundleAdjustmentSummary summary_;
 };
 

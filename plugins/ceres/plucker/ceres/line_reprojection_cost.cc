@@ -1,5 +1,7 @@
 #include "plucker/ceres/line_reprojection_cost.h"
 
+#include "plucker/ceres/rotation_jacobians.h"
+
 #include <ceres/jet.h>
 
 #include <Eigen/LU>
@@ -15,27 +17,7 @@ using RowMatrix34 = Eigen::Matrix<double, 3, 4, Eigen::RowMajor>;
 using RowMatrix35 = Eigen::Matrix<double, 3, 5, Eigen::RowMajor>;
 using RowMatrix33 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
-Matrix3 Skew(const Eigen::Vector3d& v) {
-  Matrix3 s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
-// ceres::UnitQuaternionRotatePoint is f(q, p) = p + 2w (v × p) + 2 (v (v·p) − |v|² p), q = (w, v): linear
-// in p with this matrix, and its derivative in q (3×4) at p. Exact for any q (the formula, not the rotation).
-Matrix3 RotationOfFormula(const double* q) {
-  const Eigen::Vector3d v(q[1], q[2], q[3]);
-  return Matrix3::Identity() + 2.0 * q[0] * Skew(v) + 2.0 * (v * v.transpose() - v.squaredNorm() * Matrix3::Identity());
-}
-
-RowMatrix34 RotateDerivative(const double* q, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d v(q[1], q[2], q[3]);
-  RowMatrix34 d;
-  d.col(0) = 2.0 * v.cross(p);
-  d.rightCols<3>() = -2.0 * q[0] * Skew(p) + 2.0 * v.dot(p) * Matrix3::Identity() + 2.0 * v * p.transpose() -
-                     4.0 * p * v.transpose();
-  return d;
-}
+Matrix3 Skew(const Eigen::Vector3d& v) { return SkewMatrix(v); }
 
 }  // namespace
 
