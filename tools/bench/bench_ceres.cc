@@ -10,6 +10,8 @@
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/cost_functions.h"
 #include "plucker/ceres/line_ml.h"
+#include "plucker/ceres/line_reprojection_cost.h"
+#include "plucker/ceres/point_reprojection_cost.h"
 #include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/pipeline/model_perturbation.h"
 #include "plucker/pipeline/model_simulation.h"
@@ -31,7 +33,13 @@ void BM_LineMl(benchmark::State& state) {
 }
 BENCHMARK(BM_LineMl)->Arg(2)->Arg(6)->Arg(12)->Unit(benchmark::kMicrosecond);
 
-void BM_CostEvaluation(benchmark::State& state, int model_id, bool line) {
+// One evaluation, residuals + every Jacobian. Layouts: "split" = the public functors' blocks (rotation,
+// translation, structure, intrinsics): the point functor under autodiff, the line through
+// CreateLineReprojectionCost (analytic) or its autodiff functor; "pose" = the bundle adjuster's (pose 7,
+// structure, intrinsics), both analytic.
+enum class CostKind { kPointAutoDiff, kLineAnalytic, kLineAutoDiff, kPointPose, kLinePose };
+
+void BM_CostEvaluation(benchmark::State& state, int model_id, CostKind kind) {
   const colmap::Reconstruction model = [&] {
     pipeline::SimulationOptions options;
     options.scene = "volume";
@@ -47,27 +55,52 @@ void BM_CostEvaluation(benchmark::State& state, int model_id, bool line) {
   const colmap::Camera& camera = model.cameras.at(image.camera_id);
   const colmap::Line3D& line3D = model.lines3D.begin()->second;
   const colmap::Point3D& point = model.points3D.begin()->second;
-  Eigen::Quaterniond q = image.cam_from_world.rotation;
+  const Eigen::Quaterniond q = image.cam_from_world.rotation;
+  const Eigen::Vector3d& t = image.cam_from_world.translation;
   double rotation[4] = {q.w(), q.x(), q.y(), q.z()};
+  double pose[7] = {q.w(), q.x(), q.y(), q.z(), t.x(), t.y(), t.z()};
   double x[5];
   PluckerToOrthonormal(line3D.line.coords(), x);
-  std::unique_ptr<ceres::CostFunction> cost(
-      line ? CreateLineReprojectionCost(camera.model_id, Eigen::Vector2d(100, 100), Eigen::Vector2d(300, 200))
-           : CreatePointReprojectionCost(camera.model_id, Eigen::Vector2d(100, 100)));
-  const double* blocks[] = {rotation, image.cam_from_world.translation.data(), line ? x : point.xyz.data(),
-                            camera.params.data()};
+  const Eigen::Vector2d p1(100, 100), p2(300, 200);
+  const bool line = kind == CostKind::kLineAnalytic || kind == CostKind::kLineAutoDiff || kind == CostKind::kLinePose;
+  const bool pose_layout = kind == CostKind::kPointPose || kind == CostKind::kLinePose;
+  std::unique_ptr<ceres::CostFunction> cost;
+  switch (kind) {
+    case CostKind::kPointAutoDiff: cost.reset(CreatePointReprojectionCost(camera.model_id, p1)); break;
+    case CostKind::kLineAnalytic: cost.reset(CreateLineReprojectionCost(camera.model_id, p1, p2)); break;
+    case CostKind::kLineAutoDiff: cost.reset(CreateAutoDiffLineReprojectionCost(camera.model_id, p1, p2)); break;
+    case CostKind::kPointPose: cost.reset(CreateAnalyticPointReprojectionCost(camera.model_id, p1)); break;
+    case CostKind::kLinePose:
+      cost.reset(CreateAnalyticLineReprojectionCost(camera.model_id, PoseLayout::kPose, p1, p2));
+      break;
+  }
+  const double* structure = line ? x : point.xyz.data();
+  std::vector<const double*> blocks;
+  if (pose_layout) {
+    blocks = {pose, structure, camera.params.data()};
+  } else {
+    blocks = {rotation, t.data(), structure, camera.params.data()};
+  }
   double residuals[2];
-  std::vector<double> j0(8), j1(6), j2(10), j3(2 * camera.params.size());
-  double* jacobians[] = {j0.data(), j1.data(), j2.data(), j3.data()};
+  std::vector<std::vector<double>> storage;
+  std::vector<double*> jacobians;
+  for (const int32_t size : cost->parameter_block_sizes()) storage.emplace_back(2 * size);
+  for (auto& j : storage) jacobians.push_back(j.data());
   for (auto _ : state) {
-    cost->Evaluate(blocks, residuals, jacobians);
+    cost->Evaluate(blocks.data(), residuals, jacobians.data());
     benchmark::DoNotOptimize(residuals[0]);
   }
 }
-BENCHMARK_CAPTURE(BM_CostEvaluation, point_pinhole, 1, false);
-BENCHMARK_CAPTURE(BM_CostEvaluation, point_opencv, 4, false);
-BENCHMARK_CAPTURE(BM_CostEvaluation, line_pinhole, 1, true);
-BENCHMARK_CAPTURE(BM_CostEvaluation, line_opencv, 4, true);
+BENCHMARK_CAPTURE(BM_CostEvaluation, point_pinhole, 1, CostKind::kPointAutoDiff);
+BENCHMARK_CAPTURE(BM_CostEvaluation, point_opencv, 4, CostKind::kPointAutoDiff);
+BENCHMARK_CAPTURE(BM_CostEvaluation, line_pinhole, 1, CostKind::kLineAnalytic);
+BENCHMARK_CAPTURE(BM_CostEvaluation, line_opencv, 4, CostKind::kLineAnalytic);
+BENCHMARK_CAPTURE(BM_CostEvaluation, line_autodiff_pinhole, 1, CostKind::kLineAutoDiff);
+BENCHMARK_CAPTURE(BM_CostEvaluation, line_autodiff_opencv, 4, CostKind::kLineAutoDiff);
+BENCHMARK_CAPTURE(BM_CostEvaluation, pose_point_pinhole, 1, CostKind::kPointPose);
+BENCHMARK_CAPTURE(BM_CostEvaluation, pose_point_opencv, 4, CostKind::kPointPose);
+BENCHMARK_CAPTURE(BM_CostEvaluation, pose_line_pinhole, 1, CostKind::kLinePose);
+BENCHMARK_CAPTURE(BM_CostEvaluation, pose_line_opencv, 4, CostKind::kLinePose);
 
 void BM_BundleAdjustSmall(benchmark::State& state) {
   pipeline::SimulationOptions options;
