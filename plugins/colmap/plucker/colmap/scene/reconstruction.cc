@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "plucker/colmap/io/io_util.h"
@@ -36,22 +37,26 @@ Status CheckPoints2DReferences(const Reconstruction& reconstruction, const std::
                                const std::string& points3D_path) {
   // The readers checked every track element: its keypoint exists and names the point, and no element
   // repeats. So a point's track lists every keypoint that names it exactly when the counts agree.
+  // One hash lookup per keypoint (a std::map lookup per keypoint missed the cache ~log N times and
+  // was the largest single cost of reading a large model).
   std::unordered_map<point3D_t, size_t> num_naming;
   num_naming.reserve(reconstruction.points3D.size());
+  for (const auto& [point3D_id, point3D] : reconstruction.points3D) num_naming.emplace(point3D_id, 0);
   for (const auto& [image_id, image] : reconstruction.images) {
     for (size_t idx = 0; idx < image.points2D.size(); ++idx) {
       const point3D_t point3D_id = image.points2D[idx].point3D_id;
       if (point3D_id == kInvalidPoint3DId) continue;
-      if (reconstruction.points3D.count(point3D_id) == 0) {
+      const auto naming = num_naming.find(point3D_id);
+      if (naming == num_naming.end()) {
         return Status::Error(images_path + ": image " + std::to_string(image_id) + ", point2D " +
                              std::to_string(idx) + ": POINT3D_ID " + std::to_string(point3D_id) +
                              " is not in " + points3D_path);
       }
-      ++num_naming[point3D_id];
+      ++naming->second;
     }
   }
   for (const auto& [point3D_id, point3D] : reconstruction.points3D) {
-    if (num_naming[point3D_id] == point3D.track.size()) continue;
+    if (num_naming.at(point3D_id) == point3D.track.size()) continue;
     // Error path only: find a keypoint that names the point but is not in its track.
     std::set<std::pair<image_t, point2D_t>> listed;
     for (const TrackElement& element : point3D.track) listed.emplace(element.image_id, element.point2D_idx);
@@ -73,14 +78,20 @@ Status CheckPoints2DReferences(const Reconstruction& reconstruction, const std::
 
 Status CheckSegmentReferences(const Reconstruction& reconstruction, const std::string& lines2D_path,
                               const std::string& lines3D_path) {
-  std::set<LineTrackElement> observed;
+  // A sorted vector and a hash set instead of a std::set node per track element (millions of them on
+  // large models).
+  std::vector<LineTrackElement> observed;
+  std::unordered_set<line3D_t> line_ids;
+  line_ids.reserve(reconstruction.lines3D.size());
   for (const auto& [line3D_id, line3D] : reconstruction.lines3D) {
-    observed.insert(line3D.track.begin(), line3D.track.end());
+    observed.insert(observed.end(), line3D.track.begin(), line3D.track.end());
+    line_ids.insert(line3D_id);
   }
+  std::sort(observed.begin(), observed.end());
   for (const auto& [key, segment] : reconstruction.segments2D) {
     // A LINE3D_ID without a lines3D row is a track not triangulated yet (an input model): valid.
-    if (!segment.HasLine3D() || reconstruction.lines3D.count(segment.line3D_id) == 0) continue;
-    if (observed.count({key.first, key.second}) == 0) {
+    if (!segment.HasLine3D() || line_ids.count(segment.line3D_id) == 0) continue;
+    if (!std::binary_search(observed.begin(), observed.end(), LineTrackElement{key.first, key.second})) {
       return Status::Error(lines2D_path + ": " + SegmentName(key.first, key.second) + ": LINE3D_ID " +
                            std::to_string(segment.line3D_id) + " but the track of that line in " +
                            lines3D_path + " does not list it");
