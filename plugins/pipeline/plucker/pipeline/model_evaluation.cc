@@ -52,26 +52,37 @@ double CameraCentreRms(const colmap::Reconstruction& reference, const colmap::Re
 }  // namespace
 
 std::vector<double> PointReprojectionErrors(const colmap::Reconstruction& model) {
+  // Each image's rotation once (not per observation), and the result sized once (growing it by
+  // push_back doubled its peak on models with millions of observations).
+  const ImageProjections projections = MakeImageProjections(model);
+  size_t observations = 0;
+  for (const auto& [id, point] : model.points3D) observations += point.track.size();
   std::vector<double> errors;
+  errors.reserve(observations);
   for (const auto& [id, point] : model.points3D) {
     for (const colmap::TrackElement& element : point.track) {
       const auto image = model.images.find(element.image_id);
-      if (image == model.images.end() || element.point2D_idx >= image->second.points2D.size()) continue;
-      const colmap::Camera& camera = model.cameras.at(image->second.camera_id);
-      const Eigen::Vector3d in_cam = image->second.cam_from_world * point.xyz;
+      const auto projection = projections.find(element.image_id);
+      if (image == model.images.end() || projection == projections.end() ||
+          element.point2D_idx >= image->second.points2D.size()) {
+        continue;
+      }
+      const Eigen::Vector3d in_cam = projection->second.R * point.xyz + projection->second.t;
       if (!(in_cam.z() > 0.0)) continue;  // behind the camera: no reprojection
-      errors.push_back((camera.ImgFromCam(in_cam) - image->second.points2D[element.point2D_idx].xy).norm());
+      errors.push_back(
+          (projection->second.camera->ImgFromCam(in_cam) - image->second.points2D[element.point2D_idx].xy).norm());
     }
   }
   return errors;
 }
 
 std::vector<double> LineReprojectionErrors(const colmap::Reconstruction& model) {
+  const ImageProjections projections = MakeImageProjections(model);
   std::vector<double> errors;
+  std::vector<LineObservation> views;
   for (const auto& [id, line] : model.lines3D) {
-    std::vector<LineObservation> views;
     std::string error;
-    if (!LineTrackObservations(model, line, &views, &error)) continue;
+    if (!LineTrackObservations(model, projections, line, &views, &error)) continue;
     for (const LineObservation& view : views) {
       const Eigen::Vector3d l = ProjectLine(view.P, line.line);
       for (const Eigen::Vector2d& x : view.points) errors.push_back(std::abs(l.dot(x.homogeneous())));
