@@ -83,19 +83,43 @@ void NormalizeEndpoint(const double* params, const Eigen::Vector2d& pixel, doubl
   constexpr int kN = CameraModel::kNumParams;
   constexpr int kF = CameraModel::kNumFocal;
   if constexpr (IsPinholeModel<CameraModel>()) {
-    const double fx = params[0], fy = params[kF - 1];
-    *u = (pixel.x() - params[kF]) / fx;
-    *v = (pixel.y() - params[kF + 1]) / fy;
+    const double inv_fx = 1.0 / params[0], inv_fy = 1.0 / params[kF - 1];
+    *u = (pixel.x() - params[kF]) * inv_fx;
+    *v = (pixel.y() - params[kF + 1]) * inv_fy;
     if (d != nullptr) {
       for (auto& row : *d) row.fill(0.0);
-      (*d)[0][0] = -*u / fx;
-      (*d)[0][kF] = -1.0 / fx;
-      (*d)[1][kF - 1] = -*v / fy;
-      (*d)[1][kF + 1] = -1.0 / fy;
+      (*d)[0][0] = -*u * inv_fx;
+      (*d)[0][kF] = -inv_fx;
+      (*d)[1][kF - 1] = -*v * inv_fy;
+      (*d)[1][kF + 1] = -inv_fy;
     }
   } else {
+    // Newton's method on ImgFromCam with a 2-wide Jet, from the undistorted pinhole guess, to 1e-12
+    // (the final step below then lands at rounding level): ~5 cheap iterations where the model's
+    // CamFromImg (central-difference Newton to 1e-16) costs several times more. CamFromImg remains the
+    // fallback if this does not converge (far out in a fisheye image, say).
+    bool converged = false;
+    {
+      using Jet2 = ceres::Jet<double, 2>;
+      Jet2 params_jet2[kN];
+      for (int i = 0; i < kN; ++i) params_jet2[i] = Jet2(params[i]);
+      *u = (pixel.x() - params[kF]) / params[0];
+      *v = (pixel.y() - params[kF + 1]) / params[kF - 1];
+      for (int iteration = 0; iteration < 8 && !converged; ++iteration) {
+        Jet2 x, y;
+        CameraModel::ImgFromCam(params_jet2, Jet2(*u, 0), Jet2(*v, 1), Jet2(1.0), &x, &y);
+        const double det = x.v(0) * y.v(1) - x.v(1) * y.v(0);
+        const double rx = x.a - pixel.x(), ry = y.a - pixel.y();
+        const double du = (y.v(1) * rx - x.v(1) * ry) / det;
+        const double dv = (x.v(0) * ry - y.v(0) * rx) / det;
+        if (!std::isfinite(du) || !std::isfinite(dv)) break;
+        *u -= du;
+        *v -= dv;
+        converged = du * du + dv * dv < 1e-24;
+      }
+    }
     double w0;
-    CameraModel::CamFromImg(params, pixel.x(), pixel.y(), u, v, &w0);
+    if (!converged) CameraModel::CamFromImg(params, pixel.x(), pixel.y(), u, v, &w0);
     // ImgFromCam at (u, v) with derivatives in (u, v) and the intrinsics.
     using Jet = ceres::Jet<double, 2 + kN>;
     Jet params_jet[kN];
@@ -168,12 +192,15 @@ class AnalyticLineReprojectionCost final : public ceres::CostFunction {
                            J_line != nullptr ? dl_dx : nullptr);
     const double fx = constant_intrinsics_ ? fx_ : params[0];
     const double fy = constant_intrinsics_ ? fy_ : params[kNumFocal - 1];
+    // Reciprocals once: divisions were the largest part of this function's time.
+    const double inv_fx = 1.0 / fx, inv_fy = 1.0 / fy;
     // Unit normal in the pinhole pixel image: K⁻ᵀl has the normal (l₀/fx, l₁/fy).
-    const double n0 = l[0] / fx, n1 = l[1] / fy;
+    const double n0 = l[0] * inv_fx, n1 = l[1] * inv_fy;
     const double norm2 = n0 * n0 + n1 * n1;
-    const double norm = std::sqrt(norm2);
-    if (!(norm > 0.0)) return false;  // the line passes through the centre
-    const double scale = weight_ / norm;
+    if (!(norm2 > 0.0)) return false;  // the line passes through the centre
+    const double inv_norm2 = 1.0 / norm2;
+    const double scale = weight_ * std::sqrt(inv_norm2);
+    const double kx = n0 * inv_fx * inv_norm2, ky = n1 * inv_fy * inv_norm2;
 
     for (int k = 0; k < 2; ++k) {
       double u, v;
@@ -187,9 +214,9 @@ class AnalyticLineReprojectionCost final : public ceres::CostFunction {
       const double e = l[0] * u + l[1] * v + l[2];
       residuals[k] = scale * e;
       if (jacobians == nullptr) continue;
-      // ∂r/∂l.
-      const double g0 = scale * (u - e * n0 / (fx * norm2));
-      const double g1 = scale * (v - e * n1 / (fy * norm2));
+      // ∂r/∂l = scale·(u − e·n0/(fx|n|²), v − e·n1/(fy|n|²), 1).
+      const double g0 = scale * (u - e * kx);
+      const double g1 = scale * (v - e * ky);
       const double g2 = scale;
       if (J_pose != nullptr) {
         double* row = J_pose + k * (split_pose_ ? 4 : kPoseBlockSize);
@@ -212,8 +239,8 @@ class AnalyticLineReprojectionCost final : public ceres::CostFunction {
         // ∂r/∂fx = r·n0²/(fx·|n|²), ∂r/∂fy = r·n1²/(fy·|n|²).
         const double ru = scale * l[0], rv = scale * l[1];
         for (int i = 0; i < kNumParams; ++i) row[i] = ru * duv[0][i] + rv * duv[1][i];
-        row[0] += residuals[k] * n0 * n0 / (fx * norm2);
-        row[kNumFocal - 1] += residuals[k] * n1 * n1 / (fy * norm2);
+        row[0] += residuals[k] * n0 * kx;
+        row[kNumFocal - 1] += residuals[k] * n1 * ky;
       }
     }
     return true;

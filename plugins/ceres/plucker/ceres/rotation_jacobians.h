@@ -7,6 +7,7 @@
 // sphere (Ceres differentiates in the ambient space, then projects onto the manifold's tangent space).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace plucker {
 namespace internal {
