@@ -138,16 +138,16 @@ TEST(CostFunctionsTest, LineReprojectionIsTheDistanceInThePinholeImageForEveryMo
         ja.emplace_back(2 * size);
         jb.emplace_back(2 * size);
       }
-      for (size_t b = 0; b < ja.size(); ++b) {
-        pa.push_back(ja[b].data());
-        pb.push_back(jb[b].data());
+      for (size_t k = 0; k < ja.size(); ++k) {
+        pa.push_back(ja[k].data());
+        pb.push_back(jb[k].data());
       }
       Eigen::Vector2d ra, rb;
       ASSERT_TRUE(autodiff->Evaluate(blocks.data(), ra.data(), pa.data()));
       ASSERT_TRUE(cost->Evaluate(blocks.data(), rb.data(), pb.data()));
       EXPECT_LT((ra - rb).norm(), 1e-12 * (1.0 + ra.norm()));
-      for (size_t b = 0; b < ja.size(); ++b) {
-        for (size_t i = 0; i < ja[b].size(); ++i) EXPECT_NEAR(jb[b][i], ja[b][i], 1e-10 * (1.0 + std::abs(ja[b][i])));
+      for (size_t k = 0; k < ja.size(); ++k) {
+        for (size_t i = 0; i < ja[k].size(); ++i) EXPECT_NEAR(jb[k][i], ja[k][i], 1e-10 * (1.0 + std::abs(ja[k][i])));
       }
     }
 
