@@ -3,6 +3,7 @@
 #include <ceres/loss_function.h>
 #include <ceres/manifold.h>
 #include <ceres/ordered_groups.h>
+#include <ceres/product_manifold.h>
 #include <ceres/solver.h>
 
 #include <algorithm>
@@ -11,6 +12,10 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <thread>
+
+#include "plucker/ceres/line_reprojection_cost.h"
+#include "plucker/ceres/point_reprojection_cost.h"
 
 namespace plucker {
 namespace {
@@ -90,7 +95,65 @@ bool HasTwoDistinctCenters(const std::vector<Eigen::Vector3d>& centers, double s
 
 const char* LinearSolverName(ceres::LinearSolverType type) { return ceres::LinearSolverTypeToString(type); }
 
+using PoseManifold = ceres::ProductManifold<ceres::QuaternionManifold, ceres::EuclideanManifold<3>>;
+
+// The gauge image's pose: PoseManifold with one translation coordinate held, as a tangent space of 6
+// whose `held` direction does nothing (its PlusJacobian column is zero). Why not
+// ProductManifold<QuaternionManifold, SubsetManifold> (tangent 5): one 5-wide block among 6-wide ones
+// makes Ceres fall back from its fixed-size Schur kernels (<2, 3, 6>) to dynamic ones, which measured
+// ~1.5× slower. The solution is the same: the held direction has zero Jacobian and zero gradient, and
+// Levenberg–Marquardt's diagonal damping keeps the normal equations positive definite, so its step is 0
+// and the other steps are those of the reduced problem. It is not a Ceres manifold in the strict sense
+// (Minus∘Plus drops the held component), which nothing in the solve relies on.
+class GaugePoseManifold final : public ceres::Manifold {
+ public:
+  explicit GaugePoseManifold(int held) : held_(3 + held) {}
+  int AmbientSize() const override { return 7; }
+  int TangentSize() const override { return 6; }
+  bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
+    double d[6];
+    std::copy(delta, delta + 6, d);
+    d[held_] = 0.0;
+    return pose_.Plus(x, d, x_plus_delta);
+  }
+  bool PlusJacobian(const double* x, double* jacobian) const override {
+    if (!pose_.PlusJacobian(x, jacobian)) return false;
+    for (int row = 0; row < 7; ++row) jacobian[row * 6 + held_] = 0.0;
+    return true;
+  }
+  bool Minus(const double* y, const double* x, double* y_minus_x) const override {
+    if (!pose_.Minus(y, x, y_minus_x)) return false;
+    y_minus_x[held_] = 0.0;
+    return true;
+  }
+  bool MinusJacobian(const double* x, double* jacobian) const override {
+    if (!pose_.MinusJacobian(x, jacobian)) return false;
+    for (int col = 0; col < 7; ++col) jacobian[held_ * 7 + col] = 0.0;
+    return true;
+  }
+
+ private:
+  int held_;  // tangent index
+  PoseManifold pose_;
+};
+
 }  // namespace
+
+bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolverType>* solver) {
+  if (name == "auto") solver->reset();
+  else if (name == "sparse_schur") *solver = ceres::SPARSE_SCHUR;
+  else if (name == "dense_schur") *solver = ceres::DENSE_SCHUR;
+  else if (name == "iterative_schur") *solver = ceres::ITERATIVE_SCHUR;
+  else return false;
+  return true;
+}
+
+ceres::LinearSolverType ChooseLinearSolver(const LinearSolverStats& stats) {
+  const double mean_track = stats.observations > 0.0 ? stats.squared_tracks / stats.observations : 0.0;
+  if (stats.free_camera_blocks > kIterativeCameraBlocks || mean_track > kIterativeMeanTrack) return ceres::ITERATIVE_SCHUR;
+  if (stats.free_camera_blocks <= kDenseCameraBlocks) return ceres::DENSE_SCHUR;
+  return ceres::SPARSE_SCHUR;
+}
 
 bool ParseRobustLoss(const std::string& name, RobustLoss* loss) {
   if (name == "none") *loss = RobustLoss::kNone;
@@ -111,11 +174,11 @@ std::string BundleAdjustmentSummary::Report() const {
                 "bundle adjustment: %d images, %d cameras, %d points (%d obs), %d lines (%d segments), %d residuals, "
                 "%d free parameters\n"
                 "  cost %.6e -> %.6e; RMS points %.4f -> %.4f px, lines %.4f -> %.4f px\n"
-                "  %d iterations, %.3f s, %s: %s\n",
+                "  %d iterations, %.3f s (%s, %d threads), %s: %s\n",
                 num_images, num_cameras, num_points, num_point_observations, num_lines, num_line_observations,
                 num_residuals, num_free_parameters, initial_cost, final_cost, initial_rms_point_px,
                 final_rms_point_px, initial_rms_line_px, final_rms_line_px, iterations, time_seconds,
-                ceres::TerminationTypeToString(termination), termination_reason.c_str());
+                linear_solver.c_str(), num_threads, ceres::TerminationTypeToString(termination), termination_reason.c_str());
   out << buffer;
   if (!unobservable_points.empty() || !unobservable_lines.empty()) {
     out << "  not adjusted (seen from fewer than two distinct centres): " << unobservable_points.size()
@@ -185,11 +248,16 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   auto pose_block = [&](colmap::image_t image_id) -> PoseBlock& {
     auto [it, inserted] = poses_.try_emplace(image_id);
     if (inserted) {
-      const Eigen::Quaterniond q = model.images.at(image_id).cam_from_world.rotation.normalized();
-      it->second.rotation = {q.w(), q.x(), q.y(), q.z()};
+      const colmap::Rigid3d& cam_from_world = model.images.at(image_id).cam_from_world;
+      const Eigen::Quaterniond q = cam_from_world.rotation.normalized();
+      const Eigen::Vector3d& t = cam_from_world.translation;
+      it->second.pose = {q.w(), q.x(), q.y(), q.z(), t.x(), t.y(), t.z()};
     }
     return it->second;
   };
+  // With constant intrinsics the cost functions hold them (no intrinsics block; see the header).
+  const bool intrinsics_in_costs = options_.constant_intrinsics;
+  solver_stats_ = LinearSolverStats();
 
   // Points.
   for (auto& [id, point] : model.points3D) {
@@ -203,16 +271,21 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
       colmap::Image& image = model.images.at(element.image_id);
       colmap::Camera& camera = model.cameras.at(image.camera_id);
       PoseBlock& pose = pose_block(element.image_id);
-      ceres::CostFunction* cost =
-          CreatePointReprojectionCost(camera.model_id, image.points2D[element.point2D_idx].xy);
-      const ceres::ResidualBlockId block = problem.AddResidualBlock(
-          cost, point_loss, pose.rotation.data(), image.cam_from_world.translation.data(), point.xyz.data(),
-          camera.params.data());
+      const Eigen::Vector2d& observed = image.points2D[element.point2D_idx].xy;
+      const ceres::ResidualBlockId block =
+          intrinsics_in_costs
+              ? problem.AddResidualBlock(
+                    CreateAnalyticPointReprojectionCost(camera.model_id, observed, camera.params.data()), point_loss,
+                    pose.pose.data(), point.xyz.data())
+              : problem.AddResidualBlock(CreateAnalyticPointReprojectionCost(camera.model_id, observed), point_loss,
+                                         pose.pose.data(), point.xyz.data(), camera.params.data());
       point_observations_.push_back({block, id});
       used_images.insert(element.image_id);
       used_cameras.insert(image.camera_id);
     }
     ++summary_.num_points;
+    solver_stats_.observations += static_cast<double>(point.track.size());
+    solver_stats_.squared_tracks += static_cast<double>(point.track.size()) * static_cast<double>(point.track.size());
   }
 
   // Lines.
@@ -251,15 +324,19 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
                                 ? std::sqrt((segment.p2 - segment.p1).norm() / mean_length)
                                 : 1.0;
       ceres::CostFunction* cost =
-          CreateLineReprojectionCost(camera.model_id, segment.p1, segment.p2, weight, block.anchor);
-      const ceres::ResidualBlockId residual = problem.AddResidualBlock(
-          cost, line_loss, pose.rotation.data(), image.cam_from_world.translation.data(), block.x.data(),
-          camera.params.data());
+          CreateAnalyticLineReprojectionCost(camera.model_id, PoseLayout::kPose, segment.p1, segment.p2, weight,
+                                             block.anchor, intrinsics_in_costs ? camera.params.data() : nullptr);
+      const ceres::ResidualBlockId residual =
+          intrinsics_in_costs
+              ? problem.AddResidualBlock(cost, line_loss, pose.pose.data(), block.x.data())
+              : problem.AddResidualBlock(cost, line_loss, pose.pose.data(), block.x.data(), camera.params.data());
       line_observations_.push_back({residual, id});
       used_images.insert(element.image_id);
       used_cameras.insert(image.camera_id);
     }
     ++summary_.num_lines;
+    solver_stats_.observations += static_cast<double>(line.track.size());
+    solver_stats_.squared_tracks += static_cast<double>(line.track.size()) * static_cast<double>(line.track.size());
   }
   if (point_loss != nullptr && point_observations_.empty()) delete point_loss;
   if (line_loss != nullptr && line_observations_.empty()) delete line_loss;
@@ -270,14 +347,8 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
 
   // Manifolds and constant blocks.
   for (auto& [image_id, pose] : poses_) {
-    problem.SetManifold(pose.rotation.data(), new ceres::QuaternionManifold);
-    if (options_.constant_poses) {
-      problem.SetParameterBlockConstant(pose.rotation.data());
-      problem.SetParameterBlockConstant(model.images.at(image_id).cam_from_world.translation.data());
-    }
-  }
-  if (options_.constant_intrinsics) {
-    for (const colmap::camera_t id : used_cameras) problem.SetParameterBlockConstant(model.cameras.at(id).params.data());
+    problem.SetManifold(pose.pose.data(), new PoseManifold);
+    if (options_.constant_poses) problem.SetParameterBlockConstant(pose.pose.data());
   }
   if (options_.constant_points) {
     for (auto& [id, point] : model.points3D) {
@@ -289,13 +360,13 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   }
 
   // Gauge: see the header. Needed only when poses are free and no constant structure pins the frame.
+  int gauge_held_coordinates = 0;
   const bool structure_pins_frame = (options_.constant_points && summary_.num_points > 0) ||
                                     (options_.constant_lines && summary_.num_lines > 0);
   if (options_.gauge == GaugeFixing::kFirstPoseAndBaseline && !options_.constant_poses && !structure_pins_frame &&
       poses_.size() >= 2) {
     const colmap::image_t first = poses_.begin()->first;
-    problem.SetParameterBlockConstant(poses_.at(first).rotation.data());
-    problem.SetParameterBlockConstant(model.images.at(first).cam_from_world.translation.data());
+    problem.SetParameterBlockConstant(poses_.at(first).pose.data());
     colmap::image_t second = first;
     double farthest = -1.0;
     for (const auto& [image_id, pose] : poses_) {
@@ -310,8 +381,8 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
         image.cam_from_world.RotationMatrix() * (centers.at(second) - centers.at(first));
     Eigen::Index coordinate = 0;
     baseline_in_cam.cwiseAbs().maxCoeff(&coordinate);
-    problem.SetManifold(image.cam_from_world.translation.data(),
-                        new ceres::SubsetManifold(3, {static_cast<int>(coordinate)}));
+    problem.SetManifold(poses_.at(second).pose.data(), new GaugePoseManifold(static_cast<int>(coordinate)));
+    gauge_held_coordinates = 1;
   }
 
   summary_.num_residuals = problem.NumResiduals();
@@ -321,35 +392,51 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   for (double* block : blocks) {
     if (!problem.IsParameterBlockConstant(block)) free_parameters += problem.ParameterBlockTangentSize(block);
   }
-  summary_.num_free_parameters = free_parameters;
+  summary_.num_free_parameters = free_parameters - gauge_held_coordinates;
+  for (const auto& [image_id, pose] : poses_) {
+    if (!problem.IsParameterBlockConstant(pose.pose.data())) ++solver_stats_.free_camera_blocks;
+  }
+  if (!intrinsics_in_costs) {
+    for (const colmap::camera_t id : used_cameras) {
+      if (!problem.IsParameterBlockConstant(model.cameras.at(id).params.data())) ++solver_stats_.free_camera_blocks;
+    }
+  }
   return Status::Ok();
 }
 
 void BundleAdjuster::EvaluateRms(bool write, double* rms_point, double* rms_line) {
   colmap::Reconstruction& model = *reconstruction_;
+  // One multithreaded evaluation of the raw residuals (no loss) per kind; residuals come back in the
+  // order of the blocks, two per observation.
+  auto raw_residuals = [&](const std::vector<Observation>& observations, std::vector<double>* residuals) {
+    ceres::Problem::EvaluateOptions evaluate;
+    evaluate.apply_loss_function = false;
+    evaluate.num_threads = std::max(1, num_threads_);
+    evaluate.residual_blocks.reserve(observations.size());
+    for (const Observation& observation : observations) evaluate.residual_blocks.push_back(observation.id);
+    residuals->clear();
+    if (!observations.empty()) problem_->Evaluate(evaluate, nullptr, residuals, nullptr, nullptr);
+  };
+  std::vector<double> residuals;
   std::map<colmap::point3D_t, std::pair<double, int>> point_errors;
   std::map<colmap::line3D_t, std::pair<double, int>> line_errors;
   double sum_point = 0.0, sum_line = 0.0;
-  for (const Observation& observation : point_observations_) {
-    double cost = 0.0;
-    double residual[2];
-    problem_->EvaluateResidualBlock(observation.id, false, &cost, residual, nullptr);
-    const double squared = residual[0] * residual[0] + residual[1] * residual[1];
+  raw_residuals(point_observations_, &residuals);
+  for (size_t i = 0; i < point_observations_.size() && 2 * i + 1 < residuals.size(); ++i) {
+    const double squared = residuals[2 * i] * residuals[2 * i] + residuals[2 * i + 1] * residuals[2 * i + 1];
     sum_point += squared;
     if (write) {
-      auto& e = point_errors[observation.element_id];
+      auto& e = point_errors[point_observations_[i].element_id];
       e.first += std::sqrt(squared);
       ++e.second;
     }
   }
-  for (const Observation& observation : line_observations_) {
-    double cost = 0.0;
-    double residual[2];
-    problem_->EvaluateResidualBlock(observation.id, false, &cost, residual, nullptr);
-    sum_line += residual[0] * residual[0] + residual[1] * residual[1];
+  raw_residuals(line_observations_, &residuals);
+  for (size_t i = 0; i < line_observations_.size() && 2 * i + 1 < residuals.size(); ++i) {
+    sum_line += residuals[2 * i] * residuals[2 * i] + residuals[2 * i + 1] * residuals[2 * i + 1];
     if (write) {
-      auto& e = line_errors[observation.element_id];
-      e.first += std::abs(residual[0]) + std::abs(residual[1]);
+      auto& e = line_errors[line_observations_[i].element_id];
+      e.first += std::abs(residuals[2 * i]) + std::abs(residuals[2 * i + 1]);
       e.second += 2;
     }
   }
@@ -368,12 +455,14 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
     return summary_;
   }
   colmap::Reconstruction& model = *reconstruction_;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  num_threads_ = options_.num_threads > 0 ? options_.num_threads : std::max(1, cores);
   EvaluateRms(false, &summary_.initial_rms_point_px, &summary_.initial_rms_line_px);
 
   ceres::Solver::Options solver;
-  solver.linear_solver_type = options_.linear_solver;
-  if (options_.linear_solver == ceres::ITERATIVE_SCHUR) solver.preconditioner_type = ceres::SCHUR_JACOBI;
-  solver.num_threads = std::max(1, options_.num_threads);
+  solver.linear_solver_type = options_.linear_solver.value_or(ChooseLinearSolver(solver_stats_));
+  if (solver.linear_solver_type == ceres::ITERATIVE_SCHUR) solver.preconditioner_type = ceres::SCHUR_JACOBI;
+  solver.num_threads = num_threads_;
   solver.max_num_iterations = options_.max_iterations;
   solver.function_tolerance = options_.function_tolerance;
   solver.gradient_tolerance = options_.gradient_tolerance;
@@ -381,18 +470,15 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   solver.callbacks = options_.callbacks;
-  if (options_.linear_solver == ceres::SPARSE_SCHUR || options_.linear_solver == ceres::DENSE_SCHUR ||
-      options_.linear_solver == ceres::ITERATIVE_SCHUR) {
+  if (solver.linear_solver_type == ceres::SPARSE_SCHUR || solver.linear_solver_type == ceres::DENSE_SCHUR ||
+      solver.linear_solver_type == ceres::ITERATIVE_SCHUR) {
     // Eliminate points and lines first; cameras and intrinsics form the reduced system.
     auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
     for (auto& [id, point] : model.points3D) {
       if (problem_->HasParameterBlock(point.xyz.data())) ordering->AddElementToGroup(point.xyz.data(), 0);
     }
     for (auto& [id, block] : lines_) ordering->AddElementToGroup(block.x.data(), 0);
-    for (auto& [image_id, pose] : poses_) {
-      ordering->AddElementToGroup(pose.rotation.data(), 1);
-      ordering->AddElementToGroup(model.images.at(image_id).cam_from_world.translation.data(), 1);
-    }
+    for (auto& [image_id, pose] : poses_) ordering->AddElementToGroup(pose.pose.data(), 1);
     for (auto& [id, camera] : model.cameras) {
       if (problem_->HasParameterBlock(camera.params.data())) ordering->AddElementToGroup(camera.params.data(), 1);
     }
@@ -413,15 +499,21 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   summary_.final_cost = ceres_summary.final_cost;
   summary_.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
   summary_.time_seconds = ceres_summary.total_time_in_seconds;
+  summary_.linear_solver = ceres::LinearSolverTypeToString(ceres_summary.linear_solver_type_used);
+  summary_.num_threads = solver.num_threads;
+  summary_.ceres_report = ceres_summary.FullReport();
   summary_.termination = ceres_summary.termination_type;
   summary_.termination_reason = ceres_summary.message;
   summary_.ok = ceres_summary.IsSolutionUsable();
   summary_.message = ceres_summary.message;
 
   // Write back (Ceres leaves the parameters at the best point found).
-  for (auto& [image_id, pose] : poses_) {
-    Eigen::Quaterniond q(pose.rotation[0], pose.rotation[1], pose.rotation[2], pose.rotation[3]);
-    model.images.at(image_id).cam_from_world.rotation = q.normalized();
+  for (auto& [image_id, block] : poses_) {
+    const std::array<double, 7>& pose = block.pose;
+    colmap::Rigid3d& cam_from_world = model.images.at(image_id).cam_from_world;
+    if (problem_->IsParameterBlockConstant(pose.data())) continue;  // bit-exact as read
+    cam_from_world.rotation = Eigen::Quaterniond(pose[0], pose[1], pose[2], pose[3]).normalized();
+    cam_from_world.translation = Eigen::Vector3d(pose[4], pose[5], pose[6]);
   }
   for (auto& [id, block] : lines_) {
     colmap::Line3D& line = model.lines3D.at(id);
@@ -436,6 +528,25 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   }
   EvaluateRms(true, &summary_.final_rms_point_px, &summary_.final_rms_line_px);
   return summary_;
+}
+
+std::string NoOpRefinementReason(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model,
+                                 bool points_at_optimum, bool lines_at_optimum) {
+  if (!options.constant_poses || !options.constant_intrinsics) return "";
+  if (options.loss != RobustLoss::kNone || options.weight_lines_by_length) return "";
+  const bool has_points = !model.points3D.empty();
+  const bool has_lines = !model.lines3D.empty();
+  if (has_points && !points_at_optimum) return "";
+  if (has_lines && !lines_at_optimum) return "";
+  if (has_points) {
+    for (const auto& [id, camera] : model.cameras) {
+      if (!internal::IsUndistortedModel(camera.model_id)) return "";
+    }
+  }
+  return "poses and intrinsics are fixed, so every point and line is its own problem, and each is already at "
+         "its reprojection-error minimum (" +
+         std::string(has_points ? "points from an optimal method" : "no points") + ", " +
+         (has_lines ? "lines from ml" : "no lines") + ")";
 }
 
 BundleAdjustmentSummary AdjustBundle(const BundleAdjustmentOptions& options, colmap::Reconstruction* reconstruction) {
