@@ -99,15 +99,22 @@ std::string LossName(RobustLoss loss) {
   }
 }
 
-std::string SolverName(ceres::LinearSolverType solver) {
-  return solver == ceres::ITERATIVE_SCHUR ? "iterative_schur" : solver == ceres::SPARSE_SCHUR ? "sparse_schur"
-                                                                                               : ceres::LinearSolverTypeToString(solver);
+// The CLI's names (--solver): "auto" for unset.
+std::string SolverName(const std::optional<ceres::LinearSolverType>& solver) {
+  if (!solver) return "auto";
+  switch (*solver) {
+    case ceres::SPARSE_SCHUR: return "sparse_schur";
+    case ceres::DENSE_SCHUR: return "dense_schur";
+    case ceres::ITERATIVE_SCHUR: return "iterative_schur";
+    default: return ceres::LinearSolverTypeToString(*solver);
+  }
 }
 
 void SetSolver(BundleAdjustmentOptions& options, const std::string& name) {
-  if (name == "sparse_schur") options.linear_solver = ceres::SPARSE_SCHUR;
-  else if (name == "iterative_schur") options.linear_solver = ceres::ITERATIVE_SCHUR;
-  else throw nb::value_error(("linear_solver: expected \"sparse_schur\" or \"iterative_schur\", got '" + name + "'").c_str());
+  if (!ParseLinearSolver(name, &options.linear_solver)) {
+    throw nb::value_error(("linear_solver: expected \"auto\", \"sparse_schur\", \"dense_schur\" or \"iterative_schur\", got '" +
+                           name + "'").c_str());
+  }
 }
 
 BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<BundleAdjustmentOptions>& options_in) {
@@ -162,7 +169,8 @@ coordinate of a second (as COLMAP does). The CLI's `refine` keeps poses and intr
       .def_rw("weight_lines_by_length", &BundleAdjustmentOptions::weight_lines_by_length,
               "Scale each segment's residuals by √(length / mean length).")
       .def_prop_rw("linear_solver", [](const BundleAdjustmentOptions& o) { return SolverName(o.linear_solver); }, &SetSolver,
-                   "\"sparse_schur\" (default) or \"iterative_schur\" (large scenes).")
+                   "\"auto\" (default: chosen by problem size and density, see the C++ ChooseLinearSolver), \"sparse_schur\", "
+                   "\"dense_schur\" or \"iterative_schur\".")
       .def_rw("num_threads", &BundleAdjustmentOptions::num_threads)
       .def_rw("max_iterations", &BundleAdjustmentOptions::max_iterations)
       .def_rw("function_tolerance", &BundleAdjustmentOptions::function_tolerance)
