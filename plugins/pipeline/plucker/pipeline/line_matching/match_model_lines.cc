@@ -1,0 +1,167 @@
+#include "plucker/pipeline/line_matching/match_model_lines.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+
+#include "plucker/pipeline/line_matching/matching_view.h"
+#include "plucker/pipeline/line_matching/neighbor_views.h"
+#include "plucker/pipeline/line_matching/third_view_support.h"
+#include "plucker/pipeline/parallel_for.h"
+
+namespace plucker {
+namespace pipeline {
+
+namespace {
+
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// The views that can verify a candidate of pair (v, w): the neighbours of either, except v and w.
+std::vector<int> SupportViews(const NeighborViews& neighbors, int v, int w) {
+  std::vector<int> others = neighbors.neighbors[v];
+  others.insert(others.end(), neighbors.neighbors[w].begin(), neighbors.neighbors[w].end());
+  std::sort(others.begin(), others.end());
+  others.erase(std::unique(others.begin(), others.end()), others.end());
+  others.erase(std::remove_if(others.begin(), others.end(), [&](int k) { return k == v || k == w; }), others.end());
+  return others;
+}
+
+struct PairResult {
+  std::vector<LineCandidate> accepted;
+  CandidateStats candidates;
+  SelectionStats selection;
+};
+
+}  // namespace
+
+std::string LineMatchingReport::Summary() const {
+  char buffer[1024];
+  std::string out;
+  std::snprintf(buffer, sizeof(buffer),
+                "line matching: %d images, %d segments (%d long enough), %d image pairs; neighbours from %s\n", images,
+                segments, segments_used, image_pairs, neighbor_source.c_str());
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  candidates: %lld segment pairs tested, %lld rejected by epipolar overlap, %lld by plane angle, "
+                "%lld by depth; %lld candidates\n",
+                candidates.tested, candidates.rejected_overlap, candidates.rejected_plane_angle, candidates.rejected_depth,
+                candidates.candidates);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  selection: %lld without third-view support, %lld by descriptor, %lld not mutual best, %lld by "
+                "uniqueness margin; %lld matches accepted\n",
+                selection.rejected_support, selection.rejected_descriptor, selection.rejected_not_mutual,
+                selection.rejected_margin, selection.accepted);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  tracks: %d merges, %d refused (two segments of one image), %d refused (reprojection); %d tracks "
+                "with %d segments, %d too short dropped\n",
+                tracks.merges, tracks.refused_same_image, tracks.refused_reprojection, tracks.tracks,
+                tracks.segments_in_tracks, tracks.dropped_short);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  consolidation: %d duplicate tracks merged, %d ambiguous segments removed, %d free segments added\n",
+                consolidation.merged_duplicates, consolidation.ambiguous_removed, consolidation.completed);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer), "  time: %.3f s (candidates, verification, selection %.3f s; tracks %.3f s)\n",
+                seconds_total, seconds_candidates, seconds_tracks);
+  out += buffer;
+  return out;
+}
+
+bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
+                     const LineMatchingOptions& options, LineMatchingReport* report,
+                     const std::function<void(int done, int total)>& progress) {
+  *report = LineMatchingReport();
+  const double start = Now();
+  std::vector<MatchingView> views;
+  if (!BuildMatchingViews(*model, descriptors, options, &views, &report->message)) return false;
+  report->images = static_cast<int>(views.size());
+  report->segments = static_cast<int>(model->segments2D.size());
+  for (const MatchingView& view : views) report->segments_used += static_cast<int>(view.segments.size());
+  if (!model->lines3D.empty() ||
+      std::any_of(model->segments2D.begin(), model->segments2D.end(), [](const auto& s) { return s.second.HasLine3D(); })) {
+    report->warnings.push_back("the input's line tracks (LINE3D_IDs, lines3D) are replaced by the matched ones");
+  }
+
+  const NeighborViews neighbors = FindNeighborViews(*model, views, options);
+  report->neighbor_source = neighbors.source;
+  report->neighbors_from_points = neighbors.from_points;
+  report->image_pairs = static_cast<int>(neighbors.pairs.size());
+  if (!neighbors.from_points) report->warnings.push_back(neighbors.source);
+
+  const int num_pairs = static_cast<int>(neighbors.pairs.size());
+  std::vector<PairResult> results(num_pairs);
+  std::mutex progress_mutex;
+  int done = 0;
+  ParallelFor(num_pairs, options.num_threads, [&](int p) {
+    const auto [v, w] = neighbors.pairs[p];
+    PairResult& result = results[p];
+    std::vector<LineCandidate> candidates = FindEpipolarCandidates(views[v], views[w], options, &result.candidates);
+    if (options.use_third_view) {
+      const std::vector<int> others = SupportViews(neighbors, v, w);
+      for (LineCandidate& candidate : candidates) ScoreThirdViewSupport(views, others, options, &candidate);
+    }
+    for (int c : SelectMatches(views[v], views[w], candidates, options, &result.selection)) {
+      result.accepted.push_back(candidates[c]);
+    }
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(++done, num_pairs);
+    }
+  });
+  std::vector<PairwiseLineMatch> pairwise;
+  for (int p = 0; p < num_pairs; ++p) {
+    report->candidates.Add(results[p].candidates);
+    report->selection.Add(results[p].selection);
+    for (const LineCandidate& c : results[p].accepted) {
+      pairwise.push_back({neighbors.pairs[p].first, c.a, neighbors.pairs[p].second, c.b,
+                          MatchStrength(c, options)});
+    }
+  }
+  report->seconds_candidates = Now() - start;
+
+  const double tracks_start = Now();
+  std::vector<std::vector<TrackNode>> tracks = BuildLineTracks(views, pairwise, options, &report->tracks);
+  if (options.consolidate_tracks) ConsolidateLineTracks(views, neighbors, options, &tracks, &report->consolidation);
+  const std::vector<std::vector<int>> track = NumberTracks(views, tracks, options, &report->tracks);
+  report->seconds_tracks = Now() - tracks_start;
+
+  // Write the tracks: LINE3D_ID = track number + 1 (ids start at 1, as COLMAP's point ids do).
+  model->lines3D.clear();
+  for (auto& [key, segment] : model->segments2D) segment.line3D_id = colmap::kInvalidLine3DId;
+  auto line3D_of = [&](int v, int s) {
+    return track[v][s] < 0 ? colmap::kInvalidLine3DId : static_cast<colmap::line3D_t>(track[v][s]) + 1;
+  };
+  for (size_t v = 0; v < views.size(); ++v) {
+    for (size_t s = 0; s < views[v].segments.size(); ++s) {
+      model->segments2D.at({views[v].image_id, views[v].segments[s].segment_id}).line3D_id =
+          line3D_of(static_cast<int>(v), static_cast<int>(s));
+    }
+  }
+  for (int p = 0; p < num_pairs; ++p) {
+    const auto [v, w] = neighbors.pairs[p];
+    for (const LineCandidate& c : results[p].accepted) {
+      colmap::LineMatch match;
+      match.image_id1 = views[v].image_id;
+      match.segment_id1 = views[v].segments[c.a].segment_id;
+      match.image_id2 = views[w].image_id;
+      match.segment_id2 = views[w].segments[c.b].segment_id;
+      match.score = c.score;
+      match.support_views = c.support_views;
+      match.overlap = c.overlap;
+      match.plane_angle_deg = c.plane_angle_deg;
+      match.descriptor_distance = c.descriptor_distance;
+      const colmap::line3D_t id = line3D_of(v, c.a);
+      if (id != colmap::kInvalidLine3DId && id == line3D_of(w, c.b)) match.line3D_id = id;
+      report->matches.push_back(match);
+    }
+  }
+  report->seconds_total = Now() - start;
+  report->ok = true;
+  return true;
+}
+
+}  // namespace pipeline
+}  // namespace plucker
