@@ -98,7 +98,14 @@ std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const M
                                          w.center + RayPlaneDepth(w.center, b.ray2, a.plane) * b.ray2};
       bool in_front = true;
       for (const Eigen::Vector3d& X : points) {
-        if (!X.allFinite() || v.Depth(X) <= 0.0 || w.Depth(X) <= 0.0) in_front = false;
+        if (!X.allFinite()) {
+          in_front = false;
+          continue;
+        }
+        const double dv = v.Depth(X), dw = w.Depth(X);
+        if (dv <= 0.0 || dw <= 0.0 || dv < v.min_depth || dv > v.max_depth || dw < w.min_depth || dw > w.max_depth) {
+          in_front = false;
+        }
       }
       if (!in_front && options.require_positive_depth) {
         ++local.rejected_depth;

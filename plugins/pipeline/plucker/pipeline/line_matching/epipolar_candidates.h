@@ -30,7 +30,7 @@ struct CandidateStats {
   long long tested = 0;              // segment pairs whose epipolar bands were compared
   long long rejected_overlap = 0;    // epipolar overlap below min_overlap (or none)
   long long rejected_plane_angle = 0;
-  long long rejected_depth = 0;      // 3D segment behind a camera
+  long long rejected_depth = 0;      // 3D segment behind a camera or outside its depth range
   long long candidates = 0;          // passed all three
   void Add(const CandidateStats& other);
 };
@@ -41,8 +41,8 @@ struct CandidateStats {
 //     smaller of the two must reach min_overlap;
 //  2. plane angle — every endpoint ray of a must meet b's back-projected plane (and b's rays a's plane)
 //     at no less than min_plane_angle_deg;
-//  3. positive depth — the four points where the rays meet the other plane lie in front of both
-//     cameras (require_positive_depth).
+//  3. depth — the four points where the rays meet the other plane lie in front of both cameras and
+//     within their depth ranges (require_positive_depth, MatchingView::min_depth / max_depth).
 std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const MatchingView& w,
                                                   const LineMatchingOptions& options, CandidateStats* stats);
 

@@ -27,8 +27,10 @@ struct LineMatchingOptions {
   // back-projected plane. Near zero the pair's 3D line is undetermined (a line seen under motion along
   // it, or a segment along the epipolar lines).
   double min_plane_angle_deg = 2.0;
-  // The triangulated 3D segment must lie in front of both cameras.
+  // The triangulated 3D segment must lie in front of both cameras, and within each camera's depth
+  // range of the model's 3D points (2nd–98th percentile) widened by depth_range_factor (0: no range).
   bool require_positive_depth = true;
+  double depth_range_factor = 2.0;
 
   // ---- Third-view verification (third_view_support.h)
   // A segment of another view supports a candidate when it lies within this distance of the candidate's

@@ -1,6 +1,7 @@
 #include "plucker/pipeline/line_matching/matching_view.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "plucker/pipeline/model_views.h"
@@ -108,6 +109,29 @@ bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineD
     s.ray2 = ray_from_pixel * s.x2.homogeneous();
     if (descriptors) s.descriptor = &descriptors->at(key.first).at(key.second);
     view.segments.push_back(s);
+  }
+  if (options.depth_range_factor > 0.0) {
+    std::vector<std::vector<double>> depths(views->size());
+    for (const auto& [id, point] : model.points3D) {
+      if (!point.xyz.allFinite()) continue;
+      for (const colmap::TrackElement& element : point.track) {
+        const auto found = slot.find(element.image_id);
+        if (found != slot.end()) depths[found->second].push_back((*views)[found->second].Depth(point.xyz));
+      }
+    }
+    for (size_t v = 0; v < views->size(); ++v) {
+      std::vector<double>& d = depths[v];
+      d.erase(std::remove_if(d.begin(), d.end(), [](double z) { return !(z > 0.0); }), d.end());
+      if (d.size() < 10) continue;  // too few points to say where the scene is
+      // The 2nd and 98th percentiles, so that a few stray points do not widen the range.
+      const size_t lo = d.size() / 50, hi = d.size() - 1 - d.size() / 50;
+      std::nth_element(d.begin(), d.begin() + lo, d.end());
+      const double near = d[lo];
+      std::nth_element(d.begin(), d.begin() + hi, d.end());
+      const double far = d[hi];
+      (*views)[v].min_depth = near / options.depth_range_factor;
+      (*views)[v].max_depth = far * options.depth_range_factor;
+    }
   }
   for (MatchingView& view : *views) {
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> endpoints;

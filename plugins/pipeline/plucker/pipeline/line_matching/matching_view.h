@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ struct MatchingView {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double width = 0.0;
   double height = 0.0;
+  // The depths at which the model's 3D points seen by this image lie, widened by depth_range_factor
+  // (0 and ∞ when the image sees no points or the rule is off): where its lines can be.
+  double min_depth = 0.0;
+  double max_depth = std::numeric_limits<double>::infinity();
   // Segments at least min_segment_length_px long (in the pinhole image), by ascending SEGMENT_ID.
   std::vector<MatchingSegment> segments;
   SegmentIndex index;  // over `segments`

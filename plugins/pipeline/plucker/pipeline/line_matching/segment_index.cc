@@ -12,11 +12,14 @@ constexpr double kPi = 3.14159265358979323846;
 
 void SegmentIndex::LineKey(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& center,
                            double* theta, double* rho) {
-  const Eigen::Vector2d d = p2 - p1;
+  // The direction with θ ∈ [0, π): pointing down the image (y ≥ 0), or right when horizontal. The normal
+  // (−sin θ, cos θ) follows from it without trigonometry.
+  Eigen::Vector2d d = p2 - p1;
+  if (d.y() < 0.0 || (d.y() == 0.0 && d.x() < 0.0)) d = -d;
+  const double length = d.norm();
   double t = std::atan2(d.y(), d.x());
-  if (t < 0.0) t += kPi;
   if (t >= kPi) t -= kPi;
-  const Eigen::Vector2d normal(-std::sin(t), std::cos(t));
+  const Eigen::Vector2d normal = length > 0.0 ? Eigen::Vector2d(-d.y() / length, d.x() / length) : Eigen::Vector2d(0.0, 1.0);
   *theta = t;
   *rho = normal.dot(0.5 * (p1 + p2) - center);
 }

@@ -11,6 +11,8 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 }
 
 bool ClipSegmentToImage(double width, double height, Eigen::Vector2d* p, Eigen::Vector2d* q) {
+  auto inside = [&](const Eigen::Vector2d& x) { return x.x() >= 0.0 && x.y() >= 0.0 && x.x() <= width && x.y() <= height; };
+  if (inside(*p) && inside(*q)) return true;
   const Eigen::Vector2d d = *q - *p;
   double t0 = 0.0, t1 = 1.0;
   const double lower[2] = {0.0, 0.0};
@@ -36,6 +38,7 @@ bool ClipSegmentToImage(double width, double height, Eigen::Vector2d* p, Eigen::
 void ScoreThirdViewSupport(const std::vector<MatchingView>& views, const std::vector<int>& others,
                            const LineMatchingOptions& options, LineCandidate* candidate) {
   const double angle_tol = options.support_angle_deg * kDegToRad;
+  const double sin_angle_tol = std::sin(angle_tol);
   const double max_distance = options.support_distance_px;
   candidate->score = 0.0;
   candidate->support_views = 0;
@@ -54,7 +57,7 @@ void ScoreThirdViewSupport(const std::vector<MatchingView>& views, const std::ve
     // A segment within max_distance of the line near it, at an angle up to angle_tol, can have an offset
     // from the image centre that differs by up to max_distance + angle_tol·(distance from the centre).
     const double reach = std::max((u1 - view.index.center()).norm(), (u2 - view.index.center()).norm());
-    const double rho_tol = max_distance + std::sin(angle_tol) * reach;
+    const double rho_tol = max_distance + sin_angle_tol * reach;
     double best = 0.0;
     view.index.Query(theta, rho, angle_tol, rho_tol, [&](int s) {
       const MatchingSegment& c = view.segments[s];
