@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       AddDemo(&plucker),     AddSimulate(&plucker), AddTriangulate(&plucker), AddRefine(&plucker),
       AddRun(&plucker),      AddEvaluate(&plucker), AddExport(&plucker),      AddImportLines(&plucker),
-      AddRender(&plucker),   AddImportVgg(&plucker), AddDetectLines(&plucker), AddOverlay(&plucker),
+      AddRender(&plucker),   AddImportVgg(&plucker), AddDetectLines(&plucker), AddMatchLines(&plucker),
+      AddOverlay(&plucker),
       AddConvert(&plucker),  AddExperiment(&plucker), AddVggLines(&plucker),  AddVggPoints(&plucker)};
   if (argc < 2) {
     std::cerr << plucker.help();

@@ -71,7 +71,9 @@ struct LineMatchingOptions {
   int min_track_views = 3;
   // Second pass with the tracks' lines known (line_track_consolidation.h): merge tracks that are one
   // line, take out segments that two tracks' lines explain, add free segments that lie on one track.
-  bool consolidate_tracks = true;
+  bool merge_duplicate_tracks = true;
+  bool remove_ambiguous_segments = true;
+  bool complete_tracks = true;
 
   // Results do not depend on it.
   int num_threads = 1;

@@ -71,6 +71,14 @@ std::vector<Hit> AllHits(const std::vector<MatchingView>& views, const NeighborV
   return hits;
 }
 
+// True when at least half of `members` have both endpoints within `distance` of `line`'s projection.
+bool MostlyOnLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members, const PluckerLine& line,
+                  double distance) {
+  int on = 0;
+  for (const TrackNode& n : members) on += MaxTrackResidual(views, {n}, line) <= distance;
+  return 2 * on >= static_cast<int>(members.size());
+}
+
 // owner[v][s] = track index or −1.
 std::vector<std::vector<int>> Owners(const std::vector<MatchingView>& views, const std::vector<std::vector<TrackNode>>& tracks) {
   std::vector<std::vector<int>> owner(views.size());
@@ -121,14 +129,17 @@ void ConsolidateLineTracks(const std::vector<MatchingView>& views, const Neighbo
                            const LineMatchingOptions& options, std::vector<std::vector<TrackNode>>* tracks,
                            TrackConsolidationStats* stats) {
   constexpr int kMaxRounds = 4;
+  if (!options.merge_duplicate_tracks && !options.remove_ambiguous_segments && !options.complete_tracks) return;
   std::vector<Hit> hits = AllHits(views, neighbors, options, *tracks);
-  for (int round = 0; round < kMaxRounds && MergeDuplicates(views, options, hits, tracks, stats); ++round) {
+  for (int round = 0;
+       options.merge_duplicate_tracks && round < kMaxRounds && MergeDuplicates(views, options, hits, tracks, stats);
+       ++round) {
     hits = AllHits(views, neighbors, options, *tracks);
   }
 
   // Ambiguity: a member of one track on another track's line, where the two tracks are different lines
-  // (the other track's members elsewhere are far from this line: the lines only coincide in that view).
-  // Tracks that are one line but did not merge (an outlier member) are left alone.
+  // (most of its track's members are off that line: the lines only coincide in some views). Tracks
+  // that are one line but did not merge (an outlier member) are left alone.
   std::vector<std::vector<int>> owner = Owners(views, *tracks);
   std::vector<PluckerLine> lines(tracks->size());
   std::vector<bool> has_line(tracks->size());
@@ -141,8 +152,8 @@ void ConsolidateLineTracks(const std::vector<MatchingView>& views, const Neighbo
     const int other = owner[hit.node.view][hit.node.segment];
     if (other < 0) {
       free_hits[hit.node].insert(hit.track);
-    } else if (other != hit.track && has_line[hit.track] &&
-               MaxTrackResidual(views, (*tracks)[other], lines[hit.track]) > 2.0 * distance) {
+    } else if (options.remove_ambiguous_segments && other != hit.track && has_line[hit.track] &&
+               !MostlyOnLine(views, (*tracks)[other], lines[hit.track], distance)) {
       ambiguous.insert(hit.node);
     }
   }
@@ -155,6 +166,7 @@ void ConsolidateLineTracks(const std::vector<MatchingView>& views, const Neighbo
 
   // Completion: free segments on exactly one track's line.
   for (const auto& [node, on_tracks] : free_hits) {
+    if (!options.complete_tracks) break;
     if (on_tracks.size() != 1) continue;
     std::vector<TrackNode>& track = (*tracks)[*on_tracks.begin()];
     if (track.empty() || !TracksMayMerge(views, track, {node}, options)) continue;

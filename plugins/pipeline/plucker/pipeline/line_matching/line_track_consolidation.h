@@ -20,10 +20,13 @@ struct TrackConsolidationStats {
 // projected into its own views and their neighbours and looked up in each view's SegmentIndex: a
 // segment "lies on" the track when both endpoints are within max_track_reprojection_px of the projected
 // line, its direction within collinear_angle_deg, and at least half of it within the projected extent.
+// Each step has its switch in LineMatchingOptions (merge_duplicate_tracks, remove_ambiguous_segments,
+// complete_tracks).
 //  1. Duplicates: when a segment of another track lies on a track, the two are merged if TracksMayMerge
 //     allows (fragments of one line that pairwise matching left apart). Repeated until nothing merges.
-//  2. Ambiguity: a segment of one track that still lies on another track's line is explained by two
-//     lines (two edges that coincide in that view); it is removed from its track.
+//  2. Ambiguity: a segment of one track that still lies on another track's line, while most of its
+//     track's members do not, is explained by two lines (edges that coincide in that view); it is
+//     removed from its track.
 //  3. Completion: a segment in no track that lies on exactly one track joins it if TracksMayMerge allows.
 // Everything runs in a fixed order, so the result does not depend on threads.
 void ConsolidateLineTracks(const std::vector<MatchingView>& views, const NeighborViews& neighbors,

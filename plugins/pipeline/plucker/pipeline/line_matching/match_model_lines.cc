@@ -124,7 +124,7 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
 
   const double tracks_start = Now();
   std::vector<std::vector<TrackNode>> tracks = BuildLineTracks(views, pairwise, options, &report->tracks);
-  if (options.consolidate_tracks) ConsolidateLineTracks(views, neighbors, options, &tracks, &report->consolidation);
+  ConsolidateLineTracks(views, neighbors, options, &tracks, &report->consolidation);
   const std::vector<std::vector<int>> track = NumberTracks(views, tracks, options, &report->tracks);
   report->seconds_tracks = Now() - tracks_start;
 

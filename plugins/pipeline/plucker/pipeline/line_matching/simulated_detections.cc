@@ -24,27 +24,25 @@ bool Observe(const colmap::Camera& camera, const colmap::Image& image, const Eig
          x->y() < static_cast<double>(camera.height);
 }
 
-// The parallel twin of a line: offset perpendicular to it and to the mean viewing direction, by the
-// distance that images as `offset_px` at the mean depth.
+// The parallel twin of a line: offset perpendicular to it and to the viewing direction of the nearest
+// camera that has it in front, by the distance that images as `offset_px` in that camera.
 colmap::Line3D Twin(const colmap::Reconstruction& reference, const colmap::Line3D& line, double offset_px,
                     colmap::line3D_t id, std::mt19937_64* rng) {
   const Eigen::Vector3d mid = 0.5 * (line.p1 + line.p2);
-  Eigen::Vector3d viewing = Eigen::Vector3d::Zero();
-  double depth = 0.0, focal = 0.0;
-  int n = 0;
+  Eigen::Vector3d viewing = Eigen::Vector3d::UnitZ();
+  double depth = 0.0, focal = 1.0;
   for (const auto& [image_id, image] : reference.images) {
     const double z = (image.cam_from_world * mid).z();
-    if (z <= 0.0) continue;
-    viewing += (mid - image.ProjectionCenter()).normalized();
-    depth += z;
-    focal += reference.cameras.at(image.camera_id).CalibrationMatrix()(0, 0);
-    ++n;
+    if (z <= 0.0 || (depth > 0.0 && z >= depth)) continue;
+    viewing = (mid - image.ProjectionCenter()).normalized();
+    depth = z;
+    focal = reference.cameras.at(image.camera_id).CalibrationMatrix()(0, 0);
   }
   const Eigen::Vector3d direction = (line.p2 - line.p1).normalized();
-  Eigen::Vector3d offset = direction.cross(n > 0 ? viewing.normalized() : Eigen::Vector3d::UnitZ());
+  Eigen::Vector3d offset = direction.cross(viewing);
   if (offset.norm() < 1e-6) offset = direction.unitOrthogonal();
   const double sign = std::bernoulli_distribution(0.5)(*rng) ? 1.0 : -1.0;
-  offset = sign * offset.normalized() * offset_px * (n > 0 ? depth / focal : 0.01);
+  offset = sign * offset.normalized() * offset_px * (depth > 0.0 ? depth / focal : 0.01);
   colmap::Line3D twin;
   twin.line3D_id = id;
   twin.p1 = line.p1 + offset;

@@ -19,7 +19,8 @@ namespace pipeline {
 //  - endpoints perturbed by Gaussian noise of `noise_px` per coordinate;
 // plus, per image, `clutter_per_image` random segments (20–150 px) that image no 3D line, and for a
 // fraction `twin_fraction` of the 3D lines a "twin": a parallel 3D segment offset so that it images
-// about `twin_offset_px` beside the original (the parallel edges 3–5 px apart that confuse matchers).
+// `twin_offset_px` beside the original in the nearest camera (the parallel edges 3–5 px apart that
+// confuse matchers).
 // Twins are 3D lines of their own in the truth. SEGMENT_IDs are shuffled so that they carry no hint.
 struct DetectionSimulationOptions {
   double noise_px = 0.5;

@@ -1,0 +1,87 @@
+// `plucker match-lines`: line tracks from a posed model's 2D segments (pipeline/line_matching).
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "model_pipeline.h"
+#include "options_line_matching.h"
+#include "options_model_paths.h"
+#include "options_quiet.h"
+#include "option_checks.h"
+#include "plucker/colmap/io/line_matches_text.h"
+#include "plucker/pipeline/line_matching/match_model_lines.h"
+
+namespace plucker::cli {
+
+namespace {
+
+struct MatchLinesArgs {
+  ModelPathOptions paths;
+  pipeline::LineMatchingOptions matching;
+  bool quiet = false;
+};
+
+int MatchLines(MatchLinesArgs args) {
+  const char* command = "match-lines";
+  if (const int rc = ApplyOutputPolicy(args.paths, command)) return rc;
+  colmap::Reconstruction model;
+  if (!ReadModelOrSay(args.paths.input, &model, command)) return 1;
+  if (model.segments2D.empty()) {
+    std::cerr << "plucker " << command << ": " << args.paths.input
+              << " has no 2D segments (lines2D.txt): detect them first (plucker detect-lines)\n";
+    return 1;
+  }
+  pipeline::LineMatchingReport report;
+  Progress progress(args.quiet);
+  if (!pipeline::MatchModelLines(&model, nullptr, args.matching, &report,
+                                 [&progress](int done, int total) { progress.Update("match lines: image pairs", done, total); })) {
+    progress.Done();
+    std::cerr << "plucker " << command << ": " << args.paths.input << ": " << report.message << "\n";
+    return 1;
+  }
+  progress.Done();
+  for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
+  if (!args.quiet) std::cerr << report.Summary();
+  if (!WriteModelOrSay(args.paths.output, model, args.paths.Format(), command) ||
+      !CarryImageMaps(args.paths.input, args.paths.output, command)) {
+    return 1;
+  }
+  const colmap::Status status = colmap::WriteLineMatches(args.paths.output, report.matches);
+  if (!status.ok()) {
+    std::cerr << "plucker " << command << ": " << status.message() << "\n";
+    return 1;
+  }
+  if (report.tracks.tracks == 0) {
+    std::cerr << "plucker " << command << ": no line tracks: see the counts above for the stage that rejected the "
+              << "candidates (too few images that see each line, or poses too close together)\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command AddMatchLines(CLI::App* plucker) {
+  CLI::App* sub = plucker->add_subcommand("match-lines", "line tracks from a posed model's 2D segments (lines2D.txt)");
+  sub->footer(
+      "Reads the model in --input: cameras, posed images, 3D points (for choosing which images to match)\n"
+      "and 2D segments in lines2D.txt, e.g. from detect-lines. Matches the segments across neighbouring\n"
+      "images with the known poses (epipolar overlap, plane angle, depth; support in third views;\n"
+      "mutual best with a uniqueness margin, LBD distance when lines2D_descriptors.bin is there) and\n"
+      "builds tracks. Writes the model to --output with every segment's LINE3D_ID set (-1: in no track)\n"
+      "and no lines3D rows, so that `triangulate` (or `run`) triangulates the tracks next, and\n"
+      "line_matches.txt: the accepted pairwise matches with their scores (columns in its header).\n"
+      "Without 3D points, neighbours come from overlapping viewing frusta (and it says so).");
+  auto args = std::make_shared<MatchLinesArgs>();
+  args->matching.num_threads = 2;
+  AddModelPathOptions(sub, &args->paths);
+  AddLineMatchingOptions(sub, &args->matching);
+  sub->add_option("--threads", args->matching.num_threads, "image pairs matched in parallel (results do not depend on it)")
+      ->type_name("N")
+      ->check(IntegerAtLeast(1));
+  AddQuietFlag(sub, &args->quiet);
+  return {sub, [args] { return MatchLines(*args); }};
+}
+
+}  // namespace plucker::cli
