@@ -32,6 +32,10 @@ struct LineMatchingOptions {
   bool require_positive_depth = true;
   double depth_range_factor = 2.0;
 
+  // Per segment, only the candidates among its best this many by overlap (in either image) go on to
+  // verification (0: all). Verification is the costly step; true matches overlap well.
+  int max_candidates_per_segment = 0;
+
   // ---- Third-view verification (third_view_support.h)
   // A segment of another view supports a candidate when it lies within this distance of the candidate's
   // projected 3D line (both endpoints), at most this angle from it, and overlaps the projected segment
@@ -40,6 +44,9 @@ struct LineMatchingOptions {
   double support_distance_px = 3.0;
   double support_angle_deg = 3.0;
   double support_min_overlap = 0.3;
+  // The views that verify a pair: the neighbours of its two images, most co-visible first, at most this
+  // many (0: all of them): so that the cost per pair stays the same when the neighbours are many.
+  int max_support_views = 12;
   // A candidate needs at least this many supporting views (0: support only ranks candidates).
   int min_support_views = 1;
 

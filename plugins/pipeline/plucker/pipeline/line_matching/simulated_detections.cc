@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <set>
 #include <vector>
 
 namespace plucker {
@@ -72,9 +73,14 @@ bool SimulateLineDetections(const colmap::Reconstruction& reference, const Detec
   out->model.points3D = reference.points3D;
   out->lines = reference.lines3D;
   colmap::line3D_t next_id = reference.lines3D.rbegin()->first + 1;
+  // Which images may detect each line: those of its reference track (a model whose tracks were capped
+  // to the nearest images, as real tracks are, keeps that); twins share their original's.
+  std::map<colmap::line3D_t, std::set<colmap::image_t>> seen_by;
   for (const auto& [id, line] : reference.lines3D) {
+    for (const colmap::LineTrackElement& e : line.track) seen_by[id].insert(e.image_id);
     if (uniform(rng) < o.twin_fraction) {
       out->lines[next_id] = Twin(reference, line, o.twin_offset_px, next_id, &rng);
+      seen_by[next_id] = seen_by[id];
       ++next_id;
     }
   }
@@ -85,6 +91,8 @@ bool SimulateLineDetections(const colmap::Reconstruction& reference, const Detec
     const colmap::Camera& camera = reference.cameras.at(image.camera_id);
     std::vector<Detection>& list = detections[image_id];
     for (const auto& [line_id, line] : out->lines) {
+      const std::set<colmap::image_t>& images = seen_by[line_id];
+      if (!images.empty() && images.count(image_id) == 0) continue;
       Eigen::Vector2d a, b;
       if (!Observe(camera, image, line.p1, &a) || !Observe(camera, image, line.p2, &b) || (a - b).norm() < 20.0) continue;
       if (uniform(rng) < o.miss_probability) continue;

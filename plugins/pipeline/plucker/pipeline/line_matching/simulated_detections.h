@@ -12,7 +12,8 @@ namespace pipeline {
 
 // What a line detector would report on a simulated scene, with the truth kept aside — for developing and
 // scoring line matching without images. From a reference model with 3D lines (model_simulation.h), per
-// image and 3D segment seen with both endpoints inside the image (and at least 20 px long):
+// image of a line's reference track (all images when the track is empty) that sees the 3D segment with
+// both endpoints inside the image (and at least 20 px long):
 //  - missed with probability `miss_probability`;
 //  - shortened at each end by up to `truncation` of its length (uniform);
 //  - split into two pieces with a gap of 5–20 % of its length, with probability `fragment_probability`;
