@@ -1,0 +1,79 @@
+#pragma once
+
+// A line map from a posed model whose images' 2D segments are known (lines2D, e.g. from detection):
+//
+//   1. match        segments into tracks (pipeline/line_matching/match_model_lines.h)
+//   2. triangulate  every track with `line_method` (default ml: maximum likelihood from OPTa)
+//   3. refine       the lines with the bundle adjuster under a robust loss (Cauchy, 1 px), cameras,
+//                   poses and points fixed: a wrongly matched member no longer pulls its line
+//   4. drop         the segments the refined line still misses by more than max_segment_error_px, and
+//                   the tracks left in too few images (pipeline/model_line_outliers.h)
+//   5. again        triangulate and refine what remains
+// The model keeps its cameras, poses and points; its segments get their LINE3D_IDs and lines3D holds the
+// refined lines. Steps report through `progress` (stage name, done, total) and the report.
+//
+// Example:
+//   plucker::mapping::LineMapOptions options;
+//   plucker::mapping::LineMapReport report;
+//   if (!plucker::mapping::BuildLineMap(&model, descriptors_or_null, options, &report)) {
+//     std::cerr << report.message << "\n";
+//   }
+//   std::cerr << report.Summary();
+
+#include <functional>
+#include <string>
+
+#include "plucker/ceres/bundle_adjuster.h"
+#include "plucker/colmap/scene/line_descriptor.h"
+#include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/pipeline/line_matching/match_model_lines.h"
+#include "plucker/pipeline/model_line_outliers.h"
+#include "plucker/pipeline/model_line_triangulation.h"
+
+namespace plucker {
+namespace mapping {
+
+struct LineMapOptions {
+  pipeline::LineMatchingOptions matching;
+  std::string line_method = "ml";  // any name of FindLineTriangulatorWithCeres
+  RobustLoss loss = RobustLoss::kCauchy;
+  double loss_scale_px = 1.0;
+  // After refinement, segments with an endpoint farther than this from their line leave the track.
+  double max_segment_error_px = 1.5;
+  int num_threads = 2;  // matching and refinement
+};
+
+using StageProgress = std::function<void(const std::string& stage, int done, int total)>;
+
+struct LineMapReport {
+  bool ok = false;
+  std::string message;
+  std::vector<std::string> warnings;  // matching's, and tracks that could not be triangulated
+  pipeline::LineMatchingReport matching;
+  pipeline::ModelLineTriangulationReport first_triangulation;
+  BundleAdjustmentSummary first_refinement;
+  pipeline::LineOutlierReport outliers;
+  pipeline::ModelLineTriangulationReport triangulation;
+  BundleAdjustmentSummary refinement;
+  int images = 0;
+  int segments = 0;
+  int lines = 0;           // in the final map
+  int line_segments = 0;   // segments in its tracks
+  double rms_px = 0.0;     // RMS endpoint-to-line distance of those segments (pinhole image), final map
+  double seconds_matching = 0.0;
+  double seconds_triangulation = 0.0;  // both rounds
+  double seconds_refinement = 0.0;     // both rounds
+
+  std::string Summary() const;
+};
+
+// False (model unchanged) with report->message when matching refuses the input or refinement fails.
+bool BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors, const LineMapOptions& options,
+                  LineMapReport* report, const StageProgress& progress = {});
+
+// RMS distance (pixels, pinhole image) of the endpoints of every segment in a line's track from the
+// projection of that line; 0 without lines.
+double LineReprojectionRms(const colmap::Reconstruction& model, int* endpoints = nullptr);
+
+}  // namespace mapping
+}  // namespace plucker

@@ -1,0 +1,90 @@
+#include "plucker/mapping/line_map.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "plucker/ceres/line_ml.h"
+#include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/pipeline/line_matching/line_track_scoring.h"
+#include "support/line_matching_scenes.h"
+
+namespace plucker::mapping {
+namespace {
+
+using pipeline::testing::Scene;
+using pipeline::testing::SimulateDetections;
+
+TEST(LineMapTest, SimulatedDetectionsGiveAnAccurateMap) {
+  pipeline::DetectionSimulationOptions detection;  // 0.5 px noise, clutter, fragments, twins
+  const pipeline::SimulatedDetections sim = SimulateDetections(Scene("planes", 8, 60, "OPENCV"), detection);
+  colmap::Reconstruction model = sim.model;
+  LineMapReport report;
+  int stages = 0;
+  ASSERT_TRUE(BuildLineMap(&model, nullptr, LineMapOptions(), &report, [&](const std::string&, int, int) { ++stages; }))
+      << report.message;
+  EXPECT_GT(stages, 0);
+  EXPECT_TRUE(colmap::ValidateReconstruction(model).ok());
+  EXPECT_EQ(model.points3D, sim.model.points3D);
+  EXPECT_EQ(model.images, sim.model.images);
+  EXPECT_GE(report.lines, 50);
+  EXPECT_EQ(report.lines, static_cast<int>(model.lines3D.size()));
+  // Every segment with a LINE3D_ID is in a line of the map.
+  for (const auto& [key, segment] : model.segments2D) {
+    if (segment.HasLine3D()) EXPECT_EQ(model.lines3D.count(segment.line3D_id), 1u);
+  }
+  // The endpoint noise is 0.5 px per coordinate, so the perpendicular RMS of a correct fit is ~0.5 px;
+  // no member is left beyond the drop threshold.
+  EXPECT_LT(report.rms_px, 0.6);
+  EXPECT_NEAR(LineReprojectionRms(model), report.rms_px, 1e-12);
+  EXPECT_GT(report.rms_px, 0.2);
+  const pipeline::TrackScore score = pipeline::ScoreLineTracks(model, pipeline::LabelsFromTruth(sim.truth, sim.lines));
+  EXPECT_GE(score.TrackPrecision(), 0.99) << score.Summary();
+  // The lines are as accurate as lines triangulated (same method) from the true tracks: the median angle
+  // to the truth line over the map's lines (each against its majority truth line) against the same over
+  // the oracle's.
+  auto median_angle = [&](const colmap::Reconstruction& map) {
+    std::vector<double> angles;
+    for (const auto& [id, line] : map.lines3D) {
+      std::map<colmap::line3D_t, int> votes;
+      for (const colmap::LineTrackElement& e : line.track) {
+        const auto truth = sim.truth.find({e.image_id, e.segment_id});
+        if (truth != sim.truth.end()) ++votes[truth->second];
+      }
+      if (votes.empty()) continue;
+      const auto best =
+          std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+      angles.push_back(LineAngle(line.line, sim.lines.at(best->first).line) * 180.0 / 3.14159265358979);
+    }
+    EXPECT_GE(angles.size(), 50u);
+    std::sort(angles.begin(), angles.end());
+    return angles.empty() ? 1e9 : angles[angles.size() / 2];
+  };
+  colmap::Reconstruction oracle = sim.model;
+  for (auto& [key, segment] : oracle.segments2D) {
+    const auto truth = sim.truth.find(key);
+    if (truth != sim.truth.end()) segment.line3D_id = truth->second;
+  }
+  pipeline::TriangulateModelLines(FindLineTriangulatorWithCeres("ml"), &oracle);
+  const double ours = median_angle(model), best = median_angle(oracle);
+  EXPECT_LT(ours, 1.2 * best + 0.05) << "median angle " << ours << " deg, true tracks " << best << " deg";
+  EXPECT_NE(report.Summary().find("line reprojection RMS"), std::string::npos);
+}
+
+TEST(LineMapTest, BadInputLeavesTheModelAlone) {
+  const pipeline::SimulatedDetections sim = SimulateDetections(Scene("planes", 4, 20), pipeline::DetectionSimulationOptions());
+  colmap::Reconstruction model = sim.model;
+  LineMapOptions options;
+  options.line_method = "nonsense";
+  LineMapReport report;
+  EXPECT_FALSE(BuildLineMap(&model, nullptr, options, &report));
+  EXPECT_NE(report.message.find("nonsense"), std::string::npos);
+  colmap::LineDescriptors wrong;
+  wrong[1][0] = colmap::LineDescriptor{};
+  EXPECT_FALSE(BuildLineMap(&model, &wrong, LineMapOptions(), &report));
+  EXPECT_NE(report.message.find("image"), std::string::npos);
+  EXPECT_EQ(model, sim.model);
+}
+
+}  // namespace
+}  // namespace plucker::mapping
