@@ -57,7 +57,7 @@ void FindHits(const std::vector<MatchingView>& views, const NeighborViews& neigh
       if (std::max(std::abs(normal.dot(c.x1 - u1)), std::abs(normal.dot(c.x2 - u1))) > distance) return;
       const double c0 = (c.x1 - u1).dot(direction), c1 = (c.x2 - u1).dot(direction);
       const double inside = std::min(std::max(c0, c1), length) - std::max(std::min(c0, c1), 0.0);
-      if (inside < 0.5 * c.length) return;
+      if (inside < 0.5 * std::min(c.length, length)) return;
       const TrackNode node{k, s};
       if (!std::binary_search(members.begin(), members.end(), node)) hits->push_back({t, node});
     });

@@ -19,7 +19,8 @@ struct TrackConsolidationStats {
 // (TriangulateTrackLine). For every track seen in at least min_track_views images, its 3D extent is
 // projected into its own views and their neighbours and looked up in each view's SegmentIndex: a
 // segment "lies on" the track when both endpoints are within max_track_reprojection_px of the projected
-// line, its direction within collinear_angle_deg, and at least half of it within the projected extent.
+// line, its direction within collinear_angle_deg, and it overlaps the projected extent by at least half
+// the shorter of the two.
 // Each step has its switch in LineMatchingOptions (merge_duplicate_tracks, remove_ambiguous_segments,
 // complete_tracks).
 //  1. Duplicates: when a segment of another track lies on a track, the two are merged if TracksMayMerge
