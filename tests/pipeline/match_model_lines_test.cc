@@ -107,6 +107,22 @@ TEST(MatchModelLinesTest, ModelWithoutPointsFallsBackToFrustaAndSaysSo) {
   ExpectGoodTracks(m, "no points");
 }
 
+// Lines parallel to the motion: nothing triangulates, and the report says why.
+TEST(MatchModelLinesTest, LinesAlongTheMotionAreExplained) {
+  SimulatedDetections sim;
+  std::string error;
+  ASSERT_TRUE(SimulateLineDetections(testing::LinesAlongTheMotion(6), testing::CleanDetections(), &sim, &error)) << error;
+  ASSERT_GT(sim.model.segments2D.size(), 100u);
+  colmap::Reconstruction model = sim.model;
+  LineMatchingReport report;
+  ASSERT_TRUE(MatchModelLines(&model, nullptr, LineMatchingOptions(), &report)) << report.message;
+  EXPECT_EQ(report.tracks.tracks, 0);
+  EXPECT_GT(report.candidates.rejected_plane_angle, 0);
+  bool explained = false;
+  for (const std::string& warning : report.warnings) explained |= warning.find("plane angle") != std::string::npos;
+  EXPECT_TRUE(explained) << report.Summary();
+}
+
 TEST(MatchModelLinesTest, DescriptorsThatDoNotMatchTheSegmentsAreRefused) {
   const SimulatedDetections sim = SimulateDetections(Scene("planes", 4, 20), DetectionSimulationOptions());
   colmap::LineDescriptors descriptors;

@@ -64,6 +64,52 @@ inline int SegmentIndexOf(const MatchingView& view, colmap::segment_t id) {
   return -1;
 }
 
+// Horizontal lines on the wall y = 0 seen by cameras that move sideways along x, 5 units in front: every
+// line is parallel to every baseline, the degenerate case of line triangulation (as forward motion
+// along a corridor's lines is). Exact 3D lines with their tracks, for SimulateLineDetections.
+inline colmap::Reconstruction LinesAlongTheMotion(int views) {
+  colmap::Reconstruction model;
+  colmap::Camera camera;
+  camera.camera_id = 1;
+  camera.model_id = colmap::CameraModelNameToId("PINHOLE");
+  camera.width = 800;
+  camera.height = 600;
+  camera.params = {700.0, 700.0, 400.0, 300.0};
+  model.cameras[1] = camera;
+  Eigen::Matrix3d R;  // camera x along world x, y down (−z), z forward (+y)
+  R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  for (int i = 0; i < views; ++i) {
+    colmap::Image image;
+    image.image_id = static_cast<colmap::image_t>(i + 1);
+    image.camera_id = 1;
+    image.name = "along_" + std::to_string(i) + ".png";
+    image.cam_from_world.rotation = Eigen::Quaterniond(R);
+    image.cam_from_world.translation = -R * Eigen::Vector3d(0.3 * i, -5.0, 1.0);
+    model.images[image.image_id] = image;
+  }
+  for (int k = 0; k < 40; ++k) {
+    colmap::Line3D line;
+    line.line3D_id = static_cast<colmap::line3D_t>(k + 1);
+    line.p1 = Eigen::Vector3d(-1.0 + 0.05 * k, 0.0, 0.05 * k);
+    line.p2 = line.p1 + Eigen::Vector3d(1.5, 0.0, 0.0);
+    line.line = PluckerLine::FromPoints(line.p1, line.p2).Normalized();
+    model.lines3D[line.line3D_id] = line;
+  }
+  // Points on the wall, seen by every image (for co-visibility).
+  for (int k = 0; k < 50; ++k) {
+    colmap::Point3D point;
+    point.point3D_id = static_cast<colmap::point3D_t>(k + 1);
+    point.xyz = Eigen::Vector3d(-1.0 + 0.06 * k, 0.0, 0.04 * k);
+    for (auto& [id, image] : model.images) {
+      const Eigen::Vector2d x = camera.ImgFromCam(image.cam_from_world * point.xyz);
+      point.track.push_back({id, static_cast<colmap::point2D_t>(image.points2D.size())});
+      image.points2D.push_back({x, point.point3D_id});
+    }
+    model.points3D[point.point3D_id] = point;
+  }
+  return model;
+}
+
 }  // namespace testing
 }  // namespace pipeline
 }  // namespace plucker

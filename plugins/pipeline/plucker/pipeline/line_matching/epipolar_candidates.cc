@@ -23,6 +23,13 @@ bool EpipolarInterval(const MatchingSegment& s, const Eigen::Vector3d& e1, const
   return std::isfinite(*t1) && std::isfinite(*t2);
 }
 
+// True when s's midpoint lies between the two (parallel) epipolar lines.
+bool InsideBand(const MatchingSegment& s, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2) {
+  const Eigen::Vector3d mid = (0.5 * (s.x1 + s.x2)).homogeneous();
+  const double d1 = e1.dot(mid) / e1.head<2>().norm(), d2 = e2.dot(mid) / e2.head<2>().norm();
+  return d1 * d2 <= 0.0 || std::abs(d1) < 1.0 || std::abs(d2) < 1.0;
+}
+
 // Depth λ along `ray` from `center` to `plane` (unit normal). Infinite when parallel.
 double RayPlaneDepth(const Eigen::Vector3d& center, const Eigen::Vector3d& ray, const Eigen::Vector4d& plane) {
   const double denominator = plane.head<3>().dot(ray);
@@ -71,11 +78,25 @@ std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const M
       ++local.tested;
       double t1, t2, u1, u2;
       if (!EpipolarInterval(b, e1, e2, &t1, &t2)) {
-        ++local.rejected_overlap;
+        // b runs along the epipolar lines: inside the band it lies in an epipolar plane with a (the
+        // degenerate geometry of the plane-angle rule), outside it cannot match.
+        ++(InsideBand(b, e1, e2) ? local.rejected_plane_angle : local.rejected_overlap);
         continue;
       }
       const double overlap_in_w = IntervalOverlapRatio(t1, t2, 0.0, b.length);
-      if (overlap_in_w <= 0.0 || overlap_in_w < options.min_overlap ||
+      if (overlap_in_w <= 0.0) {
+        ++local.rejected_overlap;
+        continue;
+      }
+      // The plane angle before the overlap threshold: a pair seen along its line has long, thin epipolar
+      // intervals (a small overlap ratio), and the reason to report is the geometry.
+      const double sin_angle = std::min({SinRayPlane(a.ray1, b.plane), SinRayPlane(a.ray2, b.plane),
+                                         SinRayPlane(b.ray1, a.plane), SinRayPlane(b.ray2, a.plane)});
+      if (sin_angle < min_sin_angle || sin_angle <= 0.0) {
+        ++local.rejected_plane_angle;
+        continue;
+      }
+      if (overlap_in_w < options.min_overlap ||
           !EpipolarInterval(a, epipolar_in_v[2 * ib], epipolar_in_v[2 * ib + 1], &u1, &u2)) {
         ++local.rejected_overlap;
         continue;
@@ -83,12 +104,6 @@ std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const M
       const double overlap = std::min(overlap_in_w, IntervalOverlapRatio(u1, u2, 0.0, a.length));
       if (overlap <= 0.0 || overlap < options.min_overlap) {
         ++local.rejected_overlap;
-        continue;
-      }
-      const double sin_angle = std::min({SinRayPlane(a.ray1, b.plane), SinRayPlane(a.ray2, b.plane),
-                                         SinRayPlane(b.ray1, a.plane), SinRayPlane(b.ray2, a.plane)});
-      if (sin_angle < min_sin_angle || sin_angle <= 0.0) {
-        ++local.rejected_plane_angle;
         continue;
       }
       // The four endpoint rays meet the other segment's plane on the 3D line of the pair.

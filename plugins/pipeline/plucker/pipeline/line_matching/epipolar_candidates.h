@@ -40,7 +40,8 @@ struct CandidateStats {
 //     intersection over union with b is the overlap in w; the same with roles swapped in v; the
 //     smaller of the two must reach min_overlap;
 //  2. plane angle — every endpoint ray of a must meet b's back-projected plane (and b's rays a's plane)
-//     at no less than min_plane_angle_deg;
+//     at no less than min_plane_angle_deg (tested once the intervals overlap at all and before the
+//     overlap threshold, so that pairs seen along their line are counted here);
 //  3. depth — the four points where the rays meet the other plane lie in front of both cameras and
 //     within their depth ranges (require_positive_depth, MatchingView::min_depth / max_depth).
 std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const MatchingView& w,
