@@ -1,4 +1,4 @@
-#include "plucker/pipeline/line_matching/segment_index.h"
+#include "plucker/pipeline/line_matching/image_segment_index.h"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@ std::set<int> BruteForce(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vec
   std::set<int> found;
   for (size_t k = 0; k < segments.size(); ++k) {
     double t, r;
-    SegmentIndex::LineKey(segments[k].first, segments[k].second, center, &t, &r);
+    ImageSegmentIndex::LineKey(segments[k].first, segments[k].second, center, &t, &r);
     const double direct = std::abs(t - theta);
     const double across = kPi - direct;
     const bool wraps = across < direct;
@@ -34,14 +34,14 @@ TEST(SegmentIndexTest, LineKeyIsTheDirectionAngleAndSignedOffset) {
   const Eigen::Vector2d center(100.0, 50.0);
   double theta, rho;
   // A horizontal line 10 px below the centre: θ = 0, normal (0, 1), ρ = +10; either endpoint order.
-  SegmentIndex::LineKey({0.0, 60.0}, {30.0, 60.0}, center, &theta, &rho);
+  ImageSegmentIndex::LineKey({0.0, 60.0}, {30.0, 60.0}, center, &theta, &rho);
   EXPECT_NEAR(theta, 0.0, 1e-15);
   EXPECT_NEAR(rho, 10.0, 1e-12);
-  SegmentIndex::LineKey({30.0, 60.0}, {0.0, 60.0}, center, &theta, &rho);
+  ImageSegmentIndex::LineKey({30.0, 60.0}, {0.0, 60.0}, center, &theta, &rho);
   EXPECT_NEAR(theta, 0.0, 1e-15);
   EXPECT_NEAR(rho, 10.0, 1e-12);
   // A vertical line 20 px left of the centre: θ = π/2, normal (−1, 0), ρ = +20.
-  SegmentIndex::LineKey({80.0, 0.0}, {80.0, 9.0}, center, &theta, &rho);
+  ImageSegmentIndex::LineKey({80.0, 0.0}, {80.0, 9.0}, center, &theta, &rho);
   EXPECT_NEAR(theta, kPi / 2, 1e-15);
   EXPECT_NEAR(rho, 20.0, 1e-12);
 }
@@ -58,7 +58,7 @@ TEST(SegmentIndexTest, QueryFindsExactlyWhatBruteForceFinds) {
     segments.push_back({p, p + 50.0 * Eigen::Vector2d(std::cos(a), std::sin(a))});
   }
   const Eigen::Vector2d center(320.0, 240.0);
-  const SegmentIndex index(segments, center, 2.0 * kPi / 180.0);
+  const ImageSegmentIndex index(segments, center, 2.0 * kPi / 180.0);
   std::uniform_real_distribution<double> angle(0.0, kPi), offset(-300.0, 300.0);
   int nonempty = 0;
   for (int q = 0; q < 2000; ++q) {
@@ -75,7 +75,7 @@ TEST(SegmentIndexTest, QueryFindsExactlyWhatBruteForceFinds) {
 }
 
 TEST(SegmentIndexTest, EmptyIndexFindsNothing) {
-  const SegmentIndex index({}, {0.0, 0.0}, 0.1);
+  const ImageSegmentIndex index({}, {0.0, 0.0}, 0.1);
   int visits = 0;
   index.Query(1.0, 0.0, 3.0, 1e9, [&](int) { ++visits; });
   EXPECT_EQ(visits, 0);

@@ -50,7 +50,7 @@ void FindHits(const std::vector<MatchingView>& views, const NeighborViews& neigh
     const Eigen::Vector2d direction = (u2 - u1) / length;
     const Eigen::Vector2d normal(-direction.y(), direction.x());
     double theta, rho;
-    SegmentIndex::LineKey(u1, u2, view.index.center(), &theta, &rho);
+    ImageSegmentIndex::LineKey(u1, u2, view.index.center(), &theta, &rho);
     const double reach = std::max((u1 - view.index.center()).norm(), (u2 - view.index.center()).norm());
     view.index.Query(theta, rho, angle_tol, distance + std::sin(angle_tol) * reach, [&](int s) {
       const MatchingSegment& c = view.segments[s];

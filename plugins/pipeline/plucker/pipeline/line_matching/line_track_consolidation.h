@@ -17,7 +17,7 @@ struct TrackConsolidationStats {
 
 // Second pass over the tracks that pairwise matching built, with each track's line known
 // (TriangulateTrackLine). For every track seen in at least min_track_views images, its 3D extent is
-// projected into its own views and their neighbours and looked up in each view's SegmentIndex: a
+// projected into its own views and their neighbours and looked up in each view's ImageSegmentIndex: a
 // segment "lies on" the track when both endpoints are within max_track_reprojection_px of the projected
 // line, its direction within collinear_angle_deg, and it overlaps the projected extent by at least half
 // the shorter of the two.

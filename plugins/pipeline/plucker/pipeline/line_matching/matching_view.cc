@@ -137,7 +137,7 @@ bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineD
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> endpoints;
     endpoints.reserve(view.segments.size());
     for (const MatchingSegment& s : view.segments) endpoints.emplace_back(s.x1, s.x2);
-    view.index = SegmentIndex(endpoints, Eigen::Vector2d(view.width / 2.0, view.height / 2.0), kIndexAngleBinRad);
+    view.index = ImageSegmentIndex(endpoints, Eigen::Vector2d(view.width / 2.0, view.height / 2.0), kIndexAngleBinRad);
   }
   return true;
 }

@@ -8,7 +8,7 @@
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/pipeline/line_matching/line_matching_options.h"
-#include "plucker/pipeline/line_matching/segment_index.h"
+#include "plucker/pipeline/line_matching/image_segment_index.h"
 #include "plucker/types.h"
 
 namespace plucker {
@@ -49,7 +49,7 @@ struct MatchingView {
   double max_depth = std::numeric_limits<double>::infinity();
   // Segments at least min_segment_length_px long (in the pinhole image), by ascending SEGMENT_ID.
   std::vector<MatchingSegment> segments;
-  SegmentIndex index;  // over `segments`
+  ImageSegmentIndex index;  // over `segments`
 
   double Depth(const Eigen::Vector3d& point) const { return R.row(2).dot(point) + t(2); }
   Eigen::Vector2d Project(const Eigen::Vector3d& point) const { return (P * point.homogeneous()).hnormalized(); }

@@ -53,7 +53,7 @@ void ScoreThirdViewSupport(const std::vector<MatchingView>& views, const std::ve
     const Eigen::Vector2d direction = (u2 - u1) / length;
     const Eigen::Vector2d normal(-direction.y(), direction.x());
     double theta, rho;
-    SegmentIndex::LineKey(u1, u2, view.index.center(), &theta, &rho);
+    ImageSegmentIndex::LineKey(u1, u2, view.index.center(), &theta, &rho);
     // A segment within max_distance of the line near it, at an angle up to angle_tol, can have an offset
     // from the image centre that differs by up to max_distance + angle_tol·(distance from the centre).
     const double reach = std::max((u1 - view.index.center()).norm(), (u2 - view.index.center()).norm());

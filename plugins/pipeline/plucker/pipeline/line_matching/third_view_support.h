@@ -11,7 +11,7 @@ namespace pipeline {
 // Third-view verification: a candidate's two-view 3D segment, projected into another view that sees it,
 // should land on a segment detected there. For each view in `others` (indices into `views`) where the
 // projected segment is in front of the camera and at least min_segment_length_px of it lies inside the
-// image, the best segment found through that view's SegmentIndex within support_angle_deg of the
+// image, the best segment found through that view's ImageSegmentIndex within support_angle_deg of the
 // projected line, with both endpoints within support_distance_px of it and overlapping the projected
 // segment by support_min_overlap of the shorter one, scores 1 − (its larger endpoint distance) /
 // support_distance_px. The candidate's score is the sum over views (each view counts once) and

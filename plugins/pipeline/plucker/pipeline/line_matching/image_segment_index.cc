@@ -1,4 +1,4 @@
-#include "plucker/pipeline/line_matching/segment_index.h"
+#include "plucker/pipeline/line_matching/image_segment_index.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
-void SegmentIndex::LineKey(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& center,
+void ImageSegmentIndex::LineKey(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& center,
                            double* theta, double* rho) {
   // The direction with θ ∈ [0, π): pointing down the image (y ≥ 0), or right when horizontal. The normal
   // (−sin θ, cos θ) follows from it without trigonometry.
@@ -24,7 +24,7 @@ void SegmentIndex::LineKey(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2,
   *rho = normal.dot(0.5 * (p1 + p2) - center);
 }
 
-SegmentIndex::SegmentIndex(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& endpoints,
+ImageSegmentIndex::ImageSegmentIndex(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& endpoints,
                            const Eigen::Vector2d& center, double angle_bin_rad)
     : center_(center) {
   num_bins_ = std::max(1, static_cast<int>(std::ceil(kPi / angle_bin_rad)));

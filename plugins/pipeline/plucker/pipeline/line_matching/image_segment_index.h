@@ -17,11 +17,11 @@ namespace pipeline {
 // Segments are bucketed by θ (bins of `angle_bin_rad`) and sorted by ρ within a bucket. A query visits
 // every segment whose θ is within a tolerance of the query's (wrapping at π, where the normal and so
 // the offset change sign) and whose ρ is within a tolerance of the query's.
-class SegmentIndex {
+class ImageSegmentIndex {
  public:
-  SegmentIndex() = default;
+  ImageSegmentIndex() = default;
   // `endpoints[k]` = the two endpoints of segment k (pixels); `center` the image centre o.
-  SegmentIndex(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& endpoints, const Eigen::Vector2d& center,
+  ImageSegmentIndex(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& endpoints, const Eigen::Vector2d& center,
                double angle_bin_rad);
 
   // θ and ρ of the line through two points.
@@ -51,7 +51,7 @@ class SegmentIndex {
 };
 
 template <typename Visit>
-void SegmentIndex::Query(double theta, double rho, double angle_tol, double rho_tol, Visit&& visit) const {
+void ImageSegmentIndex::Query(double theta, double rho, double angle_tol, double rho_tol, Visit&& visit) const {
   if (num_bins_ == 0) return;
   constexpr double kPi = 3.14159265358979323846;
   const int first = static_cast<int>(std::floor((theta - angle_tol) / bin_rad_));
