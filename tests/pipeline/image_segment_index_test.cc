@@ -30,7 +30,7 @@ std::set<int> BruteForce(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vec
   return found;
 }
 
-TEST(SegmentIndexTest, LineKeyIsTheDirectionAngleAndSignedOffset) {
+TEST(ImageSegmentIndexTest, LineKeyIsTheDirectionAngleAndSignedOffset) {
   const Eigen::Vector2d center(100.0, 50.0);
   double theta, rho;
   // A horizontal line 10 px below the centre: θ = 0, normal (0, 1), ρ = +10; either endpoint order.
@@ -46,7 +46,7 @@ TEST(SegmentIndexTest, LineKeyIsTheDirectionAngleAndSignedOffset) {
   EXPECT_NEAR(rho, 20.0, 1e-12);
 }
 
-TEST(SegmentIndexTest, QueryFindsExactlyWhatBruteForceFinds) {
+TEST(ImageSegmentIndexTest, QueryFindsExactlyWhatBruteForceFinds) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> x(0.0, 640.0), y(0.0, 480.0);
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments;
@@ -74,7 +74,7 @@ TEST(SegmentIndexTest, QueryFindsExactlyWhatBruteForceFinds) {
   EXPECT_GT(nonempty, 300);  // the comparison is not vacuous
 }
 
-TEST(SegmentIndexTest, EmptyIndexFindsNothing) {
+TEST(ImageSegmentIndexTest, EmptyIndexFindsNothing) {
   const ImageSegmentIndex index({}, {0.0, 0.0}, 0.1);
   int visits = 0;
   index.Query(1.0, 0.0, 3.0, 1e9, [&](int) { ++visits; });
