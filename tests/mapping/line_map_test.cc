@@ -31,7 +31,9 @@ TEST(LineMapTest, SimulatedDetectionsGiveAnAccurateMap) {
   EXPECT_EQ(report.lines, static_cast<int>(model.lines3D.size()));
   // Every segment with a LINE3D_ID is in a line of the map.
   for (const auto& [key, segment] : model.segments2D) {
-    if (segment.HasLine3D()) EXPECT_EQ(model.lines3D.count(segment.line3D_id), 1u);
+    if (segment.HasLine3D()) {
+      EXPECT_EQ(model.lines3D.count(segment.line3D_id), 1u);
+    }
   }
   // The endpoint noise is 0.5 px per coordinate, so the perpendicular RMS of a correct fit is ~0.5 px;
   // no member is left beyond the drop threshold.

@@ -153,17 +153,17 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
   }
   report->seconds_candidates = Now() - start;
   // What users of line mappers ask most when little comes out: say which rule took the candidates.
-  const CandidateStats& c = report->candidates;
-  const long long passed_overlap = c.tested - c.rejected_overlap;
-  if (passed_overlap > 0 && c.rejected_plane_angle > passed_overlap / 2) {
+  const CandidateStats& counts = report->candidates;
+  const long long passed_overlap = counts.tested - counts.rejected_overlap;
+  if (passed_overlap > 0 && counts.rejected_plane_angle > passed_overlap / 2) {
     report->warnings.push_back(
         "most segment pairs with overlapping epipolar bands were rejected by the plane angle (" +
-        std::to_string(c.rejected_plane_angle) + " of " + std::to_string(passed_overlap) +
+        std::to_string(counts.rejected_plane_angle) + " of " + std::to_string(passed_overlap) +
         "): the cameras move along the lines (forward motion, or lines parallel to the baseline), which "
         "leaves their depth undetermined; images with wider baselines or --min-plane-angle lower would help");
   }
-  if (passed_overlap > 0 && c.rejected_depth > passed_overlap / 2) {
-    report->warnings.push_back("most segment pairs were rejected by depth (" + std::to_string(c.rejected_depth) + " of " +
+  if (passed_overlap > 0 && counts.rejected_depth > passed_overlap / 2) {
+    report->warnings.push_back("most segment pairs were rejected by depth (" + std::to_string(counts.rejected_depth) + " of " +
                                std::to_string(passed_overlap) +
                                "): their 3D lines fall behind a camera or outside the depth range of the model's "
                                "points; check that the poses are cam_from_world (COLMAP's convention)");
