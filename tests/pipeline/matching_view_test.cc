@@ -89,35 +89,24 @@ TEST(MatchingViewTest, DescriptorsMustDescribeExactlyTheSegments) {
   const SimulatedDetections sim = SimulateDetections(Scene("planes", 3, 10), CleanDetections());
   colmap::LineDescriptors descriptors;
   for (const auto& [key, segment] : sim.model.segments2D) descriptors[key.first][key.second] = colmap::LineDescriptor{};
-  std::string error;
-  EXPECT_TRUE(CheckDescriptorsMatchSegments(sim.model, descriptors, &error)) << error;
   std::vector<MatchingView> views;
-  ASSERT_TRUE(BuildMatchingViews(sim.model, &descriptors, LineMatchingOptions(), &views, &error));
+  std::string error;
+  ASSERT_TRUE(BuildMatchingViews(sim.model, &descriptors, LineMatchingOptions(), &views, &error)) << error;
   for (const MatchingView& view : views) {
     for (const MatchingSegment& s : view.segments) EXPECT_EQ(s.descriptor, &descriptors.at(view.image_id).at(s.segment_id));
   }
-
-  colmap::LineDescriptors missing = descriptors;
+  // One missing, one extra: the first segment at fault is named (colmap::CheckLineDescriptors).
   const std::pair<colmap::image_t, colmap::segment_t> key = std::next(sim.model.segments2D.begin(), 3)->first;
+  colmap::LineDescriptors missing = descriptors;
   missing[key.first].erase(key.second);
-  EXPECT_FALSE(CheckDescriptorsMatchSegments(sim.model, missing, &error));
-  EXPECT_NE(error.find("image " + std::to_string(key.first)), std::string::npos) << error;
-  EXPECT_NE(error.find("descriptors"), std::string::npos) << error;
-
-  colmap::LineDescriptors renumbered = descriptors;
-  auto& per_image = renumbered[key.first];
-  per_image.erase(key.second);
-  per_image[100000] = colmap::LineDescriptor{};
-  EXPECT_FALSE(CheckDescriptorsMatchSegments(sim.model, renumbered, &error));
+  EXPECT_FALSE(BuildMatchingViews(sim.model, &missing, LineMatchingOptions(), &views, &error));
   EXPECT_NE(error.find("segment " + std::to_string(key.second) + " of image " + std::to_string(key.first) + " has no descriptor"),
             std::string::npos)
       << error;
-
   colmap::LineDescriptors extra = descriptors;
   extra[999][0] = colmap::LineDescriptor{};
-  EXPECT_FALSE(CheckDescriptorsMatchSegments(sim.model, extra, &error));
-  EXPECT_NE(error.find("image 999"), std::string::npos) << error;
   EXPECT_FALSE(BuildMatchingViews(sim.model, &extra, LineMatchingOptions(), &views, &error));
+  EXPECT_NE(error.find("image 999"), std::string::npos) << error;
 }
 
 }  // namespace

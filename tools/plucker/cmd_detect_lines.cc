@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "model_pipeline.h"
 #include "option_checks.h"
+#include "options_line_detection.h"
 #include "options_model_paths.h"
 #include "options_quiet.h"
 
@@ -27,12 +28,7 @@ namespace {
 struct DetectLinesArgs {
   ModelPathOptions paths;
   std::string images;
-  std::string detector = "edlines";  // opencv::kDefaultLineDetector (checked in Add, below)
-  double min_length = 20.0;
-  int max_segments = 0;
-  int max_image_size = 0;
-  int threads = 0;
-  bool subpixel = false;
+  LineDetectionFlags detection;
   bool quiet = false;
 };
 
@@ -47,7 +43,7 @@ void PrintSummary(const opencv::LineDetectionReport& report, const DetectLinesAr
   std::fprintf(stderr, "detect-lines: %d images, %zu segments (%.1f per image, %d to %d), %s, %.2f s\n",
                report.images_detected, report.segments,
                report.images_detected > 0 ? static_cast<double>(report.segments) / report.images_detected : 0.0,
-               std::max(fewest, 0), most, args.detector.c_str(), report.seconds);
+               std::max(fewest, 0), most, args.detection.detector.c_str(), report.seconds);
   std::fprintf(stderr, "detect-lines: wrote %s (lines2D.txt with LINE3D_ID -1, %s)\n", args.paths.output.c_str(),
                colmap::kLineDescriptorsFileName);
 }
@@ -77,13 +73,7 @@ int DetectLines(const DetectLinesArgs& args) {
     std::cerr << "detect-lines: the input's " << model.segments2D.size() << " segments (" << tracks.size()
               << " line tracks, " << model.lines3D.size() << " triangulated) are replaced by the detected ones\n";
   }
-  opencv::LineDetectionOptions options;
-  options.detector = args.detector;
-  options.min_length_px = args.min_length;
-  options.max_segments = args.max_segments;
-  options.max_image_size = args.max_image_size;
-  options.num_threads = args.threads;
-  options.subpixel = args.subpixel;
+  const opencv::LineDetectionOptions options = ToLineDetectionOptions(args.detection);
   opencv::ModelLines lines;
   opencv::LineDetectionReport report;
   Progress progress(args.quiet);
@@ -133,39 +123,7 @@ Command AddDetectLines(CLI::App* plucker) {
   AddModelPathOptions(sub, &args->paths, FormatOption::kOptional,
                       "the output model directory (the input model with the detected segments)");
   sub->add_option("--images", args->images, "the directory holding the model's images")->required()->type_name("DIR");
-  const char* group = "Detection";
-#ifdef PLUCKER_HAVE_OPENCV
-  std::vector<std::string> detectors;
-  for (const opencv::LineDetectorInfo& detector : opencv::LineDetectors()) detectors.push_back(detector.name);
-  args->detector = opencv::kDefaultLineDetector;
-#else
-  const std::vector<std::string> detectors = {"edlines", "lsd", "fld"};
-#endif
-  sub->add_option("--detector", args->detector,
-                  "line detector: edlines = EDLines (EdgeDrawing), lsd = LSD, fld = Fast Line Detector")
-      ->type_name("NAME")
-      ->check(MethodName("--detector", detectors))
-      ->group(group);
-  sub->add_option("--min-length", args->min_length, "shortest segment kept, in pixels of the undistorted image")
-      ->type_name("PX")
-      ->check(FiniteAtLeast(0.0))
-      ->group(group);
-  sub->add_option("--max-segments", args->max_segments, "per image, keep only the N longest segments (0: all)")
-      ->type_name("N")
-      ->check(IntegerAtLeast(0))
-      ->group(group);
-  sub->add_option("--max-image-size", args->max_image_size,
-                  "detect on a copy whose longer side is at most PX pixels, endpoints scaled back (0: full size)")
-      ->type_name("PX")
-      ->check(IntegerAtLeast(0))
-      ->group(group);
-  sub->add_flag("--subpixel", args->subpixel,
-                "move each segment onto the centre of its edge's intensity step (exact on clean edges)")
-      ->group(group);
-  sub->add_option("--threads", args->threads, "images processed in parallel (0: one per hardware thread)")
-      ->type_name("N")
-      ->check(IntegerAtLeast(0))
-      ->group(group);
+  AddLineDetectionOptions(sub, &args->detection, /*with_threads=*/true);
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return DetectLines(*args); }};
 }

@@ -20,6 +20,7 @@ namespace {
 struct MatchLinesArgs {
   ModelPathOptions paths;
   pipeline::LineMatchingOptions matching;
+  bool no_descriptors = false;
   bool quiet = false;
 };
 
@@ -33,9 +34,15 @@ int MatchLines(MatchLinesArgs args) {
               << " has no 2D segments (lines2D.txt): detect them first (plucker detect-lines)\n";
     return 1;
   }
+  colmap::LineDescriptors descriptors;
+  bool have_descriptors = false;
+  if (!args.no_descriptors &&
+      !ReadLineDescriptorsOrSay(args.paths.input, model, &descriptors, &have_descriptors, command)) {
+    return 1;
+  }
   pipeline::LineMatchingReport report;
   Progress progress(args.quiet);
-  if (!pipeline::MatchModelLines(&model, nullptr, args.matching, &report,
+  if (!pipeline::MatchModelLines(&model, have_descriptors ? &descriptors : nullptr, args.matching, &report,
                                  [&progress](int done, int total) { progress.Update("match lines: image pairs", done, total); })) {
     progress.Done();
     std::cerr << "plucker " << command << ": " << args.paths.input << ": " << report.message << "\n";
@@ -44,8 +51,13 @@ int MatchLines(MatchLinesArgs args) {
   progress.Done();
   for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
   if (!args.quiet) std::cerr << report.Summary();
-  if (!WriteModelOrSay(args.paths.output, model, args.paths.Format(), command) ||
-      !CarryImageMaps(args.paths.input, args.paths.output, command)) {
+  const colmap::Status written =
+      colmap::WriteModel(args.paths.output, model, args.paths.Format(), have_descriptors ? &descriptors : nullptr);
+  if (!written.ok()) {
+    std::cerr << "plucker " << command << ": " << written.message() << "\n";
+    return 1;
+  }
+  if (!CarryImageMaps(args.paths.input, args.paths.output, command)) {
     return 1;
   }
   const colmap::Status status = colmap::WriteLineMatches(args.paths.output, report.matches);
@@ -69,7 +81,7 @@ Command AddMatchLines(CLI::App* plucker) {
       "and 2D segments in lines2D.txt, e.g. from detect-lines. Matches the segments across neighbouring\n"
       "images with the known poses (epipolar overlap, plane angle, depth; support in third views;\n"
       "mutual best with a uniqueness margin, LBD distance when lines2D_descriptors.bin is there) and\n"
-      "builds tracks. Writes the model to --output with every segment's LINE3D_ID set (-1: in no track)\n"
+      "builds tracks (the descriptor file is carried to --output). Writes the model to --output with every segment's LINE3D_ID set (-1: in no track)\n"
       "and no lines3D rows, so that `triangulate` (or `run`) triangulates the tracks next, and\n"
       "line_matches.txt: the accepted pairwise matches with their scores (columns in its header).\n"
       "Without 3D points, neighbours come from overlapping viewing frusta (and it says so).");
@@ -77,6 +89,9 @@ Command AddMatchLines(CLI::App* plucker) {
   args->matching.num_threads = 2;
   AddModelPathOptions(sub, &args->paths);
   AddLineMatchingOptions(sub, &args->matching);
+  sub->add_flag("--no-descriptors", args->no_descriptors,
+                "ignore lines2D_descriptors.bin: match by geometry and third-view support alone")
+      ->group("Line matching");
   sub->add_option("--threads", args->matching.num_threads, "image pairs matched in parallel (results do not depend on it)")
       ->type_name("N")
       ->check(IntegerAtLeast(1));

@@ -19,6 +19,7 @@ Command AddRender(CLI::App* plucker);
 Command AddImportVgg(CLI::App* plucker);
 Command AddDetectLines(CLI::App* plucker);
 Command AddMatchLines(CLI::App* plucker);
+Command AddMapLines(CLI::App* plucker);
 Command AddOverlay(CLI::App* plucker);
 Command AddConvert(CLI::App* plucker);
 Command AddExperiment(CLI::App* plucker);

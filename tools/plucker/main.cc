@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
       AddDemo(&plucker),     AddSimulate(&plucker), AddTriangulate(&plucker), AddRefine(&plucker),
       AddRun(&plucker),      AddEvaluate(&plucker), AddExport(&plucker),      AddImportLines(&plucker),
       AddRender(&plucker),   AddImportVgg(&plucker), AddDetectLines(&plucker), AddMatchLines(&plucker),
-      AddOverlay(&plucker),
+      AddMapLines(&plucker), AddOverlay(&plucker),
       AddConvert(&plucker),  AddExperiment(&plucker), AddVggLines(&plucker),  AddVggPoints(&plucker)};
   if (argc < 2) {
     std::cerr << plucker.help();

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/pipeline/model_line_triangulation.h"
 #include "plucker/pipeline/model_point_triangulation.h"
 #include "plucker/triangulation/point_triangulators.h"
@@ -96,6 +97,17 @@ bool CarryImageMaps(const std::string& from, const std::string& to, const char* 
   colmap::ImageMaps maps;
   colmap::Status status = colmap::ReadImageMaps(from, &maps);
   if (status.ok() && !maps.empty()) status = colmap::WriteImageMaps(to, maps);
+  if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
+  return status.ok();
+}
+
+bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstruction& model,
+                              colmap::LineDescriptors* descriptors, bool* found, const char* command) {
+  const std::string path = dir + "/" + colmap::kLineDescriptorsFileName;
+  std::error_code ec;
+  *found = fs::exists(path, ec);
+  if (!*found) return true;
+  const colmap::Status status = colmap::ReadLineDescriptorsBinary(path, model, descriptors);
   if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
   return status.ok();
 }

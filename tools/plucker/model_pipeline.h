@@ -29,6 +29,11 @@ bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model
                      const char* command);
 // Copies image_maps.txt (see plucker/colmap/io/image_maps.h) from one model directory to another, if any.
 bool CarryImageMaps(const std::string& from, const std::string& to, const char* command);
+// lines2D_descriptors.bin beside a model (read after the model, against its lines2D): `*found` says
+// whether the file is there; false (message printed, naming the file) when it is there but does not read
+// or does not describe exactly the model's segments.
+bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstruction& model,
+                              colmap::LineDescriptors* descriptors, bool* found, const char* command);
 
 // One progress line on stderr, rewritten in place: "stage done/total elapsed". Silent when quiet.
 class Progress {

@@ -6,17 +6,19 @@
 
 namespace plucker::cli {
 
-void AddLineMatchingOptions(CLI::App* app, pipeline::LineMatchingOptions* o) {
+void AddLineMatchingOptions(CLI::App* app, pipeline::LineMatchingOptions* o, bool with_min_length) {
   const char* group = "Line matching";
   app->add_option("--neighbors", o->num_neighbors,
                   "match each image with this many others, those sharing the most 3D points (linear cost)")
       ->type_name("N")
       ->check(IntegerAtLeast(1))
       ->group(group);
-  app->add_option("--min-length", o->min_segment_length_px, "shorter segments are not matched (pixels)")
-      ->type_name("PX")
-      ->check(FiniteAtLeast(0.0))
-      ->group(group);
+  if (with_min_length) {
+    app->add_option("--min-length", o->min_segment_length_px, "shorter segments are not matched (pixels)")
+        ->type_name("PX")
+        ->check(FiniteAtLeast(0.0))
+        ->group(group);
+  }
   app->add_option("--min-overlap", o->min_overlap,
                   "epipolar overlap of a segment pair (intersection over union, in both images)")
       ->type_name("RATIO")

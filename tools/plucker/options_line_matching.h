@@ -11,6 +11,8 @@ class App;
 
 namespace plucker::cli {
 
-void AddLineMatchingOptions(CLI::App* app, pipeline::LineMatchingOptions* options);
+// `with_min_length`: --min-length (the shortest segment matched); off where detection's --min-length
+// sets it (map-lines, run).
+void AddLineMatchingOptions(CLI::App* app, pipeline::LineMatchingOptions* options, bool with_min_length = true);
 
 }  // namespace plucker::cli

@@ -111,6 +111,7 @@ bool BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* 
   start = Now();
   if (progress) progress("refine lines", 0, 1);
   report->first_refinement = RefineLines(options, &work);
+  if (progress) progress("refine lines", 1, 1);
   report->seconds_refinement += Now() - start;
   if (!report->first_refinement.ok && !work.lines3D.empty()) {
     report->message = "line refinement failed: " + report->first_refinement.message;
@@ -124,6 +125,7 @@ bool BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* 
   start = Now();
   if (progress) progress("refine lines again", 0, 1);
   report->refinement = RefineLines(options, &work);
+  if (progress) progress("refine lines again", 1, 1);
   report->seconds_refinement += Now() - start;
   if (!report->refinement.ok && !work.lines3D.empty()) {
     report->message = "line refinement failed: " + report->refinement.message;

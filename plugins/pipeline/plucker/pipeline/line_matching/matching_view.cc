@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/pipeline/model_views.h"
 
 namespace plucker {
@@ -23,39 +24,16 @@ std::string ImageName(colmap::image_t id) { return "image " + std::to_string(id)
 
 }  // namespace
 
-bool CheckDescriptorsMatchSegments(const colmap::Reconstruction& model, const colmap::LineDescriptors& descriptors,
-                                   std::string* error) {
-  std::map<colmap::image_t, std::vector<colmap::segment_t>> segments;
-  for (const auto& [key, segment] : model.segments2D) segments[key.first].push_back(key.second);
-  for (const auto& [image_id, by_segment] : descriptors) {
-    if (segments.count(image_id) == 0 && !by_segment.empty()) {
-      *error = "descriptors for " + ImageName(image_id) + " (" + std::to_string(by_segment.size()) +
-               "), which has no segments in lines2D";
-      return false;
-    }
-  }
-  for (const auto& [image_id, ids] : segments) {
-    const auto found = descriptors.find(image_id);
-    const size_t count = found == descriptors.end() ? 0 : found->second.size();
-    if (count != ids.size()) {
-      *error = ImageName(image_id) + " has " + std::to_string(ids.size()) + " segments in lines2D but " +
-               std::to_string(count) + " descriptors";
-      return false;
-    }
-    for (colmap::segment_t id : ids) {
-      if (found->second.count(id) == 0) {
-        *error = "segment " + std::to_string(id) + " of " + ImageName(image_id) + " has no descriptor";
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
 bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineDescriptors* descriptors,
                         const LineMatchingOptions& options, std::vector<MatchingView>* views, std::string* error) {
   views->clear();
-  if (descriptors && !CheckDescriptorsMatchSegments(model, *descriptors, error)) return false;
+  if (descriptors) {
+    const colmap::Status status = colmap::CheckLineDescriptors(model, *descriptors);
+    if (!status.ok()) {
+      *error = "the descriptors do not match lines2D: " + status.message();
+      return false;
+    }
+  }
   std::map<colmap::image_t, size_t> slot;
   for (const auto& [image_id, image] : model.images) {
     const auto camera = model.cameras.find(image.camera_id);

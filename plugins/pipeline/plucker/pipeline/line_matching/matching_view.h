@@ -56,16 +56,12 @@ struct MatchingView {
 };
 
 // The views of every image of the model, by ascending IMAGE_ID. `descriptors` may be null; when given
-// it must hold exactly one descriptor per segment of lines2D (CheckDescriptorsMatchSegments).
+// it must hold exactly one descriptor per segment of lines2D (colmap::CheckLineDescriptors,
+// plucker/colmap/io/line_descriptors_io.h).
 // False with a message naming the image or camera at fault (a camera the model does not hold, invalid
 // parameters, a non-finite pose or endpoint).
 bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineDescriptors* descriptors,
                         const LineMatchingOptions& options, std::vector<MatchingView>* views, std::string* error);
-
-// The descriptor file must describe exactly the model's segments: the same images, and per image the
-// same SEGMENT_IDs. False with a message naming the first image or segment that differs.
-bool CheckDescriptorsMatchSegments(const colmap::Reconstruction& model, const colmap::LineDescriptors& descriptors,
-                                   std::string* error);
 
 // The fundamental matrix that maps pixels of `from` to epipolar lines of `to` (pinhole images):
 // l_to = F·(x_from, 1).
