@@ -17,8 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The subcommands that read an Oxford VGG set (or, for overlay and detect-lines, a model with its images).
-const std::set<std::string> kNeedVgg = {"import-vgg", "vgg-lines", "vgg-points", "overlay", "detect-lines"};
+// The subcommands that read an Oxford VGG set (or, for overlay, detect-lines and map-lines, a model with
+// its images).
+const std::set<std::string> kNeedVgg = {"import-vgg", "vgg-lines", "vgg-points", "overlay", "detect-lines", "map-lines"};
 
 class CliHelpTest : public ::testing::Test {
  protected:
@@ -63,7 +64,9 @@ class CliHelpTest : public ::testing::Test {
     if (sub == "evaluate" && option == "--tau") return "0.01,0.05";
     if (option == "--output") return fresh;
     if (option == "--json") return fresh + ".json";
-    if (option == "--input" && sub == "detect-lines") return have_vgg_ ? Path("house/input") : Path("sim/input");
+    if (option == "--input" && (sub == "detect-lines" || sub == "map-lines")) {
+      return have_vgg_ ? Path("house/input") : Path("sim/input");
+    }
     if (option == "--input") return vgg_input ? (have_vgg_ ? vgg_ : Path("no-vgg-data")) : Path("sim/input");
     if (option == "--reference") return Path("sim/reference");
     if (option == "--estimate") return Path("est");

@@ -10,13 +10,21 @@
 #include "commands.h"
 #include "evaluation_json.h"
 #include "model_pipeline.h"
+#include "options_line_detection.h"
+#include "options_line_matching.h"
 #include "options_model_paths.h"
 #include "options_quiet.h"
 #include "options_refine.h"
 #include "options_simulation.h"
 #include "options_triangulation.h"
 #include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/pipeline/model_simulation.h"
+
+#ifdef PLUCKER_HAVE_MAPPING
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/mapping/map_lines.h"
+#endif
 
 namespace plucker::cli {
 
@@ -26,18 +34,106 @@ struct PipelineOptions {
   TriangulateOptions triangulate;
   bool refine = true;
   BundleAdjustmentOptions refinement;
+  // A model without line tracks gets a line map first: detected in `images` when given, else matched
+  // from its own segments (lines2D.txt) when it has some.
+  std::string images;
+  LineDetectionFlags detection;
+  pipeline::LineMatchingOptions matching;
 };
 
+bool HasLineTracks(const colmap::Reconstruction& model) {
+  for (const auto& [key, segment] : model.segments2D) {
+    if (segment.HasLine3D()) return true;
+  }
+  return false;
+}
+
+#ifdef PLUCKER_HAVE_MAPPING
+// map-lines' work inside run. 0, or the exit code with the message printed.
+int BuildMap(const std::string& input, const PipelineOptions& options, colmap::Reconstruction* model,
+             colmap::LineDescriptors* descriptors, bool* have_descriptors, colmap::LineMatches* matches,
+             const char* command) {
+  const bool quiet = options.triangulate.quiet;
+  Progress progress(quiet);
+  std::string shown;
+  auto stage = [&](const std::string& name, int done, int total) {
+    if (name != shown) progress.Done();
+    shown = name;
+    progress.Update(name, done, total);
+  };
+  mapping::LineMapOptions map;
+  map.matching = options.matching;
+  map.matching.min_segment_length_px = options.detection.min_length;
+  map.num_threads = options.refinement.num_threads;
+  if (!options.images.empty()) {
+    colmap::ImageMaps maps;
+    const colmap::Status maps_status = colmap::ReadImageMaps(input, &maps);
+    if (!maps_status.ok()) {
+      std::cerr << "plucker " << command << ": " << maps_status.message() << "\n";
+      return 1;
+    }
+    mapping::MapLinesOptions map_lines;
+    map_lines.detection = ToLineDetectionOptions(options.detection);
+    map_lines.detection.num_threads = map.num_threads;
+    map_lines.map = map;
+    mapping::MapLinesReport report;
+    const colmap::Status status = mapping::MapLines(model, options.images, maps, map_lines, descriptors, &report, stage);
+    progress.Done();
+    for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
+    if (!status.ok()) {
+      std::cerr << "plucker " << command << ": " << status.message() << "\n";
+      return 1;
+    }
+    if (!quiet) std::cerr << report.Summary();
+    *have_descriptors = true;
+    *matches = report.map.matching.matches;
+    return 0;
+  }
+  if (!ReadLineDescriptorsOrSay(input, *model, descriptors, have_descriptors, command)) return 1;
+  mapping::LineMapReport report;
+  const bool built = mapping::BuildLineMap(model, *have_descriptors ? descriptors : nullptr, map, &report, stage);
+  progress.Done();
+  for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
+  if (!built) {
+    std::cerr << "plucker " << command << ": " << input << ": " << report.message << "\n";
+    return 1;
+  }
+  if (!quiet) std::cerr << report.Summary();
+  *matches = report.matching.matches;
+  return 0;
+}
+#endif
+
 // The output policy has been applied by the caller.
-int RunPipeline(const std::string& input, const std::string& output, const PipelineOptions& options,
+int RunPipeline(const std::string& input, const std::string& output, const PipelineOptions& options_in,
                 colmap::ModelFormat format, const char* command) {
+  PipelineOptions options = options_in;
   colmap::Reconstruction model;
   if (!ReadModelOrSay(input, &model, command)) return 1;
+  colmap::LineDescriptors descriptors;
+  bool have_descriptors = false;
+  bool mapped = false;
+  colmap::LineMatches matches;
+  const bool tracks = HasLineTracks(model);
+  if (tracks && !options.images.empty() && !options.triangulate.quiet) {
+    std::cerr << command << ": the input has line tracks: they are triangulated, --images is not used\n";
+  }
+  if (!tracks && (!options.images.empty() || !model.segments2D.empty())) {
+#ifdef PLUCKER_HAVE_MAPPING
+    if (const int rc = BuildMap(input, options, &model, &descriptors, &have_descriptors, &matches, command)) return rc;
+    mapped = true;
+    options.triangulate.lines = false;  // the map's lines are triangulated and refined already
+#else
+    std::cerr << "plucker " << command << ": the input has no line tracks, and this build cannot map lines (it has "
+              << "no OpenCV or no Ceres: scripts/setup.sh); continuing with the points\n";
+#endif
+  }
   if (!TriangulateStep(options.triangulate, &model, command)) return 2;
   // With poses and intrinsics fixed, refinement only re-solves each point's and line's own problem,
-  // which trifocal / ml have just solved: skip it (it cost ~40 % of the run) and say so.
+  // which trifocal / ml have just solved: skip it (it cost ~40 % of the run) and say so. A line map's
+  // lines were refined under a robust loss: the plain-loss refinement can still move them.
   const bool points_at_optimum = options.triangulate.point_method == "trifocal" || options.triangulate.point_method == "ml";
-  const bool lines_at_optimum = options.triangulate.line_method == "ml";
+  const bool lines_at_optimum = !mapped && options.triangulate.line_method == "ml";
   const std::string no_op =
       options.refine ? NoOpRefinementReason(options.refinement, model, points_at_optimum, lines_at_optimum) : "";
   if (!no_op.empty()) {
@@ -45,12 +141,32 @@ int RunPipeline(const std::string& input, const std::string& output, const Pipel
   } else if (options.refine && !RefineStep(options.refinement, options.triangulate.quiet, &model, command)) {
     return 1;
   }
-  if (!WriteModelOrSay(output, model, format, command) || !CarryImageMaps(input, output, command)) return 1;
+  const colmap::Status written = colmap::WriteModel(output, model, format, have_descriptors ? &descriptors : nullptr);
+  if (!written.ok()) {
+    std::cerr << "plucker " << command << ": " << written.message() << "\n";
+    return 1;
+  }
+  if (!CarryImageMaps(input, output, command)) return 1;
+  if (mapped) {
+    const colmap::Status status = colmap::WriteLineMatches(output, matches);
+    if (!status.ok()) {
+      std::cerr << "plucker " << command << ": " << status.message() << "\n";
+      return 1;
+    }
+  }
   const std::string reference_dir = ReferenceBeside(input);
   if (reference_dir.empty()) return 0;
   colmap::Reconstruction reference;
   if (!ReadModelOrSay(reference_dir, &reference, command)) return 1;
-  const pipeline::ModelEvaluation evaluation = pipeline::EvaluateModel(reference, model, pipeline::EvaluationFrame::kWorld);
+  // A mapped model's LINE3D_IDs are its own: its lines are paired with the reference's by geometry.
+  pipeline::EvaluationOptions evaluation_options;
+  evaluation_options.matching = mapped ? pipeline::LineMatching::kGeometric : pipeline::LineMatching::kIds;
+  pipeline::ModelEvaluation evaluation;
+  std::string error;
+  if (!pipeline::EvaluateModel(reference, model, evaluation_options, &evaluation, &error)) {
+    std::cerr << "plucker " << command << ": " << error << "\n";
+    return 1;
+  }
   PrintEvaluation(evaluation);
   const colmap::Status status = colmap::WriteFilesAtomically({{output + "/evaluation.json", EvaluationJson(evaluation)}});
   if (!status.ok()) {
@@ -65,6 +181,9 @@ struct RunArgs {
   TriangulateOptions triangulate;
   bool no_refine = false;
   RefineFlags refine;
+  std::string images;
+  LineDetectionFlags detection;
+  pipeline::LineMatchingOptions matching;
 };
 
 int Run(const RunArgs& args) {
@@ -73,6 +192,9 @@ int Run(const RunArgs& args) {
   options.triangulate = args.triangulate;
   options.refine = !args.no_refine;
   options.refinement = ToBundleAdjustmentOptions(args.refine);
+  options.images = args.images;
+  options.detection = args.detection;
+  options.matching = args.matching;
   return RunPipeline(args.paths.input, args.paths.output, options, args.paths.Format(), "run");
 }
 
@@ -124,13 +246,23 @@ Command AddRun(CLI::App* plucker) {
       "writing OUTPUT/evaluation.json (see evaluate --help).\n"
       "When poses and intrinsics are fixed, no robust loss is asked for and the points (trifocal or ml,\n"
       "undistorted cameras) and lines (ml) are already at their own reprojection-error minimum, the\n"
-      "refinement would move nothing: it is skipped, with a message saying so.");
+      "refinement would move nothing: it is skipped, with a message saying so.\n"
+      "A model without line tracks (e.g. COLMAP's sparse/0) first gets a line map, as map-lines builds it:\n"
+      "detected in --images when given, else matched from its own segments (lines2D.txt, e.g. from\n"
+      "detect-lines) when it has some; its lines are then refined with the points (line ids differ from\n"
+      "the reference's, so the evaluation pairs lines by geometry).");
   auto args = std::make_shared<RunArgs>();
   AddModelPathOptions(sub, &args->paths);
   AddTriangulationOptions(sub, &args->triangulate);
   sub->add_flag("--no-refine", args->no_refine, "skip the refinement: triangulate and evaluate only")
       ->group("Refinement");
   AddRefineOptions(sub, &args->refine);
+  sub->add_option("--images", args->images,
+                  "the model's images: when the input has no line tracks, map lines first (as map-lines does)")
+      ->type_name("DIR")
+      ->group("Line map");
+  AddLineDetectionOptions(sub, &args->detection, /*with_threads=*/false);
+  AddLineMatchingOptions(sub, &args->matching, /*with_min_length=*/false);
   AddQuietFlag(sub, &args->triangulate.quiet);
   return {sub, [args] { return Run(*args); }};
 }

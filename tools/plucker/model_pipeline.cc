@@ -156,6 +156,7 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
                 << options.point_method << "\n";
     }
   }
+  if (!options.lines) return true;
   const pipeline::ModelLineTriangulationReport report = pipeline::TriangulateModelLines(triangulate, model, stage("triangulate lines"));
   progress.Done();
   for (const std::string& skipped : report.skipped) std::cerr << "plucker " << command << ": skipped " << skipped << "\n";

@@ -51,6 +51,7 @@ class Progress {
 struct TriangulateOptions {
   std::string line_method = "ml";  // the best: maximum likelihood from OPTa (plugins/ceres)
   std::string point_method = "trifocal";  // "none": keep the input points
+  bool lines = true;  // false: leave the model's lines as they are (run, after building a line map)
   bool quiet = false;
 };
 // Triangulates the model's line tracks and points in place; prints a summary and each skipped track to
