@@ -77,12 +77,19 @@ SegmentLabels LabelSegmentsOnReference(const colmap::Reconstruction& reference_s
     int best_label = -1;
     for (const Reference& r : refs->second) {
       if (std::abs(direction.dot(r.direction)) < cos_max) continue;
-      const double d = std::max(std::abs(r.line.dot(s.p1.homogeneous())), std::abs(r.line.dot(s.p2.homogeneous())));
-      if (d > options.max_distance_px || d > best) continue;
+      // The part of the detected segment over the reference segment (along the reference's axis) must
+      // be at least half the shorter of the two and lie within the distance at both of its ends.
       const double t1 = (s.p1 - r.p1).dot(r.direction), t2 = (s.p2 - r.p1).dot(r.direction);
-      const double overlap = std::min(std::max(t1, t2), r.length) - std::max(std::min(t1, t2), 0.0);
-      if (overlap < options.min_overlap * std::min(length, r.length)) continue;
-      if (d < best || best_label < 0 || r.label < best_label) {
+      if (t1 == t2) continue;
+      const double lo = std::max(std::min(t1, t2), 0.0), hi = std::min(std::max(t1, t2), r.length);
+      if (hi - lo < options.min_overlap * std::min(length, r.length)) continue;
+      double d = 0.0;
+      for (double t : {lo, hi}) {
+        const Eigen::Vector2d p = s.p1 + (t - t1) / (t2 - t1) * (s.p2 - s.p1);
+        d = std::max(d, std::abs(r.line.dot(p.homogeneous())));
+      }
+      if (d > options.max_distance_px) continue;
+      if (best_label < 0 || d < best || (d == best && r.label < best_label)) {
         best = d;
         best_label = r.label;
       }

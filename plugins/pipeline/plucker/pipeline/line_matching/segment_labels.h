@@ -26,10 +26,11 @@ SegmentLabels LabelsFromTruth(const std::map<std::pair<colmap::image_t, colmap::
 // LINE3D_IDs, `reference_lines` the reference 3D lines by the same ids).
 //  - Reference tracks that share a segment (the same image and endpoints, as VGG's duplicate rows do)
 //    are merged into one label; labels are numbered 0, 1, … in the order of their smallest LINE3D_ID.
-//  - A detected segment lies on a reference segment of its image when both its endpoints are within
-//    `max_distance_px` of the reference segment's line, the directions differ by at most `max_angle_deg`,
-//    and the two overlap along the line by at least `min_overlap` of the shorter one; it takes the label
-//    of the reference segment it lies on (the nearest, when several do).
+//  - A detected segment lies on a reference segment of its image when the directions differ by at most
+//    `max_angle_deg`, the part of it over the reference segment (along the reference's axis) is at least
+//    `min_overlap` of the shorter of the two, and that part is within `max_distance_px` of the reference
+//    segment's line at both ends; it takes the label of the reference segment it lies on (the nearest,
+//    when several do). The same rule as tests/opencv/vgg_house_detection_test.cc's coverage.
 // Distances are in the model's pixels (no undistortion: for the VGG sets the cameras are pinhole).
 struct LabelingOptions {
   double max_distance_px = 2.0;
