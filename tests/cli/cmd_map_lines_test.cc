@@ -1,0 +1,118 @@
+// `plucker map-lines` and `plucker run --images` on VGG's model house, as a user runs them after COLMAP:
+// the files written, the input untouched, the summary, and bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "plucker/colmap/io/line_descriptors_io.h"
+#include "plucker/colmap/io/line_matches_text.h"
+#include "plucker/colmap/io/reconstruction_io.h"
+#include "support/cli_runner.h"
+
+namespace plucker::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class MapLinesCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    data_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
+    if (!fs::exists(data_ + "/images")) GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";
+    dir_ = fs::temp_directory_path() / ("plucker_map_lines_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    ASSERT_EQ(RunPlucker("import-vgg --quiet --input " + data_ + " --output " + Path("house")).status, 0);
+    // A COLMAP-like model: cameras, images, points (and import-vgg's image maps), no line files.
+    fs::create_directories(Path("sparse"));
+    for (const char* file : {"cameras.txt", "images.txt", "points3D.txt", "image_maps.txt"}) {
+      fs::copy_file(Path("house/input/") + file, Path("sparse/") + file);
+    }
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string data_;
+  fs::path dir_;
+};
+
+TEST_F(MapLinesCliTest, WritesTheMapAndLeavesTheInputAlone) {
+  const std::string before = ReadWholeFile(Path("sparse/images.txt"));
+  const CommandResult run =
+      RunPlucker("map-lines --input " + Path("sparse") + " --images " + data_ + "/images --output " + Path("map"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  for (const char* part : {"detection: 10 images", "line matching:", "candidates:", "tracks:", "line reprojection RMS",
+                           "segments per image"}) {
+    EXPECT_NE(run.output.find(part), std::string::npos) << part << "\n" << run.output;
+  }
+  EXPECT_EQ(ReadWholeFile(Path("sparse/images.txt")), before);
+  EXPECT_FALSE(fs::exists(Path("sparse/lines2D.txt")));
+  colmap::Reconstruction map;
+  ASSERT_TRUE(colmap::ReadModel(Path("map"), &map).ok());
+  EXPECT_GT(map.lines3D.size(), 100u);
+  colmap::LineDescriptors descriptors;
+  EXPECT_TRUE(colmap::ReadLineDescriptorsBinary(Path("map/lines2D_descriptors.bin"), map, &descriptors).ok());
+  colmap::LineMatches matches;
+  EXPECT_TRUE(colmap::ReadLineMatches(Path("map/line_matches.txt"), map, &matches).ok());
+  EXPECT_TRUE(fs::exists(Path("map/image_maps.txt")));
+  // The map is an input for the other subcommands: match-lines reads its segments and descriptors.
+  const CommandResult again = RunPlucker("match-lines --quiet --input " + Path("map") + " --output " + Path("again"));
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_TRUE(fs::exists(Path("again/lines2D_descriptors.bin")));
+}
+
+TEST_F(MapLinesCliTest, RunWithImagesMapsTheLinesFirst) {
+  // run evaluates against the reference beside its input: the import's layout.
+  fs::create_directories(Path("case/input"));
+  fs::copy(Path("house/reference"), Path("case/reference"));
+  for (const char* file : {"cameras.txt", "images.txt", "points3D.txt", "image_maps.txt"}) {
+    fs::copy_file(Path("sparse/") + file, Path("case/input/") + file);
+  }
+  const CommandResult run =
+      RunPlucker("run --input " + Path("case/input") + " --images " + data_ + "/images --output " + Path("case/out"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("line map:"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("matched by geometry"), std::string::npos) << run.output;
+  colmap::Reconstruction out;
+  ASSERT_TRUE(colmap::ReadModel(Path("case/out"), &out).ok());
+  EXPECT_GT(out.lines3D.size(), 100u);
+  EXPECT_TRUE(fs::exists(Path("case/out/evaluation.json")));
+  EXPECT_TRUE(fs::exists(Path("case/out/line_matches.txt")));
+  // An input with tracks: --images is noted and not used.
+  const CommandResult tracked =
+      RunPlucker("run --no-refine --input " + Path("house/input") + " --images " + data_ + "/images --output " + Path("t"));
+  EXPECT_EQ(tracked.status, 0) << tracked.output;
+  EXPECT_NE(tracked.output.find("--images is not used"), std::string::npos) << tracked.output;
+}
+
+TEST_F(MapLinesCliTest, BadInputIsNamed) {
+  // No images folder.
+  CommandResult run = RunPlucker("map-lines --input " + Path("sparse") + " --images " + Path("nowhere") + " --output " + Path("a"));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.output.find(Path("nowhere")), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(Path("a/lines3D.txt")));
+  // A descriptor file that does not match lines2D.txt: match-lines names it and the segment.
+  ASSERT_EQ(RunPlucker("map-lines --quiet --input " + Path("sparse") + " --images " + data_ + "/images --output " + Path("m")).status, 0);
+  colmap::Reconstruction map;
+  ASSERT_TRUE(colmap::ReadModel(Path("m"), &map).ok());
+  map.segments2D.erase(std::prev(map.segments2D.end()));  // one segment fewer than descriptors
+  map.lines3D.clear();
+  for (auto& [key, segment] : map.segments2D) segment.line3D_id = colmap::kInvalidLine3DId;
+  fs::create_directories(Path("edited"));
+  ASSERT_TRUE(colmap::WriteModel(Path("edited"), map, colmap::ModelFormat::kText).ok());
+  fs::copy_file(Path("m/lines2D_descriptors.bin"), Path("edited/lines2D_descriptors.bin"));
+  run = RunPlucker("match-lines --input " + Path("edited") + " --output " + Path("b"));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.output.find("lines2D_descriptors.bin"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("image 10"), std::string::npos) << run.output;
+  // ... and --no-descriptors matches without it.
+  run = RunPlucker("match-lines --quiet --no-descriptors --input " + Path("edited") + " --output " + Path("c"));
+  EXPECT_EQ(run.status, 0) << run.output;
+}
+
+}  // namespace
+}  // namespace plucker::testing
