@@ -28,3 +28,10 @@ if(TARGET plucker_ceres)
   # pycolmap_ba.py is found beside the sources.
   target_compile_definitions(plucker_ba_bench PRIVATE PLUCKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Line mapping benchmarks (VGG house end to end vs COLMAP's SIFT, rule ablation); see tools/bench/lines/.
+if(TARGET plucker_mapping)
+  add_executable(plucker_line_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/lines/plucker_line_bench.cc)
+  target_link_libraries(plucker_line_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
+  target_compile_definitions(plucker_line_bench PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
+endif()
