@@ -18,6 +18,9 @@ namespace fs = std::filesystem;
 class MapLinesCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
+#ifndef PLUCKER_HAVE_MAPPING
+    GTEST_SKIP() << "this build has no plugins/mapping (OpenCV or Ceres missing)";
+#endif
     data_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
     if (!fs::exists(data_ + "/images")) GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";
     dir_ = fs::temp_directory_path() / ("plucker_map_lines_cli_" + std::to_string(::getpid()) + "_" +

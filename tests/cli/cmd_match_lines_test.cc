@@ -100,7 +100,7 @@ TEST_F(MatchLinesCliTest, ModelHouseTracksFromVggSegments) {
   const pipeline::SegmentLabels labels = pipeline::LabelSegmentsOnReference(vgg, reference.lines3D, matched);
   EXPECT_EQ(labels.lines.size(), 26u);  // VGG's 30 rows, duplicates merged
   const pipeline::TrackScore score = pipeline::ScoreLineTracks(matched, labels, &matches);
-  // Measured: track precision 0.947, pairwise 0.948, 23 of 26 lines (README).
+  // Measured (docs/line_matching.md): track precision 0.946, pairwise 0.948, 23 of 26 lines.
   EXPECT_GE(score.TrackPrecision(), 0.90) << score.Summary();
   EXPECT_GE(score.PairPrecision(), 0.90) << score.Summary();
   EXPECT_GE(score.MatchPrecision(), 0.95) << score.Summary();
