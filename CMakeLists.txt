@@ -23,6 +23,8 @@ option(PLUCKER_BUILD_BENCHMARKS "Build plucker_bench (Google Benchmark) and the 
 # harnesses of tests/fuzz/, and no tests that build outside projects against the instrumented libraries.
 option(PLUCKER_BUILD_FUZZERS "Build the libFuzzer harnesses (tests/fuzz; clang only)" OFF)
 option(PLUCKER_SANITIZE "The build is instrumented with sanitizers (set by scripts/fuzz.sh)" OFF)
+# The Python package (plugins/python; nanobind). `pip install .` turns it on; the C++ build needs no Python.
+option(PLUCKER_PYTHON "Build the Python module plucker._ext (needs Python 3 and nanobind)" OFF)
 
 # Warnings for our own targets only (Eigen and Ceres headers are system headers).
 add_library(plucker_warnings INTERFACE)
@@ -35,6 +37,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/plucker/version.h @ONLY)
 add_library(plucker_version INTERFACE)
 target_include_directories(plucker_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+
+# The shared data folder (VGG sets) read by some tests and benchmarks, which skip with a message without it.
+set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of the shared data folder")
 
 add_subdirectory(lib)
 add_subdirectory(plugins)

@@ -14,9 +14,14 @@ target_link_libraries(plucker_gmock PUBLIC GTest::gtest)
 # One test executable per *_test.cc, named after the file (tests/<component>/<name>_test.cc -> <name>_test),
 # in folders that mirror the code: core/ (lib/), colmap/, pipeline/, ceres/, vgg/ (plugins/), cli/ (tools/).
 # Shared helpers live in support/ and are included as "support/<helper>.h".
-# Tests that read the VGG data find it at PLUCKER_SHARED_DIR and skip with a message without it.
-set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of the shared data folder")
-set(PLUCKER_TEST_COMPONENTS core colmap pipeline ceres vgg opencv cli)
+# Tests that read the VGG data find it at PLUCKER_SHARED_DIR (top-level CMakeLists.txt) and skip with a message without it.
+set(PLUCKER_TEST_COMPONENTS core colmap pipeline ceres vgg cli)
+if(TARGET plucker_opencv)
+  list(APPEND PLUCKER_TEST_COMPONENTS opencv)  # plugins/opencv is optional (see its CMakeLists.txt)
+endif()
+if(TARGET plucker_mapping)
+  list(APPEND PLUCKER_TEST_COMPONENTS mapping)  # plugins/mapping too
+endif()
 set(PLUCKER_TEST_SOURCES)
 foreach(component ${PLUCKER_TEST_COMPONENTS})
   if(component STREQUAL "opencv" AND NOT TARGET plucker_opencv)
@@ -52,10 +57,14 @@ add_test(NAME fuzz_seeds_are_what_plucker_writes
          COMMAND make_fuzz_seeds --check ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 
 # Instrumented builds (PLUCKER_SANITIZE) skip the tests below: they build an outside project with its
-# own flags against these libraries.
+# own flags against these libraries (the downstream project; the Python package, whose extension an
+# uninstrumented interpreter cannot load).
 if(PLUCKER_SANITIZE)
   return()
 endif()
+
+# The Python package: pip install . into a fresh venv, then pytest (tests/python/).
+add_subdirectory(python)
 
 # The plug-in use: build a small outside project against the installed package (see tests/downstream/).
 if(TARGET plucker_ceres)

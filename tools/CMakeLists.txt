@@ -17,6 +17,8 @@ if(PLUCKER_BUILD_BENCHMARKS)
   file(GLOB PLUCKER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
   add_executable(plucker_bench ${PLUCKER_BENCH_SOURCES})
   target_link_libraries(plucker_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings benchmark::benchmark)
+  # bench_detection.cc reads the VGG house from there (and skips without it).
+  target_compile_definitions(plucker_bench PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
 endif()
 
 # Line triangulation with collinear camera centres: recovery with noise (README table).
@@ -29,4 +31,13 @@ endif()
 if(TARGET plucker_ceres AND PLUCKER_BUILD_BENCHMARKS)
   add_executable(plucker_ba_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/ba/plucker_ba_bench.cc)
   target_link_libraries(plucker_ba_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
+  # pycolmap_ba.py is found beside the sources.
+  target_compile_definitions(plucker_ba_bench PRIVATE PLUCKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# Line mapping benchmarks (VGG house end to end vs COLMAP's SIFT, rule ablation); see tools/bench/lines/.
+if(TARGET plucker_mapping)
+  add_executable(plucker_line_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/lines/plucker_line_bench.cc)
+  target_link_libraries(plucker_line_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
+  target_compile_definitions(plucker_line_bench PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
 endif()

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -13,7 +14,10 @@
 #include <ceres/autodiff_cost_function.h>
 #include <unistd.h>
 
+#include "plucker/ceres/line_ml.h"
 #include "plucker/colmap/sensor/camera_models.h"
+#include "plucker/pipeline/model_line_triangulation.h"
+#include "plucker/pipeline/model_point_triangulation.h"
 #include "plucker/pipeline/model_perturbation.h"
 #include "plucker/pipeline/model_simulation.h"
 #include "plucker/metrics/line_metrics.h"
@@ -85,6 +89,57 @@ BundleAdjustmentOptions TightOptions() {
   options.parameter_tolerance = 1e-15;
   options.max_iterations = 200;
   return options;
+}
+
+// What `plucker run` relies on to skip refinement: after trifocal points and ml lines, a solve with poses
+// and intrinsics fixed moves nothing (within its own tolerance).
+TEST(BundleAdjusterTest, RefinementAfterOptimalTriangulationIsANoOp) {
+  pipeline::SimulationOptions options;
+  options.views = 10;
+  options.lines = 40;
+  options.points = 200;
+  options.noise_px = 0.8;
+  Reconstruction input, reference;
+  std::string error;
+  ASSERT_TRUE(pipeline::SimulateModels(options, &input, &reference, &error)) << error;
+  pipeline::TriangulateModelPoints(FindPointTriangulator("trifocal"), &input);
+  pipeline::TriangulateModelLines(FindLineTriangulatorWithCeres("ml"), &input);
+  BundleAdjustmentOptions ba;
+  ba.constant_poses = true;
+  ba.constant_intrinsics = true;
+  ba.function_tolerance = 1e-12;
+  ba.gradient_tolerance = 1e-14;
+  ba.parameter_tolerance = 1e-12;
+  EXPECT_FALSE(NoOpRefinementReason(ba, input, true, true).empty());
+  // Not a no-op: free poses, a robust loss, points from another method, lines from OPTa.
+  BundleAdjustmentOptions free_poses = ba;
+  free_poses.constant_poses = false;
+  EXPECT_TRUE(NoOpRefinementReason(free_poses, input, true, true).empty());
+  BundleAdjustmentOptions robust = ba;
+  robust.loss = RobustLoss::kHuber;
+  EXPECT_TRUE(NoOpRefinementReason(robust, input, true, true).empty());
+  EXPECT_TRUE(NoOpRefinementReason(ba, input, false, true).empty());
+  EXPECT_TRUE(NoOpRefinementReason(ba, input, true, false).empty());
+
+  Reconstruction refined = input;
+  const BundleAdjustmentSummary summary = AdjustBundle(ba, &refined);
+  ASSERT_TRUE(summary.ok) << summary.message;
+  EXPECT_LE(summary.initial_cost - summary.final_cost, 1e-9 * summary.initial_cost) << summary.Report();
+  double max_shift = 0.0;
+  for (const auto& [id, point] : input.points3D) max_shift = std::max(max_shift, (point.xyz - refined.points3D.at(id).xyz).norm());
+  EXPECT_LT(max_shift, 1e-6);
+  double max_line = 0.0;
+  for (const auto& [id, line] : input.lines3D) {
+    max_line = std::max(max_line, QuasiRiemannianLineDistance(line.line, refined.lines3D.at(id).line));
+  }
+  EXPECT_LT(max_line, 1e-6);
+
+  // Distorted cameras: trifocal's minimum is in the pinhole image, the point residual is not: no skip.
+  options.camera_model = "SIMPLE_RADIAL";
+  ASSERT_TRUE(pipeline::SimulateModels(options, &input, &reference, &error)) << error;
+  EXPECT_TRUE(NoOpRefinementReason(ba, input, true, true).empty());
+  input.points3D.clear();
+  EXPECT_FALSE(NoOpRefinementReason(ba, input, true, true).empty());  // lines alone are measured in the pinhole image
 }
 
 TEST(BundleAdjusterTest, NoiseFreeDataConvergesToZeroCost) {
@@ -327,6 +382,41 @@ TEST(BundleAdjusterTest, IntrinsicsRefineFocalPrincipalPointAndExtraSeparately) 
   EXPECT_TRUE(defaults.refine_focal_length && defaults.refine_extra_params && !defaults.refine_principal_point);
 }
 
+// The same model gives the same bits wherever its parts are in memory: Ceres orders the blocks of an
+// elimination group by address, so the adjuster keeps its own blocks in id order (bundle_adjuster.cc).
+// The copy here is built in reverse id order with other allocations in between, so its points, cameras
+// and images sit at addresses in the opposite order.
+TEST(BundleAdjusterTest, SameResultWhereverTheModelIsInMemory) {
+  const Reconstruction truth = SimulatedScene(0.3, 4);  // OPENCV
+  Reconstruction model = Perturbed(truth);
+  for (auto& [id, camera] : model.cameras) camera.params[0] *= 1.002;
+  Reconstruction moved;
+  std::vector<std::unique_ptr<char[]>> in_between;
+  auto copy_reversed = [&in_between](const auto& from, auto* to) {
+    for (auto it = from.rbegin(); it != from.rend(); ++it) {
+      in_between.emplace_back(new char[40 + in_between.size() % 97]);
+      to->emplace(it->first, it->second);
+    }
+  };
+  copy_reversed(model.cameras, &moved.cameras);
+  copy_reversed(model.images, &moved.images);
+  copy_reversed(model.points3D, &moved.points3D);
+  copy_reversed(model.lines3D, &moved.lines3D);
+  moved.segments2D = model.segments2D;
+  ASSERT_TRUE(moved == model);
+  BundleAdjustmentOptions options = TightOptions();
+  options.constant_intrinsics = false;
+  options.max_iterations = 20;
+  options.num_threads = 1;
+  for (const auto solver : {ceres::DENSE_SCHUR, ceres::SPARSE_SCHUR}) {
+    options.linear_solver = solver;
+    Reconstruction a = model, b = moved;
+    ASSERT_TRUE(AdjustBundle(options, &a).ok);
+    ASSERT_TRUE(AdjustBundle(options, &b).ok);
+    EXPECT_TRUE(a == b) << ceres::LinearSolverTypeToString(solver);
+  }
+}
+
 TEST(BundleAdjusterTest, UnusableIntrinsicsAreRefusedNamingTheCamera) {
   const Reconstruction truth = SimulatedScene(0.3, 4);  // OPENCV
   for (double focal : {0.0, -1.0, 1e300}) {
@@ -364,8 +454,9 @@ std::string StderrOfSolve(bool verbose) {
   BundleAdjuster adjuster(options);
   EXPECT_TRUE(adjuster.Build(&model).ok());
   // On a block already in the problem (a point), so that the solver's ordering covers it.
-  adjuster.problem()->AddResidualBlock(new ceres::AutoDiffCostFunction<NanCost, 1, 3>(new NanCost), nullptr,
-                                       model.points3D.begin()->second.xyz.data());
+  double* point = adjuster.point_block(model.points3D.begin()->first);
+  EXPECT_NE(point, nullptr);
+  adjuster.problem()->AddResidualBlock(new ceres::AutoDiffCostFunction<NanCost, 1, 3>(new NanCost), nullptr, point);
   std::fflush(stderr);
   char path[] = "/tmp/plucker_ba_stderr_XXXXXX";
   const int capture = ::mkstemp(path);

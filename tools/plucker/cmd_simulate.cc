@@ -14,10 +14,10 @@
 namespace plucker::cli {
 
 int SimulateInto(const std::string& dir, const pipeline::SimulationOptions& options, colmap::ModelFormat format,
-                 bool overwrite, const char* command) {
+                 bool overwrite, const char* command, const colmap::DirectoryLock* held) {
   std::string error;
   colmap::DirectoryLock lock;
-  if (!LockOutputOrSay(dir, &lock, command)) return 1;
+  if ((held == nullptr || !held->held()) && !LockOutputOrSay(dir, &lock, command)) return 1;
   if (!CheckOutputDirectory(dir, "", overwrite, &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";
     return 1;

@@ -8,6 +8,7 @@
 
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/colmap/scene/model_checks.h"
+#include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/pipeline/model_line_triangulation.h"
 #include "plucker/pipeline/model_point_triangulation.h"
 #include "plucker/triangulation/point_triangulators.h"
@@ -93,6 +94,15 @@ bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const
   return status.ok();
 }
 
+bool CheckImagesDirectoryOrSay(const std::string& dir, const char* command) {
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) return true;
+  std::cerr << "plucker " << command << ": " << dir
+            << (fs::exists(dir, ec) ? ": the images directory is not a directory" : ": the images directory does not exist")
+            << " (--images)\n";
+  return false;
+}
+
 bool ReadInputOrSay(const std::string& dir, InputChecks checks, colmap::ModelFormat output_format, ModelInput* input,
                     const char* command) {
   if (!ReadModelOrSay(dir, &input->model, command)) return false;
@@ -109,10 +119,21 @@ bool ReadInputOrSay(const std::string& dir, InputChecks checks, colmap::ModelFor
 
 bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
                      const char* command, const colmap::ImageMaps& maps,
-                     const std::vector<colmap::FileContents>& extra_files) {
+                     const std::vector<colmap::FileContents>& extra_files, const colmap::LineDescriptors* descriptors) {
   std::vector<colmap::FileContents> files = extra_files;
   if (!maps.empty()) files.push_back({colmap::kImageMapsFileName, colmap::ImageMapsText(maps)});
-  const colmap::Status status = colmap::WriteModel(dir, model, format, files);
+  const colmap::Status status = colmap::WriteModel(dir, model, format, descriptors, files);
+  if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
+  return status.ok();
+}
+
+bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstruction& model,
+                              colmap::LineDescriptors* descriptors, bool* found, const char* command) {
+  const std::string path = dir + "/" + colmap::kLineDescriptorsFileName;
+  std::error_code ec;
+  *found = fs::exists(path, ec);
+  if (!*found) return true;
+  const colmap::Status status = colmap::ReadLineDescriptorsBinary(path, model, descriptors);
   if (!status.ok()) std::cerr << "plucker " << command << ": " << status.message() << "\n";
   return status.ok();
 }
@@ -144,7 +165,7 @@ void Progress::Done() {
 }
 
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command) {
-  const LineTriangulator triangulate = FindLineTriangulatorWithCeres(options.line_method);
+  const ConfigurableLineTriangulator triangulate = FindConfigurableLineTriangulatorWithCeres(options.line_method);
   if (!triangulate) {
     std::cerr << "plucker " << command << ": unknown --lines method '" << options.line_method << "' (";
     for (const std::string& name : LineTriangulatorNamesWithCeres()) std::cerr << " " << name;
@@ -174,7 +195,8 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
                 << options.point_method << "\n";
     }
   }
-  const pipeline::ModelLineTriangulationReport report = pipeline::TriangulateModelLines(triangulate, model, stage("triangulate lines"));
+  if (!options.lines) return true;
+  const pipeline::ModelLineTriangulationReport report = pipeline::TriangulateModelLines(triangulate, options.line_options, model, stage("triangulate lines"));
   progress.Done();
   for (const std::string& skipped : report.skipped) std::cerr << "plucker " << command << ": skipped " << skipped << "\n";
   PrintSome(report.notes, command, "", 5);

@@ -15,6 +15,7 @@
 #include "plucker/pipeline/model_evaluation.h"
 #include "plucker/pipeline/model_simulation.h"
 #include "plucker/colmap/io/reconstruction_io.h"
+#include "plucker/triangulation/algebraic_line_problem.h"
 
 namespace plucker::cli {
 
@@ -36,6 +37,10 @@ bool MakeDirectories(const std::string& path, std::string* error);
 
 bool ReadModelOrSay(const std::string& dir, colmap::Reconstruction* model, const char* command);
 
+// An images folder (--images) that is there and a directory, checked before any work. False with the
+// message printed. (Each image is read later; one that is missing or broken is named and skipped.)
+bool CheckImagesDirectoryOrSay(const std::string& dir, const char* command);
+
 // A model directory read for a subcommand that writes a model: the model and its image_maps.txt, all
 // checked before any work starts, so that nothing is computed (or written) from an input that cannot
 // be used: the image maps name images of the model and have exactly their fields; the output format can
@@ -50,11 +55,18 @@ enum class InputChecks { kFormat, kComputation };
 bool ReadInputOrSay(const std::string& dir, InputChecks checks, colmap::ModelFormat output_format, ModelInput* input,
                     const char* command);
 
-// Writes the model directory as one unit (colmap::WriteModel): the model, its image maps (when any) and
-// `extra_files` (e.g. evaluation.json) appear together or not at all.
+// Writes the model directory as one unit (colmap::WriteModel): the model, its image maps (when any),
+// lines2D_descriptors.bin (with `descriptors`) and `extra_files` (e.g. evaluation.json,
+// line_matches.txt) appear together or not at all.
 bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
                      const char* command, const colmap::ImageMaps& maps = {},
-                     const std::vector<colmap::FileContents>& extra_files = {});
+                     const std::vector<colmap::FileContents>& extra_files = {},
+                     const colmap::LineDescriptors* descriptors = nullptr);
+// lines2D_descriptors.bin beside a model (read after the model, against its lines2D): `*found` says
+// whether the file is there; false (message printed, naming the file) when it is there but does not read
+// or does not describe exactly the model's segments.
+bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstruction& model,
+                              colmap::LineDescriptors* descriptors, bool* found, const char* command);
 
 // One progress line on stderr, rewritten in place: "stage done/total elapsed". Silent when quiet.
 class Progress {
@@ -71,7 +83,9 @@ class Progress {
 
 struct TriangulateOptions {
   std::string line_method = "ml";  // the best: maximum likelihood from OPTa (plugins/ceres)
+  LineTriangulationOptions line_options;  // degenerate tracks (--min-line-plane-angle)
   std::string point_method = "trifocal";  // "none": keep the input points
+  bool lines = true;  // false: leave the model's lines as they are (run, after building a line map)
   bool quiet = false;
 };
 // Triangulates the model's line tracks and points in place; prints a summary, each skipped track and
@@ -83,9 +97,11 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
 // and the unobservable points and lines. False (message printed) if it refused or failed.
 bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reconstruction* model, const char* command);
 
-// Simulates into DIR/input and DIR/reference under the output policy; returns the exit code.
+// Simulates into DIR/input and DIR/reference under the output policy; returns the exit code. Takes the
+// lock on DIR for the time it writes, unless the caller holds it already (`held`, e.g. demo, which
+// writes DIR/output next).
 int SimulateInto(const std::string& dir, const pipeline::SimulationOptions& options, colmap::ModelFormat format,
-                 bool overwrite, const char* command);
+                 bool overwrite, const char* command, const colmap::DirectoryLock* held = nullptr);
 
 void PrintEvaluation(const pipeline::ModelEvaluation& evaluation);
 

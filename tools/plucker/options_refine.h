@@ -3,7 +3,8 @@
 // The bundle-adjustment options shared by `refine` and `run`: --refine-poses, --refine-intrinsics (COLMAP's
 // default: focal length and extra parameters, principal point held), --refine-focal,
 // --refine-principal-point, --refine-extra-params, --loss none|huber[:PX]|cauchy[:PX], --solver
-// sparse_schur|iterative_schur, --threads N, --verbose (Ceres' own log). Points and lines are always refined. Values are checked at parse time, so the conversion cannot fail.
+// auto|sparse_schur|dense_schur|iterative_schur, --threads N, --verbose (Ceres' own
+// log). Points and lines are always refined. Values are checked at parse time, so the conversion cannot fail.
 #include <string>
 
 #include "plucker/ceres/bundle_adjuster.h"
@@ -22,8 +23,8 @@ struct RefineFlags {
   bool refine_extra_params = false;
   bool verbose = false;
   std::string loss = "none";
-  std::string solver = "sparse_schur";
-  int threads = 2;
+  std::string solver = "auto";  // ChooseLinearSolver (plucker/ceres/bundle_adjuster.h)
+  int threads = 0;              // 0: the machine's cores
 };
 
 void AddRefineOptions(CLI::App* app, RefineFlags* flags);

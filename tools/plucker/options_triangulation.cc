@@ -26,6 +26,17 @@ void AddTriangulationOptions(CLI::App* app, TriangulateOptions* options) {
       ->type_name("METHOD")
       ->check(MethodName("--points", point_methods))
       ->group(group);
+  AddLineDegeneracyOption(app, &options->line_options);
+}
+
+void AddLineDegeneracyOption(CLI::App* app, LineTriangulationOptions* options) {
+  app->add_option("--min-line-plane-angle", options->min_plane_angle_deg,
+                  "a line track is degenerate (named and skipped) unless two of its views' back-projected planes "
+                  "are at least this far apart (e.g. a line coplanar with a straight camera path)")
+      ->type_name("DEG")
+      ->check(FiniteAtLeast(0.0))
+      ->capture_default_str()
+      ->group("Triangulation");
 }
 
 }  // namespace plucker::cli

@@ -12,13 +12,14 @@ namespace {
 struct Entry {
   const char* name;
   LineTriangulator triangulate;
+  ConfigurableLineTriangulator configurable;
 };
 
 constexpr Entry kRegistry[] = {
-    {"lin", &TriangulateLineLin},
-    {"lina", &TriangulateLineLina},
-    {"opta", &TriangulateLineOpta},
-    {"opta-enum", &TriangulateLineOptaEnumerate},
+    {"lin", &TriangulateLineLin, &TriangulateLineLin},
+    {"lina", &TriangulateLineLina, &TriangulateLineLina},
+    {"opta", &TriangulateLineOpta, &TriangulateLineOpta},
+    {"opta-enum", &TriangulateLineOptaEnumerate, &TriangulateLineOptaEnumerate},
 };
 
 }  // namespace
@@ -26,6 +27,13 @@ constexpr Entry kRegistry[] = {
 LineTriangulator FindLineTriangulator(const std::string& name) {
   for (const Entry& entry : kRegistry) {
     if (name == entry.name) return entry.triangulate;
+  }
+  return nullptr;
+}
+
+ConfigurableLineTriangulator FindConfigurableLineTriangulator(const std::string& name) {
+  for (const Entry& entry : kRegistry) {
+    if (name == entry.name) return entry.configurable;
   }
   return nullptr;
 }

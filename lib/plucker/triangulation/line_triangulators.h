@@ -18,4 +18,11 @@ using LineTriangulator = LineTriangulation (*)(const std::vector<LineObservation
 LineTriangulator FindLineTriangulator(const std::string& name);
 std::vector<std::string> LineTriangulatorNames();
 
+// The same methods taking the options every line method shares (degenerate tracks:
+// LineTriangulationOptions, algebraic_line_problem.h); LineTriangulator is the same with the defaults.
+using ConfigurableLineTriangulator = LineTriangulation (*)(const std::vector<LineObservation>& views,
+                                                           const LineTriangulationOptions& options);
+// nullptr for an unknown name.
+ConfigurableLineTriangulator FindConfigurableLineTriangulator(const std::string& name);
+
 }  // namespace plucker

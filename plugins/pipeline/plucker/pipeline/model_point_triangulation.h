@@ -28,8 +28,13 @@ struct ModelPointTriangulationReport {
 // per image: for each repeated image the one closest to the point, and a note names them. A method that
 // takes exactly two views ("two-view") gets, for tracks of three or more views, the best-conditioned
 // pair (BestConditionedViewPair), and a note says how many.
+// Tracks are triangulated in parallel on `num_threads` threads (0: the machine's cores); each track's
+// result depends on that track alone and results are applied in id order, so the model and the report
+// are the same for any thread count. `triangulate` must be safe to call concurrently (every registered
+// method is). `progress` (may be empty) is called from the calling thread.
 ModelPointTriangulationReport TriangulateModelPoints(PointTriangulator triangulate, colmap::Reconstruction* model,
-                                                     const std::function<void(int done, int total)>& progress = {});
+                                                     const std::function<void(int done, int total)>& progress = {},
+                                                     int num_threads = 0);
 
 }  // namespace pipeline
 }  // namespace plucker

@@ -6,6 +6,7 @@
 #include "plucker/colmap/io/atomic_directory.h"
 #include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/io/io_util.h"
+#include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/colmap/io/line_io_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
@@ -97,7 +98,8 @@ Status ReadModel(const std::string& directory, Reconstruction* reconstruction, M
 const std::vector<std::string> kSupersededFiles = {
     "cameras.txt", "images.txt", "points3D.txt", "cameras.bin", "images.bin", "points3D.bin",
     "rigs.txt", "rigs.bin", "frames.txt", "frames.bin",
-    "lines2D.txt", "lines3D.txt", "lines2D_descriptors.bin", "image_maps.txt", "evaluation.json"};
+    "lines2D.txt", "lines3D.txt", "lines2D_descriptors.bin", "image_maps.txt", "evaluation.json",
+    "line_matches.txt"};
 
 Status CheckWritable(const Reconstruction& reconstruction, ModelFormat format) {
   const Status status = ValidateReconstruction(reconstruction);
@@ -115,7 +117,7 @@ Status CheckWritable(const Reconstruction& reconstruction, ModelFormat format) {
 }
 
 Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format,
-                  const std::vector<FileContents>& extra_files) {
+                  const LineDescriptors* descriptors, const std::vector<FileContents>& extra_files) {
   const Status status = CheckWritable(reconstruction, format);
   if (!status.ok()) return Status::Error("refusing to write " + directory + ": " + status.message());
   const bool binary = format == ModelFormat::kBinary;
@@ -126,6 +128,14 @@ Status WriteModel(const std::string& directory, const Reconstruction& reconstruc
   contents.files.push_back({"points3D." + extension, binary ? Points3DBinary(reconstruction) : Points3DText(reconstruction)});
   contents.files.push_back({"lines2D.txt", Lines2DText(reconstruction)});
   contents.files.push_back({"lines3D.txt", Lines3DText(reconstruction)});
+  if (descriptors != nullptr) {
+    std::string bytes;
+    const Status described = LineDescriptorsBinary(reconstruction, *descriptors, &bytes);
+    if (!described.ok()) {
+      return Status::Error(Join(directory, kLineDescriptorsFileName) + ": refusing to write: " + described.message());
+    }
+    contents.files.push_back({kLineDescriptorsFileName, std::move(bytes)});
+  }
   contents.files.insert(contents.files.end(), extra_files.begin(), extra_files.end());
   contents.superseded = kSupersededFiles;
   return WriteDirectoryAtomically(directory, contents);

@@ -18,12 +18,16 @@
 // again (kSupersededFiles). Other entries of the directory are kept.
 // plucker writes no rig or frame files: without them COLMAP 4.x builds one trivial rig per camera and
 // one frame per image from images.*, which is exactly the model plucker wrote.
+// With `descriptors`, lines2D_descriptors.bin (line_descriptors_io.h) is part of the unit; without, a
+// lines2D_descriptors.bin of the old directory does not survive (it describes the segments of a
+// lines2D.txt that is being replaced). The same holds for line_matches.txt (line_matches_text.h), which
+// callers pass as an extra file.
 
 #include <string>
-
 #include <vector>
 
 #include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/colmap/status.h"
 
@@ -53,10 +57,12 @@ Status CheckWritable(const Reconstruction& reconstruction, ModelFormat format);
 // Companion files of a model directory that a rewrite replaces or drops (never keeps from the old one).
 extern const std::vector<std::string> kSupersededFiles;
 
-// Writes the model directory as one unit (see above), with `extra_files` (names relative to the
-// directory) beside the model. Creates `directory` and its parents if needed.
+// Writes the model directory as one unit (see above), with lines2D_descriptors.bin when `descriptors`
+// are given (refused, with nothing written, unless they describe exactly the model's segments) and
+// `extra_files` (names relative to the directory) beside the model. Creates `directory` and its
+// parents if needed.
 Status WriteModel(const std::string& directory, const Reconstruction& reconstruction, ModelFormat format,
-                  const std::vector<FileContents>& extra_files = {});
+                  const LineDescriptors* descriptors = nullptr, const std::vector<FileContents>& extra_files = {});
 
 }  // namespace colmap
 }  // namespace plucker

@@ -1,0 +1,18 @@
+#pragma once
+
+// The line-matching options shared by `match-lines`, `map-lines` and `run --images`: the thresholds of
+// plucker/pipeline/line_matching/line_matching_options.h that a user may want to change, with its
+// defaults (the numbers in the README were measured with them).
+#include "plucker/pipeline/line_matching/line_matching_options.h"
+
+namespace CLI {
+class App;
+}
+
+namespace plucker::cli {
+
+// `with_min_length`: --min-length (the shortest segment matched); off where detection's --min-length
+// sets it (map-lines, run).
+void AddLineMatchingOptions(CLI::App* app, pipeline::LineMatchingOptions* options, bool with_min_length = true);
+
+}  // namespace plucker::cli
