@@ -8,7 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <string>
+#include <vector>
 
+#include "plucker/colmap/io/directory_lock.h"
 #include "plucker/colmap/io/reconstruction_io.h"
 #include "plucker/vgg/vgg_dataset.h"
 #include "support/cli_runner.h"
@@ -234,6 +237,121 @@ TEST_F(CliReliabilityTest, TwoViewOnLongerTracksUsesTheBestPairAndSaysSo) {
   EXPECT_NE(run.output.find("two-view: "), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("best-conditioned pair"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("points: 30 of 30 triangulated with two-view"), std::string::npos) << run.output;
+}
+
+
+// The model-writing subcommands (the README's command table), each with arguments that would work.
+std::vector<std::string> ModelWritingCommands(const std::string& in, const std::string& out, const std::string& images,
+                                              const std::string& vgg, const std::string& obj) {
+  const std::string paths = " --input " + in + " --output " + out;
+  return {"run --quiet" + paths,
+          "run --quiet --images " + images + paths,
+          "triangulate --quiet" + paths,
+          "refine --quiet" + paths,
+          "convert --format bin" + paths,
+          "match-lines --quiet" + paths,
+          "detect-lines --quiet --images " + images + paths,
+          "map-lines --quiet --images " + images + paths,
+          "simulate --quiet --output " + out,
+          "demo --quiet --output " + out,
+          "import-vgg --quiet --input " + vgg + " --output " + out,
+          "import-lines --quiet --input " + obj + " --output " + out};
+}
+
+// Whether this build has the plug-ins a subcommand needs (detect-lines and map-lines need OpenCV).
+bool Unavailable(const CommandResult& result) { return result.output.find("this build has no") != std::string::npos; }
+
+// A second writer is refused by every model-writing subcommand, not only run: with the lock held here,
+// each exits 1 naming the directory, and writes nothing.
+TEST_F(CliReliabilityTest, EveryModelWritingSubcommandTakesTheOutputLock) {
+  vgg::testing::SyntheticVggDirectory vgg("lock");
+  ASSERT_TRUE(vgg.ok()) << vgg.error();
+  std::ofstream(Path("map.obj")) << "v 0 0 0\nv 1 0 0\nl 1 2\n";
+  colmap::DirectoryLock lock;
+  ASSERT_TRUE(colmap::DirectoryLock::Acquire(Path("out"), &lock).ok());
+  for (const std::string& command :
+       ModelWritingCommands(Path("sim/input"), Path("out"), Path("sim"), vgg.path(), Path("map.obj"))) {
+    const CommandResult result = RunPlucker(command);
+    if (Unavailable(result)) continue;
+    EXPECT_EQ(result.status, 1) << command << "\n" << result.output;
+    EXPECT_NE(result.output.find(Path("out") + " is being written by another plucker process (pid " +
+                                 std::to_string(::getpid()) + ")"),
+              std::string::npos)
+        << command << "\n" << result.output;
+    EXPECT_FALSE(fs::exists(Path("out"))) << command;
+  }
+  lock.Release();
+  EXPECT_EQ(RunPlucker(ModelWritingCommands(Path("sim/input"), Path("out"), "", "", "")[0]).status, 0);
+}
+
+// A bad input image_maps.txt is refused before any work by every subcommand that reads a model and
+// writes one (the images folder, which detect-lines and map-lines would read next, is not even there).
+TEST_F(CliReliabilityTest, EveryModelToModelSubcommandChecksItsInputBeforeAnyWork) {
+  std::ofstream(Path("sim/input/image_maps.txt")) << "99 1 0 0 0 1 0\n";
+  const std::vector<std::string> commands =
+      ModelWritingCommands(Path("sim/input"), Path("out"), Path("no_images"), "", "");
+  for (size_t i = 0; i < 8; ++i) {  // run … map-lines: the ones with a model --input
+    const CommandResult result = RunPlucker(commands[i]);
+    if (Unavailable(result)) continue;
+    EXPECT_EQ(result.status, 1) << commands[i] << "\n" << result.output;
+    EXPECT_NE(result.output.find("image_maps.txt:1: IMAGE_ID 99 is not an image of the model"), std::string::npos)
+        << commands[i] << "\n" << result.output;
+    EXPECT_FALSE(fs::exists(Path("out"))) << commands[i];
+  }
+  // With good maps, the images folder is checked before any work too.
+  std::ofstream(Path("sim/input/image_maps.txt")) << "1 1 0.01 0 0 1 0\n";
+  for (size_t i : {6, 7}) {  // detect-lines, map-lines
+    const CommandResult result = RunPlucker(commands[i]);
+    if (Unavailable(result)) continue;
+    EXPECT_EQ(result.status, 1) << commands[i] << "\n" << result.output;
+    EXPECT_NE(result.output.find(Path("no_images") + ": the images directory does not exist"), std::string::npos)
+        << commands[i] << "\n" << result.output;
+    EXPECT_FALSE(fs::exists(Path("out"))) << commands[i];
+  }
+}
+
+// match-lines writes the model, image_maps.txt, lines2D_descriptors.bin and line_matches.txt as one
+// unit: killed at every write and rename it leaves nothing or the complete output, a failing write at
+// any file leaves nothing.
+TEST_F(CliReliabilityTest, MatchLinesOutputWithDescriptorsAndMatchesIsOneUnit) {
+  colmap::Reconstruction model;
+  ASSERT_TRUE(colmap::ReadModel(Path("sim/input"), &model).ok());
+  colmap::LineDescriptors descriptors;
+  for (const auto& [key, segment] : model.segments2D) {
+    colmap::LineDescriptor& d = descriptors[key.first][key.second];
+    for (size_t i = 0; i < d.size(); ++i) d[i] = static_cast<uint8_t>(segment.line3D_id * 37 + i);  // alike along a track
+  }
+  ASSERT_TRUE(colmap::WriteModel(Path("described"), model, colmap::ModelFormat::kText, &descriptors,
+                                 {{"image_maps.txt", ReadWholeFile(Path("sim/input/image_maps.txt"))}})
+                  .ok());
+  const std::string match = std::string(PLUCKER_CLI) + " match-lines --quiet --input " + Path("described") +
+                            " --output " + Path("out");
+  ASSERT_EQ(std::system((match + " >/dev/null 2>&1").c_str()), 0);
+  const auto expected = Snapshot(Path("out"));
+  for (const char* file : {"lines2D_descriptors.bin", "line_matches.txt", "image_maps.txt", "lines2D.txt"}) {
+    EXPECT_EQ(expected.count(file), 1u) << file;
+  }
+  for (const char* fault : {"kill", "fail"}) {
+    int faults = 0;
+    for (int step = 1;; ++step) {
+      fs::remove_all(Path("out"));
+      const std::string command =
+          "PLUCKER_TEST_FAULT=" + std::string(fault) + ":" + std::to_string(step) + " " + match + " >/dev/null 2>&1";
+      const int status = std::system(command.c_str());
+      const auto seen = Snapshot(Path("out"));
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+        EXPECT_EQ(seen, expected) << fault << " step " << step;
+        break;
+      }
+      ++faults;
+      EXPECT_EQ(seen, (std::map<std::string, std::string>{{"<absent>", ""}})) << fault << " at step " << step;
+      // A failed writer removes its temporary; a killed one cannot (the next writer does).
+      if (std::string(fault) == "fail") EXPECT_EQ(Temporaries(dir_, "out"), 0) << fault << " step " << step;
+      ASSERT_LT(step, 200);
+    }
+    EXPECT_GE(faults, 3 * 8) << fault;  // 8 files
+    EXPECT_EQ(Temporaries(dir_, "out"), 0) << fault;
+  }
 }
 
 }  // namespace

@@ -265,9 +265,13 @@ TEST(LineDescriptorsIo, WriteModelWritesDescriptorsOrDeletesStaleOnes) {
   ExpectErrorContains(WriteModel(out2, model, ModelFormat::kText, &wrong), "segment 0 of image 9 has no descriptor");
   EXPECT_FALSE(std::filesystem::exists(out2 + "/cameras.txt"));
 
-  // Rewriting the model without descriptors removes the old file, which described the old segments.
+  // Rewriting the model without descriptors removes the old file, which described the old segments;
+  // so with line_matches.txt, written with the model as an extra file of the unit.
+  ASSERT_TRUE(WriteModel(out, model, ModelFormat::kText, &descriptors, {{"line_matches.txt", "# matches\n"}}).ok());
+  EXPECT_TRUE(std::filesystem::exists(out + "/line_matches.txt"));
   ASSERT_TRUE(WriteModel(out, model, ModelFormat::kBinary).ok());
   EXPECT_FALSE(std::filesystem::exists(out + "/" + kLineDescriptorsFileName));
+  EXPECT_FALSE(std::filesystem::exists(out + "/line_matches.txt"));
 }
 
 }  // namespace

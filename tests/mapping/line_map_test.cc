@@ -73,6 +73,29 @@ TEST(LineMapTest, SimulatedDetectionsGiveAnAccurateMap) {
   EXPECT_NE(report.Summary().find("line reprojection RMS"), std::string::npos);
 }
 
+// The line methods' degeneracy option reaches the map's triangulation: with a threshold no pair of
+// planes can meet (they are at most 90° apart) every track is degenerate, skipped and named.
+TEST(LineMapTest, TheDegeneracyThresholdReachesTheTriangulation) {
+  const pipeline::SimulatedDetections sim = SimulateDetections(Scene("planes", 6, 30), pipeline::DetectionSimulationOptions());
+  LineMapOptions options;
+  colmap::Reconstruction model = sim.model;
+  LineMapReport report;
+  ASSERT_TRUE(BuildLineMap(&model, nullptr, options, &report)) << report.message;
+  ASSERT_GT(report.first_triangulation.tracks, 0);
+  EXPECT_LT(report.first_triangulation.degenerate.size(), static_cast<size_t>(report.first_triangulation.tracks));
+  EXPECT_GT(report.lines, 0);
+  options.triangulation.min_plane_angle_deg = 91.0;
+  model = sim.model;
+  ASSERT_TRUE(BuildLineMap(&model, nullptr, options, &report)) << report.message;
+  EXPECT_EQ(report.first_triangulation.degenerate.size(), static_cast<size_t>(report.first_triangulation.tracks));
+  EXPECT_EQ(report.lines, 0);
+  EXPECT_TRUE(model.lines3D.empty());
+  const auto degenerate = std::count_if(report.warnings.begin(), report.warnings.end(), [](const std::string& w) {
+    return w.find("degenerate") != std::string::npos && w.find("line track ") != std::string::npos;
+  });
+  EXPECT_GE(degenerate, report.first_triangulation.tracks);
+}
+
 TEST(LineMapTest, BadInputLeavesTheModelAlone) {
   const pipeline::SimulatedDetections sim = SimulateDetections(Scene("planes", 4, 20), pipeline::DetectionSimulationOptions());
   colmap::Reconstruction model = sim.model;

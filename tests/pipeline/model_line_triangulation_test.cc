@@ -145,6 +145,29 @@ TEST(ModelLineTriangulationTest, CollinearCentresRecoverTheLinesAndReportTheDege
   }
 }
 
+// The degeneracy threshold (LineTriangulationOptions) of every method through the model level: with 5°
+// instead of 1°, exactly the tracks whose planes spread less than 5° are the degenerate ones.
+TEST(ModelLineTriangulationTest, TheDegeneracyThresholdIsAnOptionOfEveryMethod) {
+  constexpr double kFiveDegrees = 5.0 * 3.14159265358979323846 / 180.0;
+  const TrajectoryScene scene = MakeTrajectoryScene(TrajectoryKind::kSideways, 6, 30, 8, 21);
+  std::vector<line3D_t> expected;
+  for (size_t k = 0; k < scene.segments.size(); ++k) {
+    if (PlaneAngleSpread(scene, scene.segments[k].Line()) < kFiveDegrees) expected.push_back(k + 1);
+  }
+  LineTriangulationOptions options;
+  options.min_plane_angle_deg = 5.0;
+  for (const char* method : {"lin", "lina", "opta", "opta-enum", "ml"}) {
+    Reconstruction model = TrajectoryModel(scene);
+    const ModelLineTriangulationReport defaults = TriangulateModelLines(FindLineTriangulatorWithCeres(method), &model);
+    model = TrajectoryModel(scene);
+    const ModelLineTriangulationReport report =
+        TriangulateModelLines(FindConfigurableLineTriangulatorWithCeres(method), options, &model);
+    EXPECT_EQ(report.degenerate, expected) << method;
+    EXPECT_GT(report.degenerate.size(), defaults.degenerate.size()) << method;
+    EXPECT_EQ(report.triangulated + static_cast<int>(report.degenerate.size()), report.tracks) << method;
+  }
+}
+
 TEST(ModelLineTriangulationTest, SameResultForAnyThreadCount) {
   SimulationOptions options;
   options.scene = "box";
