@@ -14,7 +14,6 @@
 namespace plucker {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The 12 edges of the unit cube centred at the origin, numbered as in Wu et al. (2015), Fig. 3: the
 // paper's pair lists (below) fix the numbering up to symmetry; we recover it by classifying pairs.

@@ -7,7 +7,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const colmap::Reconstruction base = fuzz::BaseModel();
   static const std::string dir = fuzz::ScratchDirectory() + "/maps";
   static const std::string again = fuzz::ScratchDirectory() + "/maps_again";
-  static const bool made = std::filesystem::create_directories(dir) | std::filesystem::create_directories(again);
+  static const int made = (std::filesystem::create_directories(dir), std::filesystem::create_directories(again), 0);
   (void)made;
   fuzz::WriteFile(colmap::kImageMapsFileName, data, size, dir);
   colmap::ImageMaps maps;

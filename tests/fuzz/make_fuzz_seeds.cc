@@ -12,6 +12,8 @@
 
 #include "fuzz_support.h"
 #include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/io/line_descriptors_io.h"
+#include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/io/line_io_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
@@ -72,6 +74,35 @@ Corpus MakeCorpus() {
     maps[id].model_from_original << 1.0, -0.0125 * id, 0.0, 0.0, 1.0, 0.0;
   }
   corpus["image_maps/base"] = colmap::ImageMapsText(maps);
+  // Descriptors of every segment (bytes from the segment's ids), and matches between the segments of
+  // each track, as match-lines writes them.
+  colmap::LineDescriptors descriptors;
+  for (const auto& [key, segment] : base.segments2D) {
+    colmap::LineDescriptor& d = descriptors[key.first][key.second];
+    for (size_t i = 0; i < d.size(); ++i) d[i] = static_cast<uint8_t>(key.first * 31 + key.second * 7 + i);
+  }
+  std::string descriptor_bytes;
+  if (!colmap::LineDescriptorsBinary(base, descriptors, &descriptor_bytes).ok()) std::exit(1);
+  corpus["line_descriptors/base"] = descriptor_bytes;
+  colmap::LineMatches matches;
+  for (const auto& [key1, segment1] : base.segments2D) {
+    for (const auto& [key2, segment2] : base.segments2D) {
+      if (key1.first >= key2.first || segment1.line3D_id != segment2.line3D_id) continue;
+      colmap::LineMatch match;
+      match.image_id1 = key1.first;
+      match.segment_id1 = key1.second;
+      match.image_id2 = key2.first;
+      match.segment_id2 = key2.second;
+      match.score = 0.75 + 0.125 * static_cast<double>(matches.size() % 3);
+      match.support_views = static_cast<int>(matches.size() % 2);
+      match.overlap = 0.9;
+      match.plane_angle_deg = 12.5;
+      match.descriptor_distance = matches.size() % 2 == 0 ? -1 : 40;
+      match.line3D_id = segment1.line3D_id;
+      matches.push_back(match);
+    }
+  }
+  corpus["line_matches/base"] = colmap::LineMatchesText(matches);
   // The VGG set: one seed per file, its index (in sorted order, as the harness picks it) first.
   const std::string vgg_dir = fuzz::ScratchDirectory() + "/seed_vgg";
   fs::remove_all(vgg_dir);

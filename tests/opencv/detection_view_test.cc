@@ -69,7 +69,8 @@ TEST(DetectionView, UndistortedCamerasUseTheOriginalScaled) {
 TEST(DetectionView, DistortedCamerasInvertPluckersUnprojectionAndHoldTheWholeImage) {
   for (const colmap::Camera& camera : TestCameras()) {
     for (int max_size : {0, 400}) {
-      SCOPED_TRACE(camera.ModelName() + " params[3]=" + std::to_string(camera.params[3]) + " max " +
+      SCOPED_TRACE(camera.ModelName() + " params[3]=" +
+                   (camera.params.size() > 3 ? std::to_string(camera.params[3]) : std::string("none")) + " max " +
                    std::to_string(max_size));
       const DetectionView view(camera, nullptr, max_size);
       if (!view.resamples()) continue;

@@ -32,6 +32,7 @@ TEST(ModelLineOutliersTest, SegmentsTheLineMissesAreDropped) {
   segment.p1.y() += 6.0;
   segment.p2.y() += 6.0;
   const colmap::line3D_t id = line.line3D_id;
+  const size_t track_size = line.track.size();  // `line` goes with lines3D below
   const LineOutlierReport report = DropLineOutliers(3.0, 3, &model);
   EXPECT_EQ(report.segments_dropped, 1);
   EXPECT_EQ(report.tracks_dropped, 0);
@@ -39,7 +40,7 @@ TEST(ModelLineOutliersTest, SegmentsTheLineMissesAreDropped) {
   EXPECT_FALSE(model.segments2D.at({moved.image_id, moved.segment_id}).HasLine3D());
   // The rest keep their tracks, ready to triangulate again.
   EXPECT_EQ(TriangulateModelLines(FindLineTriangulator("opta"), &model).triangulated, static_cast<int>(lines));
-  EXPECT_EQ(model.lines3D.at(id).track.size(), line.track.size() - 1);
+  EXPECT_EQ(model.lines3D.at(id).track.size(), track_size - 1);
 }
 
 TEST(ModelLineOutliersTest, TracksLeftTooShortAreDissolved) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "plucker/sim/random_draws.h"
 #include "plucker/triangulation/point_triangulation_result.h"
 
 namespace plucker {
@@ -27,11 +28,11 @@ inline Matrix34d RandomCamera(std::mt19937& rng) {
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   Eigen::Vector3d center;
   do {
-    center = Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
+    center = DrawVector3(uniform, rng);  // random_draws.h: the same draws with any compiler
   } while (center.norm() < 0.2 || center.norm() > 1.0);
   center = center.normalized() * (6.0 + 2.0 * uniform(rng));
   const Eigen::Vector3d forward = -center.normalized();
-  Eigen::Vector3d up(uniform(rng), uniform(rng), uniform(rng));
+  Eigen::Vector3d up = DrawVector3(uniform, rng);
   const Eigen::Vector3d right = forward.cross(up).normalized();
   up = forward.cross(right);
   Eigen::Matrix3d r;
@@ -51,13 +52,13 @@ inline SyntheticTrack RandomTrack(std::mt19937& rng, int m, double sigma) {
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   std::normal_distribution<double> noise(0.0, 1.0);
   SyntheticTrack track;
-  track.point = Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
+  track.point = DrawVector3(uniform, rng);
   for (int k = 0; k < m; ++k) {
     PointObservation view;
     view.P = RandomCamera(rng);
     view.width = 1000.0;
     view.height = 1000.0;
-    view.point = (view.P * track.point.homogeneous()).hnormalized() + sigma * Eigen::Vector2d(noise(rng), noise(rng));
+    view.point = (view.P * track.point.homogeneous()).hnormalized() + sigma * DrawVector2(noise, rng);
     view.image_id = k;
     track.views.push_back(view);
   }

@@ -1,4 +1,5 @@
 #include "plucker/sim/line_scene.h"
+#include "plucker/sim/random_draws.h"
 
 #include <cmath>
 
@@ -48,7 +49,7 @@ std::vector<LineObservation> ObserveSegment(const LineScene& scene, const Segmen
     for (int j = 0; j < points_per_view; ++j) {
       const double t = points_per_view > 1 ? static_cast<double>(j) / (points_per_view - 1) : 0.5;
       Eigen::Vector2d x = (1.0 - t) * a + t * b;
-      if (sigma > 0.0) x += sigma * Eigen::Vector2d(noise(*rng), noise(*rng));
+      if (sigma > 0.0) x += sigma * DrawVector2(noise, *rng);
       view.points.push_back(x);
     }
     views.push_back(view);

@@ -1,4 +1,5 @@
 #include "plucker/sim/trajectory_scene.h"
+#include "plucker/sim/random_draws.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +67,8 @@ TrajectoryScene MakeTrajectoryScene(TrajectoryKind kind, int num_views, int num_
     const Eigen::Vector3d side = look.cross(Eigen::Vector3d::UnitZ()).normalized();
     const Eigen::Vector3d up = side.cross(look).normalized();
     const double depth = ahead(rng);
-    return Eigen::Vector3d(depth * look + 0.6 * depth * unit(rng) * side + 0.45 * depth * unit(rng) * up);
+    const double along_up = unit(rng), along_side = unit(rng);  // in this order: random_draws.h
+    return Eigen::Vector3d(depth * look + 0.6 * depth * along_side * side + 0.45 * depth * along_up * up);
   };
   for (int k = 0; k < num_lines; ++k) {
     const bool coplanar = k < num_coplanar;
@@ -74,7 +76,7 @@ TrajectoryScene MakeTrajectoryScene(TrajectoryKind kind, int num_views, int num_
       const Eigen::Vector3d mid = random_point();
       Eigen::Vector3d direction;
       if (!coplanar) {
-        direction = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+        direction = DrawVector3(normal, rng).normalized();
       } else if (k % 2 == 0) {
         direction = scene.path_direction;  // parallel to the path
       } else {
@@ -105,7 +107,7 @@ std::vector<LineObservation> ObserveTrajectorySegment(const TrajectoryScene& sce
     view.height = camera.height;
     for (const Eigen::Vector3d& x : {segment.start, segment.end}) {
       Eigen::Vector2d pixel = (camera.P * x.homogeneous()).hnormalized();
-      if (sigma > 0.0) pixel += Eigen::Vector2d(noise(*rng), noise(*rng));
+      if (sigma > 0.0) pixel += DrawVector2(noise, *rng);
       view.points.push_back(pixel);
     }
     views.push_back(view);

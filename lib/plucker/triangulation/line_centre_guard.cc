@@ -14,7 +14,6 @@ namespace plucker {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The plane through the line (m; d) and the centre c has normal c × d − m (the negated moment of the

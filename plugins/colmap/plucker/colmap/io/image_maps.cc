@@ -74,8 +74,9 @@ Status ReadImageMaps(const std::string& directory, const Reconstruction& model, 
         }
       }
     }
+    const image_t missing = id;  // `id` lives in a node of *maps: copied before they are cleared
     maps->clear();
-    return Status::Error(path + ":" + std::to_string(line_number) + ": IMAGE_ID " + std::to_string(id) +
+    return Status::Error(path + ":" + std::to_string(line_number) + ": IMAGE_ID " + std::to_string(missing) +
                          " is not an image of the model");
   }
   return status;

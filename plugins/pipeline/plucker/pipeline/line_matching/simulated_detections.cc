@@ -1,4 +1,5 @@
 #include "plucker/pipeline/line_matching/simulated_detections.h"
+#include "plucker/sim/random_draws.h"
 
 #include <algorithm>
 #include <cmath>
@@ -110,14 +111,14 @@ bool SimulateLineDetections(const colmap::Reconstruction& reference, const Detec
             !Observe(camera, image, line.p1 + t1 * (line.p2 - line.p1), &x1)) {
           continue;
         }
-        x0 += o.noise_px * Eigen::Vector2d(gauss(rng), gauss(rng));
-        x1 += o.noise_px * Eigen::Vector2d(gauss(rng), gauss(rng));
+        x0 += o.noise_px * DrawVector2(gauss, rng);
+        x1 += o.noise_px * DrawVector2(gauss, rng);
         list.push_back({x0, x1, line_id});
       }
     }
     const double w = static_cast<double>(camera.width), h = static_cast<double>(camera.height);
     for (int c = 0; c < o.clutter_per_image; ++c) {
-      const Eigen::Vector2d start(w * uniform(rng), h * uniform(rng));
+      const Eigen::Vector2d start = DrawVector2(uniform, rng).cwiseProduct(Eigen::Vector2d(w, h));
       const double angle = 3.14159265358979323846 * uniform(rng);
       const double length = 20.0 + 130.0 * uniform(rng);
       Eigen::Vector2d end = start + length * Eigen::Vector2d(std::cos(angle), std::sin(angle));
