@@ -87,7 +87,7 @@ case "$command" in
         echo "fuzz: $name failed (the input that did it is in $build/artifacts/$name/)" >&2
         exit 1
       }
-      runs=$(sed -n 's/^stat::number_of_executed_runs: *//p' "$scratch/$name.log")
+      runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$scratch/$name.log")
       echo "fuzz: $name: ${runs:-?} inputs in ${seconds} s, no failure" >&2
     done
     ;;

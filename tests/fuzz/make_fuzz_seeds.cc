@@ -4,6 +4,7 @@
 //   make_fuzz_seeds --check DIR   fails (exit 1, naming the file) unless DIR holds exactly that corpus
 // CTest runs the check on the committed corpus (fuzz_seeds_are_what_plucker_writes).
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,8 @@
 #include "plucker/colmap/io/line_io_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
+#include "plucker/pipeline/io/line_map_obj.h"
+#include "plucker/pipeline/io/line_map_ply.h"
 #include "support/vgg_test_set.h"
 
 namespace {
@@ -103,6 +106,40 @@ Corpus MakeCorpus() {
     }
   }
   corpus["line_matches/base"] = colmap::LineMatchesText(matches);
+  // The line map formats of import-lines (line_map_fuzzer.cc: the first byte picks the format): OBJ and
+  // PLY as plucker exports them; LIMAP's tracks, Line3D++'s text and VGG's .l3d in their documented
+  // layouts (pipeline/io/*.h, vgg/vgg_l3d.h), from the base model's lines.
+  const pipeline::LineMapFile lines = pipeline::LineMapOf(base, false);
+  auto number = [](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.17g", v);
+    return std::string(buffer);
+  };
+  auto xyz = [&](const Eigen::Vector3d& p) { return number(p.x()) + " " + number(p.y()) + " " + number(p.z()); };
+  std::string limap = std::to_string(lines.segments.size()) + "\n", line3dpp, l3d;
+  for (const pipeline::LineMapSegment& segment : lines.segments) {
+    const colmap::Line3D& line = base.lines3D.at(segment.id);
+    std::string images, ids, supports;
+    for (const colmap::LineTrackElement& e : line.track) {
+      images += std::to_string(e.image_id) + " ";
+      ids += std::to_string(e.segment_id) + " ";
+      const colmap::LineSegment2D& s2 = base.segments2D.at({e.image_id, e.segment_id});
+      supports += " " + std::to_string(e.image_id) + " " + std::to_string(e.segment_id) + " " + number(s2.p1.x()) +
+                  " " + number(s2.p1.y()) + " " + number(s2.p2.x()) + " " + number(s2.p2.y());
+    }
+    limap += std::to_string(segment.id) + " " + std::to_string(line.track.size()) + " " +
+             std::to_string(line.track.size()) + "\n" + xyz(segment.p1) + "\n" + xyz(segment.p2) + "\n" + images +
+             "\n" + ids + "\n";
+    line3dpp += "1 " + xyz(segment.p1) + " " + xyz(segment.p2) + " " + std::to_string(line.track.size()) + supports + "\n";
+    l3d += xyz(segment.p1) + " " + xyz(segment.p2) + "\n";
+  }
+  std::string ply;
+  if (!pipeline::LineMapPly(lines, &ply).ok()) std::exit(1);
+  corpus["line_map/limap"] = std::string(1, '\0') + limap;
+  corpus["line_map/line3dpp"] = std::string(1, '\1') + line3dpp;
+  corpus["line_map/obj"] = std::string(1, '\2') + pipeline::LineMapObj(lines);
+  corpus["line_map/ply"] = std::string(1, '\3') + ply;
+  corpus["line_map/l3d"] = std::string(1, '\4') + l3d;
   // The VGG set: one seed per file, its index (in sorted order, as the harness picks it) first.
   const std::string vgg_dir = fuzz::ScratchDirectory() + "/seed_vgg";
   fs::remove_all(vgg_dir);
