@@ -83,7 +83,7 @@ TEST(EvaluationJsonTest, KeysAndNestingAreThePublishedOnesInTheirOrder) {
       "lines.per_line[].angle_deg", "lines.per_line[].distance", "lines.per_line[].endpoint_distance",
       "lines.match", "points",
       "points.count", "points.reference_count", "points.rms_3d", "points.median_3d", "points.per_point",
-      "points.per_point[].id", "points.per_point[].error", "reprojection", "reprojection.points_rms_px",
+      "points.per_point[].id", "points.per_point[].error", "points.unrelated_ids", "reprojection", "reprojection.points_rms_px",
       "reprojection.points_median_px", "reprojection.points_observations", "reprojection.lines_rms_px",
       "reprojection.lines_median_px", "reprojection.lines_endpoints", "alignment", "alignment_correspondences",
       "alignment_rms"};

@@ -128,6 +128,7 @@ Json PointsJson(const pipeline::ModelEvaluation& e) {
     per_point.push_back(std::move(point));
   }
   points["per_point"] = std::move(per_point);
+  points["unrelated_ids"] = e.unrelated_points;  // appended: earlier keys keep their order
   return points;
 }
 

@@ -10,7 +10,8 @@
 //              "median_angle_deg", "rms_angle_deg", "distance_rms", "distance_median", "endpoint_rms",
 //              "endpoint_median",
 //              "per_line": [{"id", "d_qr", "d_orth", "d_euclid", "angle_deg", "distance", "endpoint_distance"}]},
-//    "points": {"count", "reference_count", "rms_3d", "median_3d", "per_point": [{"id", "error"}]},
+//    "points": {"count", "reference_count", "rms_3d", "median_3d", "per_point": [{"id", "error"}],
+//               "unrelated_ids"},
 //    "reprojection": {"points_rms_px", "points_median_px", "points_observations", "lines_rms_px",
 //                     "lines_median_px", "lines_endpoints"},
 //    "alignment": "cameras"|"points"|"none", "alignment_correspondences", "alignment_rms"}

@@ -220,6 +220,11 @@ void PrintEvaluation(const pipeline::ModelEvaluation& e) {
   }
   std::printf("  points  %d of %d matched: RMS 3D error %.3e  median %.3e\n", e.point_error.count, e.reference_points,
               e.point_error.rms, e.point_error.median);
+  if (e.unrelated_points > 0) {
+    std::printf("          %d common POINT3D_IDs name different observations (the models numbered their points "
+                "apart): not compared\n",
+                e.unrelated_points);
+  }
   std::printf("  reprojection RMS: points %.4f px (%d obs), lines %.4f px (%d endpoints)\n",
               e.points_reprojection_px.rms, e.points_reprojection_px.count, e.lines_reprojection_px.rms,
               e.lines_reprojection_px.count);

@@ -1,5 +1,7 @@
 #include "plucker/pipeline/model_alignment.h"
 
+#include "plucker/pipeline/model_correspondence.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <vector>
@@ -51,18 +53,14 @@ Alignment AlignEstimate(const colmap::Reconstruction& reference, const colmap::R
   alignment.method = method;
   std::vector<Eigen::Vector3d> from, to;
   if (method == AlignmentMethod::kCameras) {
-    for (const auto& [id, image] : estimate.images) {
-      const auto ref = reference.images.find(id);
-      if (ref == reference.images.end()) continue;
-      from.push_back(image.ProjectionCenter());
-      to.push_back(ref->second.ProjectionCenter());
+    for (const auto& [ref_id, est_id] : ImagesByName(reference, estimate)) {
+      from.push_back(estimate.images.at(est_id).ProjectionCenter());
+      to.push_back(reference.images.at(ref_id).ProjectionCenter());
     }
   } else if (method == AlignmentMethod::kPoints) {
-    for (const auto& [id, point] : estimate.points3D) {
-      const auto ref = reference.points3D.find(id);
-      if (ref == reference.points3D.end()) continue;
-      from.push_back(point.xyz);
-      to.push_back(ref->second.xyz);
+    for (const colmap::point3D_t id : PointsById(reference, estimate).ids) {
+      from.push_back(estimate.points3D.at(id).xyz);
+      to.push_back(reference.points3D.at(id).xyz);
     }
   }
   if (method != AlignmentMethod::kNone) Similarity(from, to, &alignment);

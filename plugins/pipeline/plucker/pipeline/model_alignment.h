@@ -10,10 +10,11 @@ namespace pipeline {
 
 // The similarity that brings an estimated model into its reference's frame before the two are
 // compared. A reconstruction is only defined up to a similarity (the gauge), so comparing two of them
-// first fixes it by least squares (Umeyama 1991) on correspondences that share an id:
-//   kCameras  the camera centres of the images both models have (by IMAGE_ID; at least 3, not all at
+// first fixes it by least squares (Umeyama 1991) on correspondences (model_correspondence.h):
+//   kCameras  the camera centres of the images both models have (by image NAME; at least 3, not all at
 //             one point). With shared, exact poses this is the identity to rounding.
-//   kPoints   the 3D points both models have (by POINT3D_ID; at least 3, not all at one point). Least
+//   kPoints   the 3D points both models have (by POINT3D_ID, when the ids name the same observations;
+//             at least 3, not all at one point). Least
 //             squares, not robust: badly constrained points pull on it as much as good ones.
 //   kNone     the identity: the estimate is taken to be in the reference's frame already.
 // The result maps estimate coordinates to reference coordinates: X_ref = s·R·X_est + t.

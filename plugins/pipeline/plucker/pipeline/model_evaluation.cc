@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plucker/pipeline/model_correspondence.h"
 #include "plucker/pipeline/model_views.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/metrics/line_metrics.h"
@@ -39,11 +40,10 @@ double CameraCentreRms(const colmap::Reconstruction& reference, const colmap::Re
                        const Eigen::Matrix4d& T) {
   double sum_sq = 0.0;
   int count = 0;
-  for (const auto& [id, image] : estimate.images) {
-    const auto ref = reference.images.find(id);
-    if (ref == reference.images.end()) continue;
-    const Eigen::Vector3d moved = T.topLeftCorner<3, 3>() * image.ProjectionCenter() + T.topRightCorner<3, 1>();
-    sum_sq += (moved - ref->second.ProjectionCenter()).squaredNorm();
+  for (const auto& [ref_id, est_id] : ImagesByName(reference, estimate)) {
+    const Eigen::Vector3d moved =
+        T.topLeftCorner<3, 3>() * estimate.images.at(est_id).ProjectionCenter() + T.topRightCorner<3, 1>();
+    sum_sq += (moved - reference.images.at(ref_id).ProjectionCenter()).squaredNorm();
     ++count;
   }
   return count > 0 ? std::sqrt(sum_sq / count) : 0.0;
@@ -153,12 +153,12 @@ bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Recons
       endpoint.push_back(c.endpoint_distance);
     }
   }
-  for (const auto& [id, ref] : reference.points3D) {
-    const auto est = estimate.points3D.find(id);
-    if (est == estimate.points3D.end()) continue;
+  const PointCorrespondences shared_points = PointsById(reference, estimate_in);
+  evaluation.unrelated_points = shared_points.unrelated;
+  for (const colmap::point3D_t id : shared_points.ids) {
     PointComparison c;
     c.id = id;
-    c.error = (to_eval(ref.xyz) - to_eval(est->second.xyz)).norm();
+    c.error = (to_eval(reference.points3D.at(id).xyz) - to_eval(estimate.points3D.at(id).xyz)).norm();
     evaluation.points.push_back(c);
     point_error.push_back(c.error);
   }

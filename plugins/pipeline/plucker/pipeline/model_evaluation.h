@@ -12,7 +12,8 @@ namespace plucker {
 namespace pipeline {
 
 // Compares an estimated model with a reference: lines matched by LINE3D_ID or by geometry (when the two
-// maps share no ids, geometric_line_evaluation.h), points by POINT3D_ID.
+// maps share no ids, geometric_line_evaluation.h), points by POINT3D_ID where the ids name the same
+// observations (model_correspondence.h).
 //
 // Frames: the line metrics are not invariant to the world frame. kWorld computes them in the world
 // frame as given (as the paper's Table 4 is); kNormalized first applies to both models the similarity
@@ -59,6 +60,7 @@ struct ModelEvaluation {
   std::vector<PointComparison> points;
   int reference_lines = 0;   // lines in the reference (matched or not)
   int reference_points = 0;
+  int unrelated_points = 0;  // common POINT3D_IDs naming different observations: not compared
   Summary qr, orth, euclid, angle_deg, distance, endpoint, point_error;
   // Reprojection RMS of the estimate against its own observations, pixels (pinhole image for lines).
   Summary points_reprojection_px;
