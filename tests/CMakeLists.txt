@@ -70,3 +70,11 @@ add_test(NAME downstream_version_check
                  -DPLUCKER_GENERATOR=${CMAKE_GENERATOR} -DPLUCKER_VERSION=${PROJECT_VERSION}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_version_check.cmake)
 set_tests_properties(downstream_version_check PROPERTIES TIMEOUT 300)
+
+# docs/tutorial.md: every ```sh block runs, in order, on the VGG house (skipped without it or colmap).
+if(TARGET plucker_mapping)
+  add_test(NAME tutorial_test
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_tutorial.sh ${PROJECT_SOURCE_DIR}/docs/tutorial.md
+                   ${CMAKE_BINARY_DIR}/bin ${PLUCKER_SHARED_DIR}/data/vgg/model_house)
+  set_tests_properties(tutorial_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

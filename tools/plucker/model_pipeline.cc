@@ -218,8 +218,12 @@ void PrintEvaluation(const pipeline::ModelEvaluation& e) {
                 e.qr.count, e.reference_lines, e.qr.rms, e.orth.rms, e.euclid.rms, e.angle_deg.median, e.distance.rms,
                 e.endpoint.rms);
   }
-  std::printf("  points  %d of %d matched: RMS 3D error %.3e  median %.3e\n", e.point_error.count, e.reference_points,
-              e.point_error.rms, e.point_error.median);
+  if (e.point_error.count > 0) {
+    std::printf("  points  %d of %d matched: RMS 3D error %.3e  median %.3e\n", e.point_error.count,
+                e.reference_points, e.point_error.rms, e.point_error.median);
+  } else {
+    std::printf("  points  0 of %d matched\n", e.reference_points);
+  }
   if (e.unrelated_points > 0) {
     std::printf("          %d common POINT3D_IDs name different observations (the models numbered their points "
                 "apart): not compared\n",
