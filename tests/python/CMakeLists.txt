@@ -8,5 +8,5 @@ if(NOT Python3_FOUND)
 endif()
 add_test(NAME python_package_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_python_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                 "${Python3_EXECUTABLE}" $<TARGET_FILE:plucker> ${CMAKE_CXX_COMPILER})
+                 "${Python3_EXECUTABLE}" $<TARGET_FILE:plucker> ${CMAKE_CXX_COMPILER} ${PLUCKER_SHARED_DIR})
 set_tests_properties(python_package_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 2400)

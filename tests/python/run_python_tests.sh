@@ -19,6 +19,7 @@ build_dir=$2
 python=${3:-}
 cli=${4:-}
 compiler=${5:-}
+shared_dir=${6:-}  # the VGG data (PLUCKER_SHARED_DIR), for the tests that read it
 
 skip() {
   echo "python_package_test: SKIPPED: $*"
@@ -75,7 +76,7 @@ install_time=$(elapsed "$start")
 start=$(seconds)
 cd "$work"  # not the source tree: the tests must import the installed package
 status=0
-PLUCKER_CLI=$cli PLUCKER_SOURCE_DIR=$source_dir MPLBACKEND=Agg \
+PLUCKER_CLI=$cli PLUCKER_SOURCE_DIR=$source_dir PLUCKER_SHARED_DIR=$shared_dir MPLBACKEND=Agg \
   "$venv_python" -m pytest -p no:cacheprovider -q "$source_dir/tests/python" || status=$?
 echo "python_package_test: venv + requirements ${setup_time} s, pip install . ${install_time} s," \
      "pytest $(elapsed "$start") s"

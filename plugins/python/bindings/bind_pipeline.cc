@@ -18,6 +18,7 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "errors.h"
+#include "options_kwargs.h"
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/line_ml.h"
 #include "plucker/pipeline/geometric_line_evaluation.h"
@@ -138,18 +139,7 @@ refined — poses, intrinsics, points and lines — with the gauge fixed by the 
 coordinate of a second (as COLMAP does). The CLI's `refine` keeps poses and intrinsics constant unless
 --refine-poses / --refine-intrinsics: set constant_poses / constant_intrinsics for the same.)doc")
       .def(nb::init<>())
-      .def("__init__",
-           [](BundleAdjustmentOptions* self, nb::kwargs kwargs) {
-             // Set the attributes on a separate instance (self is not initialised yet), then copy it.
-             nb::object options = nb::cast(BundleAdjustmentOptions());
-             for (auto [key, value] : kwargs) {
-               if (!nb::hasattr(options, key)) {
-                 throw nb::type_error(("BundleAdjustmentOptions: no option '" + nb::cast<std::string>(key) + "'").c_str());
-               }
-               nb::setattr(options, key, value);
-             }
-             new (self) BundleAdjustmentOptions(nb::cast<const BundleAdjustmentOptions&>(options));
-           },
+      .def("__init__", &InitFromKwargs<BundleAdjustmentOptions>,
            "kwargs"_a, "Any of the attributes as keywords, e.g. BundleAdjustmentOptions(constant_poses=True, loss='huber').")
       .def_rw("constant_poses", &BundleAdjustmentOptions::constant_poses)
       .def_rw("constant_intrinsics", &BundleAdjustmentOptions::constant_intrinsics)

@@ -14,7 +14,12 @@ NB_MODULE(_ext, m) {
   plucker::python::BindMetrics(m);
   plucker::python::BindModel(m);
   plucker::python::BindPipeline(m);
+  plucker::python::BindMatching(m);
+  plucker::python::BindLineMaps(m);
 #ifdef PLUCKER_PYTHON_WITH_OPENCV
   plucker::python::BindDetection(m);
+#endif
+#ifdef PLUCKER_PYTHON_WITH_MAPPING
+  plucker::python::BindMapping(m);
 #endif
 }

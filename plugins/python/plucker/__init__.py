@@ -67,11 +67,22 @@ from ._ext import (
     simulate,
     line_track_views,
     point_track_views,
+    # line matching and other tools' line maps
+    LineMatchingOptions,
+    LineMatchingResult,
+    match_lines,
+    export_line_map,
+    import_line_map,
 )
 from ._pycolmap import from_pycolmap, to_pycolmap
 
 try:  # line detection: only when plucker was built with plugins/opencv (OpenCV with contrib)
     from ._ext import ImageDetectionReport, LineDetectionResult, detect_lines, line_detectors
+except ImportError:  # pragma: no cover
+    pass
+
+try:  # line mapping: only when plucker was built with plugins/mapping (OpenCV with contrib, and Ceres)
+    from ._ext import LineMapResult, map_lines
 except ImportError:  # pragma: no cover
     pass
 

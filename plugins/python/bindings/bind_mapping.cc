@@ -1,0 +1,104 @@
+// plucker.map_lines: a refined 3D line map from a posed model and its images, exactly as
+// `plucker map-lines` makes it (plugins/mapping/plucker/mapping/map_lines.h). Built only when
+// plugins/mapping is (OpenCV with contrib, and Ceres); plucker.map_lines is absent otherwise.
+#include "opaque_types.h"  // first: see there
+
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <optional>
+#include <string>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "errors.h"
+#include "line_matching_bindings.h"
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/mapping/map_lines.h"
+
+namespace plucker::python {
+
+namespace {
+
+using namespace nb::literals;
+
+struct MappingResult {
+  mapping::MapLinesReport report;
+  ArrayOut<uint8_t> descriptors;  // (S, 32), in segments2D order
+};
+
+MappingResult MapLines(colmap::Reconstruction* model, const std::string& images_dir,
+                       const std::optional<std::string>& image_maps_dir, const std::string& detector,
+                       double min_length_px, int max_segments, int max_image_size, bool subpixel,
+                       const std::optional<pipeline::LineMatchingOptions>& matching, double max_segment_error_px,
+                       int num_threads) {
+  ThrowIfError(colmap::ValidateReconstruction(*model));
+  colmap::ImageMaps maps;
+  if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(*image_maps_dir, &maps));
+  // The CLI's map-lines: one thread count for every stage, one length for detection and matching.
+  const int threads = ThreadCount(num_threads);
+  mapping::MapLinesOptions options;
+  options.detection.detector = detector;
+  options.detection.min_length_px = min_length_px;
+  options.detection.max_segments = max_segments;
+  options.detection.max_image_size = max_image_size;
+  options.detection.subpixel = subpixel;
+  options.detection.num_threads = threads;
+  options.map.matching = matching.value_or(pipeline::LineMatchingOptions());
+  options.map.matching.min_segment_length_px = min_length_px;
+  options.map.max_segment_error_px = max_segment_error_px;
+  options.map.num_threads = threads;
+  MappingResult result;
+  colmap::LineDescriptors descriptors;
+  colmap::Status status = colmap::Status::Ok();
+  {
+    nb::gil_scoped_release release;
+    status = mapping::MapLines(model, images_dir, maps, options, &descriptors, &result.report);
+  }
+  ThrowIfError(status);
+  uint8_t* out = nullptr;
+  result.descriptors = NewArray<uint8_t>({model->segments2D.size(), 32}, &out);
+  for (const auto& [key, segment] : model->segments2D) {
+    const colmap::LineDescriptor& d = descriptors.at(key.first).at(key.second);
+    out = std::copy(d.begin(), d.end(), out);
+  }
+  return result;
+}
+
+}  // namespace
+
+void BindMapping(nb::module_& m) {
+  nb::class_<MappingResult>(m, "LineMapResult", "What map_lines did.")
+      .def_prop_ro("images", [](const MappingResult& r) { return r.report.map.images; })
+      .def_prop_ro("segments", [](const MappingResult& r) { return r.report.map.segments; }, "detected, in all images")
+      .def_prop_ro("lines", [](const MappingResult& r) { return r.report.map.lines; }, "in the final map")
+      .def_prop_ro("line_segments", [](const MappingResult& r) { return r.report.map.line_segments; },
+                   "segments in the final map's tracks")
+      .def_prop_ro("rms_px", [](const MappingResult& r) { return r.report.map.rms_px; },
+                   "RMS endpoint-to-line distance of those segments, pinhole-image pixels")
+      .def_prop_ro("images_skipped", [](const MappingResult& r) { return r.report.detection.images_skipped; })
+      .def_prop_ro("warnings", [](const MappingResult& r) { return r.report.warnings; })
+      .def_prop_ro("matches", [](const MappingResult& r) { return MatchesArray(r.report.map.matching.matches); },
+                   nb::rv_policy::move, kMatchesDoc)
+      .def_prop_ro("descriptors", [](const MappingResult& r) { return r.descriptors; }, nb::rv_policy::move,
+                   "(S, 32) uint8 LBD descriptors, one row per segment in segments2D order.")
+      .def_prop_ro("seconds", [](const MappingResult& r) { return r.report.seconds_total; }, "wall time")
+      .def("summary", [](const MappingResult& r) { return r.report.Summary(); }, "What every stage did, as the CLI prints it.")
+      .def("__repr__", [](const MappingResult& r) { return r.report.Summary(); });
+
+  m.def("map_lines", &MapLines, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),
+        "detector"_a = opencv::kDefaultLineDetector, "min_length_px"_a = 20.0, "max_segments"_a = 0,
+        "max_image_size"_a = 0, "subpixel"_a = false, "matching"_a = nb::none(), "max_segment_error_px"_a = 1.5,
+        "num_threads"_a = 0, R"doc(
+Makes a refined 3D line map of a posed model from its images, as `plucker map-lines` does, in place:
+detect segments (detect_lines' detection, with LBD), match them into tracks (match_lines; `matching` a
+LineMatchingOptions, its min_segment_length_px taken from min_length_px as in the CLI), triangulate
+(maximum likelihood from OPTa), refine the lines with a robust loss (poses fixed), drop segments still
+farther than max_segment_error_px from their line, triangulate and refine again. The model's segments2D
+and lines3D are replaced; cameras, poses and points are kept. Images that are missing or of the wrong
+size are skipped and listed in the result's warnings; ModelError when none can be used or the map cannot
+be built. The GIL is released; the map does not depend on num_threads (0: one per hardware thread).)doc");
+}
+
+}  // namespace plucker::python
