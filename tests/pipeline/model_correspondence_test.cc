@@ -105,6 +105,41 @@ TEST(ModelCorrespondenceTest, SameIdsWithSharedObservationsAreComparedWhateverTh
   EXPECT_LT(a.rms, 1e-9);
 }
 
+TEST(ModelCorrespondenceTest, NoisyObservationsOfTheSameKeypointsNameTheSamePoints) {
+  // The simulator's input observes the reference's keypoints with noise: same ids, same indices.
+  SimulationOptions options;
+  options.noise_px = 0.5;
+  Reconstruction input, reference;
+  std::string error;
+  ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+  const PointCorrespondences c = PointsById(reference, input);
+  EXPECT_EQ(c.ids.size(), reference.points3D.size());
+  EXPECT_EQ(c.unrelated, 0);
+}
+
+TEST(ModelCorrespondenceTest, ANumberingThatAgreesByChanceOnAFewIdsIsStillAnotherNumbering) {
+  const Reconstruction reference = Reference();
+  Reconstruction estimate = Renumbered(reference, 5);
+  // Give three shifted points an observation of the reference point with their id, as two independent
+  // numberings can by chance: still fewer than half agree, so no id is compared.
+  int planted = 0;
+  for (auto& [id, point] : estimate.points3D) {
+    const auto ref = reference.points3D.find(id);
+    if (ref == reference.points3D.end() || planted == 3) continue;
+    colmap::TrackElement element = ref->second.track.front();
+    const std::string& name = reference.images.at(element.image_id).name;
+    for (const auto& [image_id, image] : estimate.images) {
+      if (image.name == name) element.image_id = image_id;
+    }
+    point.track.push_back(element);
+    ++planted;
+  }
+  ASSERT_EQ(planted, 3);
+  const PointCorrespondences c = PointsById(reference, estimate);
+  EXPECT_TRUE(c.ids.empty());
+  EXPECT_EQ(c.unrelated, static_cast<int>(reference.points3D.size()) - 5);
+}
+
 TEST(ModelCorrespondenceTest, PointsWithoutTracksAreTrustedById) {
   const Reconstruction reference = Reference();
   Reconstruction bare = reference;

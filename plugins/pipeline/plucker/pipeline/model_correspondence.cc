@@ -1,5 +1,6 @@
 #include "plucker/pipeline/model_correspondence.h"
 
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -8,30 +9,26 @@ namespace pipeline {
 
 namespace {
 
-constexpr double kSameObservationPx = 1e-6;
-
-struct Observation {
-  const std::string* name = nullptr;
-  Eigen::Vector2d xy;
-};
-
-// The track's observations that exist in the model (a dangling element is ignored, not trusted).
-std::vector<Observation> Observations(const colmap::Reconstruction& model, const colmap::Point3D& point) {
-  std::vector<Observation> out;
+// The track's observations as (image NAME, POINT2D_IDX), sorted; elements naming no image are left out.
+std::vector<std::pair<std::string, colmap::point2D_t>> Observations(const colmap::Reconstruction& model,
+                                                                   const colmap::Point3D& point) {
+  std::vector<std::pair<std::string, colmap::point2D_t>> out;
   out.reserve(point.track.size());
   for (const colmap::TrackElement& element : point.track) {
     const auto image = model.images.find(element.image_id);
-    if (image == model.images.end() || element.point2D_idx >= image->second.points2D.size()) continue;
-    out.push_back({&image->second.name, image->second.points2D[element.point2D_idx].xy});
+    if (image != model.images.end()) out.emplace_back(image->second.name, element.point2D_idx);
   }
+  std::sort(out.begin(), out.end());
   return out;
 }
 
-bool ShareObservation(const std::vector<Observation>& a, const std::vector<Observation>& b) {
-  for (const Observation& x : a) {
-    for (const Observation& y : b) {
-      if (*x.name == *y.name && (x.xy - y.xy).cwiseAbs().maxCoeff() <= kSameObservationPx) return true;
-    }
+bool ShareObservation(const std::vector<std::pair<std::string, colmap::point2D_t>>& a,
+                      const std::vector<std::pair<std::string, colmap::point2D_t>>& b) {
+  auto i = a.begin();
+  auto j = b.begin();
+  while (i != a.end() && j != b.end()) {
+    if (*i == *j) return true;
+    if (*i < *j) ++i; else ++j;
   }
   return false;
 }
@@ -52,16 +49,24 @@ std::vector<std::pair<colmap::image_t, colmap::image_t>> ImagesByName(const colm
 
 PointCorrespondences PointsById(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate) {
   PointCorrespondences out;
+  std::vector<colmap::point3D_t> unchecked, agreeing;
+  int checked = 0;
   for (const auto& [id, ref] : reference.points3D) {
     const auto est = estimate.points3D.find(id);
     if (est == estimate.points3D.end()) continue;
-    if (!ref.track.empty() && !est->second.track.empty() &&
-        !ShareObservation(Observations(reference, ref), Observations(estimate, est->second))) {
-      ++out.unrelated;
+    if (ref.track.empty() || est->second.track.empty()) {
+      unchecked.push_back(id);
       continue;
     }
-    out.ids.push_back(id);
+    ++checked;
+    if (ShareObservation(Observations(reference, ref), Observations(estimate, est->second))) agreeing.push_back(id);
   }
+  const bool same_numbering = 2 * static_cast<int>(agreeing.size()) >= checked;
+  if (!same_numbering) agreeing.clear();
+  out.unrelated = checked - static_cast<int>(agreeing.size());
+  out.ids = unchecked;
+  out.ids.insert(out.ids.end(), agreeing.begin(), agreeing.end());
+  std::sort(out.ids.begin(), out.ids.end());
   return out;
 }
 

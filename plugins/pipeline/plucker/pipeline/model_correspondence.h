@@ -19,12 +19,16 @@ std::vector<std::pair<colmap::image_t, colmap::image_t>> ImagesByName(const colm
 
 struct PointCorrespondences {
   std::vector<colmap::point3D_t> ids;  // POINT3D_IDs that name the same point in both models, ascending
-  int unrelated = 0;                   // common POINT3D_IDs whose tracks name different observations
+  int unrelated = 0;                   // common POINT3D_IDs not compared (see PointsById)
 };
 
-// A POINT3D_ID present in both models names the same point when the tracks share an observation: the
-// same image (by NAME) and the same 2D position (within 1e-6 px). A side without a track (a reference
-// imported with bare coordinates) cannot be checked and is trusted by id, as before this rule.
+// A POINT3D_ID present in both models names the same point when the two tracks share an observation:
+// the same image (by NAME) and the same POINT2D_IDX. Positions are not compared: a simulated input and
+// its reference, or VGG's input and reference, observe the same keypoints at different (noisy, exact)
+// positions. Because two independent numberings can share an (image, index) by chance, the models'
+// numberings are taken to agree only when at least half of the common ids with tracks on both sides
+// share an observation; otherwise no id is compared and all of them count as unrelated. A side without
+// a track (a reference imported with bare coordinates) cannot be checked and is trusted by id.
 PointCorrespondences PointsById(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate);
 
 }  // namespace pipeline
