@@ -109,6 +109,48 @@ TEST(LineMapRenderTest, FrontViewLooksAlongTheCamerasAndTopViewFromAbove) {
   }
 }
 
+TEST(LineMapRenderTest, OutlyingGeometryStopsAtTheTitleBandAndTheColourBarColumn) {
+  // 200 short segments in a square, a camera, and one segment that reaches far up and right (its far
+  // endpoint is in the outlying 1 % the framing leaves out): it must not cross the labels' areas.
+  Reconstruction model = Scene();
+  model.lines3D.clear();
+  for (int k = 0; k < 200; ++k) {
+    colmap::Line3D line;
+    line.line3D_id = k + 1;
+    line.p1 = Eigen::Vector3d(-1.0 + 0.01 * k, -1.0 + 0.01 * k, 5.0);
+    line.p2 = line.p1 + Eigen::Vector3d(0.05, 0.0, 0.0);
+    line.line = PluckerLine::FromPoints(line.p1, line.p2).Normalized();
+    line.track.resize(3 + k % 3);
+    model.lines3D[line.line3D_id] = line;
+  }
+  colmap::Line3D far = model.lines3D.at(1);
+  far.line3D_id = 1000;
+  far.p2 = Eigen::Vector3d(40.0, -40.0, 5.0);  // world −y is up in the picture
+  far.line = PluckerLine::FromPoints(far.p1, far.p2).Normalized();
+  model.lines3D[far.line3D_id] = far;
+  RenderOptions options;
+  options.view = RenderView::kFront;
+  options.points = false;
+  cv::Mat image;
+  RenderStats stats;
+  std::string error;
+  ASSERT_TRUE(RenderLineMap(model, options, &image, &stats, &error)) << error;
+  const cv::Vec3b background(28, 28, 28);
+  auto count_drawn = [&](const cv::Rect& area) {
+    int drawn = 0;
+    for (int y = area.y; y < area.y + area.height; ++y) {
+      for (int x = area.x; x < area.x + area.width; ++x) drawn += image.at<cv::Vec3b>(y, x) != background;
+    }
+    return drawn;
+  };
+  // Right of the title's text in the title band, and above and below the colour bar in its column.
+  const int column = image.cols - std::max(120, image.cols / 8);
+  EXPECT_EQ(count_drawn(cv::Rect(700, 0, column - 700, 40)), 0);
+  EXPECT_EQ(count_drawn(cv::Rect(column, 0, image.cols - column, image.rows / 3 - 40)), 0);
+  EXPECT_EQ(count_drawn(cv::Rect(column, 2 * image.rows / 3 + 40, image.cols - column, image.rows / 3 - 40)), 0);
+  EXPECT_GT(count_drawn(cv::Rect(0, 60, column, image.rows - 60)), 1000) << "the scene is drawn";
+}
+
 TEST(LineMapRenderTest, ColoursByErrorAndRefusesBadInput) {
   RenderOptions options;
   ASSERT_TRUE(ParseRenderColour("error", &options.colour));

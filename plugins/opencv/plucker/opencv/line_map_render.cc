@@ -204,6 +204,7 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
   int width = options.width, height = options.height;
   Projector project;
   int samples = 1;
+  cv::Rect drawing_area(0, 0, width, height);  // orthographic views: below the title, left of the colour bar
   std::vector<Eigen::Vector3d> corners_of_cameras;
   double camera_depth = 0.0;
   // Extent of the scene, for the pyramids' size.
@@ -212,6 +213,13 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
   if (anchors.empty()) {
     for (const auto& [id, point] : model.points3D) anchors.push_back(point.xyz);
   }
+  // The pyramids: 4 % of the scene's extent deep.
+  if (!anchors.empty()) {
+    Eigen::Vector3d lo = anchors.front(), hi = lo;
+    for (const Eigen::Vector3d& X : anchors) lo = lo.cwiseMin(X), hi = hi.cwiseMax(X);
+    camera_depth = 0.04 * (hi - lo).norm();
+  }
+  if (!(camera_depth > 0.0)) camera_depth = 0.1;
   if (options.view == RenderView::kCamera) {
     const auto image = model.images.find(options.image_id);
     if (image == model.images.end()) {
@@ -237,23 +245,37 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
     samples = 32;
   } else {
     const Axes axes = OrthographicAxes(model, options.view);
+    // The structure's extent without its outlying 1 % on each side (a few far, badly constrained points
+    // or lines would shrink the scene to a dot), joined with every camera whole (centre and pyramid).
     std::vector<double> xs, ys;
     for (const Eigen::Vector3d& X : anchors) xs.push_back(X.dot(axes.right)), ys.push_back(X.dot(axes.up));
+    double x_lo = Percentile(xs, 0.01), x_hi = Percentile(xs, 0.99);
+    double y_lo = Percentile(ys, 0.01), y_hi = Percentile(ys, 0.99);
     if (options.cameras) {
       for (const auto& [id, image] : model.images) {
-        xs.push_back(image.ProjectionCenter().dot(axes.right));
-        ys.push_back(image.ProjectionCenter().dot(axes.up));
+        std::vector<Eigen::Vector3d> outline{image.ProjectionCenter()};
+        const auto camera = model.cameras.find(image.camera_id);
+        if (camera != model.cameras.end() && camera->second.width > 0 && camera->second.height > 0) {
+          for (const Eigen::Vector3d& corner : CameraCorners(camera->second, image, camera_depth)) outline.push_back(corner);
+        }
+        for (const Eigen::Vector3d& X : outline) {
+          x_lo = std::min(x_lo, X.dot(axes.right)), x_hi = std::max(x_hi, X.dot(axes.right));
+          y_lo = std::min(y_lo, X.dot(axes.up)), y_hi = std::max(y_hi, X.dot(axes.up));
+        }
       }
     }
-    const double x_lo = Percentile(xs, 0.01), x_hi = Percentile(xs, 0.99);
-    const double y_lo = Percentile(ys, 0.01), y_hi = Percentile(ys, 0.99);
-    const int usable_width = width - std::max(120, width / 8);  // the colour bar's column
+    // The drawing area leaves the title's band at the top and the colour bar's column at the right.
+    const int usable_width = width - std::max(120, width / 8);
+    const int title_band = static_cast<int>(std::lround(60.0 * std::max(0.5, width / 2000.0)));
+    const int usable_height = height - title_band;
+    drawing_area = cv::Rect(0, title_band, usable_width, usable_height);
     const double span_x = std::max(x_hi - x_lo, 1e-12), span_y = std::max(y_hi - y_lo, 1e-12);
-    const double scale = 0.9 * std::min(usable_width / span_x, height / span_y);
+    const double scale = 0.94 * std::min(usable_width / span_x, usable_height / span_y);
     const double cx = 0.5 * (x_lo + x_hi), cy = 0.5 * (y_lo + y_hi);
-    project = [axes, scale, cx, cy, usable_width, height](const Eigen::Vector3d& X, Eigen::Vector3d* p) {
-      *p = Eigen::Vector3d(0.5 * usable_width + (X.dot(axes.right) - cx) * scale,
-                           0.5 * height - (X.dot(axes.up) - cy) * scale, X.dot(axes.view));
+    const double centre_x = 0.5 * usable_width, centre_y = title_band + 0.5 * usable_height;
+    project = [axes, scale, cx, cy, centre_x, centre_y](const Eigen::Vector3d& X, Eigen::Vector3d* p) {
+      *p = Eigen::Vector3d(centre_x + (X.dot(axes.right) - cx) * scale, centre_y - (X.dot(axes.up) - cy) * scale,
+                           X.dot(axes.view));
       return true;
     };
   }
@@ -261,13 +283,6 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
     *error = "the picture must be at least 64 × 64 pixels";
     return false;
   }
-  // The pyramids: 4 % of the scene's extent deep.
-  if (!anchors.empty()) {
-    Eigen::Vector3d lo = anchors.front(), hi = lo;
-    for (const Eigen::Vector3d& X : anchors) lo = lo.cwiseMin(X), hi = hi.cwiseMax(X);
-    camera_depth = 0.04 * (hi - lo).norm();
-  }
-  if (!(camera_depth > 0.0)) camera_depth = 0.1;
 
   cv::Mat canvas(height, width, CV_8UC3, kBackground);
   const int thickness = std::max(1, width / 900);
@@ -319,6 +334,12 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
   std::stable_sort(segments.begin(), segments.end(), [](const Segment3& a, const Segment3& b) { return a.depth > b.depth; });
   for (const Segment3& s : segments) {
     stats.lines += DrawSegment(&canvas, project, s.a, s.b, samples, s.colour, thickness + 1) ? 1 : 0;
+  }
+  if (options.view != RenderView::kCamera) {
+    // What the framing left outside the drawing area (the outlying 1 %) is cut at its edge, so that no
+    // segment runs through the title or the colour bar.
+    canvas(cv::Rect(0, 0, width, drawing_area.y)).setTo(kBackground);
+    canvas(cv::Rect(drawing_area.width, 0, width - drawing_area.width, height)).setTo(kBackground);
   }
   if (!values.empty()) {
     DrawColourBar(&canvas, stats, options.colour == RenderColour::kTrackLength ? "track length" : "error (px)",
