@@ -19,6 +19,7 @@
 #include "plucker/version.h"
 #include "support/cli_help.h"
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 
 namespace plucker::testing {
 namespace {
@@ -28,10 +29,7 @@ namespace fs = std::filesystem;
 class CliOptionsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("plucker_cli_options_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = plucker::testing::FreshTestDirectory("plucker_cli_options");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 
 namespace {
 
@@ -31,10 +32,7 @@ std::map<std::string, std::string> Snapshot(const fs::path& dir) {
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("plucker_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = plucker::testing::FreshTestDirectory("plucker_cli");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }

@@ -9,6 +9,7 @@
 #include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/io/reconstruction_io.h"
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 
 namespace plucker::testing {
 namespace {
@@ -23,10 +24,7 @@ class MapLinesCliTest : public ::testing::Test {
 #endif
     data_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
     if (!fs::exists(data_ + "/images")) GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";
-    dir_ = fs::temp_directory_path() / ("plucker_map_lines_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = plucker::testing::FreshTestDirectory("plucker_map_lines_cli");
     ASSERT_EQ(RunPlucker("import-vgg --quiet --input " + data_ + " --output " + Path("house")).status, 0);
     // A COLMAP-like model: cameras, images, points (and import-vgg's image maps), no line files.
     fs::create_directories(Path("sparse"));

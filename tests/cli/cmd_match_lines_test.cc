@@ -11,6 +11,7 @@
 #include "plucker/colmap/io/reconstruction_io.h"
 #include "plucker/pipeline/line_matching/line_track_scoring.h"
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 
 namespace plucker::testing {
 namespace {
@@ -20,10 +21,7 @@ namespace fs = std::filesystem;
 class MatchLinesCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("plucker_match_lines_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = plucker::testing::FreshTestDirectory("plucker_match_lines");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 
 namespace plucker::testing {
 namespace {
@@ -19,9 +20,7 @@ const fs::path kData = fs::path(PLUCKER_SOURCE_DIR) / "data";
 class DataTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("plucker_data_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = plucker::testing::FreshTestDirectory("plucker_data", /*create=*/false);
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;

@@ -14,6 +14,7 @@
 #include "plucker/colmap/io/reconstruction_io.h"
 #include "plucker/pipeline/io/line_map_ply.h"
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 
 namespace plucker::testing {
 namespace {
@@ -24,10 +25,7 @@ using Json = nlohmann::json;
 class LineMapCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("plucker_line_map_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = plucker::testing::FreshTestDirectory("plucker_line_map_cli");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }

@@ -13,6 +13,8 @@
 #include "plucker/vgg/vgg_dataset.h"
 #include "plucker/vgg/vgg_import.h"
 
+#include "support/test_directory.h"
+
 namespace plucker::mapping {
 namespace {
 
@@ -31,10 +33,7 @@ class MapLinesHouseTest : public ::testing::Test {
     model_ = imported_.input;
     model_.segments2D.clear();
     model_.lines3D.clear();
-    scratch_ = fs::temp_directory_path() / ("plucker_map_lines_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
+    scratch_ = plucker::testing::FreshTestDirectory("plucker_map_lines");
   }
   void TearDown() override {
     std::error_code ec;

@@ -5,20 +5,14 @@
 #include <Eigen/Geometry>
 
 #include "plucker/pipeline/model_simulation.h"
+#include "support/simulated_reference.h"
 
 namespace plucker::pipeline {
 namespace {
 
 using colmap::Reconstruction;
 
-Reconstruction Reference() {
-  SimulationOptions options;
-  options.noise_px = 0.0;
-  Reconstruction input, reference;
-  std::string error;
-  EXPECT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
-  return reference;
-}
+Reconstruction Reference() { return plucker::testing::SimulatedReference(); }
 
 // The model in a world moved by X' = s·R·X + t: poses and structure alike.
 Reconstruction Moved(const Reconstruction& model, double s, const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {

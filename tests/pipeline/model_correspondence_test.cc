@@ -7,19 +7,16 @@
 #include "plucker/pipeline/model_alignment.h"
 #include "plucker/pipeline/model_evaluation.h"
 #include "plucker/pipeline/model_simulation.h"
+#include "support/simulated_reference.h"
 
 namespace plucker::pipeline {
 namespace {
 
 using colmap::Reconstruction;
 
-// A simulated reference with points and no lines (these tests are about images and points).
+// The simulated reference without its lines (these tests are about images and points).
 Reconstruction Reference() {
-  SimulationOptions options;
-  options.noise_px = 0.0;
-  Reconstruction input, reference;
-  std::string error;
-  EXPECT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+  Reconstruction reference = plucker::testing::SimulatedReference();
   reference.lines3D.clear();
   reference.segments2D.clear();
   return reference;

@@ -3,20 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "plucker/pipeline/model_simulation.h"
+#include "support/simulated_reference.h"
 
 namespace plucker::pipeline {
 namespace {
 
 using colmap::Reconstruction;
 
-Reconstruction Reference() {
-  SimulationOptions options;
-  options.noise_px = 0.0;
-  Reconstruction input, reference;
-  std::string error;
-  EXPECT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
-  return reference;
-}
+Reconstruction Reference() { return plucker::testing::SimulatedReference(); }
 
 // The model after X' = s·R·X + c, poses and structure alike (images see the same pixels).
 Reconstruction Moved(const Reconstruction& model, double s, const Eigen::Quaterniond& q, const Eigen::Vector3d& c) {
