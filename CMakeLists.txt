@@ -14,7 +14,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_program(PLUCKER_CCACHE ccache)
 if(PLUCKER_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${PLUCKER_CCACHE})
+  # Paths below the source tree are hashed relative to it (CCACHE_BASEDIR), so that every build of a
+  # clone, wherever it lies (build/, the Python wheel's build-python/, the sanitizer build), and every
+  # other clone share the compiled objects.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${PLUCKER_CCACHE})
 endif()
 
 option(PLUCKER_BUILD_TESTS "Build the GoogleTest suite" ON)
