@@ -9,9 +9,10 @@
 # Usage:
 #   scripts/fuzz.sh build                  configure and build build-asan/ (tests, tools, harnesses)
 #   scripts/fuzz.sh test                   the CTest suite under ASan + UBSan, but for one long
-#                                          arithmetic test (below); the Python package test and the
-#                                          downstream-package test are not registered in this build
-#                                          (they build outside projects with their own flags)
+#                                          arithmetic test (below); python_package_test,
+#                                          downstream_package_test, downstream_version_check and
+#                                          tutorial_test are not registered in this build (they build
+#                                          outside projects with their own flags, or run colmap/Python)
 #   scripts/fuzz.sh smoke [SECONDS]        every harness for SECONDS each (default 3) from its seeds
 #   scripts/fuzz.sh run NAME [SECONDS] [libFuzzer flags...]
 #                                          one harness (e.g. images_text) for SECONDS (default 0: until

@@ -58,7 +58,7 @@ add_test(NAME fuzz_seeds_are_what_plucker_writes
 
 # Instrumented builds (PLUCKER_SANITIZE) skip the tests below: they build an outside project with its
 # own flags against these libraries (the downstream project; the Python package, whose extension an
-# uninstrumented interpreter cannot load).
+# uninstrumented interpreter cannot load) or run other programs (the tutorial: colmap, Python).
 if(PLUCKER_SANITIZE)
   return()
 endif()
