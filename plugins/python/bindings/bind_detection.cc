@@ -12,6 +12,7 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "errors.h"
+#include "line_matching_bindings.h"
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/opencv/line_detectors.h"
 #include "plucker/opencv/model_line_detection.h"
@@ -53,15 +54,11 @@ DetectionResult DetectLines(colmap::Reconstruction* model, const std::string& im
   // As the CLI: the detections replace the model's segments, and its 3D lines (their tracks are gone).
   model->segments2D = std::move(lines.segments2D);
   model->lines3D.clear();
-  uint8_t* out = nullptr;
-  const size_t count = compute_descriptors ? model->segments2D.size() : 0;
-  result.descriptors = NewArray<uint8_t>({count, 32}, &out);
   if (compute_descriptors) {
-    size_t row = 0;
-    for (const auto& [key, segment] : model->segments2D) {
-      const colmap::LineDescriptor& d = lines.descriptors.at(key.first).at(key.second);
-      std::copy(d.begin(), d.end(), out + 32 * row++);
-    }
+    result.descriptors = DescriptorArrayOf(*model, lines.descriptors);
+  } else {
+    uint8_t* out = nullptr;
+    result.descriptors = NewArray<uint8_t>({0, 32}, &out);
   }
   return result;
 }

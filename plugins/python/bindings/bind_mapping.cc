@@ -14,6 +14,7 @@
 #include "bindings.h"
 #include "errors.h"
 #include "line_matching_bindings.h"
+#include "parallel.h"
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/mapping/map_lines.h"
 
@@ -37,7 +38,7 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::string& images_
   colmap::ImageMaps maps;
   if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(*image_maps_dir, &maps));
   // The CLI's map-lines: one thread count for every stage, one length for detection and matching.
-  const int threads = ThreadCount(num_threads);
+  const int threads = RequestedThreads(num_threads);
   mapping::MapLinesOptions options;
   options.detection.detector = detector;
   options.detection.min_length_px = min_length_px;
@@ -57,12 +58,7 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::string& images_
     status = mapping::MapLines(model, images_dir, maps, options, &descriptors, &result.report);
   }
   ThrowIfError(status);
-  uint8_t* out = nullptr;
-  result.descriptors = NewArray<uint8_t>({model->segments2D.size(), 32}, &out);
-  for (const auto& [key, segment] : model->segments2D) {
-    const colmap::LineDescriptor& d = descriptors.at(key.first).at(key.second);
-    out = std::copy(d.begin(), d.end(), out);
-  }
+  result.descriptors = DescriptorArrayOf(*model, descriptors);
   return result;
 }
 

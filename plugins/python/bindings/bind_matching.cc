@@ -9,25 +9,19 @@
 
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "arrays.h"
 #include "bindings.h"
 #include "errors.h"
 #include "line_matching_bindings.h"
 #include "options_kwargs.h"
+#include "parallel.h"
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/pipeline/line_matching/match_model_lines.h"
 
 namespace plucker::python {
 
 using namespace nb::literals;
-
-int ThreadCount(int requested) {
-  if (requested > 0) return requested;
-  const unsigned hardware = std::thread::hardware_concurrency();
-  return hardware > 0 ? static_cast<int>(hardware) : 1;
-}
 
 colmap::LineDescriptors DescriptorsOf(const colmap::Reconstruction& model, const DescriptorArray& array) {
   if (array.ndim() != 2 || array.shape(1) != 32 || array.shape(0) != model.segments2D.size()) {
@@ -45,6 +39,16 @@ colmap::LineDescriptors DescriptorsOf(const colmap::Reconstruction& model, const
     ++row;
   }
   return descriptors;
+}
+
+ArrayOut<uint8_t> DescriptorArrayOf(const colmap::Reconstruction& model, const colmap::LineDescriptors& descriptors) {
+  uint8_t* out = nullptr;
+  ArrayOut<uint8_t> array = NewArray<uint8_t>({model.segments2D.size(), 32}, &out);
+  for (const auto& [key, segment] : model.segments2D) {
+    const colmap::LineDescriptor& d = descriptors.at(key.first).at(key.second);
+    out = std::copy(d.begin(), d.end(), out);
+  }
+  return array;
 }
 
 ArrayOut<double> MatchesArray(const colmap::LineMatches& matches) {
@@ -71,7 +75,7 @@ MatchingResult MatchLines(colmap::Reconstruction* model, const std::optional<Des
                           const std::optional<pipeline::LineMatchingOptions>& options) {
   ThrowIfError(colmap::ValidateReconstruction(*model));
   pipeline::LineMatchingOptions o = options.value_or(pipeline::LineMatchingOptions());
-  o.num_threads = ThreadCount(o.num_threads);
+  o.num_threads = RequestedThreads(o.num_threads);
   std::optional<colmap::LineDescriptors> by_segment;
   if (descriptors) by_segment = DescriptorsOf(*model, *descriptors);
   MatchingResult result;

@@ -10,12 +10,13 @@ namespace plucker::python {
 
 using DescriptorArray = nb::ndarray<const uint8_t, nb::c_contig, nb::device::cpu>;
 
-// num_threads as the Python API takes it: 0 (or less) for one per hardware thread.
-int ThreadCount(int requested);
-
 // An (S, 32) uint8 array, one row per segment in segments2D order, as the descriptors of `model`'s
 // segments; ValueError naming the expected shape otherwise.
 colmap::LineDescriptors DescriptorsOf(const colmap::Reconstruction& model, const DescriptorArray& array);
+
+// The inverse: `descriptors` (which must hold every segment of `model`) as an (S, 32) uint8 array in
+// segments2D order.
+ArrayOut<uint8_t> DescriptorArrayOf(const colmap::Reconstruction& model, const colmap::LineDescriptors& descriptors);
 
 // The accepted pairwise matches as an (M, 10) float64 array, the columns of line_matches.txt.
 ArrayOut<double> MatchesArray(const colmap::LineMatches& matches);

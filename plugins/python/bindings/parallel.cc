@@ -9,8 +9,12 @@
 
 namespace plucker::python {
 
+int RequestedThreads(int num_threads) {
+  return num_threads > 0 ? num_threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 int ResolveThreads(int num_threads, long count, long min_items_per_thread) {
-  long threads = num_threads > 0 ? num_threads : static_cast<long>(std::max(1u, std::thread::hardware_concurrency()));
+  long threads = RequestedThreads(num_threads);
   threads = std::min(threads, std::max(1L, count / std::max(1L, min_items_per_thread)));
   return static_cast<int>(std::max(1L, threads));
 }

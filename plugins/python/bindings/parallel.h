@@ -8,7 +8,10 @@
 
 namespace plucker::python {
 
-// The number of threads for a `num_threads` argument: 0 means one per hardware thread; at most one
+// The number of threads a `num_threads` argument asks for: 0 (or less) means one per hardware thread.
+int RequestedThreads(int num_threads);
+
+// The number of threads for a `num_threads` argument (RequestedThreads); at most one
 // per `min_items_per_thread` items, at least one.
 int ResolveThreads(int num_threads, long count, long min_items_per_thread = 64);
 
