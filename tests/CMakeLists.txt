@@ -63,6 +63,13 @@ if(PLUCKER_SANITIZE)
   return()
 endif()
 
+# The outputs of run, refine, evaluate and map-lines, byte for byte against tests/golden/outputs.sha256
+# (GCC's rounding: not in the sanitizer build above).
+add_test(NAME golden_outputs_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_outputs.sh $<TARGET_FILE:plucker> ${PROJECT_SOURCE_DIR}
+                 ${PLUCKER_SHARED_DIR})
+set_tests_properties(golden_outputs_test PROPERTIES TIMEOUT 600)
+
 # The Python package: pip install . into a fresh venv, then pytest (tests/python/).
 add_subdirectory(python)
 
