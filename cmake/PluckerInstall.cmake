@@ -1,5 +1,6 @@
 # `cmake --install` support: every library that was built (plucker::core and each plugin under plugins/:
-# colmap, pipeline, vgg, and ceres / opencv when their dependency was found), their headers, and a CMake
+# colmap, model, simulation, matching, evaluation, formats, vgg, and ceres / opencv / steps when their
+# dependencies were found), their headers, and a CMake
 # package config, so that another project can `find_package(plucker)` and link the imported targets.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

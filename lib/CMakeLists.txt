@@ -5,4 +5,5 @@ add_library(plucker::core ALIAS plucker_core)
 target_include_directories(plucker_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(plucker_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:plucker_warnings>)
+find_package(Threads REQUIRED)  # base/parallel_for
+target_link_libraries(plucker_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE $<BUILD_INTERFACE:plucker_warnings>)

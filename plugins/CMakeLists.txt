@@ -1,4 +1,4 @@
-# One folder per outside dependency. Each plugin library appends itself to the global property
+# One folder per concept or outside dependency. Each plugin library appends itself to the global property
 # PLUCKER_PLUGIN_LIBRARIES so that the tests and tools link it.
 
 # plucker_add_plugin(<name> LINK <public dependencies>...): the library plucker_<name> (alias
@@ -18,6 +18,9 @@ function(plucker_add_plugin name)
 endfunction()
 
 file(GLOB plugin_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+# python last: it binds whichever of the others were built.
+list(REMOVE_ITEM plugin_dirs ${CMAKE_CURRENT_SOURCE_DIR}/python)
+list(APPEND plugin_dirs ${CMAKE_CURRENT_SOURCE_DIR}/python)
 foreach(dir ${plugin_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

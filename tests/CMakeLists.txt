@@ -12,15 +12,15 @@ target_include_directories(plucker_gmock SYSTEM PUBLIC ${PLUCKER_GMOCK_SOURCE_DI
 target_link_libraries(plucker_gmock PUBLIC GTest::gtest)
 
 # One test executable per *_test.cc, named after the file (tests/<component>/<name>_test.cc -> <name>_test),
-# in folders that mirror the code: core/ (lib/), colmap/, pipeline/, ceres/, vgg/ (plugins/), cli/ (tools/).
+# in folders that mirror the code: core/ (lib/), one folder per plugin (colmap/, model/, ceres/ ...), cli/ (tools/).
 # Shared helpers live in support/ and are included as "support/<helper>.h".
 # Tests that read the VGG data find it at PLUCKER_SHARED_DIR (top-level CMakeLists.txt) and skip with a message without it.
-set(PLUCKER_TEST_COMPONENTS core colmap pipeline ceres vgg cli)
+set(PLUCKER_TEST_COMPONENTS core colmap model simulation matching evaluation formats ceres vgg cli)
 if(TARGET plucker_opencv)
   list(APPEND PLUCKER_TEST_COMPONENTS opencv)  # plugins/opencv is optional (see its CMakeLists.txt)
 endif()
-if(TARGET plucker_mapping)
-  list(APPEND PLUCKER_TEST_COMPONENTS mapping)  # plugins/mapping too
+if(TARGET plucker_steps AND TARGET plucker_opencv)
+  list(APPEND PLUCKER_TEST_COMPONENTS steps)  # plugins/steps too
 endif()
 set(PLUCKER_TEST_SOURCES)
 foreach(component ${PLUCKER_TEST_COMPONENTS})
@@ -52,7 +52,7 @@ endforeach()
 # configuration; the harnesses themselves are built by scripts/fuzz.sh (PLUCKER_BUILD_FUZZERS).
 add_executable(make_fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_fuzz_seeds.cc)
 target_include_directories(make_fuzz_seeds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(make_fuzz_seeds PRIVATE plucker_core plucker_colmap plucker_pipeline plucker_vgg plucker_warnings)
+target_link_libraries(make_fuzz_seeds PRIVATE plucker_core plucker_colmap plucker_model plucker_simulation plucker_formats plucker_evaluation plucker_vgg plucker_warnings)
 add_test(NAME fuzz_seeds_are_what_plucker_writes
          COMMAND make_fuzz_seeds --check ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 
@@ -94,7 +94,7 @@ add_test(NAME downstream_version_check
 set_tests_properties(downstream_version_check PROPERTIES TIMEOUT 300)
 
 # docs/tutorial.md: every ```sh block runs, in order, on the VGG house (skipped without it or colmap).
-if(TARGET plucker_mapping)
+if(TARGET plucker_steps AND TARGET plucker_opencv)
   add_test(NAME tutorial_test
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_tutorial.sh ${PROJECT_SOURCE_DIR}/docs/tutorial.md
                    ${CMAKE_BINARY_DIR}/bin ${PLUCKER_SHARED_DIR}/data/vgg/model_house)

@@ -23,9 +23,6 @@ if(NOT nanobind_DIR AND NOT nanobind_ROOT)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 find_package(Threads REQUIRED)
-# evaluate() returns the CLI's evaluation JSON document itself (tools/plucker/evaluation_json.cc, one
-# definition of its keys), parsed by Python's json module: nlohmann_json as for the CLI.
-find_package(nlohmann_json 3 REQUIRED)
 
 set(PLUCKER_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/plucker)
 file(GLOB PLUCKER_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cc)
@@ -33,23 +30,22 @@ file(GLOB PLUCKER_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 if(NOT TARGET plucker_opencv)
   list(REMOVE_ITEM PLUCKER_PYTHON_BINDINGS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/bind_detection.cc)
 endif()
-# Line mapping needs plugins/mapping (OpenCV with contrib, and Ceres); without it plucker.map_lines is absent.
-if(NOT TARGET plucker_mapping)
+# Line mapping needs plugins/steps (OpenCV with contrib, and Ceres); without it plucker.map_lines is absent.
+if(NOT TARGET plucker_opencv)
   list(REMOVE_ITEM PLUCKER_PYTHON_BINDINGS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/bind_mapping.cc)
 endif()
 # NOMINSIZE: the batch loops live in the bindings, so they get -O3 like the libraries, not -Os.
-nanobind_add_module(_ext NB_STATIC NOMINSIZE ${PLUCKER_PYTHON_BINDINGS} ${PROJECT_SOURCE_DIR}/tools/plucker/evaluation_json.cc)
+nanobind_add_module(_ext NB_STATIC NOMINSIZE ${PLUCKER_PYTHON_BINDINGS})
 target_include_directories(_ext PRIVATE ${PROJECT_SOURCE_DIR})
 if(TARGET plucker_opencv)
   target_link_libraries(_ext PRIVATE plucker_opencv)
   target_compile_definitions(_ext PRIVATE PLUCKER_PYTHON_WITH_OPENCV=1)
 endif()
-if(TARGET plucker_mapping)
-  target_link_libraries(_ext PRIVATE plucker_mapping)
+if(TARGET plucker_opencv)
   target_compile_definitions(_ext PRIVATE PLUCKER_PYTHON_WITH_MAPPING=1)
 endif()
-target_link_libraries(_ext PRIVATE plucker_core plucker_colmap plucker_pipeline plucker_vgg plucker_ceres plucker_version
-                                   nlohmann_json::nlohmann_json Threads::Threads plucker_warnings)
+target_link_libraries(_ext PRIVATE plucker_steps plucker_core plucker_colmap plucker_model plucker_simulation plucker_formats plucker_evaluation plucker_vgg plucker_ceres plucker_version
+                                   Threads::Threads plucker_warnings)
 # The module's symbol table: only PyInit__ext, not the static libraries' (no clash with pycolmap's).
 target_link_options(_ext PRIVATE -Wl,--exclude-libs,ALL)
 set_target_properties(_ext PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PLUCKER_PYTHON_PACKAGE_DIR})

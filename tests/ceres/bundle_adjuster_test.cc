@@ -16,10 +16,10 @@
 
 #include "plucker/ceres/line_ml.h"
 #include "plucker/colmap/sensor/camera_models.h"
-#include "plucker/pipeline/model_line_triangulation.h"
-#include "plucker/pipeline/model_point_triangulation.h"
-#include "plucker/pipeline/model_perturbation.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/model/model_line_triangulation.h"
+#include "plucker/model/model_point_triangulation.h"
+#include "plucker/simulation/model_perturbation.h"
+#include "plucker/simulation/model_simulation.h"
 #include "plucker/metrics/line_metrics.h"
 
 namespace plucker {
@@ -46,7 +46,7 @@ colmap::image_t FarthestFromFirst(const Reconstruction& model) {
 // The "volume" scene (model_simulation.h): 12 images on a ring, 300 points, 60 lines, true structure
 // with noisy observations.
 Reconstruction SimulatedScene(double sigma, int model_id = 2) {
-  pipeline::SimulationOptions options;
+  simulation::SimulationOptions options;
   options.scene = "volume";
   options.views = 12;
   options.points = 300;
@@ -56,16 +56,16 @@ Reconstruction SimulatedScene(double sigma, int model_id = 2) {
   options.seed = 5;
   Reconstruction model;
   std::string error;
-  EXPECT_TRUE(pipeline::SimulateNoisyScene(options, &model, &error)) << error;
+  EXPECT_TRUE(simulation::SimulateNoisyScene(options, &model, &error)) << error;
   return model;
 }
 
 Reconstruction Perturbed(const Reconstruction& truth) {
   Reconstruction model = truth;
-  pipeline::PerturbationOptions perturbation;  // 1°, 5% of the ring diameter (0.05 · 16 ≈ 0.8)
+  simulation::PerturbationOptions perturbation;  // 1°, 5% of the ring diameter (0.05 · 16 ≈ 0.8)
   perturbation.center_shift = 0.05 * 2.0 * 8.0;
   perturbation.keep = {1, FarthestFromFirst(truth)};
-  pipeline::PerturbReconstruction(perturbation, &model);
+  simulation::PerturbReconstruction(perturbation, &model);
   return model;
 }
 
@@ -94,16 +94,16 @@ BundleAdjustmentOptions TightOptions() {
 // What `plucker run` relies on to skip refinement: after trifocal points and ml lines, a solve with poses
 // and intrinsics fixed moves nothing (within its own tolerance).
 TEST(BundleAdjusterTest, RefinementAfterOptimalTriangulationIsANoOp) {
-  pipeline::SimulationOptions options;
+  simulation::SimulationOptions options;
   options.views = 10;
   options.lines = 40;
   options.points = 200;
   options.noise_px = 0.8;
   Reconstruction input, reference;
   std::string error;
-  ASSERT_TRUE(pipeline::SimulateModels(options, &input, &reference, &error)) << error;
-  pipeline::TriangulateModelPoints(FindPointTriangulator("trifocal"), &input);
-  pipeline::TriangulateModelLines(FindLineTriangulatorWithCeres("ml"), &input);
+  ASSERT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
+  model::TriangulateModelPoints(FindPointTriangulator("trifocal"), &input);
+  model::TriangulateModelLines(FindLineTriangulatorWithCeres("ml"), &input);
   BundleAdjustmentOptions ba;
   ba.constant_poses = true;
   ba.constant_intrinsics = true;
@@ -136,7 +136,7 @@ TEST(BundleAdjusterTest, RefinementAfterOptimalTriangulationIsANoOp) {
 
   // Distorted cameras: trifocal's minimum is in the pinhole image, the point residual is not: no skip.
   options.camera_model = "SIMPLE_RADIAL";
-  ASSERT_TRUE(pipeline::SimulateModels(options, &input, &reference, &error)) << error;
+  ASSERT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
   EXPECT_TRUE(NoOpRefinementReason(ba, input, true, true).empty());
   input.points3D.clear();
   EXPECT_FALSE(NoOpRefinementReason(ba, input, true, true).empty());  // lines alone are measured in the pinhole image
@@ -223,7 +223,7 @@ TEST(BundleAdjusterTest, RefusesNonFiniteInputBeforeRunning) {
     Reconstruction model = truth;
     model.images.at(3).points2D.at(0).xy.x() = std::numeric_limits<double>::quiet_NaN();
     BundleAdjuster adjuster(TightOptions());
-    const colmap::Status status = adjuster.Build(&model);
+    const Status status = adjuster.Build(&model);
     EXPECT_FALSE(status.ok());
     EXPECT_NE(status.message().find("image 3 keypoint 0"), std::string::npos) << status.message();
     EXPECT_EQ(adjuster.problem(), nullptr);

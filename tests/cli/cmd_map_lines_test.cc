@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 class MapLinesCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-#ifndef PLUCKER_HAVE_MAPPING
+#ifndef PLUCKER_HAVE_OPENCV
     GTEST_SKIP() << "this build has no plugins/mapping (OpenCV or Ceres missing)";
 #endif
     data_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";

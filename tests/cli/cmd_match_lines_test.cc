@@ -9,7 +9,7 @@
 
 #include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/io/reconstruction_io.h"
-#include "plucker/pipeline/line_matching/line_track_scoring.h"
+#include "plucker/evaluation/line_track_scoring.h"
 #include "support/cli_runner.h"
 #include "support/test_directory.h"
 
@@ -48,7 +48,7 @@ TEST_F(MatchLinesCliTest, MatchesASimulatedModelThenTriangulateBuildsTheLines) {
   ASSERT_TRUE(colmap::ReadModel(Path("matched"), &matched).ok());
   EXPECT_TRUE(matched.lines3D.empty());
   colmap::LineMatches matches;
-  const colmap::Status status = colmap::ReadLineMatches(Path("matched/line_matches.txt"), matched, &matches);
+  const Status status = colmap::ReadLineMatches(Path("matched/line_matches.txt"), matched, &matches);
   ASSERT_TRUE(status.ok()) << status.message();
   EXPECT_FALSE(matches.empty());
   // Exact segments of 40 lines: the simulation's tracks come back (scored against its LINE3D_IDs).
@@ -58,8 +58,8 @@ TEST_F(MatchLinesCliTest, MatchesASimulatedModelThenTriangulateBuildsTheLines) {
   for (const auto& [key, segment] : truth.segments2D) labels[key] = segment.line3D_id;
   colmap::Reconstruction reference;
   ASSERT_TRUE(colmap::ReadModel(Path("sim/reference"), &reference).ok());
-  const pipeline::TrackScore score =
-      pipeline::ScoreLineTracks(matched, pipeline::LabelsFromTruth(labels, reference.lines3D), &matches);
+  const evaluation::TrackScore score =
+      evaluation::ScoreLineTracks(matched, evaluation::LabelsFromTruth(labels, reference.lines3D), &matches);
   EXPECT_GE(score.TrackPrecision(), 0.99) << score.Summary();
   EXPECT_GE(score.recovered, 36) << score.Summary();
 
@@ -95,9 +95,9 @@ TEST_F(MatchLinesCliTest, ModelHouseTracksFromVggSegments) {
   ASSERT_TRUE(colmap::ReadModel(Path("matched"), &matched).ok());
   colmap::LineMatches matches;
   ASSERT_TRUE(colmap::ReadLineMatches(Path("matched/line_matches.txt"), matched, &matches).ok());
-  const pipeline::SegmentLabels labels = pipeline::LabelSegmentsOnReference(vgg, reference.lines3D, matched);
+  const evaluation::SegmentLabels labels = evaluation::LabelSegmentsOnReference(vgg, reference.lines3D, matched);
   EXPECT_EQ(labels.lines.size(), 26u);  // VGG's 30 rows, duplicates merged
-  const pipeline::TrackScore score = pipeline::ScoreLineTracks(matched, labels, &matches);
+  const evaluation::TrackScore score = evaluation::ScoreLineTracks(matched, labels, &matches);
   // Measured (docs/line_matching.md): track precision 0.946, pairwise 0.948, 23 of 26 lines.
   EXPECT_GE(score.TrackPrecision(), 0.90) << score.Summary();
   EXPECT_GE(score.PairPrecision(), 0.90) << score.Summary();

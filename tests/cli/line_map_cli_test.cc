@@ -12,7 +12,7 @@
 #endif
 
 #include "plucker/colmap/io/reconstruction_io.h"
-#include "plucker/pipeline/io/line_map_ply.h"
+#include "plucker/formats/line_map_ply.h"
 #include "support/cli_runner.h"
 #include "support/test_directory.h"
 
@@ -51,7 +51,7 @@ class LineMapCliTest : public ::testing::Test {
 
 colmap::Reconstruction Read(const std::string& dir) {
   colmap::Reconstruction model;
-  const colmap::Status status = colmap::ReadModel(dir, &model);
+  const Status status = colmap::ReadModel(dir, &model);
   EXPECT_TRUE(status.ok()) << status.message();
   return model;
 }
@@ -79,8 +79,8 @@ TEST_F(LineMapCliTest, HouseExportsToObjAndPlyAndReadsBack) {
   }
   run = RunPlucker("export --quiet --points --input " + Path("house/run") + " --output " + Path("house.ply"));
   ASSERT_EQ(run.status, 0) << run.output;
-  pipeline::LineMapFile ply;
-  const colmap::Status status = pipeline::ReadLineMapPly(Path("house.ply"), &ply);
+  formats::LineMapFile ply;
+  const Status status = formats::ReadLineMapPly(Path("house.ply"), &ply);
   ASSERT_TRUE(status.ok()) << status.message();
   ASSERT_EQ(ply.segments.size(), house.lines3D.size());
   EXPECT_EQ(ply.points.size(), house.points3D.size());

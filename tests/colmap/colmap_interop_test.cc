@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "support/colmap_test_util.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/simulation/model_simulation.h"
 #include "plucker/colmap/io/reconstruction_io.h"
 
 namespace plucker {
@@ -51,11 +51,11 @@ Reconstruction WithoutLines(Reconstruction model) {
 TEST(ColmapModelAnalyzer, CountsWhatPluckerWrote) {
   if (!ColmapOnPath()) GTEST_SKIP() << "colmap is not on PATH: install it (apt-get install colmap) to run this test";
   const ScratchDirectory dir;
-  pipeline::SimulationOptions options;
+  simulation::SimulationOptions options;
   options.camera_model = "OPENCV";
   Reconstruction input, reference;
   std::string error;
-  ASSERT_TRUE(pipeline::SimulateModels(options, &input, &reference, &error)) << error;
+  ASSERT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
   ASSERT_TRUE(WriteModel(dir.File("model"), reference, ModelFormat::kBinary).ok());
   const std::string log = dir.File("analyzer.log");
   ASSERT_EQ(std::system(("QT_QPA_PLATFORM=offscreen colmap model_analyzer --path '" + dir.File("model") + "' > '" +

@@ -1,4 +1,4 @@
-// A downstream tool that uses the installed plucker::pipeline and plucker::vgg: simulates a scene,
+// A downstream tool that uses the installed plucker::simulation, plucker::model and plucker::vgg: simulates a scene,
 // writes it as a COLMAP model, reads it back, triangulates its lines and checks them against the truth.
 // Exit code 0 on success.
 #include <cstdio>
@@ -7,8 +7,8 @@
 
 #include "plucker/colmap/io/reconstruction_io.h"
 #include "plucker/metrics/line_metrics.h"
-#include "plucker/pipeline/model_line_triangulation.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/model/model_line_triangulation.h"
+#include "plucker/simulation/model_simulation.h"
 #include "plucker/triangulation/line_triangulators.h"
 #include "plucker/vgg/vgg_dataset.h"
 
@@ -16,17 +16,17 @@ int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   const fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::temp_directory_path() / "plucker_downstream_models";
   fs::remove_all(dir);
-  plucker::pipeline::SimulationOptions options;
+  plucker::simulation::SimulationOptions options;
   options.noise_px = 0.0;
   plucker::colmap::Reconstruction input, reference;
   std::string error;
-  if (!plucker::pipeline::SimulateModels(options, &input, &reference, &error)) return std::puts(error.c_str()), 1;
-  plucker::colmap::Status status = plucker::colmap::WriteModel(dir.string(), input, plucker::colmap::ModelFormat::kBinary);
+  if (!plucker::simulation::SimulateModels(options, &input, &reference, &error)) return std::puts(error.c_str()), 1;
+  plucker::Status status = plucker::colmap::WriteModel(dir.string(), input, plucker::colmap::ModelFormat::kBinary);
   if (!status.ok()) return std::puts(status.message().c_str()), 1;
   plucker::colmap::Reconstruction model;
   status = plucker::colmap::ReadModel(dir.string(), &model);
   if (!status.ok()) return std::puts(status.message().c_str()), 1;
-  const auto report = plucker::pipeline::TriangulateModelLines(plucker::FindLineTriangulator("opta"), &model);
+  const auto report = plucker::model::TriangulateModelLines(plucker::FindLineTriangulator("opta"), &model);
   double worst = 0.0;
   for (const auto& [id, line] : model.lines3D) {
     worst = std::max(worst, plucker::QuasiRiemannianLineDistance(line.line, reference.lines3D.at(id).line));

@@ -11,14 +11,14 @@
 #include <string>
 
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/simulation/model_simulation.h"
 
 namespace plucker::fuzz {
 
 // The reference model of a tiny simulated scene (3 OPENCV views, 6 points, 3 triangulated lines):
 // every file of a model directory has rows, and the ids the seeds use.
 inline colmap::Reconstruction BaseModel() {
-  pipeline::SimulationOptions options;
+  simulation::SimulationOptions options;
   options.views = 3;
   options.points = 6;
   options.lines = 3;
@@ -28,7 +28,7 @@ inline colmap::Reconstruction BaseModel() {
   options.seed = 9;
   colmap::Reconstruction input, reference;
   std::string error;
-  if (!pipeline::SimulateModels(options, &input, &reference, &error)) {
+  if (!simulation::SimulateModels(options, &input, &reference, &error)) {
     std::fprintf(stderr, "fuzz: cannot simulate the base model: %s\n", error.c_str());
     std::abort();
   }

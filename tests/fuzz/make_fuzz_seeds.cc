@@ -18,8 +18,8 @@
 #include "plucker/colmap/io/line_io_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
-#include "plucker/pipeline/io/line_map_obj.h"
-#include "plucker/pipeline/io/line_map_ply.h"
+#include "plucker/formats/line_map_obj.h"
+#include "plucker/formats/line_map_ply.h"
 #include "support/vgg_test_set.h"
 
 namespace {
@@ -109,7 +109,7 @@ Corpus MakeCorpus() {
   // The line map formats of import-lines (line_map_fuzzer.cc: the first byte picks the format): OBJ and
   // PLY as plucker exports them; LIMAP's tracks, Line3D++'s text and VGG's .l3d in their documented
   // layouts (pipeline/io/*.h, vgg/vgg_l3d.h), from the base model's lines.
-  const pipeline::LineMapFile lines = pipeline::LineMapOf(base, false);
+  const formats::LineMapFile lines = formats::LineMapOf(base, false);
   auto number = [](double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof(buffer), "%.17g", v);
@@ -117,7 +117,7 @@ Corpus MakeCorpus() {
   };
   auto xyz = [&](const Eigen::Vector3d& p) { return number(p.x()) + " " + number(p.y()) + " " + number(p.z()); };
   std::string limap = std::to_string(lines.segments.size()) + "\n", line3dpp, l3d;
-  for (const pipeline::LineMapSegment& segment : lines.segments) {
+  for (const formats::LineMapSegment& segment : lines.segments) {
     const colmap::Line3D& line = base.lines3D.at(segment.id);
     std::string images, ids, supports;
     for (const colmap::LineTrackElement& e : line.track) {
@@ -134,10 +134,10 @@ Corpus MakeCorpus() {
     l3d += xyz(segment.p1) + " " + xyz(segment.p2) + "\n";
   }
   std::string ply;
-  if (!pipeline::LineMapPly(lines, &ply).ok()) std::exit(1);
+  if (!formats::LineMapPly(lines, &ply).ok()) std::exit(1);
   corpus["line_map/limap"] = std::string(1, '\0') + limap;
   corpus["line_map/line3dpp"] = std::string(1, '\1') + line3dpp;
-  corpus["line_map/obj"] = std::string(1, '\2') + pipeline::LineMapObj(lines);
+  corpus["line_map/obj"] = std::string(1, '\2') + formats::LineMapObj(lines);
   corpus["line_map/ply"] = std::string(1, '\3') + ply;
   corpus["line_map/l3d"] = std::string(1, '\4') + l3d;
   // The VGG set: one seed per file, its index (in sorted order, as the harness picks it) first.

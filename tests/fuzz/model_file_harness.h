@@ -7,7 +7,7 @@
 
 #include "fuzz_support.h"
 #include "plucker/colmap/scene/model_checks.h"
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker::fuzz {
 
@@ -25,7 +25,7 @@ int FuzzModelFile(const char* name, const uint8_t* data, size_t size, Prepare&& 
   (void)colmap::CheckModelForComputation(model);
   colmap::Reconstruction again;
   prepare(base, &again);
-  const colmap::Status reread = read(WriteFile(std::string("again.") + name, write(model)), &again);
+  const Status reread = read(WriteFile(std::string("again.") + name, write(model)), &again);
   Require(reread.ok(), "what the reader accepted, written back, reads again");
   Require(same(model, again), "written back and read again, it is the same");
   return 0;

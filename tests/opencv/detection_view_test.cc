@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "plucker/pipeline/model_views.h"
+#include "plucker/model/model_views.h"
 #include "support/colmap_test_util.h"
 #include "support/synthetic_images.h"
 
@@ -81,7 +81,7 @@ TEST(DetectionView, DistortedCamerasInvertPluckersUnprojectionAndHoldTheWholeIma
           const Eigen::Vector2d q(c + 0.5, r + 0.5);
           if (!view.IsValid(q)) continue;
           ++valid;
-          worst = std::max(worst, (pipeline::ToPinholeImage(camera, view.ToModel(q)) - view.ToPinhole(q)).norm());
+          worst = std::max(worst, (model::ToPinholeImage(camera, view.ToModel(q)) - view.ToPinhole(q)).norm());
         }
       }
       EXPECT_GT(valid, 1000);
@@ -90,7 +90,7 @@ TEST(DetectionView, DistortedCamerasInvertPluckersUnprojectionAndHoldTheWholeIma
       for (int y = 3; y <= 477; y += 6) {
         for (int x = 3; x <= 637; x += 6) {
           const Eigen::Vector2d raw(x, y);
-          const Eigen::Vector2d q = CanvasOf(view, pipeline::ToPinholeImage(camera, raw));
+          const Eigen::Vector2d q = CanvasOf(view, model::ToPinholeImage(camera, raw));
           const cv::Size size = view.canvas_size();
           if (q.x() < 1.0 || q.y() < 1.0 || q.x() > size.width - 1.0 || q.y() > size.height - 1.0) {
             ++cut_off;
@@ -129,7 +129,7 @@ TEST(DetectionView, ResampledCanvasPutsEdgesWhereThePinholeCameraSeesThem) {
       const cv::Mat original = testing::RenderRectangle(640, 480, x0, y0, x1, y1, [&](const Eigen::Vector2d& o) {
         const Eigen::Vector2d raw =
             map_or_null ? Eigen::Vector2d(map.model_from_original.leftCols<2>() * o + map.model_from_original.col(2)) : o;
-        return pipeline::ToPinholeImage(camera, raw);
+        return model::ToPinholeImage(camera, raw);
       });
       for (int max_size : {0, 320}) {
         SCOPED_TRACE(camera.ModelName() + (with_map ? " with map" : "") + " max " + std::to_string(max_size));

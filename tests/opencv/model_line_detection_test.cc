@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "plucker/colmap/io/line_descriptors_io.h"
-#include "plucker/pipeline/model_views.h"
+#include "plucker/model/model_views.h"
 #include "support/colmap_test_util.h"
 #include "support/synthetic_images.h"
 
@@ -52,7 +52,7 @@ cv::Mat RenderScene(const colmap::Camera& camera, const colmap::ImageMap* map = 
     const Eigen::Vector2d raw =
         map ? Eigen::Vector2d(map->model_from_original.leftCols<2>() * original + map->model_from_original.col(2))
             : original;
-    return pipeline::ToPinholeImage(camera, raw);
+    return model::ToPinholeImage(camera, raw);
   };
   // Grey levels by coverage: one binary render per level boundary, summed.
   cv::Mat sum(kHeight, kWidth, CV_32F, cv::Scalar(30.0));
@@ -131,7 +131,7 @@ class ModelLineDetection : public ::testing::Test {
   static ModelLines Detect(const LineDetectionOptions& options, LineDetectionReport* report = nullptr) {
     ModelLines lines;
     LineDetectionReport local;
-    const colmap::Status status = DetectModelLines(*model_, Images(), *maps_, options, &lines, report ? report : &local);
+    const Status status = DetectModelLines(*model_, Images(), *maps_, options, &lines, report ? report : &local);
     EXPECT_TRUE(status.ok()) << status.message();
     return lines;
   }
@@ -168,8 +168,8 @@ TEST_F(ModelLineDetection, SegmentsLieOnTheTrueEdgesInThePinholeImage) {
         int segments = 0;
         for (auto it = lines.segments2D.lower_bound({image_id, 0});
              it != lines.segments2D.end() && it->first.first == image_id; ++it, ++segments) {
-          const Eigen::Vector2d a = pipeline::ToPinholeImage(camera, it->second.p1);
-          const Eigen::Vector2d b = pipeline::ToPinholeImage(camera, it->second.p2);
+          const Eigen::Vector2d a = model::ToPinholeImage(camera, it->second.p1);
+          const Eigen::Vector2d b = model::ToPinholeImage(camera, it->second.p2);
           double best = 1e9;
           size_t best_edge = 0;
           for (size_t e = 0; e < edges.size(); ++e) {
@@ -226,7 +226,7 @@ TEST_F(ModelLineDetection, SegmentsAreNumberedLongestFirstWithOneDescriptorEach)
       EXPECT_FALSE(it->second.HasLine3D());
       const colmap::Camera& camera = model_->cameras.at(model_->images.at(image.image_id).camera_id);
       const double length =
-          (pipeline::ToPinholeImage(camera, it->second.p2) - pipeline::ToPinholeImage(camera, it->second.p1)).norm();
+          (model::ToPinholeImage(camera, it->second.p2) - model::ToPinholeImage(camera, it->second.p1)).norm();
       EXPECT_GE(length, 20.0);  // the default minimum
       EXPECT_LE(length, previous + 1e-9);
       previous = length;
@@ -259,7 +259,7 @@ TEST_F(ModelLineDetection, MaxSegmentsAndMinLength) {
       } else {
         EXPECT_EQ(in_five, five.segments2D.end());
       }
-      const double length = (pipeline::ToPinholeImage(camera, segment.p2) - pipeline::ToPinholeImage(camera, segment.p1)).norm();
+      const double length = (model::ToPinholeImage(camera, segment.p2) - model::ToPinholeImage(camera, segment.p1)).norm();
       const auto in_long = long_ones.segments2D.find(key);
       if (length >= 150.0) {
         ASSERT_NE(in_long, long_ones.segments2D.end());
@@ -315,7 +315,7 @@ TEST_F(ModelLineDetection, BadImagesAreNamedAndSkipped) {
   // d.jpg is missing.
   ModelLines lines;
   LineDetectionReport report;
-  const colmap::Status status = DetectModelLines(*model_, bad.File("images"), *maps_, {}, &lines, &report);
+  const Status status = DetectModelLines(*model_, bad.File("images"), *maps_, {}, &lines, &report);
   ASSERT_TRUE(status.ok()) << status.message();
   EXPECT_EQ(report.images_detected, 2);
   EXPECT_EQ(report.images_skipped, 3);
@@ -335,7 +335,7 @@ TEST_F(ModelLineDetection, RefusesBadOptionsAndMissingImageFolders) {
   ModelLines lines;
   LineDetectionReport report;
   auto message = [&](const std::string& images, const LineDetectionOptions& options) {
-    const colmap::Status status = DetectModelLines(*model_, images, *maps_, options, &lines, &report);
+    const Status status = DetectModelLines(*model_, images, *maps_, options, &lines, &report);
     EXPECT_FALSE(status.ok());
     return status.message();
   };

@@ -11,8 +11,8 @@
 
 #include "plucker/ceres/line_ml.h"
 #include "plucker/opencv/model_line_detection.h"
-#include "plucker/pipeline/model_line_triangulation.h"
-#include "plucker/pipeline/model_views.h"
+#include "plucker/model/model_line_triangulation.h"
+#include "plucker/model/model_views.h"
 #include "plucker/vgg/vgg_dataset.h"
 #include "plucker/vgg/vgg_import.h"
 
@@ -160,14 +160,14 @@ class VggHouseDetection : public ::testing::Test {
         if (best != nullptr) best->line3D_id = r + 1;
       }
     }
-    pipeline::TriangulateModelLines(FindLineTriangulatorWithCeres("ml"), &model);
+    model::TriangulateModelLines(FindLineTriangulatorWithCeres("ml"), &model);
     double sum = 0.0;
     int endpoints = 0;
     for (const auto& [id, line] : model.lines3D) {
       std::vector<LineObservation> views;
       std::string error;
-      EXPECT_TRUE(pipeline::LineTrackObservations(model, line, &views, &error)) << error;
-      const pipeline::LineFit fit = pipeline::FitLineToTrack(views, line.line);
+      EXPECT_TRUE(model::LineTrackObservations(model, line, &views, &error)) << error;
+      const model::LineFit fit = model::FitLineToTrack(views, line.line);
       sum += fit.rms_error_px * fit.rms_error_px * fit.endpoints;
       endpoints += fit.endpoints;
     }
@@ -195,7 +195,7 @@ TEST_F(VggHouseDetection, CoverageOfVggsSegmentsPerDetector) {
     options.compute_descriptors = false;
     ModelLines lines;
     LineDetectionReport report;
-    const colmap::Status status =
+    const Status status =
         DetectModelLines(imported_.input, dir_ + "/images", imported_.image_maps, options, &lines, &report);
     ASSERT_TRUE(status.ok()) << status.message();
     ASSERT_EQ(report.images_detected, 10);

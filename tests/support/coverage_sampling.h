@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "plucker/pipeline/map_line.h"
-#include "plucker/pipeline/segment_geometry.h"
+#include "plucker/evaluation/map_line.h"
+#include "plucker/evaluation/segment_geometry.h"
 
 namespace plucker::testing {
 
@@ -21,18 +21,18 @@ struct SampledCoverage {
   int touched = 0;       // segments with a sample or an interval within τ
 };
 
-inline SampledCoverage SampleCoverage(const std::vector<pipeline::MapLine>& lines,
-                                      const std::vector<pipeline::MapLine>& by, double tau, double spacing) {
+inline SampledCoverage SampleCoverage(const std::vector<evaluation::MapLine>& lines,
+                                      const std::vector<evaluation::MapLine>& by, double tau, double spacing) {
   SampledCoverage result;
-  for (const pipeline::MapLine& a : lines) {
+  for (const evaluation::MapLine& a : lines) {
     const double length = (a.p2 - a.p1).norm();
     const int cells = std::max(1, static_cast<int>(std::ceil(length / spacing)));
     const double cell = length / cells;
     int inside = 0;
     for (int k = 0; k < cells; ++k) {
       const Eigen::Vector3d x = a.p1 + (a.p2 - a.p1) * ((k + 0.5) / cells);
-      for (const pipeline::MapLine& b : by) {
-        if (pipeline::PointSegmentDistance(x, b.p1, b.p2) <= tau) {
+      for (const evaluation::MapLine& b : by) {
+        if (evaluation::PointSegmentDistance(x, b.p1, b.p2) <= tau) {
           ++inside;
           break;
         }
@@ -41,9 +41,9 @@ inline SampledCoverage SampleCoverage(const std::vector<pipeline::MapLine>& line
     result.covered += inside * cell;
     // Boundaries of the union of the pairwise intervals inside (0, 1).
     std::vector<std::pair<double, double>> intervals;
-    for (const pipeline::MapLine& b : by) {
+    for (const evaluation::MapLine& b : by) {
       double t0, t1;
-      if (pipeline::ParametersWithin(a.p1, a.p2, b.p1, b.p2, tau, &t0, &t1)) intervals.emplace_back(t0, t1);
+      if (evaluation::ParametersWithin(a.p1, a.p2, b.p1, b.p2, tau, &t0, &t1)) intervals.emplace_back(t0, t1);
     }
     if (!intervals.empty() || inside > 0) ++result.touched;
     std::sort(intervals.begin(), intervals.end());

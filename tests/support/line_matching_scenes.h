@@ -8,18 +8,18 @@
 #include <string>
 #include <vector>
 
-#include "plucker/pipeline/line_matching/matching_view.h"
-#include "plucker/pipeline/line_matching/simulated_detections.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/matching/matching_view.h"
+#include "plucker/simulation/simulated_detections.h"
+#include "plucker/simulation/model_simulation.h"
 
 namespace plucker {
-namespace pipeline {
+namespace matching {
 namespace testing {
 
-// The exact scene (SimulateScene) and its detections. Clean detections: no noise, misses, clutter,
+// The exact scene (simulation::SimulateScene) and its detections. Clean detections: no noise, misses, clutter,
 // truncation, fragments or twins, so that every true segment is the exact image of its 3D segment.
-inline DetectionSimulationOptions CleanDetections() {
-  DetectionSimulationOptions clean;
+inline simulation::DetectionSimulationOptions CleanDetections() {
+  simulation::DetectionSimulationOptions clean;
   clean.noise_px = 0.0;
   clean.miss_probability = 0.0;
   clean.truncation = 0.0;
@@ -29,17 +29,17 @@ inline DetectionSimulationOptions CleanDetections() {
   return clean;
 }
 
-inline SimulatedDetections SimulateDetections(const SimulationOptions& scene, const DetectionSimulationOptions& detection) {
+inline simulation::SimulatedDetections SimulateDetections(const simulation::SimulationOptions& scene, const simulation::DetectionSimulationOptions& detection) {
   colmap::Reconstruction truth;
   std::string error;
-  EXPECT_TRUE(SimulateScene(scene, &truth, &error)) << error;
-  SimulatedDetections out;
-  EXPECT_TRUE(SimulateLineDetections(truth, detection, &out, &error)) << error;
+  EXPECT_TRUE(simulation::SimulateScene(scene, &truth, &error)) << error;
+  simulation::SimulatedDetections out;
+  EXPECT_TRUE(simulation::SimulateLineDetections(truth, detection, &out, &error)) << error;
   return out;
 }
 
-inline SimulationOptions Scene(const std::string& name, int views, int lines, const std::string& camera = "PINHOLE") {
-  SimulationOptions options;
+inline simulation::SimulationOptions Scene(const std::string& name, int views, int lines, const std::string& camera = "PINHOLE") {
+  simulation::SimulationOptions options;
   options.scene = name;
   options.views = views;
   options.lines = lines;
@@ -66,7 +66,7 @@ inline int SegmentIndexOf(const MatchingView& view, colmap::segment_t id) {
 
 // Horizontal lines on the wall y = 0 seen by cameras that move sideways along x, 5 units in front: every
 // line is parallel to every baseline, the degenerate case of line triangulation (as forward motion
-// along a corridor's lines is). Exact 3D lines with their tracks, for SimulateLineDetections.
+// along a corridor's lines is). Exact 3D lines with their tracks, for simulation::SimulateLineDetections.
 inline colmap::Reconstruction LinesAlongTheMotion(int views) {
   colmap::Reconstruction model;
   colmap::Camera camera;
@@ -111,5 +111,5 @@ inline colmap::Reconstruction LinesAlongTheMotion(int views) {
 }
 
 }  // namespace testing
-}  // namespace pipeline
+}  // namespace matching
 }  // namespace plucker

@@ -6,16 +6,16 @@
 
 #include <string>
 
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/simulation/model_simulation.h"
 
 namespace plucker::testing {
 
 inline colmap::Reconstruction SimulatedReference() {
-  pipeline::SimulationOptions options;
+  simulation::SimulationOptions options;
   options.noise_px = 0.0;
   colmap::Reconstruction input, reference;
   std::string error;
-  EXPECT_TRUE(pipeline::SimulateModels(options, &input, &reference, &error)) << error;
+  EXPECT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
   return reference;
 }
 

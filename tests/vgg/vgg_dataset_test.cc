@@ -97,7 +97,7 @@ std::string ReadAndImportError(const std::string& dir) {
   if (!data) return error;
   VggImport imported;
   if (!ImportVgg(*data, &imported, &error)) return error;
-  const colmap::Status valid = colmap::ValidateReconstruction(imported.input);
+  const Status valid = colmap::ValidateReconstruction(imported.input);
   return valid.ok() ? "" : "imported model invalid: " + valid.message();
 }
 

@@ -11,11 +11,11 @@
 #include <random>
 #include <vector>
 
-#include "plucker/pipeline/geometric_line_evaluation.h"
-#include "plucker/pipeline/line_association.h"
-#include "plucker/pipeline/line_coverage.h"
+#include "plucker/evaluation/geometric_line_evaluation.h"
+#include "plucker/evaluation/line_association.h"
+#include "plucker/evaluation/line_coverage.h"
 
-namespace plucker::pipeline {
+namespace plucker::evaluation {
 namespace {
 
 struct Scene {
@@ -87,4 +87,4 @@ BENCHMARK_CAPTURE(BM_LineCoverage, random, false)->Arg(10000)->Unit(benchmark::k
 BENCHMARK_CAPTURE(BM_LineCoverage, manhattan, true)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace plucker::pipeline
+}  // namespace plucker::evaluation

@@ -13,8 +13,8 @@
 #include "plucker/ceres/line_reprojection_cost.h"
 #include "plucker/ceres/point_reprojection_cost.h"
 #include "plucker/colmap/sensor/camera_models.h"
-#include "plucker/pipeline/model_perturbation.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/simulation/model_perturbation.h"
+#include "plucker/simulation/model_simulation.h"
 #include "plucker/sim/line_scene.h"
 
 namespace plucker {
@@ -41,14 +41,14 @@ enum class CostKind { kPointAutoDiff, kLineAnalytic, kLineAutoDiff, kPointPose, 
 
 void BM_CostEvaluation(benchmark::State& state, int model_id, CostKind kind) {
   const colmap::Reconstruction model = [&] {
-    pipeline::SimulationOptions options;
+    simulation::SimulationOptions options;
     options.scene = "volume";
     options.views = 12;
     options.points = 300;
     options.camera_model = colmap::CameraModelIdToName(model_id);
     colmap::Reconstruction truth;
     std::string error;
-    if (!pipeline::SimulateScene(options, &truth, &error)) std::abort();
+    if (!simulation::SimulateScene(options, &truth, &error)) std::abort();
     return truth;
   }();
   const colmap::Image& image = model.images.begin()->second;
@@ -103,20 +103,20 @@ BENCHMARK_CAPTURE(BM_CostEvaluation, pose_line_pinhole, 1, CostKind::kLinePose);
 BENCHMARK_CAPTURE(BM_CostEvaluation, pose_line_opencv, 4, CostKind::kLinePose);
 
 void BM_BundleAdjustSmall(benchmark::State& state) {
-  pipeline::SimulationOptions options;
+  simulation::SimulationOptions options;
   options.scene = "volume";
   options.views = 12;
   options.points = 300;
   options.noise_px = 0.5;
   colmap::Reconstruction truth;
   std::string error;
-  if (!pipeline::SimulateNoisyScene(options, &truth, &error)) std::abort();
-  pipeline::PerturbationOptions perturbation;
+  if (!simulation::SimulateNoisyScene(options, &truth, &error)) std::abort();
+  simulation::PerturbationOptions perturbation;
   perturbation.center_shift = 0.2;
   for (auto _ : state) {
     state.PauseTiming();
     colmap::Reconstruction model = truth;
-    pipeline::PerturbReconstruction(perturbation, &model);
+    simulation::PerturbReconstruction(perturbation, &model);
     state.ResumeTiming();
     BundleAdjustmentOptions ba;
     ba.constant_intrinsics = true;

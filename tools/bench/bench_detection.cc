@@ -95,7 +95,7 @@ void BM_DetectModelLines(benchmark::State& state) {
   for (auto _ : state) {
     opencv::ModelLines lines;
     opencv::LineDetectionReport report;
-    const colmap::Status status =
+    const Status status =
         opencv::DetectModelLines(house.imported.input, house.images_dir, house.imported.image_maps, options, &lines, &report);
     if (!status.ok()) {
       state.SkipWithError(status.message().c_str());

@@ -13,15 +13,15 @@
 #include <random>
 #include <string>
 
-#include "plucker/pipeline/line_matching/match_model_lines.h"
-#include "plucker/pipeline/line_matching/simulated_detections.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/matching/match_model_lines.h"
+#include "plucker/simulation/simulated_detections.h"
+#include "plucker/simulation/model_simulation.h"
 
 namespace plucker {
 namespace {
 
-pipeline::SimulatedDetections Detections(const std::string& scene, int views, int lines, int max_line_track) {
-  pipeline::SimulationOptions options;
+simulation::SimulatedDetections Detections(const std::string& scene, int views, int lines, int max_line_track) {
+  simulation::SimulationOptions options;
   options.scene = scene;
   options.views = views;
   options.lines = lines;
@@ -30,10 +30,10 @@ pipeline::SimulatedDetections Detections(const std::string& scene, int views, in
   options.max_line_track = max_line_track;
   colmap::Reconstruction truth;
   std::string error;
-  pipeline::SimulatedDetections detections;
-  if (!pipeline::SimulateScene(options, &truth, &error) ||
-      !pipeline::SimulateLineDetections(truth, pipeline::DetectionSimulationOptions(), &detections, &error)) {
-    detections = pipeline::SimulatedDetections();
+  simulation::SimulatedDetections detections;
+  if (!simulation::SimulateScene(options, &truth, &error) ||
+      !simulation::SimulateLineDetections(truth, simulation::DetectionSimulationOptions(), &detections, &error)) {
+    detections = simulation::SimulatedDetections();
   }
   return detections;
 }
@@ -114,26 +114,26 @@ colmap::Reconstruction Facade(int views) {
   return model;
 }
 
-pipeline::SimulatedDetections FacadeDetections(int views) {
-  pipeline::SimulatedDetections detections;
+simulation::SimulatedDetections FacadeDetections(int views) {
+  simulation::SimulatedDetections detections;
   std::string error;
-  if (!pipeline::SimulateLineDetections(Facade(views), pipeline::DetectionSimulationOptions(), &detections, &error)) {
-    detections = pipeline::SimulatedDetections();
+  if (!simulation::SimulateLineDetections(Facade(views), simulation::DetectionSimulationOptions(), &detections, &error)) {
+    detections = simulation::SimulatedDetections();
   }
   return detections;
 }
 
-void Run(benchmark::State& state, const pipeline::SimulatedDetections& detections, int neighbors = 20) {
+void Run(benchmark::State& state, const simulation::SimulatedDetections& detections, int neighbors = 20) {
   if (detections.model.images.empty()) {
     state.SkipWithError("simulation failed");
     return;
   }
-  pipeline::LineMatchingOptions options;
+  matching::LineMatchingOptions options;
   options.num_neighbors = neighbors;
-  pipeline::LineMatchingReport report;
+  matching::LineMatchingReport report;
   for (auto _ : state) {
     colmap::Reconstruction model = detections.model;
-    if (!pipeline::MatchModelLines(&model, nullptr, options, &report)) state.SkipWithError(report.message.c_str());
+    if (!matching::MatchModelLines(&model, nullptr, options, &report)) state.SkipWithError(report.message.c_str());
     benchmark::DoNotOptimize(model);
   }
   const double images = static_cast<double>(detections.model.images.size());
@@ -147,7 +147,7 @@ void Run(benchmark::State& state, const pipeline::SimulatedDetections& detection
 }
 
 void BM_LineMatchingPerPair(benchmark::State& state) {
-  static const pipeline::SimulatedDetections detections = Detections("planes", 10, 170, 0);
+  static const simulation::SimulatedDetections detections = Detections("planes", 10, 170, 0);
   Run(state, detections);
 }
 BENCHMARK(BM_LineMatchingPerPair)->Unit(benchmark::kMillisecond);

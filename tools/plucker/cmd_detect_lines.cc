@@ -78,7 +78,7 @@ int DetectLines(const DetectLinesArgs& args) {
   opencv::ModelLines lines;
   opencv::LineDetectionReport report;
   Progress progress(args.quiet);
-  const colmap::Status status =
+  const Status status =
       opencv::DetectModelLines(model, args.images, maps, options, &lines, &report,
                                [&](int done, int total) { progress.Update("detect-lines images", done, total); });
   progress.Done();

@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "evaluation_json.h"
+#include "plucker/evaluation/evaluation_json.h"
 #include "model_pipeline.h"
 #include "option_checks.h"
 #include "options_quiet.h"
@@ -35,25 +35,25 @@ int Evaluate(const EvaluateArgs& args) {
     return 1;
   }
   // Values that would make the metrics NaN or Inf (a focal length of 0, a point at 1e300) are refused.
-  const colmap::Status usable = pipeline::CheckEvaluationInputs(reference, estimate);
+  const Status usable = evaluation::CheckEvaluationInputs(reference, estimate);
   if (!usable.ok()) {
     const bool reference_side = usable.message().rfind("reference: ", 0) == 0;
     std::cerr << "plucker evaluate: " << (reference_side ? args.reference : args.estimate) << ": "
               << usable.message().substr(usable.message().find(": ") + 2) << "\n";
     return 1;
   }
-  pipeline::EvaluationOptions options;
-  options.frame = args.frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized;
-  pipeline::ParseAlignmentMethod(args.no_align ? "none" : args.align, &options.alignment);  // checked at parse time
-  pipeline::ParseLineMatching(args.match, &options.matching);
+  evaluation::EvaluationOptions options;
+  options.frame = args.frame == "world" ? evaluation::EvaluationFrame::kWorld : evaluation::EvaluationFrame::kNormalized;
+  evaluation::ParseAlignmentMethod(args.no_align ? "none" : args.align, &options.alignment);  // checked at parse time
+  evaluation::ParseLineMatching(args.match, &options.matching);
   options.geometric.tau = args.tau;
   options.geometric.max_angle_deg = args.max_angle_deg;
   options.geometric.max_distance = args.max_distance;
-  if (options.matching == pipeline::LineMatching::kAuto) {
-    options.matching = pipeline::LineIdsShared(reference, estimate) ? pipeline::LineMatching::kIds
-                                                                    : pipeline::LineMatching::kGeometric;
+  if (options.matching == evaluation::LineMatching::kAuto) {
+    options.matching = evaluation::LineIdsShared(reference, estimate) ? evaluation::LineMatching::kIds
+                                                                    : evaluation::LineMatching::kGeometric;
   }
-  if (options.matching == pipeline::LineMatching::kGeometric) {
+  if (options.matching == evaluation::LineMatching::kGeometric) {
     // The maps a geometric match cannot work on, named by their directory.
     for (const auto& [dir, model, side] : {std::tuple{args.reference, &reference, "reference"},
                                            std::tuple{args.estimate, &estimate, "estimate"}}) {
@@ -64,16 +64,16 @@ int Evaluate(const EvaluateArgs& args) {
       }
     }
   }
-  pipeline::ModelEvaluation evaluation;
+  evaluation::ModelEvaluation evaluation;
   std::string error;
-  if (!pipeline::EvaluateModel(reference, estimate, options, &evaluation, &error)) {
+  if (!evaluation::EvaluateModel(reference, estimate, options, &evaluation, &error)) {
     std::cerr << "plucker evaluate: " << error << " (reference " << args.reference << ", estimate " << args.estimate
               << ")\n";
     return 1;
   }
   PrintEvaluation(evaluation);
   if (args.json.empty()) return 0;
-  const colmap::Status status = colmap::WriteFilesAtomically({{args.json, EvaluationJson(evaluation)}});
+  const Status status = colmap::WriteFilesAtomically({{args.json, evaluation::EvaluationJson(evaluation)}});
   if (!status.ok()) {
     std::cerr << "plucker evaluate: " << status.message() << "\n";
     return 1;

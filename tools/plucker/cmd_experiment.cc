@@ -65,7 +65,7 @@ bool WriteFigurePlots(const std::string& dir, const Figure& figure, const LineEx
     const std::string svg = RenderLinePlot(figure.name + ": " + measure.label,
                                            figure.by_views ? "number of views" : "noise sigma (px)",
                                            measure.label, series);
-    const colmap::Status status = colmap::WriteFilesAtomically({{dir + "/" + figure.name + "_" + measure.file + ".svg", svg}});
+    const Status status = colmap::WriteFilesAtomically({{dir + "/" + figure.name + "_" + measure.file + ".svg", svg}});
     if (!status.ok()) return *error = status.message(), false;
   }
   return true;
@@ -108,7 +108,7 @@ int Experiment(const ExperimentArgs& args) {
       return 1;
     }
   }
-  const colmap::Status status = colmap::WriteFilesAtomically({{dir + "/experiment.csv", csv.str()}});
+  const Status status = colmap::WriteFilesAtomically({{dir + "/experiment.csv", csv.str()}});
   if (!status.ok()) {
     std::cerr << "plucker " << command << ": " << status.message() << "\n";
     return 1;

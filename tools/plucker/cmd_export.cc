@@ -11,8 +11,8 @@
 #include "option_checks.h"
 #include "options_quiet.h"
 #include "plucker/colmap/io/atomic_file.h"
-#include "plucker/pipeline/io/line_map_obj.h"
-#include "plucker/pipeline/io/line_map_ply.h"
+#include "plucker/formats/line_map_obj.h"
+#include "plucker/formats/line_map_ply.h"
 
 namespace plucker::cli {
 
@@ -54,18 +54,18 @@ int Export(const ExportArgs& args) {
     std::cerr << "plucker export: " << args.input << ": the model has no 3D lines (lines3D.txt): nothing to export\n";
     return 1;
   }
-  const pipeline::LineMapFile map = pipeline::LineMapOf(model, args.points);
+  const formats::LineMapFile map = formats::LineMapOf(model, args.points);
   std::string contents;
   if (format == "obj") {
-    contents = pipeline::LineMapObj(map);
+    contents = formats::LineMapObj(map);
   } else {
-    const colmap::Status status = pipeline::LineMapPly(map, &contents);
+    const Status status = formats::LineMapPly(map, &contents);
     if (!status.ok()) {
       std::cerr << "plucker export: " << args.input << ": " << status.message() << "\n";
       return 1;
     }
   }
-  const colmap::Status status = colmap::WriteFilesAtomically({{args.output, contents}});
+  const Status status = colmap::WriteFilesAtomically({{args.output, contents}});
   if (!status.ok()) {
     std::cerr << "plucker export: " << status.message() << "\n";
     return 1;

@@ -11,11 +11,11 @@
 #include "model_pipeline.h"
 #include "option_checks.h"
 #include "options_quiet.h"
-#include "plucker/pipeline/io/limap_tracks.h"
-#include "plucker/pipeline/io/line3dpp_lines.h"
-#include "plucker/pipeline/io/line_map_obj.h"
-#include "plucker/pipeline/io/line_map_ply.h"
-#include "plucker/vgg/vgg_l3d.h"
+#include "plucker/formats/limap_tracks.h"
+#include "plucker/formats/line3dpp_lines.h"
+#include "plucker/formats/line_map_obj.h"
+#include "plucker/formats/line_map_ply.h"
+#include "plucker/formats/vgg_l3d.h"
 
 namespace plucker::cli {
 
@@ -51,14 +51,14 @@ int ImportLines(const ImportLinesArgs& args) {
     std::cerr << "plucker import-lines: " << error << "\n";
     return 1;
   }
-  pipeline::LineMapFile map;
-  colmap::Status status = format == "limap"      ? pipeline::ReadLimapTracks(args.input, &map)
-                          : format == "line3dpp" ? pipeline::ReadLine3DppText(args.input, &map)
-                          : format == "obj"      ? pipeline::ReadLineMapObj(args.input, &map)
-                          : format == "ply"      ? pipeline::ReadLineMapPly(args.input, &map)
-                                                 : vgg::ReadVggL3d(args.input, &map);
+  formats::LineMapFile map;
+  Status status = format == "limap"      ? formats::ReadLimapTracks(args.input, &map)
+                          : format == "line3dpp" ? formats::ReadLine3DppText(args.input, &map)
+                          : format == "obj"      ? formats::ReadLineMapObj(args.input, &map)
+                          : format == "ply"      ? formats::ReadLineMapPly(args.input, &map)
+                                                 : formats::ReadVggL3d(args.input, &map);
   colmap::Reconstruction model;
-  if (status.ok()) status = pipeline::LineMapModel(map, args.input, &model);
+  if (status.ok()) status = formats::LineMapModel(map, args.input, &model);
   if (!status.ok()) {
     std::cerr << "plucker import-lines: " << status.message() << "\n";
     return 1;

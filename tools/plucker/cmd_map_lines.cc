@@ -14,9 +14,9 @@
 #include "options_triangulation.h"
 #include "plucker/colmap/io/line_matches_text.h"
 
-#ifdef PLUCKER_HAVE_MAPPING
+#ifdef PLUCKER_HAVE_OPENCV
 #include "plucker/colmap/io/image_maps.h"
-#include "plucker/mapping/map_lines.h"
+#include "plucker/steps/map_lines.h"
 #endif
 
 namespace plucker::cli {
@@ -27,7 +27,7 @@ struct MapLinesArgs {
   ModelPathOptions paths;
   std::string images;
   LineDetectionFlags detection;
-  pipeline::LineMatchingOptions matching;
+  matching::LineMatchingOptions matching;
   double max_segment_error = 1.5;
   LineTriangulationOptions triangulation;
   int threads = 2;
@@ -36,7 +36,7 @@ struct MapLinesArgs {
 
 int MapLines(const MapLinesArgs& args) {
   const char* command = "map-lines";
-#ifndef PLUCKER_HAVE_MAPPING
+#ifndef PLUCKER_HAVE_OPENCV
   (void)args;
   std::cerr << "plucker " << command << ": this build has no OpenCV or no Ceres (install libopencv-dev, "
             << "libopencv-contrib-dev and libceres-dev: scripts/setup.sh)\n";
@@ -54,7 +54,7 @@ int MapLines(const MapLinesArgs& args) {
     std::cerr << "map-lines: the input's " << model.segments2D.size() << " segments and " << model.lines3D.size()
               << " lines are replaced by the detected and mapped ones\n";
   }
-  mapping::MapLinesOptions options;
+  steps::MapLinesOptions options;
   options.detection = ToLineDetectionOptions(args.detection);
   options.detection.num_threads = args.threads;
   options.map.matching = args.matching;
@@ -64,10 +64,10 @@ int MapLines(const MapLinesArgs& args) {
   options.map.num_threads = args.threads;
   Progress progress(args.quiet);
   std::string shown;
-  mapping::MapLinesReport report;
+  steps::MapLinesReport report;
   colmap::LineDescriptors descriptors;
-  const colmap::Status status =
-      mapping::MapLines(&model, args.images, maps, options, &descriptors, &report,
+  const Status status =
+      steps::MapLines(&model, args.images, maps, options, &descriptors, &report,
                         [&](const std::string& stage, int done, int total) {
                           if (stage != shown) progress.Done();  // one line per stage
                           shown = stage;

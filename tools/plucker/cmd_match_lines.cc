@@ -11,7 +11,7 @@
 #include "options_quiet.h"
 #include "option_checks.h"
 #include "plucker/colmap/io/line_matches_text.h"
-#include "plucker/pipeline/line_matching/match_model_lines.h"
+#include "plucker/matching/match_model_lines.h"
 
 namespace plucker::cli {
 
@@ -19,7 +19,7 @@ namespace {
 
 struct MatchLinesArgs {
   ModelPathOptions paths;
-  pipeline::LineMatchingOptions matching;
+  matching::LineMatchingOptions matching;
   bool no_descriptors = false;
   bool quiet = false;
 };
@@ -43,9 +43,9 @@ int MatchLines(MatchLinesArgs args) {
       !ReadLineDescriptorsOrSay(args.paths.input, model, &descriptors, &have_descriptors, command)) {
     return 1;
   }
-  pipeline::LineMatchingReport report;
+  matching::LineMatchingReport report;
   Progress progress(args.quiet);
-  if (!pipeline::MatchModelLines(&model, have_descriptors ? &descriptors : nullptr, args.matching, &report,
+  if (!matching::MatchModelLines(&model, have_descriptors ? &descriptors : nullptr, args.matching, &report,
                                  [&progress](int done, int total) { progress.Update("match lines: image pairs", done, total); })) {
     progress.Done();
     std::cerr << "plucker " << command << ": " << args.paths.input << ": " << report.message << "\n";

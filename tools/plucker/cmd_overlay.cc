@@ -45,7 +45,7 @@ int Overlay(const OverlayArgs& args) {
   colmap::Reconstruction model;
   if (!ReadModelOrSay(model_dir, &model, "overlay")) return 1;
   colmap::ImageMaps maps;
-  const colmap::Status status = colmap::ReadImageMaps(model_dir, &maps);
+  const Status status = colmap::ReadImageMaps(model_dir, &maps);
   if (!status.ok()) {
     std::cerr << "plucker overlay: " << status.message() << "\n";
     return 1;
@@ -68,7 +68,7 @@ int Overlay(const OverlayArgs& args) {
       std::cerr << "plucker overlay: cannot encode " << image.name << "\n";
       return 1;
     }
-    const colmap::Status written_status =
+    const Status written_status =
         colmap::WriteFilesAtomically({{output + "/" + image.name + ".png", std::string(png.begin(), png.end())}});
     if (!written_status.ok()) {
       std::cerr << "plucker overlay: " << written_status.message() << "\n";

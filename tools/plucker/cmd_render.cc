@@ -67,7 +67,7 @@ int Render(const RenderArgs& args) {
     std::cerr << "plucker render: cannot encode the picture as PNG\n";
     return 1;
   }
-  const colmap::Status status = colmap::WriteFilesAtomically({{args.output, std::string(png.begin(), png.end())}});
+  const Status status = colmap::WriteFilesAtomically({{args.output, std::string(png.begin(), png.end())}});
   if (!status.ok()) {
     std::cerr << "plucker render: " << status.message() << "\n";
     return 1;

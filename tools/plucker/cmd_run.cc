@@ -8,7 +8,6 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "evaluation_json.h"
 #include "model_pipeline.h"
 #include "options_line_detection.h"
 #include "options_line_matching.h"
@@ -20,172 +19,87 @@
 #include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/scene/model_checks.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/simulation/model_simulation.h"
 
-#ifdef PLUCKER_HAVE_MAPPING
-#include "plucker/colmap/io/image_maps.h"
-#include "plucker/mapping/map_lines.h"
-#endif
+#include "plucker/steps/run.h"
 
 namespace plucker::cli {
 
 namespace {
 
+// The options of a run from those of the command line: the one place they are assembled (map-lines
+// builds its own from the same flag groups with ToMapLinesOptions).
 struct PipelineOptions {
   TriangulateOptions triangulate;
   bool refine = true;
   BundleAdjustmentOptions refinement;
-  // A model without line tracks gets a line map first: detected in `images` when given, else matched
-  // from its own segments (lines2D.txt) when it has some.
   std::string images;
   LineDetectionFlags detection;
-  pipeline::LineMatchingOptions matching;
+  matching::LineMatchingOptions matching;
 };
 
-bool HasLineTracks(const colmap::Reconstruction& model) {
-  for (const auto& [key, segment] : model.segments2D) {
-    if (segment.HasLine3D()) return true;
-  }
-  return false;
+steps::RunOptions ToRunOptions(const PipelineOptions& options, colmap::ModelFormat format) {
+  steps::RunOptions run;
+  run.triangulate = options.triangulate;
+  run.refine = options.refine;
+  run.refinement = options.refinement;
+  run.images = options.images;
+  run.output_format = format;
+  run.map.matching = options.matching;
+  run.map.matching.min_segment_length_px = options.detection.min_length;
+  run.map.triangulation = options.triangulate.line_options;
+  run.map.num_threads = options.refinement.num_threads;
+#ifdef PLUCKER_HAVE_OPENCV
+  run.detection = ToLineDetectionOptions(options.detection);
+  run.detection.num_threads = run.map.num_threads;
+#endif
+  return run;
 }
 
-#ifdef PLUCKER_HAVE_MAPPING
-// map-lines' work inside run, on inputs already read and checked. 0, or the exit code with the message
-// printed.
-int BuildMap(const std::string& input, const PipelineOptions& options, const colmap::ImageMaps& maps,
-             colmap::Reconstruction* model, colmap::LineDescriptors* descriptors, bool* have_descriptors,
-             colmap::LineMatches* matches, const char* command) {
+// What a run prints after its steps, in their order.
+void PrintRun(const steps::RunReport& report, bool quiet, const char* command) {
+  if (!quiet) {
+    for (const std::string& note : report.notes) std::cerr << command << ": " << note << "\n";
+  }
+  for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
+  if (report.failed == steps::RunReport::Failed::kMapping || report.failed == steps::RunReport::Failed::kInput) return;
+  if (report.mapped && !quiet) {
+#ifdef PLUCKER_HAVE_OPENCV
+    std::cerr << (report.detected ? report.map_lines.Summary() : report.line_map.Summary());
+#else
+    std::cerr << report.line_map.Summary();
+#endif
+  }
+  if (report.failed == steps::RunReport::Failed::kMethod) return;
+  PrintTriangulation(report.triangulation, quiet, command);
+  if (!report.refinement_skipped.empty() && !quiet) {
+    std::cerr << "refinement skipped: it would move nothing: " << report.refinement_skipped << "\n";
+  }
+  if (report.refined) PrintRefinement(report.refinement, quiet, command);
+}
+
+// The output is locked and its policy applied by the caller; steps::Run reads and checks every input
+// before any work, and the model, its image maps, lines2D_descriptors.bin, line_matches.txt and
+// evaluation.json are written here as one unit: a failure at any point leaves no output (or the old
+// one, with --overwrite) and never half of one.
+int RunPipeline(const std::string& input_dir, const std::string& output, const PipelineOptions& options,
+                colmap::ModelFormat format, const char* command) {
   const bool quiet = options.triangulate.quiet;
   Progress progress(quiet);
-  std::string shown;
-  auto stage = [&](const std::string& name, int done, int total) {
-    if (name != shown) progress.Done();
-    shown = name;
-    progress.Update(name, done, total);
-  };
-  mapping::LineMapOptions map;
-  map.matching = options.matching;
-  map.matching.min_segment_length_px = options.detection.min_length;
-  map.triangulation = options.triangulate.line_options;
-  map.num_threads = options.refinement.num_threads;
-  if (!options.images.empty()) {
-    mapping::MapLinesOptions map_lines;
-    map_lines.detection = ToLineDetectionOptions(options.detection);
-    map_lines.detection.num_threads = map.num_threads;
-    map_lines.map = map;
-    mapping::MapLinesReport report;
-    const colmap::Status status = mapping::MapLines(model, options.images, maps, map_lines, descriptors, &report, stage);
-    progress.Done();
-    for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
-    if (!status.ok()) {
-      std::cerr << "plucker " << command << ": " << status.message() << "\n";
-      return 1;
-    }
-    if (!quiet) std::cerr << report.Summary();
-    *have_descriptors = true;
-    *matches = report.map.matching.matches;
-    return 0;
-  }
-  mapping::LineMapReport report;
-  const bool built = mapping::BuildLineMap(model, *have_descriptors ? descriptors : nullptr, map, &report, stage);
+  steps::RunOutput result;
+  steps::RunReport report;
+  const Status status = steps::Run(input_dir, ToRunOptions(options, format), &result, &report, progress.AsStageProgress());
   progress.Done();
-  for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
-  if (!built) {
-    std::cerr << "plucker " << command << ": " << input << ": " << report.message << "\n";
+  PrintRun(report, quiet, command);
+  if (!status.ok()) {
+    std::cerr << "plucker " << command << ": " << status.message() << "\n";
+    return report.failed == steps::RunReport::Failed::kMethod ? 2 : 1;
+  }
+  if (!WriteModelOrSay(output, result.model, format, command, result.maps, result.extra_files,
+                       result.has_descriptors ? &result.descriptors : nullptr)) {
     return 1;
   }
-  if (!quiet) std::cerr << report.Summary();
-  *matches = report.matching.matches;
-  return 0;
-}
-#endif
-
-// The output is locked and its policy applied by the caller. Every input — the model, its image maps,
-// the descriptors of its segments, the images folder, the reference beside it — is read and checked
-// before any work, and the model, its image maps, lines2D_descriptors.bin, line_matches.txt and
-// evaluation.json are written as one unit at the end: a failure at any point leaves no output (or the
-// old one, with --overwrite) and never half of one.
-int RunPipeline(const std::string& input_dir, const std::string& output, const PipelineOptions& options_in,
-                colmap::ModelFormat format, const char* command) {
-  PipelineOptions options = options_in;
-  ModelInput input;
-  if (!ReadInputOrSay(input_dir, InputChecks::kComputation, format, &input, command)) return 1;
-  colmap::Reconstruction& model = input.model;
-  const bool tracks = HasLineTracks(model);
-  if (tracks && !options.images.empty() && !options.triangulate.quiet) {
-    std::cerr << command << ": the input has line tracks: they are triangulated, --images is not used\n";
-  }
-  const bool map_lines = !tracks && (!options.images.empty() || !model.segments2D.empty());
-  colmap::LineDescriptors descriptors;
-  bool have_descriptors = false;
-  if (map_lines && options.images.empty() &&
-      !ReadLineDescriptorsOrSay(input_dir, model, &descriptors, &have_descriptors, command)) {
-    return 1;
-  }
-  if (map_lines && !options.images.empty() && !CheckImagesDirectoryOrSay(options.images, command)) return 1;
-  const std::string reference_dir = ReferenceBeside(input_dir);
-  colmap::Reconstruction reference;
-  if (!reference_dir.empty()) {
-    if (!ReadModelOrSay(reference_dir, &reference, command)) return 1;
-    const colmap::Status status = colmap::CheckModelForComputation(reference);
-    if (!status.ok()) {
-      std::cerr << "plucker " << command << ": " << reference_dir << ": " << status.message() << "\n";
-      return 1;
-    }
-  }
-
-  bool mapped = false;
-  colmap::LineMatches matches;
-  if (map_lines) {
-#ifdef PLUCKER_HAVE_MAPPING
-    if (const int rc = BuildMap(input_dir, options, input.maps, &model, &descriptors, &have_descriptors, &matches,
-                                command)) {
-      return rc;
-    }
-    mapped = true;
-    options.triangulate.lines = false;  // the map's lines are triangulated and refined already
-#else
-    std::cerr << "plucker " << command << ": the input has no line tracks, and this build cannot map lines (it has "
-              << "no OpenCV or no Ceres: scripts/setup.sh); continuing with the points\n";
-#endif
-  }
-  if (!TriangulateStep(options.triangulate, &model, command)) return 2;
-  // With poses and intrinsics fixed, refinement only re-solves each point's and line's own problem,
-  // which trifocal / ml have just solved: skip it (it cost ~40 % of the run) and say so. A line map's
-  // lines were refined under a robust loss: the plain-loss refinement can still move them.
-  const bool points_at_optimum = options.triangulate.point_method == "trifocal" || options.triangulate.point_method == "ml";
-  const bool lines_at_optimum = !mapped && options.triangulate.line_method == "ml";
-  const std::string no_op =
-      options.refine ? NoOpRefinementReason(options.refinement, model, points_at_optimum, lines_at_optimum) : "";
-  if (!no_op.empty()) {
-    if (!options.triangulate.quiet) std::cerr << "refinement skipped: it would move nothing: " << no_op << "\n";
-  } else if (options.refine && !RefineStep(options.refinement, options.triangulate.quiet, &model, command)) {
-    return 1;
-  }
-
-  std::vector<colmap::FileContents> extra;
-  if (mapped) extra.push_back({colmap::kLineMatchesFileName, colmap::LineMatchesText(matches)});
-  pipeline::ModelEvaluation evaluation;
-  if (!reference_dir.empty()) {
-    const colmap::Status status = pipeline::CheckEvaluationInputs(reference, model);
-    if (!status.ok()) {
-      std::cerr << "plucker " << command << ": cannot evaluate: " << status.message() << "\n";
-      return 1;
-    }
-    // A mapped model's LINE3D_IDs are its own: its lines are paired with the reference's by geometry.
-    pipeline::EvaluationOptions evaluation_options;
-    evaluation_options.matching = mapped ? pipeline::LineMatching::kGeometric : pipeline::LineMatching::kIds;
-    std::string error;
-    if (!pipeline::EvaluateModel(reference, model, evaluation_options, &evaluation, &error)) {
-      std::cerr << "plucker " << command << ": " << error << "\n";
-      return 1;
-    }
-    extra.push_back({"evaluation.json", EvaluationJson(evaluation)});
-  }
-  if (!WriteModelOrSay(output, model, format, command, input.maps, extra, have_descriptors ? &descriptors : nullptr)) {
-    return 1;
-  }
-  if (!reference_dir.empty()) PrintEvaluation(evaluation);
+  if (report.evaluated) PrintEvaluation(report.evaluation);
   return 0;
 }
 
@@ -196,7 +110,7 @@ struct RunArgs {
   RefineFlags refine;
   std::string images;
   LineDetectionFlags detection;
-  pipeline::LineMatchingOptions matching;
+  matching::LineMatchingOptions matching;
 };
 
 int Run(const RunArgs& args) {
@@ -214,12 +128,12 @@ int Run(const RunArgs& args) {
 
 struct DemoArgs {
   ModelPathOptions paths;  // --output (optional), --format, --overwrite
-  pipeline::SimulationOptions simulation;
+  simulation::SimulationOptions simulation;
   bool quiet = false;
 };
 
 int Demo(const DemoArgs& args) {
-  const pipeline::SimulationOptions& simulation = args.simulation;
+  const simulation::SimulationOptions& simulation = args.simulation;
   std::string dir = args.paths.output;
   const bool temporary = dir.empty();
   if (temporary) {

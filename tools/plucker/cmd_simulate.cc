@@ -9,11 +9,11 @@
 #include "options_model_paths.h"
 #include "options_quiet.h"
 #include "options_simulation.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/simulation/model_simulation.h"
 
 namespace plucker::cli {
 
-int SimulateInto(const std::string& dir, const pipeline::SimulationOptions& options, colmap::ModelFormat format,
+int SimulateInto(const std::string& dir, const simulation::SimulationOptions& options, colmap::ModelFormat format,
                  bool overwrite, const char* command, const colmap::DirectoryLock* held) {
   std::string error;
   colmap::DirectoryLock lock;
@@ -23,7 +23,7 @@ int SimulateInto(const std::string& dir, const pipeline::SimulationOptions& opti
     return 1;
   }
   colmap::Reconstruction input, reference;
-  if (!pipeline::SimulateModels(options, &input, &reference, &error)) {
+  if (!simulation::SimulateModels(options, &input, &reference, &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";
     return 2;
   }
@@ -38,7 +38,7 @@ namespace {
 
 struct SimulateArgs {
   ModelPathOptions paths;
-  pipeline::SimulationOptions simulation;
+  simulation::SimulationOptions simulation;
   bool quiet = false;
 };
 

@@ -1,9 +1,9 @@
 #pragma once
 
-// Steps shared by the model subcommands (simulate, triangulate, evaluate, convert, run, demo): the
-// output-directory policy, reading and writing models with messages, the triangulation and evaluation
-// steps, and their printing. The numerical work lives in lib/ and plugins/; this is glue. Their
-// options are declared in options_*.h.
+// What the model subcommands (simulate, triangulate, evaluate, convert, run, demo) print around the
+// library's steps (plugins/steps: the input/output rules of model_io.h, Triangulate, Refine, Run): each
+// "...OrSay" calls one and prints its message as "plucker COMMAND: message". Their options are declared
+// in options_*.h.
 #include <string>
 
 #include <vector>
@@ -12,10 +12,12 @@
 #include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/io/directory_lock.h"
 #include "plucker/colmap/io/image_maps.h"
-#include "plucker/pipeline/model_evaluation.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/evaluation/model_evaluation.h"
+#include "plucker/simulation/model_simulation.h"
 #include "plucker/colmap/io/reconstruction_io.h"
-#include "plucker/triangulation/algebraic_line_problem.h"
+#include "plucker/steps/model_io.h"
+#include "plucker/steps/refine.h"
+#include "plucker/steps/triangulate.h"
 
 namespace plucker::cli {
 
@@ -47,11 +49,8 @@ bool CheckImagesDirectoryOrSay(const std::string& dir, const char* command);
 // hold the model (colmap::CheckWritable: e.g. image names with spaces need --format bin); and, for
 // kComputation, the values can be computed with (colmap::CheckModelForComputation: usable intrinsics,
 // coordinates in range). False with the message, naming the file or element, printed.
-struct ModelInput {
-  colmap::Reconstruction model;
-  colmap::ImageMaps maps;
-};
-enum class InputChecks { kFormat, kComputation };
+using steps::InputChecks;
+using steps::ModelInput;
 bool ReadInputOrSay(const std::string& dir, InputChecks checks, colmap::ModelFormat output_format, ModelInput* input,
                     const char* command);
 
@@ -69,43 +68,44 @@ bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstructi
                               colmap::LineDescriptors* descriptors, bool* found, const char* command);
 
 // One progress line on stderr, rewritten in place: "stage done/total elapsed". Silent when quiet.
+// AsStageProgress: a new line for each new stage.
 class Progress {
  public:
   explicit Progress(bool quiet);
   void Update(const std::string& stage, int done, int total);
   void Done();
+  steps::StageProgress AsStageProgress();
 
  private:
   bool quiet_;
   double start_;
   bool shown_ = false;
+  std::string stage_;
 };
 
-struct TriangulateOptions {
-  std::string line_method = "ml";  // the best: maximum likelihood from OPTa (plugins/ceres)
-  LineTriangulationOptions line_options;  // degenerate tracks (--min-line-plane-angle)
-  std::string point_method = "trifocal";  // "none": keep the input points
-  bool lines = true;  // false: leave the model's lines as they are (run, after building a line map)
+struct TriangulateOptions : steps::TriangulateOptions {
   bool quiet = false;
 };
-// Triangulates the model's line tracks and points in place; prints a summary, each skipped track and
-// what was done differently (degenerate tracks, solutions through camera centres, repeated images,
-// two-view pairs) to stderr. False (with the message printed) for an unknown method.
+// steps::Triangulate with a progress line; prints each skipped track and what was done differently
+// (degenerate tracks, solutions through camera centres, repeated images, two-view pairs), then the
+// summary. False (with the message printed) for an unknown method.
 bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* model, const char* command);
+// What TriangulateStep prints after the step.
+void PrintTriangulation(const steps::TriangulateReport& report, bool quiet, const char* command);
 
-// Runs the bundle adjuster on the model in place with a one-line progress display; prints the summary
-// and the unobservable points and lines. False (message printed) if it refused or failed.
+// steps::Refine with a progress line; prints the unobservable points and lines and the summary. False
+// (message printed) if it refused or failed.
 bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reconstruction* model, const char* command);
+void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* command);
 
 // Simulates into DIR/input and DIR/reference under the output policy; returns the exit code. Takes the
 // lock on DIR for the time it writes, unless the caller holds it already (`held`, e.g. demo, which
 // writes DIR/output next).
-int SimulateInto(const std::string& dir, const pipeline::SimulationOptions& options, colmap::ModelFormat format,
+int SimulateInto(const std::string& dir, const simulation::SimulationOptions& options, colmap::ModelFormat format,
                  bool overwrite, const char* command, const colmap::DirectoryLock* held = nullptr);
 
-void PrintEvaluation(const pipeline::ModelEvaluation& evaluation);
+void PrintEvaluation(const evaluation::ModelEvaluation& evaluation);
 
-// The reference model beside an input model directory: <input>/../reference, if it exists.
-std::string ReferenceBeside(const std::string& input);
+using steps::ReferenceBeside;
 
 }  // namespace plucker::cli

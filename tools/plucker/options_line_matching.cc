@@ -6,7 +6,7 @@
 
 namespace plucker::cli {
 
-void AddLineMatchingOptions(CLI::App* app, pipeline::LineMatchingOptions* o, bool with_min_length) {
+void AddLineMatchingOptions(CLI::App* app, matching::LineMatchingOptions* o, bool with_min_length) {
   const char* group = "Line matching";
   app->add_option("--neighbors", o->num_neighbors,
                   "match each image with this many others, those sharing the most 3D points (linear cost)")

@@ -1,9 +1,9 @@
 #pragma once
 
 // The line-matching options shared by `match-lines`, `map-lines` and `run --images`: the thresholds of
-// plucker/pipeline/line_matching/line_matching_options.h that a user may want to change, with its
+// plucker/matching/line_matching_options.h that a user may want to change, with its
 // defaults (the numbers in the README were measured with them).
-#include "plucker/pipeline/line_matching/line_matching_options.h"
+#include "plucker/matching/line_matching_options.h"
 
 namespace CLI {
 class App;
@@ -13,6 +13,6 @@ namespace plucker::cli {
 
 // `with_min_length`: --min-length (the shortest segment matched); off where detection's --min-length
 // sets it (map-lines, run).
-void AddLineMatchingOptions(CLI::App* app, pipeline::LineMatchingOptions* options, bool with_min_length = true);
+void AddLineMatchingOptions(CLI::App* app, matching::LineMatchingOptions* options, bool with_min_length = true);
 
 }  // namespace plucker::cli

@@ -20,7 +20,7 @@ std::vector<std::string> CameraModelNames() {
 
 }  // namespace
 
-void AddSimulationOptions(CLI::App* app, pipeline::SimulationOptions* o) {
+void AddSimulationOptions(CLI::App* app, simulation::SimulationOptions* o) {
   const char* group = "Simulation";
   app->add_option("--scene", o->scene,
                   "planes: two walls (Wu et al. 2015, Sec. 6); box: a box seen from a ring; "

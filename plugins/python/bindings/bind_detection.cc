@@ -45,7 +45,7 @@ DetectionResult DetectLines(colmap::Reconstruction* model, const std::string& im
   options.num_threads = num_threads;
   DetectionResult result;
   opencv::ModelLines lines;
-  colmap::Status status = colmap::Status::Ok();
+  Status status = Status::Ok();
   {
     nb::gil_scoped_release release;
     status = opencv::DetectModelLines(*model, images_dir, maps, options, &lines, &result.report);

@@ -1,5 +1,5 @@
 // Line maps in other tools' formats, as `plucker export` writes and `plucker import-lines` reads them
-// (plugins/pipeline/plucker/pipeline/io/, VGG's .l3d in plugins/vgg): export_line_map, import_line_map.
+// (plugins/formats/plucker/formats/, VGG's .l3d in plugins/vgg): export_line_map, import_line_map.
 #include "opaque_types.h"  // first: see there
 
 #include <nanobind/stl/optional.h>
@@ -15,12 +15,12 @@
 #include "bindings.h"
 #include "errors.h"
 #include "plucker/colmap/io/atomic_file.h"
-#include "plucker/pipeline/io/limap_tracks.h"
-#include "plucker/pipeline/io/line3dpp_lines.h"
-#include "plucker/pipeline/io/line_map.h"
-#include "plucker/pipeline/io/line_map_obj.h"
-#include "plucker/pipeline/io/line_map_ply.h"
-#include "plucker/vgg/vgg_l3d.h"
+#include "plucker/formats/limap_tracks.h"
+#include "plucker/formats/line3dpp_lines.h"
+#include "plucker/formats/line_map.h"
+#include "plucker/formats/line_map_obj.h"
+#include "plucker/formats/line_map_ply.h"
+#include "plucker/formats/vgg_l3d.h"
 
 namespace plucker::python {
 
@@ -42,12 +42,12 @@ void ExportLineMap(const colmap::Reconstruction& model, const std::string& path,
     throw nb::value_error(("format: expected \"obj\" or \"ply\" (or a path ending in .obj or .ply), got '" + f + "'").c_str());
   }
   if (model.lines3D.empty()) throw ModelError("export_line_map: the model has no 3D lines: nothing to export");
-  const pipeline::LineMapFile map = pipeline::LineMapOf(model, points);
+  const formats::LineMapFile map = formats::LineMapOf(model, points);
   std::string contents;
   if (f == "obj") {
-    contents = pipeline::LineMapObj(map);
+    contents = formats::LineMapObj(map);
   } else {
-    ThrowIfError(pipeline::LineMapPly(map, &contents));
+    ThrowIfError(formats::LineMapPly(map, &contents));
   }
   ThrowIfError(colmap::WriteFilesAtomically({{path, contents}}));
 }
@@ -55,25 +55,25 @@ void ExportLineMap(const colmap::Reconstruction& model, const std::string& path,
 colmap::Reconstruction ImportLineMap(const std::string& path, const std::optional<std::string>& format) {
   std::string f = format.value_or(Extension(path));
   if (!format && f == "l3d") f = "vgg-l3d";
-  pipeline::LineMapFile map;
-  colmap::Status status = colmap::Status::Ok();
+  formats::LineMapFile map;
+  Status status = Status::Ok();
   if (f == "limap") {
-    status = pipeline::ReadLimapTracks(path, &map);
+    status = formats::ReadLimapTracks(path, &map);
   } else if (f == "line3dpp") {
-    status = pipeline::ReadLine3DppText(path, &map);
+    status = formats::ReadLine3DppText(path, &map);
   } else if (f == "obj") {
-    status = pipeline::ReadLineMapObj(path, &map);
+    status = formats::ReadLineMapObj(path, &map);
   } else if (f == "ply") {
-    status = pipeline::ReadLineMapPly(path, &map);
+    status = formats::ReadLineMapPly(path, &map);
   } else if (f == "vgg-l3d") {
-    status = vgg::ReadVggL3d(path, &map);
+    status = formats::ReadVggL3d(path, &map);
   } else {
     throw nb::value_error(("format: expected \"limap\", \"line3dpp\", \"obj\", \"ply\" or \"vgg-l3d\" (obj, ply and "
                            "l3d are told from the file name), got '" + f + "'").c_str());
   }
   ThrowIfError(status);
   colmap::Reconstruction model;
-  ThrowIfError(pipeline::LineMapModel(map, path, &model));
+  ThrowIfError(formats::LineMapModel(map, path, &model));
   return model;
 }
 

@@ -16,7 +16,7 @@
 #include "line_matching_bindings.h"
 #include "parallel.h"
 #include "plucker/colmap/io/image_maps.h"
-#include "plucker/mapping/map_lines.h"
+#include "plucker/steps/map_lines.h"
 
 namespace plucker::python {
 
@@ -25,37 +25,37 @@ namespace {
 using namespace nb::literals;
 
 struct MappingResult {
-  mapping::MapLinesReport report;
+  steps::MapLinesReport report;
   ArrayOut<uint8_t> descriptors;  // (S, 32), in segments2D order
 };
 
 MappingResult MapLines(colmap::Reconstruction* model, const std::string& images_dir,
                        const std::optional<std::string>& image_maps_dir, const std::string& detector,
                        double min_length_px, int max_segments, int max_image_size, bool subpixel,
-                       const std::optional<pipeline::LineMatchingOptions>& matching, double max_segment_error_px,
+                       const std::optional<matching::LineMatchingOptions>& matching, double max_segment_error_px,
                        int num_threads) {
   ThrowIfError(colmap::ValidateReconstruction(*model));
   colmap::ImageMaps maps;
   if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(*image_maps_dir, &maps));
   // The CLI's map-lines: one thread count for every stage, one length for detection and matching.
   const int threads = RequestedThreads(num_threads);
-  mapping::MapLinesOptions options;
+  steps::MapLinesOptions options;
   options.detection.detector = detector;
   options.detection.min_length_px = min_length_px;
   options.detection.max_segments = max_segments;
   options.detection.max_image_size = max_image_size;
   options.detection.subpixel = subpixel;
   options.detection.num_threads = threads;
-  options.map.matching = matching.value_or(pipeline::LineMatchingOptions());
+  options.map.matching = matching.value_or(matching::LineMatchingOptions());
   options.map.matching.min_segment_length_px = min_length_px;
   options.map.max_segment_error_px = max_segment_error_px;
   options.map.num_threads = threads;
   MappingResult result;
   colmap::LineDescriptors descriptors;
-  colmap::Status status = colmap::Status::Ok();
+  Status status = Status::Ok();
   {
     nb::gil_scoped_release release;
-    status = mapping::MapLines(model, images_dir, maps, options, &descriptors, &result.report);
+    status = steps::MapLines(model, images_dir, maps, options, &descriptors, &result.report);
   }
   ThrowIfError(status);
   result.descriptors = DescriptorArrayOf(*model, descriptors);

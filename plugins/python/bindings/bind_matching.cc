@@ -1,5 +1,5 @@
 // plucker.match_lines: line tracks from a posed model's 2D segments, exactly as `plucker match-lines`
-// builds them (plugins/pipeline/plucker/pipeline/line_matching/match_model_lines.h), and
+// builds them (plugins/matching/plucker/matching/match_model_lines.h), and
 // plucker.LineMatchingOptions, the thresholds it shares with map_lines.
 #include "opaque_types.h"  // first: see there
 
@@ -17,7 +17,7 @@
 #include "options_kwargs.h"
 #include "parallel.h"
 #include "plucker/colmap/io/line_descriptors_io.h"
-#include "plucker/pipeline/line_matching/match_model_lines.h"
+#include "plucker/matching/match_model_lines.h"
 
 namespace plucker::python {
 
@@ -68,13 +68,13 @@ ArrayOut<double> MatchesArray(const colmap::LineMatches& matches) {
 namespace {
 
 struct MatchingResult {
-  pipeline::LineMatchingReport report;
+  matching::LineMatchingReport report;
 };
 
 MatchingResult MatchLines(colmap::Reconstruction* model, const std::optional<DescriptorArray>& descriptors,
-                          const std::optional<pipeline::LineMatchingOptions>& options) {
+                          const std::optional<matching::LineMatchingOptions>& options) {
   ThrowIfError(colmap::ValidateReconstruction(*model));
-  pipeline::LineMatchingOptions o = options.value_or(pipeline::LineMatchingOptions());
+  matching::LineMatchingOptions o = options.value_or(matching::LineMatchingOptions());
   o.num_threads = RequestedThreads(o.num_threads);
   std::optional<colmap::LineDescriptors> by_segment;
   if (descriptors) by_segment = DescriptorsOf(*model, *descriptors);
@@ -82,7 +82,7 @@ MatchingResult MatchLines(colmap::Reconstruction* model, const std::optional<Des
   bool ok = false;
   {
     nb::gil_scoped_release release;
-    ok = pipeline::MatchModelLines(model, by_segment ? &*by_segment : nullptr, o, &result.report);
+    ok = matching::MatchModelLines(model, by_segment ? &*by_segment : nullptr, o, &result.report);
   }
   if (!ok) throw ModelError("match_lines: " + result.report.message);
   return result;
@@ -91,9 +91,9 @@ MatchingResult MatchLines(colmap::Reconstruction* model, const std::optional<Des
 }  // namespace
 
 void BindMatching(nb::module_& m) {
-  using O = pipeline::LineMatchingOptions;
+  using O = matching::LineMatchingOptions;
   nb::class_<O>(m, "LineMatchingOptions", R"doc(
-The thresholds of line matching (plucker/pipeline/line_matching/line_matching_options.h; the CLI's
+The thresholds of line matching (plucker/matching/line_matching_options.h; the CLI's
 match-lines / map-lines options). Pixels are pinhole-image pixels, angles degrees; a zero threshold or a
 false flag switches a rule off. num_threads 0 means one per hardware thread; results do not depend on it.)doc")
       .def(nb::init<>())

@@ -19,7 +19,7 @@
 #include "errors.h"
 #include "plucker/colmap/io/reconstruction_io.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/pipeline/model_views.h"
+#include "plucker/model/model_views.h"
 
 namespace plucker::python {
 
@@ -349,7 +349,7 @@ lines2D.txt / lines3D.txt beside them; a LINE3D_ID without a lines3D row is a tr
       .def_static("read",
                   [](const std::string& path) {
                     Reconstruction model;
-                    colmap::Status status = colmap::Status::Ok();
+                    Status status = Status::Ok();
                     {
                       nb::gil_scoped_release release;
                       status = colmap::ReadModel(path, &model);
@@ -363,7 +363,7 @@ lines2D.txt / lines3D.txt beside them; a LINE3D_ID without a lines3D row is a tr
       .def("write",
            [](const Reconstruction& model, const std::string& path, const std::string& format) {
              const colmap::ModelFormat model_format = FormatOrRaise(format);
-             colmap::Status status = colmap::Status::Ok();
+             Status status = Status::Ok();
              {
                nb::gil_scoped_release release;
                status = colmap::WriteModel(path, model, model_format);
@@ -404,7 +404,7 @@ lines2D.txt / lines3D.txt beside them; a LINE3D_ID without a lines3D row is a tr
              }
              return Rows(r.images, {3, 4}, [&r](const Image& image, double* out) {
                Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>{out} =
-                   pipeline::PinholeProjection(r.cameras.at(image.camera_id), image);
+                   model::PinholeProjection(r.cameras.at(image.camera_id), image);
              });
            },
            "(N, 3, 4) P = K·[R | t] per image, K the pinhole part of its camera: for distorted cameras P maps to the "

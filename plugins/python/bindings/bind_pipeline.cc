@@ -21,15 +21,15 @@
 #include "options_kwargs.h"
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/line_ml.h"
-#include "plucker/pipeline/geometric_line_evaluation.h"
-#include "plucker/pipeline/model_alignment.h"
-#include "plucker/pipeline/model_evaluation.h"
-#include "plucker/pipeline/model_line_triangulation.h"
-#include "plucker/pipeline/model_point_triangulation.h"
-#include "plucker/pipeline/model_simulation.h"
-#include "plucker/pipeline/model_views.h"
+#include "plucker/evaluation/geometric_line_evaluation.h"
+#include "plucker/evaluation/model_alignment.h"
+#include "plucker/evaluation/model_evaluation.h"
+#include "plucker/model/model_line_triangulation.h"
+#include "plucker/model/model_point_triangulation.h"
+#include "plucker/simulation/model_simulation.h"
+#include "plucker/model/model_views.h"
 #include "plucker/triangulation/point_triangulators.h"
-#include "tools/plucker/evaluation_json.h"
+#include "plucker/evaluation/evaluation_json.h"
 
 namespace plucker::python {
 
@@ -67,19 +67,19 @@ TriangulationReport Triangulate(Reconstruction* model, const std::string& lines,
     }
   }
   TriangulationReport report;
-  colmap::Status valid = colmap::Status::Ok();
+  Status valid = Status::Ok();
   {
     nb::gil_scoped_release release;
     valid = colmap::ValidateReconstruction(*model);
     if (valid.ok()) {
       // Points first, then lines: the CLI's order.
       if (triangulate_points) {
-        const pipeline::ModelPointTriangulationReport r = pipeline::TriangulateModelPoints(triangulate_points, model);
+        const model::ModelPointTriangulationReport r = model::TriangulateModelPoints(triangulate_points, model);
         report.point_tracks = r.tracks;
         report.points_triangulated = r.triangulated;
         report.points_removed = r.skipped;
       }
-      const pipeline::ModelLineTriangulationReport r = pipeline::TriangulateModelLines(triangulate_lines, model);
+      const model::ModelLineTriangulationReport r = model::TriangulateModelLines(triangulate_lines, model);
       report.line_tracks = r.tracks;
       report.lines_triangulated = r.triangulated;
       report.lines_skipped = r.skipped;
@@ -126,7 +126,7 @@ BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<Bundle
     nb::gil_scoped_release release;
     summary = AdjustBundle(options, model);
     // Poses and lines moved: the extents follow the observations again (as the CLI's refine step).
-    if (summary.ok) pipeline::UpdateLineExtents(model);
+    if (summary.ok) model::UpdateLineExtents(model);
   }
   if (!summary.ok) throw ModelError("refine: " + summary.message);
   return summary;
@@ -221,15 +221,15 @@ nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimat
                   const std::string& align, const std::string& match, double max_angle_deg, double max_distance,
                   const std::vector<double>& tau) {
   // The options as `plucker evaluate` builds them from its flags (tools/plucker/cmd_evaluate.cc).
-  pipeline::EvaluationOptions options;
+  evaluation::EvaluationOptions options;
   if (frame != "world" && frame != "normalized") {
     throw nb::value_error(("frame: expected \"world\" or \"normalized\", got '" + frame + "'").c_str());
   }
-  options.frame = frame == "world" ? pipeline::EvaluationFrame::kWorld : pipeline::EvaluationFrame::kNormalized;
-  if (!pipeline::ParseAlignmentMethod(align, &options.alignment)) {
+  options.frame = frame == "world" ? evaluation::EvaluationFrame::kWorld : evaluation::EvaluationFrame::kNormalized;
+  if (!evaluation::ParseAlignmentMethod(align, &options.alignment)) {
     throw nb::value_error(("align: expected \"cameras\", \"points\" or \"none\", got '" + align + "'").c_str());
   }
-  if (!pipeline::ParseLineMatching(match, &options.matching)) {
+  if (!evaluation::ParseLineMatching(match, &options.matching)) {
     throw nb::value_error(("match: expected \"auto\", \"ids\" or \"geometric\", got '" + match + "'").c_str());
   }
   if (!(max_angle_deg > 0.0 && max_angle_deg <= 90.0)) throw nb::value_error("max_angle_deg: expected (0, 90]");
@@ -242,26 +242,26 @@ nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimat
   options.geometric.tau = tau;
   ThrowIfError(colmap::ValidateReconstruction(reference));
   ThrowIfError(colmap::ValidateReconstruction(estimate));
-  if (options.matching == pipeline::LineMatching::kAuto) {
-    options.matching = pipeline::LineIdsShared(reference, estimate) ? pipeline::LineMatching::kIds
-                                                                    : pipeline::LineMatching::kGeometric;
+  if (options.matching == evaluation::LineMatching::kAuto) {
+    options.matching = evaluation::LineIdsShared(reference, estimate) ? evaluation::LineMatching::kIds
+                                                                    : evaluation::LineMatching::kGeometric;
   }
-  if (options.matching == pipeline::LineMatching::kGeometric) {
+  if (options.matching == evaluation::LineMatching::kGeometric) {
     for (const auto& [model, side] : {std::pair{&reference, "reference"}, std::pair{&estimate, "estimate"}}) {
       if (model->lines3D.empty()) {
         throw ModelError(std::string("evaluate: the ") + side + " has no 3D lines: nothing to match by geometry");
       }
     }
   }
-  pipeline::ModelEvaluation evaluation;
+  evaluation::ModelEvaluation evaluation;
   std::string error;
   bool ok = false;
   {
     nb::gil_scoped_release release;
-    ok = pipeline::EvaluateModel(reference, estimate, options, &evaluation, &error);
+    ok = evaluation::EvaluateModel(reference, estimate, options, &evaluation, &error);
   }
   if (!ok) throw ModelError("evaluate: " + error);
-  return nb::cast<nb::dict>(nb::module_::import_("json").attr("loads")(cli::EvaluationJson(evaluation)));
+  return nb::cast<nb::dict>(nb::module_::import_("json").attr("loads")(evaluation::EvaluationJson(evaluation)));
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -272,7 +272,7 @@ std::tuple<Reconstruction, Reconstruction> Simulate(const std::string& scene, in
                                                     double point_noise_frac, const std::string& camera_model, int cameras,
                                                     int width, int height, double focal, int max_line_track,
                                                     int max_point_track, uint64_t seed) {
-  pipeline::SimulationOptions options;
+  simulation::SimulationOptions options;
   options.pose_noise_frac = pose_noise_frac;
   options.point_noise_frac = point_noise_frac;
   options.cameras = cameras;
@@ -294,7 +294,7 @@ std::tuple<Reconstruction, Reconstruction> Simulate(const std::string& scene, in
   bool ok = false;
   {
     nb::gil_scoped_release release;
-    ok = pipeline::SimulateModels(options, &input, &reference, &error);
+    ok = simulation::SimulateModels(options, &input, &reference, &error);
   }
   if (!ok) throw nb::value_error(("simulate: " + error).c_str());
   return {std::move(input), std::move(reference)};
@@ -319,7 +319,7 @@ std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> LineTrackViews(
   if (found != model.lines3D.end()) {
     line = found->second;
   } else {
-    const auto tracks = pipeline::LineTracksFromSegments(model);
+    const auto tracks = model::LineTracksFromSegments(model);
     auto track = tracks.find(id);
     if (track == tracks.end()) throw nb::key_error(("line " + std::to_string(id) + ": no such 3D line or track").c_str());
     line.line3D_id = id;
@@ -327,7 +327,7 @@ std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> LineTrackViews(
   }
   std::vector<LineObservation> views;
   std::string error;
-  if (!pipeline::LineTrackObservations(model, line, &views, &error)) throw ModelError(error);
+  if (!model::LineTrackObservations(model, line, &views, &error)) throw ModelError(error);
   const size_t n = views.size();
   double *cameras, *sizes, *points;
   ArrayOut<double> cameras_out = NewArray<double>({n, 3, 4}, &cameras);
@@ -360,10 +360,10 @@ std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> PointTrackViews
                        std::to_string(element.point2D_idx) + ") is not in the model");
     }
     const colmap::Camera& camera = CameraOf(model, image->second);
-    Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(cameras + 12 * i) = pipeline::PinholeProjection(camera, image->second);
+    Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(cameras + 12 * i) = model::PinholeProjection(camera, image->second);
     sizes[2 * i] = static_cast<double>(camera.width);
     sizes[2 * i + 1] = static_cast<double>(camera.height);
-    Eigen::Map<Eigen::Vector2d>(points + 2 * i) = pipeline::ToPinholeImage(camera, image->second.points2D[element.point2D_idx].xy);
+    Eigen::Map<Eigen::Vector2d>(points + 2 * i) = model::ToPinholeImage(camera, image->second.points2D[element.point2D_idx].xy);
   }
   return {cameras_out, sizes_out, points_out};
 }
@@ -423,7 +423,7 @@ A simulated model pair, as `plucker simulate` writes it: returns (input, referen
 exact scene; input has noise_px of Gaussian noise on every keypoint and segment endpoint, perturbed
 points (and poses with pose_noise_deg), and its line tracks carried by the segments' LINE3D_IDs only
 (to be triangulated). scene "planes" (the paper's two walls), "box" or "volume". The options are
-SimulationOptions' (plucker/pipeline/model_simulation.h): pose_noise_frac moves the input camera centres
+SimulationOptions' (plucker/simulation/model_simulation.h): pose_noise_frac moves the input camera centres
 by 2× it, point_noise_frac offsets the input points (RMS 2× it), cameras = N > 0 shares N cameras among
 the images, width/height/focal 0 take the scene's defaults, max_*_track = N > 0 keeps the N nearest
 images of each track. ValueError names a bad option (as its CLI flag).)doc");

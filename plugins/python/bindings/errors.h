@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker::python {
 
@@ -18,7 +18,7 @@ struct ModelError : std::runtime_error {
 };
 
 // Throws ModelError with the status' message unless it is ok.
-inline void ThrowIfError(const colmap::Status& status) {
+inline void ThrowIfError(const Status& status) {
   if (!status.ok()) throw ModelError(status.message());
 }
 

@@ -26,8 +26,8 @@
 
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/cost_functions.h"
-#include "plucker/pipeline/model_perturbation.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/simulation/model_perturbation.h"
+#include "plucker/simulation/model_simulation.h"
 #include "plucker/colmap/io/reconstruction_io.h"
 
 namespace plucker {
@@ -82,8 +82,8 @@ constexpr int kMaxIterations = 100;
 
 // The two comparison scenes of issue 12: "dense" (60 images, 4,000 points, every point in every view)
 // and "sparse" (150 images, 20,000 points, tracks of 4–12 views); --images / --points override.
-pipeline::SimulationOptions ComparisonScene(int argc, char** argv) {
-  pipeline::SimulationOptions scene;
+simulation::SimulationOptions ComparisonScene(int argc, char** argv) {
+  simulation::SimulationOptions scene;
   scene.scene = "volume";
   const std::string preset = StringFlag(argc, argv, "--scene", "dense");
   if (preset == "sparse") {
@@ -130,7 +130,7 @@ std::string ReadFile(const std::filesystem::path& path) {
 }
 
 int RunColmapComparison(int argc, char** argv) {
-  const pipeline::SimulationOptions scene = ComparisonScene(argc, argv);
+  const simulation::SimulationOptions scene = ComparisonScene(argc, argv);
   const int threads = IntFlag(argc, argv, "--threads", static_cast<int>(std::thread::hardware_concurrency()));
   const std::filesystem::path work = StringFlag(argc, argv, "--work", "/tmp/plucker_ba_bench_colmap");
   // The interpreter that has pycolmap (a benchmark-only venv); the script is found beside this source.
@@ -141,17 +141,17 @@ int RunColmapComparison(int argc, char** argv) {
 
   colmap::Reconstruction truth;
   std::string error;
-  if (!pipeline::SimulateNoisyScene(scene, &truth, &error)) {
+  if (!simulation::SimulateNoisyScene(scene, &truth, &error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
   colmap::Reconstruction start = truth;
-  pipeline::PerturbationOptions perturbation;
+  simulation::PerturbationOptions perturbation;
   perturbation.rotation_deg = 0.2;
   perturbation.center_shift = 0.05;
   perturbation.point_sigma = 0.02;
-  pipeline::PerturbReconstruction(perturbation, &start);
-  colmap::Status status = colmap::WriteModel((work / "input").string(), start, colmap::ModelFormat::kBinary);
+  simulation::PerturbReconstruction(perturbation, &start);
+  Status status = colmap::WriteModel((work / "input").string(), start, colmap::ModelFormat::kBinary);
   if (!status.ok()) {
     std::fprintf(stderr, "%s\n", status.message().c_str());
     return 1;
@@ -275,7 +275,7 @@ int RunColmapComparison(int argc, char** argv) {
 }
 
 int RunScale(int argc, char** argv) {
-  pipeline::SimulationOptions scene;
+  simulation::SimulationOptions scene;
   scene.scene = "volume";
   scene.views = IntFlag(argc, argv, "--images", 200);
   scene.points = IntFlag(argc, argv, "--points", 50000);
@@ -289,18 +289,18 @@ int RunScale(int argc, char** argv) {
   const Clock::time_point make_start = Clock::now();
   colmap::Reconstruction truth;
   std::string error;
-  if (!pipeline::SimulateNoisyScene(scene, &truth, &error)) {
+  if (!simulation::SimulateNoisyScene(scene, &truth, &error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
   colmap::Reconstruction model = truth;
-  pipeline::PerturbationOptions perturbation;
+  simulation::PerturbationOptions perturbation;
   perturbation.rotation_deg = 0.2;
   perturbation.center_shift = 0.05;
   perturbation.point_sigma = 0.02;
   perturbation.line_rotation_deg = 0.5;
   perturbation.line_shift = 0.02;
-  pipeline::PerturbReconstruction(perturbation, &model);
+  simulation::PerturbReconstruction(perturbation, &model);
   std::printf("scene: %zu images, %zu points, %zu lines (%.1f s to generate)\n", model.images.size(),
               model.points3D.size(), model.lines3D.size(), Seconds(make_start));
 
@@ -315,7 +315,7 @@ int RunScale(int argc, char** argv) {
   options.callbacks.push_back(&progress);
   const Clock::time_point start = Clock::now();
   BundleAdjuster adjuster(options);
-  const colmap::Status status = adjuster.Build(&model);
+  const Status status = adjuster.Build(&model);
   if (!status.ok()) {
     std::fprintf(stderr, "%s\n", status.message().c_str());
     return 1;

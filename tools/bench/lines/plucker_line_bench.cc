@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "plucker/mapping/map_lines.h"
-#include "plucker/pipeline/line_matching/line_track_scoring.h"
-#include "plucker/pipeline/line_matching/simulated_detections.h"
-#include "plucker/pipeline/model_simulation.h"
+#include "plucker/steps/map_lines.h"
+#include "plucker/evaluation/line_track_scoring.h"
+#include "plucker/simulation/simulated_detections.h"
+#include "plucker/simulation/model_simulation.h"
 #include "plucker/vgg/vgg_dataset.h"
 #include "plucker/vgg/vgg_import.h"
 
@@ -69,10 +69,10 @@ bool LoadHouse(const std::string& dir, House* house) {
   return true;
 }
 
-pipeline::TrackScore ScoreOnHouse(const House& house, const colmap::Reconstruction& map, const colmap::LineMatches& matches) {
-  const pipeline::SegmentLabels labels =
-      pipeline::LabelSegmentsOnReference(house.imported.input, house.imported.reference.lines3D, map);
-  return pipeline::ScoreLineTracks(map, labels, &matches);
+evaluation::TrackScore ScoreOnHouse(const House& house, const colmap::Reconstruction& map, const colmap::LineMatches& matches) {
+  const evaluation::SegmentLabels labels =
+      evaluation::LabelSegmentsOnReference(house.imported.input, house.imported.reference.lines3D, map);
+  return evaluation::ScoreLineTracks(map, labels, &matches);
 }
 
 // The command with its wall time; -1 if it failed.
@@ -88,20 +88,20 @@ int HouseBench(int argc, char** argv) {
   House house;
   if (!LoadHouse(dir, &house)) return 1;
 
-  mapping::MapLinesOptions options;
+  steps::MapLinesOptions options;
   options.map.num_threads = threads;
   options.detection.num_threads = threads;
   colmap::Reconstruction map = house.model;
-  mapping::MapLinesReport report;
+  steps::MapLinesReport report;
   const Clock::time_point start = Clock::now();
-  const colmap::Status status = mapping::MapLines(&map, house.images, house.imported.image_maps, options, nullptr, &report);
+  const Status status = steps::MapLines(&map, house.images, house.imported.image_maps, options, nullptr, &report);
   const double plucker_seconds = Seconds(start);
   if (!status.ok()) {
     std::cerr << "plucker_line_bench: " << status.message() << "\n";
     return 1;
   }
   std::cout << report.Summary();
-  const pipeline::TrackScore score = ScoreOnHouse(house, map, report.map.matching.matches);
+  const evaluation::TrackScore score = ScoreOnHouse(house, map, report.map.matching.matches);
   std::printf("\nscores against VGG's tracks: %s\n", score.Summary().c_str());
   std::printf("\n| map-lines on the house (%d threads) | seconds |\n|---|---|\n", threads);
   std::printf("| detection (%s, %zu segments) | %.3f |\n", options.detection.detector.c_str(), report.detection.segments,
@@ -145,11 +145,11 @@ int HouseBench(int argc, char** argv) {
 
 struct Rule {
   const char* name;
-  std::function<void(mapping::LineMapOptions*)> off;
+  std::function<void(steps::LineMapOptions*)> off;
 };
 
 std::vector<Rule> Rules() {
-  using O = mapping::LineMapOptions;
+  using O = steps::LineMapOptions;
   return {
       {"(all rules)", [](O*) {}},
       {"epipolar overlap", [](O* o) { o->matching.min_overlap = 0.0; }},
@@ -182,7 +182,7 @@ void PrintHeader(const char* title) {
               title);
 }
 
-void PrintRow(const char* rule, const pipeline::TrackScore& s, const mapping::LineMapReport& r) {
+void PrintRow(const char* rule, const evaluation::TrackScore& s, const steps::LineMapReport& r) {
   std::printf("| %s | %lld | %d | %d | %.3f | %.3f | %.3f | %d / %d | %.3f px | %.2f |\n", rule,
               r.matching.candidates.candidates, s.tracks, s.judged_tracks, s.TrackPrecision(), s.PairPrecision(),
               s.PairRecall(), s.recovered, s.labels, r.rms_px, r.seconds_matching);
@@ -197,7 +197,7 @@ int Ablation(int argc, char** argv) {
     detection.num_threads = threads;
     opencv::ModelLines lines;
     opencv::LineDetectionReport detected;
-    const colmap::Status status = opencv::DetectModelLines(house.model, house.images, house.imported.image_maps, detection,
+    const Status status = opencv::DetectModelLines(house.model, house.images, house.imported.image_maps, detection,
                                                            &lines, &detected);
     if (!status.ok()) {
       std::cerr << "plucker_line_bench: " << status.message() << "\n";
@@ -205,14 +205,14 @@ int Ablation(int argc, char** argv) {
     }
     PrintHeader("VGG model house (edlines, LBD; lines recovered of VGG's 26 reference lines)");
     for (const Rule& rule : Rules()) {
-      mapping::LineMapOptions options;
+      steps::LineMapOptions options;
       options.num_threads = threads;
       rule.off(&options);
       colmap::Reconstruction map = house.model;
       map.segments2D = lines.segments2D;
-      mapping::LineMapReport report;
-      if (!mapping::BuildLineMap(&map, &lines.descriptors, options, &report)) {
-        std::printf("| %s | failed: %s |\n", rule.name, report.message.c_str());
+      steps::LineMapReport report;
+      if (Status status = steps::BuildLineMap(&map, &lines.descriptors, options, &report); !status.ok()) {
+        std::printf("| %s | failed: %s |\n", rule.name, status.message().c_str());
         continue;
       }
       PrintRow(rule.name, ScoreOnHouse(house, map, report.matching.matches), report);
@@ -221,7 +221,7 @@ int Ablation(int argc, char** argv) {
     std::cout << "VGG model house not found at " << dir << ": house rows skipped\n";
   }
 
-  pipeline::SimulationOptions scene;
+  simulation::SimulationOptions scene;
   scene.scene = "planes";
   scene.views = 10;
   scene.lines = 150;
@@ -229,26 +229,26 @@ int Ablation(int argc, char** argv) {
   scene.noise_px = 0.0;
   colmap::Reconstruction truth;
   std::string error;
-  pipeline::SimulatedDetections sim;
-  if (!pipeline::SimulateScene(scene, &truth, &error) ||
-      !pipeline::SimulateLineDetections(truth, pipeline::DetectionSimulationOptions(), &sim, &error)) {
+  simulation::SimulatedDetections sim;
+  if (!simulation::SimulateScene(scene, &truth, &error) ||
+      !simulation::SimulateLineDetections(truth, simulation::DetectionSimulationOptions(), &sim, &error)) {
     std::cerr << "plucker_line_bench: " << error << "\n";
     return 1;
   }
-  const pipeline::SegmentLabels labels = pipeline::LabelsFromTruth(sim.truth, sim.lines);
+  const evaluation::SegmentLabels labels = evaluation::LabelsFromTruth(sim.truth, sim.lines);
   PrintHeader("Simulated planes scene (10 views, 150 lines + 10 % parallel twins 4 px away, 0.5 px noise, misses, "
               "fragments, 40 clutter segments per image; no descriptors)");
   for (const Rule& rule : Rules()) {
-    mapping::LineMapOptions options;
+    steps::LineMapOptions options;
     options.num_threads = threads;
     rule.off(&options);
     colmap::Reconstruction map = sim.model;
-    mapping::LineMapReport report;
-    if (!mapping::BuildLineMap(&map, nullptr, options, &report)) {
+    steps::LineMapReport report;
+    if (!steps::BuildLineMap(&map, nullptr, options, &report)) {
       std::printf("| %s | failed: %s |\n", rule.name, report.message.c_str());
       continue;
     }
-    PrintRow(rule.name, pipeline::ScoreLineTracks(map, labels, &report.matching.matches), report);
+    PrintRow(rule.name, evaluation::ScoreLineTracks(map, labels, &report.matching.matches), report);
   }
   return 0;
 }

@@ -23,7 +23,6 @@
 namespace plucker {
 namespace {
 
-using colmap::Status;
 
 bool AllFinite(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });

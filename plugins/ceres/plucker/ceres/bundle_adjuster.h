@@ -68,7 +68,7 @@
 
 #include "plucker/ceres/cost_functions.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 
@@ -172,7 +172,7 @@ class BundleAdjuster {
 
   // Checks the model and builds the problem; the model must outlive the adjuster and not change until
   // Solve() returns. On error nothing is built.
-  colmap::Status Build(colmap::Reconstruction* reconstruction);
+  Status Build(colmap::Reconstruction* reconstruction);
   // The problem (after a successful Build), e.g. to add more residuals before solving. Its parameter
   // blocks are the adjuster's own copies of the model's values (written back by Solve): a point's is
   // point_block(id).

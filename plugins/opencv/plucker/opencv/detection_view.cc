@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "plucker/colmap/sensor/camera_models.h"
-#include "plucker/pipeline/model_views.h"
+#include "plucker/model/model_views.h"
 
 namespace plucker::opencv {
 namespace {
@@ -51,7 +51,7 @@ DetectionView::DetectionView(const colmap::Camera& camera, const colmap::ImageMa
     const double t = static_cast<double>(k) / kBorderSamples;
     for (const Eigen::Vector2d& raw : {Eigen::Vector2d(t * width, 0.0), Eigen::Vector2d(t * width, height),
                                        Eigen::Vector2d(0.0, t * height), Eigen::Vector2d(width, t * height)}) {
-      const Eigen::Vector2d p = pipeline::ToPinholeImage(camera, raw);
+      const Eigen::Vector2d p = model::ToPinholeImage(camera, raw);
       if (!p.allFinite()) continue;
       x_min = std::min(x_min, p.x());
       x_max = std::max(x_max, p.x());
@@ -94,7 +94,7 @@ void DetectionView::BuildRemap() {
         const Eigen::Vector2d canvas(gx * kGridPx, gy * kGridPx);
         const Eigen::Vector2d raw = ToModel(canvas);
         const bool ok = raw.allFinite() &&
-                        (pipeline::ToPinholeImage(camera_, raw) - ToPinhole(canvas)).norm() < kRoundTripTolerancePx;
+                        (model::ToPinholeImage(camera_, raw) - ToPinhole(canvas)).norm() < kRoundTripTolerancePx;
         single_valued.at<uchar>(gy, gx) = ok ? 1 : 0;
       }
     }

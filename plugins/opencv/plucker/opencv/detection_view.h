@@ -6,7 +6,7 @@
 //   original   the image file's pixels, width × height of the model camera;
 //   model      the model's raw pixels = A · original (A from image_maps.txt, identity without one);
 //              lines2D.txt stores these, distorted as the camera saw them;
-//   pinhole    the camera's pinhole image: K · undistort(model) (plucker::pipeline::ToPinholeImage),
+//   pinhole    the camera's pinhole image: K · undistort(model) (plucker::model::ToPinholeImage),
 //              where the images of straight 3D lines are straight;
 //   canvas     what the detector sees: the pinhole frame scaled by s (≤ 1, --max-image-size) and
 //              shifted so that it holds the whole undistorted image.

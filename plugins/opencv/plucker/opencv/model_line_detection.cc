@@ -38,16 +38,16 @@ double MillisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-colmap::Status CheckOptions(const LineDetectionOptions& options) {
+Status CheckOptions(const LineDetectionOptions& options) {
   if (FindLineDetector(options.detector) == nullptr) {
-    return colmap::Status::Error("unknown line detector '" + options.detector + "' (" + LineDetectorNames() + ")");
+    return Status::Error("unknown line detector '" + options.detector + "' (" + LineDetectorNames() + ")");
   }
   if (!(options.min_length_px >= 0.0) || !std::isfinite(options.min_length_px)) {
-    return colmap::Status::Error("the minimum segment length must be a finite number of pixels >= 0");
+    return Status::Error("the minimum segment length must be a finite number of pixels >= 0");
   }
-  if (options.max_segments < 0) return colmap::Status::Error("the maximum number of segments must be >= 0");
-  if (options.max_image_size < 0) return colmap::Status::Error("the maximum image size must be >= 0");
-  return colmap::Status::Ok();
+  if (options.max_segments < 0) return Status::Error("the maximum number of segments must be >= 0");
+  if (options.max_image_size < 0) return Status::Error("the maximum image size must be >= 0");
+  return Status::Ok();
 }
 
 // Detection views are built once per camera (per image for images with an image map), on first use.
@@ -159,16 +159,16 @@ bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const 
   return true;
 }
 
-colmap::Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
+Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
                                 const colmap::ImageMaps& maps, const LineDetectionOptions& options,
                                 ModelLines* lines, LineDetectionReport* report,
                                 const std::function<void(int done, int total)>& progress) {
   const Clock::time_point start = Clock::now();
-  colmap::Status status = CheckOptions(options);
+  Status status = CheckOptions(options);
   if (!status.ok()) return status;
   std::error_code ec;
   if (!fs::is_directory(images_dir, ec)) {
-    return colmap::Status::Error(images_dir + ": the images directory does not exist (or is not a directory)");
+    return Status::Error(images_dir + ": the images directory does not exist (or is not a directory)");
   }
   std::vector<const colmap::Image*> images;
   for (const auto& [id, image] : model.images) images.push_back(&image);
@@ -218,11 +218,11 @@ colmap::Status DetectModelLines(const colmap::Reconstruction& model, const std::
   out_report.seconds = MillisecondsSince(start) / 1000.0;
   *report = out_report;
   if (out_report.images_detected == 0 && !images.empty()) {
-    return colmap::Status::Error("no image of the model could be used from " + images_dir + " (first: " +
+    return Status::Error("no image of the model could be used from " + images_dir + " (first: " +
                                  out_report.images.front().skipped + ")");
   }
   *lines = std::move(out);
-  return colmap::Status::Ok();
+  return Status::Ok();
 }
 
 }  // namespace plucker::opencv

@@ -8,7 +8,7 @@
 //   colmap::ReadImageMaps(model_dir, &maps);
 //   opencv::ModelLines lines;
 //   opencv::LineDetectionReport report;
-//   colmap::Status status = opencv::DetectModelLines(model, "images/", maps, {}, &lines, &report);
+//   Status status = opencv::DetectModelLines(model, "images/", maps, {}, &lines, &report);
 //   model.segments2D = lines.segments2D;  // LINE3D_ID -1
 //   model.lines3D.clear();
 //   colmap::WriteModel(out_dir, model, colmap::ModelFormat::kText, &lines.descriptors);
@@ -37,7 +37,7 @@
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 #include "plucker/opencv/detection_view.h"
 #include "plucker/opencv/line_detectors.h"
 
@@ -84,7 +84,7 @@ struct LineDetectionReport {
 // could be used; the message names the option, directory or first skipped image. Otherwise ok, with
 // every skipped image in `report`. `progress` (may be empty) is called with (done, total) after
 // each image, from the worker threads but never concurrently.
-colmap::Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
+Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
                                 const colmap::ImageMaps& maps, const LineDetectionOptions& options,
                                 ModelLines* lines, LineDetectionReport* report,
                                 const std::function<void(int done, int total)>& progress = {});

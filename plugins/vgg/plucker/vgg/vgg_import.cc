@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "plucker/colmap/sensor/camera_models.h"
-#include "plucker/pipeline/model_views.h"
+#include "plucker/model/model_views.h"
 #include "plucker/triangulation/point_triangulators.h"
 
 namespace plucker::vgg {
@@ -195,7 +195,7 @@ bool ImportVgg(const VggDataset& vgg, VggImport* out, std::string* error) {
       }
       std::vector<LineObservation> views;
       std::string message;
-      if (pipeline::LineTrackObservations(ref, line, &views, &message)) line.error = pipeline::FitLineToTrack(views, line.line).mean_error_px;
+      if (model::LineTrackObservations(ref, line, &views, &message)) line.error = model::FitLineToTrack(views, line.line).mean_error_px;
     }
   }
 
@@ -230,7 +230,7 @@ bool ImportVgg(const VggDataset& vgg, VggImport* out, std::string* error) {
       point.track.push_back({static_cast<colmap::image_t>(v + 1), static_cast<colmap::point2D_t>(id)});
       PointObservation obs;
       const colmap::Image& image = ref.images[v + 1];
-      obs.P = pipeline::PinholeProjection(ref.cameras[image.camera_id], image);
+      obs.P = model::PinholeProjection(ref.cameras[image.camera_id], image);
       obs.width = static_cast<double>(ref.cameras[image.camera_id].width);
       obs.height = static_cast<double>(ref.cameras[image.camera_id].height);
       obs.point = image.points2D[id].xy;

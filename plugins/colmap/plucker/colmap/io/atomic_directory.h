@@ -26,7 +26,7 @@
 
 #include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/io/write_fault.h"  // the test hook, for tests of these writes
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

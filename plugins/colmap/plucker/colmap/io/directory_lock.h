@@ -13,7 +13,7 @@
 
 #include <string>
 
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

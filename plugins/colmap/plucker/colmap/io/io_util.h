@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

@@ -25,7 +25,7 @@
 
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

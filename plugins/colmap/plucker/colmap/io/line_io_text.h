@@ -19,7 +19,7 @@
 #include <string>
 
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

@@ -15,7 +15,7 @@
 
 #include "plucker/colmap/scene/line_match.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

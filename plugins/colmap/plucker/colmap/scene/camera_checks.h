@@ -5,7 +5,7 @@
 // evaluation or as "Residual and Jacobian evaluation failed" after thousands of lines of solver log.
 
 #include "plucker/colmap/scene/camera.h"
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

@@ -6,7 +6,7 @@
 // up front, naming the element.
 
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

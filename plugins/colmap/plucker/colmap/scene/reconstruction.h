@@ -33,7 +33,7 @@ struct Reconstruction {
 
 #include <string>
 
-#include "plucker/colmap/status.h"
+#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

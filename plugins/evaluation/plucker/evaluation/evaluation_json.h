@@ -1,0 +1,44 @@
+#pragma once
+
+// The JSON file of `plucker evaluate --json FILE` and `plucker run` (OUTPUT/evaluation.json). Its keys
+// and nesting are a published interface; new keys are added, existing ones are never renamed, moved or
+// reordered:
+//
+//   {"plucker_version": "X.Y.Z",
+//    "frame": "world"|"normalized", "aligned": bool, "alignment_rms_center": number,
+//    "lines": {"count", "reference_count", "rms_qr", "median_qr", "rms_orth", "rms_euclid",
+//              "median_angle_deg", "rms_angle_deg", "distance_rms", "distance_median", "endpoint_rms",
+//              "endpoint_median",
+//              "per_line": [{"id", "d_qr", "d_orth", "d_euclid", "angle_deg", "distance", "endpoint_distance"}]},
+//    "points": {"count", "reference_count", "rms_3d", "median_3d", "per_point": [{"id", "error"}],
+//               "unrelated_ids"},
+//    "reprojection": {"points_rms_px", "points_median_px", "points_observations", "lines_rms_px",
+//                     "lines_median_px", "lines_endpoints"},
+//    "alignment": "cameras"|"points"|"none", "alignment_correspondences", "alignment_rms"}
+// Added with geometric matching (issue 10): "lines.match": "ids"|"geometric" after "lines.per_line", and with
+// "geometric" (then "lines.count" is 0 and "per_line" empty) the object "lines.geometric":
+//   {"matched", "unmatched_reference": [ids], "unmatched_estimate": [ids], "rms_qr", "median_qr",
+//    "rms_orth", "rms_euclid", "median_angle_deg", "rms_angle_deg", "distance_rms", "distance_median",
+//    "endpoint_rms", "endpoint_median", "tau": [..], "recall": [.. per tau], "recall_fraction": [..],
+//    "precision": [..], "inliers": [..], "reference_length", "estimate_length", "scene_scale",
+//    "scene_scale_from": "cameras"|"segments", "max_angle_deg", "max_distance", "allowed_pairs",
+//    "per_pair": [{"reference_id", "estimate_id", "d_qr", "d_orth", "d_euclid", "angle_deg", "distance",
+//                  "endpoint_distance", "gate_distance", "overlap"}]}
+// (evaluation::GeometricLineEvaluation in plucker/evaluation/geometric_line_evaluation.h). The root keys
+// "alignment..." are appended after "reprojection" so that the earlier keys keep their order.
+//
+// Units and meanings are those of evaluation::ModelEvaluation (plucker/evaluation/model_evaluation.h).
+// Numbers are written as the shortest decimal that reads back to the same double (bit-exact).
+// NaN and infinity never appear: a non-finite number is written as null, and a sibling string
+// "<key>_reason" says what it was (e.g. "rms_qr": null, "rms_qr_reason": "not a finite number (NaN)").
+// None are expected from EvaluateModel; the rule keeps the file valid JSON whatever happens.
+#include <string>
+
+#include "plucker/evaluation/model_evaluation.h"
+
+namespace plucker::evaluation {
+
+// The document, indented by two spaces, with a final newline.
+std::string EvaluationJson(const ModelEvaluation& evaluation);
+
+}  // namespace plucker::evaluation

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/base/status.h"
+#include "plucker/evaluation/geometric_line_evaluation.h"
+#include "plucker/evaluation/line_comparison.h"
+#include "plucker/evaluation/model_alignment.h"
+
+namespace plucker {
+namespace evaluation {
+
+// Compares an estimated model with a reference: lines matched by LINE3D_ID or by geometry (when the two
+// maps share no ids, geometric_line_evaluation.h), points by POINT3D_ID where the ids name the same
+// observations (model_correspondence.h).
+//
+// Frames: the line metrics are not invariant to the world frame. kWorld computes them in the world
+// frame as given (as the paper's Table 4 is); kNormalized first applies to both models the similarity
+// that moves the centroid of the *reference* camera centres to the origin with mean distance 1, so that
+// two reconstructions of the same scene compare alike wherever their origin was put. Distances (line
+// distance, endpoint and point errors) are in the units of the chosen frame.
+enum class EvaluationFrame { kWorld, kNormalized };
+
+// Alignment: when the estimate's poses were refined, its world frame is only defined up to the gauge
+// (a similarity), so by default the estimate's 3D structure is first mapped by the least-squares
+// similarity (Umeyama) that takes its camera centres onto the reference's (images matched by id; at
+// least 3 with distinct centres). With exact, shared poses this is the identity to rounding. Other
+// choices (matched 3D points, none): model_alignment.h. All numbers are then in the reference's frame
+// (kWorld) or its normalised version (kNormalized); the estimate's own frame is never used.
+
+// How lines are paired. kAuto: by id when LineIdsShared (geometric_line_evaluation.h), else by geometry.
+enum class LineMatching { kAuto, kIds, kGeometric };
+// "auto", "ids", "geometric" (the --match values). False for anything else.
+bool ParseLineMatching(const std::string& name, LineMatching* matching);
+const char* LineMatchingName(LineMatching matching);
+
+struct EvaluationOptions {
+  EvaluationFrame frame = EvaluationFrame::kWorld;
+  AlignmentMethod alignment = AlignmentMethod::kCameras;
+  LineMatching matching = LineMatching::kIds;
+  GeometricMatchOptions geometric;  // for kGeometric (and kAuto when it resolves to it)
+};
+
+struct PointComparison {
+  colmap::point3D_t id = 0;
+  double error = 0.0;  // |X_est − X_ref|
+};
+
+struct ModelEvaluation {
+  EvaluationFrame frame = EvaluationFrame::kWorld;
+  AlignmentMethod alignment = AlignmentMethod::kCameras;  // what was asked for
+  bool aligned = false;                // the estimate was aligned to the reference (see above)
+  double alignment_rms_center = 0.0;   // RMS camera-centre distance after alignment (reference units)
+  int alignment_correspondences = 0;   // camera centres or points the alignment used
+  double alignment_rms = 0.0;          // their RMS distance after alignment (reference units)
+  LineMatching line_matching = LineMatching::kIds;  // what was used (never kAuto)
+  // kIds: `lines` and the line summaries. kGeometric: `geometric` (and `lines` empty).
+  std::vector<LineComparison> lines;
+  std::vector<PointComparison> points;
+  int reference_lines = 0;   // lines in the reference (matched or not)
+  int reference_points = 0;
+  int unrelated_points = 0;  // common POINT3D_IDs naming different observations: not compared
+  Summary qr, orth, euclid, angle_deg, distance, endpoint, point_error;
+  // Reprojection RMS of the estimate against its own observations, pixels (pinhole image for lines).
+  Summary points_reprojection_px;
+  Summary lines_reprojection_px;
+  GeometricLineEvaluation geometric;
+};
+
+// False with a message when geometric matching cannot run (see EvaluateLinesGeometrically); by id
+// it always succeeds. Both models must pass CheckEvaluationInputs (else values can be NaN or Inf: a
+// focal length of 0, a point at 1e300); every value of the result is then finite.
+bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,
+                   const EvaluationOptions& options, ModelEvaluation* evaluation, std::string* error);
+// Lines by id; alignment by cameras (align) or none.
+ModelEvaluation EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,
+                              EvaluationFrame frame, bool align = true);
+
+// colmap::CheckModelForComputation on both models, the message prefixed by "reference: " or
+// "estimate: ". Run it before EvaluateModel; refuse to evaluate otherwise.
+Status CheckEvaluationInputs(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate);
+
+// Reprojection residuals of a model against its own observations: one value per observation (points:
+// pixel distance; lines: perpendicular distance of each segment endpoint, pinhole image).
+std::vector<double> PointReprojectionErrors(const colmap::Reconstruction& model);
+std::vector<double> LineReprojectionErrors(const colmap::Reconstruction& model);
+
+}  // namespace evaluation
+}  // namespace plucker

@@ -1,0 +1,90 @@
+#pragma once
+
+namespace plucker {
+namespace matching {
+
+// The thresholds of line matching (match_model_lines.h), grouped by stage. Pixels are pixels of each
+// camera's pinhole image (model_views.h), angles degrees. Every rule can be switched off on its own
+// (a zero threshold or a false flag), which is how the README's ablation table is made.
+struct LineMatchingOptions {
+  // ---- Neighbour views (neighbor_views.h)
+  // Each image is matched with at most this many others: those sharing the most 3D points (or, in a
+  // model without points, whose viewing frusta overlap most). Keeps the cost linear in the images.
+  int num_neighbors = 20;
+  // Co-visibility: a neighbour must share at least this many 3D points.
+  int min_shared_points = 5;
+
+  // ---- Segments
+  // Shorter segments are not matched (they stay in no track): their direction is too uncertain.
+  double min_segment_length_px = 15.0;
+
+  // ---- evaluation::Candidates (epipolar_candidates.h)
+  // Symmetric epipolar overlap: in each image, the other segment's endpoints' epipolar lines cut this
+  // segment's line in an interval; its overlap with the segment over their union must reach this in
+  // both images.
+  double min_overlap = 0.2;
+  // The smallest angle between a viewing ray of one segment's endpoints and the other segment's
+  // back-projected plane. Near zero the pair's 3D line is undetermined (a line seen under motion along
+  // it, or a segment along the epipolar lines).
+  double min_plane_angle_deg = 2.0;
+  // The triangulated 3D segment must lie in front of both cameras, and within each camera's depth
+  // range of the model's 3D points (2nd–98th percentile) widened by depth_range_factor (0: no range).
+  bool require_positive_depth = true;
+  double depth_range_factor = 2.0;
+
+  // Per segment, only the candidates among its best this many by overlap (in either image) go on to
+  // verification (0: all). Verification is the costly step; true matches overlap well.
+  int max_candidates_per_segment = 0;
+
+  // ---- Third-view verification (third_view_support.h)
+  // A segment of another view supports a candidate when it lies within this distance of the candidate's
+  // projected 3D line (both endpoints), at most this angle from it, and overlaps the projected segment
+  // by this fraction of the shorter of the two.
+  bool use_third_view = true;
+  double support_distance_px = 3.0;
+  double support_angle_deg = 3.0;
+  double support_min_overlap = 0.3;
+  // The views that verify a pair: the neighbours of its two images, most co-visible first, at most this
+  // many (0: all of them): so that the cost per pair stays the same when the neighbours are many.
+  int max_support_views = 12;
+  // A candidate needs at least this many supporting views (0: support only ranks candidates).
+  int min_support_views = 1;
+
+  // ---- Selection (match_selection.h)
+  // Keep a candidate only if it is the best for both of its segments (counting segments collinear with
+  // the best as equivalent: fragments of one line).
+  bool mutual_best = true;
+  // ...and the runner-up that is not collinear with the best scores at most (1 − margin) × the best.
+  double uniqueness_margin = 0.25;
+  // evaluation::Candidates are ranked by their strength (MatchStrength): the support score, times the epipolar
+  // overlap when weight_by_overlap, times exp(−LBD distance / descriptor_scale) when descriptors are
+  // given and descriptor_scale > 0.
+  bool weight_by_overlap = true;
+  double descriptor_scale = 64.0;
+  // LBD descriptors (when given): a candidate's Hamming distance must be at most this (of 256).
+  // Negative: not used.
+  int max_descriptor_distance = 150;
+
+  // ---- Tracks (line_track_builder.h)
+  // Two segments of one image may share a track only when collinear: angle and both endpoint distances
+  // to the other's line within these.
+  bool check_same_image_collinear = true;
+  double collinear_angle_deg = 2.0;
+  double collinear_distance_px = 2.0;
+  // A merge is refused when the merged track's triangulated line reprojects any member endpoint farther
+  // than this (0: no check).
+  double max_track_reprojection_px = 2.0;
+  // Tracks seen in fewer images are dropped (their segments get no LINE3D_ID).
+  int min_track_views = 3;
+  // Second pass with the tracks' lines known (line_track_consolidation.h): merge tracks that are one
+  // line, take out segments that two tracks' lines explain, add free segments that lie on one track.
+  bool merge_duplicate_tracks = true;
+  bool remove_ambiguous_segments = true;
+  bool complete_tracks = true;
+
+  // Results do not depend on it.
+  int num_threads = 1;
+};
+
+}  // namespace matching
+}  // namespace plucker

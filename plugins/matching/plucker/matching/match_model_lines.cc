@@ -1,0 +1,214 @@
+#include "plucker/matching/match_model_lines.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <cstdio>
+#include <mutex>
+
+#include "plucker/matching/matching_view.h"
+#include "plucker/matching/neighbor_views.h"
+#include "plucker/matching/third_view_support.h"
+#include "plucker/base/parallel_for.h"
+
+namespace plucker {
+namespace matching {
+
+namespace {
+
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// The views that verify the candidates of pair (v, w): the neighbours of v and of w, taken alternately
+// by rank (the most co-visible first), without v and w, at most `max_views` (0: all).
+std::vector<int> SupportViews(const NeighborViews& neighbors, int v, int w, int max_views) {
+  const std::vector<int>& nv = neighbors.neighbors[v];
+  const std::vector<int>& nw = neighbors.neighbors[w];
+  std::vector<int> others;
+  for (size_t rank = 0; rank < std::max(nv.size(), nw.size()); ++rank) {
+    for (const std::vector<int>* list : {&nv, &nw}) {
+      if (rank >= list->size()) continue;
+      const int k = (*list)[rank];
+      if (k == v || k == w || std::find(others.begin(), others.end(), k) != others.end()) continue;
+      if (max_views > 0 && static_cast<int>(others.size()) >= max_views) continue;
+      others.push_back(k);
+    }
+  }
+  std::sort(others.begin(), others.end());
+  return others;
+}
+
+// Keeps the candidates that are among the `k` best by epipolar overlap of their segment in v or of their
+// segment in w (ties by order); all when k is 0.
+void KeepBestByOverlap(int k, std::vector<LineCandidate>* candidates) {
+  if (k <= 0) return;
+  std::vector<char> keep(candidates->size(), 0);
+  for (const bool by_a : {true, false}) {
+    std::map<int, std::vector<int>> groups;
+    for (size_t c = 0; c < candidates->size(); ++c) groups[by_a ? (*candidates)[c].a : (*candidates)[c].b].push_back(static_cast<int>(c));
+    for (auto& [segment, list] : groups) {
+      std::stable_sort(list.begin(), list.end(), [&](int x, int y) { return (*candidates)[x].overlap > (*candidates)[y].overlap; });
+      for (size_t r = 0; r < list.size() && static_cast<int>(r) < k; ++r) keep[list[r]] = 1;
+    }
+  }
+  size_t out = 0;
+  for (size_t c = 0; c < candidates->size(); ++c) {
+    if (keep[c]) (*candidates)[out++] = (*candidates)[c];
+  }
+  candidates->resize(out);
+}
+
+struct PairResult {
+  std::vector<LineCandidate> accepted;
+  CandidateStats candidates;
+  SelectionStats selection;
+};
+
+}  // namespace
+
+std::string LineMatchingReport::Summary() const {
+  char buffer[1024];
+  std::string out;
+  std::snprintf(buffer, sizeof(buffer),
+                "line matching: %d images, %d segments (%d long enough), %d image pairs; neighbours from %s\n", images,
+                segments, segments_used, image_pairs, neighbor_source.c_str());
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  candidates: %lld segment pairs tested, %lld rejected by epipolar overlap, %lld by plane angle, "
+                "%lld by depth; %lld candidates\n",
+                candidates.tested, candidates.rejected_overlap, candidates.rejected_plane_angle, candidates.rejected_depth,
+                candidates.candidates);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  selection: %lld without third-view support, %lld by descriptor, %lld not mutual best, %lld by "
+                "uniqueness margin; %lld matches accepted\n",
+                selection.rejected_support, selection.rejected_descriptor, selection.rejected_not_mutual,
+                selection.rejected_margin, selection.accepted);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  tracks: %d merges, %d refused (two segments of one image), %d refused (reprojection); %d tracks "
+                "with %d segments, %d too short dropped\n",
+                tracks.merges, tracks.refused_same_image, tracks.refused_reprojection, tracks.tracks,
+                tracks.segments_in_tracks, tracks.dropped_short);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  consolidation: %d duplicate tracks merged, %d ambiguous segments removed, %d free segments added\n",
+                consolidation.merged_duplicates, consolidation.ambiguous_removed, consolidation.completed);
+  out += buffer;
+  std::snprintf(buffer, sizeof(buffer), "  time: %.3f s (candidates, verification, selection %.3f s; tracks %.3f s)\n",
+                seconds_total, seconds_candidates, seconds_tracks);
+  out += buffer;
+  return out;
+}
+
+bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
+                     const LineMatchingOptions& options, LineMatchingReport* report,
+                     const std::function<void(int done, int total)>& progress) {
+  *report = LineMatchingReport();
+  const double start = Now();
+  std::vector<MatchingView> views;
+  if (!BuildMatchingViews(*model, descriptors, options, &views, &report->message)) return false;
+  report->images = static_cast<int>(views.size());
+  report->segments = static_cast<int>(model->segments2D.size());
+  for (const MatchingView& view : views) report->segments_used += static_cast<int>(view.segments.size());
+  if (!model->lines3D.empty() ||
+      std::any_of(model->segments2D.begin(), model->segments2D.end(), [](const auto& s) { return s.second.HasLine3D(); })) {
+    report->warnings.push_back("the input's line tracks (LINE3D_IDs, lines3D) are replaced by the matched ones");
+  }
+
+  const NeighborViews neighbors = FindNeighborViews(*model, views, options);
+  report->neighbor_source = neighbors.source;
+  report->neighbors_from_points = neighbors.from_points;
+  report->image_pairs = static_cast<int>(neighbors.pairs.size());
+  if (!neighbors.from_points) report->warnings.push_back(neighbors.source);
+
+  const int num_pairs = static_cast<int>(neighbors.pairs.size());
+  std::vector<PairResult> results(num_pairs);
+  std::mutex progress_mutex;
+  int done = 0;
+  ParallelFor(num_pairs, options.num_threads, [&](int p) {
+    const auto [v, w] = neighbors.pairs[p];
+    PairResult& result = results[p];
+    std::vector<LineCandidate> candidates = FindEpipolarCandidates(views[v], views[w], options, &result.candidates);
+    KeepBestByOverlap(options.max_candidates_per_segment, &candidates);
+    if (options.use_third_view) {
+      const std::vector<int> others = SupportViews(neighbors, v, w, options.max_support_views);
+      for (LineCandidate& candidate : candidates) ScoreThirdViewSupport(views, others, options, &candidate);
+    }
+    for (int c : SelectMatches(views[v], views[w], candidates, options, &result.selection)) {
+      result.accepted.push_back(candidates[c]);
+    }
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(++done, num_pairs);
+    }
+  });
+  std::vector<PairwiseLineMatch> pairwise;
+  for (int p = 0; p < num_pairs; ++p) {
+    report->candidates.Add(results[p].candidates);
+    report->selection.Add(results[p].selection);
+    for (const LineCandidate& c : results[p].accepted) {
+      pairwise.push_back({neighbors.pairs[p].first, c.a, neighbors.pairs[p].second, c.b,
+                          MatchStrength(c, options)});
+    }
+  }
+  report->seconds_candidates = Now() - start;
+  // What users of line mappers ask most when little comes out: say which rule took the candidates.
+  const CandidateStats& counts = report->candidates;
+  const long long passed_overlap = counts.tested - counts.rejected_overlap;
+  if (passed_overlap > 0 && counts.rejected_plane_angle > passed_overlap / 2) {
+    report->warnings.push_back(
+        "most segment pairs with overlapping epipolar bands were rejected by the plane angle (" +
+        std::to_string(counts.rejected_plane_angle) + " of " + std::to_string(passed_overlap) +
+        "): the cameras move along the lines (forward motion, or lines parallel to the baseline), which "
+        "leaves their depth undetermined; images with wider baselines or --min-plane-angle lower would help");
+  }
+  if (passed_overlap > 0 && counts.rejected_depth > passed_overlap / 2) {
+    report->warnings.push_back("most segment pairs were rejected by depth (" + std::to_string(counts.rejected_depth) + " of " +
+                               std::to_string(passed_overlap) +
+                               "): their 3D lines fall behind a camera or outside the depth range of the model's "
+                               "points; check that the poses are cam_from_world (COLMAP's convention)");
+  }
+
+  const double tracks_start = Now();
+  std::vector<std::vector<TrackNode>> tracks = BuildLineTracks(views, pairwise, options, &report->tracks);
+  ConsolidateLineTracks(views, neighbors, options, &tracks, &report->consolidation);
+  const std::vector<std::vector<int>> track = NumberTracks(views, tracks, options, &report->tracks);
+  report->seconds_tracks = Now() - tracks_start;
+
+  // Write the tracks: LINE3D_ID = track number + 1 (ids start at 1, as COLMAP's point ids do).
+  model->lines3D.clear();
+  for (auto& [key, segment] : model->segments2D) segment.line3D_id = colmap::kInvalidLine3DId;
+  auto line3D_of = [&](int v, int s) {
+    return track[v][s] < 0 ? colmap::kInvalidLine3DId : static_cast<colmap::line3D_t>(track[v][s]) + 1;
+  };
+  for (size_t v = 0; v < views.size(); ++v) {
+    for (size_t s = 0; s < views[v].segments.size(); ++s) {
+      model->segments2D.at({views[v].image_id, views[v].segments[s].segment_id}).line3D_id =
+          line3D_of(static_cast<int>(v), static_cast<int>(s));
+    }
+  }
+  for (int p = 0; p < num_pairs; ++p) {
+    const auto [v, w] = neighbors.pairs[p];
+    for (const LineCandidate& c : results[p].accepted) {
+      colmap::LineMatch match;
+      match.image_id1 = views[v].image_id;
+      match.segment_id1 = views[v].segments[c.a].segment_id;
+      match.image_id2 = views[w].image_id;
+      match.segment_id2 = views[w].segments[c.b].segment_id;
+      match.score = c.score;
+      match.support_views = c.support_views;
+      match.overlap = c.overlap;
+      match.plane_angle_deg = c.plane_angle_deg;
+      match.descriptor_distance = c.descriptor_distance;
+      const colmap::line3D_t id = line3D_of(v, c.a);
+      if (id != colmap::kInvalidLine3DId && id == line3D_of(w, c.b)) match.line3D_id = id;
+      report->matches.push_back(match);
+    }
+  }
+  report->seconds_total = Now() - start;
+  report->ok = true;
+  return true;
+}
+
+}  // namespace matching
+}  // namespace plucker

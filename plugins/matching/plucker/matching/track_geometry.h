@@ -1,0 +1,43 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "plucker/geometry/plucker_line.h"
+#include "plucker/matching/matching_view.h"
+
+namespace plucker {
+namespace matching {
+
+// A member of a line track during matching: segment `segment` of view `view` (indices into the views
+// and MatchingView::segments).
+struct TrackNode {
+  int view = 0;
+  int segment = 0;
+  bool operator<(const TrackNode& other) const {
+    return view != other.view ? view < other.view : segment < other.segment;
+  }
+  bool operator==(const TrackNode& other) const { return view == other.view && segment == other.segment; }
+};
+
+// The number of distinct views among sorted members.
+int CountTrackViews(const std::vector<TrackNode>& sorted_members);
+
+// The track's 3D line: LINa (plucker/triangulation/line_lina.h) on every member endpoint, one
+// observation per view (so that two fragments of one image count as one view); with two views the
+// intersection of the two back-projected least-squares planes. False when the track does not
+// determine a line (one view, degenerate geometry).
+bool TriangulateTrackLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& sorted_members,
+                          PluckerLine* line);
+
+// The largest distance (pixels, pinhole image) of a member endpoint from the projection of `line`.
+double MaxTrackResidual(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
+                        const PluckerLine& line);
+
+// The 3D extent of the members along `line`: the points of the line nearest the viewing rays of the
+// extreme member endpoints. False when no ray fixes an extent (every ray runs along the line).
+bool TrackExtent(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members, const PluckerLine& line,
+                 Eigen::Vector3d* X1, Eigen::Vector3d* X2);
+
+}  // namespace matching
+}  // namespace plucker

@@ -1,0 +1,79 @@
+#pragma once
+
+// A line map from a posed model whose images' 2D segments are known (lines2D, e.g. from detection):
+//
+//   1. match        segments into tracks (matching/match_model_lines.h)
+//   2. triangulate  every track with `line_method` (default ml: maximum likelihood from OPTa)
+//   3. refine       the lines with the bundle adjuster under a robust loss (Cauchy, 1 px), cameras,
+//                   poses and points fixed: a wrongly matched member no longer pulls its line
+//   4. drop         the segments the refined line still misses by more than max_segment_error_px, and
+//                   the tracks left in too few images (model/model_line_outliers.h)
+//   5. again        triangulate and refine what remains
+// The model keeps its cameras, poses and points; its segments get their LINE3D_IDs and lines3D holds the
+// refined lines. Steps report through `progress` (stage name, done, total) and the report.
+//
+// Example:
+//   plucker::steps::LineMapOptions options;
+//   plucker::steps::LineMapReport report;
+//   plucker::Status status = plucker::steps::BuildLineMap(&model, descriptors_or_null, options, &report);
+//   if (!status.ok()) std::cerr << status.message() << "\n";
+//   std::cerr << report.Summary();
+
+#include <functional>
+#include <string>
+
+#include "plucker/ceres/bundle_adjuster.h"
+#include "plucker/colmap/scene/line_descriptor.h"
+#include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/matching/match_model_lines.h"
+#include "plucker/model/model_line_outliers.h"
+#include "plucker/model/model_line_triangulation.h"
+#include "plucker/base/status.h"
+#include "plucker/steps/stage_progress.h"
+
+namespace plucker {
+namespace steps {
+
+struct LineMapOptions {
+  matching::LineMatchingOptions matching;
+  std::string line_method = "ml";  // any name of FindLineTriangulatorWithCeres
+  // Degenerate tracks (e.g. a line coplanar with a straight camera path) are skipped and named in the
+  // warnings; see LineTriangulationOptions (plucker/triangulation/algebraic_line_problem.h).
+  LineTriangulationOptions triangulation;
+  RobustLoss loss = RobustLoss::kCauchy;
+  double loss_scale_px = 1.0;
+  // After refinement, segments with an endpoint farther than this from their line leave the track.
+  double max_segment_error_px = 1.5;
+  int num_threads = 2;  // matching and refinement
+};
+
+struct LineMapReport {
+  std::vector<std::string> warnings;  // matching's, and tracks that could not be triangulated
+  matching::LineMatchingReport matching;
+  model::ModelLineTriangulationReport first_triangulation;
+  BundleAdjustmentSummary first_refinement;
+  model::LineOutlierReport outliers;
+  model::ModelLineTriangulationReport triangulation;
+  BundleAdjustmentSummary refinement;
+  int images = 0;
+  int segments = 0;
+  int lines = 0;           // in the final map
+  int line_segments = 0;   // segments in its tracks
+  double rms_px = 0.0;     // RMS endpoint-to-line distance of those segments (pinhole image), final map
+  double seconds_matching = 0.0;
+  double seconds_triangulation = 0.0;  // both rounds
+  double seconds_refinement = 0.0;     // both rounds
+
+  std::string Summary() const;
+};
+
+// An error (model unchanged) when matching refuses the input or refinement fails.
+Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors, const LineMapOptions& options,
+                  LineMapReport* report, const StageProgress& progress = {});
+
+// RMS distance (pixels, pinhole image) of the endpoints of every segment in a line's track from the
+// projection of that line; 0 without lines.
+double LineReprojectionRms(const colmap::Reconstruction& model, int* endpoints = nullptr);
+
+}  // namespace steps
+}  // namespace plucker

@@ -1,0 +1,62 @@
+#pragma once
+
+// The input and output rules every step that reads a model and writes one follows (CLI, Python, the
+// cluster runner): inputs are never written; an output is empty or absent unless overwrite is asked
+// for; every input is read and checked before any work; the output directory appears as one unit.
+// Each returns a Status whose message names the file, directory or element at fault.
+
+#include <string>
+#include <vector>
+
+#include "plucker/base/status.h"
+#include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/io/reconstruction_io.h"
+#include "plucker/colmap/scene/line_descriptor.h"
+#include "plucker/colmap/scene/reconstruction.h"
+
+namespace plucker {
+namespace steps {
+
+// `output` must not be `input` and must be empty or absent unless `overwrite`. The messages name the
+// option (--output) as the user gave it.
+Status CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite);
+
+// A single output file (export, render): not a directory, not one of the model files of the input
+// directory `input`, and absent unless `overwrite`.
+Status CheckOutputFile(const std::string& output, const std::string& input, bool overwrite);
+
+// Creates a directory and its parents.
+Status MakeDirectories(const std::string& path);
+
+// An images folder that is there and is a directory (each image is read later; one that is missing or
+// broken is named and skipped then).
+Status CheckImagesDirectory(const std::string& dir);
+
+// A model directory read for a step that writes a model: the model and its image_maps.txt, checked so
+// that nothing is computed from an input that cannot be used: the image maps name images of the model;
+// the output format can hold the model (colmap::CheckWritable); for kComputation, the values can be
+// computed with (colmap::CheckModelForComputation). Messages of the model checks are prefixed by `dir`.
+struct ModelInput {
+  colmap::Reconstruction model;
+  colmap::ImageMaps maps;
+};
+enum class InputChecks { kFormat, kComputation };
+Status ReadInput(const std::string& dir, InputChecks checks, colmap::ModelFormat output_format, ModelInput* input);
+
+// lines2D_descriptors.bin beside a model, read against its lines2D: `*found` says whether the file is
+// there; an error when it is there but does not read or does not describe exactly the model's segments.
+Status ReadLineDescriptors(const std::string& dir, const colmap::Reconstruction& model,
+                           colmap::LineDescriptors* descriptors, bool* found);
+
+// The model directory as one unit (colmap::WriteModel): the model, its image maps (when any),
+// lines2D_descriptors.bin (with `descriptors`) and `extra_files` appear together or not at all.
+Status WriteModel(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,
+                  const colmap::ImageMaps& maps = {}, const std::vector<colmap::FileContents>& extra_files = {},
+                  const colmap::LineDescriptors* descriptors = nullptr);
+
+// The reference model beside an input model directory: <input>/../reference, if it is a directory; "".
+std::string ReferenceBeside(const std::string& input);
+
+}  // namespace steps
+}  // namespace plucker

@@ -1,0 +1,89 @@
+#pragma once
+
+// Step: the pipeline on a model directory (`plucker run`, `plucker demo`, plucker.run in Python):
+//
+//   1. read     the model, its image maps, its segments' descriptors, the reference beside it (every
+//               input checked before any work)
+//   2. map      lines when the model has no line tracks: detected in `images` (MapLines) when given,
+//               else matched from its own segments (BuildLineMap)
+//   3. triangulate  every point and line track (Triangulate; a map's lines are triangulated already)
+//   4. refine   (Refine) unless it would move nothing (NoOpRefinementReason), which is said
+//   5. evaluate against <input>/../reference when there is one (by LINE3D_ID, by geometry after a map)
+// Nothing is written: RunOutput holds what the caller writes as one unit (WriteModel in model_io.h).
+//
+// Stages (StageProgress): those of MapLines or BuildLineMap, Triangulate and Refine.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plucker/base/status.h"
+#include "plucker/ceres/bundle_adjuster.h"
+#include "plucker/colmap/io/atomic_file.h"
+#include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/io/reconstruction_io.h"
+#include "plucker/colmap/scene/line_descriptor.h"
+#include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/evaluation/model_evaluation.h"
+#include "plucker/steps/line_map.h"
+#ifdef PLUCKER_HAVE_OPENCV
+#include "plucker/steps/map_lines.h"
+#endif
+#include "plucker/steps/refine.h"
+#include "plucker/steps/stage_progress.h"
+#include "plucker/steps/triangulate.h"
+
+namespace plucker {
+namespace steps {
+
+struct RunOptions {
+  TriangulateOptions triangulate;
+  bool refine = true;
+  BundleAdjustmentOptions refinement;
+  // A model without line tracks gets a line map first: detected in `images` when given, else matched
+  // from its own segments. `map.line_method` is set from triangulate.line_method. A build without
+  // OpenCV cannot detect: `images` is then an error.
+  std::string images;
+#ifdef PLUCKER_HAVE_OPENCV
+  opencv::LineDetectionOptions detection;
+#endif
+  LineMapOptions map;
+  colmap::ModelFormat output_format = colmap::ModelFormat::kText;  // checked against the input (CheckWritable)
+};
+
+struct RunOutput {
+  colmap::Reconstruction model;
+  colmap::ImageMaps maps;
+  colmap::LineDescriptors descriptors;
+  bool has_descriptors = false;
+  std::vector<colmap::FileContents> extra_files;  // line_matches.txt after a map, evaluation.json
+};
+
+struct RunReport {
+  enum class Failed { kNothing, kInput, kMethod, kMapping, kRefinement, kEvaluation };
+  Failed failed = Failed::kNothing;
+  std::vector<std::string> notes;  // what was done differently, for the user (--images not used, ...)
+  bool mapped = false;
+  bool detected = false;  // the map's segments were detected in `images`
+#ifdef PLUCKER_HAVE_OPENCV
+  MapLinesReport map_lines;  // with detected
+#endif
+  LineMapReport line_map;    // without
+  TriangulateReport triangulation;
+  bool refined = false;
+  std::string refinement_skipped;  // why refinement would have moved nothing
+  RefineReport refinement;
+  bool evaluated = false;
+  evaluation::ModelEvaluation evaluation;
+  // The map's warnings (skipped images, tracks that could not be triangulated), one line each; those of
+  // the triangulation and refinement are in their reports.
+  std::vector<std::string> warnings;
+};
+
+// Reads `input_dir` and runs the pipeline; `*output` holds the result to write. An error names the
+// file, image or step; report->failed says which step refused.
+Status Run(const std::string& input_dir, const RunOptions& options, RunOutput* output, RunReport* report,
+           const StageProgress& progress = {});
+
+}  // namespace steps
+}  // namespace plucker

@@ -1,0 +1,136 @@
+// map-lines on VGG's model house, scored against VGG's own line tracks (issue 11's bar), and on bad
+// input (no images folder, images that do not decode or have the wrong size, a model without points).
+#include "plucker/steps/map_lines.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "plucker/evaluation/line_track_scoring.h"
+#include "plucker/vgg/vgg_dataset.h"
+#include "plucker/vgg/vgg_import.h"
+
+#include "support/test_directory.h"
+
+namespace plucker::steps {
+namespace {
+
+namespace fs = std::filesystem;
+
+class MapLinesHouseTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    data_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
+    if (!fs::exists(data_ + "/images")) GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";
+    std::string error;
+    const auto dataset = vgg::ReadVggDataset(data_, &error);
+    ASSERT_TRUE(dataset) << error;
+    ASSERT_TRUE(vgg::ImportVgg(*dataset, &imported_, &error)) << error;
+    // What a user has after COLMAP: cameras, posed images, points; no lines.
+    model_ = imported_.input;
+    model_.segments2D.clear();
+    model_.lines3D.clear();
+    scratch_ = plucker::testing::FreshTestDirectory("plucker_map_lines");
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(scratch_, ec);
+  }
+
+  std::string data_;
+  vgg::VggImport imported_;
+  colmap::Reconstruction model_;
+  fs::path scratch_;
+};
+
+// Issue 11's targets on the house: track precision ≥ 0.90, pairwise precision ≥ 0.93, ≥ 24 of VGG's 26
+// reference lines recovered, final line reprojection RMS ≤ 0.6 px (measured: README, docs/line_matching.md).
+TEST_F(MapLinesHouseTest, TracksAgreeWithVggs) {
+  colmap::Reconstruction model = model_;
+  MapLinesReport report;
+  colmap::LineDescriptors descriptors;
+  const Status status =
+      MapLines(&model, data_ + "/images", imported_.image_maps, MapLinesOptions(), &descriptors, &report);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_TRUE(report.warnings.empty()) << report.warnings.front();
+  EXPECT_EQ(report.detection.images_detected, 10);
+  EXPECT_EQ(descriptors.size(), 10u);
+  EXPECT_EQ(model.points3D, model_.points3D);
+  const evaluation::SegmentLabels labels =
+      evaluation::LabelSegmentsOnReference(imported_.input, imported_.reference.lines3D, model);
+  ASSERT_EQ(labels.lines.size(), 26u);  // VGG's 30 rows with the duplicates merged
+  const evaluation::TrackScore score = evaluation::ScoreLineTracks(model, labels, &report.map.matching.matches);
+  EXPECT_GE(score.TrackPrecision(), 0.90) << score.Summary();
+  EXPECT_GE(score.PairPrecision(), 0.93) << score.Summary();
+  EXPECT_GE(score.recovered, 24) << score.Summary();
+  EXPECT_LE(report.map.rms_px, 0.6) << report.Summary();
+  EXPECT_GT(report.map.lines, 100);
+}
+
+TEST_F(MapLinesHouseTest, SameMapForAnyThreadCount) {
+  MapLinesOptions one;
+  one.map.num_threads = 1;
+  one.detection.num_threads = 1;
+  MapLinesOptions three = one;
+  three.map.num_threads = 3;
+  three.detection.num_threads = 3;
+  colmap::Reconstruction a = model_, b = model_;
+  MapLinesReport report;
+  ASSERT_TRUE(MapLines(&a, data_ + "/images", imported_.image_maps, one, nullptr, &report).ok());
+  ASSERT_TRUE(MapLines(&b, data_ + "/images", imported_.image_maps, three, nullptr, &report).ok());
+  EXPECT_EQ(a.segments2D, b.segments2D);
+  EXPECT_EQ(a.lines3D, b.lines3D);
+}
+
+TEST_F(MapLinesHouseTest, BadImagesAreNamedAndSkipped) {
+  // No images folder: nothing to detect, the folder is named, the model untouched.
+  colmap::Reconstruction model = model_;
+  MapLinesReport report;
+  Status status = MapLines(&model, (scratch_ / "absent").string(), imported_.image_maps, MapLinesOptions(),
+                                   nullptr, &report);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find((scratch_ / "absent").string()), std::string::npos) << status.message();
+  EXPECT_EQ(model, model_);
+
+  // A copy of the images with one that does not decode and one of the wrong size.
+  const fs::path images = scratch_ / "images";
+  fs::create_directories(images);
+  for (const auto& [id, image] : model_.images) fs::copy_file(data_ + "/images/" + image.name, images / image.name);
+  const std::string broken = model_.images.at(2).name, small = model_.images.at(5).name;
+  std::ofstream(images / broken, std::ios::binary | std::ios::trunc) << "not an image";
+  cv::Mat half;
+  cv::resize(cv::imread((images / small).string(), cv::IMREAD_GRAYSCALE), half, cv::Size(), 0.5, 0.5);
+  ASSERT_TRUE(cv::imwrite((images / small).string(), half));
+  status = MapLines(&model, images.string(), imported_.image_maps, MapLinesOptions(), nullptr, &report);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(report.detection.images_skipped, 2);
+  std::string warnings;
+  for (const std::string& warning : report.warnings) warnings += warning + "\n";
+  EXPECT_NE(warnings.find(broken), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find(small), std::string::npos) << warnings;
+  for (const auto& [key, segment] : model.segments2D) {
+    EXPECT_NE(key.first, 2u);
+    EXPECT_NE(key.first, 5u);
+  }
+  EXPECT_GT(report.map.lines, 50);  // from the other eight
+}
+
+TEST_F(MapLinesHouseTest, ModelWithoutPointsFallsBackToFrusta) {
+  colmap::Reconstruction model = model_;
+  model.points3D.clear();
+  for (auto& [id, image] : model.images) image.points2D.clear();
+  MapLinesReport report;
+  ASSERT_TRUE(MapLines(&model, data_ + "/images", imported_.image_maps, MapLinesOptions(), nullptr, &report).ok());
+  bool said = false;
+  for (const std::string& warning : report.warnings) said |= warning.find("no 3D points") != std::string::npos;
+  EXPECT_TRUE(said);
+  EXPECT_FALSE(report.map.matching.neighbors_from_points);
+  EXPECT_GT(report.map.lines, 100);
+  EXPECT_LE(report.map.rms_px, 0.6);
+}
+
+}  // namespace
+}  // namespace plucker::steps
