@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 # gmock (for ceres/manifold_test_utils.h): Debian's libgtest-dev ships googlemock's sources but neither
 # the library nor its headers, so build it here from those sources.
@@ -41,6 +42,10 @@ foreach(test_source ${PLUCKER_TEST_SOURCES})
   # tests/cli/ tests the command line: they may link its library (tools/plucker, plucker_cli).
   get_filename_component(test_component ${test_source} DIRECTORY)
   get_filename_component(test_component ${test_component} NAME)
+  # The evaluation JSON's test reads the document with nlohmann_json and checks the version in it.
+  if(test_component STREQUAL "evaluation")
+    target_link_libraries(${test_name} PRIVATE plucker_version nlohmann_json::nlohmann_json)
+  endif()
   if(test_component STREQUAL "cli")
     target_link_libraries(${test_name} PRIVATE plucker_cli)
     add_dependencies(${test_name} plucker)

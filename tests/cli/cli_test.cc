@@ -90,7 +90,7 @@ TEST_F(CliTest, UnknownOptionsAndMethodsAreRefused) {
   ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
   run = Plucker("triangulate --input " + Path("sim/input") + " --output " + Path("out") + " --lines optb");
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.output.find("unknown --lines method 'optb'"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("unknown line triangulation method 'optb' (known: lin, lina, opta, opta-enum, ml)"), std::string::npos) << run.output;
   run = Plucker("nonsense");
   EXPECT_EQ(run.status, 2);
   for (const char* sub : {"demo", "simulate", "triangulate", "run", "evaluate", "convert", "import-vgg", "experiment",

@@ -28,7 +28,7 @@ struct Scene {
     labels.lines[0] = {PluckerLine::FromPoints({0, 0, 1}, {1, 0, 1})};
     labels.lines[1] = {PluckerLine::FromPoints({0, 0.2, 1}, {1, 0.2, 1})};
   }
-  void matching::Add(colmap::image_t image, colmap::segment_t id, double row, colmap::line3D_t track, int label) {
+  void Add(colmap::image_t image, colmap::segment_t id, double row, colmap::line3D_t track, int label) {
     model.segments2D[{image, id}] = {image, id, {10, row}, {90, row}, track};
     if (label >= 0) labels.label[{image, id}] = label;
   }

@@ -49,7 +49,7 @@ TEST(VggL3dTest, HouseL3dIsTheDatasetReadersReferenceLines) {
   formats::LineMapFile map;
   ASSERT_TRUE(ReadVggL3d(path, &map).ok());
   std::string error;
-  const auto data = ReadVggDataset(std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house", &error);
+  const auto data = vgg::ReadVggDataset(std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house", &error);
   ASSERT_TRUE(data) << error;
   ASSERT_EQ(map.segments.size(), data->reference_lines.size());
   for (size_t k = 0; k < map.segments.size(); ++k) {

@@ -28,7 +28,7 @@ TEST(ModelSimulationTest, ReferenceIsExactAndInputNoiseHasTheRequestedSigma) {
     // Input keypoints vs the true points: 2D Gaussian with σ = 1 per axis, so E|e|² = 2.
     Reconstruction truth_points = input;
     truth_points.points3D = reference.points3D;
-    const Summary s = evaluation::Summarize(evaluation::PointReprojectionErrors(truth_points));
+    const evaluation::Summary s = evaluation::Summarize(evaluation::PointReprojectionErrors(truth_points));
     EXPECT_NEAR(s.rms, std::sqrt(2.0), 0.05) << scene;
     EXPECT_TRUE(input.lines3D.empty());
     EXPECT_GT(reference.lines3D.size(), 20u);

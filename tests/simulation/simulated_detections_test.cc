@@ -9,8 +9,8 @@
 namespace plucker::simulation {
 namespace {
 
-using testing::Scene;
-using testing::SimulateDetections;
+using matching::testing::Scene;
+using matching::testing::SimulateDetections;
 
 // Distance (pinhole pixels) of a segment's endpoints from the projection of a 3D line.
 double Distance(const colmap::Reconstruction& model, const colmap::LineSegment2D& s, const PluckerLine& line) {

@@ -7,41 +7,28 @@
 
 namespace plucker {
 
-namespace {
-
-struct Entry {
-  const char* name;
-  LineTriangulator triangulate;
-  ConfigurableLineTriangulator configurable;
-};
-
-constexpr Entry kRegistry[] = {
-    {"lin", &TriangulateLineLin, &TriangulateLineLin},
-    {"lina", &TriangulateLineLina, &TriangulateLineLina},
-    {"opta", &TriangulateLineOpta, &TriangulateLineOpta},
-    {"opta-enum", &TriangulateLineOptaEnumerate, &TriangulateLineOptaEnumerate},
-};
-
-}  // namespace
+Registry<LineMethod>& LineTriangulators() {
+  static Registry<LineMethod>* registry = [] {
+    auto* r = new Registry<LineMethod>("line triangulation method");
+    r->Add("lin", {&TriangulateLineLin, &TriangulateLineLin});
+    r->Add("lina", {&TriangulateLineLina, &TriangulateLineLina});
+    r->Add("opta", {&TriangulateLineOpta, &TriangulateLineOpta});
+    r->Add("opta-enum", {&TriangulateLineOptaEnumerate, &TriangulateLineOptaEnumerate});
+    return r;
+  }();
+  return *registry;
+}
 
 LineTriangulator FindLineTriangulator(const std::string& name) {
-  for (const Entry& entry : kRegistry) {
-    if (name == entry.name) return entry.triangulate;
-  }
-  return nullptr;
+  const LineMethod* method = LineTriangulators().Find(name);
+  return method ? method->triangulate : nullptr;
 }
 
 ConfigurableLineTriangulator FindConfigurableLineTriangulator(const std::string& name) {
-  for (const Entry& entry : kRegistry) {
-    if (name == entry.name) return entry.configurable;
-  }
-  return nullptr;
+  const LineMethod* method = LineTriangulators().Find(name);
+  return method ? method->configurable : nullptr;
 }
 
-std::vector<std::string> LineTriangulatorNames() {
-  std::vector<std::string> names;
-  for (const Entry& entry : kRegistry) names.emplace_back(entry.name);
-  return names;
-}
+std::vector<std::string> LineTriangulatorNames() { return LineTriangulators().Names(); }
 
 }  // namespace plucker

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "plucker/base/registry.h"
 #include "plucker/triangulation/algebraic_line_problem.h"
 
 namespace plucker {
@@ -24,5 +25,13 @@ using ConfigurableLineTriangulator = LineTriangulation (*)(const std::vector<Lin
                                                            const LineTriangulationOptions& options);
 // nullptr for an unknown name.
 ConfigurableLineTriangulator FindConfigurableLineTriangulator(const std::string& name);
+
+// The registry behind the Find functions, for plugins to add methods to (plugins/ceres adds `ml`:
+// FindLineTriangulatorWithCeres) and for Registry::Get's message naming the known methods.
+struct LineMethod {
+  LineTriangulator triangulate = nullptr;
+  ConfigurableLineTriangulator configurable = nullptr;
+};
+Registry<LineMethod>& LineTriangulators();
 
 }  // namespace plucker

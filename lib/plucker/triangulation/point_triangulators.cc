@@ -8,38 +8,28 @@
 
 namespace plucker {
 
-namespace {
-
-struct Entry {
-  const char* name;
-  PointTriangulator triangulate;
-};
-
-const Entry kRegistry[] = {
-    {"trifocal", &TriangulatePointTrifocal},
-    {"dlt", &TriangulatePointDlt},
-    {"two-view", &TriangulatePointTwoView},
-    {"ml", &TriangulatePointMl},
-    {"trifocal-dense", &TriangulatePointTrifocalDense},
-};
-
-}  // namespace
+Registry<PointTriangulator>& PointTriangulators() {
+  static Registry<PointTriangulator>* registry = [] {
+    auto* r = new Registry<PointTriangulator>("point triangulation method");
+    r->Add("trifocal", &TriangulatePointTrifocal);
+    r->Add("dlt", &TriangulatePointDlt);
+    r->Add("two-view", &TriangulatePointTwoView);
+    r->Add("ml", &TriangulatePointMl);
+    r->Add("trifocal-dense", &TriangulatePointTrifocalDense);
+    return r;
+  }();
+  return *registry;
+}
 
 PointTriangulator FindPointTriangulator(const std::string& name) {
-  for (const Entry& entry : kRegistry) {
-    if (name == entry.name) return entry.triangulate;
-  }
-  return nullptr;
+  const PointTriangulator* method = PointTriangulators().Find(name);
+  return method ? *method : nullptr;
 }
 
 bool PointTriangulatorTakesExactlyTwoViews(PointTriangulator triangulate) {
   return triangulate == static_cast<PointTriangulator>(&TriangulatePointTwoView);
 }
 
-std::vector<std::string> PointTriangulatorNames() {
-  std::vector<std::string> names;
-  for (const Entry& entry : kRegistry) names.emplace_back(entry.name);
-  return names;
-}
+std::vector<std::string> PointTriangulatorNames() { return PointTriangulators().Names(); }
 
 }  // namespace plucker

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "plucker/base/registry.h"
 #include "plucker/triangulation/point_triangulation_result.h"
 
 namespace plucker {
@@ -23,5 +24,7 @@ PointTriangulator FindPointTriangulator(const std::string& name);
 // views (e.g. BestConditionedViewPair, point_two_view.h).
 bool PointTriangulatorTakesExactlyTwoViews(PointTriangulator triangulate);
 std::vector<std::string> PointTriangulatorNames();
+// The registry behind FindPointTriangulator (Registry::Get names the known methods).
+Registry<PointTriangulator>& PointTriangulators();
 
 }  // namespace plucker

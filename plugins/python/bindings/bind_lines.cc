@@ -130,9 +130,9 @@ L' = (scale·R·m + t × R·d ; R·d) / |·|.)doc")
 LineTriangulator FindMethod(const std::string& method) {
   const LineTriangulator triangulate = FindLineTriangulatorWithCeres(method);
   if (!triangulate) {
-    std::string names;
-    for (const std::string& name : LineTriangulatorNamesWithCeres()) names += (names.empty() ? "" : ", ") + name;
-    throw nb::value_error(("method: unknown line triangulation method '" + method + "' (" + names + ")").c_str());
+    RegisterCeresLineTriangulators();
+    LineMethod unused;
+    throw nb::value_error(("method: " + LineTriangulators().Get(method, &unused).message()).c_str());
   }
   return triangulate;
 }

@@ -30,6 +30,8 @@
 #include "plucker/model/model_views.h"
 #include "plucker/triangulation/point_triangulators.h"
 #include "plucker/evaluation/evaluation_json.h"
+#include "plucker/steps/refine.h"
+#include "plucker/steps/triangulate.h"
 
 namespace plucker::python {
 
@@ -53,38 +55,37 @@ struct TriangulationReport {
 TriangulationReport Triangulate(Reconstruction* model, const std::string& lines, const std::optional<std::string>& points) {
   const LineTriangulator triangulate_lines = FindLineTriangulatorWithCeres(lines);
   if (!triangulate_lines) {
-    std::string names;
-    for (const std::string& name : LineTriangulatorNamesWithCeres()) names += (names.empty() ? "" : ", ") + name;
-    throw nb::value_error(("lines: unknown line triangulation method '" + lines + "' (" + names + ")").c_str());
+    RegisterCeresLineTriangulators();
+    LineMethod unused;
+    throw nb::value_error(("lines: " + LineTriangulators().Get(lines, &unused).message()).c_str());
   }
   PointTriangulator triangulate_points = nullptr;
   if (points) {
     triangulate_points = FindPointTriangulator(*points);
     if (!triangulate_points) {
-      std::string names;
-      for (const std::string& name : PointTriangulatorNames()) names += (names.empty() ? "" : ", ") + name;
-      throw nb::value_error(("points: unknown point triangulation method '" + *points + "' (None, " + names + ")").c_str());
+      PointTriangulator unused = nullptr;
+      throw nb::value_error(("points: " + PointTriangulators().Get(*points, &unused).message() + "; or None").c_str());
     }
   }
-  TriangulationReport report;
+  // The work is the library step's (plugins/steps/triangulate.h), as the CLI's; the checks above give
+  // Python's errors, naming the arguments.
+  steps::TriangulateOptions options;
+  options.line_method = lines;
+  options.point_method = points ? *points : "none";
+  steps::TriangulateReport r;
   Status valid = Status::Ok();
   {
     nb::gil_scoped_release release;
     valid = colmap::ValidateReconstruction(*model);
-    if (valid.ok()) {
-      // Points first, then lines: the CLI's order.
-      if (triangulate_points) {
-        const model::ModelPointTriangulationReport r = model::TriangulateModelPoints(triangulate_points, model);
-        report.point_tracks = r.tracks;
-        report.points_triangulated = r.triangulated;
-        report.points_removed = r.skipped;
-      }
-      const model::ModelLineTriangulationReport r = model::TriangulateModelLines(triangulate_lines, model);
-      report.line_tracks = r.tracks;
-      report.lines_triangulated = r.triangulated;
-      report.lines_skipped = r.skipped;
-    }
+    if (valid.ok()) valid = steps::Triangulate(options, model, &r);
   }
+  TriangulationReport report;
+  report.point_tracks = r.points.tracks;
+  report.points_triangulated = r.points.triangulated;
+  report.points_removed = r.points.skipped;
+  report.line_tracks = r.lines.tracks;
+  report.lines_triangulated = r.lines.triangulated;
+  report.lines_skipped = r.lines.skipped;
   ThrowIfError(valid);
   return report;
 }
@@ -121,15 +122,14 @@ void SetSolver(BundleAdjustmentOptions& options, const std::string& name) {
 BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<BundleAdjustmentOptions>& options_in) {
   BundleAdjustmentOptions options = options_in ? *options_in : BundleAdjustmentOptions();
   options.callbacks.clear();
-  BundleAdjustmentSummary summary;
+  steps::RefineReport report;  // the library step (plugins/steps/refine.h), as the CLI's
+  Status status = Status::Ok();
   {
     nb::gil_scoped_release release;
-    summary = AdjustBundle(options, model);
-    // Poses and lines moved: the extents follow the observations again (as the CLI's refine step).
-    if (summary.ok) model::UpdateLineExtents(model);
+    status = steps::Refine(options, model, &report);
   }
-  if (!summary.ok) throw ModelError("refine: " + summary.message);
-  return summary;
+  if (!status.ok()) throw ModelError("refine: " + report.summary.message);
+  return report.summary;
 }
 
 void BindRefine(nb::module_& m) {

@@ -21,9 +21,8 @@ using namespace nb::literals;
 PointTriangulator FindMethod(const std::string& method) {
   const PointTriangulator triangulate = FindPointTriangulator(method);
   if (!triangulate) {
-    std::string names;
-    for (const std::string& name : PointTriangulatorNames()) names += (names.empty() ? "" : ", ") + name;
-    throw nb::value_error(("method: unknown point triangulation method '" + method + "' (" + names + ")").c_str());
+    PointTriangulator unused = nullptr;
+    throw nb::value_error(("method: " + PointTriangulators().Get(method, &unused).message()).c_str());
   }
   return triangulate;
 }

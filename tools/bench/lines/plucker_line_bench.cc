@@ -211,8 +211,8 @@ int Ablation(int argc, char** argv) {
       colmap::Reconstruction map = house.model;
       map.segments2D = lines.segments2D;
       steps::LineMapReport report;
-      if (Status status = steps::BuildLineMap(&map, &lines.descriptors, options, &report); !status.ok()) {
-        std::printf("| %s | failed: %s |\n", rule.name, status.message().c_str());
+      if (const Status mapped = steps::BuildLineMap(&map, &lines.descriptors, options, &report); !mapped.ok()) {
+        std::printf("| %s | failed: %s |\n", rule.name, mapped.message().c_str());
         continue;
       }
       PrintRow(rule.name, ScoreOnHouse(house, map, report.matching.matches), report);
@@ -244,8 +244,8 @@ int Ablation(int argc, char** argv) {
     rule.off(&options);
     colmap::Reconstruction map = sim.model;
     steps::LineMapReport report;
-    if (!steps::BuildLineMap(&map, nullptr, options, &report)) {
-      std::printf("| %s | failed: %s |\n", rule.name, report.message.c_str());
+    if (const Status mapped = steps::BuildLineMap(&map, nullptr, options, &report); !mapped.ok()) {
+      std::printf("| %s | failed: %s |\n", rule.name, mapped.message().c_str());
       continue;
     }
     PrintRow(rule.name, evaluation::ScoreLineTracks(map, labels, &report.matching.matches), report);

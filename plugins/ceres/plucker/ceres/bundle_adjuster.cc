@@ -13,8 +13,8 @@
 #include <ostream>
 #include <set>
 #include <sstream>
-#include <thread>
 
+#include "plucker/base/parallel_for.h"
 #include "plucker/ceres/line_reprojection_cost.h"
 #include "plucker/ceres/point_reprojection_cost.h"
 
@@ -555,8 +555,7 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
     return summary_;
   }
   colmap::Reconstruction& model = *reconstruction_;
-  const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  num_threads_ = options_.num_threads > 0 ? options_.num_threads : std::max(1, cores);
+  num_threads_ = ThreadCount(options_.num_threads);
   EvaluateRms(false, &summary_.initial_rms_point_px, &summary_.initial_rms_line_px);
 
   ceres::Solver::Options solver;

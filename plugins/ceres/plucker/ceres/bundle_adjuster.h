@@ -113,7 +113,7 @@ struct BundleAdjustmentOptions {
   // Unset: ChooseLinearSolver (above). SPARSE_SCHUR, DENSE_SCHUR or ITERATIVE_SCHUR (with the
   // SCHUR_JACOBI preconditioner); points and lines are eliminated first in each case.
   std::optional<ceres::LinearSolverType> linear_solver;
-  int num_threads = 0;  // 0: the machine's cores (std::thread::hardware_concurrency)
+  int num_threads = 0;  // 0: the machine's cores (ThreadCount, plucker/base/parallel_for.h)
   int max_iterations = 100;
   double function_tolerance = 1e-6;
   double gradient_tolerance = 1e-10;

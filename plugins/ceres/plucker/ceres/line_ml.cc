@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "plucker/ceres/cost_functions.h"
 #include "plucker/ceres/orthonormal_line_manifold.h"
@@ -245,20 +246,27 @@ LineTriangulation TriangulateLineMl(const std::vector<LineObservation>& views, c
   return RefineLineMl(views, ml).triangulation;
 }
 
+void RegisterCeresLineTriangulators() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    LineTriangulators().Add("ml", {static_cast<LineTriangulator>(&TriangulateLineMl),
+                                   static_cast<ConfigurableLineTriangulator>(&TriangulateLineMl)});
+  });
+}
+
 LineTriangulator FindLineTriangulatorWithCeres(const std::string& name) {
-  if (name == "ml") return &TriangulateLineMl;
+  RegisterCeresLineTriangulators();
   return FindLineTriangulator(name);
 }
 
 ConfigurableLineTriangulator FindConfigurableLineTriangulatorWithCeres(const std::string& name) {
-  if (name == "ml") return &TriangulateLineMl;
+  RegisterCeresLineTriangulators();
   return FindConfigurableLineTriangulator(name);
 }
 
 std::vector<std::string> LineTriangulatorNamesWithCeres() {
-  std::vector<std::string> names = LineTriangulatorNames();
-  names.push_back("ml");
-  return names;
+  RegisterCeresLineTriangulators();
+  return LineTriangulatorNames();
 }
 
 }  // namespace plucker

@@ -60,7 +60,9 @@ LineMlResult RefineLineMl(const std::vector<LineObservation>& views, const LineM
 LineTriangulation TriangulateLineMl(const std::vector<LineObservation>& views);
 LineTriangulation TriangulateLineMl(const std::vector<LineObservation>& views, const LineTriangulationOptions& options);
 
-// The core registry plus the methods of this plugin ("ml"); the core registry cannot know about Ceres.
+// Adds this plugin's methods ("ml") to the core's registry (LineTriangulators(), line_triangulators.h),
+// once; the lookups below call it, so that they see the core's methods and these.
+void RegisterCeresLineTriangulators();
 // nullptr for an unknown name.
 LineTriangulator FindLineTriangulatorWithCeres(const std::string& name);
 ConfigurableLineTriangulator FindConfigurableLineTriangulatorWithCeres(const std::string& name);

@@ -1,7 +1,6 @@
 #include "plucker/opencv/model_line_detection.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -9,8 +8,8 @@
 #include <mutex>
 #include <numeric>
 #include <opencv2/imgcodecs.hpp>
-#include <thread>
 
+#include "plucker/base/parallel_for.h"
 #include "plucker/opencv/lbd_descriptors.h"
 #include "plucker/opencv/subpixel_refinement.h"
 
@@ -175,24 +174,10 @@ Status DetectModelLines(const colmap::Reconstruction& model, const std::string& 
   std::vector<ImageResult> results(images.size());
   ViewCache views(maps, options.max_image_size);
 
-  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = std::max(1, std::min(options.num_threads > 0 ? options.num_threads : hardware,
-                                           static_cast<int>(images.size())));
-  std::atomic<size_t> next{0};
-  std::mutex progress_mutex;
-  int done = 0;
-  auto work = [&] {
-    for (size_t i = next++; i < images.size(); i = next++) {
-      DetectOneImage(model, *images[i], images_dir, options, &views, &results[i]);
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (progress) progress(done, static_cast<int>(images.size()));
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& thread : pool) thread.join();
+  // One image per item: images cost alike, and progress counts images.
+  ParallelFor(
+      static_cast<int>(images.size()), options.num_threads,
+      [&](int i) { DetectOneImage(model, *images[i], images_dir, options, &views, &results[i]); }, progress);
 
   LineDetectionReport out_report;
   ModelLines out;

@@ -1,11 +1,9 @@
 #include "plucker/steps/run.h"
 
-#include "plucker/ceres/line_ml.h"
 #include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/scene/model_checks.h"
 #include "plucker/evaluation/evaluation_json.h"
 #include "plucker/steps/model_io.h"
-#include "plucker/triangulation/point_triangulators.h"
 
 namespace plucker {
 namespace steps {
@@ -17,21 +15,6 @@ bool HasLineTracks(const colmap::Reconstruction& model) {
     if (segment.HasLine3D()) return true;
   }
   return false;
-}
-
-// The methods are known, so that no work is done before a typo is reported.
-Status CheckMethods(const TriangulateOptions& options) {
-  if (!FindConfigurableLineTriangulatorWithCeres(options.line_method)) {
-    std::string message = "unknown --lines method '" + options.line_method + "' (";
-    for (const std::string& name : LineTriangulatorNamesWithCeres()) message += " " + name;
-    return Status::Error(message + " )");
-  }
-  if (options.point_method != "none" && !FindPointTriangulator(options.point_method)) {
-    std::string message = "unknown --points method '" + options.point_method + "' (none";
-    for (const std::string& name : PointTriangulatorNames()) message += " " + name;
-    return Status::Error(message + " )");
-  }
-  return Status::Ok();
 }
 
 Status Fail(RunReport* report, RunReport::Failed step, Status status) {
@@ -78,7 +61,8 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
   *report = RunReport();
   *output = RunOutput();
   RunOptions options = options_in;
-  if (Status status = CheckMethods(options.triangulate); !status.ok()) return Fail(report, RunReport::Failed::kMethod, status);
+  // The methods are known before any work, so that a typo costs nothing.
+  if (Status status = CheckTriangulateOptions(options.triangulate); !status.ok()) return Fail(report, RunReport::Failed::kMethod, status);
 
   // 1. Every input, before any work.
   ModelInput input;

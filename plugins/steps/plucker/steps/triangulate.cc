@@ -9,16 +9,17 @@
 namespace plucker {
 namespace steps {
 
-namespace {
-
-std::string UnknownMethod(const char* flag, const std::string& name, const std::vector<std::string>& known,
-                          bool with_none) {
-  std::string message = std::string("unknown ") + flag + " method '" + name + "' (" + (with_none ? "none" : "");
-  for (const std::string& k : known) message += " " + k;
-  return message + " )";
+Status CheckTriangulateOptions(const TriangulateOptions& options) {
+  RegisterCeresLineTriangulators();
+  LineMethod line_method;
+  if (Status status = LineTriangulators().Get(options.line_method, &line_method); !status.ok()) return status;
+  PointTriangulator point_method = nullptr;
+  if (options.point_method == "none") return Status::Ok();
+  if (Status status = PointTriangulators().Get(options.point_method, &point_method); !status.ok()) {
+    return Status::Error(status.message().substr(0, status.message().size() - 1) + ", or none)");
+  }
+  return Status::Ok();
 }
-
-}  // namespace
 
 std::string TriangulateReport::Summary() const {
   std::ostringstream out;
@@ -39,15 +40,10 @@ Status Triangulate(const TriangulateOptions& options, colmap::Reconstruction* mo
   *report = TriangulateReport();
   report->point_method = options.point_method;
   report->line_method = options.line_method;
+  if (Status status = CheckTriangulateOptions(options); !status.ok()) return status;
   const ConfigurableLineTriangulator triangulate_lines = FindConfigurableLineTriangulatorWithCeres(options.line_method);
-  if (!triangulate_lines) {
-    return Status::Error(UnknownMethod("--lines", options.line_method, LineTriangulatorNamesWithCeres(), false));
-  }
   const bool with_points = options.point_method != "none";
   const PointTriangulator triangulate_points = with_points ? FindPointTriangulator(options.point_method) : nullptr;
-  if (with_points && !triangulate_points) {
-    return Status::Error(UnknownMethod("--points", options.point_method, PointTriangulatorNames(), true));
-  }
   auto stage = [&progress](const char* name) {
     return [&progress, name](int done, int total) {
       if (progress) progress(name, done, total);

@@ -45,7 +45,11 @@ struct TriangulateReport {
   std::string Summary() const;
 };
 
-// An error (model untouched) for an unknown method; the message lists the known ones.
+// An error for an unknown method, the message listing the known ones (Registry::Get): "unknown line
+// triangulation method 'optb' (known: lin, lina, opta, opta-enum, ml)".
+Status CheckTriangulateOptions(const TriangulateOptions& options);
+
+// An error (model untouched) for an unknown method (CheckTriangulateOptions).
 Status Triangulate(const TriangulateOptions& options, colmap::Reconstruction* model, TriangulateReport* report,
                    const StageProgress& progress = {});
 
