@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -291,17 +292,30 @@ TEST_F(ModelLineDetection, OutputDoesNotDependOnTheNumberOfThreads) {
   }
 }
 
-TEST_F(ModelLineDetection, ProgressCountsEveryImage) {
-  std::vector<int> done;
-  ModelLines lines;
-  LineDetectionReport report;
-  LineDetectionOptions options;
-  options.num_threads = 3;
-  ASSERT_TRUE(DetectModelLines(*model_, Images(), *maps_, options, &lines, &report, [&](int d, int total) {
-                done.push_back(d);
-                EXPECT_EQ(total, 5);
-              }).ok());
-  EXPECT_EQ(done, (std::vector<int>{1, 2, 3, 4, 5}));
+// Progress comes from the calling thread only (parallel_for.h: so that a Python callback never runs on
+// a worker), counts up, and ends at every image. On one thread it counts every image; on more, the
+// calling thread reports what it sees done when it finishes an item of its own.
+TEST_F(ModelLineDetection, ProgressCountsUpToEveryImageFromTheCallingThread) {
+  for (int threads : {1, 3}) {
+    std::vector<int> done;
+    ModelLines lines;
+    LineDetectionReport report;
+    LineDetectionOptions options;
+    options.num_threads = threads;
+    const std::thread::id caller = std::this_thread::get_id();
+    ASSERT_TRUE(DetectModelLines(*model_, Images(), *maps_, options, &lines, &report, [&](int d, int total) {
+                  done.push_back(d);
+                  EXPECT_EQ(total, 5);
+                  EXPECT_EQ(std::this_thread::get_id(), caller);
+                }).ok());
+    if (threads == 1) {
+      EXPECT_EQ(done, (std::vector<int>{1, 2, 3, 4, 5}));
+    } else {
+      ASSERT_FALSE(done.empty());
+      EXPECT_TRUE(std::is_sorted(done.begin(), done.end())) << threads << " threads";
+      EXPECT_EQ(done.back(), 5);
+    }
+  }
 }
 
 // Images that are missing, do not decode or have the wrong size are named and skipped; the rest completes.

@@ -52,7 +52,7 @@ Command AddVggLines(CLI::App* plucker) {
   sub->add_option("--methods", args->methods, "the line methods to compare, comma-separated")
       ->type_name("METHOD,...")
       ->delimiter(',')
-      ->check(MethodName("line", LineTriangulatorNames()));
+      ->check(MethodName("line triangulation method", LineTriangulatorNames()));
   AddQuietFlag(sub, &args->quiet, "(vgg-lines prints none)");
   return {sub, [args] { return VggLines(*args); }};
 }

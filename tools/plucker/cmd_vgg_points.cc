@@ -124,7 +124,7 @@ Command AddVggPoints(CLI::App* plucker) {
   sub->add_option("--input", args->input, "the VGG set (a directory holding 2D/ and 3D/)")->required()->type_name("DIR");
   sub->add_option("--points", args->method, "the point method")
       ->type_name("METHOD")
-      ->check(MethodName("--points", PointTriangulatorNames()));
+      ->check(MethodName("point triangulation method", PointTriangulatorNames()));
   sub->add_flag("--tracks", args->tracks,
                 "also print one line per track: id, status, X Y Z, views, RMS px, iterations, angle (deg)");
   AddQuietFlag(sub, &args->quiet, "(vgg-points prints none)");

@@ -120,7 +120,8 @@ CLI::Validator MethodName(const std::string& kind, const std::vector<std::string
   return CLI::Validator(
       [kind, names](std::string& text) -> std::string {
         if (Contains(names, text)) return "";
-        return "unknown " + kind + " method '" + text + "' (" + Joined(names, ", ", ", ") + ")";
+        // The words of Registry::Get (lib/plucker/base/registry.h): one message for a name, whoever checks it.
+        return "unknown " + kind + " '" + text + "' (known: " + Joined(names, ", ", ", ") + ")";
       },
       SetDescription(names));
 }

@@ -26,7 +26,8 @@ CLI::Validator FinitePositive();
 CLI::Validator FiniteInRange(double above, double at_most);
 // One of `names`: "must be a, b or c, got 'x'".
 CLI::Validator OneOf(const std::vector<std::string>& names);
-// A method of a registry: "unknown <kind> method 'x' (a, b, c)", `kind` e.g. "--lines" or "line".
+// A method of a registry, in Registry::Get's words: "unknown <kind> 'x' (known: a, b, c)", `kind` e.g.
+// "line triangulation method".
 CLI::Validator MethodName(const std::string& kind, const std::vector<std::string>& names);
 
 }  // namespace plucker::cli

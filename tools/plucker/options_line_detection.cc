@@ -24,7 +24,7 @@ void AddLineDetectionOptions(CLI::App* app, LineDetectionFlags* flags, bool with
   app->add_option("--detector", flags->detector,
                   "line detector: edlines = EDLines (EdgeDrawing), lsd = LSD, fld = Fast Line Detector")
       ->type_name("NAME")
-      ->check(MethodName("--detector", detectors))
+      ->check(MethodName("line detector", detectors))
       ->group(group);
   app->add_option("--min-length", flags->min_length, "shortest segment kept, in pixels of the undistorted image")
       ->type_name("PX")

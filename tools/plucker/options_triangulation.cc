@@ -17,14 +17,14 @@ void AddTriangulationOptions(CLI::App* app, TriangulateOptions* options) {
   app->add_option("--lines", options->line_method,
                   "line method: ml = maximum likelihood from the optimal algebraic line OPTa")
       ->type_name("METHOD")
-      ->check(MethodName("--lines", LineTriangulatorNamesWithCeres()))
+      ->check(MethodName("line triangulation method", LineTriangulatorNamesWithCeres()))
       ->group(group);
   std::vector<std::string> point_methods = {"none"};
   for (const std::string& name : PointTriangulatorNames()) point_methods.push_back(name);
   app->add_option("--points", options->point_method,
                   "point method: trifocal = the optimal correction of Kanatani et al.; none keeps the input points")
       ->type_name("METHOD")
-      ->check(MethodName("--points", point_methods))
+      ->check(MethodName("point triangulation method", point_methods))
       ->group(group);
   AddLineDegeneracyOption(app, &options->line_options);
 }
