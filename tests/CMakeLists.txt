@@ -61,6 +61,13 @@ target_link_libraries(make_fuzz_seeds PRIVATE plucker_core plucker_colmap plucke
 add_test(NAME fuzz_seeds_are_what_plucker_writes
          COMMAND make_fuzz_seeds --check ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 
+# The layers (CONTRIBUTING.md): no file of lib/, plugins/ or tools/ includes across a forbidden direction;
+# and the checker itself catches a deliberately bad include in a temporary tree. In every configuration.
+add_test(NAME layering_test
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_self_test
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
+
 # Instrumented builds (PLUCKER_SANITIZE) skip the tests below: they build an outside project with its
 # own flags against these libraries (the downstream project; the Python package, whose extension an
 # uninstrumented interpreter cannot load) or run other programs (the tutorial: colmap, Python).
