@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(plucker VERSION 0.2.0 LANGUAGES CXX)
 
-# Release by default: the numbers in the README are measured on Release builds.
+# Release by default: the numbers in docs/results.md are measured on Release builds.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -21,7 +21,7 @@ if(PLUCKER_BUILD_BENCHMARKS)
   target_compile_definitions(plucker_bench PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
 endif()
 
-# Line triangulation with collinear camera centres: recovery with noise (README table).
+# Line triangulation with collinear camera centres: recovery with noise (table in docs/cli.md, "Reliability").
 if(TARGET plucker_ceres AND PLUCKER_BUILD_BENCHMARKS)
   add_executable(plucker_collinear_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/collinear/plucker_collinear_bench.cc)
   target_link_libraries(plucker_collinear_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)

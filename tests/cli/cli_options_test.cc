@@ -1,7 +1,7 @@
-// The command line's consistency, as a new user reading the README would test it: --quiet everywhere,
+// The command line's consistency, as a new user reading the docs would test it: --quiet everywhere,
 // demo's full option list and --format, the shared option groups reading the same in every subcommand
-// that takes them, the README's table listing every option, usage errors (exit 2 with a hint to --help)
-// and --version.
+// that takes them, the command table of docs/cli.md listing every option, usage errors (exit 2 with a
+// hint to --help) and --version.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -159,26 +159,28 @@ TEST_F(CliOptionsTest, SharedOptionGroupsReadTheSameEverywhere) {
   }
 }
 
-// The README's command-line table has a row per subcommand, and each row names every option the
-// subcommand's help lists (--quiet, accepted by all, is stated once below the table).
-TEST_F(CliOptionsTest, TheReadmeTableListsEveryOption) {
-  const std::string readme = ReadWholeFile(fs::path(PLUCKER_SOURCE_DIR) / "README.md");
-  ASSERT_FALSE(readme.empty());
-  EXPECT_NE(readme.find("--version"), std::string::npos);
-  EXPECT_NE(readme.find("`--quiet`"), std::string::npos);
+// The command-line table of docs/cli.md (moved there from the README) has a row per subcommand, and
+// each row names every option the subcommand's help lists (--quiet, accepted by all, is stated once
+// below the table).
+TEST_F(CliOptionsTest, TheCliDocTableListsEveryOption) {
+  const std::string doc = ReadWholeFile(fs::path(PLUCKER_SOURCE_DIR) / "docs" / "cli.md");
+  ASSERT_FALSE(doc.empty());
+  EXPECT_NE(doc.find("--version"), std::string::npos);
+  EXPECT_NE(doc.find("`--quiet`"), std::string::npos);
   for (const std::string& sub : Subcommands()) {
     std::string row;
-    for (const std::string& line : HelpLines(readme)) {
+    for (const std::string& line : HelpLines(doc)) {
       if (line.rfind("| `" + sub + "`", 0) == 0 || line.rfind("| `" + sub + " ", 0) == 0) {
         row = line;
         break;  // the command-line table comes first
       }
     }
-    ASSERT_FALSE(row.empty()) << "README.md has no row for " << sub;
+    ASSERT_FALSE(row.empty()) << "docs/cli.md has no row for " << sub;
     const std::string first_cell = row.substr(0, row.find(" | ", 2));
     for (const HelpOption& option : HelpOptions(Help(sub))) {
       if (option.name == "--help" || option.name == "--quiet") continue;
-      EXPECT_NE(first_cell.find(option.name), std::string::npos) << "README row of " << sub << " lacks " << option.name;
+      EXPECT_NE(first_cell.find(option.name), std::string::npos)
+          << "docs/cli.md row of " << sub << " lacks " << option.name;
     }
   }
 }

@@ -240,7 +240,7 @@ TEST_F(CliReliabilityTest, TwoViewOnLongerTracksUsesTheBestPairAndSaysSo) {
 }
 
 
-// The model-writing subcommands (the README's command table), each with arguments that would work.
+// The model-writing subcommands (the command table of docs/cli.md), each with arguments that would work.
 std::vector<std::string> ModelWritingCommands(const std::string& in, const std::string& out, const std::string& images,
                                               const std::string& vgg, const std::string& obj) {
   const std::string paths = " --input " + in + " --output " + out;

@@ -140,7 +140,7 @@ TEST_F(CliTest, VggSetsRunEndToEnd) {
     const size_t at = json.find("\"lines_rms_px\": ");
     ASSERT_NE(at, std::string::npos);
     const double lines_rms = std::stod(json.substr(at + 16));
-    // VGG's own lines reproject at 0.565 px (house) and 0.309 px (corridor): see the README.
+    // VGG's own lines reproject at 0.565 px (house) and 0.309 px (corridor): see docs/results.md.
     EXPECT_LT(lines_rms, std::string(set) == "corridor" ? 0.34 : 0.6) << set;
   }
 }

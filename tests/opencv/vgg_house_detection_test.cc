@@ -181,7 +181,7 @@ class VggHouseDetection : public ::testing::Test {
 };
 
 // Per detector at the defaults (min length 20 px, all segments, full resolution). Prints the table
-// recorded in the README. The requirement asserted, for the default detector, is the matcher's: at
+// recorded in plugins/opencv/README.md. The requirement asserted, for the default detector, is the matcher's: at
 // least 24 of VGG's 26 lines must be recoverable, i.e. covered in at least 3 views (the matcher keeps
 // tracks of >= 3 views). (LSD covers 23: see line_detectors.h.)
 TEST_F(VggHouseDetection, CoverageOfVggsSegmentsPerDetector) {

@@ -47,7 +47,7 @@ class MapLinesHouseTest : public ::testing::Test {
 };
 
 // Issue 11's targets on the house: track precision ≥ 0.90, pairwise precision ≥ 0.93, ≥ 24 of VGG's 26
-// reference lines recovered, final line reprojection RMS ≤ 0.6 px (measured: README, docs/line_matching.md).
+// reference lines recovered, final line reprojection RMS ≤ 0.6 px (measured: docs/results.md, docs/line_matching.md).
 TEST_F(MapLinesHouseTest, TracksAgreeWithVggs) {
   colmap::Reconstruction model = model_;
   MapLinesReport report;

@@ -2,7 +2,7 @@
 
 // The line-matching options shared by `match-lines`, `map-lines` and `run --images`: the thresholds of
 // plucker/matching/line_matching_options.h that a user may want to change, with its
-// defaults (the numbers in the README were measured with them).
+// defaults (the numbers in docs/results.md and docs/line_matching.md were measured with them).
 #include "plucker/matching/line_matching_options.h"
 
 namespace CLI {

@@ -7,7 +7,7 @@
 Poses and points free, intrinsics fixed, trivial loss, COLMAP's gauge (first pose and one coordinate of a
 second), pycolmap's automatic linear solver choice. Prints one JSON line: build+solve wall time, Ceres' own
 times, iterations, final cost. pycolmap is not a plucker dependency: install it into a benchmark-only
-virtual environment (README, "Benchmarks"). Without it this prints a line starting with SKIPPED and exits 0.
+virtual environment (docs/ceres.md). Without it this prints a line starting with SKIPPED and exits 0.
 """
 import argparse
 import json

@@ -8,7 +8,7 @@
 // direction and passes within 2% of the segment midpoint's depth from that midpoint. "raw OPTa" is the
 // algebraic optimum without the centre guard or the degeneracy test: plucker's OPTa before issue 9.
 // "ML from the true line" refines from the truth: what the data allow, the limit for every method.
-// Prints a Markdown table (README, "Collinear camera centres").
+// Prints a Markdown table (docs/cli.md, "Reliability": degenerate geometry).
 #include <cmath>
 #include <cstdio>
 #include <random>

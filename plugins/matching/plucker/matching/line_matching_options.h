@@ -5,7 +5,7 @@ namespace matching {
 
 // The thresholds of line matching (match_model_lines.h), grouped by stage. Pixels are pixels of each
 // camera's pinhole image (model_views.h), angles degrees. Every rule can be switched off on its own
-// (a zero threshold or a false flag), which is how the README's ablation table is made.
+// (a zero threshold or a false flag), which is how the ablation table of docs/line_matching.md is made.
 struct LineMatchingOptions {
   // ---- Neighbour views (neighbor_views.h)
   // Each image is matched with at most this many others: those sharing the most 3D points (or, in a

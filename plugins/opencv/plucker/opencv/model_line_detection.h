@@ -54,7 +54,7 @@ struct LineDetectionOptions {
   int max_image_size = 0;
   bool compute_descriptors = true;
   // Move each segment onto the centre of its edge's intensity step (subpixel_refinement.h). Off by
-  // default: exact on clean step edges, but no better on VGG's house (see the README).
+  // default: exact on clean step edges, but no better on VGG's house (see plugins/opencv/README.md).
   bool subpixel = false;
   // Images processed in parallel (0: one per hardware thread).
   int num_threads = 0;
