@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """Read a COLMAP model, triangulate its lines, refine, evaluate, and plot the per-line d_QR histogram.
 
-    pip install .[examples]            # from the repository root: plucker and matplotlib
+    pip install ".[examples]"          # from the repository root: plucker and matplotlib
     python examples/python/line_map.py --input data/planes/input --output planes_dqr.png
+
+The histogram needs matplotlib, which plucker itself does not: the `examples` extra of pyproject.toml
+([project.optional-dependencies]) installs it.
 
 The input is a plucker model directory (COLMAP cameras/images/points3D plus lines2D.txt whose
 LINE3D_IDs group segments into tracks). The reference defaults to INPUT/../reference, as for
