@@ -122,11 +122,14 @@ def test_python_block_runs(block, monkeypatch):
     monkeypatch.chdir(ROOT)
     code = compile(block.source, relative(block.path), "exec")
     namespace = {"__name__": "__doc_block__"}
+    failure = None
     try:
         exec(code, namespace)  # noqa: S102 (the documentation's own code)
     except Exception as error:  # noqa: BLE001 (any failure of the block is the test's failure)
-        pytest.fail(f"{block.where}: the ```python block starting here fails with {type(error).__name__}: {error}\n"
-                    + "".join(traceback.format_exception(type(error), error, error.__traceback__)), pytrace=False)
+        failure = (f"{block.where}: the ```python block starting here fails with {type(error).__name__}: {error}\n"
+                   + "".join(traceback.format_exception(type(error), error, error.__traceback__)))
+    if failure:
+        pytest.fail(failure, pytrace=False)
 
 
 # ---------------------------------------------------------------------------------------------------
