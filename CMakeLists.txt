@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(plucker VERSION 0.2.0 LANGUAGES CXX)
 
-# Release by default: the numbers in the README are measured on Release builds.
+# Release by default: the numbers in docs/results.md are measured on Release builds.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -11,6 +11,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON CACHE BOOL "Write compile_commands.json (clangd, clang-tidy)")
 
 find_program(PLUCKER_CCACHE ccache)
 if(PLUCKER_CCACHE)
