@@ -20,8 +20,8 @@ set(PLUCKER_TEST_COMPONENTS core colmap model simulation matching evaluation for
 if(TARGET plucker_opencv)
   list(APPEND PLUCKER_TEST_COMPONENTS opencv)  # plugins/opencv is optional (see its CMakeLists.txt)
 endif()
-if(TARGET plucker_steps AND TARGET plucker_opencv)
-  list(APPEND PLUCKER_TEST_COMPONENTS steps)  # plugins/steps too
+if(TARGET plucker_steps)
+  list(APPEND PLUCKER_TEST_COMPONENTS steps)  # plugins/steps; without OpenCV, map_lines_test.cc is left out below
 endif()
 set(PLUCKER_TEST_SOURCES)
 foreach(component ${PLUCKER_TEST_COMPONENTS})
@@ -29,6 +29,9 @@ foreach(component ${PLUCKER_TEST_COMPONENTS})
     continue()  # OpenCV not found: plugins/opencv is not built
   endif()
   file(GLOB component_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/*_test.cc)
+  if(component STREQUAL "steps" AND NOT TARGET plucker_opencv)
+    list(FILTER component_tests EXCLUDE REGEX "/map_lines_test\\.cc$")  # detection needs OpenCV (plugins/steps/CMakeLists.txt)
+  endif()
   list(APPEND PLUCKER_TEST_SOURCES ${component_tests})
 endforeach()
 foreach(test_source ${PLUCKER_TEST_SOURCES})

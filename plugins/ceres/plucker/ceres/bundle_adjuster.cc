@@ -636,25 +636,6 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   return summary_;
 }
 
-std::string NoOpRefinementReason(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model,
-                                 bool points_at_optimum, bool lines_at_optimum) {
-  if (!options.constant_poses || !HoldsAllIntrinsics(options)) return "";
-  if (options.loss != RobustLoss::kNone || options.weight_lines_by_length) return "";
-  const bool has_points = !model.points3D.empty();
-  const bool has_lines = !model.lines3D.empty();
-  if (has_points && !points_at_optimum) return "";
-  if (has_lines && !lines_at_optimum) return "";
-  if (has_points) {
-    for (const auto& [id, camera] : model.cameras) {
-      if (!internal::IsUndistortedModel(camera.model_id)) return "";
-    }
-  }
-  return "poses and intrinsics are fixed, so every point and line is its own problem, and each is already at "
-         "its reprojection-error minimum (" +
-         std::string(has_points ? "points from an optimal method" : "no points") + ", " +
-         (has_lines ? "lines from ml" : "no lines") + ")";
-}
-
 BundleAdjustmentSummary AdjustBundle(const BundleAdjustmentOptions& options, colmap::Reconstruction* reconstruction) {
   BundleAdjuster adjuster(options);
   const Status status = adjuster.Build(reconstruction);

@@ -53,6 +53,9 @@
 //  - DENSE_SCHUR when the reduced camera matrix is small (≤ kDenseCameraBlocks free blocks) — a dense
 //    Cholesky of at most a few hundred rows, and none of the sparse structure's bookkeeping;
 //  - SPARSE_SCHUR otherwise.
+//
+// Whether a refinement would move nothing (the pipeline's policy) is plucker::steps::NoOpRefinementReason
+// (plugins/steps/plucker/steps/refinement_policy.h).
 
 #include <ceres/iteration_callback.h>
 #include <ceres/problem.h>
@@ -215,17 +218,6 @@ class BundleAdjuster {
   int num_threads_ = 1;
   BundleAdjustmentSummary summary_;
 };
-
-// Why a solve with `options` would leave `model` where it is, or "" if it might move something. With
-// poses and intrinsics constant the problem is block diagonal — every point and every line is its own
-// small least-squares problem — so points and lines that are already at their own reprojection-error
-// minimum stay there. The caller says whether they are (`points_at_optimum`, `lines_at_optimum`: fresh
-// from `trifocal` / `ml`, which minimise the same errors to a tighter tolerance). Points count as optimal
-// only under undistorted (pinhole-family) cameras: trifocal minimises the error in the pinhole image,
-// the point residual is measured in the distorted one. Any robust loss or length weighting changes the
-// minimum, so then refinement is not a no-op.
-std::string NoOpRefinementReason(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model,
-                                 bool points_at_optimum, bool lines_at_optimum);
 
 // Build + Solve. On a Build error, summary.ok is false and summary.message says why.
 BundleAdjustmentSummary AdjustBundle(const BundleAdjustmentOptions& options, colmap::Reconstruction* reconstruction);

@@ -4,6 +4,7 @@
 #include "plucker/colmap/scene/model_checks.h"
 #include "plucker/evaluation/evaluation_json.h"
 #include "plucker/steps/model_io.h"
+#include "plucker/steps/refinement_policy.h"
 
 namespace plucker {
 namespace steps {

@@ -7,7 +7,7 @@
 //   2. map      lines when the model has no line tracks: detected in `images` (MapLines) when given,
 //               else matched from its own segments (BuildLineMap)
 //   3. triangulate  every point and line track (Triangulate; a map's lines are triangulated already)
-//   4. refine   (Refine) unless it would move nothing (NoOpRefinementReason), which is said
+//   4. refine   (Refine) unless it would move nothing (NoOpRefinementReason, refinement_policy.h), which is said
 //   5. evaluate against <input>/../reference when there is one (by LINE3D_ID, by geometry after a map)
 // Nothing is written: RunOutput holds what the caller writes as one unit (WriteModel in model_io.h).
 //
