@@ -23,7 +23,7 @@ struct RefineFlags {
   bool refine_extra_params = false;
   bool verbose = false;
   std::string loss = "none";
-  std::string solver = "auto";  // ChooseLinearSolver (plucker/ceres/bundle_adjuster.h)
+  std::string solver = "auto";  // ChooseLinearSolver (plucker/ceres/linear_solver_choice.h)
   int threads = 0;              // 0: the machine's cores
 };
 

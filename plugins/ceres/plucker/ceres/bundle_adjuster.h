@@ -22,17 +22,17 @@
 // of a similarity are fixed by holding the first image (lowest id) constant and, for the image whose
 // centre is farthest from it, the one translation coordinate that changes most when the scene is scaled
 // about the first centre (the largest component of R₂·(C₂ − C₁)), held by that image's pose manifold
-// (a 6-wide tangent space with that direction inert; why not a 5-wide one: bundle_adjuster.cc). This is COLMAP's choice (first pose +
+// (a 6-wide tangent space with that direction inert; why not a 5-wide one: gauge_pose_manifold.h). This is COLMAP's choice (first pose +
 // one coordinate of a second translation) with the second image and coordinate chosen for conditioning
 // rather than by order. It does not change the minimum cost, only which member of the family of
 // equivalent solutions is returned. GaugeFixing::kNone leaves the gauge to Levenberg–Marquardt's damping.
 //
-// Before anything is built, the model is checked: any NaN/Inf in intrinsics, poses, points, lines or in
-// an observation used by a track, and intrinsics that are not a usable camera (a focal length of 0, a
-// distortion outside the model's valid range: colmap::CheckCameraIntrinsics), are refused with a message
-// naming the element, and nothing is solved. Points and
-// lines seen from fewer than two distinct camera centres are not added (they are unobservable); they are
-// listed in the summary and left unchanged.
+// Before anything is built, the model is checked (CheckModelForAdjustment, bundle_adjustment_checks.h):
+// any NaN/Inf in intrinsics, poses, points, lines or in an observation used by a track, and intrinsics
+// that are not a usable camera (a focal length of 0, a distortion outside the model's valid range:
+// colmap::CheckCameraIntrinsics), are refused with a message naming the element, and nothing is solved.
+// Points and lines seen from fewer than two distinct camera centres are not added (they are
+// unobservable); they are listed in the summary and left unchanged.
 //
 // Example:
 //   plucker::BundleAdjustmentOptions options;
@@ -43,128 +43,48 @@
 //   if (!summary.ok) { std::cerr << summary.message << "\n"; return 1; }
 //   std::cout << summary.Report();
 //
-// Linear solver (options.linear_solver unset = automatic, ChooseLinearSolver below): points and lines are
-// always eliminated first (Schur). The rule, measured in docs/ceres.md ("Choosing the linear solver"):
-//  - ITERATIVE_SCHUR + SCHUR_JACOBI when tracks are long: forming the reduced camera matrix costs
-//    Σ (track length)² block products, an implicit Schur product Σ track length, so when the
-//    observation-weighted mean track length exceeds kIterativeMeanTrack the conjugate gradients win;
-//    also when there are more than kIterativeCameraBlocks free camera blocks (the factorisation no longer
-//    fits comfortably);
-//  - DENSE_SCHUR when the reduced camera matrix is small (≤ kDenseCameraBlocks free blocks) — a dense
-//    Cholesky of at most a few hundred rows, and none of the sparse structure's bookkeeping;
-//  - SPARSE_SCHUR otherwise.
+// Linear solver (options.linear_solver unset = automatic, ChooseLinearSolver in linear_solver_choice.h):
+// points and lines are always eliminated first (Schur); ITERATIVE_SCHUR (SCHUR_JACOBI) for long tracks or
+// many free camera blocks, DENSE_SCHUR for a small reduced camera matrix, SPARSE_SCHUR otherwise.
 //
+// This header is the entry point. It includes the pieces a caller uses, one concept each:
+//   bundle_adjustment_options.h   BundleAdjustmentOptions, RobustLoss, GaugeFixing, ParseRobustLoss,
+//                                 ParseLinearSolver, HoldsAllIntrinsics, ConstantIntrinsics
+//   bundle_adjustment_summary.h   BundleAdjustmentSummary and its Report()
+//   linear_solver_choice.h        LinearSolverStats, ChooseLinearSolver, SetLinearSolver
+//   one_line_progress.h           OneLineProgress (console progress callback)
+// and the adjuster's own parts, not included here:
+//   bundle_adjustment_checks.h    CheckModelForAdjustment (what Build refuses)
+//   gauge_pose_manifold.h         PoseManifold, GaugePoseManifold, ChoosePoseGauge
 // Whether a refinement would move nothing (the pipeline's policy) is plucker::steps::NoOpRefinementReason
 // (plugins/steps/plucker/steps/refinement_policy.h).
 
 #include <ceres/iteration_callback.h>
+#include <ceres/ordered_groups.h>
 #include <ceres/problem.h>
+#include <ceres/solver.h>
 #include <ceres/types.h>
 
+#include <Eigen/Core>
 #include <array>
 #include <iosfwd>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "plucker/ceres/cost_functions.h"
-#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/base/status.h"
+#include "plucker/ceres/bundle_adjustment_options.h"
+#include "plucker/ceres/bundle_adjustment_summary.h"
+#include "plucker/ceres/cost_functions.h"
+#include "plucker/ceres/linear_solver_choice.h"
+#include "plucker/ceres/one_line_progress.h"
+#include "plucker/colmap/scene/reconstruction.h"
 
 namespace plucker {
-
-enum class RobustLoss { kNone, kHuber, kCauchy };
-enum class GaugeFixing { kNone, kFirstPoseAndBaseline };
-
-// "none", "huber", "cauchy" (the CLI's values). False for anything else.
-bool ParseRobustLoss(const std::string& name, RobustLoss* loss);
-// "auto" (unset), "sparse_schur", "dense_schur", "iterative_schur" (the CLI's values). False for anything else.
-bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolverType>* solver);
-
-// What the automatic linear solver choice looks at (counted by BundleAdjuster::Build).
-struct LinearSolverStats {
-  int free_camera_blocks = 0;     // non-constant pose and intrinsics blocks (the reduced system's blocks)
-  double observations = 0.0;      // residual blocks on eliminated (point / line) blocks
-  double squared_tracks = 0.0;    // Σ over points and lines of (track length)²
-};
-constexpr int kDenseCameraBlocks = 200;
-constexpr int kIterativeCameraBlocks = 2000;
-constexpr double kIterativeMeanTrack = 100.0;
-ceres::LinearSolverType ChooseLinearSolver(const LinearSolverStats& stats);
-
-struct BundleAdjustmentOptions {
-  bool constant_poses = false;
-  // Intrinsics, with COLMAP's granularity and defaults (its BundleAdjustmentOptions::refine_focal_length,
-  // refine_principal_point, refine_extra_params): the focal length(s) and the extra (distortion)
-  // parameters are refined, the principal point is held — it is barely constrained by real data and
-  // drifts (14 px on the VGG house, dragging k1 with it). A camera with only some of its parameters
-  // refined gets a ceres::SubsetManifold over the others. constant_intrinsics holds them all.
-  bool constant_intrinsics = false;
-  bool refine_focal_length = true;
-  bool refine_principal_point = false;
-  bool refine_extra_params = true;
-  bool constant_points = false;
-  bool constant_lines = false;
-  RobustLoss loss = RobustLoss::kNone;
-  double loss_scale_px = 1.0;  // where the robust loss starts to flatten, in pixels
-  GaugeFixing gauge = GaugeFixing::kFirstPoseAndBaseline;
-  // Scale each segment's residuals by √(length / mean length), so that a segment's squared error
-  // counts in proportion to its length.
-  bool weight_lines_by_length = false;
-  // Unset: ChooseLinearSolver (above). SPARSE_SCHUR, DENSE_SCHUR or ITERATIVE_SCHUR (with the
-  // SCHUR_JACOBI preconditioner); points and lines are eliminated first in each case.
-  std::optional<ceres::LinearSolverType> linear_solver;
-  int num_threads = 0;  // 0: the machine's cores (ThreadCount, plucker/base/parallel_for.h)
-  int max_iterations = 100;
-  double function_tolerance = 1e-6;
-  double gradient_tolerance = 1e-10;
-  double parameter_tolerance = 1e-8;
-  // Called after every iteration (not owned), e.g. OneLineProgress.
-  std::vector<ceres::IterationCallback*> callbacks;
-  // Ceres' own log (glog warnings and errors, e.g. a dump of every residual block that fails to
-  // evaluate: thousands of lines on a bad model) is silenced during Solve unless this is set; with it,
-  // Ceres also logs every iteration (stderr). Fatal errors always show.
-  bool verbose = false;
-};
-
-// True when no intrinsic parameter is refined: constant_intrinsics, or none of refine_focal_length,
-// refine_principal_point, refine_extra_params. The cost functions then hold the intrinsics (no block).
-bool HoldsAllIntrinsics(const BundleAdjustmentOptions& options);
-
-struct BundleAdjustmentSummary {
-  bool ok = false;      // solved (a usable solution was written back)
-  std::string message;  // why not, or Ceres' message
-  int num_images = 0;
-  int num_cameras = 0;
-  int num_points = 0;  // added to the problem
-  int num_lines = 0;
-  int num_point_observations = 0;
-  int num_line_observations = 0;  // segments
-  int num_residuals = 0;          // scalar residuals
-  int num_free_parameters = 0;    // tangent-space dimension of the non-constant blocks, gauge removed
-  std::vector<colmap::point3D_t> unobservable_points;
-  std::vector<colmap::line3D_t> unobservable_lines;
-  // Ceres' cost ½ Σ ρ(|r|²) (with the robust loss if any).
-  double initial_cost = 0.0;
-  double final_cost = 0.0;
-  // Without the loss: points, √(mean |r|²) over observations (the RMS 2D error); lines, √(mean r²) over
-  // segment endpoints (the RMS perpendicular distance). Pixels.
-  double initial_rms_point_px = 0.0;
-  double final_rms_point_px = 0.0;
-  double initial_rms_line_px = 0.0;
-  double final_rms_line_px = 0.0;
-  int iterations = 0;
-  double time_seconds = 0.0;  // Ceres' total time
-  std::string linear_solver;  // the one used, e.g. "SPARSE_SCHUR"
-  std::string ceres_report;   // Ceres' FullReport (times per phase, problem structure)
-  int num_threads = 0;
-  ceres::TerminationType termination = ceres::FAILURE;
-  std::string termination_reason;
-
-  std::string Report() const;  // a few lines for the CLI
-};
 
 class BundleAdjuster {
  public:
@@ -188,7 +108,7 @@ class BundleAdjuster {
   const BundleAdjustmentSummary& summary() const { return summary_; }
 
  private:
-  // Blocks point into parameters_ (see Build: one buffer, ordered by kind and id).
+  // Blocks point into parameters_ (see CopyParameterBlocks: one buffer, ordered by kind and id).
   struct PoseBlock {
     double* pose = nullptr;  // 7: q_w, q_x, q_y, q_z, t_x, t_y, t_z (cam_from_world)
   };
@@ -201,8 +121,44 @@ class BundleAdjuster {
     colmap::point3D_t element_id;  // point or line id
   };
 
+  // The observable points and lines (seen from two distinct centres), in id order, and the images and
+  // cameras they use.
+  struct Selection {
+    std::vector<colmap::point3D_t> point_ids;
+    std::vector<colmap::line3D_t> line_ids;
+    std::set<colmap::image_t> used_images;
+    std::set<colmap::camera_t> used_cameras;
+  };
+
+  // Build's steps, in the order Build takes them. The order in which blocks and residuals enter the
+  // problem is the order of the solve's parameter blocks and residuals (and so of its rounding): point
+  // residuals (point by point, each with its pose, xyz and intrinsics blocks), then line by line its
+  // block and its residuals; then manifolds and constant blocks; then the gauge.
+  void Clear();
+  Status Refuse(const std::string& why);  // summary_.message = "refusing to adjust: " + why
+  Selection SelectObservable(const std::map<colmap::image_t, Eigen::Vector3d>& centers, double scale);
+  Status CopyParameterBlocks(const Selection& selection, double scale, bool intrinsics_in_costs);
+  void CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, double** next);
+  Status CopyLineBlocks(const std::vector<colmap::line3D_t>& ids, double scale, double** next);
+  void CopyPoseBlocks(const std::set<colmap::image_t>& ids, double** next);
+  void CopyIntrinsicsBlocks(const std::set<colmap::camera_t>& ids, double** next);
+  void AddPointResiduals(ceres::LossFunction* loss, bool intrinsics_in_costs);
+  void AddLineResiduals(ceres::LossFunction* loss, bool intrinsics_in_costs);
+  void SetPoseManifolds();
+  void SetIntrinsicsManifolds();
+  void SetStructureConstant();
+  int FixGauge(const std::map<colmap::image_t, Eigen::Vector3d>& centers);  // held coordinates (0 or 1)
+  void CountProblem(int gauge_held_coordinates);
+
+  // Solve's steps.
+  ceres::Solver::Options SolverOptions() const;
+  std::shared_ptr<ceres::ParameterBlockOrdering> EliminationOrdering() const;
+  void WriteBack();
   // Raw (no loss) Σ r² of the point and line residuals, and per-element error sums when `write` is set.
   void EvaluateRms(bool write, double* rms_point, double* rms_line);
+  // The raw residuals of `observations`, two per observation, in their order (one multithreaded
+  // evaluation).
+  void RawResiduals(const std::vector<Observation>& observations, std::vector<double>* residuals);
 
   BundleAdjustmentOptions options_;
   colmap::Reconstruction* reconstruction_ = nullptr;
@@ -221,21 +177,5 @@ class BundleAdjuster {
 
 // Build + Solve. On a Build error, summary.ok is false and summary.message says why.
 BundleAdjustmentSummary AdjustBundle(const BundleAdjustmentOptions& options, colmap::Reconstruction* reconstruction);
-
-// A one-line progress display: rewrites one line of `out` (with '\r') after every iteration, e.g.
-//   iter  12  cost 1.234567e+03  rms 0.9812 px  |Δcost|/cost 3.2e-05  tr 1.0e+04  2.3 s
-// `num_residuals` (scalar residuals) turns the cost into an RMS. Call Finish() for the final newline.
-class OneLineProgress : public ceres::IterationCallback {
- public:
-  explicit OneLineProgress(std::ostream* out, int num_residuals = 0) : out_(out), num_residuals_(num_residuals) {}
-  void set_num_residuals(int num_residuals) { num_residuals_ = num_residuals; }
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override;
-  void Finish();
-
- private:
-  std::ostream* out_;
-  int num_residuals_;
-  bool written_ = false;
-};
 
 }  // namespace plucker

@@ -13,7 +13,7 @@
 
 #include <string>
 
-#include "plucker/ceres/bundle_adjuster.h"
+#include "plucker/ceres/bundle_adjustment_options.h"
 #include "plucker/colmap/scene/reconstruction.h"
 
 namespace plucker {

@@ -1,0 +1,173 @@
+// BundleAdjuster: Solve (the solver options, the solve, Ceres' account), the write-back into the model
+// and the raw RMS errors before and after; AdjustBundle. Build: bundle_adjuster.cc.
+#include "plucker/ceres/bundle_adjuster.h"
+
+#include <ceres/ordered_groups.h>
+#include <ceres/solver.h>
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "plucker/base/parallel_for.h"
+
+namespace plucker {
+namespace {
+
+// Raises glog's threshold for the scope (Ceres logs through glog), unless verbose; restores it after.
+class CeresLogScope {
+ public:
+  explicit CeresLogScope(bool verbose) : saved_(FLAGS_minloglevel) {
+    if (!verbose) FLAGS_minloglevel = google::GLOG_FATAL;
+  }
+  ~CeresLogScope() { FLAGS_minloglevel = saved_; }
+  CeresLogScope(const CeresLogScope&) = delete;
+  CeresLogScope& operator=(const CeresLogScope&) = delete;
+
+ private:
+  int saved_;
+};
+
+}  // namespace
+
+void BundleAdjuster::RawResiduals(const std::vector<Observation>& observations, std::vector<double>* residuals) {
+  ceres::Problem::EvaluateOptions evaluate;
+  evaluate.apply_loss_function = false;
+  evaluate.num_threads = std::max(1, num_threads_);
+  evaluate.residual_blocks.reserve(observations.size());
+  for (const Observation& observation : observations) evaluate.residual_blocks.push_back(observation.id);
+  residuals->clear();
+  if (!observations.empty()) problem_->Evaluate(evaluate, nullptr, residuals, nullptr, nullptr);
+}
+
+void BundleAdjuster::EvaluateRms(bool write, double* rms_point, double* rms_line) {
+  colmap::Reconstruction& model = *reconstruction_;
+  std::vector<double> residuals;
+  std::map<colmap::point3D_t, std::pair<double, int>> point_errors;
+  std::map<colmap::line3D_t, std::pair<double, int>> line_errors;
+  double sum_point = 0.0, sum_line = 0.0;
+  RawResiduals(point_observations_, &residuals);
+  for (size_t i = 0; i < point_observations_.size() && 2 * i + 1 < residuals.size(); ++i) {
+    const double squared = residuals[2 * i] * residuals[2 * i] + residuals[2 * i + 1] * residuals[2 * i + 1];
+    sum_point += squared;
+    if (write) {
+      auto& e = point_errors[point_observations_[i].element_id];
+      e.first += std::sqrt(squared);
+      ++e.second;
+    }
+  }
+  RawResiduals(line_observations_, &residuals);
+  for (size_t i = 0; i < line_observations_.size() && 2 * i + 1 < residuals.size(); ++i) {
+    sum_line += residuals[2 * i] * residuals[2 * i] + residuals[2 * i + 1] * residuals[2 * i + 1];
+    if (write) {
+      auto& e = line_errors[line_observations_[i].element_id];
+      e.first += std::abs(residuals[2 * i]) + std::abs(residuals[2 * i + 1]);
+      e.second += 2;
+    }
+  }
+  *rms_point = point_observations_.empty() ? 0.0 : std::sqrt(sum_point / point_observations_.size());
+  *rms_line = line_observations_.empty() ? 0.0 : std::sqrt(sum_line / (2.0 * line_observations_.size()));
+  if (write) {
+    for (const auto& [id, e] : point_errors) model.points3D.at(id).error = e.first / e.second;
+    for (const auto& [id, e] : line_errors) model.lines3D.at(id).error = e.first / e.second;
+  }
+}
+
+ceres::Solver::Options BundleAdjuster::SolverOptions() const {
+  ceres::Solver::Options solver;
+  SetLinearSolver(options_.linear_solver.value_or(ChooseLinearSolver(solver_stats_)), &solver);
+  solver.num_threads = num_threads_;
+  solver.max_num_iterations = options_.max_iterations;
+  solver.function_tolerance = options_.function_tolerance;
+  solver.gradient_tolerance = options_.gradient_tolerance;
+  solver.parameter_tolerance = options_.parameter_tolerance;
+  solver.logging_type = options_.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  solver.callbacks = options_.callbacks;
+  if (solver.linear_solver_type == ceres::SPARSE_SCHUR || solver.linear_solver_type == ceres::DENSE_SCHUR ||
+      solver.linear_solver_type == ceres::ITERATIVE_SCHUR) {
+    std::shared_ptr<ceres::ParameterBlockOrdering> ordering = EliminationOrdering();
+    if (ordering->NumElements() > 0 && ordering->GroupSize(0) > 0 && ordering->GroupSize(1) > 0) {
+      solver.linear_solver_ordering = ordering;
+    }
+  }
+  return solver;
+}
+
+// Eliminate points and lines first (group 0); cameras and intrinsics form the reduced system (group 1).
+std::shared_ptr<ceres::ParameterBlockOrdering> BundleAdjuster::EliminationOrdering() const {
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  for (const auto& [id, xyz] : points_) ordering->AddElementToGroup(xyz, 0);
+  for (const auto& [id, block] : lines_) ordering->AddElementToGroup(block.x, 0);
+  for (const auto& [image_id, pose] : poses_) ordering->AddElementToGroup(pose.pose, 1);
+  for (const auto& [id, block] : intrinsics_) ordering->AddElementToGroup(block, 1);
+  return ordering;
+}
+
+BundleAdjustmentSummary BundleAdjuster::Solve() {
+  if (problem_ == nullptr) {
+    if (summary_.message.empty()) summary_.message = "Solve() called without a successful Build()";
+    summary_.ok = false;
+    return summary_;
+  }
+  num_threads_ = ThreadCount(options_.num_threads);
+  EvaluateRms(false, &summary_.initial_rms_point_px, &summary_.initial_rms_line_px);
+  const ceres::Solver::Options solver = SolverOptions();
+  std::string error;
+  if (!solver.IsValid(&error)) {
+    summary_.ok = false;
+    summary_.message = "invalid solver options (" + std::string(ceres::LinearSolverTypeToString(solver.linear_solver_type)) +
+                       "): " + error;
+    return summary_;
+  }
+  ceres::Solver::Summary ceres_summary;
+  {
+    const CeresLogScope log_scope(options_.verbose);
+    ceres::Solve(solver, problem_.get(), &ceres_summary);
+  }
+  SetSolveResult(ceres_summary, solver.num_threads, &summary_);
+  WriteBack();
+  EvaluateRms(true, &summary_.final_rms_point_px, &summary_.final_rms_line_px);
+  return summary_;
+}
+
+// Writes the blocks back into the model (Ceres leaves the parameters at the best point found); constant
+// blocks are not written, so their values stay bit-exact as read.
+void BundleAdjuster::WriteBack() {
+  colmap::Reconstruction& model = *reconstruction_;
+  for (auto& [image_id, block] : poses_) {
+    const double* pose = block.pose;
+    colmap::Rigid3d& cam_from_world = model.images.at(image_id).cam_from_world;
+    if (problem_->IsParameterBlockConstant(pose)) continue;  // bit-exact as read
+    cam_from_world.rotation = Eigen::Quaterniond(pose[0], pose[1], pose[2], pose[3]).normalized();
+    cam_from_world.translation = Eigen::Vector3d(pose[4], pose[5], pose[6]);
+  }
+  for (const auto& [id, xyz] : points_) {
+    if (!problem_->IsParameterBlockConstant(xyz)) model.points3D.at(id).xyz = Eigen::Map<const Eigen::Vector3d>(xyz);
+  }
+  for (const auto& [id, block] : intrinsics_) {
+    if (problem_->IsParameterBlockConstant(block)) continue;
+    std::vector<double>& params = model.cameras.at(id).params;
+    std::copy(block, block + params.size(), params.begin());
+  }
+  for (auto& [id, block] : lines_) {
+    colmap::Line3D& line = model.lines3D.at(id);
+    const PluckerLine refined =
+        LineInWorldFrame(PluckerLine(OrthonormalToPluckerVector(block.x)), block.anchor).SignAlignedTo(line.line);
+    // Keep the 3D segment: its endpoints moved to the nearest points of the refined line.
+    const Eigen::Vector3d foot = refined.PointClosestToOrigin();
+    const Eigen::Vector3d u = refined.UnitDirection();
+    line.p1 = foot + u.dot(line.p1 - foot) * u;
+    line.p2 = foot + u.dot(line.p2 - foot) * u;
+    line.line = refined;
+  }
+}
+
+BundleAdjustmentSummary AdjustBundle(const BundleAdjustmentOptions& options, colmap::Reconstruction* reconstruction) {
+  BundleAdjuster adjuster(options);
+  const Status status = adjuster.Build(reconstruction);
+  if (!status.ok()) return adjuster.summary();
+  return adjuster.Solve();
+}
+
+}  // namespace plucker

@@ -1,0 +1,72 @@
+#pragma once
+
+// What a bundle adjustment refines and how (BundleAdjuster, bundle_adjuster.h), and the parsing of the
+// option values the command line and the Python bindings take as strings.
+//
+// Conventions: every flag holds or frees a kind of parameter block; the robust loss scale is in pixels
+// (of the distorted image for points, of the pinhole image for lines); tolerances are Ceres' own
+// (ceres::Solver::Options). The options are read by BundleAdjuster::Build (what is in the problem and
+// what is constant) and by BundleAdjuster::Solve (the solver).
+
+#include <ceres/iteration_callback.h>
+#include <ceres/types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace plucker {
+
+enum class RobustLoss { kNone, kHuber, kCauchy };
+enum class GaugeFixing { kNone, kFirstPoseAndBaseline };
+
+// "none", "huber", "cauchy" (the CLI's values). False for anything else.
+bool ParseRobustLoss(const std::string& name, RobustLoss* loss);
+// "auto" (unset), "sparse_schur", "dense_schur", "iterative_schur" (the CLI's values). False for anything else.
+bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolverType>* solver);
+
+struct BundleAdjustmentOptions {
+  bool constant_poses = false;
+  // Intrinsics, with COLMAP's granularity and defaults (its BundleAdjustmentOptions::refine_focal_length,
+  // refine_principal_point, refine_extra_params): the focal length(s) and the extra (distortion)
+  // parameters are refined, the principal point is held — it is barely constrained by real data and
+  // drifts (14 px on the VGG house, dragging k1 with it). A camera with only some of its parameters
+  // refined gets a ceres::SubsetManifold over the others. constant_intrinsics holds them all.
+  bool constant_intrinsics = false;
+  bool refine_focal_length = true;
+  bool refine_principal_point = false;
+  bool refine_extra_params = true;
+  bool constant_points = false;
+  bool constant_lines = false;
+  RobustLoss loss = RobustLoss::kNone;
+  double loss_scale_px = 1.0;  // where the robust loss starts to flatten, in pixels
+  GaugeFixing gauge = GaugeFixing::kFirstPoseAndBaseline;
+  // Scale each segment's residuals by √(length / mean length), so that a segment's squared error
+  // counts in proportion to its length.
+  bool weight_lines_by_length = false;
+  // Unset: ChooseLinearSolver (linear_solver_choice.h). SPARSE_SCHUR, DENSE_SCHUR or ITERATIVE_SCHUR
+  // (with the SCHUR_JACOBI preconditioner); points and lines are eliminated first in each case.
+  std::optional<ceres::LinearSolverType> linear_solver;
+  int num_threads = 0;  // 0: the machine's cores (ThreadCount, plucker/base/parallel_for.h)
+  int max_iterations = 100;
+  double function_tolerance = 1e-6;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-8;
+  // Called after every iteration (not owned), e.g. OneLineProgress (one_line_progress.h).
+  std::vector<ceres::IterationCallback*> callbacks;
+  // Ceres' own log (glog warnings and errors, e.g. a dump of every residual block that fails to
+  // evaluate: thousands of lines on a bad model) is silenced during Solve unless this is set; with it,
+  // Ceres also logs every iteration (stderr). Fatal errors always show.
+  bool verbose = false;
+};
+
+// True when no intrinsic parameter is refined: constant_intrinsics, or none of refine_focal_length,
+// refine_principal_point, refine_extra_params. The cost functions then hold the intrinsics (no block).
+bool HoldsAllIntrinsics(const BundleAdjustmentOptions& options);
+
+// The parameter indices of COLMAP camera model `model_id` that stay constant under the options, in
+// increasing order (the model's layout: focal lengths first, then the principal point, then the extra
+// parameters). All of them under constant_intrinsics.
+std::vector<int> ConstantIntrinsics(int model_id, const BundleAdjustmentOptions& options);
+
+}  // namespace plucker

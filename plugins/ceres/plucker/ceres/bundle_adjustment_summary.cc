@@ -1,0 +1,46 @@
+#include "plucker/ceres/bundle_adjustment_summary.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace plucker {
+
+std::string BundleAdjustmentSummary::Report() const {
+  std::ostringstream out;
+  if (!ok) {
+    out << "bundle adjustment: " << message << "\n";
+    return out.str();
+  }
+  char buffer[512];
+  std::snprintf(buffer, sizeof(buffer),
+                "bundle adjustment: %d images, %d cameras, %d points (%d obs), %d lines (%d segments), %d residuals, "
+                "%d free parameters\n"
+                "  cost %.6e -> %.6e; RMS points %.4f -> %.4f px, lines %.4f -> %.4f px\n"
+                "  %d iterations, %.3f s (%s, %d threads), %s: %s\n",
+                num_images, num_cameras, num_points, num_point_observations, num_lines, num_line_observations,
+                num_residuals, num_free_parameters, initial_cost, final_cost, initial_rms_point_px,
+                final_rms_point_px, initial_rms_line_px, final_rms_line_px, iterations, time_seconds,
+                linear_solver.c_str(), num_threads, ceres::TerminationTypeToString(termination), termination_reason.c_str());
+  out << buffer;
+  if (!unobservable_points.empty() || !unobservable_lines.empty()) {
+    out << "  not adjusted (seen from fewer than two distinct centres): " << unobservable_points.size()
+        << " points, " << unobservable_lines.size() << " lines\n";
+  }
+  return out.str();
+}
+
+void SetSolveResult(const ceres::Solver::Summary& ceres_summary, int num_threads, BundleAdjustmentSummary* summary) {
+  summary->initial_cost = ceres_summary.initial_cost;
+  summary->final_cost = ceres_summary.final_cost;
+  summary->iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
+  summary->time_seconds = ceres_summary.total_time_in_seconds;
+  summary->linear_solver = ceres::LinearSolverTypeToString(ceres_summary.linear_solver_type_used);
+  summary->num_threads = num_threads;
+  summary->ceres_report = ceres_summary.FullReport();
+  summary->termination = ceres_summary.termination_type;
+  summary->termination_reason = ceres_summary.message;
+  summary->ok = ceres_summary.IsSolutionUsable();
+  summary->message = ceres_summary.message;
+}
+
+}  // namespace plucker
