@@ -20,7 +20,7 @@ class MapLinesCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
 #ifndef PLUCKER_HAVE_OPENCV
-    GTEST_SKIP() << "this build has no plugins/mapping (OpenCV or Ceres missing)";
+    GTEST_SKIP() << "this build has no map-lines (OpenCV or Ceres missing)";
 #endif
     data_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
     if (!fs::exists(data_ + "/images")) GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";

@@ -1,4 +1,4 @@
-// The JSON of `plucker evaluate --json` / `run` (tools/plucker/evaluation_json.h): the published keys in
+// The JSON of `plucker evaluate --json` / `run` (plucker/evaluation/evaluation_json.h): the published keys in
 // their published order, numbers that read back bit-exactly, and no NaN or infinity ever written.
 #include "plucker/evaluation/evaluation_json.h"
 
@@ -65,6 +65,12 @@ evaluation::ModelEvaluation Sample() {
   e.point_error = {1, std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0)};
   e.points_reprojection_px = {11, 0.49, 0.51};
   e.lines_reprojection_px = {22, 0.33, 0.34};
+  e.reference_images = 3;
+  e.cameras.images = {{"a.png", 1, 11, 0.005, 1.0 / 3.0}, {"b.png", 2, 12, 0.25, 2.0 / 3.0}};
+  e.cameras.center = {2, 0.5, 0.5};
+  e.cameras.rotation_deg = {2, 0.1, 0.1};
+  e.cameras.max_center = 2.0 / 3.0;
+  e.cameras.max_rotation_deg = 0.25;
   return e;
 }
 
@@ -86,7 +92,10 @@ TEST(EvaluationJsonTest, KeysAndNestingAreThePublishedOnesInTheirOrder) {
       "points.per_point[].id", "points.per_point[].error", "points.unrelated_ids", "reprojection", "reprojection.points_rms_px",
       "reprojection.points_median_px", "reprojection.points_observations", "reprojection.lines_rms_px",
       "reprojection.lines_median_px", "reprojection.lines_endpoints", "alignment", "alignment_correspondences",
-      "alignment_rms"};
+      "alignment_rms", "cameras", "cameras.count", "cameras.reference_count", "cameras.rms_center",
+      "cameras.median_center", "cameras.max_center", "cameras.rms_rotation_deg", "cameras.median_rotation_deg",
+      "cameras.max_rotation_deg", "cameras.per_image", "cameras.per_image[].name", "cameras.per_image[].reference_id",
+      "cameras.per_image[].estimate_id", "cameras.per_image[].rotation_deg", "cameras.per_image[].center_error"};
   EXPECT_EQ(paths, expected);
   EXPECT_EQ(json["lines"]["match"], "ids");
   EXPECT_FALSE(json["lines"].contains("geometric"));
@@ -100,6 +109,11 @@ TEST(EvaluationJsonTest, KeysAndNestingAreThePublishedOnesInTheirOrder) {
   EXPECT_EQ(json["points"]["per_point"][0]["id"], 4);
   EXPECT_EQ(json["reprojection"]["lines_endpoints"], 22);
   EXPECT_TRUE(json["lines"]["count"].is_number_integer());
+  EXPECT_EQ(json["cameras"]["count"], 2);
+  EXPECT_EQ(json["cameras"]["reference_count"], 3);
+  EXPECT_EQ(json["cameras"]["per_image"][1]["name"], "b.png");
+  EXPECT_EQ(json["cameras"]["per_image"][1]["estimate_id"], 12);
+  EXPECT_EQ(json["cameras"]["per_image"][0]["rotation_deg"].get<double>(), 1.0 / 3.0);
 }
 
 TEST(EvaluationJsonTest, NumbersReadBackBitExactly) {

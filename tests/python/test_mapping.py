@@ -72,7 +72,7 @@ def test_line_maps_round_trip_and_are_the_clis(planes_reference, tmp_path, cli):
         plucker.import_line_map(str(tmp_path / "missing.ply"))
 
 
-@pytest.mark.skipif(not hasattr(plucker, "map_lines"), reason="plucker built without plugins/mapping")
+@pytest.mark.skipif(not hasattr(plucker, "map_lines"), reason="plucker built without OpenCV (map_lines needs plugins/opencv and plugins/steps)")
 def test_map_lines_on_the_vgg_house_is_the_clis(tmp_path, cli):
     if not (HOUSE / "images").is_dir():
         pytest.skip(f"the VGG model house is not at {HOUSE} (set PLUCKER_SHARED_DIR)")

@@ -101,7 +101,7 @@ Command AddEvaluate(CLI::App* plucker) {
       "centres, or their 3D points by POINT3D_ID, or none; --no-align = --align none), and everything is\n"
       "measured in the reference's frame: --frame world as given, normalized after the similarity that puts\n"
       "the reference camera centres' centroid at the origin with mean distance 1. Summaries are printed;\n"
-      "--json writes them with the per-item values (keys: tools/plucker/evaluation_json.h; a non-finite\n"
+      "--json writes them with the per-item values (keys: plugins/evaluation/plucker/evaluation/evaluation_json.h; a non-finite\n"
       "number is written as null with a \"<key>_reason\" string).");
   auto args = std::make_shared<EvaluateArgs>();
   sub->add_option("--reference", args->reference, "the reference model directory")->required()->type_name("DIR");

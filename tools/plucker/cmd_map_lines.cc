@@ -1,4 +1,4 @@
-// `plucker map-lines`: a refined 3D line map from a posed model and its images (plugins/mapping).
+// `plucker map-lines`: a refined 3D line map from a posed model and its images (plugins/steps, map_lines.h).
 #include <iostream>
 #include <memory>
 

@@ -1,5 +1,6 @@
 // `plucker run` (the pipeline on a model directory) and `plucker demo` (the pipeline on a simulated
 // scene, the README's first Quick start command).
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -78,17 +79,35 @@ void PrintRun(const steps::RunReport& report, bool quiet, const char* command) {
   if (report.refined) PrintRefinement(report.refinement, quiet, command);
 }
 
+// What the refinement bought, against the reference: before → after for cameras, lines and points.
+void PrintRefinementGain(const evaluation::ModelEvaluation& before, const evaluation::ModelEvaluation& after) {
+  std::printf("refinement, before -> after (against the reference)\n");
+  if (after.cameras.center.count > 0) {
+    std::printf("  cameras  centre RMS %.3e -> %.3e  median rotation %.4f -> %.4f deg\n", before.cameras.center.rms,
+                after.cameras.center.rms, before.cameras.rotation_deg.median, after.cameras.rotation_deg.median);
+  }
+  if (after.orth.count > 0) {
+    std::printf("  lines    RMS d_o %.3e -> %.3e  median angle %.4f -> %.4f deg\n", before.orth.rms, after.orth.rms,
+                before.angle_deg.median, after.angle_deg.median);
+  }
+  if (after.point_error.count > 0) {
+    std::printf("  points   RMS 3D error %.3e -> %.3e\n", before.point_error.rms, after.point_error.rms);
+  }
+}
+
 // The output is locked and its policy applied by the caller; steps::Run reads and checks every input
 // before any work, and the model, its image maps, lines2D_descriptors.bin, line_matches.txt and
 // evaluation.json are written here as one unit: a failure at any point leaves no output (or the old
 // one, with --overwrite) and never half of one.
 int RunPipeline(const std::string& input_dir, const std::string& output, const PipelineOptions& options,
-                colmap::ModelFormat format, const char* command) {
+                colmap::ModelFormat format, const char* command, bool show_refinement_gain = false) {
   const bool quiet = options.triangulate.quiet;
   Progress progress(quiet);
   steps::RunOutput result;
   steps::RunReport report;
-  const Status status = steps::Run(input_dir, ToRunOptions(options, format), &result, &report, progress.AsStageProgress());
+  steps::RunOptions run = ToRunOptions(options, format);
+  run.evaluate_before_refinement = show_refinement_gain;
+  const Status status = steps::Run(input_dir, run, &result, &report, progress.AsStageProgress());
   progress.Done();
   PrintRun(report, quiet, command);
   if (!status.ok()) {
@@ -100,6 +119,7 @@ int RunPipeline(const std::string& input_dir, const std::string& output, const P
     return 1;
   }
   if (report.evaluated) PrintEvaluation(report.evaluation);
+  if (report.evaluated && report.evaluated_before) PrintRefinementGain(report.evaluation_before, report.evaluation);
   return 0;
 }
 
@@ -126,6 +146,9 @@ int Run(const RunArgs& args) {
   return RunPipeline(args.paths.input, args.paths.output, options, args.paths.Format(), "run");
 }
 
+constexpr double kDemoPoseNoiseDeg = 1.0;
+constexpr double kDemoPoseShift = 0.005;  // centres moved by 2 × this in a scene ~2 across: 1 %
+
 struct DemoArgs {
   ModelPathOptions paths;  // --output (optional), --format, --overwrite
   simulation::SimulationOptions simulation;
@@ -145,7 +168,8 @@ int Demo(const DemoArgs& args) {
     dir = pattern;
   }
   std::cout << "demo: " << simulation.scene << " scene, " << simulation.views << " views, " << simulation.lines
-            << " lines, " << simulation.points << " points, noise " << simulation.noise_px << " px"
+            << " lines, " << simulation.points << " points, noise " << simulation.noise_px << " px, input poses "
+            << "rotated by " << simulation.pose_noise_deg << " deg, centres moved by " << 2.0 * simulation.pose_noise_frac
             << (temporary ? "" : " in " + dir) << "\n";
   // The lock on DIR is held for the whole demo: DIR/input, DIR/reference, then DIR/output.
   colmap::DirectoryLock lock;
@@ -154,9 +178,11 @@ int Demo(const DemoArgs& args) {
   if (rc == 0) {
     PipelineOptions options;
     options.triangulate.quiet = args.quiet;
-    options.refinement.constant_poses = simulation.pose_noise_deg == 0.0;  // perturbed poses get refined
+    // Perturbed poses get refined (they are by default), and what that bought is printed.
+    const bool perturbed = simulation.pose_noise_deg > 0.0 || simulation.pose_noise_frac > 0.0;
+    options.refinement.constant_poses = !perturbed;
     options.refinement.constant_intrinsics = true;
-    rc = RunPipeline(dir + "/input", dir + "/output", options, args.paths.Format(), "demo");
+    rc = RunPipeline(dir + "/input", dir + "/output", options, args.paths.Format(), "demo", perturbed);
   }
   if (temporary) {
     // The directory was ours alone (mkdtemp): remove it and its lock file, leaving nothing in /tmp.
@@ -210,11 +236,17 @@ Command AddDemo(CLI::App* plucker) {
       "demo", "the main job on an embedded default: simulate a scene, run the pipeline, evaluate");
   sub->footer(
       "The main job on an embedded default: simulates a scene (as simulate does, with the options\n"
-      "above), runs the pipeline on it (triangulate, refine; poses are refined too when --pose-noise\n"
-      "perturbs them) and prints the evaluation against the ground truth. With --output it writes\n"
+      "above; by default the input poses are perturbed: --pose-noise 1 --pose-shift 0.005), runs the\n"
+      "pipeline on it (triangulate, then refine points, lines and poses; with --pose-noise 0 --pose-shift 0\n"
+      "the poses are exact and held) and prints the evaluation against the ground truth and what the\n"
+      "refinement bought (cameras, lines, points before -> after). With --output it writes\n"
       "OUTPUT/input, OUTPUT/reference and OUTPUT/output; without, it works in a temporary directory\n"
       "that it removes afterwards.");
   auto args = std::make_shared<DemoArgs>();
+  // The demo's scene needs its refinement: poses off by about a degree and a centimetre, as an SfM
+  // model's are before bundle adjustment (simulate's defaults are exact poses).
+  args->simulation.pose_noise_deg = kDemoPoseNoiseDeg;
+  args->simulation.pose_noise_frac = kDemoPoseShift;
   AddModelOutputOptions(sub, &args->paths, /*output_required=*/false,
                         "where to keep OUTPUT/input, /reference and /output (default: a temporary directory, removed)");
   AddSimulationOptions(sub, &args->simulation);

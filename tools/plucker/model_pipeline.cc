@@ -178,6 +178,19 @@ void PrintEvaluation(const evaluation::ModelEvaluation& e) {
   std::printf("  reprojection RMS: points %.4f px (%d obs), lines %.4f px (%d endpoints)\n",
               e.points_reprojection_px.rms, e.points_reprojection_px.count, e.lines_reprojection_px.rms,
               e.lines_reprojection_px.count);
+  PrintCameraErrors(e);
+}
+
+void PrintCameraErrors(const evaluation::ModelEvaluation& e) {
+  const evaluation::CameraEvaluation& c = e.cameras;
+  if (c.center.count == 0) {
+    std::printf("  cameras 0 of %d matched by name\n", e.reference_images);
+    return;
+  }
+  std::printf("  cameras %d of %d matched by name: centre RMS %.3e  median %.3e  max %.3e; rotation median %.4f deg"
+              "  max %.4f deg\n",
+              c.center.count, e.reference_images, c.center.rms, c.center.median, c.max_center, c.rotation_deg.median,
+              c.max_rotation_deg);
 }
 
 

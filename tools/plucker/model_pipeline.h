@@ -105,6 +105,8 @@ int SimulateInto(const std::string& dir, const simulation::SimulationOptions& op
                  bool overwrite, const char* command, const colmap::DirectoryLock* held = nullptr);
 
 void PrintEvaluation(const evaluation::ModelEvaluation& evaluation);
+// The evaluation's camera line alone ("  cameras N of M matched by name: centre RMS ...").
+void PrintCameraErrors(const evaluation::ModelEvaluation& evaluation);
 
 using steps::ReferenceBeside;
 

@@ -1,6 +1,6 @@
 // plucker.map_lines: a refined 3D line map from a posed model and its images, exactly as
-// `plucker map-lines` makes it (plugins/mapping/plucker/mapping/map_lines.h). Built only when
-// plugins/mapping is (OpenCV with contrib, and Ceres); plucker.map_lines is absent otherwise.
+// `plucker map-lines` makes it (plugins/steps/plucker/steps/map_lines.h). Built only when
+// OpenCV with contrib is; plucker.map_lines is absent otherwise.
 #include "opaque_types.h"  // first: see there
 
 #include <nanobind/stl/optional.h>

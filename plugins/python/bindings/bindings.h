@@ -12,7 +12,7 @@ void BindModel(nanobind::module_& m);     // Reconstruction and its elements, mo
 void BindPipeline(nanobind::module_& m);  // triangulate, refine, evaluate, simulate, track views
 void BindDetection(nanobind::module_& m); // detect_lines (only with plugins/opencv)
 void BindMatching(nanobind::module_& m);  // LineMatchingOptions, match_lines
-void BindMapping(nanobind::module_& m);   // map_lines (only with plugins/mapping)
+void BindMapping(nanobind::module_& m);   // map_lines (only with OpenCV)
 void BindLineMaps(nanobind::module_& m);  // export_line_map, import_line_map (OBJ, PLY, LIMAP, Line3D++, VGG)
 
 }  // namespace plucker::python

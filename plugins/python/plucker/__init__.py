@@ -81,7 +81,7 @@ try:  # line detection: only when plucker was built with plugins/opencv (OpenCV 
 except ImportError:  # pragma: no cover
     pass
 
-try:  # line mapping: only when plucker was built with plugins/mapping (OpenCV with contrib, and Ceres)
+try:  # line mapping: only when plucker was built with OpenCV with contrib (plugins/opencv)
     from ._ext import LineMapResult, map_lines
 except ImportError:  # pragma: no cover
     pass

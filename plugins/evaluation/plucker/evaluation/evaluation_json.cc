@@ -143,6 +143,31 @@ Json ReprojectionJson(const evaluation::ModelEvaluation& e) {
   return reprojection;
 }
 
+Json CamerasJson(const evaluation::ModelEvaluation& e) {
+  const evaluation::CameraEvaluation& c = e.cameras;
+  Json cameras = Json::object();
+  cameras["count"] = c.center.count;
+  cameras["reference_count"] = e.reference_images;
+  PutNumber(cameras, "rms_center", c.center.rms);
+  PutNumber(cameras, "median_center", c.center.median);
+  PutNumber(cameras, "max_center", c.max_center);
+  PutNumber(cameras, "rms_rotation_deg", c.rotation_deg.rms);
+  PutNumber(cameras, "median_rotation_deg", c.rotation_deg.median);
+  PutNumber(cameras, "max_rotation_deg", c.max_rotation_deg);
+  Json per_image = Json::array();
+  for (const evaluation::CameraComparison& image : c.images) {
+    Json item = Json::object();
+    item["name"] = image.name;
+    item["reference_id"] = image.reference_id;
+    item["estimate_id"] = image.estimate_id;
+    PutNumber(item, "rotation_deg", image.rotation_deg);
+    PutNumber(item, "center_error", image.center_error);
+    per_image.push_back(std::move(item));
+  }
+  cameras["per_image"] = std::move(per_image);
+  return cameras;
+}
+
 }  // namespace
 
 std::string EvaluationJson(const evaluation::ModelEvaluation& e) {
@@ -157,6 +182,7 @@ std::string EvaluationJson(const evaluation::ModelEvaluation& e) {
   root["alignment"] = evaluation::AlignmentMethodName(e.alignment);
   root["alignment_correspondences"] = e.alignment_correspondences;
   PutNumber(root, "alignment_rms", e.alignment_rms);
+  root["cameras"] = CamerasJson(e);  // appended (issue 18): earlier keys keep their order
   return root.dump(2) + "\n";
 }
 

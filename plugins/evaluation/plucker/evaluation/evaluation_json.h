@@ -26,6 +26,11 @@
 //                  "endpoint_distance", "gate_distance", "overlap"}]}
 // (evaluation::GeometricLineEvaluation in plucker/evaluation/geometric_line_evaluation.h). The root keys
 // "alignment..." are appended after "reprojection" so that the earlier keys keep their order.
+// Added with the camera comparison (issue 18), last: "cameras":
+//   {"count", "reference_count", "rms_center", "median_center", "max_center", "rms_rotation_deg",
+//    "median_rotation_deg", "max_rotation_deg",
+//    "per_image": [{"name", "reference_id", "estimate_id", "rotation_deg", "center_error"}]}
+// (evaluation::CameraEvaluation in plucker/evaluation/camera_comparison.h; images paired by NAME).
 //
 // Units and meanings are those of evaluation::ModelEvaluation (plucker/evaluation/model_evaluation.h).
 // Numbers are written as the shortest decimal that reads back to the same double (bit-exact).

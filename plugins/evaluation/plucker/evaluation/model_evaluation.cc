@@ -180,6 +180,10 @@ bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Recons
   evaluation.point_error = Summarize(point_error);
   evaluation.points_reprojection_px = Summarize(PointReprojectionErrors(estimate_in));
   evaluation.lines_reprojection_px = Summarize(LineReprojectionErrors(estimate_in));
+  evaluation.reference_images = static_cast<int>(reference.images.size());
+  evaluation.cameras = CompareCameras(reference, estimate_in,
+                                      alignment.applied ? alignment.reference_from_estimate : Eigen::Matrix4d::Identity(),
+                                      to_eval.scale);
   *out = std::move(evaluation);
   return true;
 }

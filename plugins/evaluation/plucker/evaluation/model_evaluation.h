@@ -5,6 +5,7 @@
 
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/base/status.h"
+#include "plucker/evaluation/camera_comparison.h"
 #include "plucker/evaluation/geometric_line_evaluation.h"
 #include "plucker/evaluation/line_comparison.h"
 #include "plucker/evaluation/model_alignment.h"
@@ -67,6 +68,10 @@ struct ModelEvaluation {
   Summary points_reprojection_px;
   Summary lines_reprojection_px;
   GeometricLineEvaluation geometric;
+  // The estimate's cameras against the reference's, images paired by NAME, after the same alignment
+  // (the identity when none was applied); centre errors in the units of the frame (camera_comparison.h).
+  CameraEvaluation cameras;
+  int reference_images = 0;
 };
 
 // False with a message when geometric matching cannot run (see EvaluateLinesGeometrically); by id

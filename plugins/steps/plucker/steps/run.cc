@@ -55,6 +55,20 @@ Status Map(const std::string& input_dir, const RunOptions& options, RunOutput* o
   return Status::Ok();
 }
 
+// The model against the reference. A mapped model's LINE3D_IDs are its own: its lines are paired with
+// the reference's by geometry.
+Status EvaluateAgainst(const colmap::Reconstruction& reference, const colmap::Reconstruction& model, bool mapped,
+                       evaluation::ModelEvaluation* evaluation) {
+  if (Status status = evaluation::CheckEvaluationInputs(reference, model); !status.ok()) {
+    return Status::Error("cannot evaluate: " + status.message());
+  }
+  evaluation::EvaluationOptions options;
+  options.matching = mapped ? evaluation::LineMatching::kGeometric : evaluation::LineMatching::kIds;
+  std::string error;
+  if (!evaluation::EvaluateModel(reference, model, options, evaluation, &error)) return Status::Error(error);
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput* output, RunReport* report,
@@ -118,6 +132,12 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
   const bool lines_at_optimum = !report->mapped && options.triangulate.line_method == "ml";
   if (options.refine) {
     report->refinement_skipped = NoOpRefinementReason(options.refinement, model, points_at_optimum, lines_at_optimum);
+    if (report->refinement_skipped.empty() && options.evaluate_before_refinement && !reference_dir.empty()) {
+      if (Status status = EvaluateAgainst(reference, model, report->mapped, &report->evaluation_before); !status.ok()) {
+        return Fail(report, RunReport::Failed::kEvaluation, status);
+      }
+      report->evaluated_before = true;
+    }
     if (report->refinement_skipped.empty()) {
       if (Status status = Refine(options.refinement, &model, &report->refinement, progress); !status.ok()) {
         return Fail(report, RunReport::Failed::kRefinement, status);
@@ -126,17 +146,10 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
     }
   }
 
-  // 5. Evaluation. A mapped model's LINE3D_IDs are its own: its lines are paired with the reference's
-  // by geometry.
+  // 5. Evaluation.
   if (!reference_dir.empty()) {
-    if (Status status = evaluation::CheckEvaluationInputs(reference, model); !status.ok()) {
-      return Fail(report, RunReport::Failed::kEvaluation, Status::Error("cannot evaluate: " + status.message()));
-    }
-    evaluation::EvaluationOptions evaluation_options;
-    evaluation_options.matching = report->mapped ? evaluation::LineMatching::kGeometric : evaluation::LineMatching::kIds;
-    std::string error;
-    if (!evaluation::EvaluateModel(reference, model, evaluation_options, &report->evaluation, &error)) {
-      return Fail(report, RunReport::Failed::kEvaluation, Status::Error(error));
+    if (Status status = EvaluateAgainst(reference, model, report->mapped, &report->evaluation); !status.ok()) {
+      return Fail(report, RunReport::Failed::kEvaluation, status);
     }
     report->evaluated = true;
     output->extra_files.push_back({"evaluation.json", evaluation::EvaluationJson(report->evaluation)});

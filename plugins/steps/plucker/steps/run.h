@@ -49,6 +49,10 @@ struct RunOptions {
 #endif
   LineMapOptions map;
   colmap::ModelFormat output_format = colmap::ModelFormat::kText;  // checked against the input (CheckWritable)
+  // With a reference beside the input and a refinement to run, also evaluate the model just before it
+  // (RunReport::evaluation_before), to show what the refinement bought (`plucker demo`). Costs one more
+  // evaluation and a copy of nothing: the evaluation reads the model in place.
+  bool evaluate_before_refinement = false;
 };
 
 struct RunOutput {
@@ -75,6 +79,8 @@ struct RunReport {
   RefineReport refinement;
   bool evaluated = false;
   evaluation::ModelEvaluation evaluation;
+  bool evaluated_before = false;                   // with RunOptions::evaluate_before_refinement
+  evaluation::ModelEvaluation evaluation_before;   // the triangulated model, before the refinement
   // The map's warnings (skipped images, tracks that could not be triangulated), one line each; those of
   // the triangulation and refinement are in their reports.
   std::vector<std::string> warnings;

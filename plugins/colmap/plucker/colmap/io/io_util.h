@@ -1,7 +1,7 @@
 #pragma once
 
 // Internal to plucker: parsing and formatting shared by the text and binary readers/writers of
-// plucker_colmap, and by the line map readers of plucker_pipeline (io/) and plucker_vgg (.l3d), so that
+// plucker_colmap, and by the line map readers of plucker_formats and plucker_vgg (.l3d), so that
 // every reader reports bad input the same way (file:line).
 // The parsers throw FormatError, which the public functions turn into a Status at their boundary; a
 // FormatError's message already names the file and the line or byte offset.
