@@ -139,8 +139,22 @@ TEST_F(CliOptionsTest, SharedOptionGroupsReadTheSameEverywhere) {
       {{"triangulate", "refine", "run", "import-vgg", "simulate", "demo"}, {"--format", "--overwrite"}},
       {{"triangulate", "run"}, {"--lines", "--points"}},
       {{"refine", "run"}, {"--refine-poses", "--refine-intrinsics", "--loss", "--solver", "--threads"}},
-      {{"simulate", "demo"}, {"--scene", "--views", "--lines", "--points", "--noise", "--pose-noise", "--camera", "--seed"}},
+      {{"simulate", "demo"}, {"--scene", "--views", "--lines", "--points", "--noise", "--camera", "--seed"}},
   };
+  // The demo's input poses are perturbed by default (simulate's are exact): the same option, its own default.
+  const auto default_of = [](const std::string& line) {
+    const size_t eq = line.find('=');
+    return eq == std::string::npos ? std::string() : line.substr(eq + 1, line.find(' ', eq) - eq - 1);
+  };
+  for (const char* option : {"--pose-noise", "--pose-shift"}) {
+    const std::string simulate = HelpLine(Help("simulate"), option);
+    const std::string demo = HelpLine(Help("demo"), option);
+    ASSERT_FALSE(simulate.empty()) << option;
+    EXPECT_EQ(demo.substr(0, demo.find('=')), simulate.substr(0, simulate.find('='))) << option;
+    EXPECT_EQ(default_of(simulate), "0") << simulate;
+  }
+  EXPECT_EQ(default_of(HelpLine(Help("demo"), "--pose-noise")), "1");
+  EXPECT_EQ(default_of(HelpLine(Help("demo"), "--pose-shift")), "0.005");
   const std::vector<std::string> subs = Subcommands();
   const std::string quiet = HelpLine(Help("run"), "--quiet");
   ASSERT_FALSE(quiet.empty());

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <unistd.h>
 #include <filesystem>
 #include <iostream>
 
@@ -79,18 +80,28 @@ bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstructi
   return Say(steps::ReadLineDescriptors(dir, model, descriptors, found), command);
 }
 
-Progress::Progress(bool quiet) : quiet_(quiet), start_(Now()) {}
+Progress::Progress(bool quiet) : quiet_(quiet), terminal_(::isatty(::fileno(stderr)) == 1), start_(Now()), last_line_(start_) {}
 
 void Progress::Update(const std::string& stage, int done, int total) {
   if (quiet_) return;
-  std::fprintf(stderr, "\r%s %d/%d  %.1f s   ", stage.c_str(), done, total, Now() - start_);
-  std::fflush(stderr);
-  shown_ = true;
+  if (terminal_) {
+    std::fprintf(stderr, "\r%s %d/%d  %.1f s   ", stage.c_str(), done, total, Now() - start_);
+    std::fflush(stderr);
+    shown_ = true;
+    return;
+  }
+  // A log file gets whole lines: one when the stage ends, and one every kLogInterval seconds meanwhile.
+  constexpr double kLogInterval = 10.0;
+  const double now = Now();
+  if (done < total && now - last_line_ < kLogInterval) return;
+  std::fprintf(stderr, "%s %d/%d  %.1f s\n", stage.c_str(), done, total, now - start_);
+  last_line_ = now;
 }
 
 void Progress::Done() {
   if (shown_) std::fprintf(stderr, "\n");
   shown_ = false;
+  last_line_ = Now();
 }
 
 steps::StageProgress Progress::AsStageProgress() {

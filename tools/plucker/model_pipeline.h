@@ -67,8 +67,9 @@ bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model
 bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstruction& model,
                               colmap::LineDescriptors* descriptors, bool* found, const char* command);
 
-// One progress line on stderr, rewritten in place: "stage done/total elapsed". Silent when quiet.
-// AsStageProgress: a new line for each new stage.
+// Progress of a step on stderr, "stage done/total elapsed", one line per stage (AsStageProgress starts a
+// new line for each new stage): redrawn in place on a terminal; in a log file (not a terminal) a line
+// when each stage ends and every 10 s while it runs, never a carriage return. Silent when quiet.
 class Progress {
  public:
   explicit Progress(bool quiet);
@@ -78,7 +79,9 @@ class Progress {
 
  private:
   bool quiet_;
+  bool terminal_;  // stderr is a terminal: one line redrawn with \r; else whole lines (a log file)
   double start_;
+  double last_line_;  // when the last whole line was written (or the stage began)
   bool shown_ = false;
   std::string stage_;
 };
