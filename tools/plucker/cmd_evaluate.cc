@@ -1,5 +1,6 @@
 // `plucker evaluate`: an estimated model against a reference.
 #include <iostream>
+#include <string>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "option_checks.h"
 #include "options_quiet.h"
 #include "plucker/colmap/io/atomic_file.h"
+#include "plucker/steps/evaluate.h"
 
 namespace plucker::cli {
 
@@ -34,14 +36,6 @@ int Evaluate(const EvaluateArgs& args) {
   if (!ReadModelOrSay(args.reference, &reference, "evaluate") || !ReadModelOrSay(args.estimate, &estimate, "evaluate")) {
     return 1;
   }
-  // Values that would make the metrics NaN or Inf (a focal length of 0, a point at 1e300) are refused.
-  const Status usable = evaluation::CheckEvaluationInputs(reference, estimate);
-  if (!usable.ok()) {
-    const bool reference_side = usable.message().rfind("reference: ", 0) == 0;
-    std::cerr << "plucker evaluate: " << (reference_side ? args.reference : args.estimate) << ": "
-              << usable.message().substr(usable.message().find(": ") + 2) << "\n";
-    return 1;
-  }
   evaluation::EvaluationOptions options;
   options.frame = args.frame == "world" ? evaluation::EvaluationFrame::kWorld : evaluation::EvaluationFrame::kNormalized;
   evaluation::ParseAlignmentMethod(args.no_align ? "none" : args.align, &options.alignment);  // checked at parse time
@@ -49,28 +43,24 @@ int Evaluate(const EvaluateArgs& args) {
   options.geometric.tau = args.tau;
   options.geometric.max_angle_deg = args.max_angle_deg;
   options.geometric.max_distance = args.max_distance;
-  if (options.matching == evaluation::LineMatching::kAuto) {
-    options.matching = evaluation::LineIdsShared(reference, estimate) ? evaluation::LineMatching::kIds
-                                                                    : evaluation::LineMatching::kGeometric;
-  }
-  if (options.matching == evaluation::LineMatching::kGeometric) {
-    // The maps a geometric match cannot work on, named by their directory.
-    for (const auto& [dir, model, side] : {std::tuple{args.reference, &reference, "reference"},
-                                           std::tuple{args.estimate, &estimate, "estimate"}}) {
-      if (model->lines3D.empty()) {
-        std::cerr << "plucker evaluate: " << dir << ": the " << side
-                  << " has no 3D lines (no rows in lines3D.txt, or no such file): nothing to match by geometry\n";
-        return 1;
-      }
+  steps::EvaluateReport report;
+  if (const Status status = steps::Evaluate(reference, estimate, options, &report); !status.ok()) {
+    // A refused input is named by its directory; a failed comparison by both.
+    using Refused = steps::EvaluateReport::Refused;
+    std::string message = status.message();
+    for (const char* side : {"reference: ", "estimate: "}) {
+      if (message.rfind(side, 0) == 0) message = message.substr(std::string(side).size());
     }
-  }
-  evaluation::ModelEvaluation evaluation;
-  std::string error;
-  if (!evaluation::EvaluateModel(reference, estimate, options, &evaluation, &error)) {
-    std::cerr << "plucker evaluate: " << error << " (reference " << args.reference << ", estimate " << args.estimate
-              << ")\n";
+    if (report.refused == Refused::kReference || report.refused == Refused::kEstimate) {
+      std::cerr << "plucker evaluate: " << (report.refused == Refused::kReference ? args.reference : args.estimate)
+                << ": " << message << "\n";
+    } else {
+      std::cerr << "plucker evaluate: " << message << " (reference " << args.reference << ", estimate "
+                << args.estimate << ")\n";
+    }
     return 1;
   }
+  const evaluation::ModelEvaluation& evaluation = report.evaluation;
   PrintEvaluation(evaluation);
   if (args.json.empty()) return 0;
   const Status status = colmap::WriteFilesAtomically({{args.json, evaluation::EvaluationJson(evaluation)}});

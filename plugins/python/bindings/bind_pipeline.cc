@@ -30,6 +30,7 @@
 #include "plucker/model/model_views.h"
 #include "plucker/triangulation/point_triangulators.h"
 #include "plucker/evaluation/evaluation_json.h"
+#include "plucker/steps/evaluate.h"
 #include "plucker/steps/refine.h"
 #include "plucker/steps/triangulate.h"
 
@@ -242,26 +243,14 @@ nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimat
   options.geometric.tau = tau;
   ThrowIfError(colmap::ValidateReconstruction(reference));
   ThrowIfError(colmap::ValidateReconstruction(estimate));
-  if (options.matching == evaluation::LineMatching::kAuto) {
-    options.matching = evaluation::LineIdsShared(reference, estimate) ? evaluation::LineMatching::kIds
-                                                                    : evaluation::LineMatching::kGeometric;
-  }
-  if (options.matching == evaluation::LineMatching::kGeometric) {
-    for (const auto& [model, side] : {std::pair{&reference, "reference"}, std::pair{&estimate, "estimate"}}) {
-      if (model->lines3D.empty()) {
-        throw ModelError(std::string("evaluate: the ") + side + " has no 3D lines: nothing to match by geometry");
-      }
-    }
-  }
-  evaluation::ModelEvaluation evaluation;
-  std::string error;
-  bool ok = false;
+  steps::EvaluateReport report;
+  Status status;
   {
     nb::gil_scoped_release release;
-    ok = evaluation::EvaluateModel(reference, estimate, options, &evaluation, &error);
+    status = steps::Evaluate(reference, estimate, options, &report);
   }
-  if (!ok) throw ModelError("evaluate: " + error);
-  return nb::cast<nb::dict>(nb::module_::import_("json").attr("loads")(evaluation::EvaluationJson(evaluation)));
+  if (!status.ok()) throw ModelError("evaluate: " + status.message());
+  return nb::cast<nb::dict>(nb::module_::import_("json").attr("loads")(evaluation::EvaluationJson(report.evaluation)));
 }
 
 // ---------------------------------------------------------------------------------------------------

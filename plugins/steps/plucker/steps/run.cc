@@ -3,6 +3,7 @@
 #include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/scene/model_checks.h"
 #include "plucker/evaluation/evaluation_json.h"
+#include "plucker/steps/evaluate.h"
 #include "plucker/steps/model_io.h"
 #include "plucker/steps/refinement_policy.h"
 
@@ -59,13 +60,15 @@ Status Map(const std::string& input_dir, const RunOptions& options, RunOutput* o
 // the reference's by geometry.
 Status EvaluateAgainst(const colmap::Reconstruction& reference, const colmap::Reconstruction& model, bool mapped,
                        evaluation::ModelEvaluation* evaluation) {
-  if (Status status = evaluation::CheckEvaluationInputs(reference, model); !status.ok()) {
-    return Status::Error("cannot evaluate: " + status.message());
-  }
   evaluation::EvaluationOptions options;
   options.matching = mapped ? evaluation::LineMatching::kGeometric : evaluation::LineMatching::kIds;
-  std::string error;
-  if (!evaluation::EvaluateModel(reference, model, options, evaluation, &error)) return Status::Error(error);
+  EvaluateReport report;
+  const Status status = Evaluate(reference, model, options, &report);
+  if (!status.ok()) {
+    return report.refused == EvaluateReport::Refused::kComparison ? status
+                                                                   : Status::Error("cannot evaluate: " + status.message());
+  }
+  *evaluation = std::move(report.evaluation);
   return Status::Ok();
 }
 
