@@ -244,7 +244,7 @@ nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimat
   ThrowIfError(colmap::ValidateReconstruction(reference));
   ThrowIfError(colmap::ValidateReconstruction(estimate));
   steps::EvaluateReport report;
-  Status status;
+  Status status = Status::Ok();
   {
     nb::gil_scoped_release release;
     status = steps::Evaluate(reference, estimate, options, &report);
