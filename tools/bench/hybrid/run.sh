@@ -13,6 +13,9 @@
 # result compared with the truth by compare_cameras.py. The table is printed and written to
 # WORK/results.md and WORK/results.csv. See README.md beside this script.
 set -euo pipefail
+# The whole script is one brace group, so bash reads it all before running it: editing this file
+# during a (long) run does not change what the run does.
+{
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 REPO="$(cd "$HERE/../../.." && pwd)"
@@ -192,7 +195,10 @@ run_config() {
        run_repeated f1_lines_pp out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
          --refine-principal-point --threads "$THREADS"
        run_repeated f2_lines_pp_cauchy out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
-         --refine-principal-point --loss cauchy:1 --threads "$THREADS" ;;
+         --refine-principal-point --loss cauchy:1 --threads "$THREADS"
+       # Each kind its own loss: the plain loss on COLMAP's filtered points, Cauchy on the lines.
+       run_repeated f3_lines_pp_kind_losses out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
+         --refine-principal-point --point-loss none --line-loss cauchy:1 --threads "$THREADS" ;;
     g) run_repeated g_run_images out "$PLUCKER" run --input "$M" --images "$I" --output @OUT@ \
          "${refine_flags[@]}" --refine-principal-point --threads "$THREADS" ;;
     h) run_repeated h_run_no_images out "$PLUCKER" run --input "$M" --output @OUT@ \
@@ -235,3 +241,5 @@ done
 if [[ $MODELS_ONLY -eq 1 ]]; then say "models built (--models-only)"; exit 0; fi
 if [[ ${#done_scenes[@]} -eq 0 ]]; then say "no scene was run"; exit 0; fi
 "$PY" "$HERE/table.py" --work "$WORK" --scenes "$(IFS=,; echo "${done_scenes[*]}")"
+exit 0
+}
