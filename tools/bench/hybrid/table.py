@@ -30,6 +30,7 @@ CONFIGS = [
     ("f_map_lines", "f0", "map-lines on COLMAP's model (cameras unchanged)", ["lines"]),
     ("f1_lines_pp", "f1", "map-lines, then refine lines+points, pp freed, plain loss", ["out"]),
     ("f2_lines_pp_cauchy", "f2", "map-lines, then refine lines+points, pp freed, cauchy:1", ["out"]),
+    ("f3_lines_pp_kind_losses", "f3", "map-lines, then refine lines+points, pp freed, plain points, cauchy:1 lines", ["out"]),
     ("g_run_images", "g", "run --images (one command, lines), pp freed", ["out"]),
     ("h_run_no_images", "h", "run without --images (points only), pp freed", ["out"]),
 ]
