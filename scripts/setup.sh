@@ -10,6 +10,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev  # plugins/opencv: detect-lines (ximgproc, line_descriptor), overlay
   colmap  # only for tests/colmap_interop_test.cc (skipped without it): COLMAP 3.8 converts plucker's models
   clang libfuzzer-14-dev libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer harnesses, ASan + UBSan build
+  clang-format-14  # tests/style (format_test): the tree is formatted with .clang-format
   python3-dev python3-venv  # only for the Python package (pip install .) and its test (skipped without them)
 )
 

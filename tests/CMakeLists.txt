@@ -70,6 +70,9 @@ add_test(NAME layering_test
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layering_self_test
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
+# The style: every C++ file as clang-format 14 formats it (.clang-format); skipped without clang-format-14.
+add_test(NAME format_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format_test PROPERTIES SKIP_RETURN_CODE 77)
 
 # Instrumented builds (PLUCKER_SANITIZE) skip the tests below: they build an outside project with its
 # own flags against these libraries (the downstream project; the Python package, whose extension an

@@ -2,22 +2,22 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <memory>
-#include <limits>
-#include <random>
-#include <sstream>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <sstream>
 
 #include <ceres/autodiff_cost_function.h>
 #include <unistd.h>
 
 #include "plucker/colmap/sensor/camera_models.h"
+#include "plucker/metrics/line_metrics.h"
 #include "plucker/simulation/model_perturbation.h"
 #include "plucker/simulation/model_simulation.h"
-#include "plucker/metrics/line_metrics.h"
 
 namespace plucker {
 namespace {
@@ -48,7 +48,8 @@ Reconstruction SimulatedScene(double sigma, int model_id = 2) {
   options.views = 12;
   options.points = 300;
   options.lines = 60;
-  options.camera_model = colmap::CameraModelIdToName(model_id);  // SIMPLE_RADIAL: lines go through the undistortion path
+  options.camera_model =
+      colmap::CameraModelIdToName(model_id);  // SIMPLE_RADIAL: lines go through the undistortion path
   options.noise_px = sigma;
   options.seed = 5;
   Reconstruction model;
@@ -68,7 +69,8 @@ Reconstruction Perturbed(const Reconstruction& truth) {
 
 double RmsLineError(const Reconstruction& a, const Reconstruction& b) {
   double sum = 0.0;
-  for (const auto& [id, line] : a.lines3D) sum += std::pow(QuasiRiemannianLineDistance(line.line, b.lines3D.at(id).line), 2);
+  for (const auto& [id, line] : a.lines3D)
+    sum += std::pow(QuasiRiemannianLineDistance(line.line, b.lines3D.at(id).line), 2);
   return std::sqrt(sum / a.lines3D.size());
 }
 
@@ -206,7 +208,8 @@ TEST(BundleAdjusterTest, ReportsUnobservablePointsAndLines) {
   twin.name = "twin.png";
   twin.points2D.clear();
   const Eigen::Vector3d center = twin.ProjectionCenter();
-  twin.cam_from_world.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY())) * twin.cam_from_world.rotation;
+  twin.cam_from_world.rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY())) * twin.cam_from_world.rotation;
   twin.cam_from_world.translation = -(twin.cam_from_world.RotationMatrix() * center);
   model.images[100] = twin;
   colmap::Point3D lonely;

@@ -8,13 +8,13 @@
 #include <random>
 #include <vector>
 
-#include "support/colmap_test_util.h"
+#include <ceres/problem.h>
+#include <ceres/solver.h>
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/triangulation/algebraic_line_problem.h"
 #include "plucker/triangulation/line_lina.h"
 #include "plucker/triangulation/line_opta.h"
-#include <ceres/problem.h>
-#include <ceres/solver.h>
+#include "support/colmap_test_util.h"
 #include "support/test_scenes.h"
 
 namespace plucker {
@@ -152,8 +152,7 @@ TEST(CostFunctionsTest, LineReprojectionIsTheDistanceInThePinholeImageForEveryMo
     }
 
     // Noise-free endpoints give zero residuals.
-    std::unique_ptr<ceres::CostFunction> exact(
-        CreateLineReprojectionCost(model_id, s.Project(a), s.Project(b)));
+    std::unique_ptr<ceres::CostFunction> exact(CreateLineReprojectionCost(model_id, s.Project(a), s.Project(b)));
     ASSERT_TRUE(exact->Evaluate(blocks.data(), residual.data(), nullptr));
     EXPECT_LT(residual.norm(), 1e-8) << colmap::CameraModelIdToName(model_id);
   }

@@ -123,7 +123,8 @@ TEST(LineMlTest, NoiseFreeTracksGiveTheTrueLineAlsoFarFromTheOrigin) {
   std::mt19937_64 rng(22);
   for (const double offset : {0.0, 1e3, 1e6}) {
     for (int trial = 0; trial < 10; ++trial) {
-      testing::RandomTrack track = testing::MakeRandomTrack(&rng, 4, 0.0, 2, Eigen::Vector3d(offset, -offset, 0.5 * offset));
+      testing::RandomTrack track =
+          testing::MakeRandomTrack(&rng, 4, 0.0, 2, Eigen::Vector3d(offset, -offset, 0.5 * offset));
       const LineTriangulation ml = TriangulateLineMl(track.views);
       ASSERT_TRUE(ml.ok()) << ml.message;
       // Compared in the track's own frame (the metric is not frame invariant; far away lines would
@@ -163,7 +164,8 @@ TEST(LineMlTest, RegistryAndBadInput) {
   EXPECT_EQ(FindLineTriangulatorWithCeres("ml"), static_cast<LineTriangulator>(&TriangulateLineMl));
   EXPECT_EQ(FindLineTriangulatorWithCeres("opta"), FindLineTriangulator("opta"));
   EXPECT_EQ(FindLineTriangulatorWithCeres("nonsense"), nullptr);
-  EXPECT_EQ(FindConfigurableLineTriangulatorWithCeres("ml"), static_cast<ConfigurableLineTriangulator>(&TriangulateLineMl));
+  EXPECT_EQ(FindConfigurableLineTriangulatorWithCeres("ml"),
+            static_cast<ConfigurableLineTriangulator>(&TriangulateLineMl));
   EXPECT_EQ(FindConfigurableLineTriangulatorWithCeres("opta"), FindConfigurableLineTriangulator("opta"));
   EXPECT_EQ(FindConfigurableLineTriangulatorWithCeres("nonsense"), nullptr);
   const std::vector<std::string> names = LineTriangulatorNamesWithCeres();

@@ -115,8 +115,8 @@ TEST(LineReprojectionCostTest, AnalyticEqualsAutoDiffForEveryModelAndLayout) {
     }
 
     // Constant intrinsics: endpoints normalised once; same residuals and pose / line Jacobians.
-    std::unique_ptr<ceres::CostFunction> fixed(CreateAnalyticLineReprojectionCost(
-        model_id, PoseLayout::kPose, s.p1, s.p2, 1.3, s.anchor, s.params.data()));
+    std::unique_ptr<ceres::CostFunction> fixed(
+        CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kPose, s.p1, s.p2, 1.3, s.anchor, s.params.data()));
     ASSERT_EQ(fixed->parameter_block_sizes().size(), 2u);
     Eigen::Vector2d r_fixed;
     const auto J_fixed = Evaluate(*fixed, {s.pose, s.x}, &r_fixed);
@@ -145,8 +145,8 @@ TEST(LineReprojectionCostTest, GradientCheckerPassesForEveryModelAndLayout) {
         CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kPose, s.p1, s.p2, 0.8, s.anchor));
     ExpectGradientsCorrect(*pose, {&pose_manifold, &line_manifold, nullptr}, {s.pose, s.x, s.params.data()}, 1e-5,
                            name);
-    std::unique_ptr<ceres::CostFunction> fixed(CreateAnalyticLineReprojectionCost(
-        model_id, PoseLayout::kPose, s.p1, s.p2, 0.8, s.anchor, s.params.data()));
+    std::unique_ptr<ceres::CostFunction> fixed(
+        CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kPose, s.p1, s.p2, 0.8, s.anchor, s.params.data()));
     ExpectGradientsCorrect(*fixed, {&pose_manifold, &line_manifold}, {s.pose, s.x}, 1e-6, name);
   }
 }

@@ -47,13 +47,15 @@ TEST(OrthonormalLineManifoldTest, InvariantsHoldThroughTheOriginAndAtInfinity) {
   std::mt19937_64 rng(2);
   for (int trial = 0; trial < 20; ++trial) {
     // m = 0: a line through the origin.
-    const PluckerLine through_origin = PluckerLine::FromPointDirection(Eigen::Vector3d::Zero(), testing::RandomUnit(&rng));
+    const PluckerLine through_origin =
+        PluckerLine::FromPointDirection(Eigen::Vector3d::Zero(), testing::RandomUnit(&rng));
     ASSERT_EQ(through_origin.moment().norm(), 0.0);
     const Eigen::VectorXd x = Ambient(through_origin);
     EXPECT_NEAR(x(4), M_PI / 2, 1e-15);
     ExpectInvariants(x, RandomDelta(&rng, 1.0), Ambient(testing::RandomLine(&rng)));
     // A step that starts exactly at m = 0 and another line through the origin.
-    const Eigen::VectorXd y = Ambient(PluckerLine::FromPointDirection(Eigen::Vector3d::Zero(), testing::RandomUnit(&rng)));
+    const Eigen::VectorXd y =
+        Ambient(PluckerLine::FromPointDirection(Eigen::Vector3d::Zero(), testing::RandomUnit(&rng)));
     ExpectInvariants(x, RandomDelta(&rng, 0.5), y);
     // d = 0: a line at infinity.
     Vector6d at_infinity = Vector6d::Zero();

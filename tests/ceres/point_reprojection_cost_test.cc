@@ -35,7 +35,8 @@ TEST(PointReprojectionCostTest, AnalyticEqualsAutoDiffAndPassesTheCheckerForEver
     std::vector<double> params = colmap::testing::ExampleParams(model_id);
     const Eigen::Quaterniond rotation(Eigen::AngleAxisd(0.4, testing::RandomUnit(&rng)));
     double pose[7] = {rotation.w(), rotation.x(), rotation.y(), rotation.z(), 0.1, -0.2, 5.0};
-    const Eigen::Vector3d point = rotation.conjugate() * (Eigen::Vector3d(0.6, -0.4, 5.0) - Eigen::Vector3d(0.1, -0.2, 5.0));
+    const Eigen::Vector3d point =
+        rotation.conjugate() * (Eigen::Vector3d(0.6, -0.4, 5.0) - Eigen::Vector3d(0.1, -0.2, 5.0));
     const Eigen::Vector2d observed(330.0, 200.0);
 
     std::unique_ptr<ceres::CostFunction> reference(CreatePosePointReprojectionCost(model_id, observed));
@@ -47,14 +48,16 @@ TEST(PointReprojectionCostTest, AnalyticEqualsAutoDiffAndPassesTheCheckerForEver
     for (size_t b = 0; b < J.size(); ++b) {
       double scale = 1.0;
       for (double v : J_ref[b]) scale = std::max(scale, std::abs(v));
-      for (size_t i = 0; i < J[b].size(); ++i) EXPECT_NEAR(J[b][i], J_ref[b][i], 1e-10 * scale) << name << " " << b << " " << i;
+      for (size_t i = 0; i < J[b].size(); ++i)
+        EXPECT_NEAR(J[b][i], J_ref[b][i], 1e-10 * scale) << name << " " << b << " " << i;
     }
     std::unique_ptr<ceres::CostFunction> fixed(CreateAnalyticPointReprojectionCost(model_id, observed, params.data()));
     ASSERT_EQ(fixed->parameter_block_sizes().size(), 2u);
     const auto J_fixed = Evaluate(*fixed, {pose, point.data()}, &r);
     EXPECT_LT((r - r_ref).norm(), 1e-10 * (1.0 + r_ref.norm())) << name;
     for (int b = 0; b < 2; ++b) {
-      for (size_t i = 0; i < J_fixed[b].size(); ++i) EXPECT_NEAR(J_fixed[b][i], J[b][i], 1e-12 * (1.0 + std::abs(J[b][i])));
+      for (size_t i = 0; i < J_fixed[b].size(); ++i)
+        EXPECT_NEAR(J_fixed[b][i], J[b][i], 1e-12 * (1.0 + std::abs(J[b][i])));
     }
 
     ceres::NumericDiffOptions options;

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 // The subcommands that read an Oxford VGG set (or, for overlay, detect-lines and map-lines, a model with
 // its images).
-const std::set<std::string> kNeedVgg = {"import-vgg", "vgg-lines", "vgg-points", "overlay", "detect-lines", "map-lines"};
+const std::set<std::string> kNeedVgg = {"import-vgg", "vgg-lines",    "vgg-points",
+                                        "overlay",    "detect-lines", "map-lines"};
 
 class CliHelpTest : public ::testing::Test {
  protected:
@@ -40,7 +41,8 @@ class CliHelpTest : public ::testing::Test {
     if (setup_.status == 0 && have_vgg_) {
       setup_ = RunPlucker("import-vgg --quiet --input " + vgg_ + " --output " + Path("house"));
       if (setup_.status == 0) {
-        setup_ = RunPlucker("run --quiet --no-refine --input " + Path("house/input") + " --output " + Path("house/est"));
+        setup_ =
+            RunPlucker("run --quiet --no-refine --input " + Path("house/input") + " --output " + Path("house/est"));
       }
     }
   }
@@ -125,7 +127,8 @@ TEST_F(CliHelpTest, EveryListedOptionIsAcceptedOnce) {
     for (const HelpOption& option : options) {
       if (option.required || (!ContextValue(sub, option.name, 0).empty() && option.name != "--json")) {
         base[option.name] = "";
-        EXPECT_FALSE(ValueOf(sub, option, 0).empty()) << sub << " " << option.name << ": give it a value in ContextValue";
+        EXPECT_FALSE(ValueOf(sub, option, 0).empty())
+            << sub << " " << option.name << ": give it a value in ContextValue";
       }
     }
     const bool expect_success = !kNeedVgg.count(sub) || have_vgg_;
@@ -138,7 +141,8 @@ TEST_F(CliHelpTest, EveryListedOptionIsAcceptedOnce) {
       ASSERT_TRUE(!option.takes_value || !args[option.name].empty())
           << sub << " " << option.name << ": no default or allowed value in its help; give one in ContextValue";
       std::string line = sub;
-      for (const auto& [name, v] : args) line += " " + name + (FindHelpOption(options, name)->takes_value ? " " + v : "");
+      for (const auto& [name, v] : args)
+        line += " " + name + (FindHelpOption(options, name)->takes_value ? " " + v : "");
       const CommandResult run = RunPlucker(line);
       const std::string context = "plucker " + line + "\n" + run.output;
       EXPECT_NE(run.status, 2) << context;  // 2: a usage error

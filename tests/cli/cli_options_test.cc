@@ -4,11 +4,11 @@
 // hint to --help) and --version.
 #include <gtest/gtest.h>
 
-#include <Eigen/Core>
 #include <ceres/version.h>
+#include <Eigen/Core>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -28,9 +28,7 @@ namespace fs = std::filesystem;
 
 class CliOptionsTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = plucker::testing::FreshTestDirectory("plucker_cli_options");
-  }
+  void SetUp() override { dir_ = plucker::testing::FreshTestDirectory("plucker_cli_options"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   void Simulate() {
@@ -53,7 +51,8 @@ const std::string& Help(const std::string& sub) {
 std::string HelpLine(const std::string& help, const std::string& option) {
   for (const std::string& line : HelpLines(help)) {
     const size_t start = line.find_first_not_of(' ');
-    if (start != std::string::npos && start > 0 && line.compare(start, option.size() + 1, option + " ") == 0) return line;
+    if (start != std::string::npos && start > 0 && line.compare(start, option.size() + 1, option + " ") == 0)
+      return line;
   }
   return "";
 }
@@ -70,7 +69,8 @@ TEST_F(CliOptionsTest, EverySubcommandDocumentsAndAcceptsQuiet) {
   }
   // The four that refused it before it was declared once for all.
   Simulate();
-  EXPECT_EQ(RunPlucker("convert --quiet --format bin --input " + Path("sim/input") + " --output " + Path("bin")).status, 0);
+  EXPECT_EQ(RunPlucker("convert --quiet --format bin --input " + Path("sim/input") + " --output " + Path("bin")).status,
+            0);
   const CommandResult evaluate =
       RunPlucker("evaluate --quiet --reference " + Path("sim/reference") + " --estimate " + Path("sim/reference"));
   EXPECT_EQ(evaluate.status, 0) << evaluate.output;
@@ -89,13 +89,15 @@ TEST_F(CliOptionsTest, DemoHelpListsEveryOptionItAccepts) {
                            "--noise", "--pose-noise", "--camera", "--seed", "--quiet"}) {
     EXPECT_NE(FindHelpOption(options, name), nullptr) << name;
   }
-  const CommandResult run = RunPlucker("demo --quiet --views 4 --lines 8 --points 30 --pose-noise 0.2 --camera SIMPLE_RADIAL");
+  const CommandResult run =
+      RunPlucker("demo --quiet --views 4 --lines 8 --points 30 --pose-noise 0.2 --camera SIMPLE_RADIAL");
   EXPECT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("8 of 8 matched"), std::string::npos) << run.output;
 }
 
 TEST_F(CliOptionsTest, DemoWritesTheChosenFormat) {
-  const CommandResult run = RunPlucker("demo --quiet --format bin --views 4 --lines 8 --points 30 --output " + Path("demo"));
+  const CommandResult run =
+      RunPlucker("demo --quiet --format bin --views 4 --lines 8 --points 30 --output " + Path("demo"));
   ASSERT_EQ(run.status, 0) << run.output;
   for (const char* model : {"input", "reference", "output"}) {
     EXPECT_TRUE(fs::exists(Path("demo/") + model + "/cameras.bin")) << model;
@@ -236,8 +238,8 @@ TEST_F(CliOptionsTest, VersionNamesPluckerAndTheLibrariesItWasBuiltAgainst) {
     ASSERT_EQ(run.status, 0) << run.output;
     EXPECT_EQ(run.output.rfind(std::string("plucker ") + PLUCKER_VERSION_STRING + "\n", 0), 0u) << run.output;
     EXPECT_NE(run.output.find(std::string("Ceres ") + CERES_VERSION_STRING), std::string::npos) << run.output;
-    const std::string eigen = "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
-                              "." + std::to_string(EIGEN_MINOR_VERSION);
+    const std::string eigen = "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
+                              std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION);
     EXPECT_NE(run.output.find(eigen), std::string::npos) << run.output;
 #ifdef PLUCKER_HAVE_OPENCV
     EXPECT_NE(run.output.find(std::string("OpenCV ") + CV_VERSION), std::string::npos) << run.output;

@@ -85,7 +85,8 @@ TEST_F(CliReliabilityTest, RunKilledAtEveryWriteAndRenameLeavesTheOldOrTheComple
       const bool was_killed = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGKILL);
       const auto seen = Snapshot(Path("out"));
       const auto before = overwrite ? old_output : std::map<std::string, std::string>{{"<absent>", ""}};
-      EXPECT_TRUE(seen == before || seen == expected) << "killed at step " << step << (overwrite ? " (--overwrite)" : "");
+      EXPECT_TRUE(seen == before || seen == expected)
+          << "killed at step " << step << (overwrite ? " (--overwrite)" : "");
       if (!was_killed) {
         EXPECT_EQ(seen, expected) << "step " << step;
         break;
@@ -151,8 +152,8 @@ TEST_F(CliReliabilityTest, AWriteFailureAtAnyFileLeavesNoOutput) {
   int failures = 0;
   for (int step = 1;; ++step) {
     fs::remove_all(Path("out"));
-    const std::string command = "PLUCKER_TEST_FAULT=fail:" + std::to_string(step) + " " + std::string(PLUCKER_CLI) +
-                                " " + Run("out") + " 2>&1";
+    const std::string command =
+        "PLUCKER_TEST_FAULT=fail:" + std::to_string(step) + " " + std::string(PLUCKER_CLI) + " " + Run("out") + " 2>&1";
     FILE* pipe = ::popen(command.c_str(), "r");
     ASSERT_NE(pipe, nullptr);
     std::string output;
@@ -187,7 +188,8 @@ TEST_F(CliReliabilityTest, AnImageNameWithASpaceIsRefusedForTextBeforeAnyWork) {
   EXPECT_NE(run.output.find("--format bin"), std::string::npos) << run.output;
   EXPECT_EQ(run.output.find("lines:"), std::string::npos) << "worked before refusing: " << run.output;
   EXPECT_FALSE(fs::exists(Path("tri")));
-  EXPECT_EQ(RunPlucker("triangulate --quiet --format bin --input " + Path("spaced") + " --output " + Path("tri")).status, 0);
+  EXPECT_EQ(
+      RunPlucker("triangulate --quiet --format bin --input " + Path("spaced") + " --output " + Path("tri")).status, 0);
 }
 
 std::string WithFirstFocal(std::string cameras, const std::string& focal) {
@@ -232,13 +234,13 @@ TEST_F(CliReliabilityTest, ImportVggRefusesABadImageSizeNamingTheFile) {
 }
 
 TEST_F(CliReliabilityTest, TwoViewOnLongerTracksUsesTheBestPairAndSaysSo) {
-  const CommandResult run = RunPlucker("triangulate --points two-view --input " + Path("sim/input") + " --output " + Path("tri"));
+  const CommandResult run =
+      RunPlucker("triangulate --points two-view --input " + Path("sim/input") + " --output " + Path("tri"));
   EXPECT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("two-view: "), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("best-conditioned pair"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("points: 30 of 30 triangulated with two-view"), std::string::npos) << run.output;
 }
-
 
 // The model-writing subcommands (the command table of docs/cli.md), each with arguments that would work.
 std::vector<std::string> ModelWritingCommands(const std::string& in, const std::string& out, const std::string& images,
@@ -277,7 +279,8 @@ TEST_F(CliReliabilityTest, EveryModelWritingSubcommandTakesTheOutputLock) {
     EXPECT_NE(result.output.find(Path("out") + " is being written by another plucker process (pid " +
                                  std::to_string(::getpid()) + ")"),
               std::string::npos)
-        << command << "\n" << result.output;
+        << command << "\n"
+        << result.output;
     EXPECT_FALSE(fs::exists(Path("out"))) << command;
   }
   lock.Release();
@@ -295,7 +298,8 @@ TEST_F(CliReliabilityTest, EveryModelToModelSubcommandChecksItsInputBeforeAnyWor
     if (Unavailable(result)) continue;
     EXPECT_EQ(result.status, 1) << commands[i] << "\n" << result.output;
     EXPECT_NE(result.output.find("image_maps.txt:1: IMAGE_ID 99 is not an image of the model"), std::string::npos)
-        << commands[i] << "\n" << result.output;
+        << commands[i] << "\n"
+        << result.output;
     EXPECT_FALSE(fs::exists(Path("out"))) << commands[i];
   }
   // With good maps, the images folder is checked before any work too.
@@ -305,7 +309,8 @@ TEST_F(CliReliabilityTest, EveryModelToModelSubcommandChecksItsInputBeforeAnyWor
     if (Unavailable(result)) continue;
     EXPECT_EQ(result.status, 1) << commands[i] << "\n" << result.output;
     EXPECT_NE(result.output.find(Path("no_images") + ": the images directory does not exist"), std::string::npos)
-        << commands[i] << "\n" << result.output;
+        << commands[i] << "\n"
+        << result.output;
     EXPECT_FALSE(fs::exists(Path("out"))) << commands[i];
   }
 }
@@ -319,13 +324,14 @@ TEST_F(CliReliabilityTest, MatchLinesOutputWithDescriptorsAndMatchesIsOneUnit) {
   colmap::LineDescriptors descriptors;
   for (const auto& [key, segment] : model.segments2D) {
     colmap::LineDescriptor& d = descriptors[key.first][key.second];
-    for (size_t i = 0; i < d.size(); ++i) d[i] = static_cast<uint8_t>(segment.line3D_id * 37 + i);  // alike along a track
+    for (size_t i = 0; i < d.size(); ++i)
+      d[i] = static_cast<uint8_t>(segment.line3D_id * 37 + i);  // alike along a track
   }
   ASSERT_TRUE(colmap::WriteModel(Path("described"), model, colmap::ModelFormat::kText, &descriptors,
                                  {{"image_maps.txt", ReadWholeFile(Path("sim/input/image_maps.txt"))}})
                   .ok());
-  const std::string match = std::string(PLUCKER_CLI) + " match-lines --quiet --input " + Path("described") +
-                            " --output " + Path("out");
+  const std::string match =
+      std::string(PLUCKER_CLI) + " match-lines --quiet --input " + Path("described") + " --output " + Path("out");
   ASSERT_EQ(std::system((match + " >/dev/null 2>&1").c_str()), 0);
   const auto expected = Snapshot(Path("out"));
   for (const char* file : {"lines2D_descriptors.bin", "line_matches.txt", "image_maps.txt", "lines2D.txt"}) {

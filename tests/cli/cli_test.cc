@@ -31,9 +31,7 @@ std::map<std::string, std::string> Snapshot(const fs::path& dir) {
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = plucker::testing::FreshTestDirectory("plucker_cli");
-  }
+  void SetUp() override { dir_ = plucker::testing::FreshTestDirectory("plucker_cli"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;
@@ -60,7 +58,8 @@ TEST_F(CliTest, RunNeverWritesItsInputAndRefusesANonEmptyOutput) {
   EXPECT_NE(again.output.find("is not empty (pass --overwrite"), std::string::npos) << again.output;
   EXPECT_EQ(Plucker("run --quiet --overwrite --input " + Path("sim/input") + " --output " + Path("out")).status, 0);
 
-  const CommandResult onto_input = Plucker("run --quiet --overwrite --input " + Path("sim/input") + " --output " + Path("sim/input"));
+  const CommandResult onto_input =
+      Plucker("run --quiet --overwrite --input " + Path("sim/input") + " --output " + Path("sim/input"));
   EXPECT_NE(onto_input.status, 0);
   EXPECT_NE(onto_input.output.find("inputs are never written"), std::string::npos) << onto_input.output;
   EXPECT_EQ(Snapshot(Path("sim/input")), before);
@@ -90,7 +89,9 @@ TEST_F(CliTest, UnknownOptionsAndMethodsAreRefused) {
   ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
   run = Plucker("triangulate --input " + Path("sim/input") + " --output " + Path("out") + " --lines optb");
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.output.find("unknown line triangulation method 'optb' (known: lin, lina, opta, opta-enum, ml)"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("unknown line triangulation method 'optb' (known: lin, lina, opta, opta-enum, ml)"),
+            std::string::npos)
+      << run.output;
   run = Plucker("nonsense");
   EXPECT_EQ(run.status, 2);
   for (const char* sub : {"demo", "simulate", "triangulate", "run", "evaluate", "convert", "import-vgg", "experiment",
@@ -113,13 +114,13 @@ TEST_F(CliTest, EvaluateWritesJsonWithTheDocumentedKeys) {
   ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
   ASSERT_EQ(Plucker("triangulate --quiet --input " + Path("sim/input") + " --output " + Path("est")).status, 0);
   const CommandResult run = Plucker("evaluate --reference " + Path("sim/reference") + " --estimate " + Path("est") +
-                          " --frame normalized --json " + Path("e.json"));
+                                    " --frame normalized --json " + Path("e.json"));
   ASSERT_EQ(run.status, 0) << run.output;
   const std::string json = Slurp(Path("e.json"));
-  for (const char* key : {"\"frame\": \"normalized\"", "\"lines\"", "\"count\"", "\"rms_qr\"", "\"rms_orth\"",
-                          "\"rms_euclid\"", "\"median_angle_deg\"", "\"per_line\"", "\"d_qr\"", "\"d_orth\"",
-                          "\"d_euclid\"", "\"angle_deg\"", "\"distance\"", "\"points\"", "\"rms_3d\"",
-                          "\"reprojection\"", "\"points_rms_px\"", "\"lines_rms_px\""}) {
+  for (const char* key :
+       {"\"frame\": \"normalized\"", "\"lines\"", "\"count\"", "\"rms_qr\"", "\"rms_orth\"", "\"rms_euclid\"",
+        "\"median_angle_deg\"", "\"per_line\"", "\"d_qr\"", "\"d_orth\"", "\"d_euclid\"", "\"angle_deg\"",
+        "\"distance\"", "\"points\"", "\"rms_3d\"", "\"reprojection\"", "\"points_rms_px\"", "\"lines_rms_px\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
   EXPECT_EQ(json.find("nan"), std::string::npos);
@@ -160,10 +161,11 @@ TEST_F(CliTest, RunSkipsARefinementThatWouldMoveNothingAndSaysSo) {
 
 TEST_F(CliTest, RunRefinesPerturbedPosesAndEvaluatesAligned) {
   ASSERT_EQ(Plucker("simulate --quiet --pose-noise 1 --output " + Path("sim")).status, 0);
-  const CommandResult fixed = Plucker("run --quiet --no-refine --input " + Path("sim/input") + " --output " + Path("fixed"));
+  const CommandResult fixed =
+      Plucker("run --quiet --no-refine --input " + Path("sim/input") + " --output " + Path("fixed"));
   ASSERT_EQ(fixed.status, 0) << fixed.output;
-  const CommandResult refined =
-      Plucker("run --quiet --refine-poses --loss huber:2 --input " + Path("sim/input") + " --output " + Path("refined"));
+  const CommandResult refined = Plucker("run --quiet --refine-poses --loss huber:2 --input " + Path("sim/input") +
+                                        " --output " + Path("refined"));
   ASSERT_EQ(refined.status, 0) << refined.output;
   auto number = [](const std::string& json, const std::string& key) {
     const size_t at = json.find("\"" + key + "\": ");
@@ -212,8 +214,8 @@ TEST_F(CliTest, OverlayDrawsTheModelOnModelHouse) {
     ASSERT_TRUE(fs::exists(png)) << png;
     EXPECT_EQ(Slurp(png).substr(1, 3), "PNG");
   }
-  const CommandResult missing = Plucker("overlay --quiet --model " + Path("house/est") + " --images " + Path("nowhere") +
-                                        " --output " + Path("overlay2"));
+  const CommandResult missing = Plucker("overlay --quiet --model " + Path("house/est") + " --images " +
+                                        Path("nowhere") + " --output " + Path("overlay2"));
   EXPECT_NE(missing.status, 0);
   EXPECT_NE(missing.output.find("cannot read image"), std::string::npos) << missing.output;
 }
@@ -228,8 +230,9 @@ TEST_F(CliTest, DetectLinesOnModelHouse) {
   if (run.output.find("has no OpenCV") != std::string::npos) GTEST_SKIP() << run.output;
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("detect-lines: 10 images, "), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("the input's 1031 segments (30 line tracks, 0 triangulated) are replaced"), std::string::npos)
-      << run.output;  // VGG's own segments
+  EXPECT_NE(run.output.find("the input's 1031 segments (30 line tracks, 0 triangulated) are replaced"),
+            std::string::npos)
+      << run.output;                                           // VGG's own segments
   EXPECT_TRUE(Snapshot(Path("house/input")) == input_before);  // the input is never written
   for (const char* file : {"cameras.txt", "images.txt", "points3D.txt", "lines2D.txt", "lines3D.txt",
                            "lines2D_descriptors.bin", "image_maps.txt"}) {
@@ -248,10 +251,12 @@ TEST_F(CliTest, DetectLinesOnModelHouse) {
   EXPECT_EQ(Slurp(Path("det/lines2D_descriptors.bin")).substr(0, 8), "PLKLBD2D");
   // The next steps read it: triangulate (no tracks yet) and overlay.
   EXPECT_EQ(Plucker("triangulate --quiet --input " + Path("det") + " --output " + Path("tri")).status, 0);
-  EXPECT_EQ(Plucker("overlay --quiet --model " + Path("det") + " --images " + data + "/images --output " + Path("ov")).status,
-            0);
+  EXPECT_EQ(
+      Plucker("overlay --quiet --model " + Path("det") + " --images " + data + "/images --output " + Path("ov")).status,
+      0);
   // Binary layout on request.
-  ASSERT_EQ(Plucker("detect-lines --quiet --format bin --detector lsd --max-segments 50 --max-image-size 400 --subpixel --input " +
+  ASSERT_EQ(Plucker("detect-lines --quiet --format bin --detector lsd --max-segments 50 --max-image-size 400 "
+                    "--subpixel --input " +
                     Path("house/input") + " --images " + data + "/images --output " + Path("det_bin"))
                 .status,
             0);

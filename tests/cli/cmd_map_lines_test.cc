@@ -23,7 +23,8 @@ class MapLinesCliTest : public ::testing::Test {
     GTEST_SKIP() << "this build has no map-lines (OpenCV or Ceres missing)";
 #endif
     data_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
-    if (!fs::exists(data_ + "/images")) GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";
+    if (!fs::exists(data_ + "/images"))
+      GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";
     dir_ = plucker::testing::FreshTestDirectory("plucker_map_lines_cli");
     ASSERT_EQ(RunPlucker("import-vgg --quiet --input " + data_ + " --output " + Path("house")).status, 0);
     // A COLMAP-like model: cameras, images, points (and import-vgg's image maps), no line files.
@@ -84,20 +85,24 @@ TEST_F(MapLinesCliTest, RunWithImagesMapsTheLinesFirst) {
   EXPECT_TRUE(fs::exists(Path("case/out/evaluation.json")));
   EXPECT_TRUE(fs::exists(Path("case/out/line_matches.txt")));
   // An input with tracks: --images is noted and not used.
-  const CommandResult tracked =
-      RunPlucker("run --no-refine --input " + Path("house/input") + " --images " + data_ + "/images --output " + Path("t"));
+  const CommandResult tracked = RunPlucker("run --no-refine --input " + Path("house/input") + " --images " + data_ +
+                                           "/images --output " + Path("t"));
   EXPECT_EQ(tracked.status, 0) << tracked.output;
   EXPECT_NE(tracked.output.find("--images is not used"), std::string::npos) << tracked.output;
 }
 
 TEST_F(MapLinesCliTest, BadInputIsNamed) {
   // No images folder.
-  CommandResult run = RunPlucker("map-lines --input " + Path("sparse") + " --images " + Path("nowhere") + " --output " + Path("a"));
+  CommandResult run =
+      RunPlucker("map-lines --input " + Path("sparse") + " --images " + Path("nowhere") + " --output " + Path("a"));
   EXPECT_EQ(run.status, 1);
   EXPECT_NE(run.output.find(Path("nowhere")), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(Path("a/lines3D.txt")));
   // A descriptor file that does not match lines2D.txt: match-lines names it and the segment.
-  ASSERT_EQ(RunPlucker("map-lines --quiet --input " + Path("sparse") + " --images " + data_ + "/images --output " + Path("m")).status, 0);
+  ASSERT_EQ(
+      RunPlucker("map-lines --quiet --input " + Path("sparse") + " --images " + data_ + "/images --output " + Path("m"))
+          .status,
+      0);
   colmap::Reconstruction map;
   ASSERT_TRUE(colmap::ReadModel(Path("m"), &map).ok());
   map.segments2D.erase(std::prev(map.segments2D.end()));  // one segment fewer than descriptors

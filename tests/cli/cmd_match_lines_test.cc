@@ -20,9 +20,7 @@ namespace fs = std::filesystem;
 
 class MatchLinesCliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = plucker::testing::FreshTestDirectory("plucker_match_lines");
-  }
+  void SetUp() override { dir_ = plucker::testing::FreshTestDirectory("plucker_match_lines"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;

@@ -19,9 +19,7 @@ const fs::path kData = fs::path(PLUCKER_SOURCE_DIR) / "data";
 
 class DataTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = plucker::testing::FreshTestDirectory("plucker_data", /*create=*/false);
-  }
+  void SetUp() override { dir_ = plucker::testing::FreshTestDirectory("plucker_data", /*create=*/false); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };
@@ -38,7 +36,8 @@ TEST_F(DataTest, PlanesIsWhatSimulateWritesToday) {
   const CommandResult run = RunPlucker("simulate --output " + dir_.string() + " --quiet");
   ASSERT_EQ(run.status, 0) << run.output;
   const fs::path committed = kData / "planes";
-  ASSERT_EQ(RelativeFiles(committed), RelativeFiles(dir_)) << "data/planes and a fresh `plucker simulate` differ in files";
+  ASSERT_EQ(RelativeFiles(committed), RelativeFiles(dir_))
+      << "data/planes and a fresh `plucker simulate` differ in files";
   for (const std::string& file : RelativeFiles(dir_)) {
     EXPECT_TRUE(ReadWholeFile(committed / file) == ReadWholeFile(dir_ / file))
         << "data/planes/" << file << " is not what `plucker simulate --output data/planes` writes now; "
@@ -47,8 +46,8 @@ TEST_F(DataTest, PlanesIsWhatSimulateWritesToday) {
 }
 
 TEST_F(DataTest, RunOnPlanesEvaluatesAgainstItsReference) {
-  const CommandResult run = RunPlucker("run --input " + (kData / "planes" / "input").string() + " --output " +
-                                       dir_.string() + " --quiet");
+  const CommandResult run =
+      RunPlucker("run --input " + (kData / "planes" / "input").string() + " --output " + dir_.string() + " --quiet");
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_TRUE(fs::exists(dir_ / "evaluation.json"));
   EXPECT_NE(run.output.find("lines   40 of 40 matched"), std::string::npos) << run.output;

@@ -24,9 +24,7 @@ using Json = nlohmann::json;
 
 class LineMapCliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = plucker::testing::FreshTestDirectory("plucker_line_map_cli");
-  }
+  void SetUp() override { dir_ = plucker::testing::FreshTestDirectory("plucker_line_map_cli"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   // A simulated scene, triangulated: Path("sim/reference") and Path("est").
@@ -63,7 +61,8 @@ double RelativeDifference(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 TEST_F(LineMapCliTest, HouseExportsToObjAndPlyAndReadsBack) {
   if (!House()) GTEST_SKIP() << "VGG data not found (../shared is absent)";
   const colmap::Reconstruction house = Read(Path("house/run"));
-  CommandResult run = RunPlucker("export --quiet --points --input " + Path("house/run") + " --output " + Path("house.obj"));
+  CommandResult run =
+      RunPlucker("export --quiet --points --input " + Path("house/run") + " --output " + Path("house.obj"));
   ASSERT_EQ(run.status, 0) << run.output;
   run = RunPlucker("import-lines --quiet --format obj --input " + Path("house.obj") + " --output " + Path("from_obj"));
   ASSERT_EQ(run.status, 0) << run.output;
@@ -136,10 +135,12 @@ TEST_F(LineMapCliTest, AnImportedMapIsEvaluatedByGeometryWithoutCameras) {
             std::string::npos)
       << run.output;
   // --align cameras with a map that has no cameras: not aligned (said by the header), still evaluated.
-  run = RunPlucker("evaluate --match geometric --reference " + Path("sim/reference") + " --estimate " + Path("imported"));
+  run =
+      RunPlucker("evaluate --match geometric --reference " + Path("sim/reference") + " --estimate " + Path("imported"));
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("evaluation (world frame)\n"), std::string::npos) << run.output;
-  run = RunPlucker("evaluate --align none --no-align --reference " + Path("sim/reference") + " --estimate " + Path("imported"));
+  run = RunPlucker("evaluate --align none --no-align --reference " + Path("sim/reference") + " --estimate " +
+                   Path("imported"));
   EXPECT_EQ(run.status, 2) << run.output;
 }
 

@@ -202,7 +202,8 @@ TEST(AtomicDirectory, ASystemWriteErrorNamesTheFileAndGivesTheSystemsText) {
     const rlimit limit{1000, 1000};
     ::setrlimit(RLIMIT_FSIZE, &limit);
     const std::string message = WriteDirectoryAtomically(dir.string(), Unit("new")).message();
-    const std::string single = WriteFilesAtomically({{scratch.File("evaluation.json"), std::string(5000, 'e')}}).message();
+    const std::string single =
+        WriteFilesAtomically({{scratch.File("evaluation.json"), std::string(5000, 'e')}}).message();
     const std::string both = message + "\n" + single;
     (void)!::write(pipe_fds[1], both.data(), both.size());
     ::_exit(0);

@@ -17,10 +17,17 @@ namespace {
 using testing::ExampleParams;
 
 TEST(CameraModels, IdsNamesAndParamCountsAreCOLMAPs) {
-  const std::vector<std::pair<std::string, int>> expected = {
-      {"SIMPLE_PINHOLE", 3}, {"PINHOLE", 4},         {"SIMPLE_RADIAL", 4},         {"RADIAL", 5},
-      {"OPENCV", 8},         {"OPENCV_FISHEYE", 8},  {"FULL_OPENCV", 12},          {"FOV", 5},
-      {"SIMPLE_RADIAL_FISHEYE", 4}, {"RADIAL_FISHEYE", 5}, {"THIN_PRISM_FISHEYE", 12}};
+  const std::vector<std::pair<std::string, int>> expected = {{"SIMPLE_PINHOLE", 3},
+                                                             {"PINHOLE", 4},
+                                                             {"SIMPLE_RADIAL", 4},
+                                                             {"RADIAL", 5},
+                                                             {"OPENCV", 8},
+                                                             {"OPENCV_FISHEYE", 8},
+                                                             {"FULL_OPENCV", 12},
+                                                             {"FOV", 5},
+                                                             {"SIMPLE_RADIAL_FISHEYE", 4},
+                                                             {"RADIAL_FISHEYE", 5},
+                                                             {"THIN_PRISM_FISHEYE", 12}};
   ASSERT_EQ(CameraModelIds().size(), expected.size());
   for (int id = 0; id < static_cast<int>(expected.size()); ++id) {
     EXPECT_EQ(CameraModelIds()[id], id);

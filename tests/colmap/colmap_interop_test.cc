@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "support/colmap_test_util.h"
-#include "plucker/simulation/model_simulation.h"
 #include "plucker/colmap/io/reconstruction_io.h"
+#include "plucker/simulation/model_simulation.h"
+#include "support/colmap_test_util.h"
 
 namespace plucker {
 namespace colmap {
@@ -59,7 +59,8 @@ TEST(ColmapModelAnalyzer, CountsWhatPluckerWrote) {
   ASSERT_TRUE(WriteModel(dir.File("model"), reference, ModelFormat::kBinary).ok());
   const std::string log = dir.File("analyzer.log");
   ASSERT_EQ(std::system(("QT_QPA_PLATFORM=offscreen colmap model_analyzer --path '" + dir.File("model") + "' > '" +
-                         log + "' 2>&1").c_str()),
+                         log + "' 2>&1")
+                            .c_str()),
             0)
       << testing::ReadFile(log);
   const std::string out = testing::ReadFile(log);

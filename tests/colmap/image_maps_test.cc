@@ -20,13 +20,15 @@ TEST(ImageMapsTest, RoundTripAndInverse) {
   ASSERT_EQ(read.size(), 1u);
   EXPECT_EQ(read[3].model_from_original, maps[3].model_from_original);  // bit-exact
   const Eigen::Vector2d original(100.0, 200.0);
-  const Eigen::Vector2d model = maps[3].model_from_original.leftCols<2>() * original + maps[3].model_from_original.col(2);
+  const Eigen::Vector2d model =
+      maps[3].model_from_original.leftCols<2>() * original + maps[3].model_from_original.col(2);
   EXPECT_LT((read[3].ModelToOriginal(model) - original).norm(), 1e-12);
 
   std::ofstream(dir / "image_maps.txt") << "# header\n3 1 0 0 0 1\n";
   Status status = ReadImageMaps(dir.string(), &read);
   EXPECT_FALSE(status.ok());
-  EXPECT_NE(status.message().find("image_maps.txt:2: expected 6 finite numbers"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("image_maps.txt:2: expected 6 finite numbers"), std::string::npos)
+      << status.message();
   std::ofstream(dir / "image_maps.txt") << "3 1 0 0 0 1 0\n3 1 0 0 0 1 0\n";
   status = ReadImageMaps(dir.string(), &read);
   EXPECT_NE(status.message().find("image_maps.txt:2: duplicate IMAGE_ID 3"), std::string::npos) << status.message();

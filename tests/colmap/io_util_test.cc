@@ -28,8 +28,8 @@ TEST(IoUtil, DoublesAreWrittenWith17SignificantDigitsAndReadBackExactly) {
   EXPECT_EQ(Format(1e-300), "1e-300");  // printf("%.17g") drops trailing zeros too
   EXPECT_EQ(Format(1.0 / 3.0), "0.33333333333333331");
   const ScratchDirectory dir;
-  const double values[] = {0.1, -0.0, 1e-300, 4.9406564584124654e-324, std::numeric_limits<double>::max(),
-                           1.0 / 3.0, -123456.78901234567};
+  const double values[] = {
+      0.1, -0.0, 1e-300, 4.9406564584124654e-324, std::numeric_limits<double>::max(), 1.0 / 3.0, -123456.78901234567};
   std::string row;
   for (double v : values) row += Format(v) + " ";
   WriteFile(dir.File("row.txt"), row + "\n");
@@ -72,7 +72,9 @@ TEST(IoUtil, FieldParsingIsStrict) {
 
 TEST(IoUtil, BinaryReadsAreLittleEndianAndBoundsChecked) {
   const ScratchDirectory dir;
-  WriteFile(dir.File("b.bin"), std::string("\x01\x02\x03\x04\x05\x06\x07\x08\x09\x0a\x0b\x0c" "ab\0c", 16));
+  WriteFile(dir.File("b.bin"), std::string("\x01\x02\x03\x04\x05\x06\x07\x08\x09\x0a\x0b\x0c"
+                                           "ab\0c",
+                                           16));
   BinaryFile file(dir.File("b.bin"));
   EXPECT_EQ(file.U32("a"), 0x04030201u);
   EXPECT_EQ(file.U64("b"), 0x0c0b0a0908070605u);
@@ -85,8 +87,9 @@ TEST(IoUtil, BinaryReadsAreLittleEndianAndBoundsChecked) {
     file.U32("camera_id");
     FAIL();
   } catch (const FormatError& error) {
-    EXPECT_NE(std::string(error.what()).find("b.bin: byte offset 15: file ends inside camera_id (needs 4 bytes, 1 left)"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(error.what()).find("b.bin: byte offset 15: file ends inside camera_id (needs 4 bytes, 1 left)"),
+        std::string::npos)
         << error.what();
   }
 }

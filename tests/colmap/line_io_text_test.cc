@@ -127,8 +127,7 @@ TEST_F(LineIoTextBadInput, DuplicateIds) {
 
 TEST_F(LineIoTextBadInput, TrackReferencesMissingImageOrSegment) {
   const std::string image = Read(lines2D_, Replace(lines3D_, "7 ", "7 0 0 0 0 0 1 0 0 0 0 0 1 0.5 1 0 9 4"));
-  EXPECT_NE(image.find("lines3D.txt:6: track element (9, 4): IMAGE_ID is not in the model's images"),
-            std::string::npos)
+  EXPECT_NE(image.find("lines3D.txt:6: track element (9, 4): IMAGE_ID is not in the model's images"), std::string::npos)
       << image;
   const std::string segment = Read(lines2D_, Replace(lines3D_, "7 ", "7 0 0 0 0 0 1 0 0 0 0 0 1 0.5 1 0 2 3"));
   EXPECT_NE(segment.find("lines3D.txt:6: track element (2, 3): no such segment in lines2D"), std::string::npos)
@@ -162,8 +161,7 @@ TEST_F(LineIoTextBadInput, ALineIdWithoutALines3DRowIsAnUntriangulatedTrack) {
 
 TEST_F(LineIoTextBadInput, PluckerCoordinatesMustBeAUnitLine) {
   const std::string norm = Read(lines2D_, Replace(lines3D_, "7 ", "7 0 0 0 0 0 2 0 0 0 0 0 1 0.5 1 0 2 4"));
-  EXPECT_NE(norm.find("lines3D.txt:6: Plücker coordinates (M; D) must have unit norm, |(M; D)| = 2"),
-            std::string::npos)
+  EXPECT_NE(norm.find("lines3D.txt:6: Plücker coordinates (M; D) must have unit norm, |(M; D)| = 2"), std::string::npos)
       << norm;
   const std::string zero_direction = Read(lines2D_, Replace(lines3D_, "7 ", "7 1 0 0 0 0 0 0 0 0 0 0 1 0.5 1 0 2 4"));
   EXPECT_NE(zero_direction.find("lines3D.txt:6: direction D is zero"), std::string::npos) << zero_direction;

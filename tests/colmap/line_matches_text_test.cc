@@ -51,8 +51,8 @@ TEST(LineMatchesText, RoundTripIsBitExact) {
   EXPECT_EQ(read, matches);
   // The header documents every column.
   const std::string text = LineMatchesText(matches);
-  for (const char* column : {"IMAGE_ID1", "SEGMENT_ID1", "IMAGE_ID2", "SEGMENT_ID2", "SCORE", "SUPPORT_VIEWS", "OVERLAP",
-                             "PLANE_ANGLE_DEG", "DESCRIPTOR_DISTANCE", "LINE3D_ID"}) {
+  for (const char* column : {"IMAGE_ID1", "SEGMENT_ID1", "IMAGE_ID2", "SEGMENT_ID2", "SCORE", "SUPPORT_VIEWS",
+                             "OVERLAP", "PLANE_ANGLE_DEG", "DESCRIPTOR_DISTANCE", "LINE3D_ID"}) {
     EXPECT_NE(text.find(column), std::string::npos) << column;
   }
 }
@@ -70,7 +70,7 @@ TEST(LineMatchesText, BadRowsNameTheFileAndLine) {
     std::string message;
   };
   const std::vector<Case> cases = {
-      {good + " 1 2 0.5 10 -1", "10"},                      // too few fields
+      {good + " 1 2 0.5 10 -1", "10"},  // too few fields
       {good + " nan 2 0.5 10 -1 -1", "SCORE"},
       {good + " 1 2 1.5 10 -1 -1", "OVERLAP in [0, 1]"},
       {good + " 1 2 0.5 10 300 -1", "DESCRIPTOR_DISTANCE"},

@@ -4,8 +4,8 @@
 
 #include <cstring>
 
-#include "support/colmap_test_util.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
+#include "support/colmap_test_util.h"
 
 namespace plucker {
 namespace colmap {
@@ -91,9 +91,9 @@ TEST(ReconstructionIoBinary, LayoutIsCOLMAPs) {
 
   const std::string cameras = CamerasBinary(model);
   ASSERT_EQ(cameras.size(), 8u + 4 + 4 + 8 + 8 + 4 * 8);
-  EXPECT_EQ(cameras.substr(0, 8), std::string("\x01\0\0\0\0\0\0\0", 8));    // u64 count
-  EXPECT_EQ(cameras.substr(8, 4), std::string("\x03\0\0\0", 4));           // u32 camera_id
-  EXPECT_EQ(cameras.substr(12, 4), std::string("\x01\0\0\0", 4));          // i32 model_id
+  EXPECT_EQ(cameras.substr(0, 8), std::string("\x01\0\0\0\0\0\0\0", 8));     // u64 count
+  EXPECT_EQ(cameras.substr(8, 4), std::string("\x03\0\0\0", 4));             // u32 camera_id
+  EXPECT_EQ(cameras.substr(12, 4), std::string("\x01\0\0\0", 4));            // i32 model_id
   EXPECT_EQ(cameras.substr(16, 8), std::string("\x80\x02\0\0\0\0\0\0", 8));  // u64 width 640
   double fx;
   std::memcpy(&fx, cameras.data() + 32, 8);
@@ -210,8 +210,9 @@ TEST_F(ReconstructionIoBinaryBadInput, TrackReferencesMissingImage) {
   }
   WriteFile(dir_.File("images.bin"), ImagesBinary(model));
   const std::string message = ReadWith("points3D.bin", Points3DBinary(model));
-  EXPECT_NE(message.find("points3D.bin: byte offset 59: 3D point 1000: track element (4000, 0): image is not in images"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find("points3D.bin: byte offset 59: 3D point 1000: track element (4000, 0): image is not in images"),
+      std::string::npos)
       << message;
 }
 

@@ -17,7 +17,8 @@ using testing::WriteFile;
 
 std::set<std::string> FilesIn(const std::string& directory) {
   std::set<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(directory)) names.insert(entry.path().filename().string());
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    names.insert(entry.path().filename().string());
   return names;
 }
 
@@ -39,8 +40,8 @@ TEST(ReconstructionIo, WriteReadRoundTripsInBothFormats) {
     Status status = WriteModel(out, model, format);
     ASSERT_TRUE(status.ok()) << status.message();
     const std::string ext = ModelFormatName(format);
-    EXPECT_EQ(FilesIn(out), (std::set<std::string>{"cameras." + ext, "images." + ext, "points3D." + ext,
-                                                    "lines2D.txt", "lines3D.txt"}));
+    EXPECT_EQ(FilesIn(out), (std::set<std::string>{"cameras." + ext, "images." + ext, "points3D." + ext, "lines2D.txt",
+                                                   "lines3D.txt"}));
     Reconstruction read;
     ModelReadInfo info;
     status = ReadModel(out, &read, &info);

@@ -44,9 +44,9 @@ TEST(Reconstruction, ValidationNamesTheOffendingElement) {
     const TrackElement dropped = point.track.back();
     point.track.pop_back();
     const std::string message = Problem(model);
-    EXPECT_NE(message.find("image " + std::to_string(dropped.image_id) + ", point2D " +
-                           std::to_string(dropped.point2D_idx)),
-              std::string::npos)
+    EXPECT_NE(
+        message.find("image " + std::to_string(dropped.image_id) + ", point2D " + std::to_string(dropped.point2D_idx)),
+        std::string::npos)
         << message;
   }
   {

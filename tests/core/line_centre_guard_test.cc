@@ -181,8 +181,9 @@ TEST(LineCentreGuardTest, ASolutionThroughACentreIsReplacedInGeneralPosition) {
   ASSERT_EQ(BuildAlgebraicLineProblem(track.views, &problem, &message), TriangulationStatus::kOk);
   ASSERT_GT(problem.PathDeviation(), kNearlyCollinear);
   LineTriangulation fake = MakeLineTriangulation(
-      problem, problem.ToNormalized(PluckerLine::FromPointDirection(problem.camera_center(0), Eigen::Vector3d(0.3, -0.2, 0.9)))
-                   .coords());
+      problem,
+      problem.ToNormalized(PluckerLine::FromPointDirection(problem.camera_center(0), Eigen::Vector3d(0.3, -0.2, 0.9)))
+          .coords());
   ASSERT_TRUE(fake.ok());
   const LineTriangulation guarded = CheckAgainstCameraCenters(track.views, problem, fake);
   ASSERT_TRUE(guarded.ok()) << guarded.message;

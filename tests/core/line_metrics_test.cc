@@ -14,7 +14,6 @@
 namespace plucker {
 namespace {
 
-
 // The 12 edges of the unit cube centred at the origin, numbered as in Wu et al. (2015), Fig. 3: the
 // paper's pair lists (below) fix the numbering up to symmetry; we recover it by classifying pairs.
 std::vector<PluckerLine> CubeEdges() {
@@ -66,7 +65,6 @@ TEST(LineMetricsTest, Table4CubeEdges) {
   EXPECT_EQ(counts[kOI], 24);
   EXPECT_EQ(counts[kOII], 24);
 }
-
 
 using testing::RandomLine;
 
@@ -128,7 +126,8 @@ TEST(LineMetricsTest, CoplanarClosedFormAgreesWithQuadrature) {
     const PluckerLine b = PluckerLine::FromPointDirection(p, testing::RandomUnit(&rng)).Normalized();
     const double dot = std::abs(a.coords().dot(b.coords()));
     // Perturb b off the plane by 1e-9 so that the quadrature path runs, then compare.
-    const PluckerLine b_off = PluckerLine::FromPointDirection(p + 1e-9 * testing::RandomUnit(&rng), b.direction()).Normalized();
+    const PluckerLine b_off =
+        PluckerLine::FromPointDirection(p + 1e-9 * testing::RandomUnit(&rng), b.direction()).Normalized();
     EXPECT_NEAR(QuasiRiemannianLineDistance(a, b), std::acos(dot), 1e-7);
     EXPECT_NEAR(QuasiRiemannianLineDistance(a, b_off), QuasiRiemannianLineDistance(a, b), 1e-7);
   }
@@ -138,8 +137,8 @@ TEST(LineMetricsTest, OrthogonalSpecialCasesOfEq75) {
   // Lines through the origin: d_o = 2·angle (Eq. 78). Lines at infinity: 2·angle between the planes.
   const double theta = 0.3;
   const PluckerLine a = PluckerLine::FromPointDirection(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0));
-  const PluckerLine b = PluckerLine::FromPointDirection(Eigen::Vector3d::Zero(),
-                                                        Eigen::Vector3d(std::cos(theta), std::sin(theta), 0));
+  const PluckerLine b =
+      PluckerLine::FromPointDirection(Eigen::Vector3d::Zero(), Eigen::Vector3d(std::cos(theta), std::sin(theta), 0));
   EXPECT_NEAR(OrthogonalLineDistance(a, b), 2.0 * theta, 1e-12);
   Vector6d inf_a, inf_b;
   inf_a << 0, 0, 1, 0, 0, 0;
@@ -153,10 +152,12 @@ TEST(LineMetricsTest, OrthogonalSpecialCasesOfEq75) {
 
 TEST(LineMetricsTest, NearbyLinesKeepFullPrecision) {
   // Distances far below √ε: a rotation of 1e-11 rad about a point on the line.
-  const PluckerLine a = PluckerLine::FromPointDirection(Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0)).Normalized();
+  const PluckerLine a =
+      PluckerLine::FromPointDirection(Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0)).Normalized();
   const double eps = 1e-11;
-  const PluckerLine b = PluckerLine::FromPointDirection(Eigen::Vector3d(0, 1, 0),
-                                                        Eigen::Vector3d(std::cos(eps), 0, std::sin(eps))).Normalized();
+  const PluckerLine b =
+      PluckerLine::FromPointDirection(Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(std::cos(eps), 0, std::sin(eps)))
+          .Normalized();
   const double euclid = EuclideanLineDistance(a, b);
   EXPECT_GT(euclid, 0.0);
   EXPECT_NEAR(QuasiRiemannianLineDistance(a, b) / euclid, 1.0, 1e-3);
@@ -247,8 +248,8 @@ TEST(LineMetricsTest, NearbyLinesAgreeWithAHighPrecisionComputation) {
     worst = std::max(worst, std::abs(d_qr - reference));
     // Relative 1e-6, or 1e-16 absolute: the inputs' own rounding (1e-16 of |L| = 1) bounds what any
     // double computation can resolve.
-    EXPECT_NEAR(d_qr, reference, 1e-6 * reference + 1e-16) << "pair " << pair << ": rotation " << angle << " rad, d_QR " << d_qr
-                                             << ", reference " << reference;
+    EXPECT_NEAR(d_qr, reference, 1e-6 * reference + 1e-16)
+        << "pair " << pair << ": rotation " << angle << " rad, d_QR " << d_qr << ", reference " << reference;
   }
   std::cout << "nearby lines: " << zeros << " of 40 d_QR exactly 0; worst absolute error " << worst << "\n";
   EXPECT_EQ(zeros, 0);
@@ -266,8 +267,8 @@ TEST(LineMetricsTest, DocumentsWhetherTheTriangleInequalityFailsForQuasiRiemanni
     const PluckerLine a = RandomLine(&rng, radius);
     const PluckerLine b = RandomLine(&rng, radius);
     const PluckerLine c = RandomLine(&rng, radius);
-    const double excess = QuasiRiemannianLineDistance(a, c) -
-                          (QuasiRiemannianLineDistance(a, b) + QuasiRiemannianLineDistance(b, c));
+    const double excess =
+        QuasiRiemannianLineDistance(a, c) - (QuasiRiemannianLineDistance(a, b) + QuasiRiemannianLineDistance(b, c));
     if (excess > 1e-12) {
       ++violations;
       worst = std::max(worst, excess);

@@ -24,7 +24,8 @@ Matrix6d MakeProblem(int kind, std::mt19937_64* rng) {
       const testing::RandomTrack track = testing::MakeRandomTrack(rng, 3 + static_cast<int>(10 * u(*rng)), sigma, 5);
       AlgebraicLineProblem problem;
       std::string message;
-      if (BuildAlgebraicLineProblem(track.views, &problem, &message) != TriangulationStatus::kOk) return Matrix6d::Identity();
+      if (BuildAlgebraicLineProblem(track.views, &problem, &message) != TriangulationStatus::kOk)
+        return Matrix6d::Identity();
       return problem.A;
     }
     case 2: {
@@ -87,8 +88,8 @@ TEST(LineOptaTest, CertifiedOptimumOnRandomAndNearDegenerateProblems) {
     EXPECT_GE(best.beta, opta.dual_bound - 1e-12 * trace);
   }
   EXPECT_EQ(enumeration_failures, 0);
-  std::cout << "worst relative duality gap " << worst_gap << ", worst enumeration disagreement "
-            << worst_disagreement << "\n";
+  std::cout << "worst relative duality gap " << worst_gap << ", worst enumeration disagreement " << worst_disagreement
+            << "\n";
 }
 
 TEST(LineOptaTest, EnumerationFindsAtMostEighteenStationaryPoints) {

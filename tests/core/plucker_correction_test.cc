@@ -13,9 +13,7 @@
 namespace plucker {
 namespace {
 
-double SignAlignedDifference(const Vector6d& a, const Vector6d& b) {
-  return std::min((a - b).norm(), (a + b).norm());
-}
+double SignAlignedDifference(const Vector6d& a, const Vector6d& b) { return std::min((a - b).norm(), (a + b).norm()); }
 
 // An independent nearest-point search on the unit Klein quadric K(1): every unit Klein point is
 // L = (cos w·U e₁ ; sin w·U e₂) for U ∈ SO(3), w ∈ R (the orthonormal representation). Maximise LᵀL̄
@@ -43,7 +41,8 @@ Vector6d BruteForceNearestKleinPoint(const Vector6d& target, std::mt19937_64* rn
       Eigen::Vector4d grad;
       for (int k = 0; k < 3; ++k) {
         grad(k) = (point(rotate(U, h * Eigen::Vector3d::Unit(k)), w).dot(target) -
-                   point(rotate(U, -h * Eigen::Vector3d::Unit(k)), w).dot(target)) / (2 * h);
+                   point(rotate(U, -h * Eigen::Vector3d::Unit(k)), w).dot(target)) /
+                  (2 * h);
       }
       grad(3) = (point(U, w + h).dot(target) - point(U, w - h).dot(target)) / (2 * h);
       if (grad.norm() == 0.0) break;

@@ -56,8 +56,7 @@ TEST(PluckerLineTest, ClosestPointsMatchBruteForce) {
       }
     }
     // Distance from the moment formula: |(d₁·m₂ + d₂·m₁)| / |d₁ × d₂|.
-    const double formula = std::abs(KleinForm(a.coords(), b.coords())) /
-                           a.direction().cross(b.direction()).norm();
+    const double formula = std::abs(KleinForm(a.coords(), b.coords())) / a.direction().cross(b.direction()).norm();
     EXPECT_NEAR(LineDistance(a, b), formula, 1e-9);
   }
 }
@@ -80,7 +79,8 @@ TEST(PluckerLineTest, TransformMatchesTransformedPoints) {
     const double s = 0.1 + 5.0 * std::uniform_real_distribution<double>(0, 1)(rng);
     const Eigen::Vector3d c = 10.0 * RandomUnit(&rng);
     const PluckerLine moved = TransformLine(PluckerLine::FromPoints(x, y), s, c);
-    const PluckerLine expected = PluckerLine::FromPoints(Eigen::Vector3d(s * x + c), Eigen::Vector3d(s * y + c)).Normalized();
+    const PluckerLine expected =
+        PluckerLine::FromPoints(Eigen::Vector3d(s * x + c), Eigen::Vector3d(s * y + c)).Normalized();
     EXPECT_LT((moved.SignAlignedTo(expected).coords() - expected.coords()).norm(), 1e-12);
   }
 }

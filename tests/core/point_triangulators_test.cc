@@ -120,8 +120,8 @@ TEST(PointTriangulatorsTest, BadInputGetsAClearPerTrackStatus) {
       for (size_t i = 0; i < cases.size(); ++i) {
         const Case& c = cases[i];
         if (name == "two-view" && c.views.size() != 2) continue;
-        SCOPED_TRACE(name + ", M = " + std::to_string(m) + ": " + c.what + " -> " + ToString(results[i].status) +
-                     " '" + results[i].message + "'");
+        SCOPED_TRACE(name + ", M = " + std::to_string(m) + ": " + c.what + " -> " + ToString(results[i].status) + " '" +
+                     results[i].message + "'");
         EXPECT_EQ(results[i].status, c.expected);
         EXPECT_NE(results[i].message.find(c.names_view), std::string::npos);
         if (c.expected == PointTriangulationStatus::kBehindCamera) {

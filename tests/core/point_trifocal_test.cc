@@ -152,8 +152,8 @@ TEST(PointTrifocalTest, VggRealDataBeatsTheReferencePoints) {
       behind += result.status == PointTriangulationStatus::kBehindCamera ? 1 : 0;
       for (size_t k = 0; k < views.size(); ++k) {
         // Our flag against the one computed for the reference point, independently.
-        const double ref_depth = set.depth_sign * views[k].P.leftCols<3>().determinant() *
-                                 (views[k].P * set.reference[t].homogeneous())(2);
+        const double ref_depth =
+            set.depth_sign * views[k].P.leftCols<3>().determinant() * (views[k].P * set.reference[t].homogeneous())(2);
         if (result.behind_camera[k] != (ref_depth <= 0.0)) ++cheirality_mismatch;
         const double e = result.reprojection_errors[k];
         const double r = (ProjectPoint(views[k].P, set.reference[t]) - views[k].point).norm();
@@ -167,8 +167,8 @@ TEST(PointTrifocalTest, VggRealDataBeatsTheReferencePoints) {
     std::printf("%s: %d tracks, %d observations, mean reprojection error %.6f px (reference %.6f), RMS %.6f (%.6f)\n",
                 c.name, tracks, observations, ours / observations, reference / observations,
                 std::sqrt(ours_sq / observations), std::sqrt(reference_sq / observations));
-    std::printf("%s: %d tracks behind a camera, %d cheirality flags differ from the reference points\n", c.name,
-                behind, cheirality_mismatch);
+    std::printf("%s: %d tracks behind a camera, %d cheirality flags differ from the reference points\n", c.name, behind,
+                cheirality_mismatch);
     EXPECT_EQ(failed, 0);
     EXPECT_EQ(cheirality_mismatch, 0);
     // Up to rounding: the house reference points are already (nearly) the per-track optimum.

@@ -7,7 +7,9 @@
 namespace plucker {
 namespace {
 
-double TensorNorm(const TrifocalTensor& t) { return std::sqrt(t[0].squaredNorm() + t[1].squaredNorm() + t[2].squaredNorm()); }
+double TensorNorm(const TrifocalTensor& t) {
+  return std::sqrt(t[0].squaredNorm() + t[1].squaredNorm() + t[2].squaredNorm());
+}
 
 TEST(TrifocalTensorTest, Eq34MatchesThe243TermSum) {
   std::mt19937 rng(1);
@@ -90,7 +92,8 @@ TEST(TrifocalTensorTest, FourConstraintsAreTheTopLeftBlock) {
     const testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 2.0);
     const TrifocalTensor t = TrifocalTensorFromCameras(track.views[0].P, track.views[1].P, track.views[2].P);
     Eigen::Vector3d x[3];
-    for (int k = 0; k < 3; ++k) x[k] = Eigen::Vector3d(track.views[k].point.x() / 1000, track.views[k].point.y() / 1000, 1);
+    for (int k = 0; k < 3; ++k)
+      x[k] = Eigen::Vector3d(track.views[k].point.x() / 1000, track.views[k].point.y() / 1000, 1);
     TrilinearValues f9;
     TrilinearJacobian j9;
     TrilinearValues4 f4;

@@ -47,8 +47,8 @@ int main() {
   for (Pose& pose : poses) {
     const Eigen::Vector2d p1 = project(pose, a) + Eigen::Vector2d(0.2, -0.1);
     const Eigen::Vector2d p2 = project(pose, b) + Eigen::Vector2d(-0.1, 0.15);
-    problem.AddResidualBlock(plucker::LineReprojectionCost<PinholeCameraModel>::Create(p1, p2), nullptr,
-                             pose.rotation, pose.translation, line, intrinsics);
+    problem.AddResidualBlock(plucker::LineReprojectionCost<PinholeCameraModel>::Create(p1, p2), nullptr, pose.rotation,
+                             pose.translation, line, intrinsics);
     problem.SetParameterBlockConstant(pose.rotation);
     problem.SetParameterBlockConstant(pose.translation);
   }

@@ -31,8 +31,8 @@ void Perturb(Reconstruction* model, colmap::image_t image, double angle, const E
              const Eigen::Vector3d& shift) {
   colmap::Image& im = model->images.at(image);
   const Eigen::Vector3d center = im.ProjectionCenter() + shift;
-  const Eigen::Matrix3d Rc = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix() *
-                             im.cam_from_world.RotationMatrix();
+  const Eigen::Matrix3d Rc =
+      Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix() * im.cam_from_world.RotationMatrix();
   im.cam_from_world.rotation = Eigen::Quaterniond(Rc);
   im.cam_from_world.translation = -Rc * center;
 }

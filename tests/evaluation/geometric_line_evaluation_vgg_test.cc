@@ -25,8 +25,8 @@ class GeometricVggTest : public ::testing::TestWithParam<const char*> {
   void SetUp() override {
     const std::string data = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/" + GetParam();
     if (!fs::exists(data)) GTEST_SKIP() << "VGG data not found at " << data << " (../shared is absent)";
-    dir_ = fs::temp_directory_path() / ("plucker_geometric_vgg_" + std::string(GetParam()) + "_" +
-                                        std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() /
+           ("plucker_geometric_vgg_" + std::string(GetParam()) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     const auto imported = testing::RunPlucker("import-vgg --input " + data + " --output " + dir_.string());
     ASSERT_EQ(imported.status, 0) << imported.output;
@@ -94,8 +94,8 @@ TEST_P(GeometricVggTest, CoverageAgreesWithDenseSamplingWithinItsBound) {
   ASSERT_TRUE(alignment.applied);
   const std::vector<MapLine> reference = MapLinesOf(reference_);
   const std::vector<MapLine> estimate = MapLinesOf(TransformedStructure(estimate_, alignment.reference_from_estimate));
-  std::cout << GetParam() << ": scene scale " << e.geometric.scene_scale << ", reference length "
-            << c.reference_length << ", estimate length " << c.estimate_length << "\n";
+  std::cout << GetParam() << ": scene scale " << e.geometric.scene_scale << ", reference length " << c.reference_length
+            << ", estimate length " << c.estimate_length << "\n";
   for (size_t k = 0; k < c.tau.size(); ++k) {
     const double spacing = c.tau[k] / 10.0;
     const auto recall = testing::SampleCoverage(reference, estimate, c.tau[k], spacing);
@@ -106,8 +106,7 @@ TEST_P(GeometricVggTest, CoverageAgreesWithDenseSamplingWithinItsBound) {
     std::cout << "  tau " << c.tau[k] << ": recall " << c.recall[k] << " (" << c.recall_fraction[k]
               << " of the reference; sampled " << recall.covered << " ± " << recall.bound << "), precision "
               << c.precision[k] << " (sampled " << precise.covered / c.estimate_length << " ± "
-              << precise.bound / c.estimate_length << "), inliers " << c.inliers[k] << "/"
-              << estimate.size() << "\n";
+              << precise.bound / c.estimate_length << "), inliers " << c.inliers[k] << "/" << estimate.size() << "\n";
   }
 }
 

@@ -35,8 +35,10 @@ TEST(LineAssociationTest, GateChecksAngleDistanceAndOverlap) {
   EXPECT_FALSE(AllowedLinePair(r, Segment(Vector3d(2.1, 0, 0), Vector3d(3, 0, 0)), Options(1.0), &pair));
   // 20° apart: out of a 15° gate, inside a 25° one.
   const Vector3d d(std::cos(20 * M_PI / 180), std::sin(20 * M_PI / 180), 0);
-  EXPECT_FALSE(AllowedLinePair(r, Segment(Vector3d(1, 0, 0) - 0.1 * d, Vector3d(1, 0, 0) + 0.1 * d), Options(1.0), &pair));
-  EXPECT_TRUE(AllowedLinePair(r, Segment(Vector3d(1, 0, 0) - 0.1 * d, Vector3d(1, 0, 0) + 0.1 * d), Options(1.0, 25), &pair));
+  EXPECT_FALSE(
+      AllowedLinePair(r, Segment(Vector3d(1, 0, 0) - 0.1 * d, Vector3d(1, 0, 0) + 0.1 * d), Options(1.0), &pair));
+  EXPECT_TRUE(
+      AllowedLinePair(r, Segment(Vector3d(1, 0, 0) - 0.1 * d, Vector3d(1, 0, 0) + 0.1 * d), Options(1.0, 25), &pair));
   EXPECT_NEAR(pair.angle_deg, 20.0, 1e-9);
   // The distance is measured where e lies over r: a segment that rises to 1.0 beyond r's end but is at
   // most 0.02 off over r passes a 0.03 gate (the slope is 0.1 per unit along x).
@@ -108,7 +110,8 @@ TEST(LineAssociationTest, RecoversTheShuffledCorrespondenceAndLeavesOutliersOut)
   ASSERT_TRUE(AssociateLines(maps.reference, maps.estimate, Options(0.02, 10.0), &association, &error)) << error;
   int correct = 0;
   for (const LinePair& pair : association.pairs) correct += maps.truth[pair.estimate] == pair.reference ? 1 : 0;
-  const int expected_pairs = static_cast<int>(std::count_if(maps.truth.begin(), maps.truth.end(), [](int t) { return t >= 0; }));
+  const int expected_pairs =
+      static_cast<int>(std::count_if(maps.truth.begin(), maps.truth.end(), [](int t) { return t >= 0; }));
   EXPECT_EQ(correct, expected_pairs);
   EXPECT_EQ(static_cast<int>(association.pairs.size()), expected_pairs);
   for (int j : association.unmatched_estimate) EXPECT_EQ(maps.truth[j], -1) << j;

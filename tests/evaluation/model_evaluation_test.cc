@@ -72,9 +72,11 @@ TEST(ModelEvaluationTest, NormalizedFrameIsInvariantToTheWorldFrame) {
   const Eigen::Vector3d c(40.0, -25.0, 12.0);
   const double s = 7.5;
   const ModelEvaluation here = EvaluateModel(reference, estimate, EvaluationFrame::kNormalized);
-  const ModelEvaluation moved = EvaluateModel(Moved(reference, s, q, c), Moved(estimate, s, q, c), EvaluationFrame::kNormalized);
+  const ModelEvaluation moved =
+      EvaluateModel(Moved(reference, s, q, c), Moved(estimate, s, q, c), EvaluationFrame::kNormalized);
   const ModelEvaluation world_here = EvaluateModel(reference, estimate, EvaluationFrame::kWorld);
-  const ModelEvaluation world_moved = EvaluateModel(Moved(reference, s, q, c), Moved(estimate, s, q, c), EvaluationFrame::kWorld);
+  const ModelEvaluation world_moved =
+      EvaluateModel(Moved(reference, s, q, c), Moved(estimate, s, q, c), EvaluationFrame::kWorld);
   // Rotation is not removed by the normalisation, so compare rotation-invariant pieces: d_QR depends
   // on the frame's rotation only through the sphere's symmetry, which rotations preserve.
   EXPECT_NEAR(here.qr.rms, moved.qr.rms, 1e-9 * here.qr.rms);

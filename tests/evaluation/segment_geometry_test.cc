@@ -108,17 +108,17 @@ TEST(SegmentGeometryTest, IntervalMatchesDenseSamplingOnRandomPairs) {
 TEST(SegmentGeometryTest, DegenerateSegments) {
   double t0, t1;
   // b is a point: a ball.
-  ASSERT_TRUE(ParametersWithin(Vector3d(-1, 0.3, 0), Vector3d(1, 0.3, 0), Vector3d::Zero(), Vector3d::Zero(), 0.5, &t0,
-                               &t1));
+  ASSERT_TRUE(
+      ParametersWithin(Vector3d(-1, 0.3, 0), Vector3d(1, 0.3, 0), Vector3d::Zero(), Vector3d::Zero(), 0.5, &t0, &t1));
   EXPECT_NEAR(t1 - t0, 2.0 * 0.4 / 2.0, 1e-15);
   // a is a point: within (zero extent) or not.
-  ASSERT_TRUE(ParametersWithin(Vector3d(0, 0.1, 0), Vector3d(0, 0.1, 0), Vector3d(-1, 0, 0), Vector3d(1, 0, 0), 0.2, &t0,
-                               &t1));
+  ASSERT_TRUE(
+      ParametersWithin(Vector3d(0, 0.1, 0), Vector3d(0, 0.1, 0), Vector3d(-1, 0, 0), Vector3d(1, 0, 0), 0.2, &t0, &t1));
   EXPECT_EQ(t0, t1);
-  EXPECT_FALSE(ParametersWithin(Vector3d(0, 0.3, 0), Vector3d(0, 0.3, 0), Vector3d(-1, 0, 0), Vector3d(1, 0, 0), 0.2,
-                                &t0, &t1));
-  EXPECT_FALSE(ParametersWithin(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 0, 0), Vector3d(1, 0, 0), -1.0, &t0,
-                                &t1));
+  EXPECT_FALSE(
+      ParametersWithin(Vector3d(0, 0.3, 0), Vector3d(0, 0.3, 0), Vector3d(-1, 0, 0), Vector3d(1, 0, 0), 0.2, &t0, &t1));
+  EXPECT_FALSE(
+      ParametersWithin(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 0, 0), Vector3d(1, 0, 0), -1.0, &t0, &t1));
 }
 
 }  // namespace

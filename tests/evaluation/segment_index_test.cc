@@ -19,7 +19,8 @@ double SegmentDistance(const SegmentIndex::Segment& a, const SegmentIndex::Segme
   auto f = [&](double t) { return PointSegmentDistance(a.p1 + t * (a.p2 - a.p1), b.p1, b.p2); };
   for (int i = 0; i < 200; ++i) {
     const double m1 = lo + (hi - lo) / 3.0, m2 = hi - (hi - lo) / 3.0;
-    if (f(m1) < f(m2)) hi = m2; else lo = m1;
+    if (f(m1) < f(m2)) hi = m2;
+    else lo = m1;
   }
   return f(0.5 * (lo + hi));
 }

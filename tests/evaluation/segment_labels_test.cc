@@ -32,16 +32,16 @@ TEST(SegmentLabelsTest, DetectedSegmentsTakeTheLabelOfTheReferenceSegmentTheyLie
   for (colmap::line3D_t id : {10, 11, 12}) lines[id].line = PluckerLine::FromPoints({0, 0, 1}, {1, 0, 1});
 
   colmap::Reconstruction detected = OneImage();
-  Add(&detected, 1, 0, {10, 1.5}, {90, 1.5});      // 1.5 px off, inside: label of 10/11
-  Add(&detected, 1, 1, {10, 2.5}, {90, 2.5});      // 2.5 px off: none
-  Add(&detected, 1, 2, {0, 0}, {100, 6});          // 3.4° off: none
-  Add(&detected, 1, 3, {60, 0.5}, {160, 0.5});     // overlaps 40 of 100: none
-  Add(&detected, 1, 4, {70, 0.5}, {130, 0.5});     // overlaps 30 of its 60 (half the shorter): label
-  Add(&detected, 1, 5, {1, 120}, {1, 150});        // on 12
-  Add(&detected, 1, 6, {310, 300}, {390, 300});    // on the untracked segment: none
-  Add(&detected, 2, 0, {20, 49}, {80, 49});        // image 2, on 11's segment there
+  Add(&detected, 1, 0, {10, 1.5}, {90, 1.5});    // 1.5 px off, inside: label of 10/11
+  Add(&detected, 1, 1, {10, 2.5}, {90, 2.5});    // 2.5 px off: none
+  Add(&detected, 1, 2, {0, 0}, {100, 6});        // 3.4° off: none
+  Add(&detected, 1, 3, {60, 0.5}, {160, 0.5});   // overlaps 40 of 100: none
+  Add(&detected, 1, 4, {70, 0.5}, {130, 0.5});   // overlaps 30 of its 60 (half the shorter): label
+  Add(&detected, 1, 5, {1, 120}, {1, 150});      // on 12
+  Add(&detected, 1, 6, {310, 300}, {390, 300});  // on the untracked segment: none
+  Add(&detected, 2, 0, {20, 49}, {80, 49});      // image 2, on 11's segment there
   const SegmentLabels labels = LabelSegmentsOnReference(reference, lines, detected);
-  ASSERT_EQ(labels.lines.size(), 2u);               // {10, 11} and {12}
+  ASSERT_EQ(labels.lines.size(), 2u);  // {10, 11} and {12}
   EXPECT_EQ(labels.lines.at(0).size(), 2u);
   EXPECT_EQ(labels.label.size(), 4u);
   EXPECT_EQ(labels.label.at({1, 0}), 0);

@@ -54,7 +54,8 @@ TEST(Line3DppLinesTest, BadInputIsNamedByFileAndLine) {
       {"1 0 0 0 0 0 0 0\n", file + ":1: 3D segment 1: its endpoints coincide"},
       {"1 0 0 0 1 x 1 0\n", file + ":1: P2Y (field 6): 'x' is not a number"},
       {"1 0 0 0 1 1 1 1 -3 0 1 2 3 4\n", file + ":1: CAM_ID (field 9): '-3' is not a non-negative integer"},
-      {std::string(kTwoLines) + "1 0 0 0 1 1 1 1 3 0 1 2 3 nan\n", file + ":3: 2D endpoint (field 14): 'nan' is not finite"},
+      {std::string(kTwoLines) + "1 0 0 0 1 1 1 1 3 0 1 2 3 nan\n",
+       file + ":3: 2D endpoint (field 14): 'nan' is not finite"},
   };
   for (const Case& c : cases) {
     const Status status = ReadText(dir, c.text, &map);

@@ -42,7 +42,7 @@ TEST(LineMapObjTest, ReadsAHandWrittenFileAsTheFormatDescribesIt) {
   EXPECT_EQ(map.segments[1].p2, Eigen::Vector3d(1, 2, 0));
   EXPECT_EQ(map.segments[2].p1, Eigen::Vector3d(1, 2, 0));
   EXPECT_EQ(map.segments[2].p2, Eigen::Vector3d(1, 2, 3));
-  EXPECT_EQ(map.segments[3].p1, Eigen::Vector3d(1, 2, 3));   // -2 from vertex 5: vertex 4
+  EXPECT_EQ(map.segments[3].p1, Eigen::Vector3d(1, 2, 3));  // -2 from vertex 5: vertex 4
   EXPECT_EQ(map.segments[3].p2, Eigen::Vector3d(9, 9, 9));
   for (size_t k = 0; k < 4; ++k) EXPECT_EQ(map.segments[k].id, k + 1);
   EXPECT_TRUE(map.points.empty());

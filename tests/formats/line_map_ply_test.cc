@@ -29,7 +29,8 @@ TEST(LineMapPlyTest, WrittenFileHasTheDescribedHeaderAndReadsBack) {
   const std::string expected_header =
       "element vertex " + std::to_string(2 * written.segments.size() + written.points.size()) +
       "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\nproperty uchar green\n"
-      "property uchar blue\nelement edge " + std::to_string(written.segments.size()) +
+      "property uchar blue\nelement edge " +
+      std::to_string(written.segments.size()) +
       "\nproperty int vertex1\nproperty int vertex2\nproperty uint line3d_id\nproperty uint track_length\n"
       "property double error\nend_header\n";
   EXPECT_EQ(text.rfind("ply\nformat ascii 1.0\n", 0), 0u);
@@ -96,7 +97,8 @@ TEST(LineMapPlyTest, BadInputIsNamed) {
       {"ply\nformat binary_big_endian 1.0\nend_header\n",
        file + ":2: binary_big_endian PLY is not supported (ascii and binary_little_endian are)"},
       {"ply\nformat ascii 1.0\nelement vertex 2\n", file + ":3: the header has no 'end_header' (truncated?)"},
-      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nproperty double z\nend_header\n0 0 0\n",
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nproperty double "
+       "z\nend_header\n0 0 0\n",
        file + ": no 'edge' element with vertex1, vertex2: not a line map"},
       {header + "0 0 0\n1 0 0\n0\n", file + ":13: file ends inside edge 0 vertex2 (truncated?)"},
       {header + "0 0 0\n1 nan 0\n0 1\n", file + ":12: vertex 1 y: 'nan' is not finite"},
@@ -104,7 +106,8 @@ TEST(LineMapPlyTest, BadInputIsNamed) {
       {header + "0 0 0\n1 0 0\n0 1.5\n", file + ":13: edge 0 vertex2: '1.5' is not an integer"},
       {header + "0 0 0\n0 0 0\n0 1\n", file + ": edge 0: its two vertices coincide"},
       {header + "0 0 0\n1 0 0\n0 1\n7\n", file + ":14: data after the last element (the header's counts are wrong)"},
-      {"ply\nformat ascii 1.0\nelement vertex 2\nproperty quad x\nend_header\n", file + ":4: unknown property type 'quad'"},
+      {"ply\nformat ascii 1.0\nelement vertex 2\nproperty quad x\nend_header\n",
+       file + ":4: unknown property type 'quad'"},
   };
   for (const Case& c : cases) {
     const Status status = ReadText(dir, c.text, &map);

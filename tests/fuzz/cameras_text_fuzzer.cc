@@ -6,7 +6,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using plucker::colmap::Reconstruction;
   return plucker::fuzz::FuzzModelFile(
       "cameras.txt", data, size,
-      [](const Reconstruction& base, Reconstruction* model) { (void)base; (void)model; },
+      [](const Reconstruction& base, Reconstruction* model) {
+        (void)base;
+        (void)model;
+      },
       [](const std::string& path, Reconstruction* model) { return plucker::colmap::ReadCamerasText(path, model); },
       [](const Reconstruction& model) { return plucker::colmap::CamerasText(model); },
       [](const Reconstruction& a, const Reconstruction& b) { return a.cameras == b.cameras; });

@@ -38,7 +38,8 @@ inline colmap::Reconstruction BaseModel() {
 // A per-process scratch directory (in /dev/shm when there is one: the harnesses write a file per input).
 inline const std::string& ScratchDirectory() {
   static const std::string dir = [] {
-    const std::filesystem::path base = std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
+    const std::filesystem::path base =
+        std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
     const std::filesystem::path path = base / ("plucker_fuzz_" + std::to_string(::getpid()));
     std::filesystem::create_directories(path);
     return path.string();

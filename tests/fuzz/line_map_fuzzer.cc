@@ -31,8 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!formats::LineMapModel(map, "map", &model).ok()) return 0;  // e.g. a repeated id
   fuzz::Require(colmap::ValidateReconstruction(model).ok(), "the model of a line map is valid");
   formats::LineMapFile again;
-  fuzz::Require(formats::ReadLineMapObj(fuzz::WriteFile("again.obj", formats::LineMapObj(formats::LineMapOf(model, false))),
-                                         &again)
+  fuzz::Require(formats::ReadLineMapObj(
+                    fuzz::WriteFile("again.obj", formats::LineMapObj(formats::LineMapOf(model, false))), &again)
                     .ok(),
                 "the exported OBJ reads again");
   fuzz::Require(again.segments.size() == model.lines3D.size(), "every line comes back from the OBJ");

@@ -10,8 +10,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   colmap::LineMatches matches;
   if (!colmap::ReadLineMatches(path, base, &matches).ok()) return 0;
   colmap::LineMatches again;
-  fuzz::Require(colmap::ReadLineMatches(fuzz::WriteFile("again.txt", colmap::LineMatchesText(matches)), base, &again).ok(),
-                "written matches read again");
+  fuzz::Require(
+      colmap::ReadLineMatches(fuzz::WriteFile("again.txt", colmap::LineMatchesText(matches)), base, &again).ok(),
+      "written matches read again");
   fuzz::Require(again == matches, "matches round trip");
   return 0;
 }

@@ -6,7 +6,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using plucker::colmap::Reconstruction;
   return plucker::fuzz::FuzzModelFile(
       "lines2D.txt", data, size,
-      [](const Reconstruction& base, Reconstruction* model) { model->cameras = base.cameras; model->images = base.images; model->points3D = base.points3D; },
+      [](const Reconstruction& base, Reconstruction* model) {
+        model->cameras = base.cameras;
+        model->images = base.images;
+        model->points3D = base.points3D;
+      },
       [](const std::string& path, Reconstruction* model) { return plucker::colmap::ReadLines2DText(path, model); },
       [](const Reconstruction& model) { return plucker::colmap::Lines2DText(model); },
       [](const Reconstruction& a, const Reconstruction& b) { return a.segments2D == b.segments2D; });

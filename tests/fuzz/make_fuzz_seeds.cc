@@ -14,8 +14,8 @@
 #include "fuzz_support.h"
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/colmap/io/line_descriptors_io.h"
-#include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/io/line_io_text.h"
+#include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
 #include "plucker/formats/line_map_obj.h"
@@ -130,7 +130,8 @@ Corpus MakeCorpus() {
     limap += std::to_string(segment.id) + " " + std::to_string(line.track.size()) + " " +
              std::to_string(line.track.size()) + "\n" + xyz(segment.p1) + "\n" + xyz(segment.p2) + "\n" + images +
              "\n" + ids + "\n";
-    line3dpp += "1 " + xyz(segment.p1) + " " + xyz(segment.p2) + " " + std::to_string(line.track.size()) + supports + "\n";
+    line3dpp +=
+        "1 " + xyz(segment.p1) + " " + xyz(segment.p2) + " " + std::to_string(line.track.size()) + supports + "\n";
     l3d += xyz(segment.p1) + " " + xyz(segment.p2) + "\n";
   }
   std::string ply;

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "plucker/colmap/scene/model_checks.h"
 #include "plucker/base/status.h"
+#include "plucker/colmap/scene/model_checks.h"
 
 namespace plucker::fuzz {
 

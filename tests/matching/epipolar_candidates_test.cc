@@ -50,8 +50,7 @@ TEST(EpipolarCandidatesTest, TruePairsAreCandidatesWithTheTrue3DSegment) {
         // rays to the true endpoints and the other camera's plane through the true line.
         double min_sin = 1.0;
         for (const auto& [from, to] : {std::make_pair(v, w), std::make_pair(w, v)}) {
-          const Eigen::Vector3d normal =
-              (line.p1 - views[to].center).cross(line.p2 - views[to].center).normalized();
+          const Eigen::Vector3d normal = (line.p1 - views[to].center).cross(line.p2 - views[to].center).normalized();
           for (const Eigen::Vector3d* X : {&line.p1, &line.p2}) {
             min_sin = std::min(min_sin, std::abs(normal.dot((*X - views[from].center).normalized())));
           }
@@ -62,7 +61,8 @@ TEST(EpipolarCandidatesTest, TruePairsAreCandidatesWithTheTrue3DSegment) {
         // Both 3D endpoints on the true line, and the extent is the true one.
         const PluckerLine truth = line.line;
         for (const Eigen::Vector3d* X : {&found->X1, &found->X2}) {
-          const Eigen::Vector3d to_line = (*X - line.p1) - (*X - line.p1).dot(truth.UnitDirection()) * truth.UnitDirection();
+          const Eigen::Vector3d to_line =
+              (*X - line.p1) - (*X - line.p1).dot(truth.UnitDirection()) * truth.UnitDirection();
           EXPECT_LT(to_line.norm(), 1e-8);
         }
         EXPECT_NEAR((found->X2 - found->X1).norm(), (line.p2 - line.p1).norm(), 1e-7);

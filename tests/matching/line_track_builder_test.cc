@@ -33,7 +33,8 @@ struct Fixture {
   std::vector<PairwiseLineMatch> TrueChains() const {
     std::vector<PairwiseLineMatch> matches;
     for (const auto& [id, list] : members) {
-      for (size_t k = 1; k < list.size(); ++k) matches.push_back({list[k - 1].view, list[k - 1].segment, list[k].view, list[k].segment, 1.0});
+      for (size_t k = 1; k < list.size(); ++k)
+        matches.push_back({list[k - 1].view, list[k - 1].segment, list[k].view, list[k].segment, 1.0});
     }
     return matches;
   }
@@ -42,12 +43,14 @@ struct Fixture {
 TEST(LineTrackBuilderTest, TrueMatchesGiveTheTrueTracks) {
   const Fixture f;
   TrackBuildStats stats;
-  const std::vector<std::vector<TrackNode>> tracks = BuildLineTracks(f.views, f.TrueChains(), LineMatchingOptions(), &stats);
+  const std::vector<std::vector<TrackNode>> tracks =
+      BuildLineTracks(f.views, f.TrueChains(), LineMatchingOptions(), &stats);
   int expected = 0;
   for (const auto& [id, list] : f.members) expected += list.size() >= 2;
   ASSERT_EQ(static_cast<int>(tracks.size()), expected);
   for (const std::vector<TrackNode>& track : tracks) {
-    const colmap::line3D_t truth = f.sim.truth.at({f.views[track[0].view].image_id, f.views[track[0].view].segments[track[0].segment].segment_id});
+    const colmap::line3D_t truth =
+        f.sim.truth.at({f.views[track[0].view].image_id, f.views[track[0].view].segments[track[0].segment].segment_id});
     EXPECT_EQ(track, f.members.at(truth));
     EXPECT_TRUE(std::is_sorted(track.begin(), track.end()));
   }
@@ -55,7 +58,8 @@ TEST(LineTrackBuilderTest, TrueMatchesGiveTheTrueTracks) {
 }
 
 // A wrong match joining two lines' tracks is refused — by the same-image check when an image holds both
-// lines, else by the reprojection check — and the rest completes. The strongest match goes first, so the wrong one is tried after the tracks have formed.
+// lines, else by the reprojection check — and the rest completes. The strongest match goes first, so the wrong one is
+// tried after the tracks have formed.
 TEST(LineTrackBuilderTest, WrongMergesAreRefused) {
   const Fixture f;
   std::vector<PairwiseLineMatch> matches = f.TrueChains();
@@ -84,7 +88,8 @@ TEST(LineTrackBuilderTest, WrongMergesAreRefused) {
 TEST(LineTrackBuilderTest, NumberTracksDropsShortOnes) {
   const Fixture f;
   TrackBuildStats stats;
-  const std::vector<std::vector<TrackNode>> tracks = BuildLineTracks(f.views, f.TrueChains(), LineMatchingOptions(), &stats);
+  const std::vector<std::vector<TrackNode>> tracks =
+      BuildLineTracks(f.views, f.TrueChains(), LineMatchingOptions(), &stats);
   for (int min_views : {2, 3, 5}) {
     LineMatchingOptions options;
     options.min_track_views = min_views;

@@ -33,7 +33,8 @@ Matched MatchSimulated(const simulation::SimulationOptions& scene, const LineMat
     for (auto& [id, image] : m.model.images) image.points2D.clear();
   }
   EXPECT_TRUE(MatchModelLines(&m.model, nullptr, options, &m.report)) << m.report.message;
-  m.score = evaluation::ScoreLineTracks(m.model, evaluation::LabelsFromTruth(m.sim.truth, m.sim.lines), &m.report.matches);
+  m.score =
+      evaluation::ScoreLineTracks(m.model, evaluation::LabelsFromTruth(m.sim.truth, m.sim.lines), &m.report.matches);
   return m;
 }
 
@@ -111,7 +112,9 @@ TEST(MatchModelLinesTest, ModelWithoutPointsFallsBackToFrustaAndSaysSo) {
 TEST(MatchModelLinesTest, LinesAlongTheMotionAreExplained) {
   simulation::SimulatedDetections sim;
   std::string error;
-  ASSERT_TRUE(simulation::SimulateLineDetections(testing::LinesAlongTheMotion(6), testing::CleanDetections(), &sim, &error)) << error;
+  ASSERT_TRUE(
+      simulation::SimulateLineDetections(testing::LinesAlongTheMotion(6), testing::CleanDetections(), &sim, &error))
+      << error;
   ASSERT_GT(sim.model.segments2D.size(), 100u);
   colmap::Reconstruction model = sim.model;
   LineMatchingReport report;
@@ -124,7 +127,8 @@ TEST(MatchModelLinesTest, LinesAlongTheMotionAreExplained) {
 }
 
 TEST(MatchModelLinesTest, DescriptorsThatDoNotMatchTheSegmentsAreRefused) {
-  const simulation::SimulatedDetections sim = SimulateDetections(Scene("planes", 4, 20), simulation::DetectionSimulationOptions());
+  const simulation::SimulatedDetections sim =
+      SimulateDetections(Scene("planes", 4, 20), simulation::DetectionSimulationOptions());
   colmap::LineDescriptors descriptors;
   for (const auto& [key, segment] : sim.model.segments2D) descriptors[key.first][key.second] = colmap::LineDescriptor{};
   descriptors[2].erase(descriptors[2].begin());

@@ -28,7 +28,8 @@ TEST(MatchingViewTest, SegmentsAreInThePinholeImageWithPlanesThroughTheirLine) {
       EXPECT_LT((s.x1 - (camera.CalibrationMatrix() * camera.CamFromImg(raw.p1)).hnormalized()).norm(), 1e-9);
       // The back-projected plane holds the camera centre and the true 3D segment.
       const colmap::Line3D& line = sim.lines.at(sim.truth.at({view.image_id, s.segment_id}));
-      for (const Eigen::Vector3d& X : {view.center, line.p1, line.p2}) EXPECT_LT(std::abs(s.plane.dot(X.homogeneous())), 1e-9);
+      for (const Eigen::Vector3d& X : {view.center, line.p1, line.p2})
+        EXPECT_LT(std::abs(s.plane.dot(X.homogeneous())), 1e-9);
       // Rays are depth-scaled: centre + depth·ray reaches the point at that depth.
       const Eigen::Vector3d X = view.center + 3.0 * s.ray1;
       EXPECT_NEAR(view.Depth(X), 3.0, 1e-12);
@@ -80,8 +81,9 @@ TEST(MatchingViewTest, BadInputIsNamed) {
   auto& segment = model.segments2D.begin()->second;
   segment.p1.x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(BuildMatchingViews(model, nullptr, LineMatchingOptions(), &views, &error));
-  EXPECT_NE(error.find("segment " + std::to_string(segment.segment_id) + " of image " + std::to_string(segment.image_id)),
-            std::string::npos)
+  EXPECT_NE(
+      error.find("segment " + std::to_string(segment.segment_id) + " of image " + std::to_string(segment.image_id)),
+      std::string::npos)
       << error;
 }
 
@@ -93,14 +95,16 @@ TEST(MatchingViewTest, DescriptorsMustDescribeExactlyTheSegments) {
   std::string error;
   ASSERT_TRUE(BuildMatchingViews(sim.model, &descriptors, LineMatchingOptions(), &views, &error)) << error;
   for (const MatchingView& view : views) {
-    for (const MatchingSegment& s : view.segments) EXPECT_EQ(s.descriptor, &descriptors.at(view.image_id).at(s.segment_id));
+    for (const MatchingSegment& s : view.segments)
+      EXPECT_EQ(s.descriptor, &descriptors.at(view.image_id).at(s.segment_id));
   }
   // One missing, one extra: the first segment at fault is named (colmap::CheckLineDescriptors).
   const std::pair<colmap::image_t, colmap::segment_t> key = std::next(sim.model.segments2D.begin(), 3)->first;
   colmap::LineDescriptors missing = descriptors;
   missing[key.first].erase(key.second);
   EXPECT_FALSE(BuildMatchingViews(sim.model, &missing, LineMatchingOptions(), &views, &error));
-  EXPECT_NE(error.find("segment " + std::to_string(key.second) + " of image " + std::to_string(key.first) + " has no descriptor"),
+  EXPECT_NE(error.find("segment " + std::to_string(key.second) + " of image " + std::to_string(key.first) +
+                       " has no descriptor"),
             std::string::npos)
       << error;
   colmap::LineDescriptors extra = descriptors;

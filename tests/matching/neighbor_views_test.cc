@@ -45,7 +45,8 @@ TEST(NeighborViewsTest, CoVisibilityPicksTheImagesSharingMostPoints) {
       worst_chosen = std::min(worst_chosen, SharedPoints(sim.model, views[v].image_id, views[w].image_id));
     }
     for (size_t w = 0; w < views.size(); ++w) {
-      if (w == v || std::count(neighbors.neighbors[v].begin(), neighbors.neighbors[v].end(), static_cast<int>(w))) continue;
+      if (w == v || std::count(neighbors.neighbors[v].begin(), neighbors.neighbors[v].end(), static_cast<int>(w)))
+        continue;
       EXPECT_LE(SharedPoints(sim.model, views[v].image_id, views[w].image_id), worst_chosen);
     }
   }

@@ -5,25 +5,26 @@
 #include <algorithm>
 
 #include "plucker/ceres/line_ml.h"
-#include "plucker/metrics/line_metrics.h"
 #include "plucker/evaluation/model_evaluation.h"
-#include "plucker/simulation/model_simulation.h"
+#include "plucker/metrics/line_metrics.h"
 #include "plucker/sim/trajectory_scene.h"
+#include "plucker/simulation/model_simulation.h"
 
 namespace plucker::model {
 namespace {
 
-using colmap::Reconstruction;
 using colmap::Camera;
 using colmap::CameraModelNameToId;
 using colmap::Image;
 using colmap::image_t;
-using colmap::LineSegment2D;
-using colmap::segment_t;
 using colmap::line3D_t;
+using colmap::LineSegment2D;
+using colmap::Reconstruction;
+using colmap::segment_t;
 using colmap::ValidateReconstruction;
 
-evaluation::ModelEvaluation SimulateAndTriangulate(double noise, const std::string& camera, const std::string& scene = "planes") {
+evaluation::ModelEvaluation SimulateAndTriangulate(double noise, const std::string& camera,
+                                                   const std::string& scene = "planes") {
   simulation::SimulationOptions options;
   options.noise_px = noise;
   options.camera_model = camera;
@@ -137,7 +138,8 @@ TEST(ModelLineTriangulationTest, CollinearCentresRecoverTheLinesAndReportTheDege
       }
       EXPECT_FALSE(report.notes.empty()) << where;  // the algebraic optimum was the path for most tracks
       for (const auto& [id, line] : model.lines3D) {
-        EXPECT_LT(QuasiRiemannianLineDistance(line.line, scene.segments[id - 1].Line()), 1e-8) << where << " line " << id;
+        EXPECT_LT(QuasiRiemannianLineDistance(line.line, scene.segments[id - 1].Line()), 1e-8)
+            << where << " line " << id;
         EXPECT_LT(line.error, 1e-6) << where << " line " << id;
       }
       EXPECT_TRUE(ValidateReconstruction(model).ok()) << where;

@@ -8,14 +8,14 @@
 namespace plucker::model {
 namespace {
 
-using colmap::Reconstruction;
-using colmap::kInvalidPoint3DId;
-using colmap::point3D_t;
-using colmap::image_t;
 using colmap::Image;
-using colmap::TrackElement;
-using colmap::Point3D;
+using colmap::image_t;
+using colmap::kInvalidPoint3DId;
 using colmap::point2D_t;
+using colmap::Point3D;
+using colmap::point3D_t;
+using colmap::Reconstruction;
+using colmap::TrackElement;
 using colmap::ValidateReconstruction;
 
 TEST(ModelPointTriangulationTest, NoiseFreePointsAreExactThroughDistortion) {
@@ -28,7 +28,8 @@ TEST(ModelPointTriangulationTest, NoiseFreePointsAreExactThroughDistortion) {
     ASSERT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
     const ModelPointTriangulationReport report = TriangulateModelPoints(FindPointTriangulator("trifocal"), &input);
     EXPECT_EQ(report.triangulated, report.tracks) << camera;
-    const evaluation::ModelEvaluation e = evaluation::EvaluateModel(reference, input, evaluation::EvaluationFrame::kWorld);
+    const evaluation::ModelEvaluation e =
+        evaluation::EvaluateModel(reference, input, evaluation::EvaluationFrame::kWorld);
     EXPECT_LT(e.point_error.rms, 1e-9) << camera;
     EXPECT_LT(e.points_reprojection_px.rms, 1e-6) << camera;
   }
@@ -84,7 +85,8 @@ TEST(ModelPointTriangulationTest, TracksThatSeeAnImageTwiceAreKept) {
   EXPECT_TRUE(report.skipped.empty()) << report.skipped.front();
   EXPECT_EQ(report.triangulated, report.tracks);
   ASSERT_EQ(report.notes.size(), 2u);
-  const std::string expected = "image " + std::to_string(first.image_id) + " keypoint " + std::to_string(first.point2D_idx);
+  const std::string expected =
+      "image " + std::to_string(first.image_id) + " keypoint " + std::to_string(first.point2D_idx);
   EXPECT_NE(report.notes[0].find("point 5"), std::string::npos) << report.notes[0];
   EXPECT_NE(report.notes[0].find(expected + ")"), std::string::npos) << report.notes[0];
   EXPECT_LT((input.points3D.at(5).xyz - reference.points3D.at(5).xyz).norm(), 1e-9);
@@ -107,8 +109,10 @@ TEST(ModelPointTriangulationTest, TwoViewUsesTheBestConditionedPairOfLongerTrack
   EXPECT_TRUE(report.skipped.empty()) << report.skipped.front();
   EXPECT_EQ(report.triangulated, report.tracks);
   ASSERT_EQ(report.notes.size(), 1u);
-  EXPECT_NE(report.notes[0].find("two-view: " + std::to_string(longer) + " points"), std::string::npos) << report.notes[0];
-  const evaluation::ModelEvaluation e = evaluation::EvaluateModel(reference, input, evaluation::EvaluationFrame::kWorld);
+  EXPECT_NE(report.notes[0].find("two-view: " + std::to_string(longer) + " points"), std::string::npos)
+      << report.notes[0];
+  const evaluation::ModelEvaluation e =
+      evaluation::EvaluateModel(reference, input, evaluation::EvaluationFrame::kWorld);
   EXPECT_LT(e.point_error.rms, 1e-9);
 }
 
@@ -126,13 +130,14 @@ TEST(ModelPointTriangulationTest, SameResultForAnyThreadCount) {
   input.points3D.at(7).track.resize(1);
   input.points3D.at(8).track.push_back(input.points3D.at(8).track.front());
   Reconstruction one = input;
-  const ModelPointTriangulationReport report_one = TriangulateModelPoints(FindPointTriangulator("trifocal"), &one, {}, 1);
+  const ModelPointTriangulationReport report_one =
+      TriangulateModelPoints(FindPointTriangulator("trifocal"), &one, {}, 1);
   ASSERT_EQ(report_one.skipped.size(), 1u);
   for (const int threads : {2, 3, 8}) {
     Reconstruction many = input;
     int last_done = 0;
-    const ModelPointTriangulationReport report =
-        TriangulateModelPoints(FindPointTriangulator("trifocal"), &many, [&](int done, int) { last_done = done; }, threads);
+    const ModelPointTriangulationReport report = TriangulateModelPoints(
+        FindPointTriangulator("trifocal"), &many, [&](int done, int) { last_done = done; }, threads);
     EXPECT_TRUE(many == one) << threads << " threads";
     EXPECT_EQ(report.skipped, report_one.skipped);
     EXPECT_EQ(report.notes, report_one.notes);

@@ -55,7 +55,7 @@ TEST(DetectionView, UndistortedCamerasUseTheOriginalScaled) {
             1e-12);
   EXPECT_EQ(half.ToOriginal({100.0, 50.0}), Eigen::Vector2d(200.0, 100.0));
   EXPECT_TRUE(half.IsInterior({10.0, 100.0}, 5.0));
-  EXPECT_FALSE(half.IsInterior({2.0, 100.0}, 5.0));   // 4 px from the left edge of the original
+  EXPECT_FALSE(half.IsInterior({2.0, 100.0}, 5.0));    // 4 px from the left edge of the original
   EXPECT_FALSE(half.IsInterior({100.0, 238.0}, 5.0));  // 4 px from the bottom
   EXPECT_TRUE(half.IsInterior({3.0, 100.0}, 5.0));
   EXPECT_TRUE(skewed.IsValid({0.0, 0.0}));
@@ -69,9 +69,9 @@ TEST(DetectionView, UndistortedCamerasUseTheOriginalScaled) {
 TEST(DetectionView, DistortedCamerasInvertPluckersUnprojectionAndHoldTheWholeImage) {
   for (const colmap::Camera& camera : TestCameras()) {
     for (int max_size : {0, 400}) {
-      SCOPED_TRACE(camera.ModelName() + " params[3]=" +
-                   (camera.params.size() > 3 ? std::to_string(camera.params[3]) : std::string("none")) + " max " +
-                   std::to_string(max_size));
+      SCOPED_TRACE(camera.ModelName() +
+                   " params[3]=" + (camera.params.size() > 3 ? std::to_string(camera.params[3]) : std::string("none")) +
+                   " max " + std::to_string(max_size));
       const DetectionView view(camera, nullptr, max_size);
       if (!view.resamples()) continue;
       int valid = 0;
@@ -128,7 +128,8 @@ TEST(DetectionView, ResampledCanvasPutsEdgesWhereThePinholeCameraSeesThem) {
       // The original image: original pixel → model raw pixel → pinhole point.
       const cv::Mat original = testing::RenderRectangle(640, 480, x0, y0, x1, y1, [&](const Eigen::Vector2d& o) {
         const Eigen::Vector2d raw =
-            map_or_null ? Eigen::Vector2d(map.model_from_original.leftCols<2>() * o + map.model_from_original.col(2)) : o;
+            map_or_null ? Eigen::Vector2d(map.model_from_original.leftCols<2>() * o + map.model_from_original.col(2))
+                        : o;
         return model::ToPinholeImage(camera, raw);
       });
       for (int max_size : {0, 320}) {

@@ -26,7 +26,8 @@ cv::Mat Mondrian(int width, int height, unsigned seed) {
   }
   for (int k = 0; k < 30; ++k) {  // and oblique edges
     std::vector<cv::Point> triangle;
-    for (int j = 0; j < 3; ++j) triangle.emplace_back(static_cast<int>(rng() % width), static_cast<int>(rng() % height));
+    for (int j = 0; j < 3; ++j)
+      triangle.emplace_back(static_cast<int>(rng() % width), static_cast<int>(rng() % height));
     cv::fillConvexPoly(image, triangle, cv::Scalar(static_cast<double>(rng() % 256)), cv::LINE_AA);
   }
   cv::GaussianBlur(image, image, cv::Size(3, 3), 0.8);

@@ -92,10 +92,12 @@ TEST(LineMapRenderTest, FrontViewLooksAlongTheCamerasAndTopViewFromAbove) {
     std::string error;
     ASSERT_TRUE(RenderLineMap(model, options, &image, &stats, &error)) << error;
     cv::Mat mask;
-    cv::inRange(image, cv::Scalar(Turbo(1.0)) - cv::Scalar(30, 30, 30), cv::Scalar(Turbo(1.0)) + cv::Scalar(30, 30, 30), mask);
+    cv::inRange(image, cv::Scalar(Turbo(1.0)) - cv::Scalar(30, 30, 30), cv::Scalar(Turbo(1.0)) + cv::Scalar(30, 30, 30),
+                mask);
     mask(cv::Rect(image.cols - 250, 0, 250, image.rows)).setTo(0);  // not the colour bar
     const cv::Rect line2 = cv::boundingRect(mask);
-    cv::inRange(image, cv::Scalar(Turbo(0.1)) - cv::Scalar(30, 30, 30), cv::Scalar(Turbo(0.1)) + cv::Scalar(30, 30, 30), mask);
+    cv::inRange(image, cv::Scalar(Turbo(0.1)) - cv::Scalar(30, 30, 30), cv::Scalar(Turbo(0.1)) + cv::Scalar(30, 30, 30),
+                mask);
     mask(cv::Rect(image.cols - 250, 0, 250, image.rows)).setTo(0);
     const cv::Rect line1 = cv::boundingRect(mask);
     EXPECT_GT(line1.width, 10 * line1.height);

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/model/model_views.h"
@@ -29,7 +29,8 @@ struct Rect {
   double x0, y0, x1, y1;
   int level;
 };
-const std::vector<Rect> kRects = {{60.3, 50.6, 420.2, 310.4, 90}, {120.7, 100.2, 360.5, 260.9, 170}, {200.4, 150.8, 290.1, 210.3, 240}};
+const std::vector<Rect> kRects = {
+    {60.3, 50.6, 420.2, 310.4, 90}, {120.7, 100.2, 360.5, 260.9, 170}, {200.4, 150.8, 290.1, 210.3, 240}};
 
 struct TrueEdge {
   Eigen::Vector2d a, b;
@@ -60,8 +61,9 @@ cv::Mat RenderScene(const colmap::Camera& camera, const colmap::ImageMap* map = 
   int previous = 30;
   for (const Rect& r : kRects) {
     const cv::Mat inside = testing::RenderRegion(
-        kWidth, kHeight, [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; },
-        8, 0, 255, to_pinhole);
+        kWidth, kHeight,
+        [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; }, 8, 0,
+        255, to_pinhole);
     cv::Mat f;
     inside.convertTo(f, CV_32F, (r.level - previous) / 255.0);
     sum += f;
@@ -102,7 +104,8 @@ class ModelLineDetection : public ::testing::Test {
     colmap::Reconstruction& model = *model_;
     model.cameras[1] = MakeCamera(1, colmap::PinholeCameraModel::kModelId, {400.0, 410.0, 240.0, 180.0});
     model.cameras[2] = MakeCamera(2, colmap::SimpleRadialCameraModel::kModelId, {400.0, 240.0, 180.0, -0.25});
-    model.cameras[3] = MakeCamera(3, colmap::OpenCVCameraModel::kModelId, {400.0, 410.0, 241.0, 179.0, 0.1, -0.05, 0.001, -0.002});
+    model.cameras[3] =
+        MakeCamera(3, colmap::OpenCVCameraModel::kModelId, {400.0, 410.0, 241.0, 179.0, 0.1, -0.05, 0.001, -0.002});
     const std::vector<std::tuple<colmap::image_t, colmap::camera_t, std::string>> images = {
         {1, 1, "a.png"}, {2, 2, "sub/b.png"}, {5, 3, "c.png"}, {7, 1, "d.jpg"}, {9, 1, "skewed.png"}};
     fs::create_directories(File("images/sub"));
@@ -184,8 +187,10 @@ TEST_F(ModelLineDetection, SegmentsLieOnTheTrueEdgesInThePinholeImage) {
           EXPECT_LT(best, bounds.at(detector.name).first * scale) << "segment " << it->first.second;
           const Eigen::Vector2d d = (edges[best_edge].b - edges[best_edge].a).normalized();
           const double length = (edges[best_edge].b - edges[best_edge].a).norm();
-          const double t0 = std::clamp(std::min(d.dot(a - edges[best_edge].a), d.dot(b - edges[best_edge].a)), 0.0, length);
-          const double t1 = std::clamp(std::max(d.dot(a - edges[best_edge].a), d.dot(b - edges[best_edge].a)), 0.0, length);
+          const double t0 =
+              std::clamp(std::min(d.dot(a - edges[best_edge].a), d.dot(b - edges[best_edge].a)), 0.0, length);
+          const double t1 =
+              std::clamp(std::max(d.dot(a - edges[best_edge].a), d.dot(b - edges[best_edge].a)), 0.0, length);
           pieces[best_edge].push_back({t0 / length, t1 / length});
         }
         EXPECT_GE(segments, 12);
@@ -260,7 +265,8 @@ TEST_F(ModelLineDetection, MaxSegmentsAndMinLength) {
       } else {
         EXPECT_EQ(in_five, five.segments2D.end());
       }
-      const double length = (model::ToPinholeImage(camera, segment.p2) - model::ToPinholeImage(camera, segment.p1)).norm();
+      const double length =
+          (model::ToPinholeImage(camera, segment.p2) - model::ToPinholeImage(camera, segment.p1)).norm();
       const auto in_long = long_ones.segments2D.find(key);
       if (length >= 150.0) {
         ASSERT_NE(in_long, long_ones.segments2D.end());
@@ -337,7 +343,8 @@ TEST_F(ModelLineDetection, BadImagesAreNamedAndSkipped) {
   for (const ImageDetectionReport& image : report.images) skipped[image.image_id] = image.skipped;
   EXPECT_EQ(skipped[1], "");
   EXPECT_EQ(skipped[2], bad.File("images") + "/sub/b.png (image 2): OpenCV cannot decode it");
-  EXPECT_EQ(skipped[5], bad.File("images") + "/c.png (image 5): the image is 100 x 80 px, but its camera 3 is 480 x 360 px");
+  EXPECT_EQ(skipped[5],
+            bad.File("images") + "/c.png (image 5): the image is 100 x 80 px, but its camera 3 is 480 x 360 px");
   EXPECT_EQ(skipped[7], bad.File("images") + "/d.jpg (image 7): no such file");
   EXPECT_EQ(skipped[9], "");
   for (const auto& [key, segment] : lines.segments2D) EXPECT_TRUE(key.first == 1 || key.first == 9);
@@ -356,8 +363,8 @@ TEST_F(ModelLineDetection, RefusesBadOptionsAndMissingImageFolders) {
   EXPECT_EQ(message(File("no_images"), {}),
             File("no_images") + ": the images directory does not exist (or is not a directory)");
   const ScratchDirectory empty;
-  EXPECT_EQ(message(empty.path(), {}), "no image of the model could be used from " + empty.path() + " (first: " +
-                                           empty.path() + "/a.png (image 1): no such file)");
+  EXPECT_EQ(message(empty.path(), {}), "no image of the model could be used from " + empty.path() +
+                                           " (first: " + empty.path() + "/a.png (image 1): no such file)");
   LineDetectionOptions options;
   options.detector = "hough";
   EXPECT_EQ(message(Images(), options), "unknown line detector 'hough' (lsd|fld|edlines)");

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <map>
-#include <tuple>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "plucker/opencv/lbd_descriptors.h"
 #include "support/synthetic_images.h"

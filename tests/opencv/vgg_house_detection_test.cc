@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "plucker/ceres/line_ml.h"
-#include "plucker/opencv/model_line_detection.h"
 #include "plucker/model/model_line_triangulation.h"
 #include "plucker/model/model_views.h"
+#include "plucker/opencv/model_line_detection.h"
 #include "plucker/vgg/vgg_dataset.h"
 #include "plucker/vgg/vgg_import.h"
 
@@ -24,7 +24,8 @@ constexpr double kPi = 3.14159265358979323846;
 // "A detected segment lies on a VGG segment": directions within 3°, and the part of the detected
 // segment that overlaps the VGG segment (projected on its axis) is within 2 px of the VGG segment's
 // line at both ends and at least half as long as the shorter of the two segments.
-bool LiesOn(const Eigen::Vector2d& d1, const Eigen::Vector2d& d2, const Eigen::Vector2d& v1, const Eigen::Vector2d& v2) {
+bool LiesOn(const Eigen::Vector2d& d1, const Eigen::Vector2d& d2, const Eigen::Vector2d& v1,
+            const Eigen::Vector2d& v2) {
   const double v_length = (v2 - v1).norm(), d_length = (d2 - d1).norm();
   if (v_length <= 0.0 || d_length <= 0.0) return false;
   const Eigen::Vector2d axis = (v2 - v1) / v_length;
@@ -43,8 +44,8 @@ bool LiesOn(const Eigen::Vector2d& d1, const Eigen::Vector2d& d2, const Eigen::V
 
 struct Coverage {
   double segments_per_image = 0.0;
-  double all = 0.0;      // fraction of VGG's segments (every row of every view) covered
-  double tracked = 0.0;  // fraction of the segments in VGG's line tracks covered
+  double all = 0.0;          // fraction of VGG's segments (every row of every view) covered
+  double tracked = 0.0;      // fraction of the segments in VGG's line tracks covered
   int lines_in_2_views = 0;  // merged reference lines with covered segments in >= 2 / >= 3 views
   int lines_in_3_views = 0;
   int reference_lines = 0;
@@ -149,7 +150,8 @@ class VggHouseDetection : public ::testing::Test {
         const int row = data_.line_tracks[r][v];
         if (row < 0) continue;
         const colmap::image_t image_id = static_cast<colmap::image_t>(v + 1);
-        const colmap::LineSegment2D& vgg = imported_.input.segments2D.at({image_id, static_cast<colmap::segment_t>(row)});
+        const colmap::LineSegment2D& vgg =
+            imported_.input.segments2D.at({image_id, static_cast<colmap::segment_t>(row)});
         colmap::LineSegment2D* best = nullptr;
         for (auto it = model.segments2D.lower_bound({image_id, 0});
              it != model.segments2D.end() && it->first.first == image_id; ++it) {
@@ -232,7 +234,8 @@ TEST_F(VggHouseDetection, DetectedSegmentsOfVggsTracksTriangulateConsistently) {
       options.compute_descriptors = false;
       ModelLines lines;
       LineDetectionReport report;
-      ASSERT_TRUE(DetectModelLines(imported_.input, dir_ + "/images", imported_.image_maps, options, &lines, &report).ok());
+      ASSERT_TRUE(
+          DetectModelLines(imported_.input, dir_ + "/images", imported_.image_maps, options, &lines, &report).ok());
       colmap::Reconstruction model = imported_.input;
       model.segments2D = lines.segments2D;
       int triangulated = 0;

@@ -39,8 +39,7 @@ TEST(ModelSimulationVolumeTest, NoiseFreeObservationsAreExactProjections) {
     ASSERT_GE(point.track.size(), 2u);
     for (const colmap::TrackElement& element : point.track) {
       const colmap::Image& image = model.images.at(element.image_id);
-      const Eigen::Vector2d projected =
-          model.cameras.at(image.camera_id).ImgFromCam(image.cam_from_world * point.xyz);
+      const Eigen::Vector2d projected = model.cameras.at(image.camera_id).ImgFromCam(image.cam_from_world * point.xyz);
       EXPECT_LT((projected - image.points2D[element.point2D_idx].xy).norm(), 1e-9);
     }
   }

@@ -7,10 +7,10 @@
 namespace plucker::simulation {
 namespace {
 
+using colmap::CameraModelIds;
+using colmap::CameraModelIdToName;
 using colmap::Reconstruction;
 using colmap::ValidateReconstruction;
-using colmap::CameraModelIdToName;
-using colmap::CameraModelIds;
 
 TEST(ModelSimulationTest, ReferenceIsExactAndInputNoiseHasTheRequestedSigma) {
   for (const char* scene : {"planes", "box"}) {

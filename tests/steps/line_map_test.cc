@@ -21,7 +21,8 @@ TEST(LineMapTest, SimulatedDetectionsGiveAnAccurateMap) {
   colmap::Reconstruction model = sim.model;
   LineMapReport report;
   int stages = 0;
-  ASSERT_TRUE(BuildLineMap(&model, nullptr, LineMapOptions(), &report, [&](const std::string&, int, int) { ++stages; }).ok());
+  ASSERT_TRUE(
+      BuildLineMap(&model, nullptr, LineMapOptions(), &report, [&](const std::string&, int, int) { ++stages; }).ok());
   EXPECT_GT(stages, 0);
   EXPECT_TRUE(colmap::ValidateReconstruction(model).ok());
   EXPECT_EQ(model.points3D, sim.model.points3D);
@@ -39,7 +40,8 @@ TEST(LineMapTest, SimulatedDetectionsGiveAnAccurateMap) {
   EXPECT_LT(report.rms_px, 0.6);
   EXPECT_NEAR(LineReprojectionRms(model), report.rms_px, 1e-12);
   EXPECT_GT(report.rms_px, 0.2);
-  const evaluation::TrackScore score = evaluation::ScoreLineTracks(model, evaluation::LabelsFromTruth(sim.truth, sim.lines));
+  const evaluation::TrackScore score =
+      evaluation::ScoreLineTracks(model, evaluation::LabelsFromTruth(sim.truth, sim.lines));
   EXPECT_GE(score.TrackPrecision(), 0.99) << score.Summary();
   // The lines are as accurate as lines triangulated (same method) from the true tracks: the median angle
   // to the truth line over the map's lines (each against its majority truth line) against the same over
@@ -53,8 +55,8 @@ TEST(LineMapTest, SimulatedDetectionsGiveAnAccurateMap) {
         if (truth != sim.truth.end()) ++votes[truth->second];
       }
       if (votes.empty()) continue;
-      const auto best =
-          std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+      const auto best = std::max_element(votes.begin(), votes.end(),
+                                         [](const auto& a, const auto& b) { return a.second < b.second; });
       angles.push_back(LineAngle(line.line, sim.lines.at(best->first).line) * 180.0 / 3.14159265358979);
     }
     EXPECT_GE(angles.size(), 50u);
@@ -75,7 +77,8 @@ TEST(LineMapTest, SimulatedDetectionsGiveAnAccurateMap) {
 // The line methods' degeneracy option reaches the map's triangulation: with a threshold no pair of
 // planes can meet (they are at most 90° apart) every track is degenerate, skipped and named.
 TEST(LineMapTest, TheDegeneracyThresholdReachesTheTriangulation) {
-  const simulation::SimulatedDetections sim = SimulateDetections(Scene("planes", 6, 30), simulation::DetectionSimulationOptions());
+  const simulation::SimulatedDetections sim =
+      SimulateDetections(Scene("planes", 6, 30), simulation::DetectionSimulationOptions());
   LineMapOptions options;
   colmap::Reconstruction model = sim.model;
   LineMapReport report;
@@ -96,7 +99,8 @@ TEST(LineMapTest, TheDegeneracyThresholdReachesTheTriangulation) {
 }
 
 TEST(LineMapTest, BadInputLeavesTheModelAlone) {
-  const simulation::SimulatedDetections sim = SimulateDetections(Scene("planes", 4, 20), simulation::DetectionSimulationOptions());
+  const simulation::SimulatedDetections sim =
+      SimulateDetections(Scene("planes", 4, 20), simulation::DetectionSimulationOptions());
   colmap::Reconstruction model = sim.model;
   LineMapOptions options;
   options.line_method = "nonsense";

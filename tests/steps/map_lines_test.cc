@@ -24,7 +24,8 @@ class MapLinesHouseTest : public ::testing::Test {
  protected:
   void SetUp() override {
     data_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
-    if (!fs::exists(data_ + "/images")) GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";
+    if (!fs::exists(data_ + "/images"))
+      GTEST_SKIP() << "VGG model house not found at " << data_ << " (../shared is absent)";
     std::string error;
     const auto dataset = vgg::ReadVggDataset(data_, &error);
     ASSERT_TRUE(dataset) << error;
@@ -89,8 +90,8 @@ TEST_F(MapLinesHouseTest, BadImagesAreNamedAndSkipped) {
   // No images folder: nothing to detect, the folder is named, the model untouched.
   colmap::Reconstruction model = model_;
   MapLinesReport report;
-  Status status = MapLines(&model, (scratch_ / "absent").string(), imported_.image_maps, MapLinesOptions(),
-                                   nullptr, &report);
+  Status status =
+      MapLines(&model, (scratch_ / "absent").string(), imported_.image_maps, MapLinesOptions(), nullptr, &report);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find((scratch_ / "absent").string()), std::string::npos) << status.message();
   EXPECT_EQ(model, model_);

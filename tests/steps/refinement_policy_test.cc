@@ -55,7 +55,8 @@ TEST(RefinementPolicyTest, RefinementAfterOptimalTriangulationIsANoOp) {
   ASSERT_TRUE(summary.ok) << summary.message;
   EXPECT_LE(summary.initial_cost - summary.final_cost, 1e-9 * summary.initial_cost) << summary.Report();
   double max_shift = 0.0;
-  for (const auto& [id, point] : input.points3D) max_shift = std::max(max_shift, (point.xyz - refined.points3D.at(id).xyz).norm());
+  for (const auto& [id, point] : input.points3D)
+    max_shift = std::max(max_shift, (point.xyz - refined.points3D.at(id).xyz).norm());
   EXPECT_LT(max_shift, 1e-6);
   double max_line = 0.0;
   for (const auto& [id, line] : input.lines3D) {

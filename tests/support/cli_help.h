@@ -77,7 +77,8 @@ inline std::vector<HelpOption> HelpOptions(const std::string& help) {
       const size_t equals = spec.rfind('=');
       if (equals != std::string::npos) option.default_value = spec.substr(equals + 1);
       // A list default is shown as [a,b,c]; the option reads a,b,c.
-      if (option.default_value.size() > 1 && option.default_value.front() == '[' && option.default_value.back() == ']') {
+      if (option.default_value.size() > 1 && option.default_value.front() == '[' &&
+          option.default_value.back() == ']') {
         option.default_value = option.default_value.substr(1, option.default_value.size() - 2);
       }
       const size_t open = spec.find(":{"), close = spec.find('}');

@@ -3,13 +3,13 @@
 // Running the `plucker` command line from a test, as a user would (PLUCKER_CLI is the built tool's path,
 // set by tests/CMakeLists.txt).
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace plucker::testing {
 

@@ -62,9 +62,8 @@ inline Reconstruction MakeModelWithEveryCameraModel(unsigned seed = 7) {
       next_image_id += 5;
       image.name = "seq/img_" + std::to_string(image.image_id) + ".jpg";
       image.camera_id = camera_id;
-      image.cam_from_world.rotation = Eigen::Quaterniond(1.0 + 0.1 * unit(rng), 0.1 * unit(rng), 0.1 * unit(rng),
-                                                         0.1 * unit(rng))
-                                          .normalized();
+      image.cam_from_world.rotation =
+          Eigen::Quaterniond(1.0 + 0.1 * unit(rng), 0.1 * unit(rng), 0.1 * unit(rng), 0.1 * unit(rng)).normalized();
       image.cam_from_world.translation = Eigen::Vector3d(unit(rng), unit(rng), 3.0 + unit(rng));
       for (int j = 0; j < 6; ++j) {
         Point2D point;

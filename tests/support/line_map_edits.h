@@ -16,7 +16,7 @@ namespace plucker::testing {
 
 // Returns new_id_of[old id]. The new ids are the old ids permuted (so an id match pairs wrong lines).
 inline std::map<colmap::line3D_t, colmap::line3D_t> ShuffleLineIds(colmap::Reconstruction* model,
-                                                                    std::mt19937_64* rng) {
+                                                                   std::mt19937_64* rng) {
   std::vector<colmap::line3D_t> ids;
   for (const auto& [id, line] : model->lines3D) ids.push_back(id);
   std::vector<colmap::line3D_t> permuted = ids;

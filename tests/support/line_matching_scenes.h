@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "plucker/matching/matching_view.h"
-#include "plucker/simulation/simulated_detections.h"
 #include "plucker/simulation/model_simulation.h"
+#include "plucker/simulation/simulated_detections.h"
 
 namespace plucker {
 namespace matching {
@@ -29,7 +29,8 @@ inline simulation::DetectionSimulationOptions CleanDetections() {
   return clean;
 }
 
-inline simulation::SimulatedDetections SimulateDetections(const simulation::SimulationOptions& scene, const simulation::DetectionSimulationOptions& detection) {
+inline simulation::SimulatedDetections SimulateDetections(const simulation::SimulationOptions& scene,
+                                                          const simulation::DetectionSimulationOptions& detection) {
   colmap::Reconstruction truth;
   std::string error;
   EXPECT_TRUE(simulation::SimulateScene(scene, &truth, &error)) << error;
@@ -38,7 +39,8 @@ inline simulation::SimulatedDetections SimulateDetections(const simulation::Simu
   return out;
 }
 
-inline simulation::SimulationOptions Scene(const std::string& name, int views, int lines, const std::string& camera = "PINHOLE") {
+inline simulation::SimulationOptions Scene(const std::string& name, int views, int lines,
+                                           const std::string& camera = "PINHOLE") {
   simulation::SimulationOptions options;
   options.scene = name;
   options.views = views;

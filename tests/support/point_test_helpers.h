@@ -122,7 +122,8 @@ inline double VggDepthSign(const VggSet& set) {
   for (size_t t = 0; t < set.tracks.size(); ++t) {
     for (size_t v = 0; v < set.tracks[t].size() && v < set.cameras.size(); ++v) {
       if (set.tracks[t][v] < 0) continue;
-      const double depth = set.cameras[v].leftCols<3>().determinant() * (set.cameras[v] * set.reference[t].homogeneous())(2);
+      const double depth =
+          set.cameras[v].leftCols<3>().determinant() * (set.cameras[v] * set.reference[t].homogeneous())(2);
       (depth > 0.0 ? positive : negative) += 1;
     }
   }

@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
-#include <vector>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace plucker::opencv::testing {
 
@@ -26,7 +26,9 @@ inline cv::Mat RenderRegion(int width, int height, const std::function<bool(cons
       for (int c = 0; c <= width; ++c) corners.push_back(at(Eigen::Vector2d(c, r)));
     }
   }
-  auto corner = [&](int c, int r) -> const Eigen::Vector2d& { return corners[static_cast<size_t>(r) * (width + 1) + c]; };
+  auto corner = [&](int c, int r) -> const Eigen::Vector2d& {
+    return corners[static_cast<size_t>(r) * (width + 1) + c];
+  };
   cv::Mat image(height, width, CV_8U);
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c) {
@@ -34,10 +36,9 @@ inline cv::Mat RenderRegion(int width, int height, const std::function<bool(cons
       for (int sy = 0; sy < samples; ++sy) {
         for (int sx = 0; sx < samples; ++sx) {
           const double fx = (sx + 0.5) / samples, fy = (sy + 0.5) / samples;
-          const Eigen::Vector2d p =
-              at ? Eigen::Vector2d((1 - fy) * ((1 - fx) * corner(c, r) + fx * corner(c + 1, r)) +
-                                   fy * ((1 - fx) * corner(c, r + 1) + fx * corner(c + 1, r + 1)))
-                 : Eigen::Vector2d(c + fx, r + fy);
+          const Eigen::Vector2d p = at ? Eigen::Vector2d((1 - fy) * ((1 - fx) * corner(c, r) + fx * corner(c + 1, r)) +
+                                                         fy * ((1 - fx) * corner(c, r + 1) + fx * corner(c + 1, r + 1)))
+                                       : Eigen::Vector2d(c + fx, r + fy);
           if (inside(p)) ++hits;
         }
       }
@@ -63,20 +64,20 @@ inline double EdgeColumn(const cv::Mat& image, int row, int from, int to) {
 }
 
 // The half-plane n·(x − centre) > offset, n = (cos θ, sin θ), bright on that side.
-inline cv::Mat RenderHalfPlane(int width, int height, double angle_rad, double offset, bool bright_on_normal_side = true) {
+inline cv::Mat RenderHalfPlane(int width, int height, double angle_rad, double offset,
+                               bool bright_on_normal_side = true) {
   const Eigen::Vector2d n(std::cos(angle_rad), std::sin(angle_rad));
   const Eigen::Vector2d centre(width / 2.0, height / 2.0);
-  return RenderRegion(width, height, [&](const Eigen::Vector2d& p) {
-    return (n.dot(p - centre) > offset) == bright_on_normal_side;
-  });
+  return RenderRegion(width, height,
+                      [&](const Eigen::Vector2d& p) { return (n.dot(p - centre) > offset) == bright_on_normal_side; });
 }
 
 // An axis-parallel rectangle [x0, x1] × [y0, y1], bright inside.
 inline cv::Mat RenderRectangle(int width, int height, double x0, double y0, double x1, double y1,
                                const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {}) {
   return RenderRegion(
-      width, height, [&](const Eigen::Vector2d& p) { return p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1; },
-      8, 50, 200, at);
+      width, height, [&](const Eigen::Vector2d& p) { return p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1; }, 8,
+      50, 200, at);
 }
 
 // Distance from p to the infinite line through a and b.

@@ -12,8 +12,8 @@ namespace plucker::testing {
 
 inline std::filesystem::path FreshTestDirectory(const std::string& prefix, bool create = true) {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      (prefix + "_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+      std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid()) + "_" +
+                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::remove_all(dir);
   if (create) std::filesystem::create_directories(dir);
   return dir;

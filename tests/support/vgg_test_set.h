@@ -18,9 +18,10 @@ inline VggDataset MakeSyntheticVggSet() {
   const Eigen::Vector3d centers[3] = {{6.0, 0.5, 1.0}, {4.5, 4.0, 1.5}, {0.5, 6.0, 0.8}};
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < 6; ++i) points.emplace_back(0.3 * i - 0.8, 0.5 - 0.2 * i, 0.1 * (i % 3) - 0.1);
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> segments = {
-      {{-1.0, 0.0, 0.0}, {1.0, 0.2, 0.1}}, {{0.0, -1.0, 0.5}, {0.1, 1.0, 0.4}},
-      {{0.2, 0.3, -1.0}, {0.1, 0.2, 1.0}}, {{-0.8, 0.8, 0.2}, {0.8, -0.6, -0.3}}};
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> segments = {{{-1.0, 0.0, 0.0}, {1.0, 0.2, 0.1}},
+                                                                       {{0.0, -1.0, 0.5}, {0.1, 1.0, 0.4}},
+                                                                       {{0.2, 0.3, -1.0}, {0.1, 0.2, 1.0}},
+                                                                       {{-0.8, 0.8, 0.2}, {0.8, -0.6, -0.3}}};
   for (const Eigen::Vector3d& center : centers) {
     VggView view;
     view.P = LookAtCamera(center, Eigen::Vector3d::Zero(), 500.0, 640.0, 480.0);
@@ -48,8 +49,8 @@ inline VggDataset MakeSyntheticVggSet() {
 class SyntheticVggDirectory {
  public:
   explicit SyntheticVggDirectory(const std::string& name) {
-    path_ = (std::filesystem::temp_directory_path() / ("plucker_vgg_" + name + "_" + std::to_string(::getpid())))
-                .string();
+    path_ =
+        (std::filesystem::temp_directory_path() / ("plucker_vgg_" + name + "_" + std::to_string(::getpid()))).string();
     std::filesystem::remove_all(path_);
     std::string error;
     ok_ = WriteVggDataset(path_, MakeSyntheticVggSet(), &error);

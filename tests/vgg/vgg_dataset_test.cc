@@ -61,7 +61,10 @@ TEST(VggDatasetTest, MissingCamerasAreNamed) {
   const fs::path dir = fs::temp_directory_path() / ("plucker_vgg_nocams_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "2D");
-  { std::FILE* f = std::fopen((dir / "2D" / "nview-lines").c_str(), "w"); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen((dir / "2D" / "nview-lines").c_str(), "w");
+    std::fclose(f);
+  }
   std::string error;
   EXPECT_FALSE(ReadVggDataset(dir.string(), &error));
   EXPECT_NE(error.find("no camera files"), std::string::npos) << error;

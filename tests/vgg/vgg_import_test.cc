@@ -32,10 +32,10 @@ class VggImportTest : public ::testing::TestWithParam<const char*> {
   std::string skipped_;
 };
 
-#define LOAD_OR_SKIP()                            \
-  if (!Load()) {                                  \
+#define LOAD_OR_SKIP()                               \
+  if (!Load()) {                                     \
     if (!skipped_.empty()) GTEST_SKIP() << skipped_; \
-    return;                                       \
+    return;                                          \
   }
 
 // The reference points and line endpoints projected through the imported COLMAP cameras land where
@@ -71,8 +71,8 @@ TEST_P(VggImportTest, ImportedCamerasReproduceTheVggProjectionsExactly) {
     EXPECT_GT(camera.params[0], 0.0);
     EXPECT_GT(camera.params[1], 0.0);
   }
-  std::cout << GetParam() << ": worst reprojection difference " << worst << " px, mirrored "
-            << imported.mirrored_world << "\n";
+  std::cout << GetParam() << ": worst reprojection difference " << worst << " px, mirrored " << imported.mirrored_world
+            << "\n";
 }
 
 TEST_P(VggImportTest, InputCarriesTracksAndNoReferenceStructure) {
@@ -89,7 +89,8 @@ TEST_P(VggImportTest, InputCarriesTracksAndNoReferenceStructure) {
   ASSERT_FALSE(imported.input.points3D.empty());
   int differ = 0;
   for (const auto& [id, point] : imported.input.points3D) {
-    differ += imported.reference.points3D.count(id) && (imported.reference.points3D.at(id).xyz - point.xyz).norm() > 0.0;
+    differ +=
+        imported.reference.points3D.count(id) && (imported.reference.points3D.at(id).xyz - point.xyz).norm() > 0.0;
   }
   EXPECT_GT(differ, 0);
 }

@@ -26,9 +26,9 @@ TEST_P(VggLinesTest, OptaBeatsLinaAndMatchesTheReferenceReprojection) {
     std::cout << GetParam() << " " << row.method << " rms " << row.rms_px << " px\n";
   }
   const double lin = rows[0].rms_px, lina = rows[1].rms_px, opta = rows[2].rms_px, reference = rows[3].rms_px;
-  EXPECT_NEAR(lin, lina, 1e-9);     // Lemma 1
-  EXPECT_LT(opta, 0.8 * lina);      // the paper's Fig. 9: the optimal solution is clearly better
-  EXPECT_LT(opta, 1.1 * reference); // and within 10% of VGG's own reconstruction
+  EXPECT_NEAR(lin, lina, 1e-9);      // Lemma 1
+  EXPECT_LT(opta, 0.8 * lina);       // the paper's Fig. 9: the optimal solution is clearly better
+  EXPECT_LT(opta, 1.1 * reference);  // and within 10% of VGG's own reconstruction
 }
 
 INSTANTIATE_TEST_SUITE_P(Sets, VggLinesTest, ::testing::Values("model_house", "corridor"));
@@ -42,9 +42,7 @@ TEST(VggDatasetTest, MissingDirectoryAndBadRowsAreNamed) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "2D");
   std::filesystem::create_directories(dir / "3D");
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir / name) << text;
-  };
+  auto write = [&](const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; };
   write("3D/x.000.P", "1 0 0 0\n0 1 0 0\n0 0 1 0\n");
   write("3D/x.001.P", "1 0 0 1\n0 1 0 0\n0 0 1 oops\n");
   write("2D/x.000.lines", "1 2 3 4\n");

@@ -34,7 +34,8 @@ Scene MakeScene(int n, bool manhattan) {
   Scene scene;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d a(u(rng), u(rng), u(rng));
-    Eigen::Vector3d d = manhattan ? Eigen::Vector3d::Unit(static_cast<int>(rng() % 3)) : Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    Eigen::Vector3d d = manhattan ? Eigen::Vector3d::Unit(static_cast<int>(rng() % 3))
+                                  : Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
     scene.reference.push_back(Segment(a, a + len(rng) * d));
   }
   std::vector<int> order(n);
@@ -62,7 +63,8 @@ void BM_LineAssociation(benchmark::State& state, bool manhattan) {
   LineAssociation association;
   std::string error;
   for (auto _ : state) {
-    if (!AssociateLines(scene.reference, scene.estimate, options, &association, &error)) state.SkipWithError(error.c_str());
+    if (!AssociateLines(scene.reference, scene.estimate, options, &association, &error))
+      state.SkipWithError(error.c_str());
     benchmark::DoNotOptimize(association);
   }
   state.counters["pairs"] = static_cast<double>(association.pairs.size());
@@ -78,7 +80,8 @@ void BM_LineCoverage(benchmark::State& state, bool manhattan) {
   LineCoverage coverage;
   std::string error;
   for (auto _ : state) {
-    if (!ComputeLineCoverage(scene.reference, scene.estimate, tau, &coverage, &error)) state.SkipWithError(error.c_str());
+    if (!ComputeLineCoverage(scene.reference, scene.estimate, tau, &coverage, &error))
+      state.SkipWithError(error.c_str());
     benchmark::DoNotOptimize(coverage);
   }
   state.counters["precision_tau2"] = coverage.precision[1];

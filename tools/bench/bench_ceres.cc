@@ -13,9 +13,9 @@
 #include "plucker/ceres/line_reprojection_cost.h"
 #include "plucker/ceres/point_reprojection_cost.h"
 #include "plucker/colmap/sensor/camera_models.h"
+#include "plucker/sim/line_scene.h"
 #include "plucker/simulation/model_perturbation.h"
 #include "plucker/simulation/model_simulation.h"
-#include "plucker/sim/line_scene.h"
 
 namespace plucker {
 namespace {

@@ -38,8 +38,9 @@ const House& LoadHouse() {
     for (const auto& [id, image] : h->imported.input.images) {
       h->images.push_back(cv::imread(h->images_dir + "/" + image.name, cv::IMREAD_GRAYSCALE));
       const auto map = h->imported.image_maps.find(id);
-      h->views.push_back(std::make_unique<opencv::DetectionView>(h->imported.input.cameras.at(image.camera_id),
-                                                                 map == h->imported.image_maps.end() ? nullptr : &map->second, 0));
+      h->views.push_back(
+          std::make_unique<opencv::DetectionView>(h->imported.input.cameras.at(image.camera_id),
+                                                  map == h->imported.image_maps.end() ? nullptr : &map->second, 0));
     }
     return h;
   }();
@@ -65,7 +66,8 @@ void BM_DetectLines(benchmark::State& state, const char* detector, bool lbd) {
     const size_t v = i++ % house.images.size();
     std::vector<opencv::ImageSegment> found;
     std::vector<colmap::LineDescriptor> descriptors;
-    if (!opencv::DetectImageLines(house.images[v], *house.views[v], options, &found, lbd ? &descriptors : nullptr, &error)) {
+    if (!opencv::DetectImageLines(house.images[v], *house.views[v], options, &found, lbd ? &descriptors : nullptr,
+                                  &error)) {
       state.SkipWithError(error.c_str());
       return;
     }
@@ -95,8 +97,8 @@ void BM_DetectModelLines(benchmark::State& state) {
   for (auto _ : state) {
     opencv::ModelLines lines;
     opencv::LineDetectionReport report;
-    const Status status =
-        opencv::DetectModelLines(house.imported.input, house.images_dir, house.imported.image_maps, options, &lines, &report);
+    const Status status = opencv::DetectModelLines(house.imported.input, house.images_dir, house.imported.image_maps,
+                                                   options, &lines, &report);
     if (!status.ok()) {
       state.SkipWithError(status.message().c_str());
       return;

@@ -14,8 +14,8 @@
 #include <string>
 
 #include "plucker/matching/match_model_lines.h"
-#include "plucker/simulation/simulated_detections.h"
 #include "plucker/simulation/model_simulation.h"
+#include "plucker/simulation/simulated_detections.h"
 
 namespace plucker {
 namespace {
@@ -117,7 +117,8 @@ colmap::Reconstruction Facade(int views) {
 simulation::SimulatedDetections FacadeDetections(int views) {
   simulation::SimulatedDetections detections;
   std::string error;
-  if (!simulation::SimulateLineDetections(Facade(views), simulation::DetectionSimulationOptions(), &detections, &error)) {
+  if (!simulation::SimulateLineDetections(Facade(views), simulation::DetectionSimulationOptions(), &detections,
+                                          &error)) {
     detections = simulation::SimulatedDetections();
   }
   return detections;
@@ -140,8 +141,8 @@ void Run(benchmark::State& state, const simulation::SimulatedDetections& detecti
   state.counters["segments_per_image"] = detections.model.segments2D.size() / images;
   state.counters["pairs"] = report.image_pairs;
   state.counters["tracks"] = report.tracks.tracks;
-  state.counters["per_pair"] = benchmark::Counter(report.image_pairs, benchmark::Counter::kIsIterationInvariantRate |
-                                                                          benchmark::Counter::kInvert);
+  state.counters["per_pair"] = benchmark::Counter(
+      report.image_pairs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["per_image"] =
       benchmark::Counter(images, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }

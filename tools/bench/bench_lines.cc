@@ -92,4 +92,3 @@ BENCHMARK(BM_InverseIteration6);
 
 }  // namespace
 }  // namespace plucker
-

@@ -1,7 +1,7 @@
 #include "build_info.h"
 
-#include <Eigen/Core>
 #include <ceres/version.h>
+#include <Eigen/Core>
 
 #ifdef PLUCKER_HAVE_OPENCV
 #include <opencv2/core/version.hpp>

@@ -1,16 +1,16 @@
 // `plucker evaluate`: an estimated model against a reference.
 #include <iostream>
-#include <string>
 #include <memory>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "plucker/evaluation/evaluation_json.h"
 #include "model_pipeline.h"
 #include "option_checks.h"
 #include "options_quiet.h"
 #include "plucker/colmap/io/atomic_file.h"
+#include "plucker/evaluation/evaluation_json.h"
 #include "plucker/steps/evaluate.h"
 
 namespace plucker::cli {
@@ -33,11 +33,13 @@ struct EvaluateArgs {
 
 int Evaluate(const EvaluateArgs& args) {
   colmap::Reconstruction reference, estimate;
-  if (!ReadModelOrSay(args.reference, &reference, "evaluate") || !ReadModelOrSay(args.estimate, &estimate, "evaluate")) {
+  if (!ReadModelOrSay(args.reference, &reference, "evaluate") ||
+      !ReadModelOrSay(args.estimate, &estimate, "evaluate")) {
     return 1;
   }
   evaluation::EvaluationOptions options;
-  options.frame = args.frame == "world" ? evaluation::EvaluationFrame::kWorld : evaluation::EvaluationFrame::kNormalized;
+  options.frame =
+      args.frame == "world" ? evaluation::EvaluationFrame::kWorld : evaluation::EvaluationFrame::kNormalized;
   evaluation::ParseAlignmentMethod(args.no_align ? "none" : args.align, &options.alignment);  // checked at parse time
   evaluation::ParseLineMatching(args.match, &options.matching);
   options.geometric.tau = args.tau;
@@ -55,8 +57,8 @@ int Evaluate(const EvaluateArgs& args) {
       std::cerr << "plucker evaluate: " << (report.refused == Refused::kReference ? args.reference : args.estimate)
                 << ": " << message << "\n";
     } else {
-      std::cerr << "plucker evaluate: " << message << " (reference " << args.reference << ", estimate "
-                << args.estimate << ")\n";
+      std::cerr << "plucker evaluate: " << message << " (reference " << args.reference << ", estimate " << args.estimate
+                << ")\n";
     }
     return 1;
   }
@@ -91,7 +93,8 @@ Command AddEvaluate(CLI::App* plucker) {
       "centres, or their 3D points by POINT3D_ID, or none; --no-align = --align none), and everything is\n"
       "measured in the reference's frame: --frame world as given, normalized after the similarity that puts\n"
       "the reference camera centres' centroid at the origin with mean distance 1. Summaries are printed;\n"
-      "--json writes them with the per-item values (keys: plugins/evaluation/plucker/evaluation/evaluation_json.h; a non-finite\n"
+      "--json writes them with the per-item values (keys: plugins/evaluation/plucker/evaluation/evaluation_json.h; a "
+      "non-finite\n"
       "number is written as null with a \"<key>_reason\" string).");
   auto args = std::make_shared<EvaluateArgs>();
   sub->add_option("--reference", args->reference, "the reference model directory")->required()->type_name("DIR");
@@ -100,8 +103,11 @@ Command AddEvaluate(CLI::App* plucker) {
   sub->add_option("--frame", args->frame, "the frame the metrics are measured in")
       ->type_name("FRAME")
       ->check(OneOf({"world", "normalized"}));
-  sub->add_option("--match", args->match, "how lines are paired")->type_name("MATCH")->check(OneOf({"auto", "ids", "geometric"}));
-  sub->add_option("--tau", args->tau, "coverage distances, comma-separated (reference units; default 0.001,0.005,0.01 S)")
+  sub->add_option("--match", args->match, "how lines are paired")
+      ->type_name("MATCH")
+      ->check(OneOf({"auto", "ids", "geometric"}));
+  sub->add_option("--tau", args->tau,
+                  "coverage distances, comma-separated (reference units; default 0.001,0.005,0.01 S)")
       ->type_name("D,...")
       ->delimiter(',')
       ->default_str("")

@@ -62,9 +62,9 @@ bool WriteFigurePlots(const std::string& dir, const Figure& figure, const LineEx
       }
       series.push_back(s);
     }
-    const std::string svg = RenderLinePlot(figure.name + ": " + measure.label,
-                                           figure.by_views ? "number of views" : "noise sigma (px)",
-                                           measure.label, series);
+    const std::string svg =
+        RenderLinePlot(figure.name + ": " + measure.label, figure.by_views ? "number of views" : "noise sigma (px)",
+                       measure.label, series);
     const Status status = colmap::WriteFilesAtomically({{dir + "/" + figure.name + "_" + measure.file + ".svg", svg}});
     if (!status.ok()) return *error = status.message(), false;
   }
@@ -97,10 +97,11 @@ int Experiment(const ExperimentArgs& args) {
                   row.method.c_str(), row.lines, row.rms_qr, row.rms_algebraic, row.rms_orth);
     }
     for (const LineExperimentComparison& c : result.comparisons) {
-      std::printf("%-6s %5d %5.1f  OPTa cost <= LINa cost: %d/%d   OPTa d_QR < LINa d_QR: %d/%d   "
-                  "max d_QR(LIN, LINa): %.1e\n",
-                  figure.name.c_str(), c.views, c.sigma, c.opta_cost_not_above_lina, c.lines,
-                  c.opta_qr_below_lina, c.lines, c.max_lin_lina_qr);
+      std::printf(
+          "%-6s %5d %5.1f  OPTa cost <= LINa cost: %d/%d   OPTa d_QR < LINa d_QR: %d/%d   "
+          "max d_QR(LIN, LINa): %.1e\n",
+          figure.name.c_str(), c.views, c.sigma, c.opta_cost_not_above_lina, c.lines, c.opta_qr_below_lina, c.lines,
+          c.max_lin_lina_qr);
       expectations_hold = expectations_hold && c.opta_cost_not_above_lina == c.lines;
     }
     if (!WriteFigurePlots(dir, figure, result, options.methods, &error)) {
@@ -121,8 +122,8 @@ int Experiment(const ExperimentArgs& args) {
 }  // namespace
 
 Command AddExperiment(CLI::App* plucker) {
-  CLI::App* sub =
-      plucker->add_subcommand("experiment", "Wu et al. (2015) Section 6: LIN / LINa / OPTa against noise and view count");
+  CLI::App* sub = plucker->add_subcommand("experiment",
+                                          "Wu et al. (2015) Section 6: LIN / LINa / OPTa against noise and view count");
   sub->footer(
       "Reproduces Wu et al. (2015), Section 6: 8 lines on two orthogonal planes, 1024x1024 images,\n"
       "20 noisy points per segment. Fig. 6: 6 views, sigma = 0 ... 3 px in steps of 0.5.\n"

@@ -81,7 +81,8 @@ int Export(const ExportArgs& args) {
 }  // namespace
 
 Command AddExport(CLI::App* plucker) {
-  CLI::App* sub = plucker->add_subcommand("export", "write a model's 3D line map as OBJ or PLY (MeshLab, CloudCompare, Blender)");
+  CLI::App* sub =
+      plucker->add_subcommand("export", "write a model's 3D line map as OBJ or PLY (MeshLab, CloudCompare, Blender)");
   sub->footer(
       "OBJ: the two endpoints of each 3D segment as vertices and one 'l' element between them, in ascending\n"
       "LINE3D_ID; PLY (ASCII): the same vertices (coloured) and an 'edge' element with vertex1, vertex2,\n"

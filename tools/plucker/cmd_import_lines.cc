@@ -53,10 +53,10 @@ int ImportLines(const ImportLinesArgs& args) {
   }
   formats::LineMapFile map;
   Status status = format == "limap"      ? formats::ReadLimapTracks(args.input, &map)
-                          : format == "line3dpp" ? formats::ReadLine3DppText(args.input, &map)
-                          : format == "obj"      ? formats::ReadLineMapObj(args.input, &map)
-                          : format == "ply"      ? formats::ReadLineMapPly(args.input, &map)
-                                                 : formats::ReadVggL3d(args.input, &map);
+                  : format == "line3dpp" ? formats::ReadLine3DppText(args.input, &map)
+                  : format == "obj"      ? formats::ReadLineMapObj(args.input, &map)
+                  : format == "ply"      ? formats::ReadLineMapPly(args.input, &map)
+                                         : formats::ReadVggL3d(args.input, &map);
   colmap::Reconstruction model;
   if (status.ok()) status = formats::LineMapModel(map, args.input, &model);
   if (!status.ok()) {

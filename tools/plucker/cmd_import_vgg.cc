@@ -63,7 +63,8 @@ Command AddImportVgg(CLI::App* plucker) {
       "mirrored (z -> -z) when VGG's cameras are mirrored; see plugins/vgg/plucker/vgg/vgg_import.h.\n"
       "The per-image maps are written to image_maps.txt beside each model, for plucker overlay.");
   auto args = std::make_shared<ImportVggArgs>();
-  AddModelPathOptions(sub, &args->paths, FormatOption::kOptional, "the directory for OUTPUT/input and OUTPUT/reference");
+  AddModelPathOptions(sub, &args->paths, FormatOption::kOptional,
+                      "the directory for OUTPUT/input and OUTPUT/reference");
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return ImportVgg(*args); }};
 }

@@ -66,13 +66,12 @@ int MapLines(const MapLinesArgs& args) {
   std::string shown;
   steps::MapLinesReport report;
   colmap::LineDescriptors descriptors;
-  const Status status =
-      steps::MapLines(&model, args.images, maps, options, &descriptors, &report,
-                        [&](const std::string& stage, int done, int total) {
-                          if (stage != shown) progress.Done();  // one line per stage
-                          shown = stage;
-                          progress.Update(stage, done, total);
-                        });
+  const Status status = steps::MapLines(&model, args.images, maps, options, &descriptors, &report,
+                                        [&](const std::string& stage, int done, int total) {
+                                          if (stage != shown) progress.Done();  // one line per stage
+                                          shown = stage;
+                                          progress.Update(stage, done, total);
+                                        });
   progress.Done();
   // Warnings (skipped images, ...) print even with --quiet.
   for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
@@ -113,7 +112,8 @@ Command AddMapLines(CLI::App* plucker) {
       "Images that are missing, do not decode or differ in size are named and skipped (exit code 1, the\n"
       "map is built and written from the others). Needs the OpenCV and Ceres plugins.");
   auto args = std::make_shared<MapLinesArgs>();
-  AddModelPathOptions(sub, &args->paths, FormatOption::kOptional, "the output model directory (the model with its line map)");
+  AddModelPathOptions(sub, &args->paths, FormatOption::kOptional,
+                      "the output model directory (the model with its line map)");
   sub->add_option("--images", args->images, "the directory holding the model's images")->required()->type_name("DIR");
   AddLineDetectionOptions(sub, &args->detection, /*with_threads=*/false);
   AddLineMatchingOptions(sub, &args->matching, /*with_min_length=*/false);

@@ -6,10 +6,10 @@
 
 #include "commands.h"
 #include "model_pipeline.h"
+#include "option_checks.h"
 #include "options_line_matching.h"
 #include "options_model_paths.h"
 #include "options_quiet.h"
-#include "option_checks.h"
 #include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/matching/match_model_lines.h"
 
@@ -45,8 +45,9 @@ int MatchLines(MatchLinesArgs args) {
   }
   matching::LineMatchingReport report;
   Progress progress(args.quiet);
-  if (!matching::MatchModelLines(&model, have_descriptors ? &descriptors : nullptr, args.matching, &report,
-                                 [&progress](int done, int total) { progress.Update("match lines: image pairs", done, total); })) {
+  if (!matching::MatchModelLines(
+          &model, have_descriptors ? &descriptors : nullptr, args.matching, &report,
+          [&progress](int done, int total) { progress.Update("match lines: image pairs", done, total); })) {
     progress.Done();
     std::cerr << "plucker " << command << ": " << args.paths.input << ": " << report.message << "\n";
     return 1;
@@ -76,7 +77,8 @@ Command AddMatchLines(CLI::App* plucker) {
       "and 2D segments in lines2D.txt, e.g. from detect-lines. Matches the segments across neighbouring\n"
       "images with the known poses (epipolar overlap, plane angle, depth; support in third views;\n"
       "mutual best with a uniqueness margin, LBD distance when lines2D_descriptors.bin is there) and\n"
-      "builds tracks (the descriptor file is carried to --output). Writes the model to --output with every segment's LINE3D_ID set (-1: in no track)\n"
+      "builds tracks (the descriptor file is carried to --output). Writes the model to --output with every segment's "
+      "LINE3D_ID set (-1: in no track)\n"
       "and no lines3D rows, so that `triangulate` (or `run`) triangulates the tracks next, and\n"
       "line_matches.txt: the accepted pairwise matches with their scores (columns in its header).\n"
       "Without 3D points, neighbours come from overlapping viewing frusta (and it says so).");
@@ -87,7 +89,8 @@ Command AddMatchLines(CLI::App* plucker) {
   sub->add_flag("--no-descriptors", args->no_descriptors,
                 "ignore lines2D_descriptors.bin: match by geometry and third-view support alone")
       ->group("Line matching");
-  sub->add_option("--threads", args->matching.num_threads, "image pairs matched in parallel (results do not depend on it)")
+  sub->add_option("--threads", args->matching.num_threads,
+                  "image pairs matched in parallel (results do not depend on it)")
       ->type_name("N")
       ->check(IntegerAtLeast(1));
   AddQuietFlag(sub, &args->quiet);

@@ -169,8 +169,8 @@ int Demo(const DemoArgs& args) {
   }
   std::cout << "demo: " << simulation.scene << " scene, " << simulation.views << " views, " << simulation.lines
             << " lines, " << simulation.points << " points, noise " << simulation.noise_px << " px, input poses "
-            << "rotated by " << simulation.pose_noise_deg << " deg, centres moved by " << 2.0 * simulation.pose_noise_frac
-            << (temporary ? "" : " in " + dir) << "\n";
+            << "rotated by " << simulation.pose_noise_deg << " deg, centres moved by "
+            << 2.0 * simulation.pose_noise_frac << (temporary ? "" : " in " + dir) << "\n";
   // The lock on DIR is held for the whole demo: DIR/input, DIR/reference, then DIR/output.
   colmap::DirectoryLock lock;
   if (!LockOutputOrSay(dir, &lock, "demo")) return 1;

@@ -43,7 +43,8 @@ struct SimulateArgs {
 };
 
 int Simulate(const SimulateArgs& args) {
-  const int rc = SimulateInto(args.paths.output, args.simulation, args.paths.Format(), args.paths.overwrite, "simulate");
+  const int rc =
+      SimulateInto(args.paths.output, args.simulation, args.paths.Format(), args.paths.overwrite, "simulate");
   if (rc == 0 && !args.quiet) std::cerr << "wrote " << args.paths.output << "/{input,reference}\n";
   return rc;
 }
@@ -51,8 +52,8 @@ int Simulate(const SimulateArgs& args) {
 }  // namespace
 
 Command AddSimulate(CLI::App* plucker) {
-  CLI::App* sub = plucker->add_subcommand(
-      "simulate", "write a synthetic scene as DIR/input and DIR/reference model directories");
+  CLI::App* sub =
+      plucker->add_subcommand("simulate", "write a synthetic scene as DIR/input and DIR/reference model directories");
   sub->footer(
       "Writes OUTPUT/input (noisy observations, perturbed points; line tracks to triangulate) and\n"
       "OUTPUT/reference (ground truth) as plucker model directories.");

@@ -22,7 +22,8 @@ int Triangulate(const TriangulateArgs& args) {
   colmap::DirectoryLock lock;
   if (const int rc = ApplyOutputPolicy(args.paths, "triangulate", &lock)) return rc;
   ModelInput input;
-  if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, "triangulate")) return 1;
+  if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, "triangulate"))
+    return 1;
   if (!TriangulateStep(args.triangulate, &input.model, "triangulate")) return 2;
   return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "triangulate", input.maps) ? 0 : 1;
 }
@@ -30,8 +31,8 @@ int Triangulate(const TriangulateArgs& args) {
 }  // namespace
 
 Command AddTriangulate(CLI::App* plucker) {
-  CLI::App* sub = plucker->add_subcommand(
-      "triangulate", "triangulate every point and line track of a model (--points, --lines)");
+  CLI::App* sub =
+      plucker->add_subcommand("triangulate", "triangulate every point and line track of a model (--points, --lines)");
   sub->footer(
       "Reads the model in --input (COLMAP cameras/images/points3D + lines2D.txt/lines3D.txt), triangulates\n"
       "every line track (segments sharing a LINE3D_ID; cameras and poses fixed) and writes the model with\n"

@@ -48,7 +48,9 @@ Command AddVggLines(CLI::App* plucker) {
       "two views, and prints the RMS distance (pixels) from the observed segment endpoints to the\n"
       "reprojected lines per method, with VGG's own reference lines for comparison.");
   auto args = std::make_shared<VggLinesArgs>();
-  sub->add_option("--input", args->input, "the VGG set (a directory holding 2D/ and 3D/)")->required()->type_name("DIR");
+  sub->add_option("--input", args->input, "the VGG set (a directory holding 2D/ and 3D/)")
+      ->required()
+      ->type_name("DIR");
   sub->add_option("--methods", args->methods, "the line methods to compare, comma-separated")
       ->type_name("METHOD,...")
       ->delimiter(',')

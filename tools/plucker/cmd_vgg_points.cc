@@ -94,8 +94,8 @@ int VggPoints(const VggPointsArgs& args) {
       ++observations;
     }
   }
-  std::printf("%s: %zu views, %d point tracks with >= 2 views, method %s, depth sign %+.0f%s\n",
-              data->prefix.c_str(), data->views.size(), tracks, method.c_str(), depth_sign,
+  std::printf("%s: %zu views, %d point tracks with >= 2 views, method %s, depth sign %+.0f%s\n", data->prefix.c_str(),
+              data->views.size(), tracks, method.c_str(), depth_sign,
               have_reference ? " (from the reference points)" : "");
   for (const auto& [status, count] : statuses) std::printf("  %-14s %d\n", status.c_str(), count);
   if (observations > 0) {
@@ -121,7 +121,9 @@ Command AddVggPoints(CLI::App* plucker) {
       "each status. Cheirality uses the camera handedness that puts most reference points in front\n"
       "(VGG's cameras: mirrored, -1).");
   auto args = std::make_shared<VggPointsArgs>();
-  sub->add_option("--input", args->input, "the VGG set (a directory holding 2D/ and 3D/)")->required()->type_name("DIR");
+  sub->add_option("--input", args->input, "the VGG set (a directory holding 2D/ and 3D/)")
+      ->required()
+      ->type_name("DIR");
   sub->add_option("--points", args->method, "the point method")
       ->type_name("METHOD")
       ->check(MethodName("point triangulation method", PointTriangulatorNames()));

@@ -18,12 +18,12 @@ int main(int argc, char** argv) {
   plucker.option_defaults()->always_capture_default();  // every option's --help shows its default
   plucker.get_formatter()->column_width(34);
   plucker.require_subcommand(0, 1);  // a later word is never taken for a second subcommand
-  const std::vector<Command> commands = {
-      AddDemo(&plucker),     AddSimulate(&plucker), AddTriangulate(&plucker), AddRefine(&plucker),
-      AddRun(&plucker),      AddEvaluate(&plucker), AddExport(&plucker),      AddImportLines(&plucker),
-      AddRender(&plucker),   AddImportVgg(&plucker), AddDetectLines(&plucker), AddMatchLines(&plucker),
-      AddMapLines(&plucker), AddOverlay(&plucker),
-      AddConvert(&plucker),  AddExperiment(&plucker), AddVggLines(&plucker),  AddVggPoints(&plucker)};
+  const std::vector<Command> commands = {AddDemo(&plucker),       AddSimulate(&plucker),    AddTriangulate(&plucker),
+                                         AddRefine(&plucker),     AddRun(&plucker),         AddEvaluate(&plucker),
+                                         AddExport(&plucker),     AddImportLines(&plucker), AddRender(&plucker),
+                                         AddImportVgg(&plucker),  AddDetectLines(&plucker), AddMatchLines(&plucker),
+                                         AddMapLines(&plucker),   AddOverlay(&plucker),     AddConvert(&plucker),
+                                         AddExperiment(&plucker), AddVggLines(&plucker),    AddVggPoints(&plucker)};
   if (argc < 2) {
     std::cerr << plucker.help();
     return 2;

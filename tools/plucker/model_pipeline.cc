@@ -1,12 +1,11 @@
 #include "model_pipeline.h"
 
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <unistd.h>
 #include <filesystem>
 #include <iostream>
-
 
 namespace plucker::cli {
 
@@ -14,9 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 }  // namespace
 
@@ -34,7 +31,8 @@ bool Keep(const Status& status, std::string* error) {
 
 // At most `limit` of `lines`, then how many more there are.
 void PrintSome(const std::vector<std::string>& lines, const char* command, const char* prefix, size_t limit = 10) {
-  for (size_t i = 0; i < lines.size() && i < limit; ++i) std::cerr << "plucker " << command << ": " << prefix << lines[i] << "\n";
+  for (size_t i = 0; i < lines.size() && i < limit; ++i)
+    std::cerr << "plucker " << command << ": " << prefix << lines[i] << "\n";
   if (lines.size() > limit) {
     std::cerr << "plucker " << command << ": ... and " << lines.size() - limit << " more like these\n";
   }
@@ -80,7 +78,8 @@ bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstructi
   return Say(steps::ReadLineDescriptors(dir, model, descriptors, found), command);
 }
 
-Progress::Progress(bool quiet) : quiet_(quiet), terminal_(::isatty(::fileno(stderr)) == 1), start_(Now()), last_line_(start_) {}
+Progress::Progress(bool quiet)
+    : quiet_(quiet), terminal_(::isatty(::fileno(stderr)) == 1), start_(Now()), last_line_(start_) {}
 
 void Progress::Update(const std::string& stage, int done, int total) {
   if (quiet_) return;
@@ -114,11 +113,13 @@ steps::StageProgress Progress::AsStageProgress() {
 
 void PrintTriangulation(const steps::TriangulateReport& report, bool quiet, const char* command) {
   if (report.points_done) {
-    for (const std::string& skipped : report.points.skipped) std::cerr << "plucker " << command << ": removed " << skipped << "\n";
+    for (const std::string& skipped : report.points.skipped)
+      std::cerr << "plucker " << command << ": removed " << skipped << "\n";
     PrintSome(report.points.notes, command, "");
   }
   if (report.lines_done) {
-    for (const std::string& skipped : report.lines.skipped) std::cerr << "plucker " << command << ": skipped " << skipped << "\n";
+    for (const std::string& skipped : report.lines.skipped)
+      std::cerr << "plucker " << command << ": skipped " << skipped << "\n";
     PrintSome(report.lines.notes, command, "", 5);
   }
   if (!quiet) std::cerr << report.Summary();
@@ -136,10 +137,23 @@ bool TriangulateStep(const TriangulateOptions& options, colmap::Reconstruction* 
 
 void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* command) {
   for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
-  if (!quiet) std::cerr << report.summary.Report();
+  if (quiet) return;
+  std::cerr << report.summary.Report();
+  // How far the cameras moved, when they could (the summary says cost and RMS only).
+  const steps::CameraMotion& m = report.motion;
+  if (m.poses.max_center > 0.0 || m.poses.max_rotation_deg > 0.0) {
+    std::fprintf(stderr,
+                 "  poses moved: centre median %.3e max %.3e (model units), rotation median %.4f max %.4f deg\n",
+                 m.poses.center.median, m.poses.max_center, m.poses.rotation_deg.median, m.poses.max_rotation_deg);
+  }
+  if (m.cameras_changed > 0) {
+    std::fprintf(stderr, "  intrinsics moved (%d cameras): focal length up to %.3f %%, principal point up to %.2f px\n",
+                 m.cameras_changed, 100.0 * m.max_focal_change, m.max_principal_point_shift_px);
+  }
 }
 
-bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reconstruction* model, const char* command) {
+bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reconstruction* model,
+                const char* command) {
   Progress progress(quiet);
   steps::RefineReport report;
   const Status status = steps::Refine(options, model, &report, progress.AsStageProgress());
@@ -150,19 +164,23 @@ bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reco
 }
 
 void PrintEvaluation(const evaluation::ModelEvaluation& e) {
-  const char* aligned = !e.aligned                                           ? ""
-                        : e.alignment == evaluation::AlignmentMethod::kPoints ? ", estimate aligned to the reference points"
-                                                                             : ", estimate aligned to the reference cameras";
-  std::printf("evaluation (%s frame%s)\n", e.frame == evaluation::EvaluationFrame::kWorld ? "world" : "normalized", aligned);
+  const char* aligned = !e.aligned ? ""
+                        : e.alignment == evaluation::AlignmentMethod::kPoints
+                            ? ", estimate aligned to the reference points"
+                            : ", estimate aligned to the reference cameras";
+  std::printf("evaluation (%s frame%s)\n", e.frame == evaluation::EvaluationFrame::kWorld ? "world" : "normalized",
+              aligned);
   if (e.line_matching == evaluation::LineMatching::kGeometric) {
     const evaluation::GeometricLineEvaluation& g = e.geometric;
-    std::printf("  lines   matched by geometry: %zu pairs; unmatched %zu of %zu reference, %zu of %zu estimated "
-                "(gates %.3g deg, %.3e; scene scale %.4g from %s)\n",
-                g.pairs.size(), g.unmatched_reference.size(), g.unmatched_reference.size() + g.pairs.size(),
-                g.unmatched_estimate.size(), g.unmatched_estimate.size() + g.pairs.size(), g.max_angle_deg, g.max_distance,
-                g.scene_scale, g.scale_from_cameras ? "cameras" : "segments");
-    std::printf("          RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  RMS distance %.3e  RMS endpoint %.3e\n",
-                g.qr.rms, g.orth.rms, g.euclid.rms, g.angle_deg.median, g.distance.rms, g.endpoint.rms);
+    std::printf(
+        "  lines   matched by geometry: %zu pairs; unmatched %zu of %zu reference, %zu of %zu estimated "
+        "(gates %.3g deg, %.3e; scene scale %.4g from %s)\n",
+        g.pairs.size(), g.unmatched_reference.size(), g.unmatched_reference.size() + g.pairs.size(),
+        g.unmatched_estimate.size(), g.unmatched_estimate.size() + g.pairs.size(), g.max_angle_deg, g.max_distance,
+        g.scene_scale, g.scale_from_cameras ? "cameras" : "segments");
+    std::printf(
+        "          RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  RMS distance %.3e  RMS endpoint %.3e\n",
+        g.qr.rms, g.orth.rms, g.euclid.rms, g.angle_deg.median, g.distance.rms, g.endpoint.rms);
     for (size_t k = 0; k < g.coverage.tau.size(); ++k) {
       std::printf("  coverage tau %.3e: recall %.4g (%.1f %% of %.4g)  precision %.1f %%  inliers %d of %zu\n",
                   g.coverage.tau[k], g.coverage.recall[k], 100.0 * g.coverage.recall_fraction[k],
@@ -170,21 +188,23 @@ void PrintEvaluation(const evaluation::ModelEvaluation& e) {
                   g.unmatched_estimate.size() + g.pairs.size());
     }
   } else {
-    std::printf("  lines   %d of %d matched by LINE3D_ID: RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  "
-                "RMS distance %.3e  RMS endpoint %.3e\n",
-                e.qr.count, e.reference_lines, e.qr.rms, e.orth.rms, e.euclid.rms, e.angle_deg.median, e.distance.rms,
-                e.endpoint.rms);
+    std::printf(
+        "  lines   %d of %d matched by LINE3D_ID: RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  "
+        "RMS distance %.3e  RMS endpoint %.3e\n",
+        e.qr.count, e.reference_lines, e.qr.rms, e.orth.rms, e.euclid.rms, e.angle_deg.median, e.distance.rms,
+        e.endpoint.rms);
   }
   if (e.point_error.count > 0) {
-    std::printf("  points  %d of %d matched: RMS 3D error %.3e  median %.3e\n", e.point_error.count,
-                e.reference_points, e.point_error.rms, e.point_error.median);
+    std::printf("  points  %d of %d matched: RMS 3D error %.3e  median %.3e\n", e.point_error.count, e.reference_points,
+                e.point_error.rms, e.point_error.median);
   } else {
     std::printf("  points  0 of %d matched\n", e.reference_points);
   }
   if (e.unrelated_points > 0) {
-    std::printf("          %d common POINT3D_IDs name different observations (the models numbered their points "
-                "apart): not compared\n",
-                e.unrelated_points);
+    std::printf(
+        "          %d common POINT3D_IDs name different observations (the models numbered their points "
+        "apart): not compared\n",
+        e.unrelated_points);
   }
   std::printf("  reprojection RMS: points %.4f px (%d obs), lines %.4f px (%d endpoints)\n",
               e.points_reprojection_px.rms, e.points_reprojection_px.count, e.lines_reprojection_px.rms,
@@ -198,11 +218,11 @@ void PrintCameraErrors(const evaluation::ModelEvaluation& e) {
     std::printf("  cameras 0 of %d matched by name\n", e.reference_images);
     return;
   }
-  std::printf("  cameras %d of %d matched by name: centre RMS %.3e  median %.3e  max %.3e; rotation median %.4f deg"
-              "  max %.4f deg\n",
-              c.center.count, e.reference_images, c.center.rms, c.center.median, c.max_center, c.rotation_deg.median,
-              c.max_rotation_deg);
+  std::printf(
+      "  cameras %d of %d matched by name: centre RMS %.3e  median %.3e  max %.3e; rotation median %.4f deg"
+      "  max %.4f deg\n",
+      c.center.count, e.reference_images, c.center.rms, c.center.median, c.max_center, c.rotation_deg.median,
+      c.max_rotation_deg);
 }
-
 
 }  // namespace plucker::cli

@@ -26,8 +26,8 @@ void AddModelPathOptions(CLI::App* app, ModelPathOptions* paths, FormatOption fo
 
 void AddModelOutputOptions(CLI::App* app, ModelPathOptions* paths, bool output_required,
                            const std::string& output_description, FormatOption format) {
-  CLI::Option* output = app->add_option("--output", paths->output,
-                                        output_description + "; must be empty or absent unless --overwrite");
+  CLI::Option* output =
+      app->add_option("--output", paths->output, output_description + "; must be empty or absent unless --overwrite");
   output->type_name("DIR")->group("Model paths");
   if (output_required) output->required();
   CLI::Option* format_option =

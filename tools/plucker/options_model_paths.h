@@ -15,7 +15,7 @@ class App;
 namespace plucker::cli {
 
 struct ModelPathOptions {
-  std::string input;   // empty for the subcommands that read no model (simulate, demo)
+  std::string input;  // empty for the subcommands that read no model (simulate, demo)
   std::string output;
   std::string format = "txt";  // checked at parse time: txt or bin
   bool overwrite = false;

@@ -62,6 +62,21 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
       ->type_name("LOSS")
       ->check(loss_spec)
       ->group(group);
+  app->add_option("--point-loss", flags->point_loss,
+                  "the points' own robust loss (default: --loss); PX: where it flattens (default 1 px)")
+      ->type_name("LOSS")
+      ->check(loss_spec)
+      ->group(group);
+  app->add_option("--line-loss", flags->line_loss,
+                  "the lines' own robust loss (default: --loss); PX: where it flattens (default 1 px)")
+      ->type_name("LOSS")
+      ->check(loss_spec)
+      ->group(group);
+  app->add_option("--line-weight", flags->line_weight,
+                  "every line residual's cost times this, against the points' (after its loss)")
+      ->type_name("W")
+      ->check(FinitePositive())
+      ->group(group);
   app->add_option("--solver", flags->solver,
                   "Ceres linear solver; auto: dense_schur for up to 200 free camera blocks, iterative_schur for "
                   "very long tracks or over 2000 blocks, else sparse_schur (default auto)")
@@ -85,6 +100,14 @@ BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
   options.verbose = flags.verbose;
   std::string error;
   ParseLossSpec(flags.loss, &options.loss, &options.loss_scale_px, &error);  // checked at parse time
+  for (const auto& [text, kind] :
+       {std::pair{&flags.point_loss, &options.point_loss}, std::pair{&flags.line_loss, &options.line_loss}}) {
+    if (text->empty()) continue;
+    ResidualLoss loss;
+    ParseLossSpec(*text, &loss.loss, &loss.scale_px, &error);  // checked at parse time
+    *kind = loss;
+  }
+  options.line_weight = flags.line_weight;
   ParseLinearSolver(flags.solver, &options.linear_solver);  // checked at parse time
   options.num_threads = flags.threads;
   return options;

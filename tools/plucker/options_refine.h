@@ -2,7 +2,8 @@
 
 // The bundle-adjustment options shared by `refine` and `run`: --refine-poses, --refine-intrinsics (COLMAP's
 // default: focal length and extra parameters, principal point held), --refine-focal,
-// --refine-principal-point, --refine-extra-params, --loss none|huber[:PX]|cauchy[:PX], --solver
+// --refine-principal-point, --refine-extra-params, --loss none|huber[:PX]|cauchy[:PX], --point-loss and
+// --line-loss (each kind's own, default --loss), --line-weight W, --solver
 // auto|sparse_schur|dense_schur|iterative_schur, --threads N, --verbose (Ceres' own
 // log). Points and lines are always refined. Values are checked at parse time, so the conversion cannot fail.
 #include <string>
@@ -23,6 +24,9 @@ struct RefineFlags {
   bool refine_extra_params = false;
   bool verbose = false;
   std::string loss = "none";
+  std::string point_loss;  // empty: --loss
+  std::string line_loss;   // empty: --loss
+  double line_weight = 1.0;
   std::string solver = "auto";  // ChooseLinearSolver (plucker/ceres/linear_solver_choice.h)
   int threads = 0;              // 0: the machine's cores
 };

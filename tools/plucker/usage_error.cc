@@ -5,7 +5,6 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <CLI/CLI.hpp>
 
 namespace plucker::cli {
 

@@ -27,16 +27,13 @@ PluckerLine PluckerLine::FromPlanes(const Eigen::Vector4d& plane_a, const Eigen:
   return PluckerLine(coords);
 }
 
-PluckerLine PluckerLine::FromPointDirection(const Eigen::Vector3d& point,
-                                            const Eigen::Vector3d& direction) {
+PluckerLine PluckerLine::FromPointDirection(const Eigen::Vector3d& point, const Eigen::Vector3d& direction) {
   Vector6d coords;
   coords << point.cross(direction), direction;
   return PluckerLine(coords);
 }
 
-double PluckerLine::KleinResidual() const {
-  return moment().dot(direction()) / coords_.squaredNorm();
-}
+double PluckerLine::KleinResidual() const { return moment().dot(direction()) / coords_.squaredNorm(); }
 
 Eigen::Vector3d PluckerLine::PointClosestToOrigin() const {
   const Eigen::Vector3d d = direction();

@@ -16,7 +16,6 @@ constexpr double kZeroPart = 1e-12;
 
 Vector6d OnUnitKlein(const PluckerLine& line) { return LinaCorrection(line.coords()); }
 
-
 struct OrthogonalRepresentation {
   Eigen::Matrix3d R;
   Eigen::Matrix2d W;
@@ -64,14 +63,11 @@ double QrIntegrand(double t, double a, double b) {
 
 // Gauss–Kronrod 7/15 on [lo, hi]: the Kronrod estimate and |Kronrod − Gauss| as its error.
 void GaussKronrod15(double lo, double hi, double a, double b, double* value, double* error) {
-  static const double xk[8] = {0.991455371120812639, 0.949107912342758525, 0.864864423359769073,
-                               0.741531185599394440, 0.586087235467691130, 0.405845151377397167,
-                               0.207784955007898468, 0.000000000000000000};
-  static const double wk[8] = {0.022935322010529225, 0.063092092629978553, 0.104790010322250184,
-                               0.140653259715525919, 0.169004726639267903, 0.190350578064785410,
-                               0.204432940075298892, 0.209482141084727828};
-  static const double wg[4] = {0.129484966168869693, 0.279705391489276668, 0.381830050505118945,
-                               0.417959183673469388};
+  static const double xk[8] = {0.991455371120812639, 0.949107912342758525, 0.864864423359769073, 0.741531185599394440,
+                               0.586087235467691130, 0.405845151377397167, 0.207784955007898468, 0.000000000000000000};
+  static const double wk[8] = {0.022935322010529225, 0.063092092629978553, 0.104790010322250184, 0.140653259715525919,
+                               0.169004726639267903, 0.190350578064785410, 0.204432940075298892, 0.209482141084727828};
+  static const double wg[4] = {0.129484966168869693, 0.279705391489276668, 0.381830050505118945, 0.417959183673469388};
   const double center = 0.5 * (lo + hi);
   const double half = 0.5 * (hi - lo);
   const double fc = QrIntegrand(center, a, b);
@@ -118,8 +114,7 @@ double KleinChordLength(const Vector6d& x0, const Vector6d& x1) {
   const double a = q_plus > 0.0 ? p_plus / (4.0 * q_plus) : 0.0;
   const double b = q_minus > 0.0 ? p_minus / (4.0 * q_minus) : 0.0;
   // The integrand peaks at t = 0 with widths √a and √b: split there so the quadrature sees each scale.
-  double breaks[4] = {0.0, std::min(0.5, std::sqrt(std::min(a, b))), std::min(0.5, std::sqrt(std::max(a, b))),
-                      0.5};
+  double breaks[4] = {0.0, std::min(0.5, std::sqrt(std::min(a, b))), std::min(0.5, std::sqrt(std::max(a, b))), 0.5};
   double total = 0.0;
   for (int i = 0; i < 3; ++i) {
     if (breaks[i + 1] > breaks[i]) total += AdaptiveIntegral(breaks[i], breaks[i + 1], a, b, 1e-14, 0);

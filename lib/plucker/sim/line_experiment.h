@@ -19,11 +19,11 @@ struct LineExperimentRow {
   int views = 0;
   double sigma = 0.0;
   std::string method;
-  int lines = 0;          // successful triangulations
-  int failures = 0;       // non-ok statuses
-  double rms_qr = 0.0;    // RMS quasi-Riemannian distance to the true line
+  int lines = 0;               // successful triangulations
+  int failures = 0;            // non-ok statuses
+  double rms_qr = 0.0;         // RMS quasi-Riemannian distance to the true line
   double rms_algebraic = 0.0;  // RMS algebraic point-line distance: sqrt(mean over lines of LᵀAL / points)
-  double rms_orth = 0.0;  // RMS orthogonal distance to the true line
+  double rms_orth = 0.0;       // RMS orthogonal distance to the true line
 };
 
 // Per-configuration comparison of OPTa against LINa on identical noise (only when both were run).

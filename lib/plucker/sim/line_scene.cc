@@ -35,8 +35,8 @@ LineScene MakeTwoPlaneScene(int num_views) {
   return scene;
 }
 
-std::vector<LineObservation> ObserveSegment(const LineScene& scene, const Segment3D& segment,
-                                            int points_per_view, double sigma, std::mt19937_64* rng) {
+std::vector<LineObservation> ObserveSegment(const LineScene& scene, const Segment3D& segment, int points_per_view,
+                                            double sigma, std::mt19937_64* rng) {
   std::normal_distribution<double> noise(0.0, 1.0);
   std::vector<LineObservation> views;
   for (const SimCamera& camera : scene.cameras) {

@@ -34,7 +34,7 @@ LineScene MakeTwoPlaneScene(int num_views);
 
 // Observations of one segment: `points_per_view` points evenly spaced along its image in every camera,
 // each perturbed by isotropic Gaussian noise of `sigma` pixels.
-std::vector<LineObservation> ObserveSegment(const LineScene& scene, const Segment3D& segment,
-                                            int points_per_view, double sigma, std::mt19937_64* rng);
+std::vector<LineObservation> ObserveSegment(const LineScene& scene, const Segment3D& segment, int points_per_view,
+                                            double sigma, std::mt19937_64* rng);
 
 }  // namespace plucker

@@ -97,9 +97,12 @@ std::vector<SimulatedView> VolumeRingViews(int views, std::mt19937_64* rng) {
 std::vector<SimulatedSegment> BoxEdges() {
   std::vector<SimulatedSegment> edges;
   const double xs[2] = {-1.0, 1.0}, zs[2] = {0.0, 1.5};
-  for (double y : xs) for (double z : zs) edges.push_back({{-1.0, y, z}, {1.0, y, z}});
-  for (double x : xs) for (double z : zs) edges.push_back({{x, -1.0, z}, {x, 1.0, z}});
-  for (double x : xs) for (double y : xs) edges.push_back({{x, y, 0.0}, {x, y, 1.5}});
+  for (double y : xs)
+    for (double z : zs) edges.push_back({{-1.0, y, z}, {1.0, y, z}});
+  for (double x : xs)
+    for (double z : zs) edges.push_back({{x, -1.0, z}, {x, 1.0, z}});
+  for (double x : xs)
+    for (double y : xs) edges.push_back({{x, y, 0.0}, {x, y, 1.5}});
   return edges;
 }
 

@@ -4,8 +4,8 @@
 
 namespace plucker {
 
-Matrix34d LookAtCamera(const Eigen::Vector3d& center, const Eigen::Vector3d& target, double focal,
-                       double width, double height, const Eigen::Vector3d& up_hint) {
+Matrix34d LookAtCamera(const Eigen::Vector3d& center, const Eigen::Vector3d& target, double focal, double width,
+                       double height, const Eigen::Vector3d& up_hint) {
   const Eigen::Vector3d z = (target - center).normalized();
   Eigen::Vector3d x = z.cross(up_hint);
   if (x.norm() < 1e-9) x = z.cross(Eigen::Vector3d::UnitX());  // looking along the hint

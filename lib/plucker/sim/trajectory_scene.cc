@@ -31,12 +31,9 @@ bool Visible(const TrajectoryScene& scene, const Eigen::Vector3d& x) {
 
 const char* ToString(TrajectoryKind kind) {
   switch (kind) {
-    case TrajectoryKind::kSideways:
-      return "sideways";
-    case TrajectoryKind::kForward:
-      return "forward";
-    case TrajectoryKind::kAlongOpticalAxis:
-      return "along the optical axis";
+    case TrajectoryKind::kSideways: return "sideways";
+    case TrajectoryKind::kForward: return "forward";
+    case TrajectoryKind::kAlongOpticalAxis: return "along the optical axis";
   }
   return "unknown";
 }

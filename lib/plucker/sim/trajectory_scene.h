@@ -33,8 +33,7 @@ struct TrajectoryScene {
   std::vector<bool> coplanar;
 };
 
-TrajectoryScene MakeTrajectoryScene(TrajectoryKind kind, int num_views, int num_lines, int num_coplanar,
-                                    uint64_t seed);
+TrajectoryScene MakeTrajectoryScene(TrajectoryKind kind, int num_views, int num_lines, int num_coplanar, uint64_t seed);
 
 // Observations of one segment: its two endpoints in every camera, each perturbed by isotropic Gaussian
 // noise of `sigma` pixels.

@@ -17,9 +17,7 @@ constexpr double kMinPointSpread = 1e-9;
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string ViewMessage(size_t view, const char* what) {
-  return "view " + std::to_string(view) + ": " + what;
-}
+std::string ViewMessage(size_t view, const char* what) { return "view " + std::to_string(view) + ": " + what; }
 
 // sin² of the threshold; the default's is a constant (sin 1° = 0.017452406437283512), which keeps the
 // trigonometry off the hot path.
@@ -42,7 +40,7 @@ Eigen::Vector3d PlaneNormal(const LineObservation& view, const PointMoments& mom
   const double mx = moments.sx / moments.n;
   const double my = moments.sy / moments.n;
   const double a = moments.sxx / moments.n - mx * mx - (moments.syy / moments.n - my * my);  // cxx − cyy
-  const double b = 2.0 * (moments.sxy / moments.n - mx * my);                                  // 2·cxy
+  const double b = 2.0 * (moments.sxy / moments.n - mx * my);                                // 2·cxy
   const double r = std::sqrt(a * a + b * b);
   // The principal direction, by whichever of two equivalent formulas does not cancel.
   const double dx = a >= 0.0 ? a + r : b;
@@ -99,14 +97,14 @@ Eigen::Vector3d* AlgebraicLineProblem::MutableCenters(int num) {
   return heap_centers_.data();
 }
 
-TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views,
-                                              AlgebraicLineProblem* problem, std::string* message) {
+TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views, AlgebraicLineProblem* problem,
+                                              std::string* message) {
   return BuildAlgebraicLineProblem(views, LineTriangulationOptions(), problem, message);
 }
 
 TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views,
-                                              const LineTriangulationOptions& options,
-                                              AlgebraicLineProblem* problem, std::string* message) {
+                                              const LineTriangulationOptions& options, AlgebraicLineProblem* problem,
+                                              std::string* message) {
   if (views.size() < 2) {
     *message = "a line track needs at least 2 views, got " + std::to_string(views.size());
     return TriangulationStatus::kFailed;
@@ -121,8 +119,7 @@ TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>
       *message = ViewMessage(i, "camera matrix is not finite");
       return TriangulationStatus::kFailed;
     }
-    if (!(view.width > 0.0 && view.height > 0.0 && std::isfinite(view.width) &&
-          std::isfinite(view.height))) {
+    if (!(view.width > 0.0 && view.height > 0.0 && std::isfinite(view.width) && std::isfinite(view.height))) {
       *message = ViewMessage(i, "image size must be positive and finite");
       return TriangulationStatus::kFailed;
     }

@@ -69,9 +69,7 @@ struct AlgebraicLineProblem {
   // cost (see line_centre_guard.h).
   double PathDeviation(double enough = std::numeric_limits<double>::infinity()) const;
 
-  PluckerLine ToWorld(const PluckerLine& line_in_norm) const {
-    return TransformLine(line_in_norm, scale, center);
-  }
+  PluckerLine ToWorld(const PluckerLine& line_in_norm) const { return TransformLine(line_in_norm, scale, center); }
   // The inverse of ToWorld: a world line expressed in the normalised frame, unit norm.
   PluckerLine ToNormalized(const PluckerLine& line_in_world) const;
 
@@ -89,11 +87,11 @@ struct AlgebraicLineProblem {
 // when the line passes through its centre), coincident camera centres, a camera at infinity, or — as
 // kDegenerate — back-projected planes all within options.min_plane_angle_deg of each other.
 TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views,
-                                              const LineTriangulationOptions& options,
-                                              AlgebraicLineProblem* problem, std::string* message);
+                                              const LineTriangulationOptions& options, AlgebraicLineProblem* problem,
+                                              std::string* message);
 // With the default options.
-TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views,
-                                              AlgebraicLineProblem* problem, std::string* message);
+TriangulationStatus BuildAlgebraicLineProblem(const std::vector<LineObservation>& views, AlgebraicLineProblem* problem,
+                                              std::string* message);
 
 // The largest angle (radians) between two views' back-projected planes — of each view's total-least-
 // squares image line — as the degeneracy test measures it: the angle the camera centres subtend around

@@ -15,7 +15,8 @@ LineTriangulation TriangulateLineLin(const std::vector<LineObservation>& views) 
   return TriangulateLineLin(views, LineTriangulationOptions());
 }
 
-LineTriangulation TriangulateLineLin(const std::vector<LineObservation>& views, const LineTriangulationOptions& options) {
+LineTriangulation TriangulateLineLin(const std::vector<LineObservation>& views,
+                                     const LineTriangulationOptions& options) {
   return TriangulateWith(views, options, [](const AlgebraicLineProblem& problem) {
     return MakeLineTriangulation(problem, SolveLin(problem.A));
   });

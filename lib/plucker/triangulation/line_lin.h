@@ -10,6 +10,7 @@ namespace plucker {
 // minimiser, Eq. 8), then the SVD Plücker correction onto the Klein quadric.
 Vector6d SolveLin(const Matrix6d& A);
 LineTriangulation TriangulateLineLin(const std::vector<LineObservation>& views);
-LineTriangulation TriangulateLineLin(const std::vector<LineObservation>& views, const LineTriangulationOptions& options);
+LineTriangulation TriangulateLineLin(const std::vector<LineObservation>& views,
+                                     const LineTriangulationOptions& options);
 
 }  // namespace plucker

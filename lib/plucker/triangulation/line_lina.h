@@ -10,6 +10,7 @@ namespace plucker {
 // Plücker correction of Proposition 1 (plucker_correction.h). Same line as LIN (Lemma 1), cheaper.
 Vector6d SolveLina(const Matrix6d& A);
 LineTriangulation TriangulateLineLina(const std::vector<LineObservation>& views);
-LineTriangulation TriangulateLineLina(const std::vector<LineObservation>& views, const LineTriangulationOptions& options);
+LineTriangulation TriangulateLineLina(const std::vector<LineObservation>& views,
+                                      const LineTriangulationOptions& options);
 
 }  // namespace plucker

@@ -114,8 +114,10 @@ LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views)
   return TriangulateLineOpta(views, LineTriangulationOptions());
 }
 
-LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views, const LineTriangulationOptions& options) {
-  return TriangulateWith(views, options, [](const AlgebraicLineProblem& problem) { return TriangulateLineOpta(problem); });
+LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views,
+                                      const LineTriangulationOptions& options) {
+  return TriangulateWith(views, options,
+                         [](const AlgebraicLineProblem& problem) { return TriangulateLineOpta(problem); });
 }
 
 }  // namespace plucker

@@ -29,7 +29,8 @@ struct OptaSolution {
 
 OptaSolution SolveOpta(const Matrix6d& A);
 LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views);
-LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views, const LineTriangulationOptions& options);
+LineTriangulation TriangulateLineOpta(const std::vector<LineObservation>& views,
+                                      const LineTriangulationOptions& options);
 // The same on a problem already built (two views: TriangulateTwoViews), for callers that need the
 // problem too (ML refinement) and should not build it twice. It does not
 // check the solution against the camera centres: callers with the views run CheckAgainstCameraCenters.

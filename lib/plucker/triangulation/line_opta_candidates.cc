@@ -132,8 +132,7 @@ bool PolishStationaryPoint(const Matrix6d& A, OptaCandidate* point) {
 // near it (ternary search), and the stationary lines are the Klein points of the two-dimensional
 // eigenspace at α*. They matter: the optimum sits at such a crossing whenever λ_min of the dual is
 // double (rank-deficient A, or the kink of g).
-void AddCrossingCandidates(const Matrix6d& A, double alpha_seed, double beta_seed,
-                           std::vector<OptaCandidate>* out) {
+void AddCrossingCandidates(const Matrix6d& A, double alpha_seed, double beta_seed, std::vector<OptaCandidate>* out) {
   const Matrix6d K = KleinMatrix();
   auto eigen_at = [&](double alpha) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(A - alpha * K); };
   auto nearest_pair = [&](const Eigen::SelfAdjointEigenSolver<Matrix6d>& e) {
@@ -178,7 +177,8 @@ void AddCrossingCandidates(const Matrix6d& A, double alpha_seed, double beta_see
   if (disc < 0.0) return;
   for (double root : {-q01 + std::sqrt(disc), -q01 - std::sqrt(disc)}) {
     // Solve in the form tan θ = root / q11 or, if q11 ≈ 0, cot θ = q11 / root.
-    Vector6d L = (std::abs(q11) > std::abs(root)) ? Vector6d(q11 * v0 + root * v1) : Vector6d(v0 + (root != 0.0 ? q11 / root : 0.0) * v1);
+    Vector6d L = (std::abs(q11) > std::abs(root)) ? Vector6d(q11 * v0 + root * v1)
+                                                  : Vector6d(v0 + (root != 0.0 ? q11 / root : 0.0) * v1);
     if (std::abs(q11) <= std::abs(root) && root == 0.0) L = v1;
     L.normalize();
     OptaCandidate c;

@@ -4,12 +4,9 @@ namespace plucker {
 
 const char* ToString(TriangulationStatus status) {
   switch (status) {
-    case TriangulationStatus::kOk:
-      return "ok";
-    case TriangulationStatus::kDegenerate:
-      return "degenerate";
-    case TriangulationStatus::kFailed:
-      return "failed";
+    case TriangulationStatus::kOk: return "ok";
+    case TriangulationStatus::kDegenerate: return "degenerate";
+    case TriangulationStatus::kFailed: return "failed";
   }
   return "unknown";
 }

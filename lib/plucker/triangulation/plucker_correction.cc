@@ -36,7 +36,7 @@ Vector6d LinaCorrection(const Vector6d& l_bar) {
   }
   // Eq. (18b): ū = ±v̄ with |ū| = 1/√2. Every L = √2(ūᵀd·d ; ±(ū − ūᵀd·d)), |d| = 1, is nearest.
   // d at 45° between ū and a fixed orthogonal axis gives |u| = |v| = 1/√2.
-  const double sign = (nb <= kDegenerate) ? 1.0 : -1.0;  // b = 0 ⇔ ū = v̄.
+  const double sign = (nb <= kDegenerate) ? 1.0 : -1.0;   // b = 0 ⇔ ū = v̄.
   const Eigen::Vector3d ubar = (sign > 0 ? a : b) / 2.0;  // ū itself, from whichever of a, b is not zero.
   const Eigen::Vector3d e = ubar.normalized();
   const Eigen::Vector3d d = (e + AnyOrthogonal(e)).normalized();

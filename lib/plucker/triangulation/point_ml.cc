@@ -28,8 +28,7 @@ double Cost(const PointProblem& problem, const Eigen::Vector3d& x, Eigen::Matrix
     const Eigen::Vector2d r = proj - problem.points[k].head<2>();
     cost += r.squaredNorm();
     if (jtj != nullptr) {
-      const Eigen::Matrix<double, 2, 3> j =
-          (p.topLeftCorner<2, 3>() - proj * p.block<1, 3>(2, 0)) * inv_w;
+      const Eigen::Matrix<double, 2, 3> j = (p.topLeftCorner<2, 3>() - proj * p.block<1, 3>(2, 0)) * inv_w;
       jtj->noalias() += j.transpose() * j;
       jtr->noalias() += j.transpose() * r;
     }

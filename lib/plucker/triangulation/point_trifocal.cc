@@ -181,8 +181,7 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
     Eigen::Vector2d ehu_ehv = Eigen::Vector2d::Zero();
     for (int t = 0; t < std::min(triples, 3); ++t) {
       const int overlap = 6 - 2 * t;
-      const Eigen::Vector2d he =
-          ws.blocks[t].rows.leftCols(overlap) * epipolar.tail(overlap).transpose();  // H_κ eᵀ
+      const Eigen::Vector2d he = ws.blocks[t].rows.leftCols(overlap) * epipolar.tail(overlap).transpose();  // H_κ eᵀ
       ehu_ehv += ws.blocks[t].rhs.transpose() * he;
     }
     const double schur = epipolar.squaredNorm() - ehu_ehv(1);
@@ -208,8 +207,8 @@ PointTriangulation TriangulatePointTrifocal(const std::vector<PointObservation>&
   }
   if (!converged) {
     result.status = PointTriangulationStatus::kFailed;
-    result.message = std::isfinite(e) ? "trifocal correction did not converge in " + std::to_string(kCorrectionMaxIterations) +
-                                            " iterations"
+    result.message = std::isfinite(e) ? "trifocal correction did not converge in " +
+                                            std::to_string(kCorrectionMaxIterations) + " iterations"
                                       : "trifocal correction diverged";
     return result;
   }

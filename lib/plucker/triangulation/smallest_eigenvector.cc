@@ -11,9 +11,7 @@ namespace {
 constexpr int kMaxIterations = 12;
 constexpr double kMaxRate = 0.3;  // slower than this: the full eigensolver is cheaper and certain
 
-Vector6d FullSolver(const Matrix6d& A) {
-  return Eigen::SelfAdjointEigenSolver<Matrix6d>(A).eigenvectors().col(0);
-}
+Vector6d FullSolver(const Matrix6d& A) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(A).eigenvectors().col(0); }
 
 }  // namespace
 

@@ -75,8 +75,8 @@ Eigen::Matrix3d TrilinearConstraintContracted(const Eigen::Matrix3d& a, const Ei
     for (int q = 0; q < 3; ++q) {
       const int q1 = (q + 1) % 3;
       const int q2 = (q + 2) % 3;
-      out(p, q) = a(p1, q1) * y(p2) * z(q2) - a(p2, q1) * y(p1) * z(q2) - a(p1, q2) * y(p2) * z(q1) +
-                  a(p2, q2) * y(p1) * z(q1);
+      out(p, q) =
+          a(p1, q1) * y(p2) * z(q2) - a(p2, q1) * y(p1) * z(q2) - a(p1, q2) * y(p2) * z(q1) + a(p2, q2) * y(p1) * z(q1);
     }
   }
   return out;
@@ -171,8 +171,8 @@ namespace {
 
 // Top-left 2×2 block of [b]×ᵀ·m·[c]× (entries 00, 01, 10, 11): rows 0, 1 of L = [b]×ᵀm (column j is
 // m.col(j) × b), then Y_p0 = L_p1 c2 − L_p2 c1, Y_p1 = L_p2 c0 − L_p0 c2. Also returns L's third column.
-inline void Block2(const Eigen::Matrix3d& m, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* y,
-                   double* l02, double* l12) {
+inline void Block2(const Eigen::Matrix3d& m, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* y, double* l02,
+                   double* l12) {
   double l[2][3];
   for (int j = 0; j < 3; ++j) {
     l[0][j] = m(1, j) * b(2) - m(2, j) * b(1);

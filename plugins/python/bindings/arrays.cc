@@ -59,8 +59,7 @@ void CheckShape(const ArrayIn& array, const char* name, std::initializer_list<in
     ++i;
   }
   if (!ok) {
-    throw nb::value_error(
-        (std::string(name) + ": expected shape " + expected + ", got " + ShapeString(array)).c_str());
+    throw nb::value_error((std::string(name) + ": expected shape " + expected + ", got " + ShapeString(array)).c_str());
   }
 }
 

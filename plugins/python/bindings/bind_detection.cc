@@ -72,13 +72,16 @@ void BindDetection(nb::module_& m) {
       .def_ro("milliseconds", &opencv::ImageDetectionReport::milliseconds, "read + resample + detect + describe")
       .def_ro("skipped", &opencv::ImageDetectionReport::skipped, "Why the image was skipped; empty if it was not.");
   nb::class_<DetectionResult>(m, "LineDetectionResult", "What detect_lines did.")
-      .def_prop_ro("images", [](const DetectionResult& r) { return r.report.images; }, "Per image, ascending IMAGE_ID.")
+      .def_prop_ro(
+          "images", [](const DetectionResult& r) { return r.report.images; }, "Per image, ascending IMAGE_ID.")
       .def_prop_ro("images_detected", [](const DetectionResult& r) { return r.report.images_detected; })
       .def_prop_ro("images_skipped", [](const DetectionResult& r) { return r.report.images_skipped; })
       .def_prop_ro("segments", [](const DetectionResult& r) { return r.report.segments; })
-      .def_prop_ro("seconds", [](const DetectionResult& r) { return r.report.seconds; }, "wall time")
-      .def_prop_ro("descriptors", [](const DetectionResult& r) { return r.descriptors; }, nb::rv_policy::move,
-                   "(S, 32) uint8 LBD descriptors (OpenCV's byte order), one row per segment in segments2D order.");
+      .def_prop_ro(
+          "seconds", [](const DetectionResult& r) { return r.report.seconds; }, "wall time")
+      .def_prop_ro(
+          "descriptors", [](const DetectionResult& r) { return r.descriptors; }, nb::rv_policy::move,
+          "(S, 32) uint8 LBD descriptors (OpenCV's byte order), one row per segment in segments2D order.");
 
   m.def("detect_lines", &DetectLines, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),
         "detector"_a = opencv::kDefaultLineDetector, "min_length_px"_a = 20.0, "max_segments"_a = 0,

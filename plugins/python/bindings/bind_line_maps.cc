@@ -35,11 +35,12 @@ std::string Extension(const std::string& path) {
   return extension.empty() ? extension : extension.substr(1);
 }
 
-void ExportLineMap(const colmap::Reconstruction& model, const std::string& path, const std::optional<std::string>& format,
-                   bool points) {
+void ExportLineMap(const colmap::Reconstruction& model, const std::string& path,
+                   const std::optional<std::string>& format, bool points) {
   const std::string f = format.value_or(Extension(path));
   if (f != "obj" && f != "ply") {
-    throw nb::value_error(("format: expected \"obj\" or \"ply\" (or a path ending in .obj or .ply), got '" + f + "'").c_str());
+    throw nb::value_error(
+        ("format: expected \"obj\" or \"ply\" (or a path ending in .obj or .ply), got '" + f + "'").c_str());
   }
   if (model.lines3D.empty()) throw ModelError("export_line_map: the model has no 3D lines: nothing to export");
   const formats::LineMapFile map = formats::LineMapOf(model, points);
@@ -69,7 +70,9 @@ colmap::Reconstruction ImportLineMap(const std::string& path, const std::optiona
     status = formats::ReadVggL3d(path, &map);
   } else {
     throw nb::value_error(("format: expected \"limap\", \"line3dpp\", \"obj\", \"ply\" or \"vgg-l3d\" (obj, ply and "
-                           "l3d are told from the file name), got '" + f + "'").c_str());
+                           "l3d are told from the file name), got '" +
+                           f + "'")
+                              .c_str());
   }
   ThrowIfError(status);
   colmap::Reconstruction model;

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <optional>
 #include <random>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 
 #include "arrays.h"
 #include "bindings.h"
@@ -27,7 +27,8 @@ using namespace nb::literals;
 
 PluckerLine CheckedLine(const Vector6d& coords, const char* what) {
   if (!coords.allFinite()) throw nb::value_error((std::string(what) + ": coordinates are not finite").c_str());
-  if (coords.squaredNorm() == 0.0) throw nb::value_error((std::string(what) + ": all six coordinates are zero (no line)").c_str());
+  if (coords.squaredNorm() == 0.0)
+    throw nb::value_error((std::string(what) + ": all six coordinates are zero (no line)").c_str());
   return PluckerLine(coords);
 }
 
@@ -48,78 +49,89 @@ Klein constraint is m·d = 0. L and −L (any nonzero multiple) are the same lin
 unit norm |L| = 1 with the sign as it comes, and every comparison (d_qr, d_orth, d_euclid) is sign
 invariant. Lines at infinity have d = 0, lines through the origin m = 0. Coordinates are in the units
 of the world frame they are given in.)doc")
-      .def("__init__",
-           [](PluckerLine* self, const ArrayLike& moment, const ArrayLike& direction) {
-             Vector6d coords;
-             coords << FixedVector<3>(moment, "moment"), FixedVector<3>(direction, "direction");
-             new (self) PluckerLine(CheckedLine(coords, "PluckerLine"));
-           },
-           "moment"_a, "direction"_a, "The line (m; d) from its moment and direction, taken as given (not normalised).")
-      .def_static("from_coords",
-                  [](const ArrayLike& coords) { return CheckedLine(FixedVector<6>(coords, "coords"), "from_coords"); },
-                  "coords"_a, "The line from its six coordinates (m; d), taken as given (not normalised).")
-      .def_static("from_points",
-                  [](const ArrayLike& x, const ArrayLike& y) {
-                    const PluckerLine line = PluckerLine::FromPoints(FixedVector<3>(x, "x"), FixedVector<3>(y, "y"));
-                    return CheckedLine(line.coords(), "from_points (x and y coincide?)");
-                  },
-                  "x"_a, "y"_a, "The line through two distinct 3D points: (x × y ; y − x), not normalised.")
-      .def_static("from_point_direction",
-                  [](const ArrayLike& point, const ArrayLike& direction) {
-                    const PluckerLine line = PluckerLine::FromPointDirection(FixedVector<3>(point, "point"),
-                                                                             FixedVector<3>(direction, "direction"));
-                    return CheckedLine(line.coords(), "from_point_direction (zero direction?)");
-                  },
-                  "point"_a, "direction"_a, "The line through `point` along `direction` (nonzero).")
-      .def_static("from_planes",
-                  [](const ArrayLike& a, const ArrayLike& b) {
-                    const PluckerLine line = PluckerLine::FromPlanes(FixedVector<4>(a, "plane_a"), FixedVector<4>(b, "plane_b"));
-                    return CheckedLine(line.coords(), "from_planes (parallel or equal planes?)");
-                  },
-                  "plane_a"_a, "plane_b"_a,
-                  "The line where two planes meet; a plane (a, b, c, e) is the set of points X with a·x + b·y + c·z + e = 0.")
+      .def(
+          "__init__",
+          [](PluckerLine* self, const ArrayLike& moment, const ArrayLike& direction) {
+            Vector6d coords;
+            coords << FixedVector<3>(moment, "moment"), FixedVector<3>(direction, "direction");
+            new (self) PluckerLine(CheckedLine(coords, "PluckerLine"));
+          },
+          "moment"_a, "direction"_a, "The line (m; d) from its moment and direction, taken as given (not normalised).")
+      .def_static(
+          "from_coords",
+          [](const ArrayLike& coords) { return CheckedLine(FixedVector<6>(coords, "coords"), "from_coords"); },
+          "coords"_a, "The line from its six coordinates (m; d), taken as given (not normalised).")
+      .def_static(
+          "from_points",
+          [](const ArrayLike& x, const ArrayLike& y) {
+            const PluckerLine line = PluckerLine::FromPoints(FixedVector<3>(x, "x"), FixedVector<3>(y, "y"));
+            return CheckedLine(line.coords(), "from_points (x and y coincide?)");
+          },
+          "x"_a, "y"_a, "The line through two distinct 3D points: (x × y ; y − x), not normalised.")
+      .def_static(
+          "from_point_direction",
+          [](const ArrayLike& point, const ArrayLike& direction) {
+            const PluckerLine line =
+                PluckerLine::FromPointDirection(FixedVector<3>(point, "point"), FixedVector<3>(direction, "direction"));
+            return CheckedLine(line.coords(), "from_point_direction (zero direction?)");
+          },
+          "point"_a, "direction"_a, "The line through `point` along `direction` (nonzero).")
+      .def_static(
+          "from_planes",
+          [](const ArrayLike& a, const ArrayLike& b) {
+            const PluckerLine line =
+                PluckerLine::FromPlanes(FixedVector<4>(a, "plane_a"), FixedVector<4>(b, "plane_b"));
+            return CheckedLine(line.coords(), "from_planes (parallel or equal planes?)");
+          },
+          "plane_a"_a, "plane_b"_a,
+          "The line where two planes meet; a plane (a, b, c, e) is the set of points X with a·x + b·y + c·z + e = 0.")
       .def_prop_ro("moment", &PluckerLine::moment, "m, the first three coordinates (3,).")
       .def_prop_ro("direction", &PluckerLine::direction, "d, the last three coordinates (3,).")
-      .def_prop_ro("coords", [](const PluckerLine& line) -> Vector6d { return line.coords(); },
-                   "(m; d) as an array (6,).")
-      .def_prop_ro("closest_point",
-                   [](const PluckerLine& line) {
-                     if (line.direction().squaredNorm() == 0.0) {
-                       throw nb::value_error("closest_point: the line is at infinity (direction is zero)");
-                     }
-                     return line.PointClosestToOrigin();
-                   },
-                   "The point of the line closest to the world origin, d × m / |d|² (3,). ValueError at infinity.")
-      .def_prop_ro("unit_direction",
-                   [](const PluckerLine& line) {
-                     if (line.direction().squaredNorm() == 0.0) {
-                       throw nb::value_error("unit_direction: the line is at infinity (direction is zero)");
-                     }
-                     return line.UnitDirection();
-                   },
-                   "d / |d| (3,).")
+      .def_prop_ro(
+          "coords", [](const PluckerLine& line) -> Vector6d { return line.coords(); }, "(m; d) as an array (6,).")
+      .def_prop_ro(
+          "closest_point",
+          [](const PluckerLine& line) {
+            if (line.direction().squaredNorm() == 0.0) {
+              throw nb::value_error("closest_point: the line is at infinity (direction is zero)");
+            }
+            return line.PointClosestToOrigin();
+          },
+          "The point of the line closest to the world origin, d × m / |d|² (3,). ValueError at infinity.")
+      .def_prop_ro(
+          "unit_direction",
+          [](const PluckerLine& line) {
+            if (line.direction().squaredNorm() == 0.0) {
+              throw nb::value_error("unit_direction: the line is at infinity (direction is zero)");
+            }
+            return line.UnitDirection();
+          },
+          "d / |d| (3,).")
       .def_prop_ro("klein_residual", &PluckerLine::KleinResidual, "m·d / |L|²: zero for a line (scale free).")
       .def("normalized", &PluckerLine::Normalized, "The same line at unit norm |L| = 1 (sign kept).")
       .def("sign_aligned_to", &PluckerLine::SignAlignedTo, "reference"_a,
            "This line with its sign flipped if needed so that L·reference ≥ 0.")
-      .def("transform",
-           [](const PluckerLine& line, std::optional<ArrayLike> rotation, double scale,
-              std::optional<ArrayLike> translation) {
-             const Eigen::Matrix3d R = rotation ? Matrix3Argument(*rotation, "rotation") : Eigen::Matrix3d::Identity();
-             const Eigen::Vector3d t = translation ? FixedVector<3>(*translation, "translation") : Eigen::Vector3d::Zero();
-             if ((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9 || R.determinant() < 0) {
-               throw nb::value_error("transform: rotation must be a rotation matrix (RᵀR = I, det R = +1)");
-             }
-             if (!(scale > 0.0) || !std::isfinite(scale)) throw nb::value_error("transform: scale must be positive");
-             return TransformLine(line, R, scale, t);
-           },
-           "rotation"_a = nb::none(), "scale"_a = 1.0, "translation"_a = nb::none(),
-           R"doc(The line after the points move by X' = scale·R·X + t (R a 3×3 rotation, default identity;
+      .def(
+          "transform",
+          [](const PluckerLine& line, std::optional<ArrayLike> rotation, double scale,
+             std::optional<ArrayLike> translation) {
+            const Eigen::Matrix3d R = rotation ? Matrix3Argument(*rotation, "rotation") : Eigen::Matrix3d::Identity();
+            const Eigen::Vector3d t =
+                translation ? FixedVector<3>(*translation, "translation") : Eigen::Vector3d::Zero();
+            if ((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9 || R.determinant() < 0) {
+              throw nb::value_error("transform: rotation must be a rotation matrix (RᵀR = I, det R = +1)");
+            }
+            if (!(scale > 0.0) || !std::isfinite(scale)) throw nb::value_error("transform: scale must be positive");
+            return TransformLine(line, R, scale, t);
+          },
+          "rotation"_a = nb::none(), "scale"_a = 1.0, "translation"_a = nb::none(),
+          R"doc(The line after the points move by X' = scale·R·X + t (R a 3×3 rotation, default identity;
 e.g. a pose cam_from_world maps world lines into the camera frame). Returned at unit norm:
 L' = (scale·R·m + t × R·d ; R·d) / |·|.)doc")
       .def("__repr__", &LineRepr)
-      .def("__eq__", [](const PluckerLine& a, const PluckerLine& b) { return a.coords() == b.coords(); },
-           "Exact equality of the coordinates (not of the lines: use d_qr for that).")
+      .def(
+          "__eq__", [](const PluckerLine& a, const PluckerLine& b) { return a.coords() == b.coords(); },
+          "Exact equality of the coordinates (not of the lines: use d_qr for that).")
       .def("__getstate__", [](const PluckerLine& line) -> Vector6d { return line.coords(); })
       .def("__setstate__", [](PluckerLine* self, const Vector6d& coords) { new (self) PluckerLine(coords); });
 }
@@ -170,19 +182,22 @@ LineTriangulation TriangulateLine(const ArrayLike& cameras_in, const ArrayLike& 
     const size_t count = nb::len(observations);
     if (count != n) {
       throw nb::value_error(("observations: expected one (K, 2) array per camera (" + std::to_string(n) + "), got " +
-                             std::to_string(count)).c_str());
+                             std::to_string(count))
+                                .c_str());
     }
     for (size_t i = 0; i < n; ++i) {
       const std::string name = "observations[" + std::to_string(i) + "]";
       const ArrayIn points = AsArray(observations[i], name.c_str());
       CheckShape(points, name.c_str(), {-1, 2}, "(K, 2)");
-      FillView(cameras.data() + 12 * i, sizes.data() + 2 * i, points.data(), static_cast<long>(points.shape(0)), &views[i]);
+      FillView(cameras.data() + 12 * i, sizes.data() + 2 * i, points.data(), static_cast<long>(points.shape(0)),
+               &views[i]);
     }
   } else {
     const ArrayIn points = AsArray(observations, "observations");
     CheckShape(points, "observations", {static_cast<int64_t>(n), -1, 2},
                "(N, K, 2) or a list of N arrays (K_i, 2), with N the number of cameras");
-    FillViews(cameras.data(), sizes.data(), points.data(), static_cast<long>(n), static_cast<long>(points.shape(1)), &views);
+    FillViews(cameras.data(), sizes.data(), points.data(), static_cast<long>(n), static_cast<long>(points.shape(1)),
+              &views);
   }
   nb::gil_scoped_release release;
   return triangulate(views);
@@ -215,7 +230,8 @@ LineBatch TriangulateLines(const ArrayLike& cameras_in, const ArrayLike& sizes_i
   if (shared_cameras) {
     CheckShape(cameras, "cameras", {num_views, 3, 4}, "(V, 3, 4) or (T, V, 3, 4), with V the views of observations");
   } else {
-    CheckShape(cameras, "cameras", {tracks, num_views, 3, 4}, "(V, 3, 4) or (T, V, 3, 4), with (T, V) those of observations");
+    CheckShape(cameras, "cameras", {tracks, num_views, 3, 4},
+               "(V, 3, 4) or (T, V, 3, 4), with (T, V) those of observations");
   }
   const bool shared_sizes = sizes.ndim() == 2;
   if (shared_sizes) {
@@ -309,7 +325,8 @@ std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>, ArrayOut<double
   const LineScene scene = MakeTwoPlaneScene(views);
   std::mt19937_64 rng(seed);
   double *cameras, *sizes, *observations, *truth;
-  const size_t v = static_cast<size_t>(views), k = static_cast<size_t>(points_per_view), t = static_cast<size_t>(tracks);
+  const size_t v = static_cast<size_t>(views), k = static_cast<size_t>(points_per_view),
+               t = static_cast<size_t>(tracks);
   ArrayOut<double> cameras_out = NewArray<double>({v, 3, 4}, &cameras);
   ArrayOut<double> sizes_out = NewArray<double>({v, 2}, &sizes);
   ArrayOut<double> observations_out = NewArray<double>({t, v, k, 2}, &observations);
@@ -323,7 +340,8 @@ std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>, ArrayOut<double
     const Segment3D& segment = scene.segments[i % scene.segments.size()];
     const std::vector<LineObservation> track = ObserveSegment(scene, segment, points_per_view, sigma, &rng);
     for (size_t j = 0; j < v; ++j) {
-      for (size_t p = 0; p < k; ++p) Eigen::Map<Eigen::Vector2d>{observations + 2 * (k * (v * i + j) + p)} = track[j].points[p];
+      for (size_t p = 0; p < k; ++p)
+        Eigen::Map<Eigen::Vector2d>{observations + 2 * (k * (v * i + j) + p)} = track[j].points[p];
     }
     Eigen::Map<Vector6d>{truth + 6 * i} = segment.Line().coords();
   }
@@ -336,16 +354,18 @@ void BindLines(nb::module_& m) {
   BindPluckerLine(m);
 
   nb::class_<LineTriangulation>(m, "LineTriangulation", "The outcome of triangulate_line (see there).")
-      .def_prop_ro("status", [](const LineTriangulation& r) { return std::string(StatusName(r.status)); },
-                   "\"ok\", \"degenerate\" or \"failed\".")
+      .def_prop_ro(
+          "status", [](const LineTriangulation& r) { return std::string(StatusName(r.status)); },
+          "\"ok\", \"degenerate\" or \"failed\".")
       .def_ro("message", &LineTriangulation::message, "Why not ok (names the view at fault); empty when ok.")
       .def_prop_ro("ok", &LineTriangulation::ok)
-      .def_prop_ro("line",
-                   [](const LineTriangulation& r) -> std::optional<PluckerLine> {
-                     if (!r.ok()) return std::nullopt;
-                     return r.line;
-                   },
-                   "The world-frame line at unit norm, or None unless ok.")
+      .def_prop_ro(
+          "line",
+          [](const LineTriangulation& r) -> std::optional<PluckerLine> {
+            if (!r.ok()) return std::nullopt;
+            return r.line;
+          },
+          "The world-frame line at unit norm, or None unless ok.")
       .def_ro("algebraic_cost", &LineTriangulation::algebraic_cost,
               "LᵀAL in the track's normalised frame (comparable between methods on one track).")
       .def_ro("klein_residual", &LineTriangulation::klein_residual, "m·d/|L|² of the normalised-frame solution.")
@@ -358,19 +378,31 @@ void BindLines(nb::module_& m) {
       });
 
   nb::class_<LineBatch>(m, "LineBatch", "The outcome of triangulate_lines: arrays with one row per track.")
-      .def_prop_ro("lines", [](const LineBatch& b) { return b.lines; }, nb::rv_policy::move, "(T, 6) unit (m; d) per track; NaN rows where not ok.")
-      .def_prop_ro("algebraic_cost", [](const LineBatch& b) { return b.algebraic_cost; }, nb::rv_policy::move, "(T,) LᵀAL in each track's normalised frame.")
-      .def_prop_ro("klein_residual", [](const LineBatch& b) { return b.klein_residual; }, nb::rv_policy::move, "(T,)")
-      .def_prop_ro("duality_gap", [](const LineBatch& b) { return b.duality_gap; }, nb::rv_policy::move, "(T,) OPTa's certified gap (0 for other methods).")
-      .def_prop_ro("iterations", [](const LineBatch& b) { return b.iterations; }, nb::rv_policy::move, "(T,) int32")
-      .def_prop_ro("status", [](const LineBatch& b) { return b.status; }, nb::rv_policy::move, "(T,) int8: 0 ok, 1 degenerate, 2 failed.")
-      .def_prop_ro("ok", [](const LineBatch& b) { return b.ok; }, nb::rv_policy::move, "(T,) bool")
+      .def_prop_ro(
+          "lines", [](const LineBatch& b) { return b.lines; }, nb::rv_policy::move,
+          "(T, 6) unit (m; d) per track; NaN rows where not ok.")
+      .def_prop_ro(
+          "algebraic_cost", [](const LineBatch& b) { return b.algebraic_cost; }, nb::rv_policy::move,
+          "(T,) LᵀAL in each track's normalised frame.")
+      .def_prop_ro(
+          "klein_residual", [](const LineBatch& b) { return b.klein_residual; }, nb::rv_policy::move, "(T,)")
+      .def_prop_ro(
+          "duality_gap", [](const LineBatch& b) { return b.duality_gap; }, nb::rv_policy::move,
+          "(T,) OPTa's certified gap (0 for other methods).")
+      .def_prop_ro(
+          "iterations", [](const LineBatch& b) { return b.iterations; }, nb::rv_policy::move, "(T,) int32")
+      .def_prop_ro(
+          "status", [](const LineBatch& b) { return b.status; }, nb::rv_policy::move,
+          "(T,) int8: 0 ok, 1 degenerate, 2 failed.")
+      .def_prop_ro(
+          "ok", [](const LineBatch& b) { return b.ok; }, nb::rv_policy::move, "(T,) bool")
       .def_ro("messages", &LineBatch::messages, "T strings: why a track is not ok (names the view); \"\" where ok.")
       .def("__len__", [](const LineBatch& b) { return b.messages.size(); });
 
   m.def("triangulate_line", &TriangulateLine, "cameras"_a, "image_sizes"_a, "observations"_a, "method"_a = "opta",
         nb::sig("def triangulate_line(cameras: numpy.typing.ArrayLike, image_sizes: numpy.typing.ArrayLike, "
-                "observations: numpy.typing.ArrayLike | collections.abc.Sequence[numpy.typing.ArrayLike], method: str = 'opta') "
+                "observations: numpy.typing.ArrayLike | collections.abc.Sequence[numpy.typing.ArrayLike], method: str "
+                "= 'opta') "
                 "-> LineTriangulation"),
         kTriangulateLineDoc);
   m.def("triangulate_lines", &TriangulateLines, "cameras"_a, "image_sizes"_a, "observations"_a, "method"_a = "opta",

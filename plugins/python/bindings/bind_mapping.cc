@@ -67,20 +67,29 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::string& images_
 void BindMapping(nb::module_& m) {
   nb::class_<MappingResult>(m, "LineMapResult", "What map_lines did.")
       .def_prop_ro("images", [](const MappingResult& r) { return r.report.map.images; })
-      .def_prop_ro("segments", [](const MappingResult& r) { return r.report.map.segments; }, "detected, in all images")
-      .def_prop_ro("lines", [](const MappingResult& r) { return r.report.map.lines; }, "in the final map")
-      .def_prop_ro("line_segments", [](const MappingResult& r) { return r.report.map.line_segments; },
-                   "segments in the final map's tracks")
-      .def_prop_ro("rms_px", [](const MappingResult& r) { return r.report.map.rms_px; },
-                   "RMS endpoint-to-line distance of those segments, pinhole-image pixels")
+      .def_prop_ro(
+          "segments", [](const MappingResult& r) { return r.report.map.segments; }, "detected, in all images")
+      .def_prop_ro(
+          "lines", [](const MappingResult& r) { return r.report.map.lines; }, "in the final map")
+      .def_prop_ro(
+          "line_segments", [](const MappingResult& r) { return r.report.map.line_segments; },
+          "segments in the final map's tracks")
+      .def_prop_ro(
+          "rms_px", [](const MappingResult& r) { return r.report.map.rms_px; },
+          "RMS endpoint-to-line distance of those segments, pinhole-image pixels")
       .def_prop_ro("images_skipped", [](const MappingResult& r) { return r.report.detection.images_skipped; })
       .def_prop_ro("warnings", [](const MappingResult& r) { return r.report.warnings; })
-      .def_prop_ro("matches", [](const MappingResult& r) { return MatchesArray(r.report.map.matching.matches); },
-                   nb::rv_policy::move, kMatchesDoc)
-      .def_prop_ro("descriptors", [](const MappingResult& r) { return r.descriptors; }, nb::rv_policy::move,
-                   "(S, 32) uint8 LBD descriptors, one row per segment in segments2D order.")
-      .def_prop_ro("seconds", [](const MappingResult& r) { return r.report.seconds_total; }, "wall time")
-      .def("summary", [](const MappingResult& r) { return r.report.Summary(); }, "What every stage did, as the CLI prints it.")
+      .def_prop_ro(
+          "matches", [](const MappingResult& r) { return MatchesArray(r.report.map.matching.matches); },
+          nb::rv_policy::move, kMatchesDoc)
+      .def_prop_ro(
+          "descriptors", [](const MappingResult& r) { return r.descriptors; }, nb::rv_policy::move,
+          "(S, 32) uint8 LBD descriptors, one row per segment in segments2D order.")
+      .def_prop_ro(
+          "seconds", [](const MappingResult& r) { return r.report.seconds_total; }, "wall time")
+      .def(
+          "summary", [](const MappingResult& r) { return r.report.Summary(); },
+          "What every stage did, as the CLI prints it.")
       .def("__repr__", [](const MappingResult& r) { return r.report.Summary(); });
 
   m.def("map_lines", &MapLines, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),

@@ -56,10 +56,16 @@ ArrayOut<double> MatchesArray(const colmap::LineMatches& matches) {
   ArrayOut<double> array = NewArray<double>({matches.size(), 10}, &out);
   for (const colmap::LineMatch& m : matches) {
     const double line = m.line3D_id == colmap::kInvalidLine3DId ? -1.0 : static_cast<double>(m.line3D_id);
-    const double row[10] = {static_cast<double>(m.image_id1), static_cast<double>(m.segment_id1),
-                            static_cast<double>(m.image_id2), static_cast<double>(m.segment_id2),
-                            m.score, static_cast<double>(m.support_views), m.overlap, m.plane_angle_deg,
-                            static_cast<double>(m.descriptor_distance), line};
+    const double row[10] = {static_cast<double>(m.image_id1),
+                            static_cast<double>(m.segment_id1),
+                            static_cast<double>(m.image_id2),
+                            static_cast<double>(m.segment_id2),
+                            m.score,
+                            static_cast<double>(m.support_views),
+                            m.overlap,
+                            m.plane_angle_deg,
+                            static_cast<double>(m.descriptor_distance),
+                            line};
     out = std::copy(row, row + 10, out);
   }
   return array;
@@ -97,7 +103,8 @@ The thresholds of line matching (plucker/matching/line_matching_options.h; the C
 match-lines / map-lines options). Pixels are pinhole-image pixels, angles degrees; a zero threshold or a
 false flag switches a rule off. num_threads 0 means one per hardware thread; results do not depend on it.)doc")
       .def(nb::init<>())
-      .def("__init__", &InitFromKwargs<O>, "kwargs"_a, "Any of the attributes as keywords, e.g. LineMatchingOptions(min_overlap=0.3).")
+      .def("__init__", &InitFromKwargs<O>, "kwargs"_a,
+           "Any of the attributes as keywords, e.g. LineMatchingOptions(min_overlap=0.3).")
       .def_rw("num_neighbors", &O::num_neighbors)
       .def_rw("min_shared_points", &O::min_shared_points)
       .def_rw("min_segment_length_px", &O::min_segment_length_px)
@@ -130,12 +137,16 @@ false flag switches a rule off. num_threads 0 means one per hardware thread; res
   nb::class_<MatchingResult>(m, "LineMatchingResult", "What match_lines did.")
       .def_prop_ro("tracks", [](const MatchingResult& r) { return r.report.tracks.tracks; })
       .def_prop_ro("image_pairs", [](const MatchingResult& r) { return r.report.image_pairs; })
-      .def_prop_ro("neighbors_from_points", [](const MatchingResult& r) { return r.report.neighbors_from_points; },
-                   "False when the model had no co-visible points and neighbours came from overlapping frusta.")
+      .def_prop_ro(
+          "neighbors_from_points", [](const MatchingResult& r) { return r.report.neighbors_from_points; },
+          "False when the model had no co-visible points and neighbours came from overlapping frusta.")
       .def_prop_ro("warnings", [](const MatchingResult& r) { return r.report.warnings; })
-      .def_prop_ro("matches", [](const MatchingResult& r) { return MatchesArray(r.report.matches); },
-                   nb::rv_policy::move, kMatchesDoc)
-      .def("summary", [](const MatchingResult& r) { return r.report.Summary(); }, "The counts of every stage, as the CLI prints them.")
+      .def_prop_ro(
+          "matches", [](const MatchingResult& r) { return MatchesArray(r.report.matches); }, nb::rv_policy::move,
+          kMatchesDoc)
+      .def(
+          "summary", [](const MatchingResult& r) { return r.report.Summary(); },
+          "The counts of every stage, as the CLI prints them.")
       .def("__repr__", [](const MatchingResult& r) { return r.report.Summary(); });
 
   m.def("match_lines", &MatchLines, "model"_a, "descriptors"_a = nb::none(), "options"_a = nb::none(), R"doc(

@@ -48,7 +48,8 @@ LineRows CheckLines(const ArrayIn& array, const char* name, bool finite_directio
 void CheckLine(const PluckerLine& line, const char* name, bool finite_direction) {
   const Vector6d& coords = line.coords();
   if (!coords.allFinite()) throw nb::value_error((std::string(name) + ": coordinates are not finite").c_str());
-  if (coords.squaredNorm() == 0.0) throw nb::value_error((std::string(name) + ": all six coordinates are zero").c_str());
+  if (coords.squaredNorm() == 0.0)
+    throw nb::value_error((std::string(name) + ": all six coordinates are zero").c_str());
   if (finite_direction && coords.tail<3>().squaredNorm() == 0.0) {
     throw nb::value_error((std::string(name) + ": the line is at infinity (direction is zero)").c_str());
   }
@@ -66,11 +67,13 @@ nb::object OnArrays(const ArrayLike& a_in, const ArrayLike& b_in) {
   const LineRows a = CheckLines(a_in.array, "a", kFiniteDirection);
   const LineRows b = CheckLines(b_in.array, "b", kFiniteDirection);
   if (a.single && b.single) {
-    return nb::float_(metric(PluckerLine(Eigen::Map<const Vector6d>(a.data)), PluckerLine(Eigen::Map<const Vector6d>(b.data))));
+    return nb::float_(
+        metric(PluckerLine(Eigen::Map<const Vector6d>(a.data)), PluckerLine(Eigen::Map<const Vector6d>(b.data))));
   }
   if (!a.single && !b.single && a.rows != b.rows) {
-    throw nb::value_error(("a and b: expected the same number of lines, got " + std::to_string(a.rows) + " and " +
-                           std::to_string(b.rows)).c_str());
+    throw nb::value_error(
+        ("a and b: expected the same number of lines, got " + std::to_string(a.rows) + " and " + std::to_string(b.rows))
+            .c_str());
   }
   const long n = a.single ? b.rows : a.rows;
   double* out = nullptr;

@@ -5,14 +5,16 @@
 #include "opaque_types.h"  // first: see there
 
 #include <nanobind/stl/optional.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/tuple.h>
-#include <nanobind/stl/pair.h>
 #include <nanobind/stl/vector.h>
 
 #include <ceres/types.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include "arrays.h"
@@ -21,18 +23,18 @@
 #include "options_kwargs.h"
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/line_ml.h"
+#include "plucker/evaluation/evaluation_json.h"
 #include "plucker/evaluation/geometric_line_evaluation.h"
 #include "plucker/evaluation/model_alignment.h"
 #include "plucker/evaluation/model_evaluation.h"
 #include "plucker/model/model_line_triangulation.h"
 #include "plucker/model/model_point_triangulation.h"
-#include "plucker/simulation/model_simulation.h"
 #include "plucker/model/model_views.h"
-#include "plucker/triangulation/point_triangulators.h"
-#include "plucker/evaluation/evaluation_json.h"
+#include "plucker/simulation/model_simulation.h"
 #include "plucker/steps/evaluate.h"
 #include "plucker/steps/refine.h"
 #include "plucker/steps/triangulate.h"
+#include "plucker/triangulation/point_triangulators.h"
 
 namespace plucker::python {
 
@@ -53,7 +55,8 @@ struct TriangulationReport {
   std::vector<std::string> points_removed;
 };
 
-TriangulationReport Triangulate(Reconstruction* model, const std::string& lines, const std::optional<std::string>& points) {
+TriangulationReport Triangulate(Reconstruction* model, const std::string& lines,
+                                const std::optional<std::string>& points) {
   const LineTriangulator triangulate_lines = FindLineTriangulatorWithCeres(lines);
   if (!triangulate_lines) {
     RegisterCeresLineTriangulators();
@@ -102,6 +105,35 @@ std::string LossName(RobustLoss loss) {
   }
 }
 
+// A kind's own loss as the CLI writes it ("cauchy:2"), None when unset (the shared `loss` applies).
+std::optional<std::string> KindLossSpec(const std::optional<ResidualLoss>& kind) {
+  if (!kind) return std::nullopt;
+  char scale[32];
+  std::snprintf(scale, sizeof(scale), "%.17g", kind->scale_px);
+  return LossName(kind->loss) + ":" + scale;
+}
+
+// "none", "huber" or "cauchy", optionally ":PX" (a positive number of pixels, default 1); None unsets.
+void SetKindLoss(std::optional<ResidualLoss>* kind, const char* what, const std::optional<std::string>& spec) {
+  if (!spec) return kind->reset();
+  ResidualLoss loss;
+  const size_t colon = spec->find(':');
+  bool ok = ParseRobustLoss(spec->substr(0, colon), &loss.loss);
+  if (ok && colon != std::string::npos) {
+    const std::string scale = spec->substr(colon + 1);
+    char* end = nullptr;
+    loss.scale_px = std::strtod(scale.c_str(), &end);
+    ok = !scale.empty() && *end == '\0' && loss.scale_px > 0.0 && std::isfinite(loss.scale_px);
+  }
+  if (!ok) {
+    throw nb::value_error((std::string(what) +
+                           ": expected \"none\", \"huber[:PX]\" or \"cauchy[:PX]\" (PX > 0), or None, got '" + *spec +
+                           "'")
+                              .c_str());
+  }
+  *kind = loss;
+}
+
 // The CLI's names (--solver): "auto" for unset.
 std::string SolverName(const std::optional<ceres::LinearSolverType>& solver) {
   if (!solver) return "auto";
@@ -115,8 +147,10 @@ std::string SolverName(const std::optional<ceres::LinearSolverType>& solver) {
 
 void SetSolver(BundleAdjustmentOptions& options, const std::string& name) {
   if (!ParseLinearSolver(name, &options.linear_solver)) {
-    throw nb::value_error(("linear_solver: expected \"auto\", \"sparse_schur\", \"dense_schur\" or \"iterative_schur\", got '" +
-                           name + "'").c_str());
+    throw nb::value_error(
+        ("linear_solver: expected \"auto\", \"sparse_schur\", \"dense_schur\" or \"iterative_schur\", got '" + name +
+         "'")
+            .c_str());
   }
 }
 
@@ -144,8 +178,8 @@ The CLI's `refine` keeps poses and intrinsics constant unless --refine-poses / -
 constant_poses / constant_intrinsics for the same; --refine-focal, --refine-principal-point and
 --refine-extra-params are refine_focal_length, refine_principal_point and refine_extra_params.)doc")
       .def(nb::init<>())
-      .def("__init__", &InitFromKwargs<BundleAdjustmentOptions>,
-           "kwargs"_a, "Any of the attributes as keywords, e.g. BundleAdjustmentOptions(constant_poses=True, loss='huber').")
+      .def("__init__", &InitFromKwargs<BundleAdjustmentOptions>, "kwargs"_a,
+           "Any of the attributes as keywords, e.g. BundleAdjustmentOptions(constant_poses=True, loss='huber').")
       .def_rw("constant_poses", &BundleAdjustmentOptions::constant_poses)
       .def_rw("constant_intrinsics", &BundleAdjustmentOptions::constant_intrinsics, "Hold every intrinsic parameter.")
       .def_rw("refine_focal_length", &BundleAdjustmentOptions::refine_focal_length,
@@ -156,22 +190,41 @@ constant_poses / constant_intrinsics for the same; --refine-focal, --refine-prin
               "Refine the distortion (extra) parameters unless constant_intrinsics (default True, as COLMAP).")
       .def_rw("constant_points", &BundleAdjustmentOptions::constant_points)
       .def_rw("constant_lines", &BundleAdjustmentOptions::constant_lines)
-      .def_prop_rw("loss", [](const BundleAdjustmentOptions& o) { return LossName(o.loss); },
-                   [](BundleAdjustmentOptions& o, const std::string& name) {
-                     if (!ParseRobustLoss(name, &o.loss)) {
-                       throw nb::value_error(("loss: expected \"none\", \"huber\" or \"cauchy\", got '" + name + "'").c_str());
-                     }
-                   },
-                   "\"none\", \"huber\" or \"cauchy\" (scale: loss_scale_px).")
+      .def_prop_rw(
+          "loss", [](const BundleAdjustmentOptions& o) { return LossName(o.loss); },
+          [](BundleAdjustmentOptions& o, const std::string& name) {
+            if (!ParseRobustLoss(name, &o.loss)) {
+              throw nb::value_error(("loss: expected \"none\", \"huber\" or \"cauchy\", got '" + name + "'").c_str());
+            }
+          },
+          "\"none\", \"huber\" or \"cauchy\" (scale: loss_scale_px).")
       .def_rw("loss_scale_px", &BundleAdjustmentOptions::loss_scale_px, "Where the robust loss flattens, pixels.")
-      .def_prop_rw("fix_gauge", [](const BundleAdjustmentOptions& o) { return o.gauge == GaugeFixing::kFirstPoseAndBaseline; },
-                   [](BundleAdjustmentOptions& o, bool fix) { o.gauge = fix ? GaugeFixing::kFirstPoseAndBaseline : GaugeFixing::kNone; },
-                   "Fix the 7 gauge freedoms when poses are free (first pose + one baseline coordinate).")
+      .def_prop_rw(
+          "point_loss", [](const BundleAdjustmentOptions& o) { return KindLossSpec(o.point_loss); },
+          [](BundleAdjustmentOptions& o, const std::optional<std::string>& spec) {
+            SetKindLoss(&o.point_loss, "point_loss", spec);
+          },
+          nb::arg("spec").none(), "The points' own loss, e.g. \"none\" or \"cauchy:2\"; None (default): `loss`.")
+      .def_prop_rw(
+          "line_loss", [](const BundleAdjustmentOptions& o) { return KindLossSpec(o.line_loss); },
+          [](BundleAdjustmentOptions& o, const std::optional<std::string>& spec) {
+            SetKindLoss(&o.line_loss, "line_loss", spec);
+          },
+          nb::arg("spec").none(), "The lines' own loss, e.g. \"cauchy:1\"; None (default): `loss`.")
+      .def_rw("line_weight", &BundleAdjustmentOptions::line_weight,
+              "Every line residual's cost times this, against the points' (after its loss; default 1).")
+      .def_prop_rw(
+          "fix_gauge", [](const BundleAdjustmentOptions& o) { return o.gauge == GaugeFixing::kFirstPoseAndBaseline; },
+          [](BundleAdjustmentOptions& o, bool fix) {
+            o.gauge = fix ? GaugeFixing::kFirstPoseAndBaseline : GaugeFixing::kNone;
+          },
+          "Fix the 7 gauge freedoms when poses are free (first pose + one baseline coordinate).")
       .def_rw("weight_lines_by_length", &BundleAdjustmentOptions::weight_lines_by_length,
               "Scale each segment's residuals by √(length / mean length).")
-      .def_prop_rw("linear_solver", [](const BundleAdjustmentOptions& o) { return SolverName(o.linear_solver); }, &SetSolver,
-                   "\"auto\" (default: chosen by problem size and density, see the C++ ChooseLinearSolver), \"sparse_schur\", "
-                   "\"dense_schur\" or \"iterative_schur\".")
+      .def_prop_rw(
+          "linear_solver", [](const BundleAdjustmentOptions& o) { return SolverName(o.linear_solver); }, &SetSolver,
+          "\"auto\" (default: chosen by problem size and density, see the C++ ChooseLinearSolver), \"sparse_schur\", "
+          "\"dense_schur\" or \"iterative_schur\".")
       .def_rw("num_threads", &BundleAdjustmentOptions::num_threads)
       .def_rw("max_iterations", &BundleAdjustmentOptions::max_iterations)
       .def_rw("function_tolerance", &BundleAdjustmentOptions::function_tolerance)
@@ -179,7 +232,8 @@ constant_poses / constant_intrinsics for the same; --refine-focal, --refine-prin
       .def_rw("parameter_tolerance", &BundleAdjustmentOptions::parameter_tolerance)
       .def_rw("verbose", &BundleAdjustmentOptions::verbose, "Let Ceres' own log through (stderr); off by default.");
 
-  nb::class_<BundleAdjustmentSummary>(m, "BundleAdjustmentSummary", "What refine() did (costs are Ceres' ½Σρ(r²); RMS in pixels).")
+  nb::class_<BundleAdjustmentSummary>(m, "BundleAdjustmentSummary",
+                                      "What refine() did (costs are Ceres' ½Σρ(r²); RMS in pixels).")
       .def_ro("num_images", &BundleAdjustmentSummary::num_images)
       .def_ro("num_cameras", &BundleAdjustmentSummary::num_cameras)
       .def_ro("num_points", &BundleAdjustmentSummary::num_points)
@@ -188,8 +242,10 @@ constant_poses / constant_intrinsics for the same; --refine-focal, --refine-prin
       .def_ro("num_line_observations", &BundleAdjustmentSummary::num_line_observations)
       .def_ro("num_residuals", &BundleAdjustmentSummary::num_residuals)
       .def_ro("num_free_parameters", &BundleAdjustmentSummary::num_free_parameters)
-      .def_ro("unobservable_points", &BundleAdjustmentSummary::unobservable_points, "Ids left unchanged (< 2 distinct centres).")
-      .def_ro("unobservable_lines", &BundleAdjustmentSummary::unobservable_lines, "Ids left unchanged (< 2 distinct centres).")
+      .def_ro("unobservable_points", &BundleAdjustmentSummary::unobservable_points,
+              "Ids left unchanged (< 2 distinct centres).")
+      .def_ro("unobservable_lines", &BundleAdjustmentSummary::unobservable_lines,
+              "Ids left unchanged (< 2 distinct centres).")
       .def_ro("initial_cost", &BundleAdjustmentSummary::initial_cost)
       .def_ro("final_cost", &BundleAdjustmentSummary::final_cost)
       .def_ro("initial_rms_point_px", &BundleAdjustmentSummary::initial_rms_point_px)
@@ -198,7 +254,9 @@ constant_poses / constant_intrinsics for the same; --refine-focal, --refine-prin
       .def_ro("final_rms_line_px", &BundleAdjustmentSummary::final_rms_line_px)
       .def_ro("iterations", &BundleAdjustmentSummary::iterations)
       .def_ro("time_seconds", &BundleAdjustmentSummary::time_seconds)
-      .def_prop_ro("termination", [](const BundleAdjustmentSummary& s) { return std::string(ceres::TerminationTypeToString(s.termination)); })
+      .def_prop_ro(
+          "termination",
+          [](const BundleAdjustmentSummary& s) { return std::string(ceres::TerminationTypeToString(s.termination)); })
       .def_ro("termination_reason", &BundleAdjustmentSummary::termination_reason)
       .def_ro("message", &BundleAdjustmentSummary::message)
       .def("report", &BundleAdjustmentSummary::Report, "The few lines the CLI prints.")
@@ -234,7 +292,8 @@ nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimat
     throw nb::value_error(("match: expected \"auto\", \"ids\" or \"geometric\", got '" + match + "'").c_str());
   }
   if (!(max_angle_deg > 0.0 && max_angle_deg <= 90.0)) throw nb::value_error("max_angle_deg: expected (0, 90]");
-  if (!std::isfinite(max_distance) || max_distance < 0.0) throw nb::value_error("max_distance: expected ≥ 0 (0: 0.2 S)");
+  if (!std::isfinite(max_distance) || max_distance < 0.0)
+    throw nb::value_error("max_distance: expected ≥ 0 (0: 0.2 S)");
   for (double t : tau) {
     if (!(t > 0.0) || !std::isfinite(t)) throw nb::value_error("tau: expected positive distances");
   }
@@ -258,9 +317,9 @@ nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimat
 
 std::tuple<Reconstruction, Reconstruction> Simulate(const std::string& scene, int views, int lines, int points,
                                                     double noise_px, double pose_noise_deg, double pose_noise_frac,
-                                                    double point_noise_frac, const std::string& camera_model, int cameras,
-                                                    int width, int height, double focal, int max_line_track,
-                                                    int max_point_track, uint64_t seed) {
+                                                    double point_noise_frac, const std::string& camera_model,
+                                                    int cameras, int width, int height, double focal,
+                                                    int max_line_track, int max_point_track, uint64_t seed) {
   simulation::SimulationOptions options;
   options.pose_noise_frac = pose_noise_frac;
   options.point_noise_frac = point_noise_frac;
@@ -310,7 +369,8 @@ std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> LineTrackViews(
   } else {
     const auto tracks = model::LineTracksFromSegments(model);
     auto track = tracks.find(id);
-    if (track == tracks.end()) throw nb::key_error(("line " + std::to_string(id) + ": no such 3D line or track").c_str());
+    if (track == tracks.end())
+      throw nb::key_error(("line " + std::to_string(id) + ": no such 3D line or track").c_str());
     line.line3D_id = id;
     line.track = track->second;
   }
@@ -335,7 +395,8 @@ std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> LineTrackViews(
 std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> PointTrackViews(const Reconstruction& model,
                                                                                  colmap::point3D_t id) {
   auto point = model.points3D.find(id);
-  if (point == model.points3D.end()) throw nb::key_error(("point " + std::to_string(id) + ": no such 3D point").c_str());
+  if (point == model.points3D.end())
+    throw nb::key_error(("point " + std::to_string(id) + ": no such 3D point").c_str());
   const size_t n = point->second.track.size();
   double *cameras, *sizes, *points;
   ArrayOut<double> cameras_out = NewArray<double>({n, 3, 4}, &cameras);
@@ -349,10 +410,12 @@ std::tuple<ArrayOut<double>, ArrayOut<double>, ArrayOut<double>> PointTrackViews
                        std::to_string(element.point2D_idx) + ") is not in the model");
     }
     const colmap::Camera& camera = CameraOf(model, image->second);
-    Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(cameras + 12 * i) = model::PinholeProjection(camera, image->second);
+    Eigen::Map<Eigen::Matrix<double, 3, 4, Eigen::RowMajor>>(cameras + 12 * i) =
+        model::PinholeProjection(camera, image->second);
     sizes[2 * i] = static_cast<double>(camera.width);
     sizes[2 * i + 1] = static_cast<double>(camera.height);
-    Eigen::Map<Eigen::Vector2d>(points + 2 * i) = model::ToPinholeImage(camera, image->second.points2D[element.point2D_idx].xy);
+    Eigen::Map<Eigen::Vector2d>(points + 2 * i) =
+        model::ToPinholeImage(camera, image->second.points2D[element.point2D_idx].xy);
   }
   return {cameras_out, sizes_out, points_out};
 }
@@ -368,8 +431,9 @@ void BindPipeline(nb::module_& m) {
       .def_ro("points_triangulated", &TriangulationReport::points_triangulated)
       .def_ro("points_removed", &TriangulationReport::points_removed, "One message per removed point, naming it.")
       .def("__repr__", [](const TriangulationReport& r) {
-        return "TriangulationReport(lines " + std::to_string(r.lines_triangulated) + "/" + std::to_string(r.line_tracks) +
-               ", points " + std::to_string(r.points_triangulated) + "/" + std::to_string(r.point_tracks) + ")";
+        return "TriangulationReport(lines " + std::to_string(r.lines_triangulated) + "/" +
+               std::to_string(r.line_tracks) + ", points " + std::to_string(r.points_triangulated) + "/" +
+               std::to_string(r.point_tracks) + ")";
       });
 
   m.def("triangulate", &Triangulate, "model"_a, "lines"_a = "ml", "points"_a = kDefaultPointTriangulator, R"doc(

@@ -115,7 +115,8 @@ PointBatch TriangulatePoints(const ArrayLike& cameras_in, const ArrayLike& obser
   if (shared_cameras) {
     CheckShape(cameras, "cameras", {num_views, 3, 4}, "(V, 3, 4) or (T, V, 3, 4), with V the views of observations");
   } else {
-    CheckShape(cameras, "cameras", {tracks, num_views, 3, 4}, "(V, 3, 4) or (T, V, 3, 4), with (T, V) those of observations");
+    CheckShape(cameras, "cameras", {tracks, num_views, 3, 4},
+               "(V, 3, 4) or (T, V, 3, 4), with (T, V) those of observations");
   }
   const PerView sizes = CheckPerView(sizes_in, "image_sizes", tracks, num_views, 2, true);
   const PerView signs = CheckPerView(signs_in, "depth_signs", tracks, num_views, 1, true);
@@ -151,7 +152,8 @@ PointBatch TriangulatePoints(const ArrayLike& cameras_in, const ArrayLike& obser
         for (int k = 0; k < 3; ++k) points[3 * i + k] = r.has_point() ? r.point(k) : nan;
         for (int k = 0; k < 4; ++k) homogeneous[4 * i + k] = r.point_homogeneous(k);
         for (long v = 0; v < num_views; ++v) {
-          reprojection[num_views * i + v] = v < static_cast<long>(r.reprojection_errors.size()) ? r.reprojection_errors[v] : nan;
+          reprojection[num_views * i + v] =
+              v < static_cast<long>(r.reprojection_errors.size()) ? r.reprojection_errors[v] : nan;
         }
         squared[i] = r.has_point() ? r.squared_error : nan;
         angle[i] = r.triangulation_angle;
@@ -200,25 +202,30 @@ Returns a PointBatch: .points (T, 3) (NaN where no point was computed), .points_
 
 void BindPoints(nb::module_& m) {
   nb::class_<PointTriangulation>(m, "PointTriangulation", "The outcome of triangulate_point (see there).")
-      .def_prop_ro("status", [](const PointTriangulation& r) { return std::string(ToString(r.status)); },
-                   "\"ok\", \"behind-camera\", \"at-infinity\", \"degenerate\" or \"failed\".")
+      .def_prop_ro(
+          "status", [](const PointTriangulation& r) { return std::string(ToString(r.status)); },
+          "\"ok\", \"behind-camera\", \"at-infinity\", \"degenerate\" or \"failed\".")
       .def_ro("message", &PointTriangulation::message, "Why not ok (names the view at fault); empty when ok.")
       .def_prop_ro("ok", &PointTriangulation::ok)
-      .def_prop_ro("point",
-                   [](const PointTriangulation& r) -> std::optional<Eigen::Vector3d> {
-                     if (!r.has_point()) return std::nullopt;
-                     return r.point;
-                   },
-                   "The world point (3,), or None unless computed (ok or behind-camera).")
-      .def_prop_ro("point_homogeneous", [](const PointTriangulation& r) -> Eigen::Vector4d { return r.point_homogeneous; },
-                   "Unit-norm homogeneous point (4,), also for at-infinity (the direction).")
-      .def_prop_ro("reprojection_errors", [](const PointTriangulation& r) { return VectorToArray(r.reprojection_errors); }, nb::rv_policy::move,
-                   "|P_k·X − x_k| per view, pixels (N,).")
+      .def_prop_ro(
+          "point",
+          [](const PointTriangulation& r) -> std::optional<Eigen::Vector3d> {
+            if (!r.has_point()) return std::nullopt;
+            return r.point;
+          },
+          "The world point (3,), or None unless computed (ok or behind-camera).")
+      .def_prop_ro(
+          "point_homogeneous", [](const PointTriangulation& r) -> Eigen::Vector4d { return r.point_homogeneous; },
+          "Unit-norm homogeneous point (4,), also for at-infinity (the direction).")
+      .def_prop_ro(
+          "reprojection_errors", [](const PointTriangulation& r) { return VectorToArray(r.reprojection_errors); },
+          nb::rv_policy::move, "|P_k·X − x_k| per view, pixels (N,).")
       .def_ro("squared_error", &PointTriangulation::squared_error, "Σ reprojection_errors², pixels².")
       .def_ro("scaled_error", &PointTriangulation::scaled_error, "The method's own objective (Kanatani's E).")
       .def_ro("f0", &PointTriangulation::f0, "The scale of the scaled coordinates, pixels.")
       .def_ro("iterations", &PointTriangulation::iterations)
-      .def_ro("triangulation_angle", &PointTriangulation::triangulation_angle, "Largest angle between two rays, radians.")
+      .def_ro("triangulation_angle", &PointTriangulation::triangulation_angle,
+              "Largest angle between two rays, radians.")
       .def_ro("behind_camera", &PointTriangulation::behind_camera, "Per view: the point has negative depth there.")
       .def("__repr__", [](const PointTriangulation& r) {
         std::string text = "PointTriangulation(status='" + std::string(ToString(r.status)) + "'";
@@ -231,14 +238,27 @@ void BindPoints(nb::module_& m) {
       });
 
   nb::class_<PointBatch>(m, "PointBatch", "The outcome of triangulate_points: arrays with one row per track.")
-      .def_prop_ro("points", [](const PointBatch& b) { return b.points; }, nb::rv_policy::move, "(T, 3); NaN rows where no point was computed.")
-      .def_prop_ro("points_homogeneous", [](const PointBatch& b) { return b.points_homogeneous; }, nb::rv_policy::move, "(T, 4) unit norm.")
-      .def_prop_ro("reprojection_errors", [](const PointBatch& b) { return b.reprojection_errors; }, nb::rv_policy::move, "(T, V) pixels.")
-      .def_prop_ro("squared_error", [](const PointBatch& b) { return b.squared_error; }, nb::rv_policy::move, "(T,) pixels².")
-      .def_prop_ro("triangulation_angle", [](const PointBatch& b) { return b.triangulation_angle; }, nb::rv_policy::move, "(T,) radians.")
-      .def_prop_ro("iterations", [](const PointBatch& b) { return b.iterations; }, nb::rv_policy::move, "(T,) int32")
-      .def_prop_ro("status", [](const PointBatch& b) { return b.status; }, nb::rv_policy::move, "(T,) int8: 0 ok, 1 behind-camera, 2 at-infinity, 3 degenerate, 4 failed.")
-      .def_prop_ro("ok", [](const PointBatch& b) { return b.ok; }, nb::rv_policy::move, "(T,) bool")
+      .def_prop_ro(
+          "points", [](const PointBatch& b) { return b.points; }, nb::rv_policy::move,
+          "(T, 3); NaN rows where no point was computed.")
+      .def_prop_ro(
+          "points_homogeneous", [](const PointBatch& b) { return b.points_homogeneous; }, nb::rv_policy::move,
+          "(T, 4) unit norm.")
+      .def_prop_ro(
+          "reprojection_errors", [](const PointBatch& b) { return b.reprojection_errors; }, nb::rv_policy::move,
+          "(T, V) pixels.")
+      .def_prop_ro(
+          "squared_error", [](const PointBatch& b) { return b.squared_error; }, nb::rv_policy::move, "(T,) pixels².")
+      .def_prop_ro(
+          "triangulation_angle", [](const PointBatch& b) { return b.triangulation_angle; }, nb::rv_policy::move,
+          "(T,) radians.")
+      .def_prop_ro(
+          "iterations", [](const PointBatch& b) { return b.iterations; }, nb::rv_policy::move, "(T,) int32")
+      .def_prop_ro(
+          "status", [](const PointBatch& b) { return b.status; }, nb::rv_policy::move,
+          "(T,) int8: 0 ok, 1 behind-camera, 2 at-infinity, 3 degenerate, 4 failed.")
+      .def_prop_ro(
+          "ok", [](const PointBatch& b) { return b.ok; }, nb::rv_policy::move, "(T,) bool")
       .def_ro("messages", &PointBatch::messages, "T strings; \"\" where ok.")
       .def("__len__", [](const PointBatch& b) { return b.messages.size(); });
 

@@ -17,5 +17,6 @@ NB_MAKE_OPAQUE(std::vector<plucker::colmap::LineTrackElement>)
 NB_MAKE_OPAQUE(std::map<plucker::colmap::camera_t, plucker::colmap::Camera>)
 NB_MAKE_OPAQUE(std::map<plucker::colmap::image_t, plucker::colmap::Image>)
 NB_MAKE_OPAQUE(std::map<plucker::colmap::point3D_t, plucker::colmap::Point3D>)
-NB_MAKE_OPAQUE(std::map<std::pair<plucker::colmap::image_t, plucker::colmap::segment_t>, plucker::colmap::LineSegment2D>)
+NB_MAKE_OPAQUE(
+    std::map<std::pair<plucker::colmap::image_t, plucker::colmap::segment_t>, plucker::colmap::LineSegment2D>)
 NB_MAKE_OPAQUE(std::map<plucker::colmap::line3D_t, plucker::colmap::Line3D>)

@@ -7,7 +7,8 @@
 //     (tools/bench/ba/pycolmap_ba.py run by PYTHON, e.g. a venv with pycolmap 4.2) and Debian's
 //     `colmap bundle_adjuster` (3.8): wall time to convergence and final cost, every cost evaluated by
 //     plucker on the output models. A peer that is missing is skipped with a message.
-//   plucker_ba_bench scale [--images 200] [--points 50000] [--lines 10000] [--threads N] [--solver auto|sparse_schur|dense_schur|iterative_schur]
+//   plucker_ba_bench scale [--images 200] [--points 50000] [--lines 10000] [--threads N] [--solver
+//   auto|sparse_schur|dense_schur|iterative_schur]
 //     A synthetic scene with points and lines (> 1,000,000 residuals): time to convergence and peak memory.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -26,9 +27,9 @@
 
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/cost_functions.h"
+#include "plucker/colmap/io/reconstruction_io.h"
 #include "plucker/simulation/model_perturbation.h"
 #include "plucker/simulation/model_simulation.h"
-#include "plucker/colmap/io/reconstruction_io.h"
 
 namespace plucker {
 namespace {
@@ -135,7 +136,8 @@ int RunColmapComparison(int argc, char** argv) {
   const std::filesystem::path work = StringFlag(argc, argv, "--work", "/tmp/plucker_ba_bench_colmap");
   // The interpreter that has pycolmap (a benchmark-only venv); the script is found beside this source.
   const std::string python = StringFlag(argc, argv, "--python", "python3");
-  const std::string script = StringFlag(argc, argv, "--pycolmap-script", PLUCKER_SOURCE_DIR "/tools/bench/ba/pycolmap_ba.py");
+  const std::string script =
+      StringFlag(argc, argv, "--pycolmap-script", PLUCKER_SOURCE_DIR "/tools/bench/ba/pycolmap_ba.py");
   std::filesystem::remove_all(work);
   for (const char* dir : {"input", "colmap", "pycolmap"}) std::filesystem::create_directories(work / dir);
 
@@ -165,8 +167,9 @@ int RunColmapComparison(int argc, char** argv) {
   }
   int num_observations = 0;
   for (const auto& [id, point] : ours.points3D) num_observations += static_cast<int>(point.track.size());
-  std::printf("problem: %zu images, %zu points, %d observations (%d residuals), SIMPLE_RADIAL, intrinsics fixed, %d threads\n",
-              ours.images.size(), ours.points3D.size(), num_observations, 2 * num_observations, threads);
+  std::printf(
+      "problem: %zu images, %zu points, %d observations (%d residuals), SIMPLE_RADIAL, intrinsics fixed, %d threads\n",
+      ours.images.size(), ours.points3D.size(), num_observations, 2 * num_observations, threads);
   std::printf("initial cost (plucker's evaluation): %.6e\n", PointCost(ours));
 
   // COLMAP 3.8.
@@ -176,9 +179,8 @@ int RunColmapComparison(int argc, char** argv) {
   if (peers && HaveColmap()) {
     std::ostringstream command;
     command << "colmap bundle_adjuster --input_path " << (work / "input") << " --output_path " << (work / "colmap")
-            << " --BundleAdjustment.max_num_iterations " << kMaxIterations
-            << " --BundleAdjustment.function_tolerance " << kFunctionTolerance
-            << " --BundleAdjustment.gradient_tolerance " << kGradientTolerance
+            << " --BundleAdjustment.max_num_iterations " << kMaxIterations << " --BundleAdjustment.function_tolerance "
+            << kFunctionTolerance << " --BundleAdjustment.gradient_tolerance " << kGradientTolerance
             << " --BundleAdjustment.parameter_tolerance " << kParameterTolerance
             << " --BundleAdjustment.refine_focal_length 0 --BundleAdjustment.refine_principal_point 0"
             << " --BundleAdjustment.refine_extra_params 0 --BundleAdjustment.refine_extrinsics 1 > "
@@ -207,15 +209,16 @@ int RunColmapComparison(int argc, char** argv) {
   int pycolmap_iterations = -1;
   if (peers) {
     std::ostringstream command;
-    command << python << " " << script << " " << (work / "input") << " " << (work / "pycolmap") << " --threads " << threads
-            << " --function-tolerance " << kFunctionTolerance << " --gradient-tolerance " << kGradientTolerance
-            << " --parameter-tolerance " << kParameterTolerance << " --max-iterations " << kMaxIterations << " > "
-            << (work / "pycolmap.json") << " 2> " << (work / "pycolmap.log");
+    command << python << " " << script << " " << (work / "input") << " " << (work / "pycolmap") << " --threads "
+            << threads << " --function-tolerance " << kFunctionTolerance << " --gradient-tolerance "
+            << kGradientTolerance << " --parameter-tolerance " << kParameterTolerance << " --max-iterations "
+            << kMaxIterations << " > " << (work / "pycolmap.json") << " 2> " << (work / "pycolmap.log");
     const int rc = std::system(command.str().c_str());
     const std::string json = ReadFile(work / "pycolmap.json");
     if (rc != 0 || json.rfind("SKIPPED", 0) == 0 || json.empty()) {
-      std::printf("pycolmap: SKIPPED (%s)\n", rc != 0 ? ("see " + (work / "pycolmap.log").string()).c_str()
-                                                      : json.empty() ? "no output" : json.substr(0, json.find('\n')).c_str());
+      std::printf("pycolmap: SKIPPED (%s)\n", rc != 0        ? ("see " + (work / "pycolmap.log").string()).c_str()
+                                              : json.empty() ? "no output"
+                                                             : json.substr(0, json.find('\n')).c_str());
     } else {
       pycolmap_wall = JsonNumber(json, "wall_s");
       pycolmap_solver = JsonNumber(json, "total_time_in_seconds");
@@ -269,8 +272,9 @@ int RunColmapComparison(int argc, char** argv) {
   row(ours_name.c_str(), summary.iterations, summary.time_seconds, ours_wall, ours_cost);
   row("pycolmap 4.2 (build+solve)", pycolmap_iterations, pycolmap_solver, pycolmap_wall, pycolmap_cost);
   row("COLMAP 3.8 bundle_adjuster (proc)", colmap_iterations, colmap_solver_time, colmap_wall, colmap_cost);
-  std::printf("(wall ratio = plucker's build+solve wall / the row's; cost rel. diff = (plucker - row) / row; COLMAP's "
-              "wall includes its process start and model I/O, its solver time does not)\n");
+  std::printf(
+      "(wall ratio = plucker's build+solve wall / the row's; cost rel. diff = (plucker - row) / row; COLMAP's "
+      "wall includes its process start and model I/O, its solver time does not)\n");
   return 0;
 }
 

@@ -87,8 +87,9 @@ int main() {
                             {"OPTa", FindLineTriangulator("opta")},
                             {"ML", FindLineTriangulatorWithCeres("ml")},
                             {"ML from the true line (reference)", &MlFromTruth}};
-  std::printf("| trajectory | noise | method | random lines recovered | random refused | coplanar refused | "
-              "median angle error |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| trajectory | noise | method | random lines recovered | random refused | coplanar refused | "
+      "median angle error |\n|---|---|---|---|---|---|---|\n");
   for (TrajectoryKind kind : {TrajectoryKind::kSideways, TrajectoryKind::kForward, TrajectoryKind::kAlongOpticalAxis}) {
     for (double sigma : {0.0, 0.5, 1.0, 2.0}) {
       for (const Method& method : methods) {

@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "plucker/steps/map_lines.h"
 #include "plucker/evaluation/line_track_scoring.h"
-#include "plucker/simulation/simulated_detections.h"
 #include "plucker/simulation/model_simulation.h"
+#include "plucker/simulation/simulated_detections.h"
+#include "plucker/steps/map_lines.h"
 #include "plucker/vgg/vgg_dataset.h"
 #include "plucker/vgg/vgg_import.h"
 
@@ -69,7 +69,8 @@ bool LoadHouse(const std::string& dir, House* house) {
   return true;
 }
 
-evaluation::TrackScore ScoreOnHouse(const House& house, const colmap::Reconstruction& map, const colmap::LineMatches& matches) {
+evaluation::TrackScore ScoreOnHouse(const House& house, const colmap::Reconstruction& map,
+                                    const colmap::LineMatches& matches) {
   const evaluation::SegmentLabels labels =
       evaluation::LabelSegmentsOnReference(house.imported.input, house.imported.reference.lines3D, map);
   return evaluation::ScoreLineTracks(map, labels, &matches);
@@ -104,15 +105,17 @@ int HouseBench(int argc, char** argv) {
   const evaluation::TrackScore score = ScoreOnHouse(house, map, report.map.matching.matches);
   std::printf("\nscores against VGG's tracks: %s\n", score.Summary().c_str());
   std::printf("\n| map-lines on the house (%d threads) | seconds |\n|---|---|\n", threads);
-  std::printf("| detection (%s, %zu segments) | %.3f |\n", options.detection.detector.c_str(), report.detection.segments,
-              report.seconds_detection);
+  std::printf("| detection (%s, %zu segments) | %.3f |\n", options.detection.detector.c_str(),
+              report.detection.segments, report.seconds_detection);
   std::printf("| matching (%d image pairs) | %.3f |\n", report.map.matching.image_pairs, report.map.seconds_matching);
   std::printf("| triangulation (ml, twice) | %.3f |\n", report.map.seconds_triangulation);
   std::printf("| refinement (Cauchy, twice) | %.3f |\n", report.map.seconds_refinement);
   std::printf("| **total** | **%.3f** |\n", plucker_seconds);
-  std::printf("\n| track precision | pairwise precision | pairwise recall | lines recovered | line RMS |\n|---|---|---|---|---|\n");
-  std::printf("| %.3f | %.3f | %.3f | %d / %d | %.3f px |\n", score.TrackPrecision(), score.PairPrecision(), score.PairRecall(),
-              score.recovered, score.labels, report.map.rms_px);
+  std::printf(
+      "\n| track precision | pairwise precision | pairwise recall | lines recovered | line RMS "
+      "|\n|---|---|---|---|---|\n");
+  std::printf("| %.3f | %.3f | %.3f | %d / %d | %.3f px |\n", score.TrackPrecision(), score.PairPrecision(),
+              score.PairRecall(), score.recovered, score.labels, report.map.rms_px);
 
   if (Has(argc, argv, "--no-colmap")) return 0;
   if (std::system("command -v colmap > /dev/null 2>&1") != 0) {
@@ -127,15 +130,16 @@ int HouseBench(int argc, char** argv) {
   const double extract = Timed("QT_QPA_PLATFORM=offscreen colmap feature_extractor --database_path " + db +
                                " --image_path " + house.images + " --SiftExtraction.use_gpu 0" + quiet);
   const double match = extract < 0 ? -1.0
-                                    : Timed("QT_QPA_PLATFORM=offscreen colmap exhaustive_matcher --database_path " + db +
-                                            " --SiftMatching.use_gpu 0" + quiet);
+                                   : Timed("QT_QPA_PLATFORM=offscreen colmap exhaustive_matcher --database_path " + db +
+                                           " --SiftMatching.use_gpu 0" + quiet);
   fs::remove_all(work);
   if (extract < 0 || match < 0) {
     std::cout << "\ncolmap failed (see its log): no comparison\n";
     return 1;
   }
   std::printf("\n| same run | seconds |\n|---|---|\n");
-  std::printf("| colmap feature_extractor (CPU SIFT) | %.2f |\n| colmap exhaustive_matcher (CPU) | %.2f |\n", extract, match);
+  std::printf("| colmap feature_extractor (CPU SIFT) | %.2f |\n| colmap exhaustive_matcher (CPU) | %.2f |\n", extract,
+              match);
   std::printf("| COLMAP total | %.2f |\n| plucker map-lines | %.2f |\n", extract + match, plucker_seconds);
   std::printf("| **map-lines / COLMAP** | **%.3f** (target <= 0.5) |\n", plucker_seconds / (extract + match));
   return 0;
@@ -156,13 +160,15 @@ std::vector<Rule> Rules() {
       {"plane angle", [](O* o) { o->matching.min_plane_angle_deg = 0.0; }},
       {"depth (in front)", [](O* o) { o->matching.require_positive_depth = false; }},
       {"depth range of the points", [](O* o) { o->matching.depth_range_factor = 0.0; }},
-      {"third-view support", [](O* o) {
+      {"third-view support",
+       [](O* o) {
          o->matching.use_third_view = false;
          o->matching.min_support_views = 0;
        }},
       {"mutual best", [](O* o) { o->matching.mutual_best = false; }},
       {"uniqueness margin", [](O* o) { o->matching.uniqueness_margin = 0.0; }},
-      {"LBD (limit and weight)", [](O* o) {
+      {"LBD (limit and weight)",
+       [](O* o) {
          o->matching.max_descriptor_distance = -1;
          o->matching.descriptor_scale = 0.0;
        }},
@@ -177,9 +183,10 @@ std::vector<Rule> Rules() {
 }
 
 void PrintHeader(const char* title) {
-  std::printf("\n%s\n\n| rule off | candidates | tracks | judged | track precision | pairwise precision | "
-              "pairwise recall | lines recovered | line RMS | matching s |\n|---|---|---|---|---|---|---|---|---|---|\n",
-              title);
+  std::printf(
+      "\n%s\n\n| rule off | candidates | tracks | judged | track precision | pairwise precision | "
+      "pairwise recall | lines recovered | line RMS | matching s |\n|---|---|---|---|---|---|---|---|---|---|\n",
+      title);
 }
 
 void PrintRow(const char* rule, const evaluation::TrackScore& s, const steps::LineMapReport& r) {
@@ -197,8 +204,8 @@ int Ablation(int argc, char** argv) {
     detection.num_threads = threads;
     opencv::ModelLines lines;
     opencv::LineDetectionReport detected;
-    const Status status = opencv::DetectModelLines(house.model, house.images, house.imported.image_maps, detection,
-                                                           &lines, &detected);
+    const Status status =
+        opencv::DetectModelLines(house.model, house.images, house.imported.image_maps, detection, &lines, &detected);
     if (!status.ok()) {
       std::cerr << "plucker_line_bench: " << status.message() << "\n";
       return 1;
@@ -236,8 +243,9 @@ int Ablation(int argc, char** argv) {
     return 1;
   }
   const evaluation::SegmentLabels labels = evaluation::LabelsFromTruth(sim.truth, sim.lines);
-  PrintHeader("Simulated planes scene (10 views, 150 lines + 10 % parallel twins 4 px away, 0.5 px noise, misses, "
-              "fragments, 40 clutter segments per image; no descriptors)");
+  PrintHeader(
+      "Simulated planes scene (10 views, 150 lines + 10 % parallel twins 4 px away, 0.5 px noise, misses, "
+      "fragments, 40 clutter segments per image; no descriptors)");
   for (const Rule& rule : Rules()) {
     steps::LineMapOptions options;
     options.num_threads = threads;

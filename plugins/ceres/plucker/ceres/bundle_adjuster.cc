@@ -40,15 +40,21 @@ bool HasTwoDistinctCenters(const std::vector<Eigen::Vector3d>& centers, double s
   return false;
 }
 
-// The residuals' robust loss (nullptr for none), one per kind of residual: the problem owns it.
-ceres::LossFunction* MakeLoss(const BundleAdjustmentOptions& options) {
-  switch (options.loss) {
-    case RobustLoss::kNone: return nullptr;
-    case RobustLoss::kHuber: return new ceres::HuberLoss(options.loss_scale_px);
-    case RobustLoss::kCauchy: return new ceres::CauchyLoss(options.loss_scale_px);
+// A kind of residual's robust loss (nullptr for none), its cost multiplied by `weight` (ScaledLoss,
+// only when weight is not 1, so that the unweighted problem is the one it always was). One per kind:
+// the problem owns it.
+ceres::LossFunction* MakeLoss(const ResidualLoss& kind, double weight = 1.0) {
+  ceres::LossFunction* loss = nullptr;
+  switch (kind.loss) {
+    case RobustLoss::kNone: break;
+    case RobustLoss::kHuber: loss = new ceres::HuberLoss(kind.scale_px); break;
+    case RobustLoss::kCauchy: loss = new ceres::CauchyLoss(kind.scale_px); break;
   }
-  return nullptr;
+  if (weight == 1.0) return loss;
+  return new ceres::ScaledLoss(loss, weight, ceres::TAKE_OWNERSHIP);
 }
+
+bool PositiveFinite(double value) { return value > 0.0 && std::isfinite(value); }
 
 // The mean length of every segment of every line track in the model (observable or not), 0 without any.
 double MeanSegmentLength(const colmap::Reconstruction& model) {
@@ -85,9 +91,11 @@ BundleAdjuster::~BundleAdjuster() = default;
 Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   Clear();
   if (Status status = CheckModelForAdjustment(*reconstruction); !status.ok()) return Refuse(status.message());
-  if (!(options_.loss_scale_px > 0.0) || !std::isfinite(options_.loss_scale_px)) {
+  if (!PositiveFinite(options_.loss_scale_px) || !PositiveFinite(PointLoss(options_).scale_px) ||
+      !PositiveFinite(LineLoss(options_).scale_px)) {
     return Refuse("the robust loss scale must be a positive number of pixels");
   }
+  if (!PositiveFinite(options_.line_weight)) return Refuse("the line weight must be a positive number");
   reconstruction_ = reconstruction;
   std::map<colmap::image_t, Eigen::Vector3d> centers;
   const double scale = SceneScale(*reconstruction, &centers);
@@ -102,8 +110,8 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   const bool intrinsics_in_costs = HoldsAllIntrinsics(options_);
   const Selection selection = SelectObservable(centers, scale);
   if (Status status = CopyParameterBlocks(selection, scale, intrinsics_in_costs); !status.ok()) return status;
-  AddPointResiduals(MakeLoss(options_), intrinsics_in_costs);
-  AddLineResiduals(MakeLoss(options_), intrinsics_in_costs);
+  AddPointResiduals(MakeLoss(PointLoss(options_)), intrinsics_in_costs);
+  AddLineResiduals(MakeLoss(LineLoss(options_), options_.line_weight), intrinsics_in_costs);
   summary_.num_images = static_cast<int>(selection.used_images.size());
   summary_.num_cameras = static_cast<int>(selection.used_cameras.size());
   summary_.num_point_observations = static_cast<int>(point_observations_.size());
@@ -278,9 +286,8 @@ void BundleAdjuster::AddLineResiduals(ceres::LossFunction* loss, bool intrinsics
           CreateAnalyticLineReprojectionCost(camera.model_id, PoseLayout::kPose, segment.p1, segment.p2, weight,
                                              block.anchor, intrinsics_in_costs ? camera.params.data() : nullptr);
       const ceres::ResidualBlockId residual =
-          intrinsics_in_costs
-              ? problem_->AddResidualBlock(cost, loss, pose, block.x)
-              : problem_->AddResidualBlock(cost, loss, pose, block.x, intrinsics_.at(image.camera_id));
+          intrinsics_in_costs ? problem_->AddResidualBlock(cost, loss, pose, block.x)
+                              : problem_->AddResidualBlock(cost, loss, pose, block.x, intrinsics_.at(image.camera_id));
       line_observations_.push_back({residual, id});
     }
     ++summary_.num_lines;
@@ -321,8 +328,8 @@ void BundleAdjuster::SetStructureConstant() {
 
 // Gauge: see the header. Needed only when poses are free and no constant structure pins the frame.
 int BundleAdjuster::FixGauge(const std::map<colmap::image_t, Eigen::Vector3d>& centers) {
-  const bool structure_pins_frame = (options_.constant_points && summary_.num_points > 0) ||
-                                    (options_.constant_lines && summary_.num_lines > 0);
+  const bool structure_pins_frame =
+      (options_.constant_points && summary_.num_points > 0) || (options_.constant_lines && summary_.num_lines > 0);
   if (options_.gauge != GaugeFixing::kFirstPoseAndBaseline || options_.constant_poses || structure_pins_frame ||
       poses_.size() < 2) {
     return 0;
@@ -355,8 +362,9 @@ void BundleAdjuster::CountProblem(int gauge_held_coordinates) {
 }
 
 double* BundleAdjuster::point_block(colmap::point3D_t id) {
-  const auto it = std::lower_bound(points_.begin(), points_.end(), id,
-                                   [](const std::pair<colmap::point3D_t, double*>& p, colmap::point3D_t v) { return p.first < v; });
+  const auto it =
+      std::lower_bound(points_.begin(), points_.end(), id,
+                       [](const std::pair<colmap::point3D_t, double*>& p, colmap::point3D_t v) { return p.first < v; });
   return it != points_.end() && it->first == id ? it->second : nullptr;
 }
 

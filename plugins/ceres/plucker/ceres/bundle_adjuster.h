@@ -15,17 +15,17 @@
 //    (LineAnchor: origin at distance `scene scale` from the initial line, scale = the scene scale, the
 //    RMS distance of the camera centres from their centroid), so that every line starts at θ = π/4.
 // Residuals: the analytic point reprojection cost (point_reprojection_cost.h) per keypoint of a point
-// track, the analytic line reprojection cost (line_reprojection_cost.h) per segment of a line track (see cost_functions.h for
-// distortion), optionally under a robust loss.
+// track, the analytic line reprojection cost (line_reprojection_cost.h) per segment of a line track (see
+// cost_functions.h for distortion), optionally under a robust loss.
 //
 // Gauge (when poses are free and no constant structure pins the frame): the seven degrees of freedom
 // of a similarity are fixed by holding the first image (lowest id) constant and, for the image whose
 // centre is farthest from it, the one translation coordinate that changes most when the scene is scaled
 // about the first centre (the largest component of R₂·(C₂ − C₁)), held by that image's pose manifold
-// (a 6-wide tangent space with that direction inert; why not a 5-wide one: gauge_pose_manifold.h). This is COLMAP's choice (first pose +
-// one coordinate of a second translation) with the second image and coordinate chosen for conditioning
-// rather than by order. It does not change the minimum cost, only which member of the family of
-// equivalent solutions is returned. GaugeFixing::kNone leaves the gauge to Levenberg–Marquardt's damping.
+// (a 6-wide tangent space with that direction inert; why not a 5-wide one: gauge_pose_manifold.h). This is COLMAP's
+// choice (first pose + one coordinate of a second translation) with the second image and coordinate chosen for
+// conditioning rather than by order. It does not change the minimum cost, only which member of the family of equivalent
+// solutions is returned. GaugeFixing::kNone leaves the gauge to Levenberg–Marquardt's damping.
 //
 // Before anything is built, the model is checked (CheckModelForAdjustment, bundle_adjustment_checks.h):
 // any NaN/Inf in intrinsics, poses, points, lines or in an observation used by a track, and intrinsics
@@ -163,7 +163,7 @@ class BundleAdjuster {
   BundleAdjustmentOptions options_;
   colmap::Reconstruction* reconstruction_ = nullptr;
   std::unique_ptr<ceres::Problem> problem_;
-  std::vector<double> parameters_;  // every parameter block (allocated once per Build)
+  std::vector<double> parameters_;                             // every parameter block (allocated once per Build)
   std::vector<std::pair<colmap::point3D_t, double*>> points_;  // xyz, in id order
   std::map<colmap::image_t, PoseBlock> poses_;
   std::map<colmap::line3D_t, LineBlock> lines_;

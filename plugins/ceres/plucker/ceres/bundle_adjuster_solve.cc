@@ -116,8 +116,8 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   std::string error;
   if (!solver.IsValid(&error)) {
     summary_.ok = false;
-    summary_.message = "invalid solver options (" + std::string(ceres::LinearSolverTypeToString(solver.linear_solver_type)) +
-                       "): " + error;
+    summary_.message = "invalid solver options (" +
+                       std::string(ceres::LinearSolverTypeToString(solver.linear_solver_type)) + "): " + error;
     return summary_;
   }
   ceres::Solver::Summary ceres_summary;

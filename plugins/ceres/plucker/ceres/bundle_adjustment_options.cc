@@ -21,6 +21,14 @@ bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolve
   return true;
 }
 
+ResidualLoss PointLoss(const BundleAdjustmentOptions& options) {
+  return options.point_loss ? *options.point_loss : ResidualLoss{options.loss, options.loss_scale_px};
+}
+
+ResidualLoss LineLoss(const BundleAdjustmentOptions& options) {
+  return options.line_loss ? *options.line_loss : ResidualLoss{options.loss, options.loss_scale_px};
+}
+
 bool HoldsAllIntrinsics(const BundleAdjustmentOptions& options) {
   return options.constant_intrinsics ||
          !(options.refine_focal_length || options.refine_principal_point || options.refine_extra_params);
@@ -32,9 +40,9 @@ std::vector<int> ConstantIntrinsics(int model_id, const BundleAdjustmentOptions&
   std::vector<int> constant;
   for (int i = 0; i < num_params; ++i) {
     const bool refined = options.constant_intrinsics ? false
-                         : i < num_focal              ? options.refine_focal_length
-                         : i < num_focal + 2          ? options.refine_principal_point
-                                                      : options.refine_extra_params;
+                         : i < num_focal             ? options.refine_focal_length
+                         : i < num_focal + 2         ? options.refine_principal_point
+                                                     : options.refine_extra_params;
     if (!refined) constant.push_back(i);
   }
   return constant;

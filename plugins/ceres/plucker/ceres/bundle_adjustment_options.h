@@ -20,6 +20,12 @@ namespace plucker {
 enum class RobustLoss { kNone, kHuber, kCauchy };
 enum class GaugeFixing { kNone, kFirstPoseAndBaseline };
 
+// One robust loss: its kind and where it starts to flatten, pixels.
+struct ResidualLoss {
+  RobustLoss loss = RobustLoss::kNone;
+  double scale_px = 1.0;
+};
+
 // "none", "huber", "cauchy" (the CLI's values). False for anything else.
 bool ParseRobustLoss(const std::string& name, RobustLoss* loss);
 // "auto" (unset), "sparse_schur", "dense_schur", "iterative_schur" (the CLI's values). False for anything else.
@@ -38,8 +44,17 @@ struct BundleAdjustmentOptions {
   bool refine_extra_params = true;
   bool constant_points = false;
   bool constant_lines = false;
+  // The robust loss of every residual, unless its kind has its own below (PointLoss, LineLoss).
   RobustLoss loss = RobustLoss::kNone;
   double loss_scale_px = 1.0;  // where the robust loss starts to flatten, in pixels
+  // A kind's own loss: e.g. the plain loss on points, which COLMAP's mapper has filtered, and a robust
+  // one on lines, whose tracks from matching hold more wrong members.
+  std::optional<ResidualLoss> point_loss;
+  std::optional<ResidualLoss> line_loss;
+  // Every line residual's cost is multiplied by this (after its robust loss, so the loss scale stays in
+  // pixels; ceres::ScaledLoss): the weight of the lines against the points. 1: a segment endpoint's
+  // distance counts as much as a keypoint's pixel error. A positive finite number.
+  double line_weight = 1.0;
   GaugeFixing gauge = GaugeFixing::kFirstPoseAndBaseline;
   // Scale each segment's residuals by √(length / mean length), so that a segment's squared error
   // counts in proportion to its length.
@@ -59,6 +74,10 @@ struct BundleAdjustmentOptions {
   // Ceres also logs every iteration (stderr). Fatal errors always show.
   bool verbose = false;
 };
+
+// The loss a kind of residual gets: its own when set, else `loss` and `loss_scale_px`.
+ResidualLoss PointLoss(const BundleAdjustmentOptions& options);
+ResidualLoss LineLoss(const BundleAdjustmentOptions& options);
 
 // True when no intrinsic parameter is refined: constant_intrinsics, or none of refine_focal_length,
 // refine_principal_point, refine_extra_params. The cost functions then hold the intrinsics (no block).

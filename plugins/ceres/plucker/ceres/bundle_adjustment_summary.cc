@@ -18,13 +18,13 @@ std::string BundleAdjustmentSummary::Report() const {
                 "  cost %.6e -> %.6e; RMS points %.4f -> %.4f px, lines %.4f -> %.4f px\n"
                 "  %d iterations, %.3f s (%s, %d threads), %s: %s\n",
                 num_images, num_cameras, num_points, num_point_observations, num_lines, num_line_observations,
-                num_residuals, num_free_parameters, initial_cost, final_cost, initial_rms_point_px,
-                final_rms_point_px, initial_rms_line_px, final_rms_line_px, iterations, time_seconds,
-                linear_solver.c_str(), num_threads, ceres::TerminationTypeToString(termination), termination_reason.c_str());
+                num_residuals, num_free_parameters, initial_cost, final_cost, initial_rms_point_px, final_rms_point_px,
+                initial_rms_line_px, final_rms_line_px, iterations, time_seconds, linear_solver.c_str(), num_threads,
+                ceres::TerminationTypeToString(termination), termination_reason.c_str());
   out << buffer;
   if (!unobservable_points.empty() || !unobservable_lines.empty()) {
-    out << "  not adjusted (seen from fewer than two distinct centres): " << unobservable_points.size()
-        << " points, " << unobservable_lines.size() << " lines\n";
+    out << "  not adjusted (seen from fewer than two distinct centres): " << unobservable_points.size() << " points, "
+        << unobservable_lines.size() << " lines\n";
   }
   return out.str();
 }

@@ -48,39 +48,34 @@ AlgebraicLineCost::AlgebraicLineCost(const Matrix6d& A) {
 bool internal::IsUndistortedModel(int model_id) {
   switch (model_id) {
 #define PLUCKER_UNDISTORTED_CASE(Model) \
-  case colmap::Model::kModelId:         \
-    return IsPinholeModel<colmap::Model>();
+  case colmap::Model::kModelId: return IsPinholeModel<colmap::Model>();
     PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_UNDISTORTED_CASE)
 #undef PLUCKER_UNDISTORTED_CASE
-    default:
-      return false;
+    default: return false;
   }
 }
 
 ceres::CostFunction* CreatePointReprojectionCost(int model_id, const Eigen::Vector2d& observed) {
   switch (model_id) {
 #define PLUCKER_POINT_CASE(Model) \
-  case colmap::Model::kModelId:   \
-    return PointReprojectionCost<colmap::Model>::Create(observed);
+  case colmap::Model::kModelId: return PointReprojectionCost<colmap::Model>::Create(observed);
     PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_POINT_CASE)
 #undef PLUCKER_POINT_CASE
-    default:
-      return nullptr;
+    default: return nullptr;
   }
 }
 
 ceres::CostFunction* CreatePosePointReprojectionCost(int model_id, const Eigen::Vector2d& observed,
                                                      const double* constant_intrinsics) {
   switch (model_id) {
-#define PLUCKER_POSE_POINT_CASE(Model)                                                            \
-  case colmap::Model::kModelId:                                                                  \
-    return constant_intrinsics != nullptr                                                        \
+#define PLUCKER_POSE_POINT_CASE(Model)                                                                      \
+  case colmap::Model::kModelId:                                                                             \
+    return constant_intrinsics != nullptr                                                                   \
                ? FixedIntrinsicsPointReprojectionCost<colmap::Model>::Create(observed, constant_intrinsics) \
                : PosePointReprojectionCost<colmap::Model>::Create(observed);
     PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_POSE_POINT_CASE)
 #undef PLUCKER_POSE_POINT_CASE
-    default:
-      return nullptr;
+    default: return nullptr;
   }
 }
 
@@ -112,8 +107,7 @@ ceres::CostFunction* CreateAutoDiffLineReprojectionCost(int model_id, const Eige
     return LineReprojectionCost<colmap::Model>::CreateAutoDiff(endpoint1, endpoint2, weight, anchor);
     PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_LINE_CASE)
 #undef PLUCKER_LINE_CASE
-    default:
-      return nullptr;
+    default: return nullptr;
   }
 }
 

@@ -145,8 +145,7 @@ class PointReprojectionCost {
   explicit PointReprojectionCost(const Eigen::Vector2d& observed) : observed_(observed) {}
 
   template <typename T>
-  bool operator()(const T* rotation, const T* translation, const T* point, const T* params,
-                  T* residuals) const {
+  bool operator()(const T* rotation, const T* translation, const T* point, const T* params, T* residuals) const {
     T p[3];
     ceres::UnitQuaternionRotatePoint(rotation, point, p);
     p[0] += translation[0];
@@ -229,8 +228,7 @@ class LineReprojectionCost {
       : endpoint1_(endpoint1), endpoint2_(endpoint2), weight_(weight), anchor_(anchor) {}
 
   template <typename T>
-  bool operator()(const T* rotation, const T* translation, const T* line, const T* params,
-                  T* residuals) const {
+  bool operator()(const T* rotation, const T* translation, const T* line, const T* params, T* residuals) const {
     using std::sqrt;
     T l[3];
     internal::LineImageInCam(rotation, translation, line, anchor_, l);
@@ -325,8 +323,7 @@ class AlgebraicLineCost {
   }
 
   static ceres::CostFunction* Create(const Matrix6d& A) {
-    return new ceres::AutoDiffCostFunction<AlgebraicLineCost, 6, kOrthonormalLineAmbientSize>(
-        new AlgebraicLineCost(A));
+    return new ceres::AutoDiffCostFunction<AlgebraicLineCost, 6, kOrthonormalLineAmbientSize>(new AlgebraicLineCost(A));
   }
 
  private:

@@ -30,7 +30,8 @@ bool GaugePoseManifold::MinusJacobian(const double* x, double* jacobian) const {
 }
 
 PoseGauge ChoosePoseGauge(const std::vector<colmap::image_t>& image_ids,
-                          const std::map<colmap::image_t, Eigen::Vector3d>& centers, const colmap::Reconstruction& model) {
+                          const std::map<colmap::image_t, Eigen::Vector3d>& centers,
+                          const colmap::Reconstruction& model) {
   PoseGauge gauge;
   gauge.first = image_ids.front();
   gauge.second = gauge.first;

@@ -58,6 +58,7 @@ struct PoseGauge {
 // `image_ids`: the images whose poses are in the problem, in increasing order, at least two; `centers`:
 // the projection centre of each of them (world frame); `model`: their poses.
 PoseGauge ChoosePoseGauge(const std::vector<colmap::image_t>& image_ids,
-                          const std::map<colmap::image_t, Eigen::Vector3d>& centers, const colmap::Reconstruction& model);
+                          const std::map<colmap::image_t, Eigen::Vector3d>& centers,
+                          const colmap::Reconstruction& model);
 
 }  // namespace plucker

@@ -240,7 +240,8 @@ LineTriangulation TriangulateLineMl(const std::vector<LineObservation>& views) {
   return RefineLineMl(views).triangulation;
 }
 
-LineTriangulation TriangulateLineMl(const std::vector<LineObservation>& views, const LineTriangulationOptions& options) {
+LineTriangulation TriangulateLineMl(const std::vector<LineObservation>& views,
+                                    const LineTriangulationOptions& options) {
   LineMlOptions ml;
   ml.triangulation = options;
   return RefineLineMl(views, ml).triangulation;

@@ -48,7 +48,7 @@ struct LineMlResult {
   // The refined line (world frame), with the algebraic cost of the normalised frame like every other
   // method, so that results are comparable. `iterations` counts Levenberg–Marquardt iterations.
   LineTriangulation triangulation;
-  LineTriangulation start;  // the OPTa (or two-view) solution it started from
+  LineTriangulation start;    // the OPTa (or two-view) solution it started from
   double initial_cost = 0.0;  // ½ Σ r², pixels²
   double final_cost = 0.0;
   int num_residuals = 0;

@@ -259,18 +259,18 @@ class AnalyticLineReprojectionCost final : public ceres::CostFunction {
 }  // namespace
 }  // namespace internal
 
-ceres::CostFunction* CreateAnalyticLineReprojectionCost(int model_id, PoseLayout layout, const Eigen::Vector2d& endpoint1,
+ceres::CostFunction* CreateAnalyticLineReprojectionCost(int model_id, PoseLayout layout,
+                                                        const Eigen::Vector2d& endpoint1,
                                                         const Eigen::Vector2d& endpoint2, double weight,
                                                         const LineAnchor& anchor, const double* constant_intrinsics) {
   switch (model_id) {
-#define PLUCKER_ANALYTIC_LINE_CASE(Model)                                                                    \
-  case colmap::Model::kModelId:                                                                             \
-    return new internal::AnalyticLineReprojectionCost<colmap::Model>(layout, endpoint1, endpoint2, weight, \
-                                                                     anchor, constant_intrinsics);
+#define PLUCKER_ANALYTIC_LINE_CASE(Model)                                                                          \
+  case colmap::Model::kModelId:                                                                                    \
+    return new internal::AnalyticLineReprojectionCost<colmap::Model>(layout, endpoint1, endpoint2, weight, anchor, \
+                                                                     constant_intrinsics);
     PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_ANALYTIC_LINE_CASE)
 #undef PLUCKER_ANALYTIC_LINE_CASE
-    default:
-      return nullptr;
+    default: return nullptr;
   }
 }
 

@@ -50,8 +50,8 @@ namespace internal {
 // l = R(q)·m_w + t × R(q)·d_w for (m_w, d_w) = the anchored line in the world frame, with the
 // derivatives of l in q (3×4, ambient, exact also off the unit sphere for ceres::UnitQuaternionRotatePoint's
 // formula), t (3×3) and the line block x (3×5). Any Jacobian pointer may be null.
-void LineImageWithJacobians(const double* q, const double* t, const double* x, const LineAnchor& anchor,
-                            double* l, double* dl_dq, double* dl_dt, double* dl_dx);
+void LineImageWithJacobians(const double* q, const double* t, const double* x, const LineAnchor& anchor, double* l,
+                            double* dl_dq, double* dl_dt, double* dl_dx);
 
 }  // namespace internal
 }  // namespace plucker

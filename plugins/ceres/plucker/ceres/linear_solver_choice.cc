@@ -4,7 +4,8 @@ namespace plucker {
 
 ceres::LinearSolverType ChooseLinearSolver(const LinearSolverStats& stats) {
   const double mean_track = stats.observations > 0.0 ? stats.squared_tracks / stats.observations : 0.0;
-  if (stats.free_camera_blocks > kIterativeCameraBlocks || mean_track > kIterativeMeanTrack) return ceres::ITERATIVE_SCHUR;
+  if (stats.free_camera_blocks > kIterativeCameraBlocks || mean_track > kIterativeMeanTrack)
+    return ceres::ITERATIVE_SCHUR;
   if (stats.free_camera_blocks <= kDenseCameraBlocks) return ceres::DENSE_SCHUR;
   return ceres::SPARSE_SCHUR;
 }

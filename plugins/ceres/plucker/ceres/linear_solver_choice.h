@@ -20,9 +20,9 @@ namespace plucker {
 
 // What the automatic linear solver choice looks at (counted by BundleAdjuster::Build).
 struct LinearSolverStats {
-  int free_camera_blocks = 0;     // non-constant pose and intrinsics blocks (the reduced system's blocks)
-  double observations = 0.0;      // residual blocks on eliminated (point / line) blocks
-  double squared_tracks = 0.0;    // Σ over points and lines of (track length)²
+  int free_camera_blocks = 0;   // non-constant pose and intrinsics blocks (the reduced system's blocks)
+  double observations = 0.0;    // residual blocks on eliminated (point / line) blocks
+  double squared_tracks = 0.0;  // Σ over points and lines of (track length)²
 };
 constexpr int kDenseCameraBlocks = 200;
 constexpr int kIterativeCameraBlocks = 2000;

@@ -99,12 +99,10 @@ ceres::CostFunction* CreateAnalyticPointReprojectionCost(int model_id, const Eig
                                                          const double* constant_intrinsics) {
   switch (model_id) {
 #define PLUCKER_ANALYTIC_POINT_CASE(Model) \
-  case colmap::Model::kModelId:            \
-    return new AnalyticPointReprojectionCost<colmap::Model>(observed, constant_intrinsics);
+  case colmap::Model::kModelId: return new AnalyticPointReprojectionCost<colmap::Model>(observed, constant_intrinsics);
     PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_ANALYTIC_POINT_CASE)
 #undef PLUCKER_ANALYTIC_POINT_CASE
-    default:
-      return nullptr;
+    default: return nullptr;
   }
 }
 

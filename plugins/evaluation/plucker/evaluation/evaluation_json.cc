@@ -19,8 +19,11 @@ void PutNumber(Json& object, const std::string& key, double value) {
     return;
   }
   object[key] = nullptr;
-  object[key + "_reason"] =
-      std::string("not a finite number (") + (std::isnan(value) ? "NaN" : value > 0 ? "+Inf" : "-Inf") + ")";
+  object[key + "_reason"] = std::string("not a finite number (") +
+                            (std::isnan(value) ? "NaN"
+                             : value > 0       ? "+Inf"
+                                               : "-Inf") +
+                            ")";
 }
 
 // An array of numbers; a non-finite one is null, and "<key>_reason" lists the reasons by index.

@@ -37,9 +37,9 @@ constexpr double kDefaultTauFractions[] = {0.001, 0.005, 0.01};
 struct LinePairComparison {
   colmap::line3D_t reference_id = 0;
   colmap::line3D_t estimate_id = 0;
-  LineComparison metrics;     // metrics.id is the reference id
-  double gate_distance = 0.0; // the association's distance (line_association.h), evaluation frame
-  double overlap = 0.0;       // share of the reference segment that the estimate's projection covers
+  LineComparison metrics;      // metrics.id is the reference id
+  double gate_distance = 0.0;  // the association's distance (line_association.h), evaluation frame
+  double overlap = 0.0;        // share of the reference segment that the estimate's projection covers
 };
 
 struct GeometricLineEvaluation {
@@ -47,8 +47,8 @@ struct GeometricLineEvaluation {
   bool scale_from_cameras = false;
   double max_angle_deg = 0.0;
   double max_distance = 0.0;
-  size_t allowed_pairs = 0;  // pairs that passed the gate
-  std::vector<LinePairComparison> pairs;  // ascending reference id
+  size_t allowed_pairs = 0;                                               // pairs that passed the gate
+  std::vector<LinePairComparison> pairs;                                  // ascending reference id
   std::vector<colmap::line3D_t> unmatched_reference, unmatched_estimate;  // ascending
   Summary qr, orth, euclid, angle_deg, distance, endpoint;
   LineCoverage coverage;

@@ -5,9 +5,9 @@
 #include <tuple>
 #include <utility>
 
-#include "plucker/metrics/line_metrics.h"
 #include "plucker/evaluation/min_cost_assignment.h"
 #include "plucker/evaluation/segment_index.h"
+#include "plucker/metrics/line_metrics.h"
 
 namespace plucker {
 namespace evaluation {
@@ -92,9 +92,8 @@ bool AssociateLines(const std::vector<MapLine>& reference, const std::vector<Map
       if (!AllowedLinePair(reference[i], estimate[j], options, &pair)) continue;
       pair.reference = i;
       pair.estimate = j;
-      pair.cost = QuasiRiemannianLineDistance(
-          TransformLine(reference[i].line, options.cost_scale, options.cost_shift),
-          TransformLine(estimate[j].line, options.cost_scale, options.cost_shift));
+      pair.cost = QuasiRiemannianLineDistance(TransformLine(reference[i].line, options.cost_scale, options.cost_shift),
+                                              TransformLine(estimate[j].line, options.cost_scale, options.cost_shift));
       if (!std::isfinite(pair.cost)) continue;
       edges.push_back({i, j, pair.cost});
       allowed.push_back(pair);
@@ -104,8 +103,9 @@ bool AssociateLines(const std::vector<MapLine>& reference, const std::vector<Map
   const std::vector<int> match =
       MinCostMaximumMatching(static_cast<int>(reference.size()), static_cast<int>(estimate.size()), edges);
   // The chosen pairs' details, from the allowed list (sorted by (reference, estimate) for lookup).
-  std::sort(allowed.begin(), allowed.end(),
-            [](const LinePair& a, const LinePair& b) { return std::tie(a.reference, a.estimate) < std::tie(b.reference, b.estimate); });
+  std::sort(allowed.begin(), allowed.end(), [](const LinePair& a, const LinePair& b) {
+    return std::tie(a.reference, a.estimate) < std::tie(b.reference, b.estimate);
+  });
   std::vector<char> estimate_matched(estimate.size(), 0);
   for (int i = 0; i < static_cast<int>(reference.size()); ++i) {
     if (match[i] < 0) {

@@ -40,9 +40,9 @@ struct LinePair {
 };
 
 struct LineAssociation {
-  std::vector<LinePair> pairs;  // ascending reference index
+  std::vector<LinePair> pairs;                               // ascending reference index
   std::vector<int> unmatched_reference, unmatched_estimate;  // ascending
-  size_t allowed_pairs = 0;  // pairs that passed the gate (edges of the assignment)
+  size_t allowed_pairs = 0;                                  // pairs that passed the gate (edges of the assignment)
 };
 
 // The gate above for one pair; fills angle_deg, distance and overlap (not cost) when it passes.

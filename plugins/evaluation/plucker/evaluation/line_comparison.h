@@ -16,8 +16,8 @@ struct LineComparison {
   double d_qr = 0.0;
   double d_orth = 0.0;
   double d_euclid = 0.0;
-  double angle_deg = 0.0;  // between the infinite lines' directions
-  double distance = 0.0;   // between the infinite lines
+  double angle_deg = 0.0;          // between the infinite lines' directions
+  double distance = 0.0;           // between the infinite lines
   double endpoint_distance = 0.0;  // mean over the two endpoints, best pairing
 };
 

@@ -46,8 +46,8 @@ std::string TrackScore::Summary() const {
                 "(%lld/%lld), recall %.3f (of %lld); matches precision %.3f (%lld/%lld); lines recovered %d of %d "
                 "(%d seen in enough images; %d duplicate tracks)",
                 tracks, judged_tracks, pure_tracks, TrackPrecision(), correct_members, judged_members, PairPrecision(),
-                correct_pairs, judged_pairs, PairRecall(), true_pairs, MatchPrecision(), correct_matches, judged_matches,
-                recovered, labels, labels_seen, duplicate_tracks);
+                correct_pairs, judged_pairs, PairRecall(), true_pairs, MatchPrecision(), correct_matches,
+                judged_matches, recovered, labels, labels_seen, duplicate_tracks);
   return buffer;
 }
 

@@ -32,14 +32,23 @@ Lex ClampNonNegative(Lex x) {
 class Hungarian {
  public:
   Hungarian(int rows, int columns, std::vector<std::vector<std::pair<int, double>>> adjacency)
-      : rows_(rows), real_columns_(columns), adjacency_(std::move(adjacency)),
-        row_potential_(rows), column_potential_(columns + rows),
-        row_match_(rows, -1), column_match_(columns + rows, -1),
-        distance_(columns + rows), reached_(columns + rows, 0), done_(columns + rows, 0), via_row_(columns + rows, -1) {}
+      : rows_(rows),
+        real_columns_(columns),
+        adjacency_(std::move(adjacency)),
+        row_potential_(rows),
+        column_potential_(columns + rows),
+        row_match_(rows, -1),
+        column_match_(columns + rows, -1),
+        distance_(columns + rows),
+        reached_(columns + rows, 0),
+        done_(columns + rows, 0),
+        via_row_(columns + rows, -1) {}
 
   void AssignRow(int source) {
     using Item = std::pair<Lex, int>;  // (distance, column)
-    auto greater = [](const Item& a, const Item& b) { return b.first < a.first || (!(a.first < b.first) && b.second < a.second); };
+    auto greater = [](const Item& a, const Item& b) {
+      return b.first < a.first || (!(a.first < b.first) && b.second < a.second);
+    };
     std::priority_queue<Item, std::vector<Item>, decltype(greater)> queue(greater);
     touched_.clear();
     rows_seen_.clear();

@@ -28,7 +28,7 @@ struct Alignment {
   AlignmentMethod method = AlignmentMethod::kNone;
   bool applied = false;  // false for kNone, or when there were too few usable correspondences
   int correspondences = 0;
-  double rms = 0.0;      // RMS distance of the correspondences after alignment (reference units)
+  double rms = 0.0;  // RMS distance of the correspondences after alignment (reference units)
   Eigen::Matrix4d reference_from_estimate = Eigen::Matrix4d::Identity();
 };
 

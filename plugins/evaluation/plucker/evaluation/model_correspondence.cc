@@ -11,7 +11,7 @@ namespace {
 
 // The track's observations as (image NAME, POINT2D_IDX), sorted; elements naming no image are left out.
 std::vector<std::pair<std::string, colmap::point2D_t>> Observations(const colmap::Reconstruction& model,
-                                                                   const colmap::Point3D& point) {
+                                                                    const colmap::Point3D& point) {
   std::vector<std::pair<std::string, colmap::point2D_t>> out;
   out.reserve(point.track.size());
   for (const colmap::TrackElement& element : point.track) {
@@ -28,7 +28,8 @@ bool ShareObservation(const std::vector<std::pair<std::string, colmap::point2D_t
   auto j = b.begin();
   while (i != a.end() && j != b.end()) {
     if (*i == *j) return true;
-    if (*i < *j) ++i; else ++j;
+    if (*i < *j) ++i;
+    else ++j;
   }
   return false;
 }

@@ -5,9 +5,9 @@
 
 #include "plucker/colmap/scene/model_checks.h"
 #include "plucker/evaluation/model_correspondence.h"
-#include "plucker/model/model_views.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/metrics/line_metrics.h"
+#include "plucker/model/model_views.h"
 
 namespace plucker {
 namespace evaluation {
@@ -181,9 +181,9 @@ bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Recons
   evaluation.points_reprojection_px = Summarize(PointReprojectionErrors(estimate_in));
   evaluation.lines_reprojection_px = Summarize(LineReprojectionErrors(estimate_in));
   evaluation.reference_images = static_cast<int>(reference.images.size());
-  evaluation.cameras = CompareCameras(reference, estimate_in,
-                                      alignment.applied ? alignment.reference_from_estimate : Eigen::Matrix4d::Identity(),
-                                      to_eval.scale);
+  evaluation.cameras = CompareCameras(
+      reference, estimate_in, alignment.applied ? alignment.reference_from_estimate : Eigen::Matrix4d::Identity(),
+      to_eval.scale);
   *out = std::move(evaluation);
   return true;
 }

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/base/status.h"
+#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/evaluation/camera_comparison.h"
 #include "plucker/evaluation/geometric_line_evaluation.h"
 #include "plucker/evaluation/line_comparison.h"
@@ -52,15 +52,15 @@ struct PointComparison {
 struct ModelEvaluation {
   EvaluationFrame frame = EvaluationFrame::kWorld;
   AlignmentMethod alignment = AlignmentMethod::kCameras;  // what was asked for
-  bool aligned = false;                // the estimate was aligned to the reference (see above)
-  double alignment_rms_center = 0.0;   // RMS camera-centre distance after alignment (reference units)
-  int alignment_correspondences = 0;   // camera centres or points the alignment used
-  double alignment_rms = 0.0;          // their RMS distance after alignment (reference units)
+  bool aligned = false;                                   // the estimate was aligned to the reference (see above)
+  double alignment_rms_center = 0.0;                // RMS camera-centre distance after alignment (reference units)
+  int alignment_correspondences = 0;                // camera centres or points the alignment used
+  double alignment_rms = 0.0;                       // their RMS distance after alignment (reference units)
   LineMatching line_matching = LineMatching::kIds;  // what was used (never kAuto)
   // kIds: `lines` and the line summaries. kGeometric: `geometric` (and `lines` empty).
   std::vector<LineComparison> lines;
   std::vector<PointComparison> points;
-  int reference_lines = 0;   // lines in the reference (matched or not)
+  int reference_lines = 0;  // lines in the reference (matched or not)
   int reference_points = 0;
   int unrelated_points = 0;  // common POINT3D_IDs naming different observations: not compared
   Summary qr, orth, euclid, angle_deg, distance, endpoint, point_error;

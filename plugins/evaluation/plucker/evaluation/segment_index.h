@@ -65,7 +65,7 @@ class SegmentIndex {
   std::vector<Segment> segments_;
   double cell_ = 1.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  Eigen::Array3i cells_ = Eigen::Array3i::Ones();   // grid size per axis
+  Eigen::Array3i cells_ = Eigen::Array3i::Ones();  // grid size per axis
   std::vector<std::pair<CellKey, int>> entries_;   // sorted, unique
 };
 

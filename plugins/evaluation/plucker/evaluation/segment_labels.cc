@@ -35,7 +35,8 @@ SegmentLabels LabelSegmentsOnReference(const colmap::Reconstruction& reference_s
   for (const auto& [key, s] : reference_segments.segments2D) {
     if (!s.HasLine3D()) continue;
     parent.emplace(s.line3D_id, s.line3D_id);
-    const auto owner = first_owner.emplace(std::make_tuple(key.first, s.p1.x(), s.p1.y(), s.p2.x(), s.p2.y()), s.line3D_id);
+    const auto owner =
+        first_owner.emplace(std::make_tuple(key.first, s.p1.x(), s.p1.y(), s.p2.x(), s.p2.y()), s.line3D_id);
     if (!owner.second) {
       const colmap::line3D_t a = Root(&parent, owner.first->second), b = Root(&parent, s.line3D_id);
       parent[std::max(a, b)] = std::min(a, b);
@@ -63,8 +64,8 @@ SegmentLabels LabelSegmentsOnReference(const colmap::Reconstruction& reference_s
     if (!(length > 0.0)) continue;
     Eigen::Vector3d line = s.p1.homogeneous().cross(s.p2.homogeneous());
     line /= line.head<2>().norm();
-    by_image[key.first].push_back({s.p1, (s.p2 - s.p1) / length, line, length,
-                                   label_of_root.at(Root(&parent, s.line3D_id))});
+    by_image[key.first].push_back(
+        {s.p1, (s.p2 - s.p1) / length, line, length, label_of_root.at(Root(&parent, s.line3D_id))});
   }
   const double cos_max = std::cos(options.max_angle_deg * kDegToRad);
   for (const auto& [key, s] : detected.segments2D) {

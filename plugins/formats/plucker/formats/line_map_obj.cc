@@ -106,14 +106,14 @@ Status ReadLineMapObj(const std::string& path, LineMapFile* map) {
     for (const Pending& s : segments) {
       for (long v : {s.a, s.b}) {
         if (v >= static_cast<long>(vertices.size())) {
-          throw colmap::internal::FormatError(path + ":" + std::to_string(s.line) + ": vertex " + std::to_string(v + 1) +
-                                              " does not exist (the file has " + std::to_string(vertices.size()) +
-                                              " vertices: truncated?)");
+          throw colmap::internal::FormatError(path + ":" + std::to_string(s.line) + ": vertex " +
+                                              std::to_string(v + 1) + " does not exist (the file has " +
+                                              std::to_string(vertices.size()) + " vertices: truncated?)");
         }
       }
       if (vertices[s.a] == vertices[s.b]) {
-        throw colmap::internal::FormatError(path + ":" + std::to_string(s.line) + ": vertices " + std::to_string(s.a + 1) +
-                                            " and " + std::to_string(s.b + 1) +
+        throw colmap::internal::FormatError(path + ":" + std::to_string(s.line) + ": vertices " +
+                                            std::to_string(s.a + 1) + " and " + std::to_string(s.b + 1) +
                                             " coincide: a segment needs two distinct endpoints");
       }
       used[s.a] = used[s.b] = 1;

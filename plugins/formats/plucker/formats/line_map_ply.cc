@@ -25,9 +25,9 @@ enum class Type { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFl
 
 bool ParseType(std::string_view name, Type* type) {
   static const std::map<std::string_view, Type> kTypes = {
-      {"char", Type::kInt8},     {"int8", Type::kInt8},     {"uchar", Type::kUint8},   {"uint8", Type::kUint8},
-      {"short", Type::kInt16},   {"int16", Type::kInt16},   {"ushort", Type::kUint16}, {"uint16", Type::kUint16},
-      {"int", Type::kInt32},     {"int32", Type::kInt32},   {"uint", Type::kUint32},   {"uint32", Type::kUint32},
+      {"char", Type::kInt8},     {"int8", Type::kInt8},       {"uchar", Type::kUint8},    {"uint8", Type::kUint8},
+      {"short", Type::kInt16},   {"int16", Type::kInt16},     {"ushort", Type::kUint16},  {"uint16", Type::kUint16},
+      {"int", Type::kInt32},     {"int32", Type::kInt32},     {"uint", Type::kUint32},    {"uint32", Type::kUint32},
       {"float", Type::kFloat32}, {"float32", Type::kFloat32}, {"double", Type::kFloat64}, {"float64", Type::kFloat64}};
   const auto it = kTypes.find(name);
   if (it == kTypes.end()) return false;
@@ -37,9 +37,13 @@ bool ParseType(std::string_view name, Type* type) {
 
 size_t Size(Type type) {
   switch (type) {
-    case Type::kInt8: case Type::kUint8: return 1;
-    case Type::kInt16: case Type::kUint16: return 2;
-    case Type::kInt32: case Type::kUint32: case Type::kFloat32: return 4;
+    case Type::kInt8:
+    case Type::kUint8: return 1;
+    case Type::kInt16:
+    case Type::kUint16: return 2;
+    case Type::kInt32:
+    case Type::kUint32:
+    case Type::kFloat32: return 4;
     case Type::kFloat64: return 8;
   }
   return 1;
@@ -89,7 +93,8 @@ class Body {
   double Value(Type type, const std::string& what) { return binary_ ? Binary(type, what) : Ascii(type, what); }
   // ASCII messages name the line of the last value read (or the first body line).
   [[noreturn]] void Fail(const std::string& message) const {
-    throw FormatError(path_ + (binary_ ? ": byte offset " + std::to_string(position_) : ":" + std::to_string(value_line_)) +
+    throw FormatError(path_ +
+                      (binary_ ? ": byte offset " + std::to_string(position_) : ":" + std::to_string(value_line_)) +
                       ": " + message);
   }
   // Nothing but whitespace left (ASCII) / no bytes left (binary).
@@ -102,7 +107,8 @@ class Body {
 
  private:
   void SkipSpace() {
-    while (position_ < contents_.size() && std::strchr(" \t\r\n", contents_[position_]) && contents_[position_] != '\0') {
+    while (position_ < contents_.size() && std::strchr(" \t\r\n", contents_[position_]) &&
+           contents_[position_] != '\0') {
       if (contents_[position_] == '\n') ++line_;
       ++position_;
     }
@@ -236,7 +242,8 @@ Status ReadLineMapPly(const std::string& path, LineMapFile* map) {
         if (words.size() != 3) fail("expected 'format ascii|binary_little_endian 1.0'");
         if (words[1] == "ascii") binary = false;
         else if (words[1] == "binary_little_endian") binary = true;
-        else if (words[1] == "binary_big_endian") fail("binary_big_endian PLY is not supported (ascii and binary_little_endian are)");
+        else if (words[1] == "binary_big_endian")
+          fail("binary_big_endian PLY is not supported (ascii and binary_little_endian are)");
         else fail("unknown PLY format '" + std::string(words[1]) + "'");
         have_format = true;
       } else if (words[0] == "element") {
@@ -278,7 +285,8 @@ Status ReadLineMapPly(const std::string& path, LineMapFile* map) {
       if (e.name == "vertex") vertex_element = &e;
       if (e.name == "edge") edge_element = &e;
     }
-    if (!vertex_element || vertex_element->Find("x") < 0 || vertex_element->Find("y") < 0 || vertex_element->Find("z") < 0) {
+    if (!vertex_element || vertex_element->Find("x") < 0 || vertex_element->Find("y") < 0 ||
+        vertex_element->Find("z") < 0) {
       throw FormatError(path + ": no 'vertex' element with x, y, z");
     }
     if (!edge_element || edge_element->Find("vertex1") < 0 || edge_element->Find("vertex2") < 0) {

@@ -145,7 +145,8 @@ std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const M
       candidate.plane_angle_deg = std::asin(std::min(1.0, sin_angle)) * kRadToDeg;
       candidate.X1 = points[0] + lo * direction;
       candidate.X2 = points[0] + hi * direction;
-      if (a.descriptor && b.descriptor) candidate.descriptor_distance = colmap::HammingDistance(*a.descriptor, *b.descriptor);
+      if (a.descriptor && b.descriptor)
+        candidate.descriptor_distance = colmap::HammingDistance(*a.descriptor, *b.descriptor);
       candidates.push_back(candidate);
       ++local.candidates;
     }

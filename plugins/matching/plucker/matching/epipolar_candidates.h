@@ -27,11 +27,11 @@ struct LineCandidate {
 
 // Counts per rule, for the report ("why are there no tracks?").
 struct CandidateStats {
-  long long tested = 0;              // segment pairs whose epipolar bands were compared
-  long long rejected_overlap = 0;    // epipolar overlap below min_overlap (or none)
+  long long tested = 0;            // segment pairs whose epipolar bands were compared
+  long long rejected_overlap = 0;  // epipolar overlap below min_overlap (or none)
   long long rejected_plane_angle = 0;
-  long long rejected_depth = 0;      // 3D segment behind a camera or outside its depth range
-  long long candidates = 0;          // passed all three
+  long long rejected_depth = 0;  // 3D segment behind a camera or outside its depth range
+  long long candidates = 0;      // passed all three
   void Add(const CandidateStats& other);
 };
 

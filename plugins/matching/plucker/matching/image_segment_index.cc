@@ -11,7 +11,7 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 void ImageSegmentIndex::LineKey(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& center,
-                           double* theta, double* rho) {
+                                double* theta, double* rho) {
   // The direction with θ ∈ [0, π): pointing down the image (y ≥ 0), or right when horizontal. The normal
   // (−sin θ, cos θ) follows from it without trigonometry.
   Eigen::Vector2d d = p2 - p1;
@@ -19,13 +19,14 @@ void ImageSegmentIndex::LineKey(const Eigen::Vector2d& p1, const Eigen::Vector2d
   const double length = d.norm();
   double t = std::atan2(d.y(), d.x());
   if (t >= kPi) t -= kPi;
-  const Eigen::Vector2d normal = length > 0.0 ? Eigen::Vector2d(-d.y() / length, d.x() / length) : Eigen::Vector2d(0.0, 1.0);
+  const Eigen::Vector2d normal =
+      length > 0.0 ? Eigen::Vector2d(-d.y() / length, d.x() / length) : Eigen::Vector2d(0.0, 1.0);
   *theta = t;
   *rho = normal.dot(0.5 * (p1 + p2) - center);
 }
 
 ImageSegmentIndex::ImageSegmentIndex(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& endpoints,
-                           const Eigen::Vector2d& center, double angle_bin_rad)
+                                     const Eigen::Vector2d& center, double angle_bin_rad)
     : center_(center) {
   num_bins_ = std::max(1, static_cast<int>(std::ceil(kPi / angle_bin_rad)));
   bin_rad_ = kPi / num_bins_;

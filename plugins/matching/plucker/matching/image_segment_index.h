@@ -21,8 +21,8 @@ class ImageSegmentIndex {
  public:
   ImageSegmentIndex() = default;
   // `endpoints[k]` = the two endpoints of segment k (pixels); `center` the image centre o.
-  ImageSegmentIndex(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& endpoints, const Eigen::Vector2d& center,
-               double angle_bin_rad);
+  ImageSegmentIndex(const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& endpoints,
+                    const Eigen::Vector2d& center, double angle_bin_rad);
 
   // θ and ρ of the line through two points.
   static void LineKey(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& center,
@@ -45,9 +45,9 @@ class ImageSegmentIndex {
   Eigen::Vector2d center_ = Eigen::Vector2d::Zero();
   double bin_rad_ = 1.0;
   int num_bins_ = 0;
-  std::vector<Eigen::Vector2d> keys_;      // (θ, ρ) per segment
-  std::vector<int> bin_begin_;             // CSR offsets into entries_, num_bins_ + 1
-  std::vector<Entry> entries_;             // by bin, sorted by ρ within a bin
+  std::vector<Eigen::Vector2d> keys_;  // (θ, ρ) per segment
+  std::vector<int> bin_begin_;         // CSR offsets into entries_, num_bins_ + 1
+  std::vector<Entry> entries_;         // by bin, sorted by ρ within a bin
 };
 
 template <typename Visit>
@@ -67,8 +67,8 @@ void ImageSegmentIndex::Query(double theta, double rho, double angle_tol, double
     const double query_rho = wraps == 0 ? rho : -rho;
     const Entry* begin = entries_.data() + bin_begin_[bin];
     const Entry* end = entries_.data() + bin_begin_[bin + 1];
-    const Entry* it = std::lower_bound(begin, end, query_rho - rho_tol,
-                                       [](const Entry& e, double value) { return e.rho < value; });
+    const Entry* it =
+        std::lower_bound(begin, end, query_rho - rho_tol, [](const Entry& e, double value) { return e.rho < value; });
     for (; it != end && it->rho <= query_rho + rho_tol; ++it) {
       double d = std::abs(keys_[it->segment](0) - theta);
       d = std::min(d, kPi - d);

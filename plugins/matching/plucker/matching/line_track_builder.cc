@@ -12,14 +12,16 @@ namespace {
 
 class TrackForest {
  public:
-  TrackForest(const std::vector<MatchingView>& views, const LineMatchingOptions& options) : views_(views), options_(options) {
+  TrackForest(const std::vector<MatchingView>& views, const LineMatchingOptions& options)
+      : views_(views), options_(options) {
     offset_.resize(views.size() + 1, 0);
     for (size_t v = 0; v < views.size(); ++v) offset_[v + 1] = offset_[v] + static_cast<int>(views[v].segments.size());
     parent_.resize(offset_.back());
     std::iota(parent_.begin(), parent_.end(), 0);
     members_.resize(offset_.back());
     for (size_t v = 0; v < views.size(); ++v) {
-      for (size_t s = 0; s < views[v].segments.size(); ++s) members_[offset_[v] + s] = {{static_cast<int>(v), static_cast<int>(s)}};
+      for (size_t s = 0; s < views[v].segments.size(); ++s)
+        members_[offset_[v] + s] = {{static_cast<int>(v), static_cast<int>(s)}};
     }
   }
 
@@ -45,7 +47,8 @@ class TrackForest {
     if (members_[rx].size() < members_[ry].size()) std::swap(rx, ry);
     parent_[ry] = rx;
     std::vector<TrackNode> merged;
-    std::merge(members_[rx].begin(), members_[rx].end(), members_[ry].begin(), members_[ry].end(), std::back_inserter(merged));
+    std::merge(members_[rx].begin(), members_[rx].end(), members_[ry].begin(), members_[ry].end(),
+               std::back_inserter(merged));
     members_[rx] = std::move(merged);
     members_[ry].clear();
     ++stats->merges;
@@ -105,7 +108,8 @@ std::vector<std::vector<TrackNode>> BuildLineTracks(const std::vector<MatchingVi
       const int root = forest.Find(id);
       // A track is listed once, at its first member (members are sorted, ids follow (view, segment)).
       const std::vector<TrackNode>& members = forest.Members(root);
-      if (members.size() >= 2 && forest.Id(members.front().view, members.front().segment) == id) tracks.push_back(members);
+      if (members.size() >= 2 && forest.Id(members.front().view, members.front().segment) == id)
+        tracks.push_back(members);
     }
   }
   return tracks;

@@ -42,7 +42,8 @@ std::vector<std::vector<TrackNode>> BuildLineTracks(const std::vector<MatchingVi
 
 // True when the union of two sorted member lists passes the merge checks above.
 bool TracksMayMerge(const std::vector<MatchingView>& views, const std::vector<TrackNode>& a,
-                    const std::vector<TrackNode>& b, const LineMatchingOptions& options, bool* refused_same_image = nullptr);
+                    const std::vector<TrackNode>& b, const LineMatchingOptions& options,
+                    bool* refused_same_image = nullptr);
 
 // Drops the tracks seen in fewer than min_track_views images and numbers the rest 0, 1, … in order;
 // returns per view and segment the track number or −1.

@@ -22,8 +22,9 @@ struct Hit {
 };
 
 // The segments of the views near a track that lie on its line (see the header), other than its own.
-void FindHits(const std::vector<MatchingView>& views, const NeighborViews& neighbors, const LineMatchingOptions& options,
-              int t, const std::vector<TrackNode>& members, std::vector<Hit>* hits) {
+void FindHits(const std::vector<MatchingView>& views, const NeighborViews& neighbors,
+              const LineMatchingOptions& options, int t, const std::vector<TrackNode>& members,
+              std::vector<Hit>* hits) {
   PluckerLine line;
   Eigen::Vector3d X1, X2;
   if (CountTrackViews(members) < options.min_track_views || !TriangulateTrackLine(views, members, &line) ||
@@ -37,8 +38,8 @@ void FindHits(const std::vector<MatchingView>& views, const NeighborViews& neigh
   }
   std::sort(search.begin(), search.end());
   search.erase(std::unique(search.begin(), search.end()), search.end());
-  const double distance = options.max_track_reprojection_px > 0.0 ? options.max_track_reprojection_px
-                                                                   : options.collinear_distance_px;
+  const double distance =
+      options.max_track_reprojection_px > 0.0 ? options.max_track_reprojection_px : options.collinear_distance_px;
   const double angle_tol = options.collinear_angle_deg * kDegToRad;
   for (int k : search) {
     const MatchingView& view = views[k];
@@ -72,15 +73,16 @@ std::vector<Hit> AllHits(const std::vector<MatchingView>& views, const NeighborV
 }
 
 // True when at least half of `members` have both endpoints within `distance` of `line`'s projection.
-bool MostlyOnLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members, const PluckerLine& line,
-                  double distance) {
+bool MostlyOnLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
+                  const PluckerLine& line, double distance) {
   int on = 0;
   for (const TrackNode& n : members) on += MaxTrackResidual(views, {n}, line) <= distance;
   return 2 * on >= static_cast<int>(members.size());
 }
 
 // owner[v][s] = track index or −1.
-std::vector<std::vector<int>> Owners(const std::vector<MatchingView>& views, const std::vector<std::vector<TrackNode>>& tracks) {
+std::vector<std::vector<int>> Owners(const std::vector<MatchingView>& views,
+                                     const std::vector<std::vector<TrackNode>>& tracks) {
   std::vector<std::vector<int>> owner(views.size());
   for (size_t v = 0; v < views.size(); ++v) owner[v].assign(views[v].segments.size(), -1);
   for (size_t t = 0; t < tracks.size(); ++t) {
@@ -90,8 +92,9 @@ std::vector<std::vector<int>> Owners(const std::vector<MatchingView>& views, con
 }
 
 // Merges tracks whose lines coincide; true if anything merged.
-bool MergeDuplicates(const std::vector<MatchingView>& views, const LineMatchingOptions& options, const std::vector<Hit>& hits,
-                     std::vector<std::vector<TrackNode>>* tracks, TrackConsolidationStats* stats) {
+bool MergeDuplicates(const std::vector<MatchingView>& views, const LineMatchingOptions& options,
+                     const std::vector<Hit>& hits, std::vector<std::vector<TrackNode>>* tracks,
+                     TrackConsolidationStats* stats) {
   const std::vector<std::vector<int>> owner = Owners(views, *tracks);
   std::set<std::pair<int, int>> pairs;
   for (const Hit& hit : hits) {
@@ -118,8 +121,9 @@ bool MergeDuplicates(const std::vector<MatchingView>& views, const LineMatchingO
     ++stats->merged_duplicates;
     merged_any = true;
   }
-  tracks->erase(std::remove_if(tracks->begin(), tracks->end(), [](const std::vector<TrackNode>& t) { return t.empty(); }),
-                tracks->end());
+  tracks->erase(
+      std::remove_if(tracks->begin(), tracks->end(), [](const std::vector<TrackNode>& t) { return t.empty(); }),
+      tracks->end());
   return merged_any;
 }
 
@@ -144,8 +148,8 @@ void ConsolidateLineTracks(const std::vector<MatchingView>& views, const Neighbo
   std::vector<PluckerLine> lines(tracks->size());
   std::vector<bool> has_line(tracks->size());
   for (size_t t = 0; t < tracks->size(); ++t) has_line[t] = TriangulateTrackLine(views, (*tracks)[t], &lines[t]);
-  const double distance = options.max_track_reprojection_px > 0.0 ? options.max_track_reprojection_px
-                                                                   : options.collinear_distance_px;
+  const double distance =
+      options.max_track_reprojection_px > 0.0 ? options.max_track_reprojection_px : options.collinear_distance_px;
   std::set<TrackNode> ambiguous;
   std::map<TrackNode, std::set<int>> free_hits;
   for (const Hit& hit : hits) {

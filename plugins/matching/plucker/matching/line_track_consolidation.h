@@ -10,9 +10,9 @@ namespace plucker {
 namespace matching {
 
 struct TrackConsolidationStats {
-  int merged_duplicates = 0;   // pairs of tracks found to be one line and merged
-  int ambiguous_removed = 0;   // segments taken out of a track because another track's line explains them too
-  int completed = 0;           // segments in no track added to the one track whose line they lie on
+  int merged_duplicates = 0;  // pairs of tracks found to be one line and merged
+  int ambiguous_removed = 0;  // segments taken out of a track because another track's line explains them too
+  int completed = 0;          // segments in no track added to the one track whose line they lie on
 };
 
 // Second pass over the tracks that pairwise matching built, with each track's line known

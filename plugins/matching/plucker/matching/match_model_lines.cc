@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cstdio>
+#include <map>
 #include <mutex>
 
+#include "plucker/base/parallel_for.h"
 #include "plucker/matching/matching_view.h"
 #include "plucker/matching/neighbor_views.h"
 #include "plucker/matching/third_view_support.h"
-#include "plucker/base/parallel_for.h"
 
 namespace plucker {
 namespace matching {
@@ -44,9 +44,11 @@ void KeepBestByOverlap(int k, std::vector<LineCandidate>* candidates) {
   std::vector<char> keep(candidates->size(), 0);
   for (const bool by_a : {true, false}) {
     std::map<int, std::vector<int>> groups;
-    for (size_t c = 0; c < candidates->size(); ++c) groups[by_a ? (*candidates)[c].a : (*candidates)[c].b].push_back(static_cast<int>(c));
+    for (size_t c = 0; c < candidates->size(); ++c)
+      groups[by_a ? (*candidates)[c].a : (*candidates)[c].b].push_back(static_cast<int>(c));
     for (auto& [segment, list] : groups) {
-      std::stable_sort(list.begin(), list.end(), [&](int x, int y) { return (*candidates)[x].overlap > (*candidates)[y].overlap; });
+      std::stable_sort(list.begin(), list.end(),
+                       [&](int x, int y) { return (*candidates)[x].overlap > (*candidates)[y].overlap; });
       for (size_t r = 0; r < list.size() && static_cast<int>(r) < k; ++r) keep[list[r]] = 1;
     }
   }
@@ -75,8 +77,8 @@ std::string LineMatchingReport::Summary() const {
   std::snprintf(buffer, sizeof(buffer),
                 "  candidates: %lld segment pairs tested, %lld rejected by epipolar overlap, %lld by plane angle, "
                 "%lld by depth; %lld candidates\n",
-                candidates.tested, candidates.rejected_overlap, candidates.rejected_plane_angle, candidates.rejected_depth,
-                candidates.candidates);
+                candidates.tested, candidates.rejected_overlap, candidates.rejected_plane_angle,
+                candidates.rejected_depth, candidates.candidates);
   out += buffer;
   std::snprintf(buffer, sizeof(buffer),
                 "  selection: %lld without third-view support, %lld by descriptor, %lld not mutual best, %lld by "
@@ -110,8 +112,8 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
   report->images = static_cast<int>(views.size());
   report->segments = static_cast<int>(model->segments2D.size());
   for (const MatchingView& view : views) report->segments_used += static_cast<int>(view.segments.size());
-  if (!model->lines3D.empty() ||
-      std::any_of(model->segments2D.begin(), model->segments2D.end(), [](const auto& s) { return s.second.HasLine3D(); })) {
+  if (!model->lines3D.empty() || std::any_of(model->segments2D.begin(), model->segments2D.end(),
+                                             [](const auto& s) { return s.second.HasLine3D(); })) {
     report->warnings.push_back("the input's line tracks (LINE3D_IDs, lines3D) are replaced by the matched ones");
   }
 
@@ -147,8 +149,7 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
     report->candidates.Add(results[p].candidates);
     report->selection.Add(results[p].selection);
     for (const LineCandidate& c : results[p].accepted) {
-      pairwise.push_back({neighbors.pairs[p].first, c.a, neighbors.pairs[p].second, c.b,
-                          MatchStrength(c, options)});
+      pairwise.push_back({neighbors.pairs[p].first, c.a, neighbors.pairs[p].second, c.b, MatchStrength(c, options)});
     }
   }
   report->seconds_candidates = Now() - start;
@@ -163,8 +164,8 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
         "leaves their depth undetermined; images with wider baselines or --min-plane-angle lower would help");
   }
   if (passed_overlap > 0 && counts.rejected_depth > passed_overlap / 2) {
-    report->warnings.push_back("most segment pairs were rejected by depth (" + std::to_string(counts.rejected_depth) + " of " +
-                               std::to_string(passed_overlap) +
+    report->warnings.push_back("most segment pairs were rejected by depth (" + std::to_string(counts.rejected_depth) +
+                               " of " + std::to_string(passed_overlap) +
                                "): their 3D lines fall behind a camera or outside the depth range of the model's "
                                "points; check that the poses are cam_from_world (COLMAP's convention)");
   }

@@ -10,7 +10,6 @@ namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-
 // True when candidate x ranks before y.
 bool RanksBefore(const LineCandidate& x, int ix, const LineCandidate& y, int iy, const LineMatchingOptions& options) {
   const double rx = MatchStrength(x, options), ry = MatchStrength(y, options);
@@ -21,18 +20,19 @@ bool RanksBefore(const LineCandidate& x, int ix, const LineCandidate& y, int iy,
 }
 
 struct SideResult {
-  int winner = -1;            // candidate index
+  int winner = -1;  // candidate index
   bool unique = true;
 };
 
 // For one segment's candidates (`list`, indices into candidates), the winner and whether it is unique.
 // `other_segment(c)` is the candidate's segment on the other side, `other_view` its view.
 template <typename OtherSegment>
-SideResult RankSide(const std::vector<int>& list, const std::vector<LineCandidate>& candidates, const MatchingView& other_view,
-                    OtherSegment other_segment, const LineMatchingOptions& options) {
+SideResult RankSide(const std::vector<int>& list, const std::vector<LineCandidate>& candidates,
+                    const MatchingView& other_view, OtherSegment other_segment, const LineMatchingOptions& options) {
   SideResult result;
   for (int c : list) {
-    if (result.winner < 0 || RanksBefore(candidates[c], c, candidates[result.winner], result.winner, options)) result.winner = c;
+    if (result.winner < 0 || RanksBefore(candidates[c], c, candidates[result.winner], result.winner, options))
+      result.winner = c;
   }
   if (result.winner < 0 || options.uniqueness_margin <= 0.0) return result;
   const MatchingSegment& winner_segment = other_view.segments[other_segment(candidates[result.winner])];
@@ -62,7 +62,8 @@ void SelectionStats::Add(const SelectionStats& other) {
 double MatchStrength(const LineCandidate& c, const LineMatchingOptions& options) {
   double strength = options.use_third_view ? c.score : 1.0;
   if (options.weight_by_overlap || !options.use_third_view) strength *= c.overlap;
-  if (options.descriptor_scale > 0.0 && c.descriptor_distance >= 0) strength *= std::exp(-c.descriptor_distance / options.descriptor_scale);
+  if (options.descriptor_scale > 0.0 && c.descriptor_distance >= 0)
+    strength *= std::exp(-c.descriptor_distance / options.descriptor_scale);
   return strength;
 }
 
@@ -77,8 +78,9 @@ bool SegmentsCollinear(const MatchingSegment& s, const MatchingSegment& t, doubl
   return true;
 }
 
-std::vector<int> SelectMatches(const MatchingView& v, const MatchingView& w, const std::vector<LineCandidate>& candidates,
-                               const LineMatchingOptions& options, SelectionStats* stats) {
+std::vector<int> SelectMatches(const MatchingView& v, const MatchingView& w,
+                               const std::vector<LineCandidate>& candidates, const LineMatchingOptions& options,
+                               SelectionStats* stats) {
   SelectionStats local;
   std::vector<std::vector<int>> by_a(v.segments.size()), by_b(w.segments.size());
   for (size_t c = 0; c < candidates.size(); ++c) {
@@ -108,13 +110,11 @@ std::vector<int> SelectMatches(const MatchingView& v, const MatchingView& w, con
       const SideResult& side_b = best_b[candidate.b];
       // First for a, or collinear with a's first in w; and first for b, or collinear with b's first in v.
       const bool first_for_a =
-          side_a.winner == c ||
-          SegmentsCollinear(w.segments[candidate.b], w.segments[candidates[side_a.winner].b], options.collinear_angle_deg,
-                            options.collinear_distance_px);
+          side_a.winner == c || SegmentsCollinear(w.segments[candidate.b], w.segments[candidates[side_a.winner].b],
+                                                  options.collinear_angle_deg, options.collinear_distance_px);
       const bool first_for_b =
-          side_b.winner == c ||
-          SegmentsCollinear(v.segments[candidate.a], v.segments[candidates[side_b.winner].a], options.collinear_angle_deg,
-                            options.collinear_distance_px);
+          side_b.winner == c || SegmentsCollinear(v.segments[candidate.a], v.segments[candidates[side_b.winner].a],
+                                                  options.collinear_angle_deg, options.collinear_distance_px);
       if (options.mutual_best && (!first_for_a || !first_for_b)) {
         ++local.rejected_not_mutual;
         continue;

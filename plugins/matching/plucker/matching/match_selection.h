@@ -36,8 +36,9 @@ bool SegmentsCollinear(const MatchingSegment& s, const MatchingSegment& t, doubl
 //  4. uniqueness: the best-ranked candidate of a (and of b) whose other segment is not collinear with
 //     the winner's must score at most (1 − uniqueness_margin) × the winner's score.
 // Returns indices into `candidates`, ascending.
-std::vector<int> SelectMatches(const MatchingView& v, const MatchingView& w, const std::vector<LineCandidate>& candidates,
-                               const LineMatchingOptions& options, SelectionStats* stats);
+std::vector<int> SelectMatches(const MatchingView& v, const MatchingView& w,
+                               const std::vector<LineCandidate>& candidates, const LineMatchingOptions& options,
+                               SelectionStats* stats);
 
 }  // namespace matching
 }  // namespace plucker

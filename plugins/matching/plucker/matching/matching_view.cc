@@ -38,7 +38,8 @@ bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineD
   for (const auto& [image_id, image] : model.images) {
     const auto camera = model.cameras.find(image.camera_id);
     if (camera == model.cameras.end()) {
-      *error = ImageName(image_id) + " names camera " + std::to_string(image.camera_id) + ", which the model does not hold";
+      *error =
+          ImageName(image_id) + " names camera " + std::to_string(image.camera_id) + ", which the model does not hold";
       return false;
     }
     if (!camera->second.HasValidParams() || camera->second.width == 0 || camera->second.height == 0) {

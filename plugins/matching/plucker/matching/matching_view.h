@@ -7,8 +7,8 @@
 
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/matching/line_matching_options.h"
 #include "plucker/matching/image_segment_index.h"
+#include "plucker/matching/line_matching_options.h"
 #include "plucker/types.h"
 
 namespace plucker {

@@ -13,12 +13,14 @@ using Scored = std::pair<double, int>;  // (score, view index)
 
 // Best first; ties by index so that the order is the same everywhere.
 void SortAndTruncate(std::vector<Scored>* scored, int keep) {
-  std::sort(scored->begin(), scored->end(),
-            [](const Scored& a, const Scored& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
+  std::sort(scored->begin(), scored->end(), [](const Scored& a, const Scored& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
   if (static_cast<int>(scored->size()) > keep) scored->resize(keep);
 }
 
-std::vector<std::vector<Scored>> CoVisibility(const colmap::Reconstruction& model, const std::vector<MatchingView>& views) {
+std::vector<std::vector<Scored>> CoVisibility(const colmap::Reconstruction& model,
+                                              const std::vector<MatchingView>& views) {
   std::map<colmap::image_t, int> index;
   for (size_t v = 0; v < views.size(); ++v) index[views[v].image_id] = static_cast<int>(v);
   std::vector<std::map<int, int>> shared(views.size());

@@ -11,7 +11,9 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 }
 
 bool ClipSegmentToImage(double width, double height, Eigen::Vector2d* p, Eigen::Vector2d* q) {
-  auto inside = [&](const Eigen::Vector2d& x) { return x.x() >= 0.0 && x.y() >= 0.0 && x.x() <= width && x.y() <= height; };
+  auto inside = [&](const Eigen::Vector2d& x) {
+    return x.x() >= 0.0 && x.y() >= 0.0 && x.x() <= width && x.y() <= height;
+  };
   if (inside(*p) && inside(*q)) return true;
   const Eigen::Vector2d d = *q - *p;
   double t0 = 0.0, t1 = 1.0;

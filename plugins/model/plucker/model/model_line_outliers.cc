@@ -13,7 +13,8 @@ namespace model {
 LineOutlierReport DropLineOutliers(double max_error_px, int min_views, colmap::Reconstruction* model) {
   LineOutlierReport report;
   for (auto& [key, segment] : model->segments2D) {
-    if (segment.HasLine3D() && model->lines3D.count(segment.line3D_id) == 0) segment.line3D_id = colmap::kInvalidLine3DId;
+    if (segment.HasLine3D() && model->lines3D.count(segment.line3D_id) == 0)
+      segment.line3D_id = colmap::kInvalidLine3DId;
   }
   for (const auto& [id, line] : model->lines3D) {
     std::set<colmap::image_t> images;

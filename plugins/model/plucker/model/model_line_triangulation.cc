@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plucker/model/model_views.h"
 #include "plucker/base/parallel_for.h"
+#include "plucker/model/model_views.h"
 
 namespace plucker {
 namespace model {
@@ -32,7 +32,8 @@ void UpdateLineExtents(colmap::Reconstruction* model) {
   }
 }
 
-std::map<colmap::line3D_t, std::vector<colmap::LineTrackElement>> LineTracksFromSegments(const colmap::Reconstruction& model) {
+std::map<colmap::line3D_t, std::vector<colmap::LineTrackElement>> LineTracksFromSegments(
+    const colmap::Reconstruction& model) {
   std::map<colmap::line3D_t, std::vector<colmap::LineTrackElement>> tracks;
   for (const auto& [key, segment] : model.segments2D) {
     if (segment.HasLine3D()) tracks[segment.line3D_id].push_back({key.first, key.second});
@@ -122,12 +123,13 @@ ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate,
 }
 
 ModelLineTriangulationReport TriangulateModelLines(ConfigurableLineTriangulator triangulate,
-                                                   const LineTriangulationOptions& options, colmap::Reconstruction* model,
+                                                   const LineTriangulationOptions& options,
+                                                   colmap::Reconstruction* model,
                                                    const std::function<void(int done, int total)>& progress,
                                                    int num_threads) {
-  return TriangulateTracks([triangulate, &options](const std::vector<LineObservation>& views) {
-    return triangulate(views, options);
-  }, model, progress, num_threads);
+  return TriangulateTracks(
+      [triangulate, &options](const std::vector<LineObservation>& views) { return triangulate(views, options); }, model,
+      progress, num_threads);
 }
 
 }  // namespace model

@@ -11,7 +11,8 @@ namespace plucker {
 namespace model {
 
 // The line tracks of a model: segments grouped by their LINE3D_ID (ascending ids, elements sorted).
-std::map<colmap::line3D_t, std::vector<colmap::LineTrackElement>> LineTracksFromSegments(const colmap::Reconstruction& model);
+std::map<colmap::line3D_t, std::vector<colmap::LineTrackElement>> LineTracksFromSegments(
+    const colmap::Reconstruction& model);
 
 struct ModelLineTriangulationReport {
   int tracks = 0;        // tracks considered (≥ 1 segment)
@@ -39,7 +40,8 @@ ModelLineTriangulationReport TriangulateModelLines(LineTriangulator triangulate,
                                                    int num_threads = 0);
 // The same with the options every line method shares (degenerate tracks, LineTriangulationOptions).
 ModelLineTriangulationReport TriangulateModelLines(ConfigurableLineTriangulator triangulate,
-                                                   const LineTriangulationOptions& options, colmap::Reconstruction* model,
+                                                   const LineTriangulationOptions& options,
+                                                   colmap::Reconstruction* model,
                                                    const std::function<void(int done, int total)>& progress = {},
                                                    int num_threads = 0);
 

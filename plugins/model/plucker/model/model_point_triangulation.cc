@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <unordered_set>
 
-#include "plucker/model/model_views.h"
 #include "plucker/base/parallel_for.h"
+#include "plucker/model/model_views.h"
 #include "plucker/triangulation/point_two_view.h"
 
 namespace plucker {
@@ -82,8 +82,8 @@ TrackResult TriangulateTrack(PointTriangulator triangulate, bool two_view, const
     if (projection == projections.end() || image == model.images.end() ||
         element.point2D_idx >= image->second.points2D.size()) {
       result.triangulation.status = PointTriangulationStatus::kFailed;
-      result.triangulation.message = "track refers to a missing image, camera or keypoint (image " +
-                                     std::to_string(element.image_id) + ")";
+      result.triangulation.message =
+          "track refers to a missing image, camera or keypoint (image " + std::to_string(element.image_id) + ")";
       return result;
     }
   }

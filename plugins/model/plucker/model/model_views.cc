@@ -45,8 +45,8 @@ bool LineTrackObservations(const colmap::Reconstruction& model, const ImageProje
     if (image == projections.end() || segment == model.segments2D.end()) {
       *error = "line " + std::to_string(line.line3D_id) + ": track references " +
                (image == projections.end() ? "missing image " + std::to_string(element.image_id)
-                                           : "missing segment " + std::to_string(element.segment_id) +
-                                                 " of image " + std::to_string(element.image_id));
+                                           : "missing segment " + std::to_string(element.segment_id) + " of image " +
+                                                 std::to_string(element.image_id));
       return false;
     }
     const colmap::Camera& camera = *image->second.camera;
@@ -60,8 +60,8 @@ bool LineTrackObservations(const colmap::Reconstruction& model, const ImageProje
   return true;
 }
 
-bool LineTrackObservations(const colmap::Reconstruction& model, const colmap::Line3D& line, std::vector<LineObservation>* views,
-                           std::string* error) {
+bool LineTrackObservations(const colmap::Reconstruction& model, const colmap::Line3D& line,
+                           std::vector<LineObservation>* views, std::string* error) {
   ImageProjections projections;
   for (const colmap::LineTrackElement& element : line.track) {
     const auto image = model.images.find(element.image_id);

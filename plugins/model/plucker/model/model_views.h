@@ -41,8 +41,8 @@ ImageProjections MakeImageProjections(const colmap::Reconstruction& model);
 // The views of a 3D line's track as core observations (segment endpoints in the pinhole image).
 // Returns false with a message naming the line, image or segment if the track references something the
 // model does not hold.
-bool LineTrackObservations(const colmap::Reconstruction& model, const colmap::Line3D& line, std::vector<LineObservation>* views,
-                           std::string* error);
+bool LineTrackObservations(const colmap::Reconstruction& model, const colmap::Line3D& line,
+                           std::vector<LineObservation>* views, std::string* error);
 // The same with the projections computed once (MakeImageProjections).
 bool LineTrackObservations(const colmap::Reconstruction& model, const ImageProjections& projections,
                            const colmap::Line3D& line, std::vector<LineObservation>* views, std::string* error);

@@ -93,8 +93,8 @@ void DetectionView::BuildRemap() {
       for (int gx = 0; gx < grid_cols; ++gx) {
         const Eigen::Vector2d canvas(gx * kGridPx, gy * kGridPx);
         const Eigen::Vector2d raw = ToModel(canvas);
-        const bool ok = raw.allFinite() &&
-                        (model::ToPinholeImage(camera_, raw) - ToPinhole(canvas)).norm() < kRoundTripTolerancePx;
+        const bool ok =
+            raw.allFinite() && (model::ToPinholeImage(camera_, raw) - ToPinhole(canvas)).norm() < kRoundTripTolerancePx;
         single_valued.at<uchar>(gy, gx) = ok ? 1 : 0;
       }
     }

@@ -75,8 +75,8 @@ class DetectionView {
   double source_scale_y_ = 1.0;
   cv::Size canvas_size_;
   Eigen::Vector2d canvas_origin_ = Eigen::Vector2d::Zero();  // pinhole point of the canvas corner (0, 0)
-  cv::Mat map_xy_, map_fraction_;  // cv::remap maps (fixed point)
-  cv::Mat valid_;                  // CV_8U, 255 where the canvas shows the image
+  cv::Mat map_xy_, map_fraction_;                            // cv::remap maps (fixed point)
+  cv::Mat valid_;                                            // CV_8U, 255 where the canvas shows the image
 };
 
 }  // namespace plucker::opencv

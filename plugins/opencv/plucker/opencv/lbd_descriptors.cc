@@ -80,13 +80,14 @@ bool ComputeLbdDescriptors(const cv::Mat& gray, const std::vector<ImageSegment>&
       const size_t end = std::min(segments.size(), begin + kMaxKeyLinesPerCall);
       std::vector<ld::KeyLine> keylines;
       keylines.reserve(end - begin);
-      for (size_t i = begin; i < end; ++i) keylines.push_back(MakeKeyLine(segments[i], static_cast<int>(i - begin), gray.size()));
+      for (size_t i = begin; i < end; ++i)
+        keylines.push_back(MakeKeyLine(segments[i], static_cast<int>(i - begin), gray.size()));
       cv::Mat rows;
       lbd->compute(gray, keylines, rows);
       if (rows.rows != static_cast<int>(end - begin) || rows.cols != 32 || rows.type() != CV_8UC1 ||
           keylines.size() != end - begin) {
-        *error = "LBD returned " + std::to_string(rows.rows) + " descriptors for " + std::to_string(end - begin) +
-                 " lines";
+        *error =
+            "LBD returned " + std::to_string(rows.rows) + " descriptors for " + std::to_string(end - begin) + " lines";
         return false;
       }
       for (size_t k = 0; k < keylines.size(); ++k) {

@@ -78,7 +78,8 @@ const LineDetectorInfo* FindLineDetector(const std::string& name) {
 
 std::string LineDetectorNames() {
   std::string names;
-  for (const LineDetectorInfo& detector : LineDetectors()) names += (names.empty() ? "" : "|") + std::string(detector.name);
+  for (const LineDetectorInfo& detector : LineDetectors())
+    names += (names.empty() ? "" : "|") + std::string(detector.name);
   return names;
 }
 

@@ -95,7 +95,8 @@ std::vector<Eigen::Vector3d> CameraCorners(const colmap::Camera& camera, const c
   std::vector<Eigen::Vector3d> corners;
   const Eigen::Matrix3d R = image.cam_from_world.RotationMatrix();
   const double w = static_cast<double>(camera.width), h = static_cast<double>(camera.height);
-  for (const Eigen::Vector2d& x : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)}) {
+  for (const Eigen::Vector2d& x :
+       {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)}) {
     Eigen::Vector3d ray = camera.CamFromImg(x);
     if (!ray.allFinite() || !(ray.z() > 0.0)) ray = Eigen::Vector3d(x.x() / w - 0.5, x.y() / h - 0.5, 1.0);
     ray *= depth / ray.z();
@@ -256,7 +257,8 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
         std::vector<Eigen::Vector3d> outline{image.ProjectionCenter()};
         const auto camera = model.cameras.find(image.camera_id);
         if (camera != model.cameras.end() && camera->second.width > 0 && camera->second.height > 0) {
-          for (const Eigen::Vector3d& corner : CameraCorners(camera->second, image, camera_depth)) outline.push_back(corner);
+          for (const Eigen::Vector3d& corner : CameraCorners(camera->second, image, camera_depth))
+            outline.push_back(corner);
         }
         for (const Eigen::Vector3d& X : outline) {
           x_lo = std::min(x_lo, X.dot(axes.right)), x_hi = std::max(x_hi, X.dot(axes.right));
@@ -331,7 +333,8 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
     s.depth = project(0.5 * (line.p1 + line.p2), &mid) ? mid.z() : 0.0;
     segments.push_back(s);
   }
-  std::stable_sort(segments.begin(), segments.end(), [](const Segment3& a, const Segment3& b) { return a.depth > b.depth; });
+  std::stable_sort(segments.begin(), segments.end(),
+                   [](const Segment3& a, const Segment3& b) { return a.depth > b.depth; });
   for (const Segment3& s : segments) {
     stats.lines += DrawSegment(&canvas, project, s.a, s.b, samples, s.colour, thickness + 1) ? 1 : 0;
   }
@@ -349,7 +352,7 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
   const char* view_name = options.view == RenderView::kTop     ? "top"
                           : options.view == RenderView::kFront ? "front"
                           : options.view == RenderView::kSide  ? "side"
-                                                                : "camera";
+                                                               : "camera";
   std::snprintf(title, sizeof(title), "%d lines, %d points, %d cameras (%s view)", stats.lines, stats.points,
                 stats.cameras, view_name);
   cv::putText(canvas, title, {16, 32}, cv::FONT_HERSHEY_SIMPLEX, std::max(0.5, width / 2000.0), kTextColour, 1,

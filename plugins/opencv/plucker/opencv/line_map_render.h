@@ -29,14 +29,14 @@ struct RenderOptions {
   RenderView view = RenderView::kTop;
   colmap::image_t image_id = 0;  // for kCamera
   RenderColour colour = RenderColour::kTrackLength;
-  int width = 1600;   // pixels; orthographic pictures are width × height
+  int width = 1600;  // pixels; orthographic pictures are width × height
   int height = 1200;
   bool points = true;
   bool cameras = true;
 };
 
 struct RenderStats {
-  int lines = 0;    // segments drawn (at least partly)
+  int lines = 0;  // segments drawn (at least partly)
   int points = 0;
   int cameras = 0;
   double colour_min = 0.0, colour_max = 0.0;  // the values at the ends of the colour bar
@@ -44,8 +44,8 @@ struct RenderStats {
 
 // False with a message for a model with neither lines nor points, an image id that is not in the
 // model, non-finite coordinates (named by line or point id), or a size below 64 × 64.
-bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& options, cv::Mat* bgr,
-                   RenderStats* stats, std::string* error);
+bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& options, cv::Mat* bgr, RenderStats* stats,
+                   std::string* error);
 
 // "top", "front", "side" or "camera:IMAGE_ID"; "track-length" or "error". False for anything else.
 bool ParseRenderView(const std::string& text, RenderOptions* options);

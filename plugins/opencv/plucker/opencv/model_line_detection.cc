@@ -159,9 +159,8 @@ bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const 
 }
 
 Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
-                                const colmap::ImageMaps& maps, const LineDetectionOptions& options,
-                                ModelLines* lines, LineDetectionReport* report,
-                                const std::function<void(int done, int total)>& progress) {
+                        const colmap::ImageMaps& maps, const LineDetectionOptions& options, ModelLines* lines,
+                        LineDetectionReport* report, const std::function<void(int done, int total)>& progress) {
   const Clock::time_point start = Clock::now();
   Status status = CheckOptions(options);
   if (!status.ok()) return status;
@@ -203,8 +202,8 @@ Status DetectModelLines(const colmap::Reconstruction& model, const std::string& 
   out_report.seconds = MillisecondsSince(start) / 1000.0;
   *report = out_report;
   if (out_report.images_detected == 0 && !images.empty()) {
-    return Status::Error("no image of the model could be used from " + images_dir + " (first: " +
-                                 out_report.images.front().skipped + ")");
+    return Status::Error("no image of the model could be used from " + images_dir +
+                         " (first: " + out_report.images.front().skipped + ")");
   }
   *lines = std::move(out);
   return Status::Ok();

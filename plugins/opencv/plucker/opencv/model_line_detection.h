@@ -34,10 +34,10 @@
 #include <string>
 #include <vector>
 
+#include "plucker/base/status.h"
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/base/status.h"
 #include "plucker/opencv/detection_view.h"
 #include "plucker/opencv/line_detectors.h"
 
@@ -85,9 +85,8 @@ struct LineDetectionReport {
 // every skipped image in `report`. `progress` (may be empty) is called with (done, total) after
 // each image, from the worker threads but never concurrently.
 Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
-                                const colmap::ImageMaps& maps, const LineDetectionOptions& options,
-                                ModelLines* lines, LineDetectionReport* report,
-                                const std::function<void(int done, int total)>& progress = {});
+                        const colmap::ImageMaps& maps, const LineDetectionOptions& options, ModelLines* lines,
+                        LineDetectionReport* report, const std::function<void(int done, int total)>& progress = {});
 
 // The per-image step, for callers that hold the image already (tests, benchmarks): detects on
 // `original` (8-bit, one channel, the camera's size) through `view` and returns the segments in the

@@ -96,8 +96,9 @@ OverlayStats DrawModelOverlay(const colmap::Reconstruction& model, colmap::image
     const cv::Scalar color = TrackColor(segment.line3D_id);
     const cv::Point2d a = ToImage(map, segment.p1), b = ToImage(map, segment.p2);
     Line(bgr, a, b, color, 2);
-    cv::putText(*bgr, std::to_string(segment.line3D_id), cv::Point(cvRound((a.x + b.x) / 2 + 3), cvRound((a.y + b.y) / 2 - 3)),
-                cv::FONT_HERSHEY_PLAIN, 0.9, color, 1, cv::LINE_AA);
+    cv::putText(*bgr, std::to_string(segment.line3D_id),
+                cv::Point(cvRound((a.x + b.x) / 2 + 3), cvRound((a.y + b.y) / 2 - 3)), cv::FONT_HERSHEY_PLAIN, 0.9,
+                color, 1, cv::LINE_AA);
     ++stats.tracked_segments;
   }
   for (const colmap::Point2D& keypoint : image.points2D) {

@@ -16,12 +16,12 @@ namespace simulation {
 void AddObservationNoise(double sigma_px, uint64_t seed, colmap::Reconstruction* model);
 
 struct PerturbationOptions {
-  double rotation_deg = 1.0;         // each pose rotated by this angle about a random axis
-  double center_shift = 0.4;         // each camera centre moved by this distance in a random direction
-  double point_sigma = 0.05;         // isotropic Gaussian per coordinate
-  double line_rotation_deg = 1.0;    // each line rotated about its midpoint by this angle
-  double line_shift = 0.05;          // and moved by this distance perpendicular to itself
-  std::set<colmap::image_t> keep;    // images left unperturbed (e.g. the ones that fix the gauge)
+  double rotation_deg = 1.0;       // each pose rotated by this angle about a random axis
+  double center_shift = 0.4;       // each camera centre moved by this distance in a random direction
+  double point_sigma = 0.05;       // isotropic Gaussian per coordinate
+  double line_rotation_deg = 1.0;  // each line rotated about its midpoint by this angle
+  double line_shift = 0.05;        // and moved by this distance perpendicular to itself
+  std::set<colmap::image_t> keep;  // images left unperturbed (e.g. the ones that fix the gauge)
   uint64_t seed = 2;
 };
 

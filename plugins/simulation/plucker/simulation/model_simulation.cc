@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "plucker/colmap/sensor/camera_models.h"
-#include "plucker/simulation/model_perturbation.h"
 #include "plucker/sim/simulated_scene.h"
+#include "plucker/simulation/model_perturbation.h"
 #include "plucker/simulation/synthetic_camera.h"
 
 namespace plucker {
@@ -26,12 +26,14 @@ bool CheckOptions(const SimulationOptions& o, std::string* error) {
   if (o.lines < 0 || o.points < 0 || o.lines > 1000000 || o.points > 10000000) {
     return *error = "--lines and --points must be in 0…1e6 / 1e7", false;
   }
-  if (!(o.noise_px >= 0.0) || !(o.pose_noise_deg >= 0.0) || !(o.pose_noise_frac >= 0.0) || !(o.point_noise_frac >= 0.0)) {
+  if (!(o.noise_px >= 0.0) || !(o.pose_noise_deg >= 0.0) || !(o.pose_noise_frac >= 0.0) ||
+      !(o.point_noise_frac >= 0.0)) {
     return *error = "noise levels must be non-negative numbers", false;
   }
   if (!colmap::CameraModelExists(colmap::CameraModelNameToId(o.camera_model))) {
     return *error = "--camera must name a COLMAP camera model (PINHOLE, SIMPLE_RADIAL, OPENCV, ...), got '" +
-                    o.camera_model + "'", false;
+                    o.camera_model + "'",
+           false;
   }
   if (o.cameras < 0 || o.cameras > o.views) return *error = "--cameras must be in 0…views (0: one per image)", false;
   if (o.width < 0 || o.height < 0 || o.width > 100000 || o.height > 100000 || !(o.focal >= 0.0 && o.focal < 1e7)) {
@@ -40,7 +42,8 @@ bool CheckOptions(const SimulationOptions& o, std::string* error) {
   if (o.max_point_track < 0 || o.max_line_track < 0 || o.max_point_track == 1 || o.max_line_track == 1) {
     return *error = "--max-track-length must be 0 (every view) or at least 2", false;
   }
-  if (o.min_point_track < 0 || o.min_point_track == 1 || (o.min_point_track > 0 && o.min_point_track > o.max_point_track)) {
+  if (o.min_point_track < 0 || o.min_point_track == 1 ||
+      (o.min_point_track > 0 && o.min_point_track > o.max_point_track)) {
     return *error = "--min-track-length must be 0 or in 2…max-track-length", false;
   }
   return true;
@@ -144,7 +147,8 @@ void AddLines(const SimulationOptions& o, const SimulatedScene& scene, colmap::R
     std::vector<std::pair<double, std::pair<colmap::image_t, std::pair<Eigen::Vector2d, Eigen::Vector2d>>>> seen;
     for (const auto& [id, image] : model->images) {
       Eigen::Vector2d xa, xb;
-      if (Observe(*model, image, s.a, &xa) && Observe(*model, image, s.b, &xb) && (xa - xb).norm() >= scene.min_segment_px) {
+      if (Observe(*model, image, s.a, &xa) && Observe(*model, image, s.b, &xb) &&
+          (xa - xb).norm() >= scene.min_segment_px) {
         seen.push_back({(image.ProjectionCenter() - 0.5 * (s.a + s.b)).norm(), {id, {xa, xb}}});
       }
     }

@@ -37,16 +37,16 @@ struct SimulationOptions {
   int views = 8;
   int lines = 40;
   int points = 200;
-  double noise_px = 0.5;          // Gaussian, per coordinate of every keypoint and segment endpoint
-  double pose_noise_deg = 0.0;    // input poses: rotated by this angle about a random axis
-  double pose_noise_frac = 0.0;   //   and their centres moved by 2 × this (the scene is ~2 across)
-  double point_noise_frac = 0.02; // input points: Gaussian, RMS 3D offset 2 × this
+  double noise_px = 0.5;           // Gaussian, per coordinate of every keypoint and segment endpoint
+  double pose_noise_deg = 0.0;     // input poses: rotated by this angle about a random axis
+  double pose_noise_frac = 0.0;    //   and their centres moved by 2 × this (the scene is ~2 across)
+  double point_noise_frac = 0.02;  // input points: Gaussian, RMS 3D offset 2 × this
   std::string camera_model = "PINHOLE";
-  int cameras = 0;                // 0: one camera per image
-  int width = 0;                  // 0: the scene's default (above)
+  int cameras = 0;  // 0: one camera per image
+  int width = 0;    // 0: the scene's default (above)
   int height = 0;
   double focal = 0.0;
-  int max_point_track = 0;        // 0: every image that sees the point
+  int max_point_track = 0;  // 0: every image that sees the point
   // With max_point_track > 0: each point keeps a track length drawn uniformly from
   // [min_point_track, max_point_track] (0: exactly max_point_track), as in a real model.
   int min_point_track = 0;
@@ -68,8 +68,8 @@ bool SimulateNoisyScene(const SimulationOptions& options, colmap::Reconstruction
 //   input     — the same images with noisy observations (noise_px), poses and points perturbed
 //               (pose_noise_*, point_noise_frac), and line tracks carried only by the segments'
 //               LINE3D_IDs (no lines3D rows: they are to be triangulated).
-bool SimulateModels(const SimulationOptions& options, colmap::Reconstruction* input,
-                    colmap::Reconstruction* reference, std::string* error);
+bool SimulateModels(const SimulationOptions& options, colmap::Reconstruction* input, colmap::Reconstruction* reference,
+                    std::string* error);
 
 }  // namespace simulation
 }  // namespace plucker

@@ -60,8 +60,11 @@ bool SimulateLineDetections(const colmap::Reconstruction& reference, const Detec
   if (reference.lines3D.empty()) return *error = "the reference model has no 3D lines to detect", false;
   const auto in_unit = [](double x) { return x >= 0.0 && x <= 1.0; };
   if (!(o.noise_px >= 0.0) || !in_unit(o.miss_probability) || !(o.truncation >= 0.0 && o.truncation < 0.5) ||
-      !in_unit(o.fragment_probability) || o.clutter_per_image < 0 || !in_unit(o.twin_fraction) || !(o.twin_offset_px >= 0.0)) {
-    return *error = "detection simulation: probabilities must be in [0, 1], truncation in [0, 0.5), counts and noise non-negative",
+      !in_unit(o.fragment_probability) || o.clutter_per_image < 0 || !in_unit(o.twin_fraction) ||
+      !(o.twin_offset_px >= 0.0)) {
+    return *error =
+               "detection simulation: probabilities must be in [0, 1], truncation in [0, 0.5), counts and noise "
+               "non-negative",
            false;
   }
   std::mt19937_64 rng(o.seed);
@@ -95,7 +98,8 @@ bool SimulateLineDetections(const colmap::Reconstruction& reference, const Detec
       const std::set<colmap::image_t>& images = seen_by[line_id];
       if (!images.empty() && images.count(image_id) == 0) continue;
       Eigen::Vector2d a, b;
-      if (!Observe(camera, image, line.p1, &a) || !Observe(camera, image, line.p2, &b) || (a - b).norm() < 20.0) continue;
+      if (!Observe(camera, image, line.p1, &a) || !Observe(camera, image, line.p2, &b) || (a - b).norm() < 20.0)
+        continue;
       if (uniform(rng) < o.miss_probability) continue;
       // Positions along the 3D segment, so that pieces stay on the (possibly distorted) image of the line.
       double s0 = o.truncation * uniform(rng), s1 = 1.0 - o.truncation * uniform(rng);

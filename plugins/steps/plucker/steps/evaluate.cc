@@ -19,16 +19,16 @@ Status Evaluate(const colmap::Reconstruction& reference, const colmap::Reconstru
   evaluation::EvaluationOptions options = options_in;
   if (options.matching == evaluation::LineMatching::kAuto) {
     options.matching = evaluation::LineIdsShared(reference, estimate) ? evaluation::LineMatching::kIds
-                                                                    : evaluation::LineMatching::kGeometric;
+                                                                      : evaluation::LineMatching::kGeometric;
   }
   if (options.matching == evaluation::LineMatching::kGeometric) {
-    for (const auto& [model, side, refused] :
-         {std::tuple{&reference, "reference", EvaluateReport::Refused::kReference},
-          std::tuple{&estimate, "estimate", EvaluateReport::Refused::kEstimate}}) {
+    for (const auto& [model, side, refused] : {std::tuple{&reference, "reference", EvaluateReport::Refused::kReference},
+                                               std::tuple{&estimate, "estimate", EvaluateReport::Refused::kEstimate}}) {
       if (model->lines3D.empty()) {
         report->refused = refused;
-        return Status::Error(std::string("the ") + side +
-                             " has no 3D lines (no rows in lines3D.txt, or no such file): nothing to match by geometry");
+        return Status::Error(
+            std::string("the ") + side +
+            " has no 3D lines (no rows in lines3D.txt, or no such file): nothing to match by geometry");
       }
     }
   }

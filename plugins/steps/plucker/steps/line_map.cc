@@ -85,8 +85,8 @@ std::string LineMapReport::Summary() const {
   return out + buffer;
 }
 
-Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors, const LineMapOptions& options,
-                  LineMapReport* report, const StageProgress& progress) {
+Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
+                    const LineMapOptions& options, LineMapReport* report, const StageProgress& progress) {
   *report = LineMapReport();
   const ConfigurableLineTriangulator triangulate = FindConfigurableLineTriangulatorWithCeres(options.line_method);
   if (!triangulate) {
@@ -105,7 +105,8 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
   report->seconds_matching = Now() - start;
 
   start = Now();
-  Triangulate(triangulate, options.triangulation, &work, &report->first_triangulation, &report->warnings, progress, "triangulate lines");
+  Triangulate(triangulate, options.triangulation, &work, &report->first_triangulation, &report->warnings, progress,
+              "triangulate lines");
   report->seconds_triangulation += Now() - start;
   start = Now();
   if (progress) progress("refine lines", 0, 1);
@@ -118,7 +119,8 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
 
   report->outliers = model::DropLineOutliers(options.max_segment_error_px, options.matching.min_track_views, &work);
   start = Now();
-  Triangulate(triangulate, options.triangulation, &work, &report->triangulation, &report->warnings, progress, "retriangulate lines");
+  Triangulate(triangulate, options.triangulation, &work, &report->triangulation, &report->warnings, progress,
+              "retriangulate lines");
   report->seconds_triangulation += Now() - start;
   start = Now();
   if (progress) progress("refine lines again", 0, 1);

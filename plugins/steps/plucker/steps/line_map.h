@@ -22,13 +22,13 @@
 #include <functional>
 #include <string>
 
+#include "plucker/base/status.h"
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/matching/match_model_lines.h"
 #include "plucker/model/model_line_outliers.h"
 #include "plucker/model/model_line_triangulation.h"
-#include "plucker/base/status.h"
 #include "plucker/steps/stage_progress.h"
 
 namespace plucker {
@@ -57,9 +57,9 @@ struct LineMapReport {
   BundleAdjustmentSummary refinement;
   int images = 0;
   int segments = 0;
-  int lines = 0;           // in the final map
-  int line_segments = 0;   // segments in its tracks
-  double rms_px = 0.0;     // RMS endpoint-to-line distance of those segments (pinhole image), final map
+  int lines = 0;          // in the final map
+  int line_segments = 0;  // segments in its tracks
+  double rms_px = 0.0;    // RMS endpoint-to-line distance of those segments (pinhole image), final map
   double seconds_matching = 0.0;
   double seconds_triangulation = 0.0;  // both rounds
   double seconds_refinement = 0.0;     // both rounds
@@ -68,8 +68,8 @@ struct LineMapReport {
 };
 
 // An error (model unchanged) when matching refuses the input or refinement fails.
-Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors, const LineMapOptions& options,
-                  LineMapReport* report, const StageProgress& progress = {});
+Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
+                    const LineMapOptions& options, LineMapReport* report, const StageProgress& progress = {});
 
 // RMS distance (pixels, pinhole image) of the endpoints of every segment in a line's track from the
 // projection of that line; 0 without lines.

@@ -19,11 +19,11 @@ std::string MapLinesReport::Summary() const {
     most = std::max(most, image.segments);
   }
   char buffer[512];
-  std::snprintf(buffer, sizeof(buffer),
-                "detection: %d images (%d skipped), %zu segments (%.1f per image, %d to %d), %.2f s\n",
-                detection.images_detected, detection.images_skipped, detection.segments,
-                detection.images_detected > 0 ? static_cast<double>(detection.segments) / detection.images_detected : 0.0,
-                std::max(fewest, 0), most, seconds_detection);
+  std::snprintf(
+      buffer, sizeof(buffer), "detection: %d images (%d skipped), %zu segments (%.1f per image, %d to %d), %.2f s\n",
+      detection.images_detected, detection.images_skipped, detection.segments,
+      detection.images_detected > 0 ? static_cast<double>(detection.segments) / detection.images_detected : 0.0,
+      std::max(fewest, 0), most, seconds_detection);
   std::string out = buffer;
   out += map.Summary();
   std::snprintf(buffer, sizeof(buffer), "map-lines: %.2f s in all\n", seconds_total);
@@ -31,8 +31,8 @@ std::string MapLinesReport::Summary() const {
 }
 
 Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, const colmap::ImageMaps& maps,
-                        const MapLinesOptions& options, colmap::LineDescriptors* descriptors, MapLinesReport* report,
-                        const StageProgress& progress) {
+                const MapLinesOptions& options, colmap::LineDescriptors* descriptors, MapLinesReport* report,
+                const StageProgress& progress) {
   *report = MapLinesReport();
   const double start = Now();
   opencv::LineDetectionOptions detection = options.detection;
@@ -40,9 +40,9 @@ Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, co
   if (detection.num_threads <= 0) detection.num_threads = options.map.num_threads;
   opencv::ModelLines lines;
   const Status detected = opencv::DetectModelLines(*model, images_dir, maps, detection, &lines, &report->detection,
-                                                           [&](int done, int total) {
-                                                             if (progress) progress("detect lines", done, total);
-                                                           });
+                                                   [&](int done, int total) {
+                                                     if (progress) progress("detect lines", done, total);
+                                                   });
   report->seconds_detection = Now() - start;
   for (const opencv::ImageDetectionReport& image : report->detection.images) {
     if (!image.skipped.empty()) report->warnings.push_back("skipped " + image.skipped);

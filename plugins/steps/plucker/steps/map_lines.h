@@ -19,12 +19,12 @@
 
 #include <string>
 
+#include "plucker/base/status.h"
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/base/status.h"
-#include "plucker/steps/line_map.h"
 #include "plucker/opencv/model_line_detection.h"
+#include "plucker/steps/line_map.h"
 
 namespace plucker {
 namespace steps {
@@ -51,8 +51,8 @@ struct MapLinesReport {
 // untouched) when detection cannot run at all (no images folder, no usable image, bad options) or the
 // map cannot be built; the message names the folder, image or step.
 Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, const colmap::ImageMaps& maps,
-                        const MapLinesOptions& options, colmap::LineDescriptors* descriptors, MapLinesReport* report,
-                        const StageProgress& progress = {});
+                const MapLinesOptions& options, colmap::LineDescriptors* descriptors, MapLinesReport* report,
+                const StageProgress& progress = {});
 
 }  // namespace steps
 }  // namespace plucker

@@ -32,13 +32,14 @@ Status CheckOutputFile(const std::string& output, const std::string& input, bool
   const std::string name = out.filename().string();
   const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
   const bool in_input = !input.empty() && fs::exists(input, ec) && fs::equivalent(parent, input, ec);
-  for (const char* model_file : {"cameras.txt", "cameras.bin", "images.txt", "images.bin", "points3D.txt", "points3D.bin",
-                                 "lines2D.txt", "lines3D.txt", "image_maps.txt"}) {
+  for (const char* model_file : {"cameras.txt", "cameras.bin", "images.txt", "images.bin", "points3D.txt",
+                                 "points3D.bin", "lines2D.txt", "lines3D.txt", "image_maps.txt"}) {
     if (in_input && name == model_file) {
       return Status::Error("--output " + output + " is a file of the input model; inputs are never written");
     }
   }
-  if (fs::exists(output, ec) && !overwrite) return Status::Error("--output " + output + " exists (pass --overwrite to replace it)");
+  if (fs::exists(output, ec) && !overwrite)
+    return Status::Error("--output " + output + " exists (pass --overwrite to replace it)");
   return Status::Ok();
 }
 
@@ -52,9 +53,10 @@ Status MakeDirectories(const std::string& path) {
 Status CheckImagesDirectory(const std::string& dir) {
   std::error_code ec;
   if (fs::is_directory(dir, ec)) return Status::Ok();
-  return Status::Error(dir + (fs::exists(dir, ec) ? ": the images directory is not a directory"
-                                                  : ": the images directory does not exist") +
-                       " (--images)");
+  return Status::Error(
+      dir +
+      (fs::exists(dir, ec) ? ": the images directory is not a directory" : ": the images directory does not exist") +
+      " (--images)");
 }
 
 Status ReadInput(const std::string& dir, InputChecks checks, colmap::ModelFormat output_format, ModelInput* input) {

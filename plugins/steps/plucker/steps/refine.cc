@@ -2,6 +2,12 @@
 
 #include <ceres/iteration_callback.h>
 
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/model/model_line_triangulation.h"
 
 namespace plucker {
@@ -24,6 +30,42 @@ class IterationProgress : public ceres::IterationCallback {
   int max_iterations_;
 };
 
+// The cameras and poses of a model, without its points and lines (what CameraMotion compares).
+colmap::Reconstruction CamerasAndPoses(const colmap::Reconstruction& model) {
+  colmap::Reconstruction poses;
+  poses.cameras = model.cameras;
+  for (const auto& [id, image] : model.images) {
+    colmap::Image copy;
+    copy.image_id = image.image_id;
+    copy.name = image.name;
+    copy.camera_id = image.camera_id;
+    copy.cam_from_world = image.cam_from_world;
+    poses.images.emplace(id, std::move(copy));
+  }
+  return poses;
+}
+
+CameraMotion MotionBetween(const colmap::Reconstruction& before, const colmap::Reconstruction& after) {
+  CameraMotion motion;
+  motion.poses = evaluation::CompareCameras(before, after, Eigen::Matrix4d::Identity());
+  for (const auto& [id, camera] : after.cameras) {
+    const colmap::Camera& old = before.cameras.at(id);
+    if (old.params != camera.params) ++motion.cameras_changed;
+    // COLMAP's parameter layout: the focal length(s) first, then the principal point, then the extras.
+    const size_t num_focal = static_cast<size_t>(colmap::CameraModelNumFocalParams(camera.model_id));
+    if (old.params.size() != camera.params.size() || camera.params.size() < num_focal + 2) continue;
+    for (size_t i = 0; i < num_focal; ++i) {
+      if (old.params[i] != 0.0) {
+        motion.max_focal_change = std::max(motion.max_focal_change, std::abs(camera.params[i] / old.params[i] - 1.0));
+      }
+    }
+    const double shift = std::hypot(camera.params[num_focal] - old.params[num_focal],
+                                    camera.params[num_focal + 1] - old.params[num_focal + 1]);
+    motion.max_principal_point_shift_px = std::max(motion.max_principal_point_shift_px, shift);
+  }
+  return motion;
+}
+
 }  // namespace
 
 Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction* model, RefineReport* report,
@@ -32,6 +74,7 @@ Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction*
   BundleAdjustmentOptions options = options_in;
   IterationProgress iterations(progress, options.max_iterations);
   if (progress) options.callbacks.push_back(&iterations);
+  const colmap::Reconstruction before = CamerasAndPoses(*model);
   report->summary = AdjustBundle(options, model);
   const BundleAdjustmentSummary& summary = report->summary;
   if (!summary.ok) return Status::Error("refinement failed: " + summary.message);
@@ -44,6 +87,7 @@ Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction*
                                " is unobservable (fewer than two distinct centres); left as is");
   }
   model::UpdateLineExtents(model);
+  report->motion = MotionBetween(before, *model);
   return Status::Ok();
 }
 

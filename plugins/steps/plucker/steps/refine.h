@@ -18,13 +18,26 @@
 #include "plucker/base/status.h"
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/colmap/scene/reconstruction.h"
+#include "plucker/evaluation/camera_comparison.h"
 #include "plucker/steps/stage_progress.h"
 
 namespace plucker {
 namespace steps {
 
+// How far a refinement moved the cameras, in the model's own frame (the adjuster fixes the gauge by the
+// first pose and one coordinate of a second, so the frame does not drift): per image, the centre shift
+// (model units) and the rotation change (degrees), camera_comparison.h's measures between the poses
+// before and after; per camera, the relative focal length change and the principal point shift.
+struct CameraMotion {
+  evaluation::CameraEvaluation poses;  // centre = shift, rotation_deg = rotation change
+  double max_focal_change = 0.0;       // max over cameras of |f_after / f_before − 1| (each focal parameter)
+  double max_principal_point_shift_px = 0.0;
+  int cameras_changed = 0;  // cameras with any parameter changed
+};
+
 struct RefineReport {
   BundleAdjustmentSummary summary;
+  CameraMotion motion;
   // Points and lines seen from fewer than two distinct centres, left as they were, one message each.
   std::vector<std::string> warnings;
 };

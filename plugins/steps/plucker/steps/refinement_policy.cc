@@ -8,7 +8,12 @@ namespace steps {
 std::string NoOpRefinementReason(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model,
                                  bool points_at_optimum, bool lines_at_optimum) {
   if (!options.constant_poses || !HoldsAllIntrinsics(options)) return "";
-  if (options.loss != RobustLoss::kNone || options.weight_lines_by_length) return "";
+  // A robust loss re-weighs each point's and line's own observations, so it can move them; a line weight
+  // (one factor over a whole line's residuals) cannot.
+  if (PointLoss(options).loss != RobustLoss::kNone || LineLoss(options).loss != RobustLoss::kNone ||
+      options.weight_lines_by_length) {
+    return "";
+  }
   const bool has_points = !model.points3D.empty();
   const bool has_lines = !model.lines3D.empty();
   if (has_points && !points_at_optimum) return "";

@@ -38,8 +38,8 @@ Status Map(const std::string& input_dir, const RunOptions& options, RunOutput* o
     map_lines.detection = options.detection;
     map_lines.map = map;
     report->detected = true;
-    const Status status =
-        MapLines(&output->model, options.images, output->maps, map_lines, &output->descriptors, &report->map_lines, progress);
+    const Status status = MapLines(&output->model, options.images, output->maps, map_lines, &output->descriptors,
+                                   &report->map_lines, progress);
     report->warnings = report->map_lines.warnings;
     if (!status.ok()) return status;
     output->has_descriptors = true;
@@ -65,8 +65,9 @@ Status EvaluateAgainst(const colmap::Reconstruction& reference, const colmap::Re
   EvaluateReport report;
   const Status status = Evaluate(reference, model, options, &report);
   if (!status.ok()) {
-    return report.refused == EvaluateReport::Refused::kComparison ? status
-                                                                   : Status::Error("cannot evaluate: " + status.message());
+    return report.refused == EvaluateReport::Refused::kComparison
+               ? status
+               : Status::Error("cannot evaluate: " + status.message());
   }
   *evaluation = std::move(report.evaluation);
   return Status::Ok();
@@ -80,7 +81,8 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
   *output = RunOutput();
   RunOptions options = options_in;
   // The methods are known before any work, so that a typo costs nothing.
-  if (Status status = CheckTriangulateOptions(options.triangulate); !status.ok()) return Fail(report, RunReport::Failed::kMethod, status);
+  if (Status status = CheckTriangulateOptions(options.triangulate); !status.ok())
+    return Fail(report, RunReport::Failed::kMethod, status);
 
   // 1. Every input, before any work.
   ModelInput input;
@@ -96,12 +98,14 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
   }
   const bool map_lines = !tracks && (!options.images.empty() || !model.segments2D.empty());
   if (map_lines && options.images.empty()) {
-    if (Status status = ReadLineDescriptors(input_dir, model, &output->descriptors, &output->has_descriptors); !status.ok()) {
+    if (Status status = ReadLineDescriptors(input_dir, model, &output->descriptors, &output->has_descriptors);
+        !status.ok()) {
       return Fail(report, RunReport::Failed::kInput, status);
     }
   }
   if (map_lines && !options.images.empty()) {
-    if (Status status = CheckImagesDirectory(options.images); !status.ok()) return Fail(report, RunReport::Failed::kInput, status);
+    if (Status status = CheckImagesDirectory(options.images); !status.ok())
+      return Fail(report, RunReport::Failed::kInput, status);
   }
   const std::string reference_dir = ReferenceBeside(input_dir);
   colmap::Reconstruction reference;
@@ -131,7 +135,8 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
   // 4. Refinement. With poses and intrinsics fixed it only re-solves each point's and line's own
   // problem, which trifocal / ml have just solved: skipped (it cost ~40 % of the run), and said. A line
   // map's lines were refined under a robust loss: the plain-loss refinement can still move them.
-  const bool points_at_optimum = options.triangulate.point_method == "trifocal" || options.triangulate.point_method == "ml";
+  const bool points_at_optimum =
+      options.triangulate.point_method == "trifocal" || options.triangulate.point_method == "ml";
   const bool lines_at_optimum = !report->mapped && options.triangulate.line_method == "ml";
   if (options.refine) {
     report->refinement_skipped = NoOpRefinementReason(options.refinement, model, points_at_optimum, lines_at_optimum);

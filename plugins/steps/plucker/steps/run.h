@@ -72,15 +72,15 @@ struct RunReport {
 #ifdef PLUCKER_HAVE_OPENCV
   MapLinesReport map_lines;  // with detected
 #endif
-  LineMapReport line_map;    // without
+  LineMapReport line_map;  // without
   TriangulateReport triangulation;
   bool refined = false;
   std::string refinement_skipped;  // why refinement would have moved nothing
   RefineReport refinement;
   bool evaluated = false;
   evaluation::ModelEvaluation evaluation;
-  bool evaluated_before = false;                   // with RunOptions::evaluate_before_refinement
-  evaluation::ModelEvaluation evaluation_before;   // the triangulated model, before the refinement
+  bool evaluated_before = false;                  // with RunOptions::evaluate_before_refinement
+  evaluation::ModelEvaluation evaluation_before;  // the triangulated model, before the refinement
   // The map's warnings (skipped images, tracks that could not be triangulated), one line each; those of
   // the triangulation and refinement are in their reports.
   std::vector<std::string> warnings;

@@ -24,7 +24,8 @@ Status CheckTriangulateOptions(const TriangulateOptions& options) {
 std::string TriangulateReport::Summary() const {
   std::ostringstream out;
   if (points_done) {
-    out << "points: " << points.triangulated << " of " << points.tracks << " triangulated with " << point_method << "\n";
+    out << "points: " << points.triangulated << " of " << points.tracks << " triangulated with " << point_method
+        << "\n";
   }
   if (lines_done) {
     out << "lines: " << lines.triangulated << " of " << lines.tracks << " tracks triangulated with " << line_method;
@@ -50,7 +51,8 @@ Status Triangulate(const TriangulateOptions& options, colmap::Reconstruction* mo
     };
   };
   if (with_points) {
-    report->points = model::TriangulateModelPoints(triangulate_points, model, stage("triangulate points"), options.num_threads);
+    report->points =
+        model::TriangulateModelPoints(triangulate_points, model, stage("triangulate points"), options.num_threads);
     report->points_done = true;
   }
   if (options.lines) {

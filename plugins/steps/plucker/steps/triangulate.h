@@ -29,8 +29,8 @@ struct TriangulateOptions {
   std::string line_method = "ml";         // the best: maximum likelihood from OPTa (plugins/ceres)
   LineTriangulationOptions line_options;  // degenerate tracks (--min-line-plane-angle)
   std::string point_method = "trifocal";  // "none": keep the input points
-  bool lines = true;  // false: leave the model's lines as they are (run, after building a line map)
-  int num_threads = 0;  // 0: all cores; the result does not depend on it
+  bool lines = true;                      // false: leave the model's lines as they are (run, after building a line map)
+  int num_threads = 0;                    // 0: all cores; the result does not depend on it
 };
 
 struct TriangulateReport {

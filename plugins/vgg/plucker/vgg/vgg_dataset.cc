@@ -55,8 +55,8 @@ bool ReadNumberRows(const std::string& path, size_t min_columns, double max_magn
       row.push_back(value);
     }
     if (row.size() < min_columns) {
-      *error = where + ": expected at least " + std::to_string(min_columns) + " numbers, got " +
-               std::to_string(row.size());
+      *error =
+          where + ": expected at least " + std::to_string(min_columns) + " numbers, got " + std::to_string(row.size());
       return false;
     }
     rows->push_back(row);
@@ -68,31 +68,31 @@ bool ReadNumberRows(const std::string& path, size_t min_columns, double max_magn
 // number in the file.
 bool ReadTracks(const std::string& path, size_t num_views, std::vector<std::vector<int>>* tracks,
                 std::vector<int>* lines, std::string* error) {
-  return ForEachFieldRow(path, error, [&](const std::vector<std::string>& fields, const std::string& where,
-                                          int line_number) {
-    std::vector<int> track;
-    for (const std::string& field : fields) {
-      if (field == "*") {
-        track.push_back(-1);
-        continue;
-      }
-      char* end = nullptr;
-      const long id = std::strtol(field.c_str(), &end, 10);
-      if (*end != '\0' || id < -1 || id > 10000000) {
-        *error = where + ": bad feature id '" + field + "'";
-        return false;
-      }
-      track.push_back(static_cast<int>(id));
-    }
-    if (track.size() != num_views) {
-      *error = where + ": expected " + std::to_string(num_views) + " columns (one per view), got " +
-               std::to_string(track.size());
-      return false;
-    }
-    tracks->push_back(track);
-    lines->push_back(line_number);
-    return true;
-  });
+  return ForEachFieldRow(path, error,
+                         [&](const std::vector<std::string>& fields, const std::string& where, int line_number) {
+                           std::vector<int> track;
+                           for (const std::string& field : fields) {
+                             if (field == "*") {
+                               track.push_back(-1);
+                               continue;
+                             }
+                             char* end = nullptr;
+                             const long id = std::strtol(field.c_str(), &end, 10);
+                             if (*end != '\0' || id < -1 || id > 10000000) {
+                               *error = where + ": bad feature id '" + field + "'";
+                               return false;
+                             }
+                             track.push_back(static_cast<int>(id));
+                           }
+                           if (track.size() != num_views) {
+                             *error = where + ": expected " + std::to_string(num_views) +
+                                      " columns (one per view), got " + std::to_string(track.size());
+                             return false;
+                           }
+                           tracks->push_back(track);
+                           lines->push_back(line_number);
+                           return true;
+                         });
 }
 
 // The size in a PGM header. kAbsent when the file does not exist or is not a PGM (the size then comes
@@ -216,7 +216,8 @@ std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::stri
     const std::string stem = fs::path(layout.ViewFile(layout.images_dir, v, "pgm")).stem().string();
     view.image_name = stem + ".pgm";
     for (const char* extension : {".jpg", ".png"}) {
-      if (!fs::exists(layout.images_dir + "/" + view.image_name) && fs::exists(layout.images_dir + "/" + stem + extension)) {
+      if (!fs::exists(layout.images_dir + "/" + view.image_name) &&
+          fs::exists(layout.images_dir + "/" + stem + extension)) {
         view.image_name = stem + extension;
       }
     }
@@ -262,7 +263,8 @@ std::optional<VggDataset> ReadVggDataset(const std::string& directory, std::stri
     }
     return true;
   };
-  if (!check_ids(data.line_tracks, line_rows, nview_lines, "segment", [](const VggView& v) { return v.segments.size(); }) ||
+  if (!check_ids(data.line_tracks, line_rows, nview_lines, "segment",
+                 [](const VggView& v) { return v.segments.size(); }) ||
       !check_ids(data.point_tracks, corner_rows, nview_corners, "corner",
                  [](const VggView& v) { return v.corners.size(); })) {
     return std::nullopt;
@@ -317,7 +319,8 @@ bool WriteVggDataset(const std::string& directory, const VggDataset& data, std::
   auto tracks_text = [](const std::vector<std::vector<int>>& tracks) {
     std::string out;
     for (const std::vector<int>& track : tracks) {
-      for (size_t v = 0; v < track.size(); ++v) out += (v ? " " : "") + (track[v] < 0 ? std::string("*") : std::to_string(track[v]));
+      for (size_t v = 0; v < track.size(); ++v)
+        out += (v ? " " : "") + (track[v] < 0 ? std::string("*") : std::to_string(track[v]));
       out += "\n";
     }
     return out;
@@ -351,7 +354,8 @@ bool WriteVggDataset(const std::string& directory, const VggDataset& data, std::
   }
   if (!data.reference_points.empty()) {
     std::string p3d;
-    for (const Eigen::Vector3d& p : data.reference_points) p3d += number(p(0)) + " " + number(p(1)) + " " + number(p(2)) + "\n";
+    for (const Eigen::Vector3d& p : data.reference_points)
+      p3d += number(p(0)) + " " + number(p(1)) + " " + number(p(2)) + "\n";
     write(directory + "/3D/" + prefix + "p3d", p3d);
   }
   return ok;

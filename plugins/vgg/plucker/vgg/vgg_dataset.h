@@ -24,9 +24,9 @@ namespace plucker::vgg {
 struct VggView {
   Matrix34d P = Matrix34d::Zero();
   std::string camera_file;  // where P was read from (for messages)
-  double width = 0.0;   // from the PGM header, else the extent of the view's features (≥ 1)
+  double width = 0.0;       // from the PGM header, else the extent of the view's features (≥ 1)
   double height = 0.0;
-  std::string image_name;  // "<prefix>.###.pgm"
+  std::string image_name;                 // "<prefix>.###.pgm"
   std::vector<Eigen::Vector4d> segments;  // x0 y0 x1 y1
   std::vector<Eigen::Vector2d> corners;
 };

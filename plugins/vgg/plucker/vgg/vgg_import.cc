@@ -195,7 +195,8 @@ bool ImportVgg(const VggDataset& vgg, VggImport* out, std::string* error) {
       }
       std::vector<LineObservation> views;
       std::string message;
-      if (model::LineTrackObservations(ref, line, &views, &message)) line.error = model::FitLineToTrack(views, line.line).mean_error_px;
+      if (model::LineTrackObservations(ref, line, &views, &message))
+        line.error = model::FitLineToTrack(views, line.line).mean_error_px;
     }
   }
 

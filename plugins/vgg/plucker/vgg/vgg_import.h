@@ -30,8 +30,8 @@ struct VggImport {
   colmap::Reconstruction input;
   colmap::Reconstruction reference;
   bool mirrored_world = false;
-  std::vector<double> skew_over_fy;  // per view, the s/fy of A
-  colmap::ImageMaps image_maps;      // the same, as A⁻¹ per image (model = A⁻¹·original), for image_maps.txt
+  std::vector<double> skew_over_fy;   // per view, the s/fy of A
+  colmap::ImageMaps image_maps;       // the same, as A⁻¹ per image (model = A⁻¹·original), for image_maps.txt
   std::vector<std::string> warnings;  // observations left out, with the reason
 };
 

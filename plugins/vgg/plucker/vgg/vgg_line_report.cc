@@ -72,7 +72,8 @@ std::vector<LineReportRow> ReportLineReprojection(const VggDataset& data, const 
       if (views.size() < 2) continue;
       const auto& s = data.reference_lines[r];
       ++row.tracks;
-      AccumulateTrack(views, PluckerLine::FromPoints(Eigen::Vector3d(s.head<3>()), Eigen::Vector3d(s.tail<3>())), &sum, &count);
+      AccumulateTrack(views, PluckerLine::FromPoints(Eigen::Vector3d(s.head<3>()), Eigen::Vector3d(s.tail<3>())), &sum,
+                      &count);
     }
     row.rms_px = count > 0 ? std::sqrt(sum / count) : 0.0;
     rows.push_back(row);

@@ -16,8 +16,8 @@ std::vector<LineObservation> LineTrackObservations(const VggDataset& data, size_
 // 3D segments (.l3d) projected through the same cameras.
 struct LineReportRow {
   std::string method;
-  int tracks = 0;    // tracks with ≥ 2 views that were triangulated
-  int failed = 0;    // tracks the method reported as degenerate or failed
+  int tracks = 0;  // tracks with ≥ 2 views that were triangulated
+  int failed = 0;  // tracks the method reported as degenerate or failed
   double rms_px = 0.0;
 };
 

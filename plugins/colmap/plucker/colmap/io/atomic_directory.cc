@@ -102,7 +102,8 @@ Status KeepEntry(const fs::path& from, const fs::path& to) {
     if (ec) return Status::Error(from.string() + ": cannot list the directory: " + ec.message());
     return Status::Ok();
   }
-  return Status::Error(from.string() + ": plucker did not write it and cannot keep it (not a file, link or "
+  return Status::Error(from.string() +
+                       ": plucker did not write it and cannot keep it (not a file, link or "
                        "directory) when it replaces the directory; move it elsewhere");
 }
 
@@ -146,7 +147,8 @@ Status RenameIntoPlace(const fs::path& temporary, const fs::path& directory, boo
     return Status::Error(SystemError(directory.string() + ": cannot move the old directory aside"));
   }
   if (::rename(temporary.c_str(), directory.c_str()) != 0) {
-    const std::string message = SystemError(directory.string() + ": cannot rename " + temporary.string() + " into place");
+    const std::string message =
+        SystemError(directory.string() + ": cannot rename " + temporary.string() + " into place");
     ::rename(aside.c_str(), directory.c_str());  // put the old one back
     return Status::Error(message);
   }
@@ -181,8 +183,8 @@ Status WriteDirectoryAtomically(const std::string& directory_in, const Directory
 
   const fs::path temporary = parent / TemporaryName(name, "tmp");
   if (!CheckWriteStep(WriteStep::kCreateTemporary, temporary.string()) || ::mkdir(temporary.c_str(), 0777) != 0) {
-    return Status::Error(SystemError(directory.string() + ": cannot create the temporary directory " +
-                                     temporary.string()));
+    return Status::Error(
+        SystemError(directory.string() + ": cannot create the temporary directory " + temporary.string()));
   }
   auto discard = [&](Status failure) {
     std::error_code ignored;

@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
+#include "plucker/base/status.h"
 #include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/io/write_fault.h"  // the test hook, for tests of these writes
-#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

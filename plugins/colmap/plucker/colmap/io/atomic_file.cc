@@ -43,8 +43,8 @@ Status WriteFilesAtomically(const std::vector<FileContents>& files, const std::v
     if (!internal::WriteNewFile(temporary, file.contents, &error)) {
       RemoveQuietly(temporaries);
       const bool created = error.find(": cannot create:") == std::string::npos;
-      return Status::Error(file.path + (created ? ": cannot write temporary file " : ": cannot create temporary file ") +
-                           error);
+      return Status::Error(file.path +
+                           (created ? ": cannot write temporary file " : ": cannot create temporary file ") + error);
     }
     temporaries.push_back(temporary);
   }
@@ -65,8 +65,7 @@ Status WriteFilesAtomically(const std::vector<FileContents>& files, const std::v
     }
     if (error) {
       RemoveQuietly(std::vector<std::string>(temporaries.begin() + static_cast<long>(i), temporaries.end()));
-      return Status::Error(files[i].path + ": cannot rename " + temporaries[i] + " into place: " +
-                           error.message());
+      return Status::Error(files[i].path + ": cannot rename " + temporaries[i] + " into place: " + error.message());
     }
   }
   return Status::Ok();

@@ -21,8 +21,7 @@ struct FileContents {
   std::string path;
   std::string contents;
 };
-Status WriteFilesAtomically(const std::vector<FileContents>& files,
-                            const std::vector<std::string>& stale_paths = {});
+Status WriteFilesAtomically(const std::vector<FileContents>& files, const std::vector<std::string>& stale_paths = {});
 
 // Reads a whole file into `contents` (binary, no newline conversion).
 Status ReadWholeFile(const std::string& path, std::string* contents);

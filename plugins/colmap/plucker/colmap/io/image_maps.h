@@ -4,8 +4,8 @@
 #include <map>
 #include <string>
 
-#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/base/status.h"
+#include "plucker/colmap/scene/reconstruction.h"
 
 namespace plucker {
 namespace colmap {

@@ -112,7 +112,8 @@ uint64_t Fields::Unsigned(size_t i, const char* name, uint64_t max) const {
   const std::string_view field = fields_.at(i);
   uint64_t value = 0;
   const auto [ptr, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (error == std::errc::result_out_of_range || (error == std::errc() && ptr == field.data() + field.size() && value > max)) {
+  if (error == std::errc::result_out_of_range ||
+      (error == std::errc() && ptr == field.data() + field.size() && value > max)) {
     Fail(std::string(name) + " (field " + std::to_string(i + 1) + "): " + Quoted(field) + " is out of range (max " +
          std::to_string(max) + ")");
   }

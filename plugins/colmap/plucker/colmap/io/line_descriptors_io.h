@@ -19,13 +19,14 @@
 // that is not in the model or appears twice; a count that differs from the image's number of segments
 // in lines2D.txt; an image with segments but no record; trailing bytes. Messages name the file, the
 // byte offset and the image, e.g.
-//   out/lines2D_descriptors.bin: byte offset 24: image 3: 120 descriptors, but lines2D.txt holds 118 segments of that image
+//   out/lines2D_descriptors.bin: byte offset 24: image 3: 120 descriptors, but lines2D.txt holds 118 segments of that
+//   image
 
 #include <string>
 
+#include "plucker/base/status.h"
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

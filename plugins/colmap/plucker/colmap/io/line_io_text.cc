@@ -43,8 +43,7 @@ void ParseLines3D(TextFile& file, Reconstruction* reconstruction) {
   std::string_view line;
   while (file.NextDataLine(&line)) {
     const Fields fields(file, line);
-    constexpr const char* kColumns =
-        "LINE3D_ID, MX, MY, MZ, DX, DY, DZ, P1X, P1Y, P1Z, P2X, P2Y, P2Z, ERROR, TRACK[]";
+    constexpr const char* kColumns = "LINE3D_ID, MX, MY, MZ, DX, DY, DZ, P1X, P1Y, P1Z, P2X, P2Y, P2Z, ERROR, TRACK[]";
     fields.RequireAtLeast(14, kColumns);
     if ((fields.size() - 14) % 2 != 0) {
       fields.Fail("TRACK[] must be pairs (IMAGE_ID, SEGMENT_ID), found " + std::to_string(fields.size() - 14) +
@@ -148,7 +147,8 @@ std::string Lines3DText(const Reconstruction& reconstruction) {
       reconstruction.lines3D.empty() ? 0.0 : static_cast<double>(track_sum) / reconstruction.lines3D.size();
   std::string out;
   out += "# 3D line list with one line of data per line:\n";
-  out += "#   LINE3D_ID, MX, MY, MZ, DX, DY, DZ, P1X, P1Y, P1Z, P2X, P2Y, P2Z, ERROR, TRACK[] as (IMAGE_ID, SEGMENT_ID)\n";
+  out +=
+      "#   LINE3D_ID, MX, MY, MZ, DX, DY, DZ, P1X, P1Y, P1Z, P2X, P2Y, P2Z, ERROR, TRACK[] as (IMAGE_ID, SEGMENT_ID)\n";
   out += "# (M; D): unit-norm Pluecker coordinates of the line (moment, then direction), world frame.\n";
   out += "# P1, P2: endpoints of the 3D segment. ERROR: mean endpoint-to-line reprojection distance in pixels.\n";
   out += "# Number of lines: ";

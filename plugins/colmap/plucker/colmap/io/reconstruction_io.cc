@@ -17,7 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Join(const std::string& directory, const std::string& name) { return (fs::path(directory) / name).string(); }
+std::string Join(const std::string& directory, const std::string& name) {
+  return (fs::path(directory) / name).string();
+}
 
 bool IsFile(const std::string& path) {
   std::error_code ignored;
@@ -62,8 +64,8 @@ Status ReadModel(const std::string& directory, Reconstruction* reconstruction, M
   const std::string points3D = Join(directory, "points3D." + extension);
 
   Reconstruction model;
-  Status status = read_info.format == ModelFormat::kBinary ? ReadCamerasBinary(cameras, &model)
-                                                           : ReadCamerasText(cameras, &model);
+  Status status =
+      read_info.format == ModelFormat::kBinary ? ReadCamerasBinary(cameras, &model) : ReadCamerasText(cameras, &model);
   if (!status.ok()) return status;
   status = read_info.format == ModelFormat::kBinary ? ReadImagesBinary(images, &model) : ReadImagesText(images, &model);
   if (!status.ok()) return status;
@@ -95,11 +97,22 @@ Status ReadModel(const std::string& directory, Reconstruction* reconstruction, M
   return Status::Ok();
 }
 
-const std::vector<std::string> kSupersededFiles = {
-    "cameras.txt", "images.txt", "points3D.txt", "cameras.bin", "images.bin", "points3D.bin",
-    "rigs.txt", "rigs.bin", "frames.txt", "frames.bin",
-    "lines2D.txt", "lines3D.txt", "lines2D_descriptors.bin", "image_maps.txt", "evaluation.json",
-    "line_matches.txt"};
+const std::vector<std::string> kSupersededFiles = {"cameras.txt",
+                                                   "images.txt",
+                                                   "points3D.txt",
+                                                   "cameras.bin",
+                                                   "images.bin",
+                                                   "points3D.bin",
+                                                   "rigs.txt",
+                                                   "rigs.bin",
+                                                   "frames.txt",
+                                                   "frames.bin",
+                                                   "lines2D.txt",
+                                                   "lines3D.txt",
+                                                   "lines2D_descriptors.bin",
+                                                   "image_maps.txt",
+                                                   "evaluation.json",
+                                                   "line_matches.txt"};
 
 Status CheckWritable(const Reconstruction& reconstruction, ModelFormat format) {
   const Status status = ValidateReconstruction(reconstruction);
@@ -123,9 +136,11 @@ Status WriteModel(const std::string& directory, const Reconstruction& reconstruc
   const bool binary = format == ModelFormat::kBinary;
   const std::string extension = ModelFormatName(format);
   DirectoryContents contents;
-  contents.files.push_back({"cameras." + extension, binary ? CamerasBinary(reconstruction) : CamerasText(reconstruction)});
+  contents.files.push_back(
+      {"cameras." + extension, binary ? CamerasBinary(reconstruction) : CamerasText(reconstruction)});
   contents.files.push_back({"images." + extension, binary ? ImagesBinary(reconstruction) : ImagesText(reconstruction)});
-  contents.files.push_back({"points3D." + extension, binary ? Points3DBinary(reconstruction) : Points3DText(reconstruction)});
+  contents.files.push_back(
+      {"points3D." + extension, binary ? Points3DBinary(reconstruction) : Points3DText(reconstruction)});
   contents.files.push_back({"lines2D.txt", Lines2DText(reconstruction)});
   contents.files.push_back({"lines3D.txt", Lines3DText(reconstruction)});
   if (descriptors != nullptr) {

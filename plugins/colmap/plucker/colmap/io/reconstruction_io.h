@@ -26,10 +26,10 @@
 #include <string>
 #include <vector>
 
+#include "plucker/base/status.h"
 #include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/base/status.h"
 
 namespace plucker {
 namespace colmap {

@@ -117,8 +117,8 @@ void ParsePoints3D(BinaryFile& file, Reconstruction* reconstruction) {
       const auto image = reconstruction->images.find(element.image_id);
       if (image == reconstruction->images.end()) file.FailAt(element_offset, where + ": image is not in images");
       if (element.point2D_idx >= image->second.points2D.size()) {
-        file.FailAt(element_offset, where + ": the image has " + std::to_string(image->second.points2D.size()) +
-                                        " keypoints");
+        file.FailAt(element_offset,
+                    where + ": the image has " + std::to_string(image->second.points2D.size()) + " keypoints");
       }
       if (image->second.points2D[element.point2D_idx].point3D_id != point.point3D_id) {
         file.FailAt(element_offset, where + ": that keypoint names another 3D point");
@@ -128,8 +128,8 @@ void ParsePoints3D(BinaryFile& file, Reconstruction* reconstruction) {
     TrackElement duplicate;
     if (internal::FindDuplicate(point.track, &duplicate)) {
       file.FailAt(record_offset, "3D point " + std::to_string(point.point3D_id) + ": track lists (" +
-                                     std::to_string(duplicate.image_id) + ", " +
-                                     std::to_string(duplicate.point2D_idx) + ") twice");
+                                     std::to_string(duplicate.image_id) + ", " + std::to_string(duplicate.point2D_idx) +
+                                     ") twice");
     }
     reconstruction->points3D.emplace(point.point3D_id, std::move(point));
   }

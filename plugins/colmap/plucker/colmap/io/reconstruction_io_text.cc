@@ -117,20 +117,19 @@ void ParsePoints3D(TextFile& file, Reconstruction* reconstruction) {
       }
       if (element.point2D_idx >= image->second.points2D.size()) {
         fields.Fail("track refers to POINT2D_IDX " + std::to_string(element.point2D_idx) + " of image " +
-                    std::to_string(element.image_id) + ", which has " +
-                    std::to_string(image->second.points2D.size()) + " keypoints");
+                    std::to_string(element.image_id) + ", which has " + std::to_string(image->second.points2D.size()) +
+                    " keypoints");
       }
       if (image->second.points2D[element.point2D_idx].point3D_id != point.point3D_id) {
         fields.Fail("track lists keypoint " + std::to_string(element.point2D_idx) + " of image " +
-                    std::to_string(element.image_id) + ", whose POINT3D_ID is not " +
-                    std::to_string(point.point3D_id));
+                    std::to_string(element.image_id) + ", whose POINT3D_ID is not " + std::to_string(point.point3D_id));
       }
       point.track.push_back(element);
     }
     TrackElement duplicate;
     if (internal::FindDuplicate(point.track, &duplicate)) {
-      fields.Fail("track lists (" + std::to_string(duplicate.image_id) + ", " +
-                  std::to_string(duplicate.point2D_idx) + ") twice");
+      fields.Fail("track lists (" + std::to_string(duplicate.image_id) + ", " + std::to_string(duplicate.point2D_idx) +
+                  ") twice");
     }
     reconstruction->points3D.emplace(point.point3D_id, std::move(point));
   }

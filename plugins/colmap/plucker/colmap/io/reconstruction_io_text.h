@@ -17,8 +17,8 @@
 
 #include <string>
 
-#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/base/status.h"
+#include "plucker/colmap/scene/reconstruction.h"
 
 namespace plucker {
 namespace colmap {

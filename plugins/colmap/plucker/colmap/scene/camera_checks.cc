@@ -61,9 +61,14 @@ Status CheckCameraIntrinsics(const Camera& camera) {
   }
   // The distortion: one to one over the image. Corners and edge midpoints, then samples along the ray
   // from the principal point to each of them (in the normalised plane).
-  const Eigen::Vector2d targets[8] = {{0, 0},           {size.x(), 0},         {0, size.y()},
-                                      size,             {0.5 * size.x(), 0},   {0.5 * size.x(), size.y()},
-                                      {0, 0.5 * size.y()}, {size.x(), 0.5 * size.y()}};
+  const Eigen::Vector2d targets[8] = {{0, 0},
+                                      {size.x(), 0},
+                                      {0, size.y()},
+                                      size,
+                                      {0.5 * size.x(), 0},
+                                      {0.5 * size.x(), size.y()},
+                                      {0, 0.5 * size.y()},
+                                      {size.x(), 0.5 * size.y()}};
   const std::string distortion = "the distortion parameters are outside the model's valid range";
   for (const Eigen::Vector2d& target : targets) {
     const Eigen::Vector3d ray = camera.CamFromImg(target);
@@ -82,8 +87,10 @@ Status CheckCameraIntrinsics(const Camera& camera) {
       const Eigen::Vector2d pixel = camera.ImgFromCam(Eigen::Vector3d(t * ray.x(), t * ray.y(), 1.0));
       const double along = (pixel - last).dot(outward);
       if (!pixel.allFinite() || !(along > 0.0) || !((pixel - principal).norm() > previous)) {
-        return Status::Error(name + ": " + distortion + ": the projection folds back inside the image on the way "
-                             "from the principal point to pixel " + Pixel(target));
+        return Status::Error(name + ": " + distortion +
+                             ": the projection folds back inside the image on the way "
+                             "from the principal point to pixel " +
+                             Pixel(target));
       }
       previous = (pixel - principal).norm();
       last = pixel;

@@ -4,8 +4,8 @@
 // length of 0 or 1e300, or a distortion that folds the image over, otherwise surfaces as NaN/Inf in an
 // evaluation or as "Residual and Jacobian evaluation failed" after thousands of lines of solver log.
 
-#include "plucker/colmap/scene/camera.h"
 #include "plucker/base/status.h"
+#include "plucker/colmap/scene/camera.h"
 
 namespace plucker {
 namespace colmap {

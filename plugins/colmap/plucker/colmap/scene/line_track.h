@@ -28,8 +28,8 @@ struct LineSegment2D {
 
   bool HasLine3D() const { return line3D_id != kInvalidLine3DId; }
   bool operator==(const LineSegment2D& other) const {
-    return image_id == other.image_id && segment_id == other.segment_id && p1 == other.p1 &&
-           p2 == other.p2 && line3D_id == other.line3D_id;
+    return image_id == other.image_id && segment_id == other.segment_id && p1 == other.p1 && p2 == other.p2 &&
+           line3D_id == other.line3D_id;
   }
 };
 
@@ -58,8 +58,8 @@ struct Line3D {
   std::vector<LineTrackElement> track;
 
   bool operator==(const Line3D& other) const {
-    return line3D_id == other.line3D_id && line.coords() == other.line.coords() && p1 == other.p1 &&
-           p2 == other.p2 && error == other.error && track == other.track;
+    return line3D_id == other.line3D_id && line.coords() == other.line.coords() && p1 == other.p1 && p2 == other.p2 &&
+           error == other.error && track == other.track;
   }
 };
 

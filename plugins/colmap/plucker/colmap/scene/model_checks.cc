@@ -37,12 +37,14 @@ Status CheckModelForComputation(const Reconstruction& model) {
     }
     for (size_t k = 0; k < image.points2D.size(); ++k) {
       if (!InRange(image.points2D[k].xy)) {
-        return Status::Error(OutOfRange(name + ", point2D " + std::to_string(k), image.points2D[k].xy.cwiseAbs().maxCoeff()));
+        return Status::Error(
+            OutOfRange(name + ", point2D " + std::to_string(k), image.points2D[k].xy.cwiseAbs().maxCoeff()));
       }
     }
   }
   for (const auto& [id, point] : model.points3D) {
-    if (!InRange(point.xyz)) return Status::Error(OutOfRange("3D point " + std::to_string(id), point.xyz.cwiseAbs().maxCoeff()));
+    if (!InRange(point.xyz))
+      return Status::Error(OutOfRange("3D point " + std::to_string(id), point.xyz.cwiseAbs().maxCoeff()));
   }
   for (const auto& [key, segment] : model.segments2D) {
     if (!InRange(segment.p1) || !InRange(segment.p2)) {

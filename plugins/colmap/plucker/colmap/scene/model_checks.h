@@ -5,8 +5,8 @@
 // folding distortion, a point at 1e300 read fine but turn into NaN or Inf further on; this refuses them
 // up front, naming the element.
 
-#include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/base/status.h"
+#include "plucker/colmap/scene/reconstruction.h"
 
 namespace plucker {
 namespace colmap {

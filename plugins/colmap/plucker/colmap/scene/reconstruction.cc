@@ -48,9 +48,8 @@ Status CheckPoints2DReferences(const Reconstruction& reconstruction, const std::
       if (point3D_id == kInvalidPoint3DId) continue;
       const auto naming = num_naming.find(point3D_id);
       if (naming == num_naming.end()) {
-        return Status::Error(images_path + ": image " + std::to_string(image_id) + ", point2D " +
-                             std::to_string(idx) + ": POINT3D_ID " + std::to_string(point3D_id) +
-                             " is not in " + points3D_path);
+        return Status::Error(images_path + ": image " + std::to_string(image_id) + ", point2D " + std::to_string(idx) +
+                             ": POINT3D_ID " + std::to_string(point3D_id) + " is not in " + points3D_path);
       }
       ++naming->second;
     }
@@ -93,8 +92,8 @@ Status CheckSegmentReferences(const Reconstruction& reconstruction, const std::s
     if (!segment.HasLine3D() || line_ids.count(segment.line3D_id) == 0) continue;
     if (!std::binary_search(observed.begin(), observed.end(), LineTrackElement{key.first, key.second})) {
       return Status::Error(lines2D_path + ": " + SegmentName(key.first, key.second) + ": LINE3D_ID " +
-                           std::to_string(segment.line3D_id) + " but the track of that line in " +
-                           lines3D_path + " does not list it");
+                           std::to_string(segment.line3D_id) + " but the track of that line in " + lines3D_path +
+                           " does not list it");
     }
   }
   return Status::Ok();
@@ -157,7 +156,8 @@ Status ValidateReconstruction(const Reconstruction& reconstruction) {
       if (element.point2D_idx >= image->second.points2D.size() ||
           image->second.points2D[element.point2D_idx].point3D_id != point3D_id) {
         return Status::Error(name + ": track element (" + std::to_string(element.image_id) + ", " +
-                             std::to_string(element.point2D_idx) + ") is not a keypoint of that image naming this point");
+                             std::to_string(element.point2D_idx) +
+                             ") is not a keypoint of that image naming this point");
       }
     }
   }

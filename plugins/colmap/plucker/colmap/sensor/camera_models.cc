@@ -65,11 +65,10 @@ Eigen::Vector2d CameraModelImgFromCam(int model_id, const std::vector<double>& p
                                       const Eigen::Vector3d& point_in_cam) {
   assert(static_cast<int>(params.size()) == CameraModelNumParams(model_id));
   Eigen::Vector2d xy = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
-#define PLUCKER_CASE(Model)                                                                         \
-  if (model_id == Model::kModelId) {                                                                \
-    Model::ImgFromCam(params.data(), point_in_cam.x(), point_in_cam.y(), point_in_cam.z(), &xy.x(), \
-                      &xy.y());                                                                     \
-    return xy;                                                                                      \
+#define PLUCKER_CASE(Model)                                                                                   \
+  if (model_id == Model::kModelId) {                                                                          \
+    Model::ImgFromCam(params.data(), point_in_cam.x(), point_in_cam.y(), point_in_cam.z(), &xy.x(), &xy.y()); \
+    return xy;                                                                                                \
   }
   PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_CASE)
 #undef PLUCKER_CASE
@@ -80,10 +79,10 @@ Eigen::Vector3d CameraModelCamFromImg(int model_id, const std::vector<double>& p
                                       const Eigen::Vector2d& image_point) {
   assert(static_cast<int>(params.size()) == CameraModelNumParams(model_id));
   Eigen::Vector3d uvw = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-#define PLUCKER_CASE(Model)                                                                       \
-  if (model_id == Model::kModelId) {                                                              \
+#define PLUCKER_CASE(Model)                                                                           \
+  if (model_id == Model::kModelId) {                                                                  \
     Model::CamFromImg(params.data(), image_point.x(), image_point.y(), &uvw.x(), &uvw.y(), &uvw.z()); \
-    return uvw;                                                                                   \
+    return uvw;                                                                                       \
   }
   PLUCKER_COLMAP_CAMERA_MODELS(PLUCKER_CASE)
 #undef PLUCKER_CASE

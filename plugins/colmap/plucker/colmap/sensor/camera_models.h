@@ -453,17 +453,17 @@ struct ThinPrismFisheyeCameraModel {
 };
 
 // The one list of models. X(Model) is expanded once per model, in id order.
-#define PLUCKER_COLMAP_CAMERA_MODELS(X)  \
-  X(SimplePinholeCameraModel)            \
-  X(PinholeCameraModel)                  \
-  X(SimpleRadialCameraModel)             \
-  X(RadialCameraModel)                   \
-  X(OpenCVCameraModel)                   \
-  X(OpenCVFisheyeCameraModel)            \
-  X(FullOpenCVCameraModel)               \
-  X(FOVCameraModel)                      \
-  X(SimpleRadialFisheyeCameraModel)      \
-  X(RadialFisheyeCameraModel)            \
+#define PLUCKER_COLMAP_CAMERA_MODELS(X) \
+  X(SimplePinholeCameraModel)           \
+  X(PinholeCameraModel)                 \
+  X(SimpleRadialCameraModel)            \
+  X(RadialCameraModel)                  \
+  X(OpenCVCameraModel)                  \
+  X(OpenCVFisheyeCameraModel)           \
+  X(FullOpenCVCameraModel)              \
+  X(FOVCameraModel)                     \
+  X(SimpleRadialFisheyeCameraModel)     \
+  X(RadialFisheyeCameraModel)           \
   X(ThinPrismFisheyeCameraModel)
 
 constexpr int kInvalidCameraModelId = -1;

@@ -1,0 +1,148 @@
+// The joint point + line adjustment against known truth (issue 18): on simulated scenes with perturbed
+// poses, the cameras after refinement are compared with the true ones (camera_comparison.h, after the
+// similarity alignment by camera centres) with and without the lines, and with outlier line tracks
+// under the plain and the robust line loss.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <string>
+
+#include "plucker/evaluation/camera_comparison.h"
+#include "plucker/evaluation/model_alignment.h"
+#include "plucker/simulation/model_simulation.h"
+#include "plucker/steps/refine.h"
+#include "plucker/steps/triangulate.h"
+
+namespace plucker::steps {
+namespace {
+
+using colmap::Reconstruction;
+
+struct Scene {
+  Reconstruction input;
+  Reconstruction reference;
+};
+
+Scene Simulate(int points, int lines, uint64_t seed) {
+  simulation::SimulationOptions options;
+  options.scene = "box";
+  options.views = 10;
+  options.points = points;
+  options.lines = lines;
+  options.noise_px = 0.5;
+  options.pose_noise_deg = 1.0;
+  options.pose_noise_frac = 0.01;
+  options.seed = seed;
+  Scene scene;
+  std::string error;
+  EXPECT_TRUE(simulation::SimulateModels(options, &scene.input, &scene.reference, &error)) << error;
+  return scene;
+}
+
+// The model without its line tracks: what a points-only adjustment refines.
+Reconstruction WithoutLines(Reconstruction model) {
+  for (auto& [key, segment] : model.segments2D) segment.line3D_id = colmap::kInvalidLine3DId;
+  model.lines3D.clear();
+  return model;
+}
+
+// Every `every`-th line track gets wrong members: in every second view its segment is moved by `px`
+// pixels across itself (a parallel edge, as a window frame's two sides).
+Reconstruction WithOutlierTracks(Reconstruction model, int every, double px) {
+  for (auto& [key, segment] : model.segments2D) {
+    if (!segment.HasLine3D() || segment.line3D_id % every != 0 || segment.image_id % 2 != 0) continue;
+    const Eigen::Vector2d d = (segment.p2 - segment.p1).normalized();
+    const Eigen::Vector2d n(-d.y(), d.x());
+    segment.p1 += px * n;
+    segment.p2 += px * n;
+  }
+  return model;
+}
+
+// Triangulates (trifocal points, ml lines), refines poses, points and lines, and returns the centre RMS
+// of the cameras against the truth after the alignment (in the truth's units).
+double CameraError(Reconstruction model, const Reconstruction& reference, const BundleAdjustmentOptions& options) {
+  TriangulateReport triangulation;
+  EXPECT_TRUE(Triangulate(TriangulateOptions(), &model, &triangulation).ok());
+  RefineReport report;
+  const Status status = Refine(options, &model, &report);
+  EXPECT_TRUE(status.ok()) << status.message();
+  const evaluation::Alignment alignment =
+      evaluation::AlignEstimate(reference, model, evaluation::AlignmentMethod::kCameras);
+  EXPECT_TRUE(alignment.applied);
+  return evaluation::CompareCameras(reference, model, alignment.reference_from_estimate).center.rms;
+}
+
+BundleAdjustmentOptions PosesFree() {
+  BundleAdjustmentOptions options;
+  options.constant_poses = false;
+  options.constant_intrinsics = true;
+  options.num_threads = 1;
+  return options;
+}
+
+TEST(HybridAdjustmentTest, FewPointsAndManyLinesLinesMakeTheCamerasClearlyBetter) {
+  for (uint64_t seed : {1, 2, 3}) {
+    const Scene scene = Simulate(/*points=*/12, /*lines=*/120, seed);
+    const double points_only = CameraError(WithoutLines(scene.input), scene.reference, PosesFree());
+    const double with_lines = CameraError(scene.input, scene.reference, PosesFree());
+    std::printf("seed %d: centre RMS points only %.3e, with lines %.3e\n", static_cast<int>(seed), points_only,
+                with_lines);
+    EXPECT_LT(with_lines, 0.7 * points_only) << "seed " << seed;
+  }
+}
+
+TEST(HybridAdjustmentTest, ManyPointsAndFewLinesLinesDoNoHarm) {
+  for (uint64_t seed : {1, 2, 3}) {
+    const Scene scene = Simulate(/*points=*/300, /*lines=*/8, seed);
+    const double points_only = CameraError(WithoutLines(scene.input), scene.reference, PosesFree());
+    const double with_lines = CameraError(scene.input, scene.reference, PosesFree());
+    std::printf("seed %d: centre RMS points only %.3e, with lines %.3e\n", static_cast<int>(seed), points_only,
+                with_lines);
+    EXPECT_LT(with_lines, 1.05 * points_only) << "seed " << seed;
+  }
+}
+
+TEST(HybridAdjustmentTest, TheRobustLineLossHoldsAgainstOutlierTracks) {
+  for (uint64_t seed : {1, 2, 3}) {
+    const Scene scene = Simulate(/*points=*/40, /*lines=*/120, seed);
+    const Reconstruction corrupted = WithOutlierTracks(scene.input, /*every=*/10, /*px=*/8.0);
+    const double clean = CameraError(scene.input, scene.reference, PosesFree());
+    const double plain = CameraError(corrupted, scene.reference, PosesFree());
+    BundleAdjustmentOptions robust = PosesFree();
+    robust.line_loss = ResidualLoss{RobustLoss::kCauchy, 1.0};
+    const double cauchy = CameraError(corrupted, scene.reference, robust);
+    std::printf("seed %d: centre RMS clean %.3e, 10%% outlier tracks: plain %.3e, Cauchy on lines %.3e\n",
+                static_cast<int>(seed), clean, plain, cauchy);
+    EXPECT_GT(plain, 1.5 * clean) << "seed " << seed << ": the outliers should do visible harm";
+    EXPECT_LT(cauchy - clean, 0.5 * (plain - clean)) << "seed " << seed << ": the robust loss undoes most of it";
+  }
+}
+
+TEST(HybridAdjustmentTest, LineWeightScalesTheLinesCostOnly) {
+  const Scene scene = Simulate(/*points=*/40, /*lines=*/40, 1);
+  Reconstruction model = scene.input;
+  TriangulateReport triangulation;
+  ASSERT_TRUE(Triangulate(TriangulateOptions(), &model, &triangulation).ok());
+  BundleAdjustmentOptions options = PosesFree();
+  options.max_iterations = 0;  // the initial costs only
+  RefineReport one, three;
+  Reconstruction a = model, b = model;
+  ASSERT_TRUE(Refine(options, &a, &one).ok());
+  options.line_weight = 3.0;
+  ASSERT_TRUE(Refine(options, &b, &three).ok());
+  // Ceres' cost is ½Σρ(|r|²), and the RMS values are of the raw residuals (no loss, no weight): the
+  // points' part is ½·N·rms², the lines' ½·2M·rms² (two endpoint distances per segment).
+  const BundleAdjustmentSummary& s = one.summary;
+  const double points_part = 0.5 * s.num_point_observations * s.initial_rms_point_px * s.initial_rms_point_px;
+  const double lines_part = s.num_line_observations * s.initial_rms_line_px * s.initial_rms_line_px;
+  EXPECT_NEAR(s.initial_cost, points_part + lines_part, 1e-9 * s.initial_cost);
+  EXPECT_NEAR(three.summary.initial_cost, points_part + 3.0 * lines_part, 1e-9 * three.summary.initial_cost);
+  EXPECT_EQ(three.summary.initial_rms_line_px, s.initial_rms_line_px);
+  options.line_weight = 0.0;
+  EXPECT_FALSE(Refine(options, &b, &three).ok());
+}
+
+}  // namespace
+}  // namespace plucker::steps
