@@ -80,6 +80,7 @@ class CliHelpTest : public ::testing::Test {
       if (option == "--points") return "30";
     }
     if (sub == "experiment" && option == "--trials") return "1";
+    if (option == "--point-loss" || option == "--line-loss") return "cauchy:1";  // default: --loss's
     return "";
   }
 
