@@ -217,7 +217,7 @@ TEST_F(CliTest, OverlayDrawsTheModelOnModelHouse) {
   const CommandResult missing = Plucker("overlay --quiet --model " + Path("house/est") + " --images " +
                                         Path("nowhere") + " --output " + Path("overlay2"));
   EXPECT_NE(missing.status, 0);
-  EXPECT_NE(missing.output.find("cannot read image"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("): no such file"), std::string::npos) << missing.output;
 }
 
 TEST_F(CliTest, DetectLinesOnModelHouse) {
@@ -274,13 +274,14 @@ TEST_F(CliTest, DetectLinesNamesMissingAndBrokenImagesAndWritesTheRest) {
     std::snprintf(name, sizeof(name), "house.%03d.pgm", v);
     fs::copy_file(data + "/images/" + name, Path("images/") + name);
   }
-  std::ofstream(Path("images/house.008.pgm")) << "P5\n768 576\n255\n";  // header only: does not decode
+  std::ofstream(Path("images/house.008.pgm")) << "P5\n768 576\n255\n";  // header only: truncated
   const CommandResult run = Plucker("detect-lines --quiet --input " + Path("house/input") + " --images " +
                                     Path("images") + " --output " + Path("det"));
   if (run.output.find("has no OpenCV") != std::string::npos) GTEST_SKIP() << run.output;
   EXPECT_EQ(run.status, 1) << run.output;
-  EXPECT_NE(run.output.find("skipped " + Path("images") + "/house.008.pgm (image 9): OpenCV cannot decode it"),
-            std::string::npos)
+  EXPECT_NE(
+      run.output.find("skipped " + Path("images") + "/house.008.pgm (image 9): truncated: the file holds 0 bytes"),
+      std::string::npos)
       << run.output;
   EXPECT_NE(run.output.find("skipped " + Path("images") + "/house.009.pgm (image 10): no such file"), std::string::npos)
       << run.output;

@@ -169,7 +169,8 @@ TEST_F(LineMapCliTest, RenderWritesAPngOfTheRequestedView) {
   EXPECT_EQ(run.status, 2) << run.output;
   run = RunPlucker("render --input " + Path("est") + " --output " + Path("est/lines3D.txt") + " --overwrite");
   EXPECT_EQ(run.status, 1) << run.output;
-  EXPECT_NE(run.output.find("is a file of the input model; inputs are never written"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("is inside the input " + Path("est") + "; inputs are never written"), std::string::npos)
+      << run.output;
 }
 #endif
 

@@ -141,6 +141,21 @@ Corpus MakeCorpus() {
   corpus["line_map/obj"] = std::string(1, '\2') + formats::LineMapObj(lines);
   corpus["line_map/ply"] = std::string(1, '\3') + ply;
   corpus["line_map/l3d"] = std::string(1, '\4') + l3d;
+  // Image headers (image_header.h): the smallest files of each parsed format that the parser reads as
+  // whole images, written by hand (the parser checks structure, not pixel data or checksums).
+  auto big_endian32 = [](uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  corpus["image_header/png"] = std::string("\x89PNG\r\n\x1A\n", 8) + big_endian32(13) + "IHDR" + big_endian32(4) +
+                               big_endian32(3) + std::string("\x08\x00\x00\x00\x00", 5) + big_endian32(0) +
+                               big_endian32(0) + "IEND" + big_endian32(0);
+  corpus["image_header/jpeg"] = std::string("\xFF\xD8\xFF\xC0\x00\x0B\x08\x00\x03\x00\x04\x01\x01\x11\x00", 15) +
+                                std::string("\xFF\xDA\x00\x08\x01\x01\x00\x00\x3F\x00\x12\x34\xFF\xD9", 14);
+  corpus["image_header/pgm"] = "P5\n4 3\n255\n" + std::string(12, '\x80');
+  corpus["image_header/pbm_ascii"] = "P1\n# a comment\n2 2\n0 1\n1 0\n";
+  std::string bmp = "BM" + std::string(12, '\0') + std::string("\x28\x00\x00\x00\x04\x00\x00\x00\xFD\xFF\xFF\xFF", 12);
+  corpus["image_header/bmp"] = bmp + std::string(28, '\0');
   // The VGG set: one seed per file, its index (in sorted order, as the harness picks it) first.
   const std::string vgg_dir = fuzz::ScratchDirectory() + "/seed_vgg";
   fs::remove_all(vgg_dir);

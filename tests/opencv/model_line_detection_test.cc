@@ -344,7 +344,7 @@ TEST_F(ModelLineDetection, BadImagesAreNamedAndSkipped) {
   EXPECT_EQ(skipped[1], "");
   EXPECT_EQ(skipped[2], bad.File("images") + "/sub/b.png (image 2): OpenCV cannot decode it");
   EXPECT_EQ(skipped[5],
-            bad.File("images") + "/c.png (image 5): the image is 100 x 80 px, but its camera 3 is 480 x 360 px");
+            bad.File("images") + "/c.png (image 5): its header says 100 x 80 px, but its camera 3 is 480 x 360 px");
   EXPECT_EQ(skipped[7], bad.File("images") + "/d.jpg (image 7): no such file");
   EXPECT_EQ(skipped[9], "");
   for (const auto& [key, segment] : lines.segments2D) EXPECT_TRUE(key.first == 1 || key.first == 9);

@@ -57,10 +57,15 @@ int DetectLines(const DetectLinesArgs& args) {
   return 1;
 #else
   colmap::DirectoryLock lock;
-  if (const int rc = ApplyOutputPolicy(args.paths, "detect-lines", &lock)) return rc;
+  if (const int rc = ApplyOutputPolicy(args.paths, "detect-lines", &lock, {args.images})) return rc;
   // Every input is read and checked before any work: the model, its image maps, the images folder.
   ModelInput input;
   if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, "detect-lines")) {
+    return 1;
+  }
+  colmap::LineDescriptors input_descriptors;  // replaced; read so that a broken file is refused (as map-lines)
+  bool have_descriptors = false;
+  if (!ReadLineDescriptorsOrSay(args.paths.input, input.model, &input_descriptors, &have_descriptors, "detect-lines")) {
     return 1;
   }
   if (!CheckImagesDirectoryOrSay(args.images, "detect-lines")) return 1;

@@ -28,10 +28,16 @@ struct EvaluateArgs {
   std::vector<double> tau;
   double max_angle_deg = 15.0;
   double max_distance = 0.0;
+  bool overwrite = false;
   bool quiet = false;
 };
 
 int Evaluate(const EvaluateArgs& args) {
+  if (std::string error; !args.json.empty() && !CheckOutputFile("--json", args.json, {args.reference, args.estimate},
+                                                                args.overwrite, &error)) {
+    std::cerr << "plucker evaluate: " << error << "\n";
+    return 1;
+  }
   colmap::Reconstruction reference, estimate;
   if (!ReadModelOrSay(args.reference, &reference, "evaluate") ||
       !ReadModelOrSay(args.estimate, &estimate, "evaluate")) {
@@ -99,7 +105,11 @@ Command AddEvaluate(CLI::App* plucker) {
   auto args = std::make_shared<EvaluateArgs>();
   sub->add_option("--reference", args->reference, "the reference model directory")->required()->type_name("DIR");
   sub->add_option("--estimate", args->estimate, "the estimated model directory")->required()->type_name("DIR");
-  sub->add_option("--json", args->json, "also write the evaluation as JSON to FILE (atomically)")->type_name("FILE");
+  sub->add_option("--json", args->json,
+                  "also write the evaluation as JSON to FILE (atomically; not inside an input; must not exist unless "
+                  "--overwrite)")
+      ->type_name("FILE");
+  sub->add_flag("--overwrite", args->overwrite, "replace an existing --json file");
   sub->add_option("--frame", args->frame, "the frame the metrics are measured in")
       ->type_name("FRAME")
       ->check(OneOf({"world", "normalized"}));

@@ -134,7 +134,7 @@ Command AddExperiment(CLI::App* plucker) {
       ->type_name("DIR");
   sub->add_option("--trials", args->options.trials, "independent trials per configuration")
       ->type_name("N")
-      ->check(IntegerAtLeast(1));
+      ->check(IntegerInRange(1, 1000000));
   sub->add_option("--seed", args->options.seed, "random seed")->type_name("S")->check(UnsignedInteger());
   AddQuietFlag(sub, &args->quiet, "(prints only the table)");
   return {sub, [args] { return Experiment(*args); }};

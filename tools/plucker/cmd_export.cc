@@ -44,7 +44,7 @@ int Export(const ExportArgs& args) {
     return 2;
   }
   std::string error;
-  if (!CheckOutputFile(args.output, args.input, args.overwrite, &error)) {
+  if (!CheckOutputFile("--output", args.output, {args.input}, args.overwrite, &error)) {
     std::cerr << "plucker export: " << error << "\n";
     return 1;
   }

@@ -46,8 +46,10 @@ int ImportLines(const ImportLinesArgs& args) {
   }
   std::string error;
   colmap::DirectoryLock lock;
-  if (!LockOutputOrSay(args.output, &lock, "import-lines")) return 1;
-  if (!CheckOutputDirectory(args.output, "", args.overwrite, &error)) {
+  if (!CheckOutputDirectory(args.output, {args.input}, /*overwrite=*/true, &error) ||
+      !LockOutputOrSay(args.output, &lock, "import-lines") ||
+      !CheckOutputDirectory(args.output, {args.input}, args.overwrite, &error)) {
+    if (error.empty()) return 1;  // the lock's message is printed
     std::cerr << "plucker import-lines: " << error << "\n";
     return 1;
   }

@@ -43,10 +43,17 @@ int MapLines(const MapLinesArgs& args) {
   return 1;
 #else
   colmap::DirectoryLock lock;
-  if (const int rc = ApplyOutputPolicy(args.paths, command, &lock)) return rc;
+  if (const int rc = ApplyOutputPolicy(args.paths, command, &lock, {args.images})) return rc;
   // Every input is read and checked before any work: the model, its image maps, the images folder.
   ModelInput input;
   if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, command)) return 1;
+  // The input's descriptors are replaced, but a broken file is refused as match-lines and run refuse it:
+  // it says the input is not what it claims to be.
+  colmap::LineDescriptors input_descriptors;
+  bool have_descriptors = false;
+  if (!ReadLineDescriptorsOrSay(args.paths.input, input.model, &input_descriptors, &have_descriptors, command)) {
+    return 1;
+  }
   if (!CheckImagesDirectoryOrSay(args.images, command)) return 1;
   colmap::Reconstruction& model = input.model;
   const colmap::ImageMaps& maps = input.maps;
@@ -125,7 +132,7 @@ Command AddMapLines(CLI::App* plucker) {
   AddLineDegeneracyOption(sub, &args->triangulation);
   sub->add_option("--threads", args->threads, "threads for every stage (results do not depend on it)")
       ->type_name("N")
-      ->check(IntegerAtLeast(1));
+      ->check(IntegerInRange(1, kMaxThreads));
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return MapLines(*args); }};
 }

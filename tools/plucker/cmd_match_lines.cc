@@ -92,7 +92,7 @@ Command AddMatchLines(CLI::App* plucker) {
   sub->add_option("--threads", args->matching.num_threads,
                   "image pairs matched in parallel (results do not depend on it)")
       ->type_name("N")
-      ->check(IntegerAtLeast(1));
+      ->check(IntegerInRange(1, kMaxThreads));
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return MatchLines(*args); }};
 }

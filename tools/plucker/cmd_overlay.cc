@@ -14,6 +14,7 @@
 
 #include "plucker/colmap/io/atomic_file.h"
 #include "plucker/colmap/io/image_maps.h"
+#include "plucker/opencv/image_file.h"
 #include "plucker/opencv/model_overlay.h"
 #endif
 
@@ -37,8 +38,7 @@ int Overlay(const OverlayArgs& args) {
 #else
   const std::string &model_dir = args.model, &images = args.images, &output = args.output;
   std::string error;
-  if (!CheckOutputDirectory(output, model_dir, args.overwrite, &error) ||
-      !CheckOutputDirectory(output, images, true, &error) || !MakeDirectories(output, &error)) {
+  if (!CheckOutputDirectory(output, {model_dir, images}, args.overwrite, &error) || !MakeDirectories(output, &error)) {
     std::cerr << "plucker overlay: " << error << "\n";
     return 1;
   }
@@ -53,9 +53,15 @@ int Overlay(const OverlayArgs& args) {
   int written = 0, missing = 0;
   for (const auto& [id, image] : model.images) {
     const std::string path = images + "/" + image.name;
-    const cv::Mat original = cv::imread(path, cv::IMREAD_COLOR);
-    if (original.empty()) {
-      std::cerr << "plucker overlay: cannot read image " << path << " (image " << id << "); skipped\n";
+    const colmap::Camera& camera = model.cameras.at(image.camera_id);
+    opencv::ImageReadOptions read;
+    read.colour = true;
+    read.expected_width = camera.width;
+    read.expected_height = camera.height;
+    read.camera = "camera " + std::to_string(camera.camera_id);
+    cv::Mat original;
+    if (const Status status = opencv::ReadImageFile(path, read, &original); !status.ok()) {
+      std::cerr << "plucker overlay: skipped " << path << " (image " << id << "): " << status.message() << "\n";
       ++missing;
       continue;
     }

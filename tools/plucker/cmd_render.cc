@@ -50,7 +50,7 @@ int Render(const RenderArgs& args) {
   options.points = !args.no_points;
   options.cameras = !args.no_cameras;
   std::string error;
-  if (!CheckOutputFile(args.output, args.input, args.overwrite, &error)) {
+  if (!CheckOutputFile("--output", args.output, {args.input}, args.overwrite, &error)) {
     std::cerr << "plucker render: " << error << "\n";
     return 1;
   }
@@ -102,10 +102,10 @@ Command AddRender(CLI::App* plucker) {
       ->check(OneOf({"track-length", "error"}));
   sub->add_option("--width", args->width, "picture width in pixels (camera views: their height follows)")
       ->type_name("N")
-      ->check(IntegerAtLeast(64));
+      ->check(IntegerInRange(64, 16384));
   sub->add_option("--height", args->height, "picture height in pixels (orthographic views)")
       ->type_name("N")
-      ->check(IntegerAtLeast(64));
+      ->check(IntegerInRange(64, 16384));
   sub->add_flag("--no-points", args->no_points, "leave the 3D points out");
   sub->add_flag("--no-cameras", args->no_cameras, "leave the cameras out");
   sub->add_flag("--overwrite", args->overwrite, "replace an existing output file");

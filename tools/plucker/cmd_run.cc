@@ -120,6 +120,16 @@ int RunPipeline(const std::string& input_dir, const std::string& output, const P
   }
   if (report.evaluated) PrintEvaluation(report.evaluation);
   if (report.evaluated && report.evaluated_before) PrintRefinementGain(report.evaluation_before, report.evaluation);
+#ifdef PLUCKER_HAVE_OPENCV
+  // As detect-lines and map-lines: a skipped image is named above, the rest completes, and the exit
+  // status says that not everything was used (docs/cli.md, exit codes).
+  const opencv::LineDetectionReport& detection = report.map_lines.detection;
+  if (report.detected && detection.images_skipped > 0) {
+    std::cerr << "plucker " << command << ": " << detection.images_skipped << " of " << detection.images.size()
+              << " images were skipped (above); the map was built from the others\n";
+    return 1;
+  }
+#endif
   return 0;
 }
 
@@ -135,7 +145,7 @@ struct RunArgs {
 
 int Run(const RunArgs& args) {
   colmap::DirectoryLock lock;
-  if (const int rc = ApplyOutputPolicy(args.paths, "run", &lock)) return rc;
+  if (const int rc = ApplyOutputPolicy(args.paths, "run", &lock, {args.images})) return rc;
   PipelineOptions options;
   options.triangulate = args.triangulate;
   options.refine = !args.no_refine;

@@ -18,7 +18,7 @@ int SimulateInto(const std::string& dir, const simulation::SimulationOptions& op
   std::string error;
   colmap::DirectoryLock lock;
   if ((held == nullptr || !held->held()) && !LockOutputOrSay(dir, &lock, command)) return 1;
-  if (!CheckOutputDirectory(dir, "", overwrite, &error)) {
+  if (!CheckOutputDirectory(dir, {}, overwrite, &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";
     return 1;
   }

@@ -40,16 +40,18 @@ void PrintSome(const std::vector<std::string>& lines, const char* command, const
 
 }  // namespace
 
-bool CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite, std::string* error) {
-  return Keep(steps::CheckOutputDirectory(output, input, overwrite), error);
+bool CheckOutputDirectory(const std::string& output, const std::vector<std::string>& inputs, bool overwrite,
+                          std::string* error) {
+  return Keep(steps::CheckOutputDirectory(output, inputs, overwrite), error);
 }
 
 bool LockOutputOrSay(const std::string& output, colmap::DirectoryLock* lock, const char* command) {
   return Say(colmap::DirectoryLock::Acquire(output, lock), command);
 }
 
-bool CheckOutputFile(const std::string& output, const std::string& input, bool overwrite, std::string* error) {
-  return Keep(steps::CheckOutputFile(output, input, overwrite), error);
+bool CheckOutputFile(const std::string& option, const std::string& output, const std::vector<std::string>& inputs,
+                     bool overwrite, std::string* error) {
+  return Keep(steps::CheckOutputFile(option, output, inputs, overwrite), error);
 }
 
 bool MakeDirectories(const std::string& path, std::string* error) { return Keep(steps::MakeDirectories(path), error); }
@@ -164,12 +166,14 @@ bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reco
 }
 
 void PrintEvaluation(const evaluation::ModelEvaluation& e) {
-  const char* aligned = !e.aligned ? ""
-                        : e.alignment == evaluation::AlignmentMethod::kPoints
-                            ? ", estimate aligned to the reference points"
-                            : ", estimate aligned to the reference cameras";
+  const std::string aligned =
+      !e.not_aligned.empty() ? ", NOT aligned (--align " + std::string(evaluation::AlignmentMethodName(e.alignment)) +
+                                   "): " + e.not_aligned + "; compared as given"
+      : !e.aligned                                          ? ""
+      : e.alignment == evaluation::AlignmentMethod::kPoints ? ", estimate aligned to the reference points"
+                                                            : ", estimate aligned to the reference cameras";
   std::printf("evaluation (%s frame%s)\n", e.frame == evaluation::EvaluationFrame::kWorld ? "world" : "normalized",
-              aligned);
+              aligned.c_str());
   if (e.line_matching == evaluation::LineMatching::kGeometric) {
     const evaluation::GeometricLineEvaluation& g = e.geometric;
     std::printf(

@@ -21,18 +21,21 @@
 
 namespace plucker::cli {
 
-// Output policy: `output` must not be `input` (inputs are never written) and must be empty or absent
-// unless `overwrite`. Returns false with a message otherwise.
-bool CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite, std::string* error);
+// Output policy (steps::CheckOutputDirectory): `output` is not one of `inputs`, inside one or aliasing one
+// (inputs are never written), and is empty or absent unless `overwrite`. False with a message otherwise.
+bool CheckOutputDirectory(const std::string& output, const std::vector<std::string>& inputs, bool overwrite,
+                          std::string* error);
 
 // The lock on an output directory (colmap::DirectoryLock): taken before the output policy is checked and
 // held until the subcommand returns, so that a second plucker writing the same --output is refused with
 // a message instead of replacing (or mixing with) the first one's result. False with the message printed.
 bool LockOutputOrSay(const std::string& output, colmap::DirectoryLock* lock, const char* command);
 
-// Output policy for a single file (export, render): not a directory, not one of the model files of
-// the input directory `input` (inputs are never written), and absent unless `overwrite`.
-bool CheckOutputFile(const std::string& output, const std::string& input, bool overwrite, std::string* error);
+// Output policy for a single file given by `option` (export, render, evaluate --json;
+// steps::CheckOutputFile): not an input, inside one or aliasing one, not a directory, and absent unless
+// `overwrite`.
+bool CheckOutputFile(const std::string& option, const std::string& output, const std::vector<std::string>& inputs,
+                     bool overwrite, std::string* error);
 
 // Creates a directory (and parents). Returns false with a message naming it on failure.
 bool MakeDirectories(const std::string& path, std::string* error);

@@ -50,6 +50,19 @@ CLI::Validator IntegerAtLeast(long min) {
       BoundDescription(std::to_string(min)));
 }
 
+CLI::Validator IntegerInRange(long min, long max) {
+  const CLI::Validator at_least = IntegerAtLeast(min);
+  return CLI::Validator(
+      [at_least, max](std::string& text) -> std::string {
+        std::string copy = text;
+        if (std::string error = at_least(copy); !error.empty()) return error;
+        if (std::strtoll(text.c_str(), nullptr, 10) > max)
+          return "must be at most " + std::to_string(max) + ", got " + text;
+        return "";
+      },
+      "[" + std::to_string(min) + "," + std::to_string(max) + "]");
+}
+
 CLI::Validator UnsignedInteger() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

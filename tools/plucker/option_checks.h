@@ -16,6 +16,11 @@ namespace plucker::cli {
 
 // A decimal integer in [min, 2^31 - 1] (an int).
 CLI::Validator IntegerAtLeast(long min);
+// A decimal integer in [min, max]: for options that size an allocation or a thread pool, so that a
+// value no machine could honour is a usage error rather than an out-of-memory abort.
+CLI::Validator IntegerInRange(long min, long max);
+// The largest thread count accepted by --threads.
+constexpr long kMaxThreads = 1024;
 // A decimal integer in [0, 2^64 - 1], digits only (no sign): seeds.
 CLI::Validator UnsignedInteger();
 // A finite number >= min.

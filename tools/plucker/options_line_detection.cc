@@ -37,7 +37,12 @@ void AddLineDetectionOptions(CLI::App* app, LineDetectionFlags* flags, bool with
   app->add_option("--max-image-size", flags->max_image_size,
                   "detect on a copy whose longer side is at most PX pixels, endpoints scaled back (0: full size)")
       ->type_name("PX")
-      ->check(IntegerAtLeast(0))
+      ->check(IntegerInRange(0, 65536))
+      ->group(group);
+  app->add_option("--max-megapixels", flags->max_megapixels,
+                  "skip (and name) images larger than this, seen from their header before decoding")
+      ->type_name("MP")
+      ->check(IntegerInRange(1, 4096))
       ->group(group);
   app->add_flag("--subpixel", flags->subpixel,
                 "move each segment onto the centre of its edge's intensity step (exact on clean edges)")
@@ -45,7 +50,7 @@ void AddLineDetectionOptions(CLI::App* app, LineDetectionFlags* flags, bool with
   if (with_threads) {
     app->add_option("--threads", flags->threads, "images processed in parallel (0: one per hardware thread)")
         ->type_name("N")
-        ->check(IntegerAtLeast(0))
+        ->check(IntegerInRange(0, kMaxThreads))
         ->group(group);
   }
 }
@@ -57,6 +62,7 @@ opencv::LineDetectionOptions ToLineDetectionOptions(const LineDetectionFlags& fl
   options.min_length_px = flags.min_length;
   options.max_segments = flags.max_segments;
   options.max_image_size = flags.max_image_size;
+  options.max_image_pixels = static_cast<uint64_t>(flags.max_megapixels) << 20;
   options.num_threads = flags.threads;
   options.subpixel = flags.subpixel;
   return options;

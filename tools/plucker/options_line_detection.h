@@ -1,7 +1,7 @@
 #pragma once
 
 // The line-detection options shared by `detect-lines`, `map-lines` and `run --images`: --detector,
-// --min-length, --max-segments, --max-image-size, --subpixel and (detect-lines only; the others have
+// --min-length, --max-segments, --max-image-size, --max-megapixels, --subpixel and (detect-lines only; the others have
 // one --threads for every stage) --threads. Values are checked at parse time.
 #include <string>
 
@@ -16,6 +16,7 @@ struct LineDetectionFlags {
   double min_length = 20.0;
   int max_segments = 0;
   int max_image_size = 0;
+  int max_megapixels = 256;  // 2^28 pixels: opencv::LineDetectionOptions::max_image_pixels
   bool subpixel = false;
   int threads = 0;  // 0: one per hardware thread
 };

@@ -6,6 +6,7 @@
 
 #include "model_pipeline.h"
 #include "option_checks.h"
+#include "plucker/steps/output_rule.h"
 
 namespace plucker::cli {
 
@@ -39,10 +40,19 @@ void AddModelOutputOptions(CLI::App* app, ModelPathOptions* paths, bool output_r
       ->group("Model paths");
 }
 
-int ApplyOutputPolicy(const ModelPathOptions& paths, const char* command, colmap::DirectoryLock* lock) {
+int ApplyOutputPolicy(const ModelPathOptions& paths, const char* command, colmap::DirectoryLock* lock,
+                      const std::vector<std::string>& other_inputs) {
+  std::vector<std::string> inputs = other_inputs;
+  inputs.push_back(paths.input);
+  // The rule against writing an input first: the lock file is created beside the output, which must not
+  // put it into an input either.
+  if (const Status status = steps::CheckOutputIsNotInput("--output", paths.output, inputs); !status.ok()) {
+    std::cerr << "plucker " << command << ": " << status.message() << "\n";
+    return 1;
+  }
   if (!LockOutputOrSay(paths.output, lock, command)) return 1;
   std::string error;
-  if (!CheckOutputDirectory(paths.output, paths.input, paths.overwrite, &error)) {
+  if (!CheckOutputDirectory(paths.output, inputs, paths.overwrite, &error)) {
     std::cerr << "plucker " << command << ": " << error << "\n";
     return 1;
   }

@@ -4,6 +4,7 @@
 // --output DIR, --format txt|bin, --overwrite. The output policy (model_pipeline.h,
 // CheckOutputDirectory) is applied after parsing, by ApplyOutputPolicy.
 #include <string>
+#include <vector>
 
 #include "plucker/colmap/io/directory_lock.h"
 #include "plucker/colmap/io/reconstruction_io.h"
@@ -33,7 +34,9 @@ void AddModelOutputOptions(CLI::App* app, ModelPathOptions* paths, bool output_r
                            const std::string& output_description, FormatOption format = FormatOption::kOptional);
 
 // Locks paths.output (held by `lock` until it goes out of scope: a second writer is refused) and
-// applies the output policy for it against paths.input; 0, or 1 with the message printed.
-int ApplyOutputPolicy(const ModelPathOptions& paths, const char* command, colmap::DirectoryLock* lock);
+// applies the output policy for it against paths.input and `other_inputs` (e.g. --images); 0, or 1 with
+// the message printed.
+int ApplyOutputPolicy(const ModelPathOptions& paths, const char* command, colmap::DirectoryLock* lock,
+                      const std::vector<std::string>& other_inputs = {});
 
 }  // namespace plucker::cli

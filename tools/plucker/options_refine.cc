@@ -85,7 +85,7 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
       ->group(group);
   app->add_option("--threads", flags->threads, "Ceres threads (default 0: all cores)")
       ->type_name("N")
-      ->check(IntegerAtLeast(0))
+      ->check(IntegerInRange(0, kMaxThreads))
       ->group(group);
 }
 

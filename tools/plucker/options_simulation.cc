@@ -28,9 +28,9 @@ void AddSimulationOptions(CLI::App* app, simulation::SimulationOptions* o) {
       ->type_name("SCENE")
       ->check(OneOf({"planes", "box", "volume"}))
       ->group(group);
-  app->add_option("--views", o->views, "images")->type_name("N")->check(IntegerAtLeast(0))->group(group);
-  app->add_option("--lines", o->lines, "3D lines")->type_name("N")->check(IntegerAtLeast(0))->group(group);
-  app->add_option("--points", o->points, "3D points")->type_name("N")->check(IntegerAtLeast(0))->group(group);
+  app->add_option("--views", o->views, "images")->type_name("N")->check(IntegerInRange(0, 100000))->group(group);
+  app->add_option("--lines", o->lines, "3D lines")->type_name("N")->check(IntegerInRange(0, 10000000))->group(group);
+  app->add_option("--points", o->points, "3D points")->type_name("N")->check(IntegerInRange(0, 10000000))->group(group);
   app->add_option("--noise", o->noise_px, "Gaussian noise per observed coordinate, pixels")
       ->type_name("PX")
       ->check(FiniteAtLeast(0.0))

@@ -186,6 +186,7 @@ std::string EvaluationJson(const evaluation::ModelEvaluation& e) {
   root["alignment_correspondences"] = e.alignment_correspondences;
   PutNumber(root, "alignment_rms", e.alignment_rms);
   root["cameras"] = CamerasJson(e);  // appended (issue 18): earlier keys keep their order
+  if (!e.not_aligned.empty()) root["aligned_reason"] = e.not_aligned;
   return root.dump(2) + "\n";
 }
 

@@ -31,6 +31,8 @@
 //    "median_rotation_deg", "max_rotation_deg",
 //    "per_image": [{"name", "reference_id", "estimate_id", "rotation_deg", "center_error"}]}
 // (evaluation::CameraEvaluation in plucker/evaluation/camera_comparison.h; images paired by NAME).
+// Added with issue 21, last and only when an alignment asked for could not be applied ("aligned" is
+// then false): "aligned_reason": a string saying why (ModelEvaluation::not_aligned).
 //
 // Units and meanings are those of evaluation::ModelEvaluation (plucker/evaluation/model_evaluation.h).
 // Numbers are written as the shortest decimal that reads back to the same double (bit-exact).

@@ -11,15 +11,27 @@ namespace evaluation {
 
 namespace {
 
-// Umeyama from `from` to `to`; false when fewer than 3 or all at one point.
-bool Similarity(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to, Alignment* out) {
-  if (from.size() < 3) return false;
+// Umeyama from `from` to `to`; false when fewer than 3 or all at one point, with out->not_applied
+// saying which (`what` names the correspondences: "images (by NAME)").
+bool Similarity(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to, const char* what,
+                Alignment* out) {
+  if (from.size() < 3) {
+    out->not_applied = (from.empty() ? std::string("no ") : "only " + std::to_string(from.size()) + " ") + what +
+                       (from.size() == 1 ? " is" : " are") + " in both models; 3 are needed";
+    return false;
+  }
   Eigen::Matrix3Xd src(3, from.size()), dst(3, to.size());
   for (size_t i = 0; i < from.size(); ++i) src.col(i) = from[i], dst.col(i) = to[i];
   const Eigen::Vector3d mean = src.rowwise().mean();
-  if ((src.colwise() - mean).norm() == 0.0) return false;
+  if ((src.colwise() - mean).norm() == 0.0) {
+    out->not_applied = std::string("the estimate's ") + what + " in both models are all at one point";
+    return false;
+  }
   const Eigen::Matrix4d T = Eigen::umeyama(src, dst, true);
-  if (!T.allFinite()) return false;
+  if (!T.allFinite()) {
+    out->not_applied = "the similarity is not finite";
+    return false;
+  }
   const Eigen::Matrix3Xd moved = (T.topLeftCorner<3, 3>() * src).colwise() + T.topRightCorner<3, 1>();
   out->reference_from_estimate = T;
   out->rms = std::sqrt((moved - dst).colwise().squaredNorm().mean());
@@ -63,7 +75,8 @@ Alignment AlignEstimate(const colmap::Reconstruction& reference, const colmap::R
       to.push_back(reference.points3D.at(id).xyz);
     }
   }
-  if (method != AlignmentMethod::kNone) Similarity(from, to, &alignment);
+  const char* what = method == AlignmentMethod::kCameras ? "images (by NAME)" : "3D points (by POINT3D_ID)";
+  if (method != AlignmentMethod::kNone) Similarity(from, to, what, &alignment);
   return alignment;
 }
 

@@ -30,6 +30,9 @@ struct Alignment {
   int correspondences = 0;
   double rms = 0.0;  // RMS distance of the correspondences after alignment (reference units)
   Eigen::Matrix4d reference_from_estimate = Eigen::Matrix4d::Identity();
+  // Why a similarity was asked for and not applied ("" otherwise), e.g. "only 2 images are in both
+  // models (by NAME); 3 are needed".
+  std::string not_applied;
 };
 
 Alignment AlignEstimate(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,

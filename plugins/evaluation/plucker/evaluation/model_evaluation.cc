@@ -124,6 +124,7 @@ bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Recons
   evaluation.alignment = options.alignment;
   const Alignment alignment = AlignEstimate(reference, estimate_in, options.alignment);
   colmap::Reconstruction aligned_structure;
+  evaluation.not_aligned = alignment.not_applied;
   if (alignment.applied) {
     evaluation.aligned = true;
     evaluation.alignment_correspondences = alignment.correspondences;

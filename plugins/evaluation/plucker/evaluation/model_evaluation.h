@@ -53,6 +53,7 @@ struct ModelEvaluation {
   EvaluationFrame frame = EvaluationFrame::kWorld;
   AlignmentMethod alignment = AlignmentMethod::kCameras;  // what was asked for
   bool aligned = false;                                   // the estimate was aligned to the reference (see above)
+  std::string not_aligned;  // why an alignment asked for was not applied (Alignment::not_applied); "" otherwise
   double alignment_rms_center = 0.0;                // RMS camera-centre distance after alignment (reference units)
   int alignment_correspondences = 0;                // camera centres or points the alignment used
   double alignment_rms = 0.0;                       // their RMS distance after alignment (reference units)

@@ -16,6 +16,13 @@ namespace formats {
 
 namespace {
 
+// A value as the file gave it (shortest round-trip decimal), for messages.
+std::string NumberText(double value) {
+  std::string text;
+  colmap::AppendDouble(value, &text);
+  return text;
+}
+
 using colmap::internal::AppendDouble;
 using colmap::internal::FormatError;
 
@@ -329,8 +336,16 @@ Status ReadLineMapPly(const std::string& path, LineMapFile* map) {
           if (values[v1] < 0 || values[v2] < 0) body.Fail("edge " + std::to_string(r) + ": negative vertex index");
           edges.emplace_back(static_cast<uint64_t>(values[v1]), static_cast<uint64_t>(values[v2]));
           LineMapSegment segment;
+          // Checked before the conversions (a double beyond an integer's range does not convert).
+          if (id >= 0 && !(values[id] >= 0 && values[id] <= 4294967295.0 && values[id] == std::floor(values[id]))) {
+            body.Fail("edge " + std::to_string(r) + ": line3d_id " + NumberText(values[id]) +
+                      " is not an integer in 0...4294967295");
+          }
+          if (track >= 0 && !(values[track] >= 0 && values[track] <= 2147483647.0)) {
+            body.Fail("edge " + std::to_string(r) + ": track_length " + NumberText(values[track]) +
+                      " is not in 0...2147483647");
+          }
           segment.id = id >= 0 ? static_cast<colmap::line3D_t>(values[id]) : r + 1;
-          if (id >= 0 && values[id] < 0) body.Fail("edge " + std::to_string(r) + ": negative line3d_id");
           segment.track_length = track >= 0 ? static_cast<int>(values[track]) : 0;
           segment.error = error >= 0 ? values[error] : -1.0;
           result.segments.push_back(segment);

@@ -234,7 +234,13 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
     }
     const double scale = static_cast<double>(options.width) / camera.width;
     width = options.width;
-    height = static_cast<int>(std::lround(camera.height * scale));
+    const double scaled_height = std::round(camera.height * scale);
+    if (!(scaled_height <= kMaxRenderSide)) {
+      *error = "camera " + std::to_string(camera.camera_id) + "'s view " + std::to_string(width) +
+               " pixels wide would be more than " + std::to_string(kMaxRenderSide) + " pixels high";
+      return false;
+    }
+    height = static_cast<int>(scaled_height);
     const colmap::Image& view = image->second;
     project = [&camera, &view, scale](const Eigen::Vector3d& X, Eigen::Vector3d* p) {
       const Eigen::Vector3d in_cam = view.cam_from_world * X;
@@ -270,6 +276,11 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
     const int usable_width = width - std::max(120, width / 8);
     const int title_band = static_cast<int>(std::lround(60.0 * std::max(0.5, width / 2000.0)));
     const int usable_height = height - title_band;
+    if (usable_height < 64) {
+      *error = "a picture " + std::to_string(width) + " pixels wide needs a height of at least " +
+               std::to_string(title_band + 64) + " (its title band is " + std::to_string(title_band) + ")";
+      return false;
+    }
     drawing_area = cv::Rect(0, title_band, usable_width, usable_height);
     const double span_x = std::max(x_hi - x_lo, 1e-12), span_y = std::max(y_hi - y_lo, 1e-12);
     const double scale = 0.94 * std::min(usable_width / span_x, usable_height / span_y);
@@ -281,8 +292,9 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
       return true;
     };
   }
-  if (width < 64 || height < 64) {
-    *error = "the picture must be at least 64 × 64 pixels";
+  if (width < 64 || height < 64 || width > kMaxRenderSide || height > kMaxRenderSide) {
+    *error = "the picture must be between 64 × 64 and " + std::to_string(kMaxRenderSide) + " × " +
+             std::to_string(kMaxRenderSide) + " pixels, not " + std::to_string(width) + " × " + std::to_string(height);
     return false;
   }
 

@@ -25,11 +25,15 @@ namespace plucker::opencv {
 enum class RenderView { kTop, kFront, kSide, kCamera };
 enum class RenderColour { kTrackLength, kError };
 
+constexpr int kMaxRenderSide = 16384;
+
 struct RenderOptions {
   RenderView view = RenderView::kTop;
   colmap::image_t image_id = 0;  // for kCamera
   RenderColour colour = RenderColour::kTrackLength;
-  int width = 1600;  // pixels; orthographic pictures are width × height
+  // Pixels; orthographic pictures are width × height, each side in [64, kMaxRenderSide], and tall
+  // enough for the title band (which grows with the width).
+  int width = 1600;
   int height = 1200;
   bool points = true;
   bool cameras = true;

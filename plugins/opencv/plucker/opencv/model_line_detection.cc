@@ -7,9 +7,9 @@
 #include <memory>
 #include <mutex>
 #include <numeric>
-#include <opencv2/imgcodecs.hpp>
 
 #include "plucker/base/parallel_for.h"
+#include "plucker/opencv/image_file.h"
 #include "plucker/opencv/lbd_descriptors.h"
 #include "plucker/opencv/subpixel_refinement.h"
 
@@ -79,29 +79,21 @@ struct ImageResult {
   ImageDetectionReport report;
 };
 
-std::string SizeText(int width, int height) { return std::to_string(width) + " x " + std::to_string(height) + " px"; }
-
 void DetectOneImage(const colmap::Reconstruction& model, const colmap::Image& image, const std::string& images_dir,
                     const LineDetectionOptions& options, ViewCache* views, ImageResult* result) {
   const Clock::time_point start = Clock::now();
   result->report.image_id = image.image_id;
   const std::string path = (fs::path(images_dir) / image.name).string();
   const std::string what = path + " (image " + std::to_string(image.image_id) + ")";
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    result->report.skipped = what + ": no such file";
-    return;
-  }
-  const cv::Mat original = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
-  if (original.empty()) {
-    result->report.skipped = what + ": OpenCV cannot decode it";
-    return;
-  }
   const colmap::Camera& camera = model.cameras.at(image.camera_id);
-  if (static_cast<uint64_t>(original.cols) != camera.width || static_cast<uint64_t>(original.rows) != camera.height) {
-    result->report.skipped = what + ": the image is " + SizeText(original.cols, original.rows) + ", but its camera " +
-                             std::to_string(camera.camera_id) + " is " +
-                             SizeText(static_cast<int>(camera.width), static_cast<int>(camera.height));
+  ImageReadOptions read;
+  read.expected_width = camera.width;
+  read.expected_height = camera.height;
+  read.camera = "camera " + std::to_string(camera.camera_id);
+  read.max_pixels = options.max_image_pixels;
+  cv::Mat original;
+  if (const Status status = ReadImageFile(path, read, &original); !status.ok()) {
+    result->report.skipped = what + ": " + status.message();
     return;
   }
   const std::shared_ptr<const DetectionView> view = views->Get(camera, image.image_id);

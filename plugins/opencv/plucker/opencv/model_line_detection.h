@@ -26,8 +26,9 @@
 // stored by its two endpoints in raw pixels, exactly what plucker's line residuals expect
 // (ToPinholeImage of each endpoint gives the straight segment back).
 //
-// Images that are missing, do not decode or have the wrong size are reported (by file name and
-// IMAGE_ID) and skipped; the others complete. Output does not depend on the number of threads.
+// Images are read by ReadImageFile (image_file.h): those that are missing, not regular files, cut
+// short, larger than max_image_pixels, do not decode or have the wrong size are reported (by file name,
+// IMAGE_ID and reason) and skipped; the others complete. Output does not depend on the number of threads.
 
 #include <functional>
 #include <map>
@@ -39,6 +40,7 @@
 #include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/opencv/detection_view.h"
+#include "plucker/opencv/image_file.h"
 #include "plucker/opencv/line_detectors.h"
 
 namespace plucker::opencv {
@@ -52,6 +54,8 @@ struct LineDetectionOptions {
   // Detect on a copy whose longer side is at most this many pixels (0: full resolution); endpoints
   // are scaled back.
   int max_image_size = 0;
+  // Images with more pixels than this (read from their header, before decoding) are skipped.
+  uint64_t max_image_pixels = ImageReadOptions{}.max_pixels;
   bool compute_descriptors = true;
   // Move each segment onto the centre of its edge's intensity step (subpixel_refinement.h). Off by
   // default: exact on clean step edges, but no better on VGG's house (see plugins/opencv/README.md).

@@ -4,17 +4,16 @@
 
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/colmap/scene/model_checks.h"
+#include "plucker/steps/output_rule.h"
 
 namespace plucker {
 namespace steps {
 
 namespace fs = std::filesystem;
 
-Status CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite) {
+Status CheckOutputDirectory(const std::string& output, const std::vector<std::string>& inputs, bool overwrite) {
+  if (Status status = CheckOutputIsNotInput("--output", output, inputs); !status.ok()) return status;
   std::error_code ec;
-  if (!input.empty() && fs::exists(output, ec) && fs::exists(input, ec) && fs::equivalent(output, input, ec)) {
-    return Status::Error("--output " + output + " is the input directory; inputs are never written");
-  }
   if (fs::exists(output, ec)) {
     if (!fs::is_directory(output, ec)) return Status::Error("--output " + output + " exists and is not a directory");
     if (!fs::is_empty(output, ec) && !overwrite) {
@@ -25,21 +24,13 @@ Status CheckOutputDirectory(const std::string& output, const std::string& input,
   return Status::Ok();
 }
 
-Status CheckOutputFile(const std::string& output, const std::string& input, bool overwrite) {
+Status CheckOutputFile(const std::string& option, const std::string& output, const std::vector<std::string>& inputs,
+                       bool overwrite) {
+  if (Status status = CheckOutputIsNotInput(option, output, inputs); !status.ok()) return status;
   std::error_code ec;
-  if (fs::is_directory(output, ec)) return Status::Error("--output " + output + " is a directory; give a file name");
-  const fs::path out(output);
-  const std::string name = out.filename().string();
-  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  const bool in_input = !input.empty() && fs::exists(input, ec) && fs::equivalent(parent, input, ec);
-  for (const char* model_file : {"cameras.txt", "cameras.bin", "images.txt", "images.bin", "points3D.txt",
-                                 "points3D.bin", "lines2D.txt", "lines3D.txt", "image_maps.txt"}) {
-    if (in_input && name == model_file) {
-      return Status::Error("--output " + output + " is a file of the input model; inputs are never written");
-    }
-  }
+  if (fs::is_directory(output, ec)) return Status::Error(option + " " + output + " is a directory; give a file name");
   if (fs::exists(output, ec) && !overwrite)
-    return Status::Error("--output " + output + " exists (pass --overwrite to replace it)");
+    return Status::Error(option + " " + output + " exists (pass --overwrite to replace it)");
   return Status::Ok();
 }
 

@@ -18,13 +18,14 @@
 namespace plucker {
 namespace steps {
 
-// `output` must not be `input` and must be empty or absent unless `overwrite`. The messages name the
-// option (--output) as the user gave it.
-Status CheckOutputDirectory(const std::string& output, const std::string& input, bool overwrite);
+// An output directory: not one of `inputs`, inside one or aliasing one (output_rule.h), and empty or
+// absent unless `overwrite`. The messages name the option (--output) as the user gave it.
+Status CheckOutputDirectory(const std::string& output, const std::vector<std::string>& inputs, bool overwrite);
 
-// A single output file (export, render): not a directory, not one of the model files of the input
-// directory `input`, and absent unless `overwrite`.
-Status CheckOutputFile(const std::string& output, const std::string& input, bool overwrite);
+// A single output file (export, render, evaluate --json), given by `option`: not an input, inside one or
+// aliasing one (output_rule.h), not a directory, and absent unless `overwrite`.
+Status CheckOutputFile(const std::string& option, const std::string& output, const std::vector<std::string>& inputs,
+                       bool overwrite);
 
 // Creates a directory and its parents.
 Status MakeDirectories(const std::string& path);
