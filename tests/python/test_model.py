@@ -20,6 +20,17 @@ def test_read_write_round_trips_byte_for_byte(planes_input, tmp_path):
     assert plucker.Reconstruction.read(str(tmp_path / "txt")) == model
 
 
+def test_paths_may_be_pathlib_paths(planes_input, planes_reference, tmp_path):
+    """Every path argument takes an os.PathLike as well as a str (issue 26)."""
+    model = plucker.Reconstruction.read(planes_input)  # a pathlib.Path
+    assert model == plucker.Reconstruction.read(str(planes_input))
+    model.write(tmp_path / "out")
+    assert plucker.Reconstruction.read(tmp_path / "out") == model
+    reference = plucker.Reconstruction.read(planes_reference)
+    plucker.export_line_map(reference, tmp_path / "lines.ply")
+    assert len(plucker.import_line_map(tmp_path / "lines.ply").lines3D) == len(reference.lines3D)
+
+
 def test_elements_are_views_and_arrays_follow_id_order(planes_reference):
     model = plucker.Reconstruction.read(str(planes_reference))
     camera = model.cameras[1]

@@ -3,6 +3,9 @@
 // when plugins/opencv is (OpenCV with contrib); plucker.detect_lines is absent otherwise.
 #include "opaque_types.h"  // first: see there
 
+#include <filesystem>
+
+#include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
@@ -28,13 +31,14 @@ struct DetectionResult {
   ArrayOut<uint8_t> descriptors;  // (S, 32), in segments2D order
 };
 
-DetectionResult DetectLines(colmap::Reconstruction* model, const std::string& images_dir,
-                            const std::optional<std::string>& image_maps_dir, const std::string& detector,
+DetectionResult DetectLines(colmap::Reconstruction* model, const std::filesystem::path& images_path,
+                            const std::optional<std::filesystem::path>& image_maps_dir, const std::string& detector,
                             double min_length_px, int max_segments, int max_image_size, bool subpixel,
                             bool compute_descriptors, int num_threads) {
+  const std::string images_dir = images_path.string();
   ThrowIfError(colmap::ValidateReconstruction(*model));
   colmap::ImageMaps maps;
-  if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(*image_maps_dir, &maps));
+  if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(image_maps_dir->string(), &maps));
   opencv::LineDetectionOptions options;
   options.detector = detector;
   options.min_length_px = min_length_px;

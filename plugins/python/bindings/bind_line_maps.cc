@@ -2,6 +2,7 @@
 // (plugins/formats/plucker/formats/, VGG's .l3d in plugins/vgg): export_line_map, import_line_map.
 #include "opaque_types.h"  // first: see there
 
+#include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 
@@ -35,8 +36,9 @@ std::string Extension(const std::string& path) {
   return extension.empty() ? extension : extension.substr(1);
 }
 
-void ExportLineMap(const colmap::Reconstruction& model, const std::string& path,
+void ExportLineMap(const colmap::Reconstruction& model, const std::filesystem::path& file,
                    const std::optional<std::string>& format, bool points) {
+  const std::string path = file.string();
   const std::string f = format.value_or(Extension(path));
   if (f != "obj" && f != "ply") {
     throw nb::value_error(
@@ -53,7 +55,8 @@ void ExportLineMap(const colmap::Reconstruction& model, const std::string& path,
   ThrowIfError(colmap::WriteFilesAtomically({{path, contents}}));
 }
 
-colmap::Reconstruction ImportLineMap(const std::string& path, const std::optional<std::string>& format) {
+colmap::Reconstruction ImportLineMap(const std::filesystem::path& file, const std::optional<std::string>& format) {
+  const std::string path = file.string();
   std::string f = format.value_or(Extension(path));
   if (!format && f == "l3d") f = "vgg-l3d";
   formats::LineMapFile map;

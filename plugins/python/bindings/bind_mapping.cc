@@ -3,6 +3,9 @@
 // OpenCV with contrib is; plucker.map_lines is absent otherwise.
 #include "opaque_types.h"  // first: see there
 
+#include <filesystem>
+
+#include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
@@ -29,14 +32,15 @@ struct MappingResult {
   ArrayOut<uint8_t> descriptors;  // (S, 32), in segments2D order
 };
 
-MappingResult MapLines(colmap::Reconstruction* model, const std::string& images_dir,
-                       const std::optional<std::string>& image_maps_dir, const std::string& detector,
+MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::path& images_path,
+                       const std::optional<std::filesystem::path>& image_maps_dir, const std::string& detector,
                        double min_length_px, int max_segments, int max_image_size, bool subpixel,
                        const std::optional<matching::LineMatchingOptions>& matching, double max_segment_error_px,
                        int num_threads) {
+  const std::string images_dir = images_path.string();
   ThrowIfError(colmap::ValidateReconstruction(*model));
   colmap::ImageMaps maps;
-  if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(*image_maps_dir, &maps));
+  if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(image_maps_dir->string(), &maps));
   // The CLI's map-lines: one thread count for every stage, one length for detection and matching.
   const int threads = RequestedThreads(num_threads);
   steps::MapLinesOptions options;

@@ -3,10 +3,13 @@
 // element through them changes the model.
 #include "opaque_types.h"  // first: see there
 
+#include <filesystem>
+
 #include <nanobind/eigen/dense.h>
 #include <nanobind/make_iterator.h>
 #include <nanobind/stl/bind_map.h>
 #include <nanobind/stl/bind_vector.h>
+#include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/tuple.h>
@@ -376,12 +379,12 @@ lines2D.txt / lines3D.txt beside them; a LINE3D_ID without a lines3D row is a tr
       .def(nb::init<>())
       .def_static(
           "read",
-          [](const std::string& path) {
+          [](const std::filesystem::path& path) {
             Reconstruction model;
             Status status = Status::Ok();
             {
               nb::gil_scoped_release release;
-              status = colmap::ReadModel(path, &model);
+              status = colmap::ReadModel(path.string(), &model);
             }
             ThrowIfError(status);
             return model;
@@ -391,12 +394,12 @@ lines2D.txt / lines3D.txt beside them; a LINE3D_ID without a lines3D row is a tr
           "ModelError names the file and line (or byte offset) at fault. Reads only.")
       .def(
           "write",
-          [](const Reconstruction& model, const std::string& path, const std::string& format) {
+          [](const Reconstruction& model, const std::filesystem::path& path, const std::string& format) {
             const colmap::ModelFormat model_format = FormatOrRaise(format);
             Status status = Status::Ok();
             {
               nb::gil_scoped_release release;
-              status = colmap::WriteModel(path, model, model_format);
+              status = colmap::WriteModel(path.string(), model, model_format);
             }
             ThrowIfError(status);
           },
