@@ -58,12 +58,13 @@ class CliReliability2Test : public ::testing::Test {
 // 1. evaluate --json into a file of an input model (directly, through a symlink, or as a hard link) is
 // refused without and with --overwrite; an existing --json file needs --overwrite, like every writer.
 TEST_F(CliReliability2Test, EvaluateJsonNeverWritesIntoAnInput) {
-  const std::string models = " --reference " + Path("sim/reference") + " --estimate " + Path("sim/input");
-  const auto reference = Snapshot(Path("sim/reference")), input = Snapshot(Path("sim/input"));
+  ASSERT_EQ(RunPlucker("triangulate --quiet --input " + Path("sim/input") + " --output " + Path("tri")).status, 0);
+  const std::string models = " --reference " + Path("sim/reference") + " --estimate " + Path("tri");
+  const auto reference = Snapshot(Path("sim/reference")), estimate = Snapshot(Path("tri"));
   fs::create_symlink(Path("sim/reference/images.txt"), Path("link.json"));
-  fs::create_hard_link(Path("sim/input/cameras.txt"), Path("hard.json"));
-  for (const std::string json : {Path("sim/input/images.txt"), Path("sim/reference/new.json"), Path("link.json"),
-                                 Path("hard.json"), Path("sim/input/../input/points3D.txt")}) {
+  fs::create_hard_link(Path("tri/cameras.txt"), Path("hard.json"));
+  for (const std::string json : {Path("tri/lines3D.txt"), Path("sim/reference/new.json"), Path("link.json"),
+                                 Path("hard.json"), Path("tri/../tri/points3D.txt")}) {
     for (const char* overwrite : {"", " --overwrite"}) {
       const CommandResult run = RunPlucker("evaluate" + models + " --json " + json + overwrite);
       EXPECT_EQ(run.status, 1) << json << overwrite << "\n" << run.output;
@@ -71,7 +72,7 @@ TEST_F(CliReliability2Test, EvaluateJsonNeverWritesIntoAnInput) {
     }
   }
   EXPECT_EQ(Snapshot(Path("sim/reference")), reference);
-  EXPECT_EQ(Snapshot(Path("sim/input")), input);
+  EXPECT_EQ(Snapshot(Path("tri")), estimate);
   ASSERT_EQ(RunPlucker("evaluate" + models + " --json " + Path("e.json")).status, 0);
   const CommandResult again = RunPlucker("evaluate" + models + " --json " + Path("e.json"));
   EXPECT_EQ(again.status, 1);
@@ -203,7 +204,12 @@ TEST_F(ImagesTest, HostileImagesAreNamedAndSkippedByEveryCommandWithOneExitCode)
   ASSERT_TRUE(cv::imencode(".jpg", cv::imread(Image(0), cv::IMREAD_GRAYSCALE), jpeg));
   std::ofstream(Image(3), std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(jpeg.data()), static_cast<std::streamsize>(jpeg.size() / 2));
-  const std::string in = " --input " + Path("sim/input") + " --images " + Path("images");
+  // A model as COLMAP writes it (no line files), so that run detects and maps lines as map-lines does.
+  fs::create_directories(Path("sparse"));
+  for (const char* file : {"cameras.txt", "images.txt", "points3D.txt"}) {
+    fs::copy_file(Path("sim/input/") + file, Path("sparse/") + file);
+  }
+  const std::string in = " --input " + Path("sparse") + " --images " + Path("images");
   for (const std::string command : {"detect-lines", "map-lines", "run"}) {
     const CommandResult run = RunPlucker(command + " --quiet" + in + " --output " + Path(command));
     EXPECT_EQ(run.status, 1) << command << "\n" << run.output;
@@ -211,6 +217,8 @@ TEST_F(ImagesTest, HostileImagesAreNamedAndSkippedByEveryCommandWithOneExitCode)
     EXPECT_TRUE(Has(run, names_[2] + " (image")) << run.output;
     EXPECT_TRUE(Has(run, "a FIFO, not an image")) << command << "\n" << run.output;
     EXPECT_TRUE(Has(run, "truncated: the JPEG has no end-of-image marker")) << command << "\n" << run.output;
+    EXPECT_TRUE(Has(run, "3 of 5 images were skipped (above)")) << command << "\n" << run.output;  // and written
+    EXPECT_TRUE(fs::exists(Path(command + "/lines2D.txt"))) << command;
   }
   EXPECT_TRUE(fs::exists(Path("detect-lines/lines2D.txt")));  // written from the good image
   const CommandResult overlay = RunPlucker("overlay --quiet --model " + Path("detect-lines") + " --images " +

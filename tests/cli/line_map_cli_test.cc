@@ -138,7 +138,10 @@ TEST_F(LineMapCliTest, AnImportedMapIsEvaluatedByGeometryWithoutCameras) {
   run =
       RunPlucker("evaluate --match geometric --reference " + Path("sim/reference") + " --estimate " + Path("imported"));
   ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_NE(run.output.find("evaluation (world frame)\n"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("evaluation (world frame, NOT aligned (--align cameras): no images (by NAME) are in both "
+                            "models; 3 are needed; compared as given)\n"),
+            std::string::npos)
+      << run.output;
   run = RunPlucker("evaluate --align none --no-align --reference " + Path("sim/reference") + " --estimate " +
                    Path("imported"));
   EXPECT_EQ(run.status, 2) << run.output;

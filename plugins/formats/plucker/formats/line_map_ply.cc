@@ -19,7 +19,7 @@ namespace {
 // A value as the file gave it (shortest round-trip decimal), for messages.
 std::string NumberText(double value) {
   std::string text;
-  colmap::AppendDouble(value, &text);
+  colmap::internal::AppendDouble(value, &text);
   return text;
 }
 
