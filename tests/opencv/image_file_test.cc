@@ -115,6 +115,17 @@ TEST_F(ImageFileTest, HugeOrMismatchedHeadersAreRefusedBeforeDecoding) {
   EXPECT_TRUE(ReadImageFile(small, limit, &read).ok());
 }
 
+// Found by the image_header fuzzer: a PNM size of 14 digits was read (the bound was checked before the
+// last digit was added), beyond what the header fields are documented to hold.
+TEST_F(ImageFileTest, PnmSizesBeyondTwoToTheFortyAreMalformed) {
+  ImageHeader header;
+  std::string error;
+  EXPECT_EQ(ParseImageHeader("P5\n01\n\n#\n30005080299000\n069\xFF\xFF", &header, &error), HeaderResult::kMalformed);
+  EXPECT_EQ(ParseImageHeader("P5 1099511627776 1 255\n", &header, &error), HeaderResult::kParsed);  // 2^40
+  EXPECT_EQ(header.width, uint64_t{1} << 40);
+  EXPECT_EQ(ParseImageHeader("P5 1099511627777 1 255\n", &header, &error), HeaderResult::kMalformed);
+}
+
 TEST_F(ImageFileTest, WhatIsNotAnImageFileIsNamedForWhatItIs) {
   cv::Mat read;
   auto message = [&](const std::string& path) { return ReadImageFile(path, {}, &read).message(); };

@@ -101,9 +101,12 @@ bool NextPnmNumber(const std::string& b, size_t* at, uint64_t* value) {
   }
   if (*at >= b.size() || !std::isdigit(static_cast<unsigned char>(b[*at]))) return false;
   *value = 0;
+  // At most 2^40: far above any size or maxval (and so the product of two sizes cannot overflow).
+  constexpr uint64_t kMax = uint64_t{1} << 40;
   for (; *at < b.size() && std::isdigit(static_cast<unsigned char>(b[*at])); ++*at) {
-    if (*value > (uint64_t{1} << 40)) return false;  // far above any size or maxval
-    *value = *value * 10 + static_cast<uint64_t>(b[*at] - '0');
+    const uint64_t digit = static_cast<uint64_t>(b[*at] - '0');
+    if (*value > (kMax - digit) / 10) return false;
+    *value = *value * 10 + digit;
   }
   return true;
 }
