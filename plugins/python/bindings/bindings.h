@@ -14,5 +14,6 @@ void BindDetection(nanobind::module_& m);  // detect_lines (only with plugins/op
 void BindMatching(nanobind::module_& m);   // LineMatchingOptions, match_lines
 void BindMapping(nanobind::module_& m);    // map_lines (only with OpenCV)
 void BindLineMaps(nanobind::module_& m);   // export_line_map, import_line_map (OBJ, PLY, LIMAP, Line3D++, VGG)
+void BindAlignment(nanobind::module_& m);  // ModelAlignment, align_models (evaluate's similarity)
 
 }  // namespace plucker::python

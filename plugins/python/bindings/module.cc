@@ -16,6 +16,7 @@ NB_MODULE(_ext, m) {
   plucker::python::BindPipeline(m);
   plucker::python::BindMatching(m);
   plucker::python::BindLineMaps(m);
+  plucker::python::BindAlignment(m);
 #ifdef PLUCKER_PYTHON_WITH_OPENCV
   plucker::python::BindDetection(m);
 #endif

@@ -64,6 +64,8 @@ from ._ext import (
     BundleAdjustmentOptions,
     BundleAdjustmentSummary,
     evaluate,
+    ModelAlignment,
+    align_models,
     simulate,
     line_track_views,
     point_track_views,
