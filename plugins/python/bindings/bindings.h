@@ -15,5 +15,6 @@ void BindMatching(nanobind::module_& m);   // LineMatchingOptions, match_lines
 void BindMapping(nanobind::module_& m);    // map_lines (only with OpenCV)
 void BindLineMaps(nanobind::module_& m);   // export_line_map, import_line_map (OBJ, PLY, LIMAP, Line3D++, VGG)
 void BindAlignment(nanobind::module_& m);  // ModelAlignment, align_models (evaluate's similarity)
+void BindImageMaps(nanobind::module_& m);  // read_image_maps (image_maps.txt)
 
 }  // namespace plucker::python

@@ -17,6 +17,7 @@ NB_MODULE(_ext, m) {
   plucker::python::BindMatching(m);
   plucker::python::BindLineMaps(m);
   plucker::python::BindAlignment(m);
+  plucker::python::BindImageMaps(m);
 #ifdef PLUCKER_PYTHON_WITH_OPENCV
   plucker::python::BindDetection(m);
 #endif

@@ -55,6 +55,7 @@ from ._ext import (
     LineTrack,
     LineTrackElement,
     camera_model_names,
+    read_image_maps,
     INVALID_POINT3D_ID,
     INVALID_LINE3D_ID,
     # pipeline
