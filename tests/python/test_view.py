@@ -93,9 +93,12 @@ def _read_with_dataframe(path, dataframe):
         if index.name in ("log_time", "log_tick"):
             continue
         for row in rows(index.name):
+            cells = {}  # entity → its components in this row
             for entity, component, name in columns:
                 if name not in static_columns and row.get(name) is not None:
-                    timed.setdefault(entity, []).append(({index.name: row[index.name]}, {component: row[name]}))
+                    cells.setdefault(entity, {})[component] = row[name]
+            for entity, values in cells.items():
+                timed.setdefault(entity, []).append(({index.name: row[index.name]}, values))
     return Recording(static, timed)
 
 
@@ -317,8 +320,13 @@ def test_stages_go_on_a_timeline(planes_triangulated, planes_input, tmp_path):
 
     _, recording = write_recording(tmp_path / "stages.rrd", log)
     assert "/lines" not in recording.static  # timed, not static: the slider steps through the stages
-    stages = {times["stage"] for times, cells in recording.timed["/lines"] if "LineStrips3D:strips" in cells}
+    stages = {times["stage"] for times, cells in recording.timed["/lines"] if cells.get("LineStrips3D:strips")}
     assert stages == {plucker.view.STAGES.index("triangulated")}
+    # The matched stage has no 3D lines: it clears the entity rather than leaving it out, so that
+    # stepping back from "triangulated" does not keep showing lines.
+    # (rerun.chunk shows the Clear itself, rerun.dataframe its effect, an empty list of strips.)
+    cleared = {times["stage"] for times, cells in recording.timed["/lines"] if not cells.get("LineStrips3D:strips")}
+    assert cleared == {plucker.view.STAGES.index("matched")}
     point_stages = {times["stage"] for times, _ in recording.timed["/points"]}
     assert point_stages == {plucker.view.STAGES.index("matched"), plucker.view.STAGES.index("triangulated")}
     with pytest.raises(ValueError, match="stage"):

@@ -239,6 +239,12 @@ def log_model(
     def log(path, *archetypes):
         rr.log(path, *archetypes, static=static, recording=recording)
 
+    def clear(path):
+        # Nothing of this kind at this stage: on the timeline, clear what an earlier stage logged there
+        # (rerun shows an entity's latest value); statically there is nothing to clear.
+        if not static:
+            rr.log(path, rr.Clear(recursive=False), recording=recording)
+
     view = ModelView(root=root)
     if not root:
         rr.log("/", rr.ViewCoordinates.RIGHT_HAND_Y_DOWN, static=True, recording=recording)
@@ -260,6 +266,8 @@ def log_model(
             rr.Points3D(model.points3D_xyz(), colors=point_colors),
             rr.AnyValues(point3D_id=point_ids, error=point_errors, track_length=track_lengths),
         )
+    else:
+        clear(_entity(root, "points"))
     view.points = len(point_ids)
 
     # Lines: one strip p1 → p2 each, in the chosen colour; the same colour marks their 2D segments.
@@ -276,6 +284,8 @@ def log_model(
                 track_length=np.array([len(line.track) for line in model.lines3D.values()], dtype=np.int64),
             ),
         )
+    else:
+        clear(_entity(root, "lines"))
     view.lines = len(line_ids)
     color_of_line = {int(i): c for i, c in zip(line_ids, line_colors)}
     index_of_line = {int(i): k for k, i in enumerate(line_ids)}
@@ -331,6 +341,8 @@ def log_model(
                 rr.Points2D(_to_pixels(to_image, image.points2D_xy[observed]), colors=[[34, 138, 167]]),
                 rr.AnyValues(point3D_id=keypoint_ids[observed]),
             )
+        else:
+            clear(_entity(entity, "image", "keypoints"))
 
         mine = segment_ids[:, 0] == image_id if len(segment_ids) else np.zeros(0, dtype=bool)
         if mine.any():
@@ -342,6 +354,8 @@ def log_model(
                 rr.LineStrips2D(_to_pixels(to_image, segment_ends[mine]), colors=colors),
                 rr.AnyValues(segment_id=segment_ids[mine, 1], line3D_id=segment_ids[mine, 2]),
             )
+        else:
+            clear(_entity(entity, "image", "segments"))
         view.segments[image.name] = int(mine.sum())
 
         seen = sorted(lines_in_image.get(image_id, ()))
@@ -354,6 +368,8 @@ def log_model(
                 ),
                 rr.AnyValues(line3D_id=line_ids[np.asarray(seen)[kept]]),
             )
+        else:
+            clear(_entity(entity, "image", "lines"))
         view.reprojected[image.name] = len(strips)
 
     description = _describe(model, view, color, ranges, stage)
