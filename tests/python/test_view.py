@@ -113,7 +113,9 @@ def read_recording(path):
     try:
         import rerun.dataframe as dataframe
     except ImportError:
-        pytest.skip(f"rerun-sdk {rr.__version__} cannot read a recording back (neither rerun.chunk nor rerun.dataframe)")
+        pytest.skip(
+            f"rerun-sdk {rr.__version__} cannot read a recording back (neither rerun.chunk nor rerun.dataframe)"
+        )
     return _read_with_dataframe(path, dataframe)
 
 
@@ -188,7 +190,9 @@ def check_layout(recording, model, rr, root="/", with_pixels=None):
     assert len(strips) == len(model.lines3D)
     assert all(len(strip) == 2 for strip in strips)
     assert sorted(recording.get(prefix + "lines", "line3D_id")) == sorted(model.lines3D.keys())
-    line_colors = dict(zip(recording.get(prefix + "lines", "line3D_id"), recording.get(prefix + "lines", "LineStrips3D:colors")))
+    line_colors = dict(
+        zip(recording.get(prefix + "lines", "line3D_id"), recording.get(prefix + "lines", "LineStrips3D:colors"))
+    )
     for image_id, image in model.images.items():
         camera_path = prefix + "camera/" + rr.escape_entity_path_part(image.name)
         assert camera_path in cameras
@@ -267,10 +271,9 @@ def test_the_recorded_cameras_reproduce_the_reprojection_errors(planes_triangula
             in_cam = rotation @ xyz[point_id] + translation
             projected = (K @ in_cam)[:2] / in_cam[2]
             point_sum[point_id] += np.linalg.norm(projected - pixel)
-        strips = dict(zip(recording.get(path + "/image/lines", "line3D_id"), recording.get(path + "/image/lines", "LineStrips2D:strips")))
-        segments = zip(
-            recording.get(path + "/image/segments", "line3D_id"), recording.get(path + "/image/segments", "LineStrips2D:strips")
-        )
+        lines_path, segments_path = path + "/image/lines", path + "/image/segments"
+        strips = dict(zip(recording.get(lines_path, "line3D_id"), recording.get(lines_path, "LineStrips2D:strips")))
+        segments = zip(recording.get(segments_path, "line3D_id"), recording.get(segments_path, "LineStrips2D:strips"))
         for line_id, segment in segments:
             if line_id in strips:
                 a, b = np.asarray(strips[line_id][0]), np.asarray(strips[line_id][-1])
@@ -357,7 +360,8 @@ def test_images_are_shown_in_their_cameras(planes_triangulated, tmp_path):
     for image in model.images.values():
         if image.name != names[0]:
             camera = model.cameras[image.camera_id]
-            assert len(single(recording.get(image_path(rr, image) + "/image", "Image:buffer"))) == camera.width * camera.height
+            buffer = single(recording.get(image_path(rr, image) + "/image", "Image:buffer"))
+            assert len(buffer) == camera.width * camera.height
 
 
 def test_the_command_line_writes_a_recording(planes_triangulated, planes_reference, tmp_path):
@@ -380,6 +384,20 @@ def test_the_command_line_writes_a_recording(planes_triangulated, planes_referen
     result = run_python("-m", "plucker.view", tmp_path / "nowhere", "--output", tmp_path / "bad.rrd")
     assert result.returncode == 1 and "nowhere" in result.stderr
     assert not (tmp_path / "bad.rrd").exists()
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="a Linux check (DISPLAY, WAYLAND_DISPLAY)")
+def test_spawning_without_a_display_says_to_write_a_file(planes_reference):
+    pytest.importorskip("rerun", reason="rerun-sdk is not installed (pip install .[viz])")
+    environment = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    result = subprocess.run(
+        [sys.executable, "-m", "plucker.view", str(planes_reference), "--spawn"],
+        capture_output=True,
+        text=True,
+        env=environment,
+    )
+    assert result.returncode == 1
+    assert "no display" in result.stderr and "--output" in result.stderr
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -438,7 +456,8 @@ def test_align_models_recovers_a_known_similarity(planes_triangulated):
         assert alignment.correspondences == correspondences
         assert alignment.rms < 1e-9
         # reference_from_estimate undoes the move.
-        np.testing.assert_allclose(alignment.reference_from_estimate @ similarity_matrix(*SIMILARITY), np.eye(4), atol=1e-9)
+        undone = alignment.reference_from_estimate @ similarity_matrix(*SIMILARITY)
+        np.testing.assert_allclose(undone, np.eye(4), atol=1e-9)
         # The same numbers as evaluate's (it aligns with the same function).
         report = plucker.evaluate(planes_triangulated, estimate, align=method)
         assert report["alignment_correspondences"] == alignment.correspondences
@@ -490,7 +509,9 @@ def test_the_vgg_house_with_its_images(tmp_path, cli):
     rr = pytest.importorskip("rerun", reason="rerun-sdk is not installed (pip install .[viz])")
     cli("import-vgg", "--input", HOUSE, "--output", tmp_path / "vgg", "--quiet")
     reference = tmp_path / "vgg" / "reference"
-    result = run_python("-m", "plucker.view", reference, "--images", HOUSE / "images", "--output", tmp_path / "house.rrd")
+    result = run_python(
+        "-m", "plucker.view", reference, "--images", HOUSE / "images", "--output", tmp_path / "house.rrd"
+    )
     assert result.returncode == 0, result.stderr
     model = plucker.Reconstruction.read(reference)
     assert len(model.images) == 10 and len(model.lines3D) > 0

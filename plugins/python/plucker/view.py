@@ -38,7 +38,9 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 import pathlib
+import shutil
 import sys
 
 import numpy as np
@@ -466,6 +468,19 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _spawn_viewer(rr) -> None:
+    # Without a display the viewer starts, fails to open its window and the data is dropped, while
+    # rr.spawn returns as if all went well: refuse up front instead, so the user is told to write a file.
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise RuntimeError("no display (neither DISPLAY nor WAYLAND_DISPLAY is set)")
+    # rerun-sdk installs the viewer (`rerun`) beside the interpreter; a venv used without activating it
+    # does not have that folder on PATH, where rr.spawn looks.
+    beside = pathlib.Path(sys.executable).parent
+    if shutil.which("rerun") is None and (beside / "rerun").is_file():
+        os.environ["PATH"] = f"{beside}{os.pathsep}{os.environ.get('PATH', '')}"
+    rr.spawn()
+
+
 def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     try:
@@ -490,7 +505,12 @@ def main(argv=None) -> int:
     if args.output:
         rr.save(args.output)
     else:
-        rr.spawn()
+        try:
+            _spawn_viewer(rr)
+        except RuntimeError as error:
+            print(f"plucker.view: could not start the rerun viewer: {error}", file=sys.stderr)
+            print("plucker.view: write a file instead (--output model.rrd) and open it with rerun", file=sys.stderr)
+            return 1
     if other is None:
         views = [log_model(model, images=args.images, image_maps=image_maps, color=args.color)]
         summary = ""
