@@ -24,7 +24,9 @@ int Refine(const RefineArgs& args) {
   if (const int rc = ApplyOutputPolicy(args.paths, "refine", &lock)) return rc;
   ModelInput input;
   if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, "refine")) return 1;
-  if (!RefineStep(ToBundleAdjustmentOptions(args.refine), args.quiet, &input.model, "refine")) return 1;
+  if (!RefineStep(ToBundleAdjustmentOptions(args.refine), ToObservationFilter(args.refine), args.quiet, &input.model,
+                  "refine"))
+    return 1;
   return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "refine", input.maps) ? 0 : 1;
 }
 

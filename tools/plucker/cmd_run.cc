@@ -34,6 +34,7 @@ struct PipelineOptions {
   TriangulateOptions triangulate;
   bool refine = true;
   BundleAdjustmentOptions refinement;
+  std::optional<model::ObservationFilterOptions> filter;
   std::string images;
   LineDetectionFlags detection;
   matching::LineMatchingOptions matching;
@@ -44,6 +45,7 @@ steps::RunOptions ToRunOptions(const PipelineOptions& options, colmap::ModelForm
   run.triangulate = options.triangulate;
   run.refine = options.refine;
   run.refinement = options.refinement;
+  run.filter = options.filter;
   run.images = options.images;
   run.output_format = format;
   run.map.matching = options.matching;
@@ -150,6 +152,7 @@ int Run(const RunArgs& args) {
   options.triangulate = args.triangulate;
   options.refine = !args.no_refine;
   options.refinement = ToBundleAdjustmentOptions(args.refine);
+  options.filter = ToObservationFilter(args.refine);
   options.images = args.images;
   options.detection = args.detection;
   options.matching = args.matching;

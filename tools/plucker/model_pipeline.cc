@@ -142,6 +142,17 @@ void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* 
   if (quiet) return;
   std::cerr << report.summary.Report();
   // How far the cameras moved, when they could (the summary says cost and RMS only).
+  if (report.filtered) {
+    const auto print = [](const char* kind, const model::ObservationFilterKindReport& f) {
+      if (f.observations == 0) return;
+      std::fprintf(stderr,
+                   "  filtered between passes, %s: sigma %.3f px, threshold %.3f px: %d of %d observations out, %d %s "
+                   "removed\n",
+                   kind, f.sigma_px, f.threshold_px, f.observations_removed, f.observations, f.tracks_removed, kind);
+    };
+    print("points", report.filter.points);
+    print("lines", report.filter.lines);
+  }
   const steps::CameraMotion& m = report.motion;
   if (m.poses.max_center > 0.0 || m.poses.max_rotation_deg > 0.0) {
     std::fprintf(stderr,
@@ -154,11 +165,13 @@ void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* 
   }
 }
 
-bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reconstruction* model,
-                const char* command) {
+bool RefineStep(const BundleAdjustmentOptions& options, const std::optional<model::ObservationFilterOptions>& filter,
+                bool quiet, colmap::Reconstruction* model, const char* command) {
   Progress progress(quiet);
   steps::RefineReport report;
-  const Status status = steps::Refine(options, model, &report, progress.AsStageProgress());
+  const Status status = filter
+                            ? steps::RefineWithFiltering(options, *filter, model, &report, progress.AsStageProgress())
+                            : steps::Refine(options, model, &report, progress.AsStageProgress());
   progress.Done();
   if (!Say(status, command)) return false;
   PrintRefinement(report, quiet, command);

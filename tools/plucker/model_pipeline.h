@@ -4,6 +4,7 @@
 // library's steps (plugins/steps: the input/output rules of model_io.h, Triangulate, Refine, Run): each
 // "...OrSay" calls one and prints its message as "plucker COMMAND: message". Their options are declared
 // in options_*.h.
+#include <optional>
 #include <string>
 
 #include <vector>
@@ -101,7 +102,8 @@ void PrintTriangulation(const steps::TriangulateReport& report, bool quiet, cons
 
 // steps::Refine with a progress line; prints the unobservable points and lines and the summary. False
 // (message printed) if it refused or failed.
-bool RefineStep(const BundleAdjustmentOptions& options, bool quiet, colmap::Reconstruction* model, const char* command);
+bool RefineStep(const BundleAdjustmentOptions& options, const std::optional<model::ObservationFilterOptions>& filter,
+                bool quiet, colmap::Reconstruction* model, const char* command);
 void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* command);
 
 // Simulates into DIR/input and DIR/reference under the output policy; returns the exit code. Takes the

@@ -72,6 +72,14 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
       ->type_name("LOSS")
       ->check(loss_spec)
       ->group(group);
+  app->add_flag("--filter-outliers", flags->filter_outliers,
+                "solve, take out the observations above max(1 px, K sigma) of their kind (sigma from the median "
+                "residual), solve again (COLMAP's filtering between passes, with a measured threshold)")
+      ->group(group);
+  app->add_option("--filter-sigmas", flags->filter_sigmas, "--filter-outliers' K")
+      ->type_name("K")
+      ->check(FiniteInRange(0.0, 1000.0))
+      ->group(group);
   app->add_option("--line-weight", flags->line_weight,
                   "every line residual's cost times this, against the points' (after its loss)")
       ->type_name("W")
@@ -87,6 +95,13 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
       ->type_name("N")
       ->check(IntegerInRange(0, kMaxThreads))
       ->group(group);
+}
+
+std::optional<model::ObservationFilterOptions> ToObservationFilter(const RefineFlags& flags) {
+  if (!flags.filter_outliers) return std::nullopt;
+  model::ObservationFilterOptions filter;
+  filter.sigma_multiple = flags.filter_sigmas;
+  return filter;
 }
 
 BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {

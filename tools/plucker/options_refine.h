@@ -3,12 +3,16 @@
 // The bundle-adjustment options shared by `refine` and `run`: --refine-poses, --refine-intrinsics (COLMAP's
 // default: focal length and extra parameters, principal point held), --refine-focal,
 // --refine-principal-point, --refine-extra-params, --loss none|huber[:PX]|cauchy[:PX], --point-loss and
-// --line-loss (each kind's own, default --loss), --line-weight W, --solver
+// --line-loss (each kind's own, default --loss), --line-weight W, --filter-outliers [--filter-sigmas K],
+// --solver
 // auto|sparse_schur|dense_schur|iterative_schur, --threads N, --verbose (Ceres' own
 // log). Points and lines are always refined. Values are checked at parse time, so the conversion cannot fail.
 #include <string>
 
+#include <optional>
+
 #include "plucker/ceres/bundle_adjuster.h"
+#include "plucker/model/observation_filter.h"
 
 namespace CLI {
 class App;
@@ -27,12 +31,16 @@ struct RefineFlags {
   std::string point_loss;  // empty: --loss
   std::string line_loss;   // empty: --loss
   double line_weight = 1.0;
+  bool filter_outliers = false;  // two passes with filtering between them (model/observation_filter.h)
+  double filter_sigmas = 3.0;
   std::string solver = "auto";  // ChooseLinearSolver (plucker/ceres/linear_solver_choice.h)
   int threads = 0;              // 0: the machine's cores
 };
 
 void AddRefineOptions(CLI::App* app, RefineFlags* flags);
 BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags);
+// The filter between passes, or nullopt for one pass (--filter-outliers not given).
+std::optional<model::ObservationFilterOptions> ToObservationFilter(const RefineFlags& flags);
 
 // "none", "huber", "cauchy", optionally with ":PX", the scale in pixels (a positive finite number;
 // default 1). False with a message that continues "--loss ..." on anything else.

@@ -91,5 +91,25 @@ Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction*
   return Status::Ok();
 }
 
+Status RefineWithFiltering(const BundleAdjustmentOptions& options, const model::ObservationFilterOptions& filter,
+                           colmap::Reconstruction* model, RefineReport* report, const StageProgress& progress) {
+  *report = RefineReport();
+  colmap::Reconstruction work = *model;
+  RefineReport first;
+  if (Status status = Refine(options, &work, &first, progress); !status.ok()) return status;
+  const model::ObservationFilterReport filtered = model::FilterObservations(filter, &work);
+  RefineReport second;
+  if (Status status = Refine(options, &work, &second, progress); !status.ok()) {
+    return Status::Error(status.message() + " (second pass, after filtering)");
+  }
+  *report = std::move(second);
+  report->filtered = true;
+  report->first_pass = std::move(first.summary);
+  report->filter = filtered;
+  report->motion = MotionBetween(CamerasAndPoses(*model), work);
+  *model = std::move(work);
+  return Status::Ok();
+}
+
 }  // namespace steps
 }  // namespace plucker

@@ -19,6 +19,7 @@
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/evaluation/camera_comparison.h"
+#include "plucker/model/observation_filter.h"
 #include "plucker/steps/stage_progress.h"
 
 namespace plucker {
@@ -40,7 +41,18 @@ struct RefineReport {
   CameraMotion motion;
   // Points and lines seen from fewer than two distinct centres, left as they were, one message each.
   std::vector<std::string> warnings;
+  // RefineWithFiltering only: the first pass's summary and what the filter took out; `summary` is then
+  // the second pass's, and `motion` goes from the input to the end.
+  bool filtered = false;
+  BundleAdjustmentSummary first_pass;
+  model::ObservationFilterReport filter;
 };
+
+// Two passes with filtering between them (model/observation_filter.h): Refine, FilterObservations,
+// Refine again from where the first pass left the model. The model is changed only when both passes
+// succeed.
+Status RefineWithFiltering(const BundleAdjustmentOptions& options, const model::ObservationFilterOptions& filter,
+                           colmap::Reconstruction* model, RefineReport* report, const StageProgress& progress = {});
 
 // Runs the adjuster; afterwards the lines' extents follow their observations again (poses and lines
 // moved). An error, with the model untouched, when the adjuster refuses the model or Ceres fails.

@@ -139,7 +139,9 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
       options.triangulate.point_method == "trifocal" || options.triangulate.point_method == "ml";
   const bool lines_at_optimum = !report->mapped && options.triangulate.line_method == "ml";
   if (options.refine) {
-    report->refinement_skipped = NoOpRefinementReason(options.refinement, model, points_at_optimum, lines_at_optimum);
+    // Filtering between passes can move a model that one pass would leave where it is.
+    report->refinement_skipped =
+        options.filter ? "" : NoOpRefinementReason(options.refinement, model, points_at_optimum, lines_at_optimum);
     if (report->refinement_skipped.empty() && options.evaluate_before_refinement && !reference_dir.empty()) {
       if (Status status = EvaluateAgainst(reference, model, report->mapped, &report->evaluation_before); !status.ok()) {
         return Fail(report, RunReport::Failed::kEvaluation, status);
@@ -147,7 +149,10 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
       report->evaluated_before = true;
     }
     if (report->refinement_skipped.empty()) {
-      if (Status status = Refine(options.refinement, &model, &report->refinement, progress); !status.ok()) {
+      const Status status = options.filter ? RefineWithFiltering(options.refinement, *options.filter, &model,
+                                                                 &report->refinement, progress)
+                                           : Refine(options.refinement, &model, &report->refinement, progress);
+      if (!status.ok()) {
         return Fail(report, RunReport::Failed::kRefinement, status);
       }
       report->refined = true;

@@ -40,6 +40,8 @@ struct RunOptions {
   TriangulateOptions triangulate;
   bool refine = true;
   BundleAdjustmentOptions refinement;
+  // Two passes with observation filtering between them (RefineWithFiltering); one pass when unset.
+  std::optional<model::ObservationFilterOptions> filter;
   // A model without line tracks gets a line map first: detected in `images` when given, else matched
   // from its own segments. `map.line_method` is set from triangulate.line_method. A build without
   // OpenCV cannot detect: `images` is then an error.
