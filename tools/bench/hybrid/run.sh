@@ -23,7 +23,7 @@ WORK="${BENCH_WORK:-$REPO/../bench-hybrid}"  # outside the repository: models an
 SHARED="$REPO/../shared"
 PLUCKER="$REPO/build/bin/plucker"
 SCENES="castle-P30,Herz-Jesus-P25,model_house"
-CONFIGS="a,b,c,d,e,f,g,h"
+CONFIGS="a,b,c,d,e,f,g,h,i,j"
 REPEATS=3
 THREADS=2
 LOCK="${BENCH_LOCK-/tmp/plucker-heavy.lock}"  # --lock "" runs without one
@@ -199,6 +199,16 @@ run_config() {
        # Each kind its own loss: the plain loss on COLMAP's filtered points, Cauchy on the lines.
        run_repeated f3_lines_pp_kind_losses out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
          --refine-principal-point --point-loss none --line-loss cauchy:1 --threads "$THREADS" ;;
+    # Filtering between two passes (--filter-outliers) instead of a robust loss: points only, then the
+    # lines of configuration f (run f first).
+    i) run_repeated i_points_pp_filter out "$PLUCKER" refine --input "$M" --output @OUT@ "${refine_flags[@]}" \
+         --refine-principal-point --filter-outliers --threads "$THREADS" ;;
+    j) local L="$RUNS/f_map_lines/lines"
+       [[ -d "$L" ]] || { say "$SCENE: configuration j needs f's map ($L)"; return 1; }
+       run_repeated j_lines_pp_filter out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
+         --refine-principal-point --filter-outliers --threads "$THREADS"
+       run_repeated j2_lines_pp_filter_line_cauchy out "$PLUCKER" refine --input "$L" --output @OUT@ \
+         "${refine_flags[@]}" --refine-principal-point --filter-outliers --line-loss cauchy:1 --threads "$THREADS" ;;
     g) run_repeated g_run_images out "$PLUCKER" run --input "$M" --images "$I" --output @OUT@ \
          "${refine_flags[@]}" --refine-principal-point --threads "$THREADS" ;;
     h) run_repeated h_run_no_images out "$PLUCKER" run --input "$M" --output @OUT@ \

@@ -31,6 +31,9 @@ CONFIGS = [
     ("f1_lines_pp", "f1", "map-lines, then refine lines+points, pp freed, plain loss", ["out"]),
     ("f2_lines_pp_cauchy", "f2", "map-lines, then refine lines+points, pp freed, cauchy:1", ["out"]),
     ("f3_lines_pp_kind_losses", "f3", "map-lines, then refine lines+points, pp freed, plain points, cauchy:1 lines", ["out"]),
+    ("i_points_pp_filter", "i", "c + --filter-outliers (plain loss, filtered between two passes)", ["out"]),
+    ("j_lines_pp_filter", "j", "map-lines, then refine lines+points, pp freed, plain loss, --filter-outliers", ["out"]),
+    ("j2_lines_pp_filter_line_cauchy", "j2", "j + cauchy:1 on lines", ["out"]),
     ("g_run_images", "g", "run --images (one command, lines), pp freed", ["out"]),
     ("h_run_no_images", "h", "run without --images (points only), pp freed", ["out"]),
 ]
@@ -93,7 +96,7 @@ def rows_for_scene(work, scene):
     for row in rows:
         t = row.get("time_s")
         total = t
-        if row["config"] in ("f1", "f2") and t is not None and times.get("f0") is not None:
+        if row["config"] in ("f1", "f2", "f3", "j", "j2") and t is not None and times.get("f0") is not None:
             total = t + times["f0"]  # the line map is part of the configuration's cost
         row["time_total_s"] = total
         if base and total is not None:
