@@ -26,6 +26,18 @@ colmap::Reconstruction TrueGeometryNoisyObservations() {
   colmap::Reconstruction input, reference;
   std::string error;
   EXPECT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
+  // The reference's geometry (true poses, points, lines) with the input's noisy observations.
+  for (auto& [id, image] : reference.images) {
+    const colmap::Image& noisy = input.images.at(id);
+    EXPECT_EQ(noisy.points2D.size(), image.points2D.size());
+    for (size_t k = 0; k < image.points2D.size() && k < noisy.points2D.size(); ++k) {
+      image.points2D[k].xy = noisy.points2D[k].xy;
+    }
+  }
+  for (auto& [key, segment] : reference.segments2D) {
+    segment.p1 = input.segments2D.at(key).p1;
+    segment.p2 = input.segments2D.at(key).p2;
+  }
   return reference;
 }
 
@@ -58,7 +70,8 @@ TEST(ObservationFilterTest, ScaleIsTheNoiseModelsAndCleanObservationsStay) {
 
 TEST(ObservationFilterTest, FarObservationsLeaveAndShortTracksGo) {
   colmap::Reconstruction model = TrueGeometryNoisyObservations();
-  // Every 20th point's first observation and every 10th line's first segment moved 15 px.
+  // Every 20th point's first observation and every 10th line's first segment moved 15 px (a segment
+  // across itself).
   std::set<std::pair<colmap::image_t, colmap::point2D_t>> moved_points;
   for (auto& [id, point] : model.points3D) {
     if (id % 20 != 0) continue;
@@ -70,8 +83,10 @@ TEST(ObservationFilterTest, FarObservationsLeaveAndShortTracksGo) {
   for (auto& [id, line] : model.lines3D) {
     if (id % 10 != 0) continue;
     colmap::LineSegment2D& s = model.segments2D.at({line.track.front().image_id, line.track.front().segment_id});
-    s.p1 += Eigen::Vector2d(0.0, 15.0);
-    s.p2 += Eigen::Vector2d(0.0, 15.0);
+    const Eigen::Vector2d along = (s.p2 - s.p1).normalized();
+    const Eigen::Vector2d across(-along.y(), along.x());  // across the segment: the distance it changes
+    s.p1 += 15.0 * across;
+    s.p2 += 15.0 * across;
     ++moved_segments;
   }
   // A point seen twice, one of them moved: the track falls below two images and the point goes.

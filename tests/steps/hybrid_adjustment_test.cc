@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -117,6 +118,59 @@ TEST(HybridAdjustmentTest, TheRobustLineLossHoldsAgainstOutlierTracks) {
                 static_cast<int>(seed), clean, plain, cauchy);
     EXPECT_GT(plain, 1.5 * clean) << "seed " << seed << ": the outliers should do visible harm";
     EXPECT_LT(cauchy - clean, 0.5 * (plain - clean)) << "seed " << seed << ": the robust loss undoes most of it";
+  }
+}
+
+// Every `every`-th point's first observation moved `px` pixels (a wrong feature match).
+Reconstruction WithOutlierPointObservations(Reconstruction model, int every, double px) {
+  for (auto& [id, point] : model.points3D) {
+    if (id % every != 0) continue;
+    const colmap::TrackElement& e = point.track.front();
+    const double angle = 0.7 * static_cast<double>(id);  // a direction that varies from point to point
+    model.images.at(e.image_id).points2D[e.point2D_idx].xy += px * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  }
+  return model;
+}
+
+// Triangulated, then refined with filtering between two passes (RefineWithFiltering); centre RMS.
+double CameraErrorFiltered(Reconstruction model, const Reconstruction& reference,
+                           const BundleAdjustmentOptions& options, model::ObservationFilterReport* filter) {
+  TriangulateReport triangulation;
+  EXPECT_TRUE(Triangulate(TriangulateOptions(), &model, &triangulation).ok());
+  RefineReport report;
+  const Status status = RefineWithFiltering(options, model::ObservationFilterOptions(), &model, &report);
+  EXPECT_TRUE(status.ok()) << status.message();
+  EXPECT_TRUE(report.filtered);
+  *filter = report.filter;
+  const evaluation::Alignment alignment =
+      evaluation::AlignEstimate(reference, model, evaluation::AlignmentMethod::kCameras);
+  EXPECT_TRUE(alignment.applied);
+  return evaluation::CompareCameras(reference, model, alignment.reference_from_estimate).center.rms;
+}
+
+// Filtering between passes under the plain loss: gross point outliers (10 % of the points, one wrong
+// observation each, 30 px) are taken out and the cameras come back near the clean result, and on clean
+// data the second pass changes next to nothing (no observation of a clean model is above ~5 σ).
+TEST(HybridAdjustmentTest, FilteringBetweenPassesHoldsAgainstOutlierObservations) {
+  for (uint64_t seed : {1, 2, 3}) {
+    const Scene scene = Simulate(/*points=*/200, /*lines=*/40, seed);
+    const Reconstruction corrupted = WithOutlierPointObservations(scene.input, /*every=*/10, /*px=*/30.0);
+    const double clean = CameraError(scene.input, scene.reference, PosesFree());
+    const double plain = CameraError(corrupted, scene.reference, PosesFree());
+    model::ObservationFilterReport clean_filter, corrupted_filter;
+    const double clean_filtered = CameraErrorFiltered(scene.input, scene.reference, PosesFree(), &clean_filter);
+    const double filtered = CameraErrorFiltered(corrupted, scene.reference, PosesFree(), &corrupted_filter);
+    std::printf(
+        "seed %d: centre RMS clean %.3e (filtered %.3e, %d observations out), 10%% outlier points: plain %.3e, "
+        "filtered %.3e (%d point observations out, threshold %.2f px)\n",
+        static_cast<int>(seed), clean, clean_filtered,
+        clean_filter.points.observations_removed + clean_filter.lines.observations_removed, plain, filtered,
+        corrupted_filter.points.observations_removed, corrupted_filter.points.threshold_px);
+    EXPECT_GT(plain, 1.3 * clean) << "seed " << seed << ": the outliers should do visible harm";
+    EXPECT_LT(filtered - clean, 0.3 * (plain - clean)) << "seed " << seed;
+    EXPECT_NEAR(clean_filtered, clean, 0.05 * clean) << "seed " << seed;
+    // The 20 moved ones, and good ones the first pass, pulled by them, left above the threshold.
+    EXPECT_GE(corrupted_filter.points.observations_removed, 20) << "seed " << seed;
   }
 }
 
