@@ -29,6 +29,7 @@ struct MapLinesArgs {
   LineDetectionFlags detection;
   matching::LineMatchingOptions matching;
   double max_segment_error = 1.5;
+  double max_line_length = 0.0;
   LineTriangulationOptions triangulation;
   int threads = 2;
   bool quiet = false;
@@ -67,6 +68,7 @@ int MapLines(const MapLinesArgs& args) {
   options.map.matching = args.matching;
   options.map.matching.min_segment_length_px = args.detection.min_length;
   options.map.max_segment_error_px = args.max_segment_error;
+  options.map.max_line_length_fraction = args.max_line_length;
   options.map.triangulation = args.triangulation;
   options.map.num_threads = args.threads;
   Progress progress(args.quiet);
@@ -124,6 +126,12 @@ Command AddMapLines(CLI::App* plucker) {
   sub->add_option("--images", args->images, "the directory holding the model's images")->required()->type_name("DIR");
   AddLineDetectionOptions(sub, &args->detection, /*with_threads=*/false);
   AddLineMatchingOptions(sub, &args->matching, /*with_min_length=*/false);
+  sub->add_option("--max-line-length", args->max_line_length,
+                  "drop lines longer than F x the scene's diagonal (the middle 98 % of the points; extents from "
+                  "near end-on views); 0: keep every line")
+      ->type_name("F")
+      ->check(FiniteAtLeast(0.0))
+      ->group("Line map");
   sub->add_option("--max-segment-error", args->max_segment_error,
                   "after refinement, segments farther than this from their line leave it (pixels)")
       ->type_name("PX")

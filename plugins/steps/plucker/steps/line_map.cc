@@ -82,7 +82,15 @@ std::string LineMapReport::Summary() const {
                 first_refinement.initial_rms_line_px, first_refinement.final_rms_line_px, outliers.segments_dropped,
                 outliers.tracks_dropped, images, images ? static_cast<double>(segments) / images : 0.0, lines,
                 line_segments, rms_px, seconds_matching, seconds_triangulation, seconds_refinement);
-  return out + buffer;
+  out += buffer;
+  if (overlong.lines_dropped > 0) {
+    std::snprintf(buffer, sizeof(buffer),
+                  "  %d lines longer than %.3g (of a scene %.3g across) dropped, %d segments freed: their extent "
+                  "came from near end-on views\n",
+                  overlong.lines_dropped, overlong.limit, overlong.scene_diagonal, overlong.segments_freed);
+    out += buffer;
+  }
+  return out;
 }
 
 Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
@@ -131,6 +139,7 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
     return Status::Error("line refinement failed: " + report->refinement.message);
   }
 
+  report->overlong = model::DropOverlongLines(options.max_line_length_fraction, &work);
   // Tracks that could not be triangulated again leave the map (their segments are in no track).
   for (auto& [key, segment] : work.segments2D) {
     if (segment.HasLine3D() && work.lines3D.count(segment.line3D_id) == 0) segment.line3D_id = colmap::kInvalidLine3DId;

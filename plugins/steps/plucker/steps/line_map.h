@@ -9,6 +9,7 @@
 //   4. drop         the segments the refined line still misses by more than max_segment_error_px, and
 //                   the tracks left in too few images (model/model_line_outliers.h)
 //   5. again        triangulate and refine what remains
+//   6. drop         lines longer than max_line_length_fraction × the scene's diagonal (overlong_lines.h)
 // The model keeps its cameras, poses and points; its segments get their LINE3D_IDs and lines3D holds the
 // refined lines. Steps report through `progress` (stage name, done, total) and the report.
 //
@@ -29,6 +30,7 @@
 #include "plucker/matching/match_model_lines.h"
 #include "plucker/model/model_line_outliers.h"
 #include "plucker/model/model_line_triangulation.h"
+#include "plucker/model/overlong_lines.h"
 #include "plucker/steps/stage_progress.h"
 
 namespace plucker {
@@ -44,6 +46,11 @@ struct LineMapOptions {
   double loss_scale_px = 1.0;
   // After refinement, segments with an endpoint farther than this from their line leave the track.
   double max_segment_error_px = 1.5;
+  // Then lines longer than this × the scene's diagonal leave the map (model/overlong_lines.h: extents
+  // fixed by near end-on views, which can stall a joint adjustment). 0 (the default) keeps them: at
+  // 0.5 the rule un-stalls the joint adjustment on Herz-Jesus-P25 but also drops two 11-view lines of
+  // VGG's house and one of its reference lines with them (docs/ceres.md), so it is opt-in.
+  double max_line_length_fraction = 0.0;
   int num_threads = 2;  // matching and refinement
 };
 
@@ -55,6 +62,7 @@ struct LineMapReport {
   model::LineOutlierReport outliers;
   model::ModelLineTriangulationReport triangulation;
   BundleAdjustmentSummary refinement;
+  model::OverlongLinesReport overlong;
   int images = 0;
   int segments = 0;
   int lines = 0;          // in the final map
