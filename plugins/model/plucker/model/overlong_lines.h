@@ -6,7 +6,10 @@
 // Strecha's scenes map-lines kept 13 and 34 such lines (about 1 %), up to 37× and 9× the scene's
 // diagonal, at ordinary reprojection errors. In a joint adjustment they are
 // poorly conditioned blocks that stall Levenberg–Marquardt: on Herz-Jesus-P25 the principal point moved
-// 0.3 px with them and 10.4 px (as without lines) once they were gone (docs/ceres.md).
+// 0.3 px with them and 10.4 px (as without lines) once the 34 longer than half the scene were gone
+// (docs/ceres.md). Length alone does not tell a bogus line from a long real one, though: on VGG's house
+// the same rule drops two lines seen in 11 views each. So the rule is opt-in (map-lines
+// --max-line-length); a rule from each line's conditioning is what should replace it.
 //
 // The scene's diagonal is that of the box holding the middle 98 % of the 3D points along each axis
 // (at least 10 points; else the camera centres'; 0 when neither spans anything, and then nothing is

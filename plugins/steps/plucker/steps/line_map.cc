@@ -85,8 +85,8 @@ std::string LineMapReport::Summary() const {
   out += buffer;
   if (overlong.lines_dropped > 0) {
     std::snprintf(buffer, sizeof(buffer),
-                  "  %d lines longer than %.3g (of a scene %.3g across) dropped, %d segments freed: their extent "
-                  "came from near end-on views\n",
+                  "  %d lines longer than %.3g (of a scene %.3g across) dropped, %d segments freed "
+                  "(--max-line-length)\n",
                   overlong.lines_dropped, overlong.limit, overlong.scene_diagonal, overlong.segments_freed);
     out += buffer;
   }
