@@ -174,6 +174,51 @@ TEST(HybridAdjustmentTest, FilteringBetweenPassesHoldsAgainstOutlierObservations
   }
 }
 
+// Issue 18, item 6: the principal point started 20 px off the truth is recovered with the lines in the
+// problem (and the poses, focal length and distortion free), under pose noise; points alone beside it. The truth is the
+// simulator's camera, read from the reference model (an independent source: the adjuster never sees it).
+TEST(HybridAdjustmentTest, ThePrincipalPointStartedTwentyPixelsOffIsRecoveredWithLines) {
+  simulation::SimulationOptions options;
+  options.scene = "box";
+  options.views = 12;
+  options.points = 60;
+  options.lines = 120;
+  options.noise_px = 0.5;
+  options.pose_noise_deg = 1.0;
+  options.pose_noise_frac = 0.01;
+  options.camera_model = "SIMPLE_RADIAL";
+  options.cameras = 1;
+  Scene scene;
+  std::string error;
+  ASSERT_TRUE(simulation::SimulateModels(options, &scene.input, &scene.reference, &error)) << error;
+  ASSERT_EQ(scene.input.cameras.size(), 1u);
+  colmap::Camera& camera = scene.input.cameras.begin()->second;
+  const std::vector<double> truth = scene.reference.cameras.begin()->second.params;  // f, cx, cy, k
+  camera.params[1] += 20.0;
+  BundleAdjustmentOptions refine = PosesFree();
+  refine.constant_intrinsics = false;
+  refine.refine_principal_point = true;
+  // The principal point's error after triangulating and refining `model`.
+  const auto principal_point_error = [&](Reconstruction model, const char* what) {
+    TriangulateReport triangulation;
+    EXPECT_TRUE(Triangulate(TriangulateOptions(), &model, &triangulation).ok());
+    RefineReport report;
+    EXPECT_TRUE(Refine(refine, &model, &report).ok());
+    const std::vector<double>& after = model.cameras.begin()->second.params;
+    std::printf("%s: principal point truth (%.2f, %.2f), start (%.2f, %.2f), refined (%.2f, %.2f); f %.2f -> %.2f\n",
+                what, truth[1], truth[2], truth[1] + 20.0, truth[2], after[1], after[2], truth[0], after[0]);
+    return std::hypot(after[1] - truth[1], after[2] - truth[2]);
+  };
+  const double with_lines = principal_point_error(scene.input, "points and lines");
+  const double points_only = principal_point_error(WithoutLines(scene.input), "points only");
+  // With the lines in the problem the principal point moves most of the way (less than a fifth of the
+  // 20 px left): the lines do not hold it where it started, the stall seen on Herz-Jesus-P25 with
+  // overlong lines. That lines recover it *better* than points is not claimed: here they do not
+  // (2.8 px against 1.8 px from the 60 points alone; docs/ceres.md).
+  EXPECT_LT(with_lines, 0.2 * 20.0);
+  EXPECT_LT(points_only, 0.2 * 20.0);
+}
+
 TEST(HybridAdjustmentTest, LineWeightScalesTheLinesCostOnly) {
   const Scene scene = Simulate(/*points=*/40, /*lines=*/40, 1);
   Reconstruction model = scene.input;
