@@ -54,14 +54,11 @@ int Overlay(const OverlayArgs& args) {
   for (const auto& [id, image] : model.images) {
     const std::string path = images + "/" + image.name;
     const colmap::Camera& camera = model.cameras.at(image.camera_id);
-    opencv::ImageReadOptions read;
+    opencv::ImageReadOptions read = opencv::CameraImageReadOptions(camera);
     read.colour = true;
-    read.expected_width = camera.width;
-    read.expected_height = camera.height;
-    read.camera = "camera " + std::to_string(camera.camera_id);
     cv::Mat original;
-    if (const Status status = opencv::ReadImageFile(path, read, &original); !status.ok()) {
-      std::cerr << "plucker overlay: skipped " << path << " (image " << id << "): " << status.message() << "\n";
+    if (const Status read_status = opencv::ReadImageFile(path, read, &original); !read_status.ok()) {
+      std::cerr << "plucker overlay: skipped " << path << " (image " << id << "): " << read_status.message() << "\n";
       ++missing;
       continue;
     }

@@ -169,9 +169,7 @@ bool RefineStep(const BundleAdjustmentOptions& options, const std::optional<mode
                 bool quiet, colmap::Reconstruction* model, const char* command) {
   Progress progress(quiet);
   steps::RefineReport report;
-  const Status status = filter
-                            ? steps::RefineWithFiltering(options, *filter, model, &report, progress.AsStageProgress())
-                            : steps::Refine(options, model, &report, progress.AsStageProgress());
+  const Status status = steps::RefineWithFiltering(options, filter, model, &report, progress.AsStageProgress());
   progress.Done();
   if (!Say(status, command)) return false;
   PrintRefinement(report, quiet, command);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 #include "plucker/geometry/projective_camera.h"
@@ -27,14 +28,11 @@ void Threshold(const ObservationFilterOptions& options, std::vector<double> resi
   kind->threshold_px = std::max(options.min_threshold_px, options.sigma_multiple * kind->sigma_px);
 }
 
-int DistinctImages(const std::vector<colmap::TrackElement>& track) {
+// TrackElement or LineTrackElement: both name their image by image_id.
+template <typename Element>
+int DistinctImages(const std::vector<Element>& track) {
   std::set<colmap::image_t> images;
-  for (const colmap::TrackElement& e : track) images.insert(e.image_id);
-  return static_cast<int>(images.size());
-}
-int DistinctImages(const std::vector<colmap::LineTrackElement>& track) {
-  std::set<colmap::image_t> images;
-  for (const colmap::LineTrackElement& e : track) images.insert(e.image_id);
+  for (const Element& e : track) images.insert(e.image_id);
   return static_cast<int>(images.size());
 }
 
@@ -68,68 +66,34 @@ double SegmentResidual(const ImageProjections& projections, const colmap::Recons
   return std::max(d1, d2);
 }
 
-void FilterPoints(const ObservationFilterOptions& options, const ImageProjections& projections,
-                  colmap::Reconstruction* model, ObservationFilterKindReport* report) {
+// One kind's filter over `tracks` (points3D or lines3D): every observation's residual once, the
+// threshold from all of them, then the observations above it unassigned and the tracks left in fewer
+// than two images removed. `residual(track, element)` and `unassign(element)` are the kind's.
+template <typename Tracks, typename Residual, typename Unassign>
+void FilterKind(const ObservationFilterOptions& options, Tracks* tracks, const Residual& residual,
+                const Unassign& unassign, ObservationFilterKindReport* report) {
   std::vector<double> residuals;
-  for (const auto& [id, point] : model->points3D) {
-    for (const colmap::TrackElement& e : point.track) residuals.push_back(PointResidual(projections, *model, point, e));
+  for (const auto& [id, feature] : *tracks) {
+    for (const auto& e : feature.track) residuals.push_back(residual(feature, e));
   }
   Threshold(options, residuals, report);
-  auto unassign = [&](const colmap::TrackElement& e) {
-    colmap::Image& image = model->images.at(e.image_id);
-    if (e.point2D_idx < image.points2D.size()) image.points2D[e.point2D_idx].point3D_id = colmap::kInvalidPoint3DId;
-  };
-  for (auto it = model->points3D.begin(); it != model->points3D.end();) {
-    colmap::Point3D& point = it->second;
-    std::vector<colmap::TrackElement> kept;
-    for (const colmap::TrackElement& e : point.track) {
-      if (PointResidual(projections, *model, point, e) > report->threshold_px) {
+  size_t next = 0;  // `residuals` in the same order as this walk
+  for (auto it = tracks->begin(); it != tracks->end();) {
+    auto& track = it->second.track;
+    std::remove_reference_t<decltype(track)> kept;
+    for (const auto& e : track) {
+      if (residuals[next++] > report->threshold_px) {
         unassign(e);
         ++report->observations_removed;
       } else {
         kept.push_back(e);
       }
     }
-    point.track = std::move(kept);
-    if (DistinctImages(point.track) < 2) {
-      for (const colmap::TrackElement& e : point.track) unassign(e);
+    track = std::move(kept);
+    if (DistinctImages(track) < 2) {
+      for (const auto& e : track) unassign(e);
       ++report->tracks_removed;
-      it = model->points3D.erase(it);
-    } else {
-      ++it;
-    }
-  }
-}
-
-void FilterLines(const ObservationFilterOptions& options, const ImageProjections& projections,
-                 colmap::Reconstruction* model, ObservationFilterKindReport* report) {
-  std::vector<double> residuals;
-  for (const auto& [id, line] : model->lines3D) {
-    for (const colmap::LineTrackElement& e : line.track) {
-      residuals.push_back(SegmentResidual(projections, *model, line, e));
-    }
-  }
-  Threshold(options, residuals, report);
-  auto unassign = [&](const colmap::LineTrackElement& e) {
-    const auto segment = model->segments2D.find({e.image_id, e.segment_id});
-    if (segment != model->segments2D.end()) segment->second.line3D_id = colmap::kInvalidLine3DId;
-  };
-  for (auto it = model->lines3D.begin(); it != model->lines3D.end();) {
-    colmap::Line3D& line = it->second;
-    std::vector<colmap::LineTrackElement> kept;
-    for (const colmap::LineTrackElement& e : line.track) {
-      if (SegmentResidual(projections, *model, line, e) > report->threshold_px) {
-        unassign(e);
-        ++report->observations_removed;
-      } else {
-        kept.push_back(e);
-      }
-    }
-    line.track = std::move(kept);
-    if (DistinctImages(line.track) < 2) {
-      for (const colmap::LineTrackElement& e : line.track) unassign(e);
-      ++report->tracks_removed;
-      it = model->lines3D.erase(it);
+      it = tracks->erase(it);
     } else {
       ++it;
     }
@@ -141,8 +105,26 @@ void FilterLines(const ObservationFilterOptions& options, const ImageProjections
 ObservationFilterReport FilterObservations(const ObservationFilterOptions& options, colmap::Reconstruction* model) {
   ObservationFilterReport report;
   const ImageProjections projections = MakeImageProjections(*model);
-  FilterPoints(options, projections, model, &report.points);
-  FilterLines(options, projections, model, &report.lines);
+  FilterKind(
+      options, &model->points3D,
+      [&](const colmap::Point3D& point, const colmap::TrackElement& e) {
+        return PointResidual(projections, *model, point, e);
+      },
+      [&](const colmap::TrackElement& e) {
+        colmap::Image& image = model->images.at(e.image_id);
+        if (e.point2D_idx < image.points2D.size()) image.points2D[e.point2D_idx].point3D_id = colmap::kInvalidPoint3DId;
+      },
+      &report.points);
+  FilterKind(
+      options, &model->lines3D,
+      [&](const colmap::Line3D& line, const colmap::LineTrackElement& e) {
+        return SegmentResidual(projections, *model, line, e);
+      },
+      [&](const colmap::LineTrackElement& e) {
+        const auto segment = model->segments2D.find({e.image_id, e.segment_id});
+        if (segment != model->segments2D.end()) segment->second.line3D_id = colmap::kInvalidLine3DId;
+      },
+      &report.lines);
   return report;
 }
 

@@ -88,6 +88,14 @@ Status Decode(const std::string& bytes, bool colour, cv::Mat* image) {
 
 }  // namespace
 
+ImageReadOptions CameraImageReadOptions(const colmap::Camera& camera) {
+  ImageReadOptions options;
+  options.expected_width = camera.width;
+  options.expected_height = camera.height;
+  options.camera = "camera " + std::to_string(camera.camera_id);
+  return options;
+}
+
 Status ReadImageFile(const std::string& path, const ImageReadOptions& options, cv::Mat* image) {
   *image = cv::Mat();
   if (Status status = CheckRegularFile(path); !status.ok()) return status;

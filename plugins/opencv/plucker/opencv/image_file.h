@@ -19,6 +19,7 @@
 #include <opencv2/core.hpp>
 
 #include "plucker/base/status.h"
+#include "plucker/colmap/scene/camera.h"
 
 namespace plucker::opencv {
 
@@ -32,6 +33,9 @@ struct ImageReadOptions {
   uint64_t max_pixels = uint64_t{1} << 28;
   uint64_t max_file_bytes = uint64_t{1} << 31;
 };
+
+// The options for an image of `camera`: its width × height expected, the message naming it.
+ImageReadOptions CameraImageReadOptions(const colmap::Camera& camera);
 
 Status ReadImageFile(const std::string& path, const ImageReadOptions& options, cv::Mat* image);
 

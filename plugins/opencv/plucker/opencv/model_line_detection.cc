@@ -86,10 +86,7 @@ void DetectOneImage(const colmap::Reconstruction& model, const colmap::Image& im
   const std::string path = (fs::path(images_dir) / image.name).string();
   const std::string what = path + " (image " + std::to_string(image.image_id) + ")";
   const colmap::Camera& camera = model.cameras.at(image.camera_id);
-  ImageReadOptions read;
-  read.expected_width = camera.width;
-  read.expected_height = camera.height;
-  read.camera = "camera " + std::to_string(camera.camera_id);
+  ImageReadOptions read = CameraImageReadOptions(camera);
   read.max_pixels = options.max_image_pixels;
   cv::Mat original;
   if (const Status status = ReadImageFile(path, read, &original); !status.ok()) {

@@ -111,5 +111,12 @@ Status RefineWithFiltering(const BundleAdjustmentOptions& options, const model::
   return Status::Ok();
 }
 
+Status RefineWithFiltering(const BundleAdjustmentOptions& options,
+                           const std::optional<model::ObservationFilterOptions>& filter, colmap::Reconstruction* model,
+                           RefineReport* report, const StageProgress& progress) {
+  return filter ? RefineWithFiltering(options, *filter, model, report, progress)
+                : Refine(options, model, report, progress);
+}
+
 }  // namespace steps
 }  // namespace plucker

@@ -12,6 +12,7 @@
 //   if (!status.ok()) std::cerr << status.message() << "\n";   // refused or failed: model untouched
 //   std::cerr << report.summary.Report();
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,10 @@ struct RefineReport {
 // succeed.
 Status RefineWithFiltering(const BundleAdjustmentOptions& options, const model::ObservationFilterOptions& filter,
                            colmap::Reconstruction* model, RefineReport* report, const StageProgress& progress = {});
+// RefineWithFiltering with `filter`, Refine without: what `refine` and `run` do for --filter-outliers.
+Status RefineWithFiltering(const BundleAdjustmentOptions& options,
+                           const std::optional<model::ObservationFilterOptions>& filter, colmap::Reconstruction* model,
+                           RefineReport* report, const StageProgress& progress = {});
 
 // Runs the adjuster; afterwards the lines' extents follow their observations again (poses and lines
 // moved). An error, with the model untouched, when the adjuster refuses the model or Ceres fails.

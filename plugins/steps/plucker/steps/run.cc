@@ -149,9 +149,8 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
       report->evaluated_before = true;
     }
     if (report->refinement_skipped.empty()) {
-      const Status status = options.filter ? RefineWithFiltering(options.refinement, *options.filter, &model,
-                                                                 &report->refinement, progress)
-                                           : Refine(options.refinement, &model, &report->refinement, progress);
+      const Status status =
+          RefineWithFiltering(options.refinement, options.filter, &model, &report->refinement, progress);
       if (!status.ok()) {
         return Fail(report, RunReport::Failed::kRefinement, status);
       }
