@@ -184,7 +184,7 @@ TEST_F(CliTest, RefineRefusesBadOptions) {
   ASSERT_EQ(Plucker("simulate --quiet --output " + Path("sim")).status, 0);
   CommandResult run = Plucker("refine --input " + Path("sim/input") + " --output " + Path("out") + " --loss tukey");
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.output.find("--loss must be none, huber[:PX] or cauchy[:PX]"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--loss must be auto, none, huber[:PX] or cauchy[:PX]"), std::string::npos) << run.output;
   run = Plucker("refine --input " + Path("sim/input") + " --output " + Path("out") + " --loss huber:-1");
   EXPECT_EQ(run.status, 2);
   run = Plucker("refine --input " + Path("sim/input") + " --output " + Path("out") + " --solver cholesky");

@@ -141,6 +141,16 @@ void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* 
   for (const std::string& warning : report.warnings) std::cerr << "plucker " << command << ": " << warning << "\n";
   if (quiet) return;
   std::cerr << report.summary.Report();
+  if (report.losses.measured) {  // --loss auto: the scales it measured and chose
+    const auto print = [](const char* kind, const ResidualLoss& loss, const model::KindResidualScale& scale) {
+      if (scale.observations == 0) return;
+      std::fprintf(stderr, "  %s loss (auto): %s at %.3f px (residual scale %.3f px over %d observations)\n", kind,
+                   loss.loss == RobustLoss::kCauchy ? "cauchy" : "none", loss.scale_px, scale.sigma_px,
+                   scale.observations);
+    };
+    print("points", report.losses.point_loss, report.losses.scales.points);
+    print("lines", report.losses.line_loss, report.losses.scales.lines);
+  }
   // How far the cameras moved, when they could (the summary says cost and RMS only).
   if (report.filtered) {
     const auto print = [](const char* kind, const model::ObservationFilterKindReport& f) {

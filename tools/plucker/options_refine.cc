@@ -18,23 +18,6 @@ const char kIterativeSchur[] = "iterative_schur";
 
 }  // namespace
 
-bool ParseLossSpec(const std::string& text, RobustLoss* loss, double* scale_px, std::string* error) {
-  const size_t colon = text.find(':');
-  if (!ParseRobustLoss(text.substr(0, colon), loss)) {
-    *error = "must be none, huber[:PX] or cauchy[:PX], got '" + text + "'";
-    return false;
-  }
-  if (colon == std::string::npos) return true;
-  const std::string scale = text.substr(colon + 1);
-  char* end = nullptr;
-  *scale_px = std::strtod(scale.c_str(), &end);
-  if (scale.empty() || *end != '\0' || !(*scale_px > 0.0) || !std::isfinite(*scale_px)) {
-    *error = "--loss scale must be a positive number of pixels, got '" + scale + "'";
-    return false;
-  }
-  return true;
-}
-
 void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
   const char* group = "Refinement";
   app->add_flag("--refine-poses", flags->refine_poses,
@@ -52,13 +35,15 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
   app->add_flag("--verbose", flags->verbose, "let Ceres' own log through (every iteration, warnings)")->group(group);
   const CLI::Validator loss_spec(
       [](std::string& text) {
-        RobustLoss loss;
-        double scale = 1.0;
+        ResidualLoss loss;
         std::string error;
-        return ParseLossSpec(text, &loss, &scale, &error) ? std::string() : error;
+        return ParseResidualLoss(text, &loss, &error) ? std::string() : error;
       },
-      "none|huber[:PX]|cauchy[:PX]");
-  app->add_option("--loss", flags->loss, "robust loss on the reprojection errors; PX: where it flattens (default 1 px)")
+      "auto|none|huber[:PX]|cauchy[:PX]");
+  app->add_option(
+         "--loss", flags->loss,
+         "robust loss on the reprojection errors; PX: where it flattens (default 1 px); auto (default): Cauchy "
+         "flattening at max(1 px, twice each kind's residual scale, 1.4826 x median, measured before the solve)")
       ->type_name("LOSS")
       ->check(loss_spec)
       ->group(group);
@@ -114,12 +99,16 @@ BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
       !(options.refine_focal_length || options.refine_principal_point || options.refine_extra_params);
   options.verbose = flags.verbose;
   std::string error;
-  ParseLossSpec(flags.loss, &options.loss, &options.loss_scale_px, &error);  // checked at parse time
+  ResidualLoss shared;
+  ParseResidualLoss(flags.loss, &shared, &error);  // checked at parse time
+  options.loss = shared.loss;
+  options.loss_scale_px = shared.scale_px;
+  options.loss_automatic = shared.automatic;
   for (const auto& [text, kind] :
        {std::pair{&flags.point_loss, &options.point_loss}, std::pair{&flags.line_loss, &options.line_loss}}) {
     if (text->empty()) continue;
     ResidualLoss loss;
-    ParseLossSpec(*text, &loss.loss, &loss.scale_px, &error);  // checked at parse time
+    ParseResidualLoss(*text, &loss, &error);  // checked at parse time
     *kind = loss;
   }
   options.line_weight = flags.line_weight;

@@ -2,7 +2,8 @@
 
 // The bundle-adjustment options shared by `refine` and `run`: --refine-poses, --refine-intrinsics (COLMAP's
 // default: focal length and extra parameters, principal point held), --refine-focal,
-// --refine-principal-point, --refine-extra-params, --loss none|huber[:PX]|cauchy[:PX], --point-loss and
+// --refine-principal-point, --refine-extra-params, --loss auto|none|huber[:PX]|cauchy[:PX] (default auto), --point-loss
+// and
 // --line-loss (each kind's own, default --loss), --line-weight W, --filter-outliers [--filter-sigmas K],
 // --solver
 // auto|sparse_schur|dense_schur|iterative_schur, --threads N, --verbose (Ceres' own
@@ -27,9 +28,9 @@ struct RefineFlags {
   bool refine_principal_point = false;
   bool refine_extra_params = false;
   bool verbose = false;
-  std::string loss = "none";
-  std::string point_loss;  // empty: --loss
-  std::string line_loss;   // empty: --loss
+  std::string loss = "auto";  // ParseResidualLoss (bundle_adjustment_options.h)
+  std::string point_loss;     // empty: --loss
+  std::string line_loss;      // empty: --loss
   double line_weight = 1.0;
   bool filter_outliers = false;  // two passes with filtering between them (model/observation_filter.h)
   double filter_sigmas = 3.0;
@@ -41,9 +42,5 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags);
 BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags);
 // The filter between passes, or nullopt for one pass (--filter-outliers not given).
 std::optional<model::ObservationFilterOptions> ToObservationFilter(const RefineFlags& flags);
-
-// "none", "huber", "cauchy", optionally with ":PX", the scale in pixels (a positive finite number;
-// default 1). False with a message that continues "--loss ..." on anything else.
-bool ParseLossSpec(const std::string& text, RobustLoss* loss, double* scale_px, std::string* error);
 
 }  // namespace plucker::cli

@@ -97,40 +97,41 @@ TriangulationReport Triangulate(Reconstruction* model, const std::string& lines,
 // ---------------------------------------------------------------------------------------------------
 // refine
 
-std::string LossName(RobustLoss loss) {
-  switch (loss) {
+// The shared loss as the CLI writes it: "auto", "none", "huber" or "cauchy" (its scale: loss_scale_px).
+std::string LossName(const BundleAdjustmentOptions& o) {
+  if (o.loss_automatic) return "auto";
+  switch (o.loss) {
     case RobustLoss::kHuber: return "huber";
     case RobustLoss::kCauchy: return "cauchy";
     default: return "none";
   }
 }
 
-// A kind's own loss as the CLI writes it ("cauchy:2"), None when unset (the shared `loss` applies).
-std::optional<std::string> KindLossSpec(const std::optional<ResidualLoss>& kind) {
-  if (!kind) return std::nullopt;
-  char scale[32];
-  std::snprintf(scale, sizeof(scale), "%.17g", kind->scale_px);
-  return LossName(kind->loss) + ":" + scale;
+void SetLossName(BundleAdjustmentOptions* o, const std::string& name) {
+  if (name == "auto") {
+    o->loss = RobustLoss::kCauchy;
+    o->loss_scale_px = 1.0;
+    o->loss_automatic = true;
+    return;
+  }
+  if (!ParseRobustLoss(name, &o->loss)) {
+    throw nb::value_error(("loss: expected \"auto\", \"none\", \"huber\" or \"cauchy\", got '" + name + "'").c_str());
+  }
+  o->loss_automatic = false;
 }
 
-// "none", "huber" or "cauchy", optionally ":PX" (a positive number of pixels, default 1); None unsets.
+// A kind's own loss as the CLI writes it ("cauchy:2", "auto"), None when unset (the shared `loss` applies).
+std::optional<std::string> KindLossSpec(const std::optional<ResidualLoss>& kind) {
+  if (!kind) return std::nullopt;
+  return ResidualLossSpec(*kind);
+}
+
+// ParseResidualLoss's specs; None unsets.
 void SetKindLoss(std::optional<ResidualLoss>* kind, const char* what, const std::optional<std::string>& spec) {
   if (!spec) return kind->reset();
   ResidualLoss loss;
-  const size_t colon = spec->find(':');
-  bool ok = ParseRobustLoss(spec->substr(0, colon), &loss.loss);
-  if (ok && colon != std::string::npos) {
-    const std::string scale = spec->substr(colon + 1);
-    char* end = nullptr;
-    loss.scale_px = std::strtod(scale.c_str(), &end);
-    ok = !scale.empty() && *end == '\0' && loss.scale_px > 0.0 && std::isfinite(loss.scale_px);
-  }
-  if (!ok) {
-    throw nb::value_error((std::string(what) +
-                           ": expected \"none\", \"huber[:PX]\" or \"cauchy[:PX]\" (PX > 0), or None, got '" + *spec +
-                           "'")
-                              .c_str());
-  }
+  std::string error;
+  if (!ParseResidualLoss(*spec, &loss, &error)) throw nb::value_error((std::string(what) + ": " + error).c_str());
   *kind = loss;
 }
 
@@ -191,13 +192,10 @@ constant_poses / constant_intrinsics for the same; --refine-focal, --refine-prin
       .def_rw("constant_points", &BundleAdjustmentOptions::constant_points)
       .def_rw("constant_lines", &BundleAdjustmentOptions::constant_lines)
       .def_prop_rw(
-          "loss", [](const BundleAdjustmentOptions& o) { return LossName(o.loss); },
-          [](BundleAdjustmentOptions& o, const std::string& name) {
-            if (!ParseRobustLoss(name, &o.loss)) {
-              throw nb::value_error(("loss: expected \"none\", \"huber\" or \"cauchy\", got '" + name + "'").c_str());
-            }
-          },
-          "\"none\", \"huber\" or \"cauchy\" (scale: loss_scale_px).")
+          "loss", [](const BundleAdjustmentOptions& o) { return LossName(o); },
+          [](BundleAdjustmentOptions& o, const std::string& name) { SetLossName(&o, name); },
+          "\"none\", \"huber\" or \"cauchy\" (scale: loss_scale_px), or \"auto\": Cauchy flattening at max(1 px, "
+          "twice each kind's residual scale, 1.4826 x median, measured before the solve).")
       .def_rw("loss_scale_px", &BundleAdjustmentOptions::loss_scale_px, "Where the robust loss flattens, pixels.")
       .def_prop_rw(
           "point_loss", [](const BundleAdjustmentOptions& o) { return KindLossSpec(o.point_loss); },

@@ -23,7 +23,7 @@ WORK="${BENCH_WORK:-$REPO/../bench-hybrid}"  # outside the repository: models an
 SHARED="$REPO/../shared"
 PLUCKER="$REPO/build/bin/plucker"
 SCENES="castle-P30,Herz-Jesus-P25,model_house"
-CONFIGS="a,b,c,d,e,f,g,h,i,j"
+CONFIGS="a,b,c,d,k,e,f,g,h,i,j"
 REPEATS=3
 THREADS=2
 LOCK="${BENCH_LOCK-/tmp/plucker-heavy.lock}"  # --lock "" runs without one
@@ -181,8 +181,11 @@ run_config() {
   case "$c" in
     a) mkdir -p "$RUNS/a_colmap"; rm -rf "$RUNS/a_colmap/out"; cp -r "$M" "$RUNS/a_colmap/out" ;;
     b) run_repeated b_points_pp_held out "$PLUCKER" refine --input "$M" --output @OUT@ "${refine_flags[@]}" \
-         --threads "$THREADS" ;;
+         --loss none --threads "$THREADS" ;;
     c) run_repeated c_points_pp out "$PLUCKER" refine --input "$M" --output @OUT@ "${refine_flags[@]}" \
+         --refine-principal-point --loss none --threads "$THREADS" ;;
+    # The default loss (auto: Cauchy at max(1 px, 2 sigma) of each kind's residuals), points only.
+    k) run_repeated k_points_pp_auto out "$PLUCKER" refine --input "$M" --output @OUT@ "${refine_flags[@]}" \
          --refine-principal-point --threads "$THREADS" ;;
     d) run_repeated d_points_pp_cauchy out "$PLUCKER" refine --input "$M" --output @OUT@ "${refine_flags[@]}" \
          --refine-principal-point --loss cauchy:1 --threads "$THREADS" ;;
@@ -193,22 +196,26 @@ run_config() {
          --threads "$THREADS"
        local L="$RUNS/f_map_lines/lines"
        run_repeated f1_lines_pp out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
-         --refine-principal-point --threads "$THREADS"
+         --refine-principal-point --loss none --threads "$THREADS"
        run_repeated f2_lines_pp_cauchy out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
          --refine-principal-point --loss cauchy:1 --threads "$THREADS"
        # Each kind its own loss: the plain loss on COLMAP's filtered points, Cauchy on the lines.
        run_repeated f3_lines_pp_kind_losses out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
-         --refine-principal-point --point-loss none --line-loss cauchy:1 --threads "$THREADS" ;;
+         --refine-principal-point --point-loss none --line-loss cauchy:1 --threads "$THREADS"
+       # The default loss (auto) on both kinds: what `run --images` solves after mapping.
+       run_repeated f4_lines_pp_auto out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
+         --refine-principal-point --threads "$THREADS" ;;
     # Filtering between two passes (--filter-outliers) instead of a robust loss: points only, then the
     # lines of configuration f (run f first).
     i) run_repeated i_points_pp_filter out "$PLUCKER" refine --input "$M" --output @OUT@ "${refine_flags[@]}" \
-         --refine-principal-point --filter-outliers --threads "$THREADS" ;;
+         --refine-principal-point --filter-outliers --loss none --threads "$THREADS" ;;
     j) local L="$RUNS/f_map_lines/lines"
        [[ -d "$L" ]] || { say "$SCENE: configuration j needs f's map ($L)"; return 1; }
        run_repeated j_lines_pp_filter out "$PLUCKER" refine --input "$L" --output @OUT@ "${refine_flags[@]}" \
-         --refine-principal-point --filter-outliers --threads "$THREADS"
+         --refine-principal-point --filter-outliers --loss none --threads "$THREADS"
        run_repeated j2_lines_pp_filter_line_cauchy out "$PLUCKER" refine --input "$L" --output @OUT@ \
-         "${refine_flags[@]}" --refine-principal-point --filter-outliers --line-loss cauchy:1 --threads "$THREADS" ;;
+         "${refine_flags[@]}" --refine-principal-point --filter-outliers --point-loss none --line-loss cauchy:1 \
+         --threads "$THREADS" ;;
     g) run_repeated g_run_images out "$PLUCKER" run --input "$M" --images "$I" --output @OUT@ \
          "${refine_flags[@]}" --refine-principal-point --threads "$THREADS" ;;
     h) run_repeated h_run_no_images out "$PLUCKER" run --input "$M" --output @OUT@ \

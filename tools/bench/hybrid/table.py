@@ -23,19 +23,21 @@ import sys
 # configuration folder -> (key, what it is, the steps timed, in order)
 CONFIGS = [
     ("a_colmap", "a", "COLMAP's model as is", []),
-    ("b_points_pp_held", "b", "refine --refine-poses --refine-intrinsics (points, pp held)", ["out"]),
-    ("c_points_pp", "c", "b + --refine-principal-point", ["out"]),
-    ("d_points_pp_cauchy", "d", "c + --loss cauchy:1", ["out"]),
+    ("b_points_pp_held", "b", "refine --refine-poses --refine-intrinsics --loss none (points, pp held)", ["out"]),
+    ("c_points_pp", "c", "b + --refine-principal-point (plain loss)", ["out"]),
+    ("d_points_pp_cauchy", "d", "c with --loss cauchy:1", ["out"]),
+    ("k_points_pp_auto", "k", "c with the default loss (auto)", ["out"]),
     ("e_colmap_ba_pp", "e", "colmap bundle_adjuster, focal+pp+k+poses", ["out"]),
     ("f_map_lines", "f0", "map-lines on COLMAP's model (cameras unchanged)", ["lines"]),
     ("f1_lines_pp", "f1", "map-lines, then refine lines+points, pp freed, plain loss", ["out"]),
     ("f2_lines_pp_cauchy", "f2", "map-lines, then refine lines+points, pp freed, cauchy:1", ["out"]),
     ("f3_lines_pp_kind_losses", "f3", "map-lines, then refine lines+points, pp freed, plain points, cauchy:1 lines", ["out"]),
+    ("f4_lines_pp_auto", "f4", "map-lines, then refine lines+points, pp freed, default loss (auto)", ["out"]),
     ("i_points_pp_filter", "i", "c + --filter-outliers (plain loss, filtered between two passes)", ["out"]),
     ("j_lines_pp_filter", "j", "map-lines, then refine lines+points, pp freed, plain loss, --filter-outliers", ["out"]),
     ("j2_lines_pp_filter_line_cauchy", "j2", "j + cauchy:1 on lines", ["out"]),
-    ("g_run_images", "g", "run --images (one command, lines), pp freed", ["out"]),
-    ("h_run_no_images", "h", "run without --images (points only), pp freed", ["out"]),
+    ("g_run_images", "g", "run --images (one command, lines), pp freed, default loss", ["out"]),
+    ("h_run_no_images", "h", "run without --images (points only), pp freed, default loss", ["out"]),
 ]
 
 FIELDS = ["scene", "config", "description", "paired", "center_rms", "center_median", "center_max",
@@ -96,7 +98,7 @@ def rows_for_scene(work, scene):
     for row in rows:
         t = row.get("time_s")
         total = t
-        if row["config"] in ("f1", "f2", "f3", "j", "j2") and t is not None and times.get("f0") is not None:
+        if row["config"] in ("f1", "f2", "f3", "f4", "j", "j2") and t is not None and times.get("f0") is not None:
             total = t + times["f0"]  # the line map is part of the configuration's cost
         row["time_total_s"] = total
         if base and total is not None:

@@ -1,5 +1,9 @@
 #include "plucker/ceres/bundle_adjustment_options.h"
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
 #include "plucker/colmap/sensor/camera_models.h"
 
 namespace plucker {
@@ -21,12 +25,61 @@ bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolve
   return true;
 }
 
+bool ParseResidualLoss(const std::string& text, ResidualLoss* loss, std::string* error) {
+  if (text == "auto") {
+    *loss = ResidualLoss{RobustLoss::kCauchy, 1.0, true};
+    return true;
+  }
+  ResidualLoss parsed;
+  const size_t colon = text.find(':');
+  if (!ParseRobustLoss(text.substr(0, colon), &parsed.loss)) {
+    *error = "must be auto, none, huber[:PX] or cauchy[:PX], got '" + text + "'";
+    return false;
+  }
+  if (colon != std::string::npos) {
+    const std::string scale = text.substr(colon + 1);
+    char* end = nullptr;
+    parsed.scale_px = std::strtod(scale.c_str(), &end);
+    if (scale.empty() || *end != '\0' || !(parsed.scale_px > 0.0) || !std::isfinite(parsed.scale_px)) {
+      *error = "the loss scale must be a positive number of pixels, got '" + scale + "' in '" + text + "'";
+      return false;
+    }
+  }
+  *loss = parsed;
+  return true;
+}
+
+namespace {
+// %.17g reads back to the same double.
+std::string ExactDecimal(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+}  // namespace
+
+std::string ResidualLossSpec(const ResidualLoss& loss) {
+  if (loss.automatic) return "auto";
+  switch (loss.loss) {
+    case RobustLoss::kNone: return "none";
+    case RobustLoss::kHuber: return "huber:" + ExactDecimal(loss.scale_px);
+    case RobustLoss::kCauchy: return "cauchy:" + ExactDecimal(loss.scale_px);
+  }
+  return "none";
+}
+
 ResidualLoss PointLoss(const BundleAdjustmentOptions& options) {
-  return options.point_loss ? *options.point_loss : ResidualLoss{options.loss, options.loss_scale_px};
+  return options.point_loss ? *options.point_loss
+                            : ResidualLoss{options.loss, options.loss_scale_px, options.loss_automatic};
 }
 
 ResidualLoss LineLoss(const BundleAdjustmentOptions& options) {
-  return options.line_loss ? *options.line_loss : ResidualLoss{options.loss, options.loss_scale_px};
+  return options.line_loss ? *options.line_loss
+                           : ResidualLoss{options.loss, options.loss_scale_px, options.loss_automatic};
+}
+
+bool AutomaticLossIsPlain(const BundleAdjustmentOptions& options) {
+  return options.constant_poses && HoldsAllIntrinsics(options);
 }
 
 bool HoldsAllIntrinsics(const BundleAdjustmentOptions& options) {

@@ -21,13 +21,28 @@ enum class RobustLoss { kNone, kHuber, kCauchy };
 enum class GaugeFixing { kNone, kFirstPoseAndBaseline };
 
 // One robust loss: its kind and where it starts to flatten, pixels.
+//
+// automatic: the CLI's `auto`, decided by steps::Refine (plucker/steps/refine.h) before it solves,
+// which then clears the flag: Cauchy flattening at max(scale_px, 2 σ̂), σ̂ the kind's robust residual
+// scale on the model (plucker/model/residual_scale.h), when the refinement moves cameras; the plain
+// loss when it holds them (constant poses and every intrinsic held: each point and line is then its own
+// problem, and a wrong observation can only move its own track, so the robust loss would buy nothing
+// but a different minimum). A robust loss keeps wrong observations from dragging the cameras, with a
+// scale from the model's own residuals so that a noisier model is not treated as all outliers. The
+// adjuster itself reads `loss` and `scale_px` as they are.
 struct ResidualLoss {
   RobustLoss loss = RobustLoss::kNone;
   double scale_px = 1.0;
+  bool automatic = false;
 };
 
 // "none", "huber", "cauchy" (the CLI's values). False for anything else.
 bool ParseRobustLoss(const std::string& name, RobustLoss* loss);
+// A loss as the CLI and Python write it: "none", "huber[:PX]", "cauchy[:PX]" (PX > 0, default 1) or
+// "auto" (Cauchy, automatic, floor 1 px; see ResidualLoss). False with `error` saying what is accepted.
+bool ParseResidualLoss(const std::string& text, ResidualLoss* loss, std::string* error);
+// The inverse: "auto", "none", or "huber:PX" / "cauchy:PX" with PX written to read back exactly.
+std::string ResidualLossSpec(const ResidualLoss& loss);
 // "auto" (unset), "sparse_schur", "dense_schur", "iterative_schur" (the CLI's values). False for anything else.
 bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolverType>* solver);
 
@@ -46,7 +61,8 @@ struct BundleAdjustmentOptions {
   bool constant_lines = false;
   // The robust loss of every residual, unless its kind has its own below (PointLoss, LineLoss).
   RobustLoss loss = RobustLoss::kNone;
-  double loss_scale_px = 1.0;  // where the robust loss starts to flatten, in pixels
+  double loss_scale_px = 1.0;   // where the robust loss starts to flatten, in pixels
+  bool loss_automatic = false;  // ResidualLoss::automatic for `loss`
   // A kind's own loss: e.g. the plain loss on points, which COLMAP's mapper has filtered, and a robust
   // one on lines, whose tracks from matching hold more wrong members.
   std::optional<ResidualLoss> point_loss;
@@ -78,6 +94,8 @@ struct BundleAdjustmentOptions {
 // The loss a kind of residual gets: its own when set, else `loss` and `loss_scale_px`.
 ResidualLoss PointLoss(const BundleAdjustmentOptions& options);
 ResidualLoss LineLoss(const BundleAdjustmentOptions& options);
+// Whether a kind's automatic loss is the plain loss under `options` (the cameras are held; ResidualLoss).
+bool AutomaticLossIsPlain(const BundleAdjustmentOptions& options);
 
 // True when no intrinsic parameter is refined: constant_intrinsics, or none of refine_focal_length,
 // refine_principal_point, refine_extra_params. The cost functions then hold the intrinsics (no block).

@@ -1,30 +1,23 @@
 #include "plucker/model/observation_filter.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <set>
 #include <type_traits>
 #include <vector>
 
-#include "plucker/geometry/projective_camera.h"
-#include "plucker/model/model_views.h"
+#include "plucker/model/residual_scale.h"
 
 namespace plucker {
 namespace model {
 
 namespace {
 
-constexpr double kMadToSigma = 1.4826;
-
 // σ̂ and the threshold of one kind, from its residuals.
 void Threshold(const ObservationFilterOptions& options, std::vector<double> residuals,
                ObservationFilterKindReport* kind) {
   kind->observations = static_cast<int>(residuals.size());
   if (residuals.empty()) return;
-  const auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
-  std::nth_element(residuals.begin(), middle, residuals.end());
-  kind->sigma_px = kMadToSigma * *middle;
+  kind->sigma_px = RobustResidualScale(std::move(residuals));
   kind->threshold_px = std::max(options.min_threshold_px, options.sigma_multiple * kind->sigma_px);
 }
 
@@ -34,36 +27,6 @@ int DistinctImages(const std::vector<Element>& track) {
   std::set<colmap::image_t> images;
   for (const Element& e : track) images.insert(e.image_id);
   return static_cast<int>(images.size());
-}
-
-// Reprojection distance of one point observation; infinity behind the camera (an outlier by any rule).
-double PointResidual(const ImageProjections& projections, const colmap::Reconstruction& model,
-                     const colmap::Point3D& point, const colmap::TrackElement& element) {
-  const auto projection = projections.find(element.image_id);
-  const auto image = model.images.find(element.image_id);
-  if (projection == projections.end() || image == model.images.end() ||
-      element.point2D_idx >= image->second.points2D.size()) {
-    return 0.0;  // the model checks refuse such tracks before any refinement; nothing to judge here
-  }
-  const Eigen::Vector3d in_cam = projection->second.R * point.xyz + projection->second.t;
-  if (!(in_cam.z() > 0.0)) return std::numeric_limits<double>::infinity();
-  return (projection->second.camera->ImgFromCam(in_cam) - image->second.points2D[element.point2D_idx].xy).norm();
-}
-
-// The larger endpoint distance of one segment to its line's projection (pinhole image).
-double SegmentResidual(const ImageProjections& projections, const colmap::Reconstruction& model,
-                       const colmap::Line3D& line, const colmap::LineTrackElement& element) {
-  const auto projection = projections.find(element.image_id);
-  const auto segment = model.segments2D.find({element.image_id, element.segment_id});
-  if (projection == projections.end() || segment == model.segments2D.end()) return 0.0;
-  Eigen::Vector3d l = ProjectLine(projection->second.P, line.line);
-  const double norm = l.head<2>().norm();
-  if (!(norm > 0.0)) return std::numeric_limits<double>::infinity();  // the line passes through the centre
-  l /= norm;
-  const colmap::Camera& camera = *projection->second.camera;
-  const double d1 = std::abs(l.dot(ToPinholeImage(camera, segment->second.p1).homogeneous()));
-  const double d2 = std::abs(l.dot(ToPinholeImage(camera, segment->second.p2).homogeneous()));
-  return std::max(d1, d2);
 }
 
 // One kind's filter over `tracks` (points3D or lines3D): every observation's residual once, the
@@ -108,7 +71,7 @@ ObservationFilterReport FilterObservations(const ObservationFilterOptions& optio
   FilterKind(
       options, &model->points3D,
       [&](const colmap::Point3D& point, const colmap::TrackElement& e) {
-        return PointResidual(projections, *model, point, e);
+        return PointObservationResidual(projections, *model, point, e);
       },
       [&](const colmap::TrackElement& e) {
         colmap::Image& image = model->images.at(e.image_id);
@@ -118,7 +81,7 @@ ObservationFilterReport FilterObservations(const ObservationFilterOptions& optio
   FilterKind(
       options, &model->lines3D,
       [&](const colmap::Line3D& line, const colmap::LineTrackElement& e) {
-        return SegmentResidual(projections, *model, line, e);
+        return SegmentObservationResidual(projections, *model, line, e);
       },
       [&](const colmap::LineTrackElement& e) {
         const auto segment = model->segments2D.find({e.image_id, e.segment_id});

@@ -9,6 +9,7 @@
 
 #include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/model/model_line_triangulation.h"
+#include "plucker/model/residual_scale.h"
 
 namespace plucker {
 namespace steps {
@@ -66,12 +67,38 @@ CameraMotion MotionBetween(const colmap::Reconstruction& before, const colmap::R
   return motion;
 }
 
+// A kind's automatic loss made explicit (ResidualLoss): the plain loss when `plain`, else its
+// scale_px raised to kAutoLossSigmas · σ̂ (a kind without observations keeps its floor).
+ResidualLoss ResolvedLoss(ResidualLoss loss, bool plain, const model::KindResidualScale& scale) {
+  if (!loss.automatic) return loss;
+  loss.automatic = false;
+  if (plain) return ResidualLoss{RobustLoss::kNone, loss.scale_px, false};
+  if (std::isfinite(scale.sigma_px)) loss.scale_px = std::max(loss.scale_px, kAutoLossSigmas * scale.sigma_px);
+  return loss;
+}
+
 }  // namespace
+
+BundleAdjustmentOptions ResolveLossScales(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model,
+                                          LossScaleReport* report) {
+  *report = LossScaleReport();
+  BundleAdjustmentOptions resolved = options;
+  const ResidualLoss point = PointLoss(options);
+  const ResidualLoss line = LineLoss(options);
+  const bool plain = AutomaticLossIsPlain(options);
+  if ((point.automatic || line.automatic) && !plain) {
+    report->measured = true;
+    report->scales = model::MeasureResidualScales(model);
+  }
+  resolved.point_loss = report->point_loss = ResolvedLoss(point, plain, report->scales.points);
+  resolved.line_loss = report->line_loss = ResolvedLoss(line, plain, report->scales.lines);
+  return resolved;
+}
 
 Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction* model, RefineReport* report,
               const StageProgress& progress) {
   *report = RefineReport();
-  BundleAdjustmentOptions options = options_in;
+  BundleAdjustmentOptions options = ResolveLossScales(options_in, *model, &report->losses);
   IterationProgress iterations(progress, options.max_iterations);
   if (progress) options.callbacks.push_back(&iterations);
   const colmap::Reconstruction before = CamerasAndPoses(*model);

@@ -21,6 +21,7 @@
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/evaluation/camera_comparison.h"
 #include "plucker/model/observation_filter.h"
+#include "plucker/model/residual_scale.h"
 #include "plucker/steps/stage_progress.h"
 
 namespace plucker {
@@ -37,8 +38,29 @@ struct CameraMotion {
   int cameras_changed = 0;  // cameras with any parameter changed
 };
 
+// The losses a refinement solved with, each kind's scale explicit (automatic resolved).
+struct LossScaleReport {
+  bool measured = false;  // some kind's scale came from the model's residuals (then `scales` holds them)
+  model::ResidualScales scales;
+  ResidualLoss point_loss;
+  ResidualLoss line_loss;
+};
+
+// An automatic loss flattens at this many σ̂: 2 σ̂ is 3.5 σ for points and 3.1 σ for segments under
+// Gaussian noise of σ per coordinate (model/residual_scale.h), beyond all but ~0.2 % of ordinary
+// residuals, so these stay in the loss's quadratic part and only the outliers are discounted.
+constexpr double kAutoLossSigmas = 2.0;
+
+// `options` with every automatic loss decided (ResidualLoss, bundle_adjustment_options.h): the plain loss
+// when the cameras are held, else Cauchy at max(scale_px, kAutoLossSigmas · σ̂ of its kind on
+// `model`, model/residual_scale.h), measured on the model about to be solved (RefineWithFiltering
+// measures again before its second pass).
+BundleAdjustmentOptions ResolveLossScales(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model,
+                                          LossScaleReport* report);
+
 struct RefineReport {
   BundleAdjustmentSummary summary;
+  LossScaleReport losses;
   CameraMotion motion;
   // Points and lines seen from fewer than two distinct centres, left as they were, one message each.
   std::vector<std::string> warnings;

@@ -10,8 +10,9 @@ std::string NoOpRefinementReason(const BundleAdjustmentOptions& options, const c
   if (!options.constant_poses || !HoldsAllIntrinsics(options)) return "";
   // A robust loss re-weighs each point's and line's own observations, so it can move them; a line weight
   // (one factor over a whole line's residuals) cannot.
-  if (PointLoss(options).loss != RobustLoss::kNone || LineLoss(options).loss != RobustLoss::kNone ||
-      options.weight_lines_by_length) {
+  // (An automatic loss is the plain one here: the cameras are held.)
+  const auto robust = [](const ResidualLoss& loss) { return loss.loss != RobustLoss::kNone && !loss.automatic; };
+  if (robust(PointLoss(options)) || robust(LineLoss(options)) || options.weight_lines_by_length) {
     return "";
   }
   const bool has_points = !model.points3D.empty();
