@@ -43,7 +43,9 @@ def test_refine_intrinsics_granularity_equals_the_cli(planes_input, cli, tmp_pat
         out = tmp_path / flags[0].lstrip("-")
         cli("refine", "--input", tmp_path / "tri", "--output", out, "--threads", "1", "--quiet", *flags)
         model = start.copy()
-        plucker.refine(model, plucker.BundleAdjustmentOptions(constant_poses=True, num_threads=1, **options))
+        # loss="auto": the CLI's default loss (Cauchy at a measured scale once intrinsics move).
+        plucker.refine(model, plucker.BundleAdjustmentOptions(constant_poses=True, num_threads=1, loss="auto",
+                                                              **options))
         assert model == plucker.Reconstruction.read(str(out)), flags
         for camera_id, camera in start.cameras.items():
             assert camera.model == "PINHOLE"  # fx fy cx cy
