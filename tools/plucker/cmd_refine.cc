@@ -24,10 +24,17 @@ int Refine(const RefineArgs& args) {
   if (const int rc = ApplyOutputPolicy(args.paths, "refine", &lock)) return rc;
   ModelInput input;
   if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, "refine")) return 1;
+  // The segments are not changed (the outlier filter only takes observations out of tracks): their
+  // descriptors and matches go into the output as they are.
+  steps::SegmentCompanions companions;
+  if (!ReadSegmentCompanionsOrSay(args.paths.input, input.model, &companions, "refine")) return 1;
   if (!RefineStep(ToBundleAdjustmentOptions(args.refine), ToObservationFilter(args.refine), args.quiet, &input.model,
                   "refine"))
     return 1;
-  return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "refine", input.maps) ? 0 : 1;
+  return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "refine", input.maps, companions.files,
+                         companions.Descriptors())
+             ? 0
+             : 1;
 }
 
 }  // namespace
@@ -45,7 +52,8 @@ Command AddRefine(CLI::App* plucker) {
       "reported and left as they are. Intrinsics follow COLMAP: --refine-intrinsics refines the focal\n"
       "length and the distortion (extra) parameters and holds the principal point; --refine-focal,\n"
       "--refine-principal-point and --refine-extra-params choose them one by one. Ceres' own log stays\n"
-      "off unless --verbose.");
+      "off unless --verbose. The input's image_maps.txt, lines2D_descriptors.bin and line_matches.txt go\n"
+      "into --output unchanged (its evaluation.json, which the refinement makes stale, does not).");
   auto args = std::make_shared<RefineArgs>();
   AddModelPathOptions(sub, &args->paths);
   AddRefineOptions(sub, &args->refine);

@@ -24,8 +24,14 @@ int Triangulate(const TriangulateArgs& args) {
   ModelInput input;
   if (!ReadInputOrSay(args.paths.input, InputChecks::kComputation, args.paths.Format(), &input, "triangulate"))
     return 1;
+  // The segments are not changed: their descriptors and matches go into the output as they are.
+  steps::SegmentCompanions companions;
+  if (!ReadSegmentCompanionsOrSay(args.paths.input, input.model, &companions, "triangulate")) return 1;
   if (!TriangulateStep(args.triangulate, &input.model, "triangulate")) return 2;
-  return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "triangulate", input.maps) ? 0 : 1;
+  return WriteModelOrSay(args.paths.output, input.model, args.paths.Format(), "triangulate", input.maps,
+                         companions.files, companions.Descriptors())
+             ? 0
+             : 1;
 }
 
 }  // namespace
@@ -37,7 +43,8 @@ Command AddTriangulate(CLI::App* plucker) {
       "Reads the model in --input (COLMAP cameras/images/points3D + lines2D.txt/lines3D.txt), triangulates\n"
       "every line track (segments sharing a LINE3D_ID; cameras and poses fixed) and writes the model with\n"
       "lines3D.txt to --output. Tracks that cannot be triangulated are reported and skipped. Points are\n"
-      "re-triangulated from their tracks (failures are reported and removed).");
+      "re-triangulated from their tracks (failures are reported and removed). The input's\n"
+      "image_maps.txt, lines2D_descriptors.bin and line_matches.txt go into --output unchanged.");
   auto args = std::make_shared<TriangulateArgs>();
   AddModelPathOptions(sub, &args->paths);
   AddTriangulationOptions(sub, &args->triangulate);

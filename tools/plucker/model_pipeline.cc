@@ -75,6 +75,11 @@ bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model
   return Say(steps::WriteModel(dir, model, format, maps, extra_files, descriptors), command);
 }
 
+bool ReadSegmentCompanionsOrSay(const std::string& dir, const colmap::Reconstruction& model,
+                                steps::SegmentCompanions* companions, const char* command) {
+  return Say(steps::ReadSegmentCompanions(dir, model, companions), command);
+}
+
 bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstruction& model,
                               colmap::LineDescriptors* descriptors, bool* found, const char* command) {
   return Say(steps::ReadLineDescriptors(dir, model, descriptors, found), command);

@@ -65,6 +65,11 @@ bool WriteModelOrSay(const std::string& dir, const colmap::Reconstruction& model
                      const char* command, const colmap::ImageMaps& maps = {},
                      const std::vector<colmap::FileContents>& extra_files = {},
                      const colmap::LineDescriptors* descriptors = nullptr);
+// The segments' companions beside a model (steps::ReadSegmentCompanions: lines2D_descriptors.bin,
+// line_matches.txt), read for a subcommand that keeps the segments and carries them into its output.
+// False with the message, naming the file, printed.
+bool ReadSegmentCompanionsOrSay(const std::string& dir, const colmap::Reconstruction& model,
+                                steps::SegmentCompanions* companions, const char* command);
 // lines2D_descriptors.bin beside a model (read after the model, against its lines2D): `*found` says
 // whether the file is there; false (message printed, naming the file) when it is there but does not read
 // or does not describe exactly the model's segments.

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "plucker/colmap/io/line_descriptors_io.h"
+#include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/scene/model_checks.h"
 #include "plucker/steps/output_rule.h"
 
@@ -69,6 +70,23 @@ Status ReadLineDescriptors(const std::string& dir, const colmap::Reconstruction&
   *found = fs::exists(path, ec);
   if (!*found) return Status::Ok();
   return colmap::ReadLineDescriptorsBinary(path, model, descriptors);
+}
+
+Status ReadSegmentCompanions(const std::string& dir, const colmap::Reconstruction& model,
+                             SegmentCompanions* companions) {
+  *companions = SegmentCompanions();
+  if (Status status = ReadLineDescriptors(dir, model, &companions->descriptors, &companions->has_descriptors);
+      !status.ok())
+    return status;
+  const std::string path = dir + "/" + colmap::kLineMatchesFileName;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Status::Ok();
+  colmap::LineMatches matches;  // read to check it against the model; carried as the bytes it has
+  if (Status status = colmap::ReadLineMatches(path, model, &matches); !status.ok()) return status;
+  std::string bytes;
+  if (Status status = colmap::ReadWholeFile(path, &bytes); !status.ok()) return status;
+  companions->files.push_back({colmap::kLineMatchesFileName, std::move(bytes)});
+  return Status::Ok();
 }
 
 Status WriteModel(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,

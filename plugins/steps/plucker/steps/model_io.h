@@ -50,6 +50,23 @@ Status ReadInput(const std::string& dir, InputChecks checks, colmap::ModelFormat
 Status ReadLineDescriptors(const std::string& dir, const colmap::Reconstruction& model,
                            colmap::LineDescriptors* descriptors, bool* found);
 
+// The files beside a model that describe its 2D segments and stay true while the segments do:
+// lines2D_descriptors.bin (each segment's appearance) and line_matches.txt (the pairwise matches the
+// tracks were built from). A step that keeps the segments (convert, triangulate, refine, run on a model
+// with line tracks) reads them with the model and writes them into its output unchanged, so that its
+// output can be matched or mapped again; a step that replaces the segments or the matches writes its
+// own. Absent files are no error; a file that is there but does not read, or names segments the model
+// does not have, is refused (naming it) before any work.
+struct SegmentCompanions {
+  bool has_descriptors = false;
+  colmap::LineDescriptors descriptors;
+  std::vector<colmap::FileContents> files;  // line_matches.txt, byte for byte
+
+  const colmap::LineDescriptors* Descriptors() const { return has_descriptors ? &descriptors : nullptr; }
+};
+Status ReadSegmentCompanions(const std::string& dir, const colmap::Reconstruction& model,
+                             SegmentCompanions* companions);
+
 // The model directory as one unit (colmap::WriteModel): the model, its image maps (when any),
 // lines2D_descriptors.bin (with `descriptors`) and `extra_files` appear together or not at all.
 Status WriteModel(const std::string& dir, const colmap::Reconstruction& model, colmap::ModelFormat format,

@@ -103,6 +103,15 @@ Status Run(const std::string& input_dir, const RunOptions& options_in, RunOutput
       return Fail(report, RunReport::Failed::kInput, status);
     }
   }
+  if (!map_lines) {  // the segments stay as they are: so do their descriptors and matches
+    SegmentCompanions companions;
+    if (Status status = ReadSegmentCompanions(input_dir, model, &companions); !status.ok()) {
+      return Fail(report, RunReport::Failed::kInput, status);
+    }
+    output->has_descriptors = companions.has_descriptors;
+    output->descriptors = std::move(companions.descriptors);
+    output->extra_files = std::move(companions.files);
+  }
   if (map_lines && !options.images.empty()) {
     if (Status status = CheckImagesDirectory(options.images); !status.ok())
       return Fail(report, RunReport::Failed::kInput, status);

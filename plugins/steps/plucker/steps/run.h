@@ -62,7 +62,7 @@ struct RunOutput {
   colmap::ImageMaps maps;
   colmap::LineDescriptors descriptors;
   bool has_descriptors = false;
-  std::vector<colmap::FileContents> extra_files;  // line_matches.txt after a map, evaluation.json
+  std::vector<colmap::FileContents> extra_files;  // line_matches.txt (the map's or the input's), evaluation.json
 };
 
 struct RunReport {
