@@ -116,5 +116,35 @@ TEST(LineMapTest, BadInputLeavesTheModelAlone) {
   EXPECT_EQ(model, sim.model);
 }
 
+// The snapshots a viewer's timeline is made of: matched, triangulated, refined, in that order, each the
+// model as that stage left it; the last is the model the step returns.
+TEST(LineMapTest, SnapshotsFollowTheStages) {
+  const simulation::SimulatedDetections sim =
+      SimulateDetections(Scene("planes", 6, 30, "PINHOLE"), simulation::DetectionSimulationOptions());
+  colmap::Reconstruction model = sim.model;
+  std::vector<std::string> stages;
+  std::vector<colmap::Reconstruction> snapshots;
+  LineMapReport report;
+  ASSERT_TRUE(BuildLineMap(&model, nullptr, LineMapOptions(), &report, {},
+                           [&](const std::string& stage, const colmap::Reconstruction& at) {
+                             stages.push_back(stage);
+                             snapshots.push_back(at);
+                           })
+                  .ok());
+  ASSERT_EQ(stages, (std::vector<std::string>{"matched", "triangulated", "refined"}));
+  // matched: tracks on the segments, no 3D lines yet.
+  EXPECT_TRUE(snapshots[0].lines3D.empty());
+  const auto tracked = [](const colmap::Reconstruction& m) {
+    return std::count_if(m.segments2D.begin(), m.segments2D.end(), [](const auto& s) { return s.second.HasLine3D(); });
+  };
+  EXPECT_GT(tracked(snapshots[0]), 0);
+  // triangulated: the first lines, before the outliers were dropped and the lines refined.
+  EXPECT_FALSE(snapshots[1].lines3D.empty());
+  EXPECT_NE(snapshots[1].lines3D, model.lines3D);
+  // refined: what the step returns.
+  EXPECT_EQ(snapshots[2].lines3D, model.lines3D);
+  EXPECT_EQ(snapshots[2].segments2D, model.segments2D);
+}
+
 }  // namespace
 }  // namespace plucker::steps

@@ -19,6 +19,7 @@
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/opencv/line_detectors.h"
 #include "plucker/opencv/model_line_detection.h"
+#include "step_hooks.h"
 
 namespace plucker::python {
 
@@ -34,7 +35,7 @@ struct DetectionResult {
 DetectionResult DetectLines(colmap::Reconstruction* model, const std::filesystem::path& images_path,
                             const std::optional<std::filesystem::path>& image_maps_dir, const std::string& detector,
                             double min_length_px, int max_segments, int max_image_size, bool subpixel,
-                            bool compute_descriptors, int num_threads) {
+                            bool compute_descriptors, int num_threads, nb::object progress, nb::object on_stage) {
   const std::string images_dir = images_path.string();
   ThrowIfError(colmap::ValidateReconstruction(*model));
   colmap::ImageMaps maps;
@@ -50,10 +51,14 @@ DetectionResult DetectLines(colmap::Reconstruction* model, const std::filesystem
   DetectionResult result;
   opencv::ModelLines lines;
   Status status = Status::Ok();
+  StepHooks hooks("detect_lines", std::move(progress), std::move(on_stage));
   {
     nb::gil_scoped_release release;
-    status = opencv::DetectModelLines(*model, images_dir, maps, options, &lines, &result.report);
+    const steps::StageProgress forward = hooks.Progress();
+    status = opencv::DetectModelLines(*model, images_dir, maps, options, &lines, &result.report,
+                                      [&](int done, int total) { forward("detect lines", done, total); });
   }
+  if (!status.ok()) hooks.Finish();
   ThrowIfError(status);
   // As the CLI: the detections replace the model's segments, and its 3D lines (their tracks are gone).
   model->segments2D = std::move(lines.segments2D);
@@ -64,6 +69,10 @@ DetectionResult DetectLines(colmap::Reconstruction* model, const std::filesystem
     uint8_t* out = nullptr;
     result.descriptors = NewArray<uint8_t>({0, 32}, &out);
   }
+  hooks.Stage("detected", *model);
+  hooks.Finish("detect_lines: " + std::to_string(result.report.segments) + " segments in " +
+               std::to_string(result.report.images_detected) + " images (" +
+               std::to_string(result.report.images_skipped) + " skipped)");
   return result;
 }
 
@@ -90,7 +99,7 @@ void BindDetection(nb::module_& m) {
   m.def("detect_lines", &DetectLines, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),
         "detector"_a = opencv::kDefaultLineDetector, "min_length_px"_a = 20.0, "max_segments"_a = 0,
         "max_image_size"_a = 0, "subpixel"_a = false, "compute_descriptors"_a = true, "num_threads"_a = 0,
-        R"doc(
+        "progress"_a = nb::none(), "on_stage"_a = nb::none(), R"doc(
 Detects 2D line segments in every image of `model`, as `plucker detect-lines` does, and replaces the
 model's segments2D with them (LINE3D_ID none; lines3D is cleared, their tracks being gone).
 
@@ -101,7 +110,13 @@ length (min_length_px, pinhole pixels), sorted longest first and numbered SEGMEN
 endpoints are stored in the model's raw pixels (COLMAP's convention). detector: "edlines" (default),
 "fld" or "lsd". Images that are missing or of the wrong size are reported in the result and skipped;
 ModelError when none could be used or an option is bad. The GIL is released; the output does not
-depend on num_threads (0: one per hardware thread).)doc");
+depend on num_threads (0: one per hardware thread).
+
+progress: a callable progress(stage, done, total), e.g. ("detect lines", 12, 40), called now and then while
+the step runs; None (default) logs a line per stage and the summary on the "plucker" logger
+(logging.getLogger("plucker"), INFO: set up logging to see them). on_stage: a callable
+on_stage(stage, model) with a copy of the model after detection, stage "detected" (plucker.view.StageRecorder
+logs it on rerun's "stage" timeline). An exception raised by either is raised when the step returns.)doc");
   m.attr("line_detectors") = opencv::LineDetectorNames();
 }
 

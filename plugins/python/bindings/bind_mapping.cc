@@ -20,6 +20,7 @@
 #include "parallel.h"
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/steps/map_lines.h"
+#include "step_hooks.h"
 
 namespace plucker::python {
 
@@ -36,7 +37,7 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::pat
                        const std::optional<std::filesystem::path>& image_maps_dir, const std::string& detector,
                        double min_length_px, int max_segments, int max_image_size, bool subpixel,
                        const std::optional<matching::LineMatchingOptions>& matching, double max_segment_error_px,
-                       int num_threads) {
+                       int num_threads, nb::object progress, nb::object on_stage) {
   const std::string images_dir = images_path.string();
   ThrowIfError(colmap::ValidateReconstruction(*model));
   colmap::ImageMaps maps;
@@ -57,10 +58,13 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::pat
   MappingResult result;
   colmap::LineDescriptors descriptors;
   Status status = Status::Ok();
+  StepHooks hooks("map_lines", std::move(progress), std::move(on_stage));
   {
     nb::gil_scoped_release release;
-    status = steps::MapLines(model, images_dir, maps, options, &descriptors, &result.report);
+    status = steps::MapLines(model, images_dir, maps, options, &descriptors, &result.report, hooks.Progress(),
+                             hooks.Snapshot());
   }
+  hooks.Finish(status.ok() ? result.report.Summary() : "");
   ThrowIfError(status);
   result.descriptors = DescriptorArrayOf(*model, descriptors);
   return result;
@@ -99,7 +103,7 @@ void BindMapping(nb::module_& m) {
   m.def("map_lines", &MapLines, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),
         "detector"_a = opencv::kDefaultLineDetector, "min_length_px"_a = 20.0, "max_segments"_a = 0,
         "max_image_size"_a = 0, "subpixel"_a = false, "matching"_a = nb::none(), "max_segment_error_px"_a = 1.5,
-        "num_threads"_a = 0, R"doc(
+        "num_threads"_a = 0, "progress"_a = nb::none(), "on_stage"_a = nb::none(), R"doc(
 Makes a refined 3D line map of a posed model from its images, as `plucker map-lines` does, in place:
 detect segments (detect_lines' detection, with LBD), match them into tracks (match_lines; `matching` a
 LineMatchingOptions, its min_segment_length_px taken from min_length_px as in the CLI), triangulate
@@ -107,7 +111,16 @@ LineMatchingOptions, its min_segment_length_px taken from min_length_px as in th
 farther than max_segment_error_px from their line, triangulate and refine again. The model's segments2D
 and lines3D are replaced; cameras, poses and points are kept. Images that are missing or of the wrong
 size are skipped and listed in the result's warnings; ModelError when none can be used or the map cannot
-be built. The GIL is released; the map does not depend on num_threads (0: one per hardware thread).)doc");
+be built. The GIL is released; the map does not depend on num_threads (0: one per hardware thread).
+
+progress: a callable progress(stage, done, total), e.g. ("match lines", 12, 40), called now and then
+for each stage (detect lines, match lines, triangulate lines, refine lines, retriangulate lines, refine
+lines again); None (default) logs a line per stage and the summary on the "plucker" logger
+(logging.getLogger("plucker"), INFO: set up logging to see them). on_stage: a callable
+on_stage(stage, model) called with a copy of the model as each stage left it: "detected", "matched",
+"triangulated", "refined" (plucker.view.StageRecorder logs them on rerun's "stage" timeline, so the
+viewer's slider steps through the map being made). An exception raised by either is raised when the
+step returns.)doc");
 }
 
 }  // namespace plucker::python

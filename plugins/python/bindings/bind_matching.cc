@@ -18,6 +18,7 @@
 #include "parallel.h"
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/matching/match_model_lines.h"
+#include "step_hooks.h"
 
 namespace plucker::python {
 
@@ -78,7 +79,8 @@ struct MatchingResult {
 };
 
 MatchingResult MatchLines(colmap::Reconstruction* model, const std::optional<DescriptorArray>& descriptors,
-                          const std::optional<matching::LineMatchingOptions>& options) {
+                          const std::optional<matching::LineMatchingOptions>& options, nb::object progress,
+                          nb::object on_stage) {
   ThrowIfError(colmap::ValidateReconstruction(*model));
   matching::LineMatchingOptions o = options.value_or(matching::LineMatchingOptions());
   o.num_threads = RequestedThreads(o.num_threads);
@@ -86,10 +88,15 @@ MatchingResult MatchLines(colmap::Reconstruction* model, const std::optional<Des
   if (descriptors) by_segment = DescriptorsOf(*model, *descriptors);
   MatchingResult result;
   bool ok = false;
+  StepHooks hooks("match_lines", std::move(progress), std::move(on_stage));
   {
     nb::gil_scoped_release release;
-    ok = matching::MatchModelLines(model, by_segment ? &*by_segment : nullptr, o, &result.report);
+    const steps::StageProgress forward = hooks.Progress();
+    ok = matching::MatchModelLines(model, by_segment ? &*by_segment : nullptr, o, &result.report,
+                                   [&](int done, int total) { forward("match lines", done, total); });
   }
+  if (ok) hooks.Stage("matched", *model);
+  hooks.Finish(ok ? result.report.Summary() : "");
   if (!ok) throw ModelError("match_lines: " + result.report.message);
   return result;
 }
@@ -149,7 +156,8 @@ false flag switches a rule off. num_threads 0 means one per hardware thread; res
           "The counts of every stage, as the CLI prints them.")
       .def("__repr__", [](const MatchingResult& r) { return r.report.Summary(); });
 
-  m.def("match_lines", &MatchLines, "model"_a, "descriptors"_a = nb::none(), "options"_a = nb::none(), R"doc(
+  m.def("match_lines", &MatchLines, "model"_a, "descriptors"_a = nb::none(), "options"_a = nb::none(), nb::kw_only(),
+        "progress"_a = nb::none(), "on_stage"_a = nb::none(), R"doc(
 Builds line tracks from the model's 2D segments and its poses, as `plucker match-lines` does, in place:
 every segment gets the LINE3D_ID of its track (none when in no track) and lines3D is cleared, so that
 triangulate(model) makes the 3D lines next. Cameras, poses and points are not changed.
@@ -157,7 +165,13 @@ triangulate(model) makes the 3D lines next. Cameras, poses and points are not ch
 descriptors: optional (S, 32) uint8 LBD descriptors, one row per segment in segments2D order (what
 detect_lines returns). Neighbour views come from co-visibility of the model's 3D points (a model
 without points falls back to overlapping frusta; the result says so). Raises ModelError naming the
-image, segment or camera when the model cannot be matched. The GIL is released.)doc");
+image, segment or camera when the model cannot be matched. The GIL is released.
+
+progress: a callable progress(stage, done, total), e.g. ("match lines", 12, 40), called now and then while
+the step runs; None (default) logs a line per stage and the summary on the "plucker" logger
+(logging.getLogger("plucker"), INFO: set up logging to see them). on_stage: a callable
+on_stage(stage, model) with a copy of the model after matching, stage "matched" (plucker.view.StageRecorder
+logs it on rerun's "stage" timeline). An exception raised by either is raised when the step returns.)doc");
 }
 
 }  // namespace plucker::python

@@ -35,6 +35,7 @@
 #include "plucker/steps/refine.h"
 #include "plucker/steps/triangulate.h"
 #include "plucker/triangulation/point_triangulators.h"
+#include "step_hooks.h"
 
 namespace plucker::python {
 
@@ -56,7 +57,7 @@ struct TriangulationReport {
 };
 
 TriangulationReport Triangulate(Reconstruction* model, const std::string& lines,
-                                const std::optional<std::string>& points) {
+                                const std::optional<std::string>& points, nb::object progress, nb::object on_stage) {
   const LineTriangulator triangulate_lines = FindLineTriangulatorWithCeres(lines);
   if (!triangulate_lines) {
     RegisterCeresLineTriangulators();
@@ -78,11 +79,14 @@ TriangulationReport Triangulate(Reconstruction* model, const std::string& lines,
   options.point_method = points ? *points : "none";
   steps::TriangulateReport r;
   Status valid = Status::Ok();
+  StepHooks hooks("triangulate", std::move(progress), std::move(on_stage));
   {
     nb::gil_scoped_release release;
     valid = colmap::ValidateReconstruction(*model);
-    if (valid.ok()) valid = steps::Triangulate(options, model, &r);
+    if (valid.ok()) valid = steps::Triangulate(options, model, &r, hooks.Progress());
   }
+  if (valid.ok()) hooks.Stage("triangulated", *model);
+  hooks.Finish(valid.ok() ? r.Summary() : "");
   TriangulationReport report;
   report.point_tracks = r.points.tracks;
   report.points_triangulated = r.points.triangulated;
@@ -154,15 +158,19 @@ void SetSolver(BundleAdjustmentOptions& options, const std::string& name) {
   }
 }
 
-BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<BundleAdjustmentOptions>& options_in) {
+BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<BundleAdjustmentOptions>& options_in,
+                               nb::object progress, nb::object on_stage) {
   BundleAdjustmentOptions options = options_in ? *options_in : BundleAdjustmentOptions();
   options.callbacks.clear();
   steps::RefineReport report;  // the library step (plugins/steps/refine.h), as the CLI's
   Status status = Status::Ok();
+  StepHooks hooks("refine", std::move(progress), std::move(on_stage));
   {
     nb::gil_scoped_release release;
-    status = steps::Refine(options, model, &report);
+    status = steps::Refine(options, model, &report, hooks.Progress());
   }
+  if (status.ok()) hooks.Stage("refined", *model);
+  hooks.Finish(status.ok() ? report.summary.Report() : "");
   if (!status.ok()) throw ModelError("refine: " + report.summary.message);
   return report.summary;
 }
@@ -262,13 +270,20 @@ constant_poses / constant_intrinsics for the same; --refine-focal, --refine-prin
       .def("report", &BundleAdjustmentSummary::Report, "The few lines the CLI prints.")
       .def("__repr__", &BundleAdjustmentSummary::Report);
 
-  m.def("refine", &Refine, "model"_a, "options"_a = nb::none(), R"doc(
+  m.def("refine", &Refine, "model"_a, "options"_a = nb::none(), nb::kw_only(), "progress"_a = nb::none(),
+        "on_stage"_a = nb::none(), R"doc(
 Refines the model in place with the Ceres bundle adjuster (points, lines and, unless the options hold
 them constant, poses and intrinsics), then recomputes every 3D line's extent and error from its track,
 as the CLI's refine step does. Returns the BundleAdjustmentSummary. Points and lines seen from fewer
 than two distinct centres are left unchanged and listed in the summary. Raises ModelError (with the
 C++ message naming the element) when the model is refused (NaN/Inf, bad references) or Ceres fails.
-The GIL is released while it runs.)doc");
+The GIL is released while it runs.
+
+progress: a callable progress(stage, done, total), e.g. ("triangulate lines", 120, 400), called now and
+then while the step runs; None (default) logs a line per stage and the summary on the "plucker" logger
+(logging.getLogger("plucker"), INFO: set up logging to see them). on_stage: a callable
+on_stage(stage, model) with a copy of the model after the step, stage "refined" (plucker.view.StageRecorder
+logs it on rerun's "stage" timeline). An exception raised by either is raised when the step returns.)doc");
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -436,7 +451,8 @@ void BindPipeline(nb::module_& m) {
                std::to_string(r.point_tracks) + ")";
       });
 
-  m.def("triangulate", &Triangulate, "model"_a, "lines"_a = "ml", "points"_a = kDefaultPointTriangulator, R"doc(
+  m.def("triangulate", &Triangulate, "model"_a, "lines"_a = "ml", "points"_a = kDefaultPointTriangulator, nb::kw_only(),
+        "progress"_a = nb::none(), "on_stage"_a = nb::none(), R"doc(
 Triangulates the model in place, cameras and poses fixed, as the CLI's `triangulate` does: first every
 3D point from its track with `points` ("trifocal" default, "dlt", "two-view", "ml", "trifocal-dense";
 None keeps the points), removing those that fail; then every line track (segments sharing a
@@ -444,7 +460,13 @@ LINE3D_ID) with `lines` ("ml" default: maximum likelihood from OPTa; "opta", "li
 "opta-enum"), replacing lines3D with the results (line, extent p1/p2, mean endpoint error in pixels).
 Observations of distorted cameras are first mapped to the pinhole image. A track that fails is reported
 by id in the returned TriangulationReport and skipped; the rest completes. ModelError if the model is
-invalid. The GIL is released while it runs.)doc");
+invalid. The GIL is released while it runs.
+
+progress: a callable progress(stage, done, total), e.g. ("triangulate lines", 120, 400), called now and
+then while the step runs; None (default) logs a line per stage and the summary on the "plucker" logger
+(logging.getLogger("plucker"), INFO: set up logging to see them). on_stage: a callable
+on_stage(stage, model) with a copy of the model after the step, stage "triangulated" (plucker.view.StageRecorder
+logs it on rerun's "stage" timeline). An exception raised by either is raised when the step returns.)doc");
 
   BindRefine(m);
 

@@ -2,6 +2,7 @@
 
     python -m plucker.view MODEL [--images DIR] [--compare MODEL2] [--output FILE.rrd | --spawn]
     plucker.view.log_model(model, images=..., color="track-length" | "error", stage=...)
+    plucker.map_lines(model, images, on_stage=plucker.view.StageRecorder(images=images))
 
 Needs rerun-sdk (`pip install .[viz]`, or `pip install rerun-sdk`); rerun is imported only when
 something is logged, so `import plucker` and `python -m plucker.view --help` work without it.
@@ -379,6 +380,32 @@ def log_model(
     if not static and hasattr(rr, "reset_time"):
         rr.reset_time(recording=recording)
     return view
+
+
+class StageRecorder:
+    """The on_stage hook of plucker's steps: logs the model as each stage left it on the "stage"
+    timeline (log_model(model, stage=...)), so the viewer's slider steps through the pipeline:
+
+        import rerun as rr, plucker, plucker.view
+        rr.init("house"); rr.save("house.rrd")                  # or rr.spawn()
+        stages = plucker.view.StageRecorder(images="images/")
+        plucker.map_lines(model, "images/", on_stage=stages)     # detected → matched → triangulated → refined
+
+    or step by step, the same recorder given to each (detect_lines: "detected", match_lines: "matched",
+    triangulate: "triangulated", refine: "refined"). The keywords are log_model's (recording, root,
+    images, image_maps, color); `views` maps each stage logged to its ModelView. Each stage has its own
+    colour scales (a stage without lines has none). rerun is imported when the recorder is made, so a
+    missing rerun-sdk is said before the step runs."""
+
+    def __init__(self, *, recording=None, root: str = "", images=None, image_maps=None, color: str = "track-length"):
+        import_rerun()
+        if color not in COLORS:
+            raise ValueError(f"color: expected one of {', '.join(COLORS)}, got {color!r}")
+        self.options = dict(recording=recording, root=root, images=images, image_maps=image_maps, color=color)
+        self.views = {}
+
+    def __call__(self, stage: str, model) -> None:
+        self.views[stage] = log_model(model, stage=stage, **self.options)
 
 
 def _describe(model, view: ModelView, color: str, ranges: ColorRanges, stage) -> str:

@@ -94,7 +94,8 @@ std::string LineMapReport::Summary() const {
 }
 
 Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
-                    const LineMapOptions& options, LineMapReport* report, const StageProgress& progress) {
+                    const LineMapOptions& options, LineMapReport* report, const StageProgress& progress,
+                    const StageSnapshot& snapshot) {
   *report = LineMapReport();
   const ConfigurableLineTriangulator triangulate = FindConfigurableLineTriangulatorWithCeres(options.line_method);
   if (!triangulate) {
@@ -111,11 +112,13 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
   }
   report->warnings = report->matching.warnings;
   report->seconds_matching = Now() - start;
+  if (snapshot) snapshot("matched", work);
 
   start = Now();
   Triangulate(triangulate, options.triangulation, &work, &report->first_triangulation, &report->warnings, progress,
               "triangulate lines");
   report->seconds_triangulation += Now() - start;
+  if (snapshot) snapshot("triangulated", work);
   start = Now();
   if (progress) progress("refine lines", 0, 1);
   report->first_refinement = RefineLines(options, &work);
@@ -149,6 +152,7 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
   report->lines = static_cast<int>(work.lines3D.size());
   for (const auto& [id, line] : work.lines3D) report->line_segments += static_cast<int>(line.track.size());
   report->rms_px = LineReprojectionRms(work);
+  if (snapshot) snapshot("refined", work);
   *model = std::move(work);
   return Status::Ok();
 }

@@ -77,7 +77,8 @@ struct LineMapReport {
 
 // An error (model unchanged) when matching refuses the input or refinement fails.
 Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
-                    const LineMapOptions& options, LineMapReport* report, const StageProgress& progress = {});
+                    const LineMapOptions& options, LineMapReport* report, const StageProgress& progress = {},
+                    const StageSnapshot& snapshot = {});
 
 // RMS distance (pixels, pinhole image) of the endpoints of every segment in a line's track from the
 // projection of that line; 0 without lines.

@@ -32,7 +32,7 @@ std::string MapLinesReport::Summary() const {
 
 Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, const colmap::ImageMaps& maps,
                 const MapLinesOptions& options, colmap::LineDescriptors* descriptors, MapLinesReport* report,
-                const StageProgress& progress) {
+                const StageProgress& progress, const StageSnapshot& snapshot) {
   *report = MapLinesReport();
   const double start = Now();
   opencv::LineDetectionOptions detection = options.detection;
@@ -52,7 +52,9 @@ Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, co
   colmap::Reconstruction work = *model;
   work.segments2D = std::move(lines.segments2D);
   work.lines3D.clear();
-  if (Status status = BuildLineMap(&work, &lines.descriptors, options.map, &report->map, progress); !status.ok()) {
+  if (snapshot) snapshot("detected", work);
+  if (Status status = BuildLineMap(&work, &lines.descriptors, options.map, &report->map, progress, snapshot);
+      !status.ok()) {
     return status;
   }
   report->warnings.insert(report->warnings.end(), report->map.warnings.begin(), report->map.warnings.end());

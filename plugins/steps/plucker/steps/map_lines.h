@@ -52,7 +52,7 @@ struct MapLinesReport {
 // map cannot be built; the message names the folder, image or step.
 Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, const colmap::ImageMaps& maps,
                 const MapLinesOptions& options, colmap::LineDescriptors* descriptors, MapLinesReport* report,
-                const StageProgress& progress = {});
+                const StageProgress& progress = {}, const StageSnapshot& snapshot = {});
 
 }  // namespace steps
 }  // namespace plucker
