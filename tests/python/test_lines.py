@@ -169,3 +169,33 @@ def test_line_track_views_reproduce_the_cpp_triangulation(planes_input, cli, tmp
         for line3D_id, line in cpp.lines3D.items():
             result = plucker.triangulate_line(*plucker.line_track_views(model, line3D_id), method=method)
             np.testing.assert_array_equal(result.line.coords, line.line.coords)
+
+
+def test_other_dtypes_are_converted_to_float64_and_complex_is_refused():
+    """float32, integer and Fortran-ordered arrays give exactly what their float64 values give (the
+    docstrings say they are converted); complex arrays are a TypeError, not silently truncated."""
+    cameras, image_sizes, observations, _ = plucker.paper_line_tracks(views=4, tracks=3)
+    cameras32 = cameras.astype(np.float32)
+    pixels = np.round(observations)  # integer pixel positions
+    sizes = image_sizes.astype(np.int32)
+    expected = plucker.triangulate_lines(cameras32.astype(np.float64), image_sizes, pixels)
+    for given in (
+        (cameras32, sizes, pixels.astype(np.int64)),
+        (np.asfortranarray(cameras32), image_sizes.astype(np.uint16), pixels.astype(np.int32)),
+        (cameras32.tolist(), sizes.tolist(), pixels.astype(np.int16)),
+    ):
+        batch = plucker.triangulate_lines(*given)
+        np.testing.assert_array_equal(batch.ok, expected.ok)
+        np.testing.assert_array_equal(batch.lines, expected.lines)  # bit for bit
+    one = plucker.triangulate_line(cameras32, sizes, pixels[0].astype(np.int64))
+    assert one.line.coords.tolist() == plucker.triangulate_line(
+        cameras32.astype(np.float64), image_sizes, pixels[0]
+    ).line.coords.tolist()
+    a = np.array([[0.0, 0.0, 1.0, 1.0, 0.0, 0.0]])
+    assert plucker.d_qr(a.astype(np.float32), a.astype(np.int8)) == plucker.d_qr(a, a)
+    with pytest.raises(TypeError):
+        plucker.d_qr(a.astype(np.complex128), a)
+    with pytest.raises(TypeError):
+        plucker.triangulate_lines(cameras.astype(np.complex64), image_sizes, observations)
+    assert "complex arrays are refused" in plucker.triangulate_lines.__doc__
+    assert "float32" in plucker.d_qr.__doc__

@@ -30,14 +30,13 @@ def test_refine_equals_the_cli(planes_input, cli, tmp_path):
 
 def test_refine_intrinsics_granularity_equals_the_cli(planes_input, cli, tmp_path):
     """COLMAP's intrinsics granularity: --refine-intrinsics (focal + extra parameters, principal point
-    held) is the default of refine_focal_length / refine_principal_point / refine_extra_params, and
-    --refine-principal-point alone is refine_principal_point alone."""
+    held) is refine_focal_length and refine_extra_params, and --refine-principal-point alone is
+    refine_principal_point alone."""
     cli("triangulate", "--input", planes_input, "--output", tmp_path / "tri", "--lines", "opta", "--quiet")
     start = plucker.Reconstruction.read(str(tmp_path / "tri"))
     cases = [
-        (["--refine-intrinsics"], {}),
-        (["--refine-principal-point"],
-         dict(refine_focal_length=False, refine_principal_point=True, refine_extra_params=False)),
+        (["--refine-intrinsics"], dict(refine_focal_length=True, refine_extra_params=True)),
+        (["--refine-principal-point"], dict(refine_principal_point=True)),
     ]
     for flags, options in cases:
         out = tmp_path / flags[0].lstrip("-")
@@ -53,6 +52,42 @@ def test_refine_intrinsics_granularity_equals_the_cli(planes_input, cli, tmp_pat
                 assert moved[:2].any() and not moved[2:].any(), (before, after)  # focal moved, principal point held
             else:
                 assert moved[2:].any() and not moved[:2].any(), (before, after)  # only the principal point
+
+
+def test_default_options_are_the_cli_refines(planes_input, cli, tmp_path):
+    """One set of defaults: BundleAdjustmentOptions() and refine(model) are `plucker refine` without
+    flags (points and lines refined, poses and intrinsics held), and each flag is one attribute."""
+    defaults = plucker.BundleAdjustmentOptions()
+    assert defaults.constant_poses and not defaults.constant_intrinsics
+    assert not (defaults.refine_focal_length or defaults.refine_principal_point or defaults.refine_extra_params)
+    assert (defaults.loss, defaults.num_threads, defaults.linear_solver) == ("none", 0, "auto")
+    assert plucker.BundleAdjustmentOptions(loss="huber").constant_poses  # keywords go over the same defaults
+    # A model whose poses and intrinsics a refinement would move: the simulated pose noise of `demo`.
+    estimate, _ = plucker.simulate(pose_noise_deg=1.0, pose_noise_frac=0.005, seed=2)
+    plucker.triangulate(estimate)
+    estimate.write(str(tmp_path / "tri"))
+    start = plucker.Reconstruction.read(str(tmp_path / "tri"))
+    cases = [
+        ([], {}),
+        (["--refine-poses"], dict(constant_poses=False)),
+        (["--refine-focal"], dict(refine_focal_length=True)),
+        (["--refine-poses", "--refine-intrinsics"],
+         dict(constant_poses=False, refine_focal_length=True, refine_extra_params=True)),
+    ]
+    for flags, options in cases:
+        out = tmp_path / ("cli" + "".join(flags))
+        cli("refine", "--input", tmp_path / "tri", "--output", out, "--threads", "1", "--quiet", *flags)
+        model = start.copy()
+        plucker.refine(model, plucker.BundleAdjustmentOptions(num_threads=1, **options))
+        assert model == plucker.Reconstruction.read(str(out)), flags
+        if not flags:
+            assert all((model.images[i].cam_from_world.translation == im.cam_from_world.translation).all()
+                       for i, im in start.images.items())  # poses held
+            same = start.copy()
+            plucker.refine(same)  # options=None: the same defaults (on all cores: Ceres' sums may differ)
+            np.testing.assert_allclose(same.lines3D_coords(), model.lines3D_coords(), rtol=0, atol=1e-9)
+        else:
+            assert model != start
 
 
 def test_evaluate_returns_the_cli_json(planes_input, planes_reference, cli, tmp_path):

@@ -33,7 +33,7 @@ namespace {
 struct PipelineOptions {
   TriangulateOptions triangulate;
   bool refine = true;
-  BundleAdjustmentOptions refinement;
+  BundleAdjustmentOptions refinement = steps::DefaultRefineOptions();
   std::optional<model::ObservationFilterOptions> filter;
   std::string images;
   LineDetectionFlags detection;

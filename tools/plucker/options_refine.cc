@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "option_checks.h"
+#include "plucker/steps/refine.h"
 
 namespace plucker::cli {
 
@@ -105,13 +106,12 @@ std::optional<model::ObservationFilterOptions> ToObservationFilter(const RefineF
 }
 
 BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
-  BundleAdjustmentOptions options;
-  options.constant_poses = !flags.refine_poses;
-  options.refine_focal_length = flags.refine_intrinsics || flags.refine_focal;
-  options.refine_principal_point = flags.refine_principal_point;
-  options.refine_extra_params = flags.refine_intrinsics || flags.refine_extra_params;
-  options.constant_intrinsics =
-      !(options.refine_focal_length || options.refine_principal_point || options.refine_extra_params);
+  // The step's defaults (steps::DefaultRefineOptions, also Python's), each flag freeing what it names.
+  BundleAdjustmentOptions options = steps::DefaultRefineOptions();
+  if (flags.refine_poses) options.constant_poses = false;
+  if (flags.refine_intrinsics || flags.refine_focal) options.refine_focal_length = true;
+  if (flags.refine_principal_point) options.refine_principal_point = true;
+  if (flags.refine_intrinsics || flags.refine_extra_params) options.refine_extra_params = true;
   options.verbose = flags.verbose;
   std::string error;
   ParseLossSpec(flags.loss, &options.loss, &options.loss_scale_px, &error);  // checked at parse time

@@ -4,7 +4,32 @@
 
 namespace plucker::python {
 
+namespace {
+
+// A numpy array (or scalar) of complex numbers: converting it to float64 would drop the imaginary part.
+bool IsComplex(nb::handle object) noexcept {
+  PyObject* dtype = PyObject_GetAttrString(object.ptr(), "dtype");
+  if (!dtype) {
+    PyErr_Clear();
+    return false;
+  }
+  PyObject* kind = PyObject_GetAttrString(dtype, "kind");
+  Py_DECREF(dtype);
+  if (!kind) {
+    PyErr_Clear();
+    return false;
+  }
+  const char* text = PyUnicode_Check(kind) ? PyUnicode_AsUTF8(kind) : nullptr;
+  const bool complex = text != nullptr && text[0] == 'c';
+  if (!text) PyErr_Clear();
+  Py_DECREF(kind);
+  return complex;
+}
+
+}  // namespace
+
 bool TryAsArray(nb::handle object, ArrayIn* array) noexcept {
+  if (IsComplex(object)) return false;
   if (nb::try_cast(object, *array, /*convert=*/true)) return true;
   if (object.is_none() || nb::isinstance<nb::str>(object)) return false;
   // Lists, tuples, scalars: numpy makes the array, nanobind then takes it without a copy.
@@ -25,6 +50,10 @@ bool TryAsArray(nb::handle object, ArrayIn* array) noexcept {
 }
 
 ArrayIn AsArray(nb::handle object, const char* name) {
+  if (IsComplex(object)) {
+    throw nb::type_error(
+        (std::string(name) + ": complex numbers have no float64 value (pass .real if that is meant)").c_str());
+  }
   ArrayIn array;
   if (nb::try_cast(object, array, /*convert=*/true)) return array;
   // Lists, tuples, scalars: numpy makes the array, nanobind then takes it without a copy.

@@ -8,6 +8,8 @@
 // numpy.ascontiguousarray first. Shapes are then checked by the functions, so that a wrong shape is a
 // ValueError that names the argument and both shapes ("cameras: expected shape (N, 3, 4), got (5, 3)")
 // instead of nanobind's generic "incompatible function arguments".
+// Complex arrays are refused (their imaginary part would be dropped silently): the caster fails, so
+// nanobind raises its TypeError, and AsArray raises one naming the argument.
 // Out: NewArray allocates an array that numpy owns (freed with it); the bindings fill it.
 
 #include <nanobind/nanobind.h>
@@ -20,6 +22,12 @@
 #include <vector>
 
 #include "plucker/types.h"
+
+// The conversion as the docstrings of functions that take arrays state it (appended to them).
+#define PLUCKER_ARRAYS_DOC                                                                                     \
+  "\nArrays: anything numpy turns into real numbers. float64 is used as it is; float32, integers, booleans,\n" \
+  "lists and other memory orders are converted to a C-contiguous float64 copy (exactly: float32 and\n"         \
+  "integers up to 2^53 have float64 values); complex arrays are refused (TypeError), not truncated.\n"
 
 namespace plucker::python {
 

@@ -295,7 +295,7 @@ fault (by index), .line (unit norm; None unless ok), .algebraic_cost LᵀAL and 
 track's normalised frame, .duality_gap (OPTa's certificate). Never a NaN: a track that does not
 determine a line has a status, not an exception. Two views: every method returns the intersection of
 the two back-projected planes. ValueError for malformed arguments (shapes, unknown method).
-)doc";
+)doc" PLUCKER_ARRAYS_DOC;
 
 const char kTriangulateLinesDoc[] = R"doc(
 Triangulates T line tracks of V views with K measured points each, on `num_threads` threads (0: one per
@@ -311,7 +311,7 @@ Returns a LineBatch of arrays with T rows: .lines (T, 6) unit (m; d), NaN where 
 .status (int8: 0 ok, 1 degenerate, 2 failed); .messages (list of T strings, "" where ok);
 .algebraic_cost, .klein_residual, .duality_gap, .iterations. For tracks of different lengths, call
 triangulate_line per track or triangulate(model).
-)doc";
+)doc" PLUCKER_ARRAYS_DOC;
 
 const char* StatusName(TriangulationStatus status) { return ToString(status); }
 
@@ -417,6 +417,6 @@ pixels. The defaults give exactly the 64 tracks of plucker_bench's line benchmar
 
 Returns (cameras (V, 3, 4), image_sizes (V, 2), observations (T, V, K, 2), true_lines (T, 6)), ready for
 triangulate_lines(cameras, image_sizes, observations).)doc");
-}
+}  // namespace
 
 }  // namespace plucker::python

@@ -109,7 +109,8 @@ to 1e-12; the closed form arccos(L·L') for coplanar lines).
 
 a, b: PluckerLines, or arrays of Plücker coordinates (m; d) of any norm and sign, (6,) or (N, 6) — a
 single line is compared with each of the others. Returns a float, or an (N,) array. Sign invariant, not
-frame invariant (measured in the frame given). ValueError for a zero or non-finite line.)doc");
+frame invariant (measured in the frame given). ValueError for a zero or non-finite line.
+)doc" PLUCKER_ARRAYS_DOC);
   DefineMetric<&OrthogonalLineDistance, false>(m, "d_orth", R"doc(
 The orthogonal distance d_o (Wu et al. 2015, Eqs. 71–77), radians: the angular distance on SO(3) × SO(2)
 between the orthonormal representations, with the Eq. 75 cases for lines through the origin and at

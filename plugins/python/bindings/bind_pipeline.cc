@@ -160,7 +160,7 @@ void SetSolver(BundleAdjustmentOptions& options, const std::string& name) {
 
 BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<BundleAdjustmentOptions>& options_in,
                                nb::object progress, nb::object on_stage) {
-  BundleAdjustmentOptions options = options_in ? *options_in : BundleAdjustmentOptions();
+  BundleAdjustmentOptions options = options_in ? *options_in : steps::DefaultRefineOptions();
   options.callbacks.clear();
   steps::RefineReport report;  // the library step (plugins/steps/refine.h), as the CLI's
   Status status = Status::Ok();
@@ -177,25 +177,39 @@ BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<Bundle
 
 void BindRefine(nb::module_& m) {
   nb::class_<BundleAdjustmentOptions>(m, "BundleAdjustmentOptions", R"doc(
-Options of the Ceres bundle adjuster (plucker/ceres/bundle_adjuster.h). By default everything is
-refined — poses, intrinsics, points and lines — with the gauge fixed by the first pose and one
-coordinate of a second (as COLMAP does). Intrinsics follow COLMAP's granularity and defaults: the focal
-length(s) and the extra (distortion) parameters are refined, the principal point is held
-(refine_focal_length, refine_principal_point, refine_extra_params; constant_intrinsics holds them all).
-The CLI's `refine` keeps poses and intrinsics constant unless --refine-poses / --refine-intrinsics: set
-constant_poses / constant_intrinsics for the same; --refine-focal, --refine-principal-point and
---refine-extra-params are refine_focal_length, refine_principal_point and refine_extra_params.)doc")
-      .def(nb::init<>())
-      .def("__init__", &InitFromKwargs<BundleAdjustmentOptions>, "kwargs"_a,
-           "Any of the attributes as keywords, e.g. BundleAdjustmentOptions(constant_poses=True, loss='huber').")
-      .def_rw("constant_poses", &BundleAdjustmentOptions::constant_poses)
+Options of the Ceres bundle adjuster (plucker/ceres/bundle_adjuster.h), with the defaults of the CLI's
+`refine` (one set: steps::DefaultRefineOptions): points and lines refined, poses and intrinsics held,
+no robust loss, all cores. Each CLI flag is one attribute: --refine-poses is constant_poses=False;
+--refine-focal, --refine-principal-point, --refine-extra-params are refine_focal_length,
+refine_principal_point, refine_extra_params = True; --refine-intrinsics (COLMAP's default granularity)
+is refine_focal_length=True, refine_extra_params=True (the principal point held: it drifts);
+constant_intrinsics=True holds every intrinsic whatever the refine_* say; --loss is loss (and
+loss_scale_px), --point-loss / --line-loss are point_loss / line_loss, --line-weight line_weight,
+--solver linear_solver, --threads num_threads, --verbose verbose. With free poses the gauge is fixed by
+the first pose and one coordinate of a second (as COLMAP does).)doc")
+      .def(
+          "__init__",
+          [](BundleAdjustmentOptions* self) { new (self) BundleAdjustmentOptions(steps::DefaultRefineOptions()); },
+          "The CLI's refine defaults: points and lines refined, poses and intrinsics held.")
+      .def(
+          "__init__",
+          [](BundleAdjustmentOptions* self, nb::kwargs kwargs) {
+            InitFromKwargsOver(self, steps::DefaultRefineOptions(), std::move(kwargs));
+          },
+          "kwargs"_a,
+          "Any of the attributes as keywords over the CLI's defaults, e.g. "
+          "BundleAdjustmentOptions(constant_poses=False, loss='huber').")
+      .def_rw("constant_poses", &BundleAdjustmentOptions::constant_poses,
+              "Hold the poses (default True; False is --refine-poses).")
       .def_rw("constant_intrinsics", &BundleAdjustmentOptions::constant_intrinsics, "Hold every intrinsic parameter.")
       .def_rw("refine_focal_length", &BundleAdjustmentOptions::refine_focal_length,
-              "Refine the focal length(s) unless constant_intrinsics (default True, as COLMAP).")
+              "Refine the focal length(s) unless constant_intrinsics (default False: --refine-focal).")
       .def_rw("refine_principal_point", &BundleAdjustmentOptions::refine_principal_point,
-              "Refine the principal point unless constant_intrinsics (default False, as COLMAP: it drifts).")
+              "Refine the principal point unless constant_intrinsics (default False: --refine-principal-point; "
+              "COLMAP holds it too, it drifts).")
       .def_rw("refine_extra_params", &BundleAdjustmentOptions::refine_extra_params,
-              "Refine the distortion (extra) parameters unless constant_intrinsics (default True, as COLMAP).")
+              "Refine the distortion (extra) parameters unless constant_intrinsics (default False: "
+              "--refine-extra-params).")
       .def_rw("constant_points", &BundleAdjustmentOptions::constant_points)
       .def_rw("constant_lines", &BundleAdjustmentOptions::constant_lines)
       .def_prop_rw(
@@ -272,8 +286,8 @@ constant_poses / constant_intrinsics for the same; --refine-focal, --refine-prin
 
   m.def("refine", &Refine, "model"_a, "options"_a = nb::none(), nb::kw_only(), "progress"_a = nb::none(),
         "on_stage"_a = nb::none(), R"doc(
-Refines the model in place with the Ceres bundle adjuster (points, lines and, unless the options hold
-them constant, poses and intrinsics), then recomputes every 3D line's extent and error from its track,
+Refines the model in place with the Ceres bundle adjuster (points, lines and, when the options free
+them, poses and intrinsics; options=None is BundleAdjustmentOptions(), the CLI's refine defaults), then recomputes every 3D line's extent and error from its track,
 as the CLI's refine step does. Returns the BundleAdjustmentSummary. Points and lines seen from fewer
 than two distinct centres are left unchanged and listed in the summary. Raises ModelError (with the
 C++ message naming the element) when the model is refused (NaN/Inf, bad references) or Ceres fails.

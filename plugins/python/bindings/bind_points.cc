@@ -182,7 +182,7 @@ Returns a PointTriangulation: .status "ok" | "behind-camera" | "at-infinity" | "
 with .message naming the view at fault; .point (3,) (None unless a point was computed),
 .point_homogeneous (4,) unit norm, .reprojection_errors (N,) pixels, .squared_error (pixels²),
 .triangulation_angle (radians). ValueError for malformed arguments.
-)doc";
+)doc" PLUCKER_ARRAYS_DOC;
 
 const char kTriangulatePointsDoc[] = R"doc(
 Triangulates T point tracks of V views each on `num_threads` threads (0: one per hardware thread), GIL
@@ -196,7 +196,7 @@ Returns a PointBatch: .points (T, 3) (NaN where no point was computed), .points_
 .reprojection_errors (T, V) pixels, .squared_error (T,), .triangulation_angle (T,) radians,
 .iterations, .ok (bool), .status (int8: 0 ok, 1 behind-camera, 2 at-infinity, 3 degenerate, 4 failed),
 .messages (T strings, "" where ok).
-)doc";
+)doc" PLUCKER_ARRAYS_DOC;
 
 }  // namespace
 

@@ -2,7 +2,8 @@
 
 The Python face of plucker's C++ library (Wu et al. 2015, *Algebraic Error Based Triangulation and
 Metric of Lines*; Kanatani et al. 2010, *Optimization without Search*). Everything numerical runs in
-C++; arrays go in and out as numpy float64.
+C++; arrays go in and out as numpy float64 (float32, integer and other array-likes of real numbers are
+converted on the way in; complex arrays are refused with a TypeError).
 
 Conventions (the same as the C++ library and the CLI):
   * Plücker order L = (m; d): moment first, then direction (m = x × y, d = y − x for points x, y);

@@ -13,6 +13,15 @@
 namespace plucker {
 namespace steps {
 
+BundleAdjustmentOptions DefaultRefineOptions() {
+  BundleAdjustmentOptions options;
+  options.constant_poses = true;
+  options.refine_focal_length = false;
+  options.refine_principal_point = false;
+  options.refine_extra_params = false;
+  return options;
+}
+
 namespace {
 
 // Solver iterations as StageProgress calls.

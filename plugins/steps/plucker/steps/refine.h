@@ -5,8 +5,8 @@
 // Stages (StageProgress): "refine", counting solver iterations out of options.max_iterations.
 //
 // Example:
-//   BundleAdjustmentOptions options;               // the CLI's defaults: poses and intrinsics held
-//   options.constant_poses = false;
+//   BundleAdjustmentOptions options = steps::DefaultRefineOptions();  // poses and intrinsics held
+//   options.constant_poses = false;                                   // --refine-poses
 //   steps::RefineReport report;
 //   Status status = steps::Refine(options, &model, &report);
 //   if (!status.ok()) std::cerr << status.message() << "\n";   // refused or failed: model untouched
@@ -48,6 +48,15 @@ struct RefineReport {
   BundleAdjustmentSummary first_pass;
   model::ObservationFilterReport filter;
 };
+
+// The refinement step's defaults, the one set that `plucker refine` / `run` without flags, Python's
+// BundleAdjustmentOptions() and refine(model), and RunOptions use: points and lines refined, poses and
+// intrinsics held (constant_poses; refine_focal_length, refine_principal_point and
+// refine_extra_params all off, so that each flag frees one kind: --refine-focal is
+// refine_focal_length, --refine-intrinsics COLMAP's focal + extra parameters), no robust loss, all
+// cores, Ceres' tolerances of BundleAdjustmentOptions. (BundleAdjustmentOptions' own defaults are
+// COLMAP's bundle adjuster's, everything refined: the adjuster as a library component.)
+BundleAdjustmentOptions DefaultRefineOptions();
 
 // Two passes with filtering between them (model/observation_filter.h): Refine, FilterObservations,
 // Refine again from where the first pass left the model. The model is changed only when both passes

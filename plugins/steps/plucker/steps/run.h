@@ -39,7 +39,7 @@ namespace steps {
 struct RunOptions {
   TriangulateOptions triangulate;
   bool refine = true;
-  BundleAdjustmentOptions refinement;
+  BundleAdjustmentOptions refinement = DefaultRefineOptions();
   // Two passes with observation filtering between them (RefineWithFiltering); one pass when unset.
   std::optional<model::ObservationFilterOptions> filter;
   // A model without line tracks gets a line map first: detected in `images` when given, else matched
