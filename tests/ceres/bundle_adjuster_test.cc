@@ -245,6 +245,12 @@ TEST(BundleAdjusterTest, ReportsUnobservablePointsAndLines) {
   EXPECT_EQ(model.points3D.at(5000).xyz, before.points3D.at(5000).xyz);
   EXPECT_EQ(model.lines3D.at(7000).line.coords(), before.lines3D.at(7000).line.coords());
   EXPECT_NE(summary.Report().find("fewer than two distinct centres"), std::string::npos);
+  // One camera and one iteration read as such ("1 cameras" before).
+  BundleAdjustmentSummary one = summary;
+  one.num_cameras = 1;
+  one.iterations = 1;
+  EXPECT_NE(one.Report().find(", 1 camera, "), std::string::npos) << one.Report();
+  EXPECT_NE(one.Report().find("  1 iteration, "), std::string::npos) << one.Report();
 }
 
 TEST(BundleAdjusterTest, ConstantBlocksIterativeSchurAndProgress) {

@@ -31,7 +31,7 @@ struct MapLinesArgs {
   double max_segment_error = 1.5;
   double max_line_length = 0.0;
   LineTriangulationOptions triangulation;
-  int threads = 2;
+  int threads = 0;  // all cores
   bool quiet = false;
 };
 
@@ -138,9 +138,10 @@ Command AddMapLines(CLI::App* plucker) {
       ->check(FiniteAtLeast(0.0))
       ->group("Line map");
   AddLineDegeneracyOption(sub, &args->triangulation);
-  sub->add_option("--threads", args->threads, "threads for every stage (results do not depend on it)")
+  sub->add_option("--threads", args->threads,
+                  "threads for every stage (0, the default: all cores; results do not depend on it)")
       ->type_name("N")
-      ->check(IntegerInRange(1, kMaxThreads));
+      ->check(IntegerInRange(0, kMaxThreads));
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return MapLines(*args); }};
 }

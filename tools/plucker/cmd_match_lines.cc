@@ -83,16 +83,16 @@ Command AddMatchLines(CLI::App* plucker) {
       "line_matches.txt: the accepted pairwise matches with their scores (columns in its header).\n"
       "Without 3D points, neighbours come from overlapping viewing frusta (and it says so).");
   auto args = std::make_shared<MatchLinesArgs>();
-  args->matching.num_threads = 2;
+  args->matching.num_threads = 0;  // all cores
   AddModelPathOptions(sub, &args->paths);
   AddLineMatchingOptions(sub, &args->matching);
   sub->add_flag("--no-descriptors", args->no_descriptors,
                 "ignore lines2D_descriptors.bin: match by geometry and third-view support alone")
       ->group("Line matching");
   sub->add_option("--threads", args->matching.num_threads,
-                  "image pairs matched in parallel (results do not depend on it)")
+                  "image pairs matched in parallel (0, the default: all cores; results do not depend on it)")
       ->type_name("N")
-      ->check(IntegerInRange(1, kMaxThreads));
+      ->check(IntegerInRange(0, kMaxThreads));
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return MatchLines(*args); }};
 }

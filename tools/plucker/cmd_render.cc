@@ -12,6 +12,7 @@
 #ifdef PLUCKER_HAVE_OPENCV
 #include <opencv2/imgcodecs.hpp>
 
+#include "plucker/base/counted.h"
 #include "plucker/colmap/io/atomic_file.h"
 #include "plucker/opencv/line_map_render.h"
 #endif
@@ -73,8 +74,9 @@ int Render(const RenderArgs& args) {
     return 1;
   }
   if (!args.quiet) {
-    std::cerr << "wrote " << args.output << " (" << picture.cols << " x " << picture.rows << "): " << stats.lines
-              << " lines, " << stats.points << " points, " << stats.cameras << " cameras\n";
+    std::cerr << "wrote " << args.output << " (" << picture.cols << " x " << picture.rows
+              << "): " << Counted(stats.lines, "line") << ", " << Counted(stats.points, "point") << ", "
+              << Counted(stats.cameras, "camera") << "\n";
   }
   return 0;
 #endif

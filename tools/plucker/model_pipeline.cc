@@ -1,4 +1,5 @@
 #include "model_pipeline.h"
+#include "plucker/base/counted.h"
 
 #include <unistd.h>
 #include <chrono>
@@ -165,8 +166,9 @@ void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* 
                  m.poses.center.median, m.poses.max_center, m.poses.rotation_deg.median, m.poses.max_rotation_deg);
   }
   if (m.cameras_changed > 0) {
-    std::fprintf(stderr, "  intrinsics moved (%d cameras): focal length up to %.3f %%, principal point up to %.2f px\n",
-                 m.cameras_changed, 100.0 * m.max_focal_change, m.max_principal_point_shift_px);
+    std::fprintf(stderr, "  intrinsics moved (%s): focal length up to %.3f %%, principal point up to %.2f px\n",
+                 Counted(m.cameras_changed, "camera").c_str(), 100.0 * m.max_focal_change,
+                 m.max_principal_point_shift_px);
   }
 }
 
@@ -202,10 +204,12 @@ void PrintEvaluation(const evaluation::ModelEvaluation& e) {
         "          RMS d_QR %.3e  d_o %.3e  d_E %.3e  median angle %.4f deg  RMS distance %.3e  RMS endpoint %.3e\n",
         g.qr.rms, g.orth.rms, g.euclid.rms, g.angle_deg.median, g.distance.rms, g.endpoint.rms);
     for (size_t k = 0; k < g.coverage.tau.size(); ++k) {
-      std::printf("  coverage tau %.3e: recall %.4g (%.1f %% of %.4g)  precision %.1f %%  inliers %d of %zu\n",
-                  g.coverage.tau[k], g.coverage.recall[k], 100.0 * g.coverage.recall_fraction[k],
-                  g.coverage.reference_length, 100.0 * g.coverage.precision[k], g.coverage.inliers[k],
-                  g.unmatched_estimate.size() + g.pairs.size());
+      // Recall is the share of the reference's length covered; the length itself goes in parentheses.
+      std::printf(
+          "  coverage tau %.3e: recall %.1f %% (%.4g of the reference's length %.4g)  precision %.1f %%  inliers %d of "
+          "%zu\n",
+          g.coverage.tau[k], 100.0 * g.coverage.recall_fraction[k], g.coverage.recall[k], g.coverage.reference_length,
+          100.0 * g.coverage.precision[k], g.coverage.inliers[k], g.unmatched_estimate.size() + g.pairs.size());
     }
   } else {
     std::printf(

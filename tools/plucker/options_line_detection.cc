@@ -48,7 +48,8 @@ void AddLineDetectionOptions(CLI::App* app, LineDetectionFlags* flags, bool with
                 "move each segment onto the centre of its edge's intensity step (exact on clean edges)")
       ->group(group);
   if (with_threads) {
-    app->add_option("--threads", flags->threads, "images processed in parallel (0: one per hardware thread)")
+    app->add_option("--threads", flags->threads,
+                    "images processed in parallel (0, the default: all cores; results do not depend on it)")
         ->type_name("N")
         ->check(IntegerInRange(0, kMaxThreads))
         ->group(group);

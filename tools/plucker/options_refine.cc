@@ -92,7 +92,7 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
       ->type_name("SOLVER")
       ->check(OneOf({kAuto, kSparseSchur, kDenseSchur, kIterativeSchur}))
       ->group(group);
-  app->add_option("--threads", flags->threads, "Ceres threads (default 0: all cores)")
+  app->add_option("--threads", flags->threads, "Ceres threads (0, the default: all cores)")
       ->type_name("N")
       ->check(IntegerInRange(0, kMaxThreads))
       ->group(group);

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "plucker/base/counted.h"
+
 namespace plucker {
 
 std::string BundleAdjustmentSummary::Report() const {
@@ -11,16 +13,17 @@ std::string BundleAdjustmentSummary::Report() const {
     out << "bundle adjustment: " << message << "\n";
     return out.str();
   }
+  out << "bundle adjustment: " << Counted(num_images, "image") << ", " << Counted(num_cameras, "camera") << ", "
+      << Counted(num_points, "point") << " (" << num_point_observations << " obs), " << Counted(num_lines, "line")
+      << " (" << Counted(num_line_observations, "segment") << "), " << Counted(num_residuals, "residual") << ", "
+      << Counted(num_free_parameters, "free parameter") << "\n";
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer),
-                "bundle adjustment: %d images, %d cameras, %d points (%d obs), %d lines (%d segments), %d residuals, "
-                "%d free parameters\n"
                 "  cost %.6e -> %.6e; RMS points %.4f -> %.4f px, lines %.4f -> %.4f px\n"
-                "  %d iterations, %.3f s (%s, %d threads), %s: %s\n",
-                num_images, num_cameras, num_points, num_point_observations, num_lines, num_line_observations,
-                num_residuals, num_free_parameters, initial_cost, final_cost, initial_rms_point_px, final_rms_point_px,
-                initial_rms_line_px, final_rms_line_px, iterations, time_seconds, linear_solver.c_str(), num_threads,
-                ceres::TerminationTypeToString(termination), termination_reason.c_str());
+                "  %s, %.3f s (%s, %d threads), %s: %s\n",
+                initial_cost, final_cost, initial_rms_point_px, final_rms_point_px, initial_rms_line_px,
+                final_rms_line_px, Counted(iterations, "iteration").c_str(), time_seconds, linear_solver.c_str(),
+                num_threads, ceres::TerminationTypeToString(termination), termination_reason.c_str());
   out << buffer;
   if (!unobservable_points.empty() || !unobservable_lines.empty()) {
     out << "  not adjusted (seen from fewer than two distinct centres): " << unobservable_points.size() << " points, "

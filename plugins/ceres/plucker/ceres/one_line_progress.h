@@ -2,9 +2,11 @@
 
 // A console progress display for a Ceres solve (BundleAdjustmentOptions::callbacks): one line of `out`,
 // rewritten (with '\r') after every iteration, e.g.
-//   iter  12  cost 1.234567e+03  rms 0.9812 px  |dcost|/cost 3.2e-05  tr 1.0e+04  2.3 s
+//   iter  12  cost 1.234567e+03  rms(all) 0.9812 px  |dcost|/cost 3.2e-05  tr 1.0e+04  2.3 s
 // Conventions: `cost` is Ceres' ½ Σ ρ(|r|²); with `num_residuals` (scalar residuals) it is shown as an
-// RMS, √(2·cost / num_residuals) (in pixels without a robust loss); `tr` is the trust-region radius and
+// RMS, √(2·cost / num_residuals), of every residual together (in pixels without a robust loss and with
+// line weight 1): not the per-kind RMS (points, lines) of BundleAdjustmentSummary::Report, which Ceres'
+// iteration summary cannot give; `tr` is the trust-region radius and
 // the time is Ceres' cumulative time. Nothing ends the line until Finish(), which writes the final
 // newline (only if something was written).
 

@@ -1,4 +1,5 @@
 #include "plucker/opencv/line_map_render.h"
+#include "plucker/base/counted.h"
 
 #include <algorithm>
 #include <cmath>
@@ -365,8 +366,8 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
                           : options.view == RenderView::kFront ? "front"
                           : options.view == RenderView::kSide  ? "side"
                                                                : "camera";
-  std::snprintf(title, sizeof(title), "%d lines, %d points, %d cameras (%s view)", stats.lines, stats.points,
-                stats.cameras, view_name);
+  std::snprintf(title, sizeof(title), "%s, %s, %s (%s view)", Counted(stats.lines, "line").c_str(),
+                Counted(stats.points, "point").c_str(), Counted(stats.cameras, "camera").c_str(), view_name);
   cv::putText(canvas, title, {16, 32}, cv::FONT_HERSHEY_SIMPLEX, std::max(0.5, width / 2000.0), kTextColour, 1,
               cv::LINE_AA);
   *bgr = canvas;
