@@ -12,8 +12,8 @@ namespace {
 using colmap::Reconstruction;
 
 // One 200 × 100 PINHOLE camera (f = 100, principal point at the centre) at the origin looking along
-// +z (identity pose), and two segments 5 in front of it: a horizontal one (track length 2) and a
-// vertical one (track length 5).
+// +z (identity pose), and two segments 5 in front of it: a horizontal one seen in 2 views and a
+// vertical one seen in 5.
 Reconstruction Scene() {
   Reconstruction model;
   colmap::Camera camera;
@@ -35,7 +35,9 @@ Reconstruction Scene() {
     line.p2 = b;
     line.line = PluckerLine::FromPoints(a, b).Normalized();
     line.error = 0.1 * id;
-    for (int k = 0; k < track; ++k) line.track.push_back({1, static_cast<colmap::segment_t>(10 * id + k)});
+    // One segment in each of `track` images (ids 1, 2, ...): the colour counts views.
+    for (int k = 0; k < track; ++k)
+      line.track.push_back({static_cast<colmap::image_t>(1 + k), static_cast<colmap::segment_t>(10 * id + k)});
     model.lines3D[id] = line;
   };
   add_line(1, {-0.8, 0.0, 5.0}, {0.8, 0.0, 5.0}, 2);
@@ -151,6 +153,64 @@ TEST(LineMapRenderTest, OutlyingGeometryStopsAtTheTitleBandAndTheColourBarColumn
   EXPECT_EQ(count_drawn(cv::Rect(column, 0, image.cols - column, image.rows / 3 - 40)), 0);
   EXPECT_EQ(count_drawn(cv::Rect(column, 2 * image.rows / 3 + 40, image.cols - column, image.rows / 3 - 40)), 0);
   EXPECT_GT(count_drawn(cv::Rect(0, 60, column, image.rows - 60)), 1000) << "the scene is drawn";
+}
+
+// Track length is counted in views (distinct images), not segments: two fragments of one edge in one
+// image do not make a longer track.
+TEST(LineMapRenderTest, TrackLengthCountsViews) {
+  Reconstruction model = Scene();
+  colmap::Line3D& line = model.lines3D.at(2);
+  line.track.clear();
+  for (colmap::segment_t k = 0; k < 6; ++k) line.track.push_back({static_cast<colmap::image_t>(1 + k % 3), k});
+  RenderOptions options;
+  cv::Mat image;
+  RenderStats stats;
+  std::string error;
+  ASSERT_TRUE(RenderLineMap(model, options, &image, &stats, &error)) << error;
+  EXPECT_DOUBLE_EQ(stats.colour_min, 2.0);  // line 1: 2 segments in 2 images
+  EXPECT_DOUBLE_EQ(stats.colour_max, 3.0);  // line 2: 6 segments in 3 images
+}
+
+// Through a camera, another camera beside or behind the viewer is not drawn (it would cross the whole
+// picture); one well in front of it is, small and where it projects.
+TEST(LineMapRenderTest, CameraViewLeavesOutCamerasAtTheViewer) {
+  Reconstruction model = Scene();
+  auto add_camera = [&](colmap::image_t id, const Eigen::Vector3d& centre) {
+    colmap::Image image = model.images.at(1);
+    image.image_id = id;
+    image.name = "c" + std::to_string(id) + ".png";
+    image.cam_from_world.translation = -centre;  // identity rotation: t = −R·C
+    model.images[id] = image;
+  };
+  add_camera(2, {0.05, 0.0, 0.0});  // beside the viewer
+  add_camera(3, {0.0, 0.0, -1.0});  // behind it
+  add_camera(4, {0.0, 0.6, 4.0});   // in front, below the lines
+  RenderOptions options;
+  ASSERT_TRUE(ParseRenderView("camera:1", &options));
+  cv::Mat image;
+  RenderStats stats;
+  std::string error;
+  ASSERT_TRUE(RenderLineMap(model, options, &image, &stats, &error)) << error;
+  EXPECT_EQ(stats.cameras, 1);
+  EXPECT_EQ(stats.cameras_hidden, 2);
+  // Only camera 4's small pyramid (around x = 100 + 100·0/4, y = 50 + 100·0.6/4 = 65, at scale 8:
+  // within 60 px of (800, 520)) is grey: nothing grey crosses the rest of the picture.
+  options.points = false;
+  Reconstruction cameras_only = model;
+  cameras_only.lines3D.clear();
+  cameras_only.points3D[1].xyz = {0.0, 0.0, 5.0};  // something to draw besides cameras (not drawn)
+  ASSERT_TRUE(RenderLineMap(cameras_only, options, &image, &stats, &error)) << error;
+  const cv::Vec3b background(28, 28, 28);
+  int far_from_camera4 = 0, near_camera4 = 0;
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      if (image.at<cv::Vec3b>(y, x) == background || y < image.rows / 10) continue;  // title band
+      if (std::hypot(x - 800.0, y - 520.0) < 140.0) ++near_camera4;
+      else ++far_from_camera4;
+    }
+  }
+  EXPECT_GT(near_camera4, 0);
+  EXPECT_EQ(far_from_camera4, 0);
 }
 
 TEST(LineMapRenderTest, ColoursByErrorAndRefusesBadInput) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 namespace plucker::opencv {
@@ -80,6 +81,78 @@ TEST(ModelOverlay, SegmentsInTrackColoursUntrackedGreyReprojectionsInTheirTracks
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(above[k] + below[k], TrackColor(7)[k], 0.35 * TrackColor(7)[k] + 4) << k;
   EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(40, 170), cv::Scalar(0, 0, 0)));  // beyond the 3D extent
   EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(60, 120), cv::Scalar(0, 0, 0)));
+}
+
+// Untracked segments are grey — a mid grey, distinct from white and from every track's colour.
+TEST(ModelOverlay, UntrackedGreyIsGreyNotWhite) {
+  const double max = std::max({kUntrackedColor[0], kUntrackedColor[1], kUntrackedColor[2]});
+  const double min = std::min({kUntrackedColor[0], kUntrackedColor[1], kUntrackedColor[2]});
+  EXPECT_EQ(max, min);  // no hue
+  EXPECT_LE(max, 170.0);
+  EXPECT_GE(min, 110.0);
+}
+
+// Many parallel tracked segments close together: no two labels overlap, each one lies in the image,
+// and every segment whose label fits is labelled with its id's colour.
+TEST(ModelOverlay, LabelsDoNotOverlap) {
+  colmap::Reconstruction model = OverlayModel();
+  model.segments2D.clear();
+  model.lines3D.clear();
+  for (colmap::segment_t k = 0; k < 30; ++k) {
+    colmap::LineSegment2D s;
+    s.image_id = 3;
+    s.segment_id = k;
+    s.p1 = {10.0, 10.0 + 3.0 * k};  // 3 px apart: the labels (about 10 px high) would pile up
+    s.p2 = {190.0, 10.0 + 3.0 * k};
+    s.line3D_id = 100 + k;
+    model.segments2D[{3, k}] = s;
+  }
+  cv::Mat canvas(100, 200, CV_8UC3, cv::Scalar(0, 0, 0));
+  const OverlayStats stats = DrawModelOverlay(model, 3, nullptr, &canvas);
+  EXPECT_EQ(stats.tracked_segments, 30);
+  EXPECT_EQ(static_cast<int>(stats.labels.size()) + stats.labels_left_out, 30);
+  EXPECT_GT(stats.labels.size(), 3u);
+  for (size_t i = 0; i < stats.labels.size(); ++i) {
+    const cv::Rect& box = stats.labels[i];
+    EXPECT_EQ(box & cv::Rect(0, 0, 200, 100), box) << i;
+    for (size_t j = 0; j < i; ++j) EXPECT_EQ((box & stats.labels[j]).area(), 0) << i << " " << j;
+  }
+}
+
+// The legend is a band below the image: the image's pixels are unchanged above it, and the band shows
+// every mark's colour (a track's, the untracked grey, the keypoints' green, the reprojections' red).
+TEST(ModelOverlay, LegendBandBelowTheImage) {
+  const colmap::Reconstruction model = OverlayModel();
+  cv::Mat canvas(300, 900, CV_8UC3, cv::Scalar(90, 60, 30));
+  DrawModelOverlay(model, 3, nullptr, &canvas);
+  int band = 0;
+  const cv::Mat with = WithOverlayLegend(canvas, &band);
+  ASSERT_GT(band, 0);
+  EXPECT_EQ(with.rows, canvas.rows + band);
+  EXPECT_EQ(with.cols, canvas.cols);
+  EXPECT_EQ(cv::norm(with(cv::Rect(0, 0, canvas.cols, canvas.rows)), canvas, cv::NORM_INF), 0.0);
+  const cv::Mat legend = with(cv::Rect(0, canvas.rows, canvas.cols, band));
+  auto shows = [&](const cv::Scalar& colour) {
+    for (int y = 0; y < legend.rows; ++y)
+      for (int x = 0; x < legend.cols; ++x)
+        if (Near(legend.at<cv::Vec3b>(y, x), colour, 12)) return true;
+    return false;
+  };
+  EXPECT_TRUE(shows(TrackColor(7)));
+  EXPECT_TRUE(shows(kUntrackedColor));
+  // The keypoints' thin green circle, anti-aliased on the dark band: some pixel clearly green.
+  bool green = false;
+  for (int y = 0; y < legend.rows; ++y)
+    for (int x = 0; x < legend.cols; ++x) {
+      const cv::Vec3b p = legend.at<cv::Vec3b>(y, x);
+      green |= p[1] > p[0] + 60 && p[1] > p[2] + 60;
+    }
+  EXPECT_TRUE(green);
+  EXPECT_TRUE(shows(cv::Scalar(40, 40, 230)));  // reprojected points
+  // A narrow image wraps the entries onto more rows rather than cutting them.
+  int narrow_band = 0;
+  WithOverlayLegend(cv::Mat(100, 200, CV_8UC3, cv::Scalar(0, 0, 0)), &narrow_band);
+  EXPECT_GT(narrow_band, band);
 }
 
 TEST(ModelOverlay, ImageMapsTakeModelPixelsBackToTheOriginal) {

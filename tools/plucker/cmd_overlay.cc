@@ -66,6 +66,7 @@ int Overlay(const OverlayArgs& args) {
     const auto map = maps.find(id);
     const opencv::OverlayStats stats =
         opencv::DrawModelOverlay(model, id, map == maps.end() ? nullptr : &map->second, &canvas);
+    canvas = opencv::WithOverlayLegend(canvas);  // a band below the image says what each mark is
     std::vector<uchar> png;
     if (!cv::imencode(".png", canvas, png)) {
       std::cerr << "plucker overlay: cannot encode " << image.name << "\n";
@@ -101,8 +102,9 @@ Command AddOverlay(CLI::App* plucker) {
       "OUTPUT/<name>.png with the segments of line tracks in their track's colour (one colour per LINE3D_ID\n"
       "in every image, the id written beside them), the reprojected 3D lines thin in the same colour,\n"
       "segments in no track (as detect-lines writes them) in grey, observed keypoints as green circles and\n"
-      "reprojected points as red crosses. Uses image_maps.txt beside the model when present (import-vgg\n"
-      "writes it).\n"
+      "reprojected points as red crosses; a band below the image is the legend. Labels do not overlap (one\n"
+      "that fits nowhere free beside its segment is left out). Uses image_maps.txt beside the model when\n"
+      "present (import-vgg writes it).\n"
       "Needs the OpenCV plugin (plugins/opencv).");
   auto args = std::make_shared<OverlayArgs>();
   sub->add_option("--model", args->model, "the model directory to draw")->required()->type_name("DIR");

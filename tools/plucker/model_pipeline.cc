@@ -1,5 +1,4 @@
 #include "model_pipeline.h"
-#include "plucker/base/counted.h"
 
 #include <unistd.h>
 #include <chrono>
@@ -7,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+
+#include "plucker/base/counted.h"
 
 namespace plucker::cli {
 

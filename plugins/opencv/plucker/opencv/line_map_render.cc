@@ -1,13 +1,15 @@
 #include "plucker/opencv/line_map_render.h"
-#include "plucker/base/counted.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <set>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
+
+#include "plucker/base/counted.h"
 
 namespace plucker::opencv {
 
@@ -316,6 +318,16 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
       if (camera == model.cameras.end() || camera->second.width == 0 || camera->second.height == 0) continue;
       const Eigen::Vector3d c = image.ProjectionCenter();
       const std::vector<Eigen::Vector3d> corners = CameraCorners(camera->second, image, camera_depth);
+      if (options.view == RenderView::kCamera) {
+        // Through a camera, a pyramid that reaches the near distance would be drawn across the picture.
+        const colmap::Image& viewer = model.images.at(options.image_id);
+        bool near = (viewer.cam_from_world * c).z() < camera_depth;
+        for (const Eigen::Vector3d& corner : corners) near |= (viewer.cam_from_world * corner).z() < camera_depth;
+        if (near) {
+          ++stats.cameras_hidden;
+          continue;
+        }
+      }
       bool drawn = false;
       for (int k = 0; k < 4; ++k) {
         drawn |= DrawSegment(&canvas, project, c, corners[k], samples, kCameraColour, thickness);
@@ -324,10 +336,16 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
       stats.cameras += drawn ? 1 : 0;
     }
   }
-  // Colours from the chosen value; far segments first.
+  // Colours from the chosen value; far segments first. Track length is the number of distinct images
+  // (views) that see the line, not of segments: a track may hold two fragments of one edge in an image.
+  const auto views = [](const colmap::Line3D& line) {
+    std::set<colmap::image_t> images;
+    for (const colmap::LineTrackElement& e : line.track) images.insert(e.image_id);
+    return static_cast<double>(images.size());
+  };
   std::vector<double> values;
   for (const auto& [id, line] : model.lines3D) {
-    const double v = options.colour == RenderColour::kTrackLength ? static_cast<double>(line.track.size()) : line.error;
+    const double v = options.colour == RenderColour::kTrackLength ? views(line) : line.error;
     if (options.colour == RenderColour::kTrackLength || v >= 0.0) values.push_back(v);
   }
   if (!values.empty()) {
@@ -336,7 +354,7 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
   }
   std::vector<Segment3> segments;
   for (const auto& [id, line] : model.lines3D) {
-    const double v = options.colour == RenderColour::kTrackLength ? static_cast<double>(line.track.size()) : line.error;
+    const double v = options.colour == RenderColour::kTrackLength ? views(line) : line.error;
     Segment3 s{line.p1, line.p2, kUnknownColour, 0.0};
     if (options.colour == RenderColour::kTrackLength || v >= 0.0) {
       const double span = stats.colour_max - stats.colour_min;
@@ -358,7 +376,7 @@ bool RenderLineMap(const colmap::Reconstruction& model, const RenderOptions& opt
     canvas(cv::Rect(drawing_area.width, 0, width - drawing_area.width, height)).setTo(kBackground);
   }
   if (!values.empty()) {
-    DrawColourBar(&canvas, stats, options.colour == RenderColour::kTrackLength ? "track length" : "error (px)",
+    DrawColourBar(&canvas, stats, options.colour == RenderColour::kTrackLength ? "views" : "error (px)",
                   options.colour == RenderColour::kTrackLength);
   }
   char title[160];

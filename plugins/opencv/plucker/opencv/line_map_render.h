@@ -8,14 +8,18 @@
 namespace plucker::opencv {
 
 // A picture of a model's 3D line map, so that a person can judge it by looking: the 3D segments P1–P2,
-// coloured by track length or by reprojection error (a colour bar says which values), the 3D points as
+// coloured by the number of views that see them (the distinct images of the track: kTrackLength, the
+// colour bar titled "views") or by reprojection error (a colour bar says which values), the 3D points as
 // small grey dots and the cameras as small pyramids (centre and image rectangle).
 //
 // Views. kCamera: the model as image `image_id` sees it, through its camera model (segments sampled, so
 // that distortion bends them; only what lies in front of the camera), at the camera's size scaled to
-// `width`. The orthographic views look at the scene from outside along axes taken from the cameras:
-// up = the mean of the cameras' up directions (−y of each camera frame), forward = the mean viewing
-// direction made orthogonal to up, right = forward × up (world z, y and x when there are no cameras).
+// `width`. Another camera is drawn only when all of its pyramid lies beyond the near distance (the
+// pyramid's own depth, 4 % of the scene's extent) in front of the viewing camera: one beside or behind
+// the viewer would project to lines across the whole picture (RenderStats::cameras_hidden counts them). The
+// orthographic views look at the scene from outside along axes taken from the cameras: up = the mean of the cameras' up
+// directions (−y of each camera frame), forward = the mean viewing direction made orthogonal to up, right = forward ×
+// up (world z, y and x when there are no cameras).
 //   kTop    looks down, along −up: right to the right, forward to the top of the picture;
 //   kFront  looks along forward, as the cameras do: right to the right, up to the top;
 //   kSide   looks along −right (from the right-hand side): forward to the right, up to the top.
@@ -43,6 +47,7 @@ struct RenderStats {
   int lines = 0;  // segments drawn (at least partly)
   int points = 0;
   int cameras = 0;
+  int cameras_hidden = 0;                     // kCamera: cameras too near the viewing camera, or behind it, not drawn
   double colour_min = 0.0, colour_max = 0.0;  // the values at the ends of the colour bar
 };
 

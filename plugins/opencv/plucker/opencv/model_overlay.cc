@@ -1,5 +1,10 @@
 #include "plucker/opencv/model_overlay.h"
 
+#include <algorithm>
+#include <functional>
+#include <string>
+#include <vector>
+
 #include <opencv2/imgproc.hpp>
 
 #include "plucker/opencv/pixel_convention.h"
@@ -56,7 +61,85 @@ void DrawReprojectedLine(const colmap::Line3D& line, const colmap::Image& image,
   }
 }
 
+constexpr int kLabelFont = cv::FONT_HERSHEY_PLAIN;
+constexpr double kLabelScale = 0.9;
+
+// Writes `id` beside segment a–b at the first of a few places that overlaps no rectangle of `placed`
+// and lies inside the image; false (nothing written) when none does.
+bool PlaceLabel(const cv::Point2d& a, const cv::Point2d& b, colmap::line3D_t id, cv::Mat* bgr,
+                std::vector<cv::Rect>* placed) {
+  const std::string text = std::to_string(id);
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, kLabelFont, kLabelScale, 1, &baseline);
+  const cv::Rect image(0, 0, bgr->cols, bgr->rows);
+  for (const double t : {0.5, 0.25, 0.75}) {
+    const cv::Point2d at = a + t * (b - a);
+    for (const int side : {-1, 1}) {  // above, then below
+      const cv::Point origin(cvRound(at.x + 3), cvRound(side < 0 ? at.y - 4 : at.y + 4 + size.height));
+      const cv::Rect box(origin.x - 1, origin.y - size.height - 1, size.width + 2, size.height + baseline + 2);
+      if ((box & image) != box) continue;
+      bool free = true;
+      for (const cv::Rect& other : *placed) free &= (box & other).area() == 0;
+      if (!free) continue;
+      // A dark outline keeps the colour legible on bright image content.
+      cv::putText(*bgr, text, origin, kLabelFont, kLabelScale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+      cv::putText(*bgr, text, origin, kLabelFont, kLabelScale, TrackColor(id), 1, cv::LINE_AA);
+      placed->push_back(box);
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
+
+cv::Mat WithOverlayLegend(const cv::Mat& overlay, int* band_height) {
+  // One entry per mark: its sample, drawn in a swatch, and what it is. Entries run left to right and
+  // wrap onto as many rows as the image's width needs.
+  struct Entry {
+    std::function<void(cv::Mat*, cv::Point, cv::Point)> draw;
+    std::string text;
+  };
+  const cv::Scalar track = TrackColor(7);
+  const std::vector<Entry> entries = {
+      {[&](cv::Mat* m, cv::Point a, cv::Point b) { cv::line(*m, a, b, track, 2, cv::LINE_AA); },
+       "segment of line track N (N beside it, one colour per track)"},
+      {[&](cv::Mat* m, cv::Point a, cv::Point b) { cv::line(*m, a, b, track, 1, cv::LINE_AA); },
+       "3D line N reprojected"},
+      {[](cv::Mat* m, cv::Point a, cv::Point b) { cv::line(*m, a, b, kUntrackedColor, 2, cv::LINE_AA); },
+       "segment in no track"},
+      {[](cv::Mat* m, cv::Point a, cv::Point) { cv::circle(*m, a + cv::Point(6, 0), 3, kObserved, 1, cv::LINE_AA); },
+       "keypoint of a 3D point"},
+      {[](cv::Mat* m, cv::Point a, cv::Point) {
+         cv::drawMarker(*m, a + cv::Point(6, 0), kReprojected, cv::MARKER_CROSS, 6, 1, cv::LINE_AA);
+       },
+       "3D point reprojected"},
+  };
+  const double font = std::max(0.4, overlay.cols / 2000.0);
+  int baseline = 0;
+  const int text_height = cv::getTextSize("N", cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline).height;
+  const int row = text_height + baseline + 10, swatch = 3 * text_height, margin = 8;
+  // Layout: each entry's left edge and row.
+  std::vector<cv::Point> places;
+  int x = margin, rows = 1;
+  for (const Entry& entry : entries) {
+    const int width = swatch + 6 + cv::getTextSize(entry.text, cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline).width;
+    if (x + width > overlay.cols - margin && x > margin) x = margin, ++rows;
+    places.push_back({x, rows - 1});
+    x += width + 2 * text_height;
+  }
+  const int band = rows * row + margin;
+  cv::Mat out(overlay.rows + band, overlay.cols, overlay.type(), cv::Scalar(24, 24, 24));
+  overlay.copyTo(out(cv::Rect(0, 0, overlay.cols, overlay.rows)));
+  for (size_t k = 0; k < entries.size(); ++k) {
+    const int y = overlay.rows + margin / 2 + places[k].y * row + row / 2;  // the row's middle
+    entries[k].draw(&out, {places[k].x, y}, {places[k].x + swatch, y});
+    cv::putText(out, entries[k].text, {places[k].x + swatch + 6, y + text_height / 2}, cv::FONT_HERSHEY_SIMPLEX, font,
+                cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
+  }
+  if (band_height) *band_height = band;
+  return out;
+}
 
 cv::Scalar TrackColor(colmap::line3D_t line3D_id) {
   const uint64_t h = Mix(line3D_id);
@@ -81,8 +164,8 @@ OverlayStats DrawModelOverlay(const colmap::Reconstruction& model, colmap::image
     ++stats.segments;
     if (it->second.HasLine3D()) continue;
     // A dark halo keeps grey visible on grey images.
-    Line(bgr, ToImage(map, it->second.p1), ToImage(map, it->second.p2), cv::Scalar(0, 0, 0), 3);
-    Line(bgr, ToImage(map, it->second.p1), ToImage(map, it->second.p2), kUntrackedColor);
+    Line(bgr, ToImage(map, it->second.p1), ToImage(map, it->second.p2), cv::Scalar(0, 0, 0), 4);
+    Line(bgr, ToImage(map, it->second.p1), ToImage(map, it->second.p2), kUntrackedColor, 2);
   }
   for (auto it = begin; in_image(it); ++it) {
     const auto line = model.lines3D.find(it->second.line3D_id);
@@ -90,16 +173,24 @@ OverlayStats DrawModelOverlay(const colmap::Reconstruction& model, colmap::image
     DrawReprojectedLine(line->second, image, camera, map, TrackColor(it->second.line3D_id), bgr);
     ++stats.lines;
   }
+  // Tracked segments, then their labels: longest segments first, each where it overlaps no other.
+  std::vector<std::pair<cv::Point2d, cv::Point2d>> tracked;
+  std::vector<colmap::line3D_t> ids;
   for (auto it = begin; in_image(it); ++it) {
     const colmap::LineSegment2D& segment = it->second;
     if (!segment.HasLine3D()) continue;
-    const cv::Scalar color = TrackColor(segment.line3D_id);
     const cv::Point2d a = ToImage(map, segment.p1), b = ToImage(map, segment.p2);
-    Line(bgr, a, b, color, 2);
-    cv::putText(*bgr, std::to_string(segment.line3D_id),
-                cv::Point(cvRound((a.x + b.x) / 2 + 3), cvRound((a.y + b.y) / 2 - 3)), cv::FONT_HERSHEY_PLAIN, 0.9,
-                color, 1, cv::LINE_AA);
+    Line(bgr, a, b, TrackColor(segment.line3D_id), 2);
+    tracked.push_back({a, b});
+    ids.push_back(segment.line3D_id);
     ++stats.tracked_segments;
+  }
+  std::vector<size_t> order(tracked.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto length = [&](size_t i) { return cv::norm(tracked[i].second - tracked[i].first); };
+  std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) { return length(i) > length(j); });
+  for (size_t i : order) {
+    if (!PlaceLabel(tracked[i].first, tracked[i].second, ids[i], bgr, &stats.labels)) ++stats.labels_left_out;
   }
   for (const colmap::Point2D& keypoint : image.points2D) {
     const auto point = model.points3D.find(keypoint.point3D_id);
