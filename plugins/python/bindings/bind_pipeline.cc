@@ -35,6 +35,7 @@
 #include "plucker/steps/refine.h"
 #include "plucker/steps/triangulate.h"
 #include "plucker/triangulation/point_triangulators.h"
+#include "step_hooks.h"
 
 namespace plucker::python {
 
@@ -56,7 +57,7 @@ struct TriangulationReport {
 };
 
 TriangulationReport Triangulate(Reconstruction* model, const std::string& lines,
-                                const std::optional<std::string>& points) {
+                                const std::optional<std::string>& points, nb::object progress, nb::object on_stage) {
   const LineTriangulator triangulate_lines = FindLineTriangulatorWithCeres(lines);
   if (!triangulate_lines) {
     RegisterCeresLineTriangulators();
@@ -78,11 +79,14 @@ TriangulationReport Triangulate(Reconstruction* model, const std::string& lines,
   options.point_method = points ? *points : "none";
   steps::TriangulateReport r;
   Status valid = Status::Ok();
+  StepHooks hooks("triangulate", std::move(progress), std::move(on_stage));
   {
     nb::gil_scoped_release release;
     valid = colmap::ValidateReconstruction(*model);
-    if (valid.ok()) valid = steps::Triangulate(options, model, &r);
+    if (valid.ok()) valid = steps::Triangulate(options, model, &r, hooks.Progress());
   }
+  if (valid.ok()) hooks.Stage("triangulated", *model);
+  hooks.Finish(valid.ok() ? r.Summary() : "");
   TriangulationReport report;
   report.point_tracks = r.points.tracks;
   report.points_triangulated = r.points.triangulated;
@@ -155,40 +159,58 @@ void SetSolver(BundleAdjustmentOptions& options, const std::string& name) {
   }
 }
 
-BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<BundleAdjustmentOptions>& options_in) {
-  BundleAdjustmentOptions options = options_in ? *options_in : BundleAdjustmentOptions();
+BundleAdjustmentSummary Refine(Reconstruction* model, const std::optional<BundleAdjustmentOptions>& options_in,
+                               nb::object progress, nb::object on_stage) {
+  BundleAdjustmentOptions options = options_in ? *options_in : steps::DefaultRefineOptions();
   options.callbacks.clear();
   steps::RefineReport report;  // the library step (plugins/steps/refine.h), as the CLI's
   Status status = Status::Ok();
+  StepHooks hooks("refine", std::move(progress), std::move(on_stage));
   {
     nb::gil_scoped_release release;
-    status = steps::Refine(options, model, &report);
+    status = steps::Refine(options, model, &report, hooks.Progress());
   }
+  if (status.ok()) hooks.Stage("refined", *model);
+  hooks.Finish(status.ok() ? report.summary.Report() : "");
   if (!status.ok()) throw ModelError("refine: " + report.summary.message);
   return report.summary;
 }
 
 void BindRefine(nb::module_& m) {
   nb::class_<BundleAdjustmentOptions>(m, "BundleAdjustmentOptions", R"doc(
-Options of the Ceres bundle adjuster (plucker/ceres/bundle_adjuster.h). By default everything is
-refined — poses, intrinsics, points and lines — with the gauge fixed by the first pose and one
-coordinate of a second (as COLMAP does). Intrinsics follow COLMAP's granularity and defaults: the focal
-length(s) and the extra (distortion) parameters are refined, the principal point is held
-(refine_focal_length, refine_principal_point, refine_extra_params; constant_intrinsics holds them all).
-The CLI's `refine` keeps poses and intrinsics constant unless --refine-poses / --refine-intrinsics: set
-constant_poses / constant_intrinsics for the same; --refine-focal, --refine-principal-point and
---refine-extra-params are refine_focal_length, refine_principal_point and refine_extra_params.)doc")
-      .def(nb::init<>())
-      .def("__init__", &InitFromKwargs<BundleAdjustmentOptions>, "kwargs"_a,
-           "Any of the attributes as keywords, e.g. BundleAdjustmentOptions(constant_poses=True, loss='huber').")
-      .def_rw("constant_poses", &BundleAdjustmentOptions::constant_poses)
+Options of the Ceres bundle adjuster (plucker/ceres/bundle_adjuster.h), with the defaults of the CLI's
+`refine` (one set: steps::DefaultRefineOptions): points and lines refined, poses and intrinsics held,
+no robust loss, all cores. Each CLI flag is one attribute: --refine-poses is constant_poses=False;
+--refine-focal, --refine-principal-point, --refine-extra-params are refine_focal_length,
+refine_principal_point, refine_extra_params = True; --refine-intrinsics (COLMAP's default granularity)
+is refine_focal_length=True, refine_extra_params=True (the principal point held: it drifts);
+constant_intrinsics=True holds every intrinsic whatever the refine_* say; --loss is loss (and
+loss_scale_px), --point-loss / --line-loss are point_loss / line_loss, --line-weight line_weight,
+--solver linear_solver, --threads num_threads, --verbose verbose. With free poses the gauge is fixed by
+the first pose and one coordinate of a second (as COLMAP does).)doc")
+      .def(
+          "__init__",
+          [](BundleAdjustmentOptions* self) { new (self) BundleAdjustmentOptions(steps::DefaultRefineOptions()); },
+          "The CLI's refine defaults: points and lines refined, poses and intrinsics held.")
+      .def(
+          "__init__",
+          [](BundleAdjustmentOptions* self, nb::kwargs kwargs) {
+            InitFromKwargsOver(self, steps::DefaultRefineOptions(), std::move(kwargs));
+          },
+          "kwargs"_a,
+          "Any of the attributes as keywords over the CLI's defaults, e.g. "
+          "BundleAdjustmentOptions(constant_poses=False, loss='huber').")
+      .def_rw("constant_poses", &BundleAdjustmentOptions::constant_poses,
+              "Hold the poses (default True; False is --refine-poses).")
       .def_rw("constant_intrinsics", &BundleAdjustmentOptions::constant_intrinsics, "Hold every intrinsic parameter.")
       .def_rw("refine_focal_length", &BundleAdjustmentOptions::refine_focal_length,
-              "Refine the focal length(s) unless constant_intrinsics (default True, as COLMAP).")
+              "Refine the focal length(s) unless constant_intrinsics (default False: --refine-focal).")
       .def_rw("refine_principal_point", &BundleAdjustmentOptions::refine_principal_point,
-              "Refine the principal point unless constant_intrinsics (default False, as COLMAP: it drifts).")
+              "Refine the principal point unless constant_intrinsics (default False: --refine-principal-point; "
+              "COLMAP holds it too, it drifts).")
       .def_rw("refine_extra_params", &BundleAdjustmentOptions::refine_extra_params,
-              "Refine the distortion (extra) parameters unless constant_intrinsics (default True, as COLMAP).")
+              "Refine the distortion (extra) parameters unless constant_intrinsics (default False: "
+              "--refine-extra-params).")
       .def_rw("constant_points", &BundleAdjustmentOptions::constant_points)
       .def_rw("constant_lines", &BundleAdjustmentOptions::constant_lines)
       .def_prop_rw(
@@ -260,13 +282,20 @@ constant_poses / constant_intrinsics for the same; --refine-focal, --refine-prin
       .def("report", &BundleAdjustmentSummary::Report, "The few lines the CLI prints.")
       .def("__repr__", &BundleAdjustmentSummary::Report);
 
-  m.def("refine", &Refine, "model"_a, "options"_a = nb::none(), R"doc(
-Refines the model in place with the Ceres bundle adjuster (points, lines and, unless the options hold
-them constant, poses and intrinsics), then recomputes every 3D line's extent and error from its track,
+  m.def("refine", &Refine, "model"_a, "options"_a = nb::none(), nb::kw_only(), "progress"_a = nb::none(),
+        "on_stage"_a = nb::none(), R"doc(
+Refines the model in place with the Ceres bundle adjuster (points, lines and, when the options free
+them, poses and intrinsics; options=None is BundleAdjustmentOptions(), the CLI's refine defaults), then recomputes every 3D line's extent and error from its track,
 as the CLI's refine step does. Returns the BundleAdjustmentSummary. Points and lines seen from fewer
 than two distinct centres are left unchanged and listed in the summary. Raises ModelError (with the
 C++ message naming the element) when the model is refused (NaN/Inf, bad references) or Ceres fails.
-The GIL is released while it runs.)doc");
+The GIL is released while it runs.
+
+progress: a callable progress(stage, done, total), e.g. ("triangulate lines", 120, 400), called now and
+then while the step runs; None (default) logs a line per stage and the summary on the "plucker" logger
+(logging.getLogger("plucker"), INFO: set up logging to see them). on_stage: a callable
+on_stage(stage, model) with a copy of the model after the step, stage "refined" (plucker.view.StageRecorder
+logs it on rerun's "stage" timeline). An exception raised by either is raised when the step returns.)doc");
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -434,7 +463,8 @@ void BindPipeline(nb::module_& m) {
                std::to_string(r.point_tracks) + ")";
       });
 
-  m.def("triangulate", &Triangulate, "model"_a, "lines"_a = "ml", "points"_a = kDefaultPointTriangulator, R"doc(
+  m.def("triangulate", &Triangulate, "model"_a, "lines"_a = "ml", "points"_a = kDefaultPointTriangulator, nb::kw_only(),
+        "progress"_a = nb::none(), "on_stage"_a = nb::none(), R"doc(
 Triangulates the model in place, cameras and poses fixed, as the CLI's `triangulate` does: first every
 3D point from its track with `points` ("trifocal" default, "dlt", "two-view", "ml", "trifocal-dense";
 None keeps the points), removing those that fail; then every line track (segments sharing a
@@ -442,7 +472,13 @@ LINE3D_ID) with `lines` ("ml" default: maximum likelihood from OPTa; "opta", "li
 "opta-enum"), replacing lines3D with the results (line, extent p1/p2, mean endpoint error in pixels).
 Observations of distorted cameras are first mapped to the pinhole image. A track that fails is reported
 by id in the returned TriangulationReport and skipped; the rest completes. ModelError if the model is
-invalid. The GIL is released while it runs.)doc");
+invalid. The GIL is released while it runs.
+
+progress: a callable progress(stage, done, total), e.g. ("triangulate lines", 120, 400), called now and
+then while the step runs; None (default) logs a line per stage and the summary on the "plucker" logger
+(logging.getLogger("plucker"), INFO: set up logging to see them). on_stage: a callable
+on_stage(stage, model) with a copy of the model after the step, stage "triangulated" (plucker.view.StageRecorder
+logs it on rerun's "stage" timeline). An exception raised by either is raised when the step returns.)doc");
 
   BindRefine(m);
 

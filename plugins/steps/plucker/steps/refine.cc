@@ -14,6 +14,17 @@
 namespace plucker {
 namespace steps {
 
+BundleAdjustmentOptions DefaultRefineOptions() {
+  BundleAdjustmentOptions options;
+  options.constant_poses = true;
+  options.refine_focal_length = false;
+  options.refine_principal_point = false;
+  options.refine_extra_params = false;
+  options.loss = RobustLoss::kCauchy;  // `auto` (ResidualLoss): plain while the cameras are held
+  options.loss_automatic = true;
+  return options;
+}
+
 namespace {
 
 // Solver iterations as StageProgress calls.

@@ -39,7 +39,7 @@ namespace steps {
 struct RunOptions {
   TriangulateOptions triangulate;
   bool refine = true;
-  BundleAdjustmentOptions refinement;
+  BundleAdjustmentOptions refinement = DefaultRefineOptions();
   // Two passes with observation filtering between them (RefineWithFiltering); one pass when unset.
   std::optional<model::ObservationFilterOptions> filter;
   // A model without line tracks gets a line map first: detected in `images` when given, else matched
@@ -62,7 +62,7 @@ struct RunOutput {
   colmap::ImageMaps maps;
   colmap::LineDescriptors descriptors;
   bool has_descriptors = false;
-  std::vector<colmap::FileContents> extra_files;  // line_matches.txt after a map, evaluation.json
+  std::vector<colmap::FileContents> extra_files;  // line_matches.txt (the map's or the input's), evaluation.json
 };
 
 struct RunReport {
