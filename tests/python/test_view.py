@@ -292,7 +292,7 @@ def test_line_colours_follow_the_chosen_value(planes_triangulated, tmp_path):
 
     model = planes_triangulated
     for color, values in (
-        ("track-length", {i: len(line.track) for i, line in model.lines3D.items()}),
+        ("track-length", {i: len({e.image_id for e in line.track}) for i, line in model.lines3D.items()}),
         ("error", {i: line.error for i, line in model.lines3D.items()}),
     ):
         _, recording = write_recording(tmp_path / f"{color}.rrd", lambda: plucker.view.log_model(model, color=color))

@@ -95,9 +95,15 @@ class ModelView:
     images_missing: list = dataclasses.field(default_factory=list)  # "name: why"
 
 
+def _views(track) -> int:
+    # A track's length in views (distinct images), as `plucker render` counts it: two segments of one
+    # image (a line broken by an occluder) are one view.
+    return len({element.image_id for element in track})
+
+
 def _line_values(model, color: str) -> np.ndarray:
     if color == "track-length":
-        return np.array([len(line.track) for line in model.lines3D.values()], dtype=np.float64)
+        return np.array([_views(line.track) for line in model.lines3D.values()], dtype=np.float64)
     return model.lines3D_error()
 
 
@@ -217,7 +223,7 @@ def log_model(
     image_maps: with images, {image_id: (2, 3) model_from_original} (read_image_maps(model_dir), what
         import-vgg writes): those views are drawn in the original image's pixels (the 2D overlays
         mapped there, the Pinhole's matrix A⁻¹·K), so the image and the model's pixels line up.
-    color: how 3D lines are coloured, "track-length" (segments in the track) or "error" (pixels).
+    color: how 3D lines are coloured, "track-length" (views: distinct images of the track) or "error" (pixels).
     stage: one of STAGES: log on the "stage" timeline at that stage's index instead of statically, so
         that several calls (detected, ..., refined) are stepped through with the time slider.
     reference_from_model: a (4, 4) similarity X_ref = s·R·X + t (align_models(...).reference_from_estimate),
@@ -284,7 +290,7 @@ def log_model(
             rr.AnyValues(
                 line3D_id=line_ids,
                 error=model.lines3D_error(),
-                track_length=np.array([len(line.track) for line in model.lines3D.values()], dtype=np.int64),
+                track_length=np.array([_views(line.track) for line in model.lines3D.values()], dtype=np.int64),
             ),
         )
     else:
