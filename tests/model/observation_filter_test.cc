@@ -9,41 +9,15 @@
 #include <set>
 
 #include "plucker/colmap/scene/reconstruction.h"
-#include "plucker/simulation/model_simulation.h"
+#include "support/true_geometry_model.h"
 
 namespace plucker::model {
 namespace {
 
 constexpr double kNoisePx = 0.5;
 
-colmap::Reconstruction TrueGeometryNoisyObservations() {
-  simulation::SimulationOptions options;
-  options.scene = "box";
-  options.views = 10;
-  options.points = 400;
-  options.lines = 150;
-  options.noise_px = kNoisePx;
-  colmap::Reconstruction input, reference;
-  std::string error;
-  EXPECT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
-  // The reference's geometry (true poses, points, lines) with the input's noisy observations.
-  for (auto& [id, image] : reference.images) {
-    const colmap::Image& noisy = input.images.at(id);
-    EXPECT_EQ(noisy.points2D.size(), image.points2D.size());
-    for (size_t k = 0; k < image.points2D.size() && k < noisy.points2D.size(); ++k) {
-      image.points2D[k].xy = noisy.points2D[k].xy;
-    }
-  }
-  for (auto& [key, segment] : reference.segments2D) {
-    segment.p1 = input.segments2D.at(key).p1;
-    segment.p2 = input.segments2D.at(key).p2;
-  }
-  return reference;
-}
-
-// The median of a 2D Gaussian error's length (Rayleigh: σ √(2 ln 2)) and of the larger of two
-// independent half-normal distances ((2Φ(x/σ) − 1)² = 1/2, solved by bisection), times 1.4826.
-double ExpectedPointScale(double sigma) { return 1.4826 * sigma * std::sqrt(2.0 * std::log(2.0)); }
+// 1.4826 × the median of the larger of two independent half-normal distances ((2Φ(x/σ) − 1)² = 1/2,
+// solved by bisection); the points' is testing::ExpectedPointScale.
 double ExpectedSegmentScale(double sigma) {
   double lo = 0.0, hi = 5.0;
   for (int k = 0; k < 100; ++k) {
@@ -54,12 +28,13 @@ double ExpectedSegmentScale(double sigma) {
 }
 
 TEST(ObservationFilterTest, ScaleIsTheNoiseModelsAndCleanObservationsStay) {
-  colmap::Reconstruction model = TrueGeometryNoisyObservations();
+  colmap::Reconstruction model = testing::TrueGeometryNoisyObservations(kNoisePx);
   const colmap::Reconstruction before = model;
   const ObservationFilterReport report = FilterObservations({}, &model);
   ASSERT_GT(report.points.observations, 1000);
   ASSERT_GT(report.lines.observations, 300);
-  EXPECT_NEAR(report.points.sigma_px, ExpectedPointScale(kNoisePx), 0.08 * ExpectedPointScale(kNoisePx));
+  EXPECT_NEAR(report.points.sigma_px, testing::ExpectedPointScale(kNoisePx),
+              0.08 * testing::ExpectedPointScale(kNoisePx));
   EXPECT_NEAR(report.lines.sigma_px, ExpectedSegmentScale(kNoisePx), 0.1 * ExpectedSegmentScale(kNoisePx));
   EXPECT_DOUBLE_EQ(report.points.threshold_px, std::max(1.0, 3.0 * report.points.sigma_px));
   // At 3 × the scale (≈ 5 σ) a clean observation is out with a probability below 1e-5.
@@ -69,7 +44,7 @@ TEST(ObservationFilterTest, ScaleIsTheNoiseModelsAndCleanObservationsStay) {
 }
 
 TEST(ObservationFilterTest, FarObservationsLeaveAndShortTracksGo) {
-  colmap::Reconstruction model = TrueGeometryNoisyObservations();
+  colmap::Reconstruction model = testing::TrueGeometryNoisyObservations(kNoisePx);
   // Every 20th point's first observation and every 10th line's first segment moved 15 px (a segment
   // across itself).
   std::set<std::pair<colmap::image_t, colmap::point2D_t>> moved_points;

@@ -8,44 +8,17 @@
 
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/model/observation_filter.h"
-#include "plucker/simulation/model_simulation.h"
+#include "support/true_geometry_model.h"
 
 namespace plucker::model {
 namespace {
 
-// The reference's geometry (true poses, points, lines) with the input's observations at `noise_px`.
-colmap::Reconstruction TrueGeometry(double noise_px) {
-  simulation::SimulationOptions options;
-  options.scene = "box";
-  options.views = 10;
-  options.points = 400;
-  options.lines = 150;
-  options.noise_px = noise_px;
-  colmap::Reconstruction input, reference;
-  std::string error;
-  EXPECT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
-  for (auto& [id, image] : reference.images) {
-    const colmap::Image& noisy = input.images.at(id);
-    for (size_t k = 0; k < image.points2D.size() && k < noisy.points2D.size(); ++k) {
-      image.points2D[k].xy = noisy.points2D[k].xy;
-    }
-  }
-  for (auto& [key, segment] : reference.segments2D) {
-    segment.p1 = input.segments2D.at(key).p1;
-    segment.p2 = input.segments2D.at(key).p2;
-  }
-  return reference;
-}
-
-// 1.4826 × the median of a 2D Gaussian error's length (Rayleigh: σ √(2 ln 2)).
-double ExpectedPointScale(double sigma) { return 1.4826 * sigma * std::sqrt(2.0 * std::log(2.0)); }
-
 TEST(ResidualScaleTest, IsTheNoiseModelsScaleAndTheFiltersSigma) {
-  const colmap::Reconstruction model = TrueGeometry(0.5);
+  const colmap::Reconstruction model = testing::TrueGeometryNoisyObservations(0.5);
   const ResidualScales scales = MeasureResidualScales(model);
   ASSERT_GT(scales.points.observations, 1000);
   ASSERT_GT(scales.lines.observations, 300);
-  EXPECT_NEAR(scales.points.sigma_px, ExpectedPointScale(0.5), 0.08 * ExpectedPointScale(0.5));
+  EXPECT_NEAR(scales.points.sigma_px, testing::ExpectedPointScale(0.5), 0.08 * testing::ExpectedPointScale(0.5));
   colmap::Reconstruction filtered = model;
   const ObservationFilterReport filter = FilterObservations({}, &filtered);
   EXPECT_EQ(scales.points.sigma_px, filter.points.sigma_px);
@@ -55,7 +28,7 @@ TEST(ResidualScaleTest, IsTheNoiseModelsScaleAndTheFiltersSigma) {
 }
 
 TEST(ResidualScaleTest, OutliersBarelyMoveIt) {
-  colmap::Reconstruction model = TrueGeometry(0.5);
+  colmap::Reconstruction model = testing::TrueGeometryNoisyObservations(0.5);
   const double clean = MeasureResidualScales(model).points.sigma_px;
   // Every fifth point's observations moved 50 px: 20 % outliers move the median to the clean errors'
   // 62.5th percentile, σ √(−2 ln 0.375) = 1.19 × the clean median.

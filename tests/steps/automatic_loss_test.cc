@@ -9,37 +9,13 @@
 
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/model/residual_scale.h"
-#include "plucker/simulation/model_simulation.h"
+#include "support/true_geometry_model.h"
 
 namespace plucker::steps {
 namespace {
 
-// The reference's geometry (true poses, points, lines) with the input's observations at `noise_px`.
-colmap::Reconstruction TrueGeometry(double noise_px) {
-  simulation::SimulationOptions options;
-  options.scene = "box";
-  options.views = 10;
-  options.points = 400;
-  options.lines = 150;
-  options.noise_px = noise_px;
-  colmap::Reconstruction input, reference;
-  std::string error;
-  EXPECT_TRUE(simulation::SimulateModels(options, &input, &reference, &error)) << error;
-  for (auto& [id, image] : reference.images) {
-    const colmap::Image& noisy = input.images.at(id);
-    for (size_t k = 0; k < image.points2D.size() && k < noisy.points2D.size(); ++k) {
-      image.points2D[k].xy = noisy.points2D[k].xy;
-    }
-  }
-  for (auto& [key, segment] : reference.segments2D) {
-    segment.p1 = input.segments2D.at(key).p1;
-    segment.p2 = input.segments2D.at(key).p2;
-  }
-  return reference;
-}
-
 TEST(AutomaticLossTest, PlainWithCamerasHeldCauchyAtTwiceTheScaleOtherwise) {
-  const colmap::Reconstruction model = TrueGeometry(0.5);
+  const colmap::Reconstruction model = testing::TrueGeometryNoisyObservations(0.5);
   const model::ResidualScales scales = model::MeasureResidualScales(model);
   BundleAdjustmentOptions options;
   options.loss = RobustLoss::kCauchy;
@@ -64,7 +40,7 @@ TEST(AutomaticLossTest, PlainWithCamerasHeldCauchyAtTwiceTheScaleOtherwise) {
   EXPECT_FALSE(PointLoss(moving).automatic);
 
   // At 0.1 px noise the floor holds.
-  const colmap::Reconstruction quiet = TrueGeometry(0.1);
+  const colmap::Reconstruction quiet = testing::TrueGeometryNoisyObservations(0.1);
   BundleAdjustmentOptions floor = ResolveLossScales(options, quiet, &report);
   EXPECT_EQ(PointLoss(floor).scale_px, 1.0);
   EXPECT_EQ(LineLoss(floor).scale_px, 1.0);

@@ -101,9 +101,7 @@ BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
   std::string error;
   ResidualLoss shared;
   ParseResidualLoss(flags.loss, &shared, &error);  // checked at parse time
-  options.loss = shared.loss;
-  options.loss_scale_px = shared.scale_px;
-  options.loss_automatic = shared.automatic;
+  SetSharedLoss(shared, &options);
   for (const auto& [text, kind] :
        {std::pair{&flags.point_loss, &options.point_loss}, std::pair{&flags.line_loss, &options.line_loss}}) {
     if (text->empty()) continue;

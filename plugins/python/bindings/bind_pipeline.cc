@@ -112,12 +112,7 @@ std::string LossName(const BundleAdjustmentOptions& o) {
 }
 
 void SetLossName(BundleAdjustmentOptions* o, const std::string& name) {
-  if (name == "auto") {
-    o->loss = RobustLoss::kCauchy;
-    o->loss_scale_px = 1.0;
-    o->loss_automatic = true;
-    return;
-  }
+  if (name == "auto") return SetSharedLoss(AutomaticLoss(), o);
   if (!ParseRobustLoss(name, &o->loss)) {
     throw nb::value_error(("loss: expected \"auto\", \"none\", \"huber\" or \"cauchy\", got '" + name + "'").c_str());
   }

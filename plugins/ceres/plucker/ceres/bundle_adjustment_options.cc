@@ -25,9 +25,11 @@ bool ParseLinearSolver(const std::string& name, std::optional<ceres::LinearSolve
   return true;
 }
 
+ResidualLoss AutomaticLoss() { return ResidualLoss{RobustLoss::kCauchy, 1.0, true}; }
+
 bool ParseResidualLoss(const std::string& text, ResidualLoss* loss, std::string* error) {
   if (text == "auto") {
-    *loss = ResidualLoss{RobustLoss::kCauchy, 1.0, true};
+    *loss = AutomaticLoss();
     return true;
   }
   ResidualLoss parsed;
@@ -68,14 +70,22 @@ std::string ResidualLossSpec(const ResidualLoss& loss) {
   return "none";
 }
 
+ResidualLoss SharedLoss(const BundleAdjustmentOptions& options) {
+  return ResidualLoss{options.loss, options.loss_scale_px, options.loss_automatic};
+}
+
+void SetSharedLoss(const ResidualLoss& loss, BundleAdjustmentOptions* options) {
+  options->loss = loss.loss;
+  options->loss_scale_px = loss.scale_px;
+  options->loss_automatic = loss.automatic;
+}
+
 ResidualLoss PointLoss(const BundleAdjustmentOptions& options) {
-  return options.point_loss ? *options.point_loss
-                            : ResidualLoss{options.loss, options.loss_scale_px, options.loss_automatic};
+  return options.point_loss ? *options.point_loss : SharedLoss(options);
 }
 
 ResidualLoss LineLoss(const BundleAdjustmentOptions& options) {
-  return options.line_loss ? *options.line_loss
-                           : ResidualLoss{options.loss, options.loss_scale_px, options.loss_automatic};
+  return options.line_loss ? *options.line_loss : SharedLoss(options);
 }
 
 bool AutomaticLossIsPlain(const BundleAdjustmentOptions& options) {

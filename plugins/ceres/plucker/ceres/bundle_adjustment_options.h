@@ -36,6 +36,9 @@ struct ResidualLoss {
   bool automatic = false;
 };
 
+// The CLI's `auto`: Cauchy, automatic, floor 1 px.
+ResidualLoss AutomaticLoss();
+
 // "none", "huber", "cauchy" (the CLI's values). False for anything else.
 bool ParseRobustLoss(const std::string& name, RobustLoss* loss);
 // A loss as the CLI and Python write it: "none", "huber[:PX]", "cauchy[:PX]" (PX > 0, default 1) or
@@ -91,7 +94,10 @@ struct BundleAdjustmentOptions {
   bool verbose = false;
 };
 
-// The loss a kind of residual gets: its own when set, else `loss` and `loss_scale_px`.
+// `loss`, `loss_scale_px` and `loss_automatic` as one ResidualLoss, and set from one.
+ResidualLoss SharedLoss(const BundleAdjustmentOptions& options);
+void SetSharedLoss(const ResidualLoss& loss, BundleAdjustmentOptions* options);
+// The loss a kind of residual gets: its own when set, else SharedLoss.
 ResidualLoss PointLoss(const BundleAdjustmentOptions& options);
 ResidualLoss LineLoss(const BundleAdjustmentOptions& options);
 // Whether a kind's automatic loss is the plain loss under `options` (the cameras are held; ResidualLoss).

@@ -20,8 +20,7 @@ BundleAdjustmentOptions DefaultRefineOptions() {
   options.refine_focal_length = false;
   options.refine_principal_point = false;
   options.refine_extra_params = false;
-  options.loss = RobustLoss::kCauchy;  // `auto` (ResidualLoss): plain while the cameras are held
-  options.loss_automatic = true;
+  SetSharedLoss(AutomaticLoss(), &options);  // `auto` (ResidualLoss): plain while the cameras are held
   return options;
 }
 
