@@ -7,7 +7,8 @@
 if(NOT TARGET plucker_ceres)
   message(FATAL_ERROR "plugins/steps needs plugins/ceres")
 endif()
-plucker_add_plugin(steps LINK plucker_matching plucker_model plucker_evaluation plucker_ceres plucker_colmap plucker_core)
+plucker_add_plugin(steps LINK plucker_matching plucker_model plucker_evaluation plucker_formats plucker_ceres plucker_colmap
+                   plucker_core)
 if(TARGET plucker_opencv)
   target_link_libraries(plucker_steps PUBLIC plucker_opencv)
 else()

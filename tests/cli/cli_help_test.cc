@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <string>
@@ -36,6 +37,8 @@ class CliHelpTest : public ::testing::Test {
     if (setup_.status == 0) {  // a line map file for import-lines
       setup_ = RunPlucker("export --quiet --input " + Path("est") + " --output " + Path("est.obj"));
     }
+    // A mesh (and, its vertices, a cloud) for evaluate's dense ground truth.
+    std::ofstream(Path("walls.obj")) << "v 0 0 0\nv 0 2 0\nv 0 2 2\nv 2 0 0\nv 2 0 2\nf 1 2 3\nf 1 4 5\n";
     vgg_ = std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house";
     have_vgg_ = fs::exists(vgg_);
     if (setup_.status == 0 && have_vgg_) {
@@ -64,6 +67,9 @@ class CliHelpTest : public ::testing::Test {
       if (option == "--format") return "obj";
     }
     if (sub == "evaluate" && option == "--tau") return "0.01,0.05";
+    if (sub == "evaluate" && (option == "--reference-mesh" || option == "--reference-points")) {
+      return Path("walls.obj");
+    }
     if (option == "--output") return fresh;
     if (option == "--json") return fresh + ".json";
     if (option == "--input" && (sub == "detect-lines" || sub == "map-lines")) {
@@ -126,6 +132,9 @@ TEST_F(CliHelpTest, EveryListedOptionIsAcceptedOnce) {
     // What every run of `sub` is given: its required options and the context's paths and sizes.
     std::map<std::string, std::string> base;
     for (const HelpOption& option : options) {
+      // evaluate's dense ground truth is a mesh or a cloud, not both: every run gets the mesh, the
+      // cloud's own run the cloud instead (below).
+      if (sub == "evaluate" && option.name == "--reference-points") continue;
       if (option.required || (!ContextValue(sub, option.name, 0).empty() && option.name != "--json")) {
         base[option.name] = "";
         EXPECT_FALSE(ValueOf(sub, option, 0).empty())
@@ -138,6 +147,7 @@ TEST_F(CliHelpTest, EveryListedOptionIsAcceptedOnce) {
       ++runs;
       std::map<std::string, std::string> args = base;
       args[option.name] = "";
+      if (sub == "evaluate" && option.name == "--reference-points") args.erase("--reference-mesh");
       for (auto& [name, value] : args) value = ValueOf(sub, *FindHelpOption(options, name), runs);  // fresh outputs
       ASSERT_TRUE(!option.takes_value || !args[option.name].empty())
           << sub << " " << option.name << ": no default or allowed value in its help; give one in ContextValue";

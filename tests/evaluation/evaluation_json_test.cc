@@ -267,6 +267,137 @@ TEST(EvaluationJsonTest, GeometricMatchHasTheIssuesKeysUnderLinesGeometric) {
   EXPECT_EQ(json["lines"]["count"], 0);
 }
 
+evaluation::SurfaceEvaluation SampleSurface() {
+  evaluation::SurfaceEvaluation s;
+  s.evaluated = true;
+  s.kind = ReferenceSurface::Kind::kTriangles;
+  s.reference_size = 4;
+  s.unit = evaluation::SurfaceUnit::kMm;
+  s.tau = {1, 5};
+  s.tau_model = {0.001, 0.005};
+  s.min_views = 4;
+  s.lines = 3;
+  s.kept = 2;
+  s.kept_length = 2.5;
+  s.recall = {1.0 / 3.0, 2.5};
+  s.precision = {0.5, 1.0};
+  s.length_precision = {1.0 / 7.5, 1.0};
+  s.inliers = {1, 2};
+  s.distance = {2, 0.002, 0.001};
+  s.fewer_than_2_views = 1;
+  for (size_t b = 0; b < evaluation::TrackLengthBinStarts().size(); ++b) {
+    evaluation::TrackLengthBin bin;
+    bin.min_views = evaluation::TrackLengthBinStarts()[b];
+    bin.max_views =
+        b + 1 < evaluation::TrackLengthBinStarts().size() ? evaluation::TrackLengthBinStarts()[b + 1] - 1 : -1;
+    bin.recall = {0.0, 0.0};
+    bin.inliers = {0, 0};
+    s.track_lengths.push_back(bin);
+  }
+  s.track_lengths[3].lines = 2;
+  s.track_lengths[3].length = 2.5;
+  s.track_lengths[3].recall = {1.0 / 3.0, 2.5};
+  s.track_lengths[3].inliers = {1, 2};
+  s.per_line = {{1, 5, true, 1.0, 0.001, {1.0 / 3.0, 1.0}},
+                {2, 6, true, 1.5, 0.003, {0.0, 1.5}},
+                {3, 1, false, 0.5, 0.25, {0.0, 0.0}}};
+  return s;
+}
+
+TEST(EvaluationJsonTest, ASurfaceIsUnderLinesSurfaceLastWithTheIssuesKeys) {
+  evaluation::ModelEvaluation e = Sample();
+  e.surface = SampleSurface();
+  const Json json = Json::parse(EvaluationJson(e));
+  std::vector<std::string> paths;
+  KeyPaths(json["lines"], "", &paths);
+  const std::vector<std::string> surface_keys = {"surface",
+                                                 "surface.reference",
+                                                 "surface.reference_size",
+                                                 "surface.unit",
+                                                 "surface.tau",
+                                                 "surface.tau_model",
+                                                 "surface.method",
+                                                 "surface.samples",
+                                                 "surface.min_views",
+                                                 "surface.min_views_applied",
+                                                 "surface.lines",
+                                                 "surface.kept",
+                                                 "surface.kept_length",
+                                                 "surface.recall",
+                                                 "surface.precision",
+                                                 "surface.length_precision",
+                                                 "surface.inliers",
+                                                 "surface.distance_rms",
+                                                 "surface.distance_median",
+                                                 "surface.fewer_than_2_views",
+                                                 "surface.track_lengths",
+                                                 "surface.track_lengths.bins",
+                                                 "surface.track_lengths.min_views",
+                                                 "surface.track_lengths.lines",
+                                                 "surface.track_lengths.length",
+                                                 "surface.track_lengths.recall",
+                                                 "surface.track_lengths.inliers",
+                                                 "surface.per_line",
+                                                 "surface.per_line[].id",
+                                                 "surface.per_line[].views",
+                                                 "surface.per_line[].kept",
+                                                 "surface.per_line[].length",
+                                                 "surface.per_line[].distance",
+                                                 "surface.per_line[].within"};
+  ASSERT_GE(paths.size(), surface_keys.size());
+  EXPECT_EQ(std::vector<std::string>(paths.end() - surface_keys.size(), paths.end()), surface_keys);
+  EXPECT_EQ(paths[paths.size() - surface_keys.size() - 1], "match") << "appended after the earlier keys";
+  // The rest of the document is the one without a surface.
+  Json without = json;
+  without["lines"].erase("surface");
+  EXPECT_EQ(without.dump(), Json::parse(EvaluationJson(Sample())).dump());
+  const Json& s = json["lines"]["surface"];
+  EXPECT_EQ(s["reference"], "mesh");
+  EXPECT_EQ(s["unit"], "mm");
+  EXPECT_EQ(s["method"], "exact");
+  EXPECT_EQ(s["tau"], Json::array({1, 5}));
+  EXPECT_EQ(Bits(s["recall"][0].get<double>()), Bits(1.0 / 3.0));
+  EXPECT_EQ(s["precision"], Json::array({0.5, 1.0}));
+  EXPECT_EQ(s["track_lengths"]["bins"], Json::array({"2", "3", "4", "5-9", "10-19", "20-49", ">=50"}));
+  EXPECT_EQ(s["track_lengths"]["lines"], Json::array({0, 0, 0, 2, 0, 0, 0}));
+  EXPECT_EQ(s["track_lengths"]["recall"][3][1], 2.5);
+  EXPECT_EQ(s["per_line"][2]["kept"], false);
+  EXPECT_EQ(s["per_line"][0]["within"][1], 1.0);
+}
+
+TEST(EvaluationJsonTest, AgainstASurfaceAloneTheDocumentIsTheSurfacePart) {
+  evaluation::ModelEvaluation e;
+  e.reference_model = false;
+  e.surface = SampleSurface();
+  e.surface.kind = ReferenceSurface::Kind::kPoints;
+  e.surface.samples = 1000;
+  e.surface.min_views_applied = false;
+  e.surface.min_views_not_applied = "no tracks";
+  e.surface.kept = 0;
+  e.surface.kept_length = 0.0;
+  e.surface.precision = {std::nan(""), std::nan("")};
+  e.surface.length_precision = e.surface.precision;
+  e.surface.distance = {};
+  const std::string text = EvaluationJson(e);
+  const Json json = Json::parse(text);
+  std::vector<std::string> root;
+  for (auto it = json.begin(); it != json.end(); ++it) root.push_back(it.key());
+  EXPECT_EQ(root, (std::vector<std::string>{"plucker_version", "frame", "aligned", "lines", "alignment"}));
+  EXPECT_EQ(json["lines"].size(), 1u);
+  const Json& s = json["lines"]["surface"];
+  EXPECT_EQ(s["reference"], "points");
+  EXPECT_EQ(s["method"], "sampled");
+  EXPECT_EQ(s["samples"], 1000);
+  EXPECT_EQ(s["min_views_applied"], false);
+  EXPECT_EQ(s["min_views_applied_reason"], "no tracks");
+  EXPECT_TRUE(s["precision"][0].is_null());
+  EXPECT_EQ(s["precision_reason"]["1"], "no line is kept (none has at least min_views views)");
+  EXPECT_EQ(s["length_precision_reason"]["0"], "no line is kept (none has at least min_views views)");
+  EXPECT_TRUE(s["distance_rms"].is_null());
+  EXPECT_EQ(s["distance_rms_reason"], "no line is kept");
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+}
+
 TEST(EvaluationJsonTest, EmptyEvaluationIsValidJsonWithEmptyArrays) {
   const Json json = Json::parse(EvaluationJson(evaluation::ModelEvaluation()));
   EXPECT_TRUE(json["lines"]["per_line"].is_array());

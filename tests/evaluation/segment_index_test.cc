@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <random>
 
-#include "plucker/evaluation/segment_geometry.h"
+#include "plucker/geometry/segment_geometry.h"
 
 namespace plucker::evaluation {
 namespace {

@@ -20,6 +20,9 @@
 #include "plucker/colmap/io/reconstruction_io_text.h"
 #include "plucker/formats/line_map_obj.h"
 #include "plucker/formats/line_map_ply.h"
+#include "plucker/formats/surface_obj.h"
+#include "plucker/formats/surface_ply.h"
+#include "plucker/sim/simulated_scene.h"
 #include "support/vgg_test_set.h"
 
 namespace {
@@ -141,6 +144,32 @@ Corpus MakeCorpus() {
   corpus["line_map/obj"] = std::string(1, '\2') + formats::LineMapObj(lines);
   corpus["line_map/ply"] = std::string(1, '\3') + ply;
   corpus["line_map/l3d"] = std::string(1, '\4') + l3d;
+  // Point clouds and meshes (surface_fuzzer.cc: the first byte picks PLY or OBJ): the simulated walls as
+  // plucker writes them, their corners alone as a cloud, and a binary little-endian PLY by hand (float
+  // coordinates, a quad face, an extra element), as scanners and MeshLab write.
+  formats::SurfaceFile walls;
+  for (const SimulatedTriangle& t : SimulatedSceneSurface("planes")) {
+    const int first = static_cast<int>(walls.vertices.size());
+    walls.vertices.insert(walls.vertices.end(), {t.a, t.b, t.c});
+    walls.triangles.emplace_back(first, first + 1, first + 2);
+  }
+  formats::SurfaceFile corners;
+  corners.vertices = walls.vertices;
+  corpus["surface/ply_mesh"] = std::string(1, '\0') + formats::SurfacePly(walls);
+  corpus["surface/ply_cloud"] = std::string(1, '\0') + formats::SurfacePly(corners);
+  corpus["surface/obj_mesh"] = std::string(1, '\1') + formats::SurfaceObj(walls);
+  std::string binary =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nelement edge 1\n"
+      "property int vertex1\nproperty int vertex2\nend_header\n";
+  auto f32 = [&](float v) { binary.append(reinterpret_cast<const char*>(&v), 4); };
+  auto i32 = [&](int32_t v) { binary.append(reinterpret_cast<const char*>(&v), 4); };
+  const float quad[4][3] = {{0, 0, 0}, {0, 2, 0}, {0, 2, 2}, {0, 0, 2}};
+  for (const auto& v : quad) f32(v[0]), f32(v[1]), f32(v[2]);
+  binary += '\4';
+  i32(0), i32(1), i32(2), i32(3);
+  i32(0), i32(2);
+  corpus["surface/ply_binary"] = std::string(1, '\0') + binary;
   // Image headers (image_header.h): the smallest files of each parsed format that the parser reads as
   // whole images, written by hand (the parser checks structure, not pixel data or checksums).
   auto big_endian32 = [](uint32_t v) {

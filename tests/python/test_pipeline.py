@@ -71,6 +71,33 @@ def test_evaluate_returns_the_cli_json(planes_input, planes_reference, cli, tmp_
     assert len(plucker.evaluate(reference, estimate)["lines"]["per_line"]) == 40
 
 
+def test_evaluate_against_a_surface_returns_the_cli_json(planes_reference, cli, tmp_path):
+    # The planes scene's two walls (x = 0 and y = 0 over [0, 2]^2) as a mesh: the reference lines lie on it.
+    walls = tmp_path / "walls.obj"
+    walls.write_text("v 0 0 0\nv 0 2 0\nv 0 2 2\nv 0 0 2\nv 2 0 0\nv 2 0 2\nf 1 2 3\nf 1 3 4\nf 1 5 6\nf 1 6 4\n")
+    reference = plucker.Reconstruction.read(str(planes_reference))
+    out = tmp_path / "surface.json"
+    cli("evaluate", "--estimate", planes_reference, "--reference-mesh", walls, "--unit", "mm", "--tau", "1,5",
+        "--json", out)
+    expected = json.loads(out.read_text())
+    evaluation = plucker.evaluate(None, reference, reference_mesh=str(walls), unit="mm", tau=[1, 5])
+    assert evaluation == expected
+    surface = evaluation["lines"]["surface"]
+    total = sum(line["length"] for line in surface["per_line"] if line["kept"])
+    assert surface["recall"] == pytest.approx([total, total], abs=1e-9)
+    assert surface["precision"] == [1.0, 1.0]
+    # With the reference model too: the whole document, lines.surface last in lines.
+    both = plucker.evaluate(reference, reference, reference_points=str(walls), tau=[0.01])
+    assert list(both["lines"])[-1] == "surface"
+    assert both["lines"]["surface"]["reference"] == "points"
+    with pytest.raises(ValueError, match="reference_points or reference_mesh"):
+        plucker.evaluate(None, reference)
+    with pytest.raises(ValueError, match="not both"):
+        plucker.evaluate(None, reference, reference_points=str(walls), reference_mesh=str(walls))
+    with pytest.raises(plucker.ModelError, match="not a .ply or .obj file"):
+        plucker.evaluate(None, reference, reference_mesh=str(tmp_path / "walls.off"))
+
+
 def test_errors_are_exceptions_with_the_cpp_message():
     model, _ = plucker.simulate(lines=5, points=20)
     with pytest.raises(ValueError, match="unknown line triangulation method 'best'"):

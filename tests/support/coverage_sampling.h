@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "plucker/evaluation/map_line.h"
-#include "plucker/evaluation/segment_geometry.h"
+#include "plucker/geometry/segment_geometry.h"
 
 namespace plucker::testing {
 
@@ -32,7 +32,7 @@ inline SampledCoverage SampleCoverage(const std::vector<evaluation::MapLine>& li
     for (int k = 0; k < cells; ++k) {
       const Eigen::Vector3d x = a.p1 + (a.p2 - a.p1) * ((k + 0.5) / cells);
       for (const evaluation::MapLine& b : by) {
-        if (evaluation::PointSegmentDistance(x, b.p1, b.p2) <= tau) {
+        if (PointSegmentDistance(x, b.p1, b.p2) <= tau) {
           ++inside;
           break;
         }
@@ -43,7 +43,7 @@ inline SampledCoverage SampleCoverage(const std::vector<evaluation::MapLine>& li
     std::vector<std::pair<double, double>> intervals;
     for (const evaluation::MapLine& b : by) {
       double t0, t1;
-      if (evaluation::ParametersWithin(a.p1, a.p2, b.p1, b.p2, tau, &t0, &t1)) intervals.emplace_back(t0, t1);
+      if (ParametersWithin(a.p1, a.p2, b.p1, b.p2, tau, &t0, &t1)) intervals.emplace_back(t0, t1);
     }
     if (!intervals.empty() || inside > 0) ++result.touched;
     std::sort(intervals.begin(), intervals.end());

@@ -176,7 +176,48 @@ bool RefineStep(const BundleAdjustmentOptions& options, const std::optional<mode
   return true;
 }
 
+namespace {
+
+// The lines against a reference surface (lines.surface of the JSON).
+void PrintSurfaceEvaluation(const evaluation::SurfaceEvaluation& s) {
+  const bool points = s.kind == ReferenceSurface::Kind::kPoints;
+  std::printf("  surface %s of %zu %s: %d of %d lines kept (", points ? "cloud" : "mesh", s.reference_size,
+              points ? "points" : "triangles", s.kept, s.lines);
+  if (s.min_views_applied) std::printf("seen in at least %d images", s.min_views);
+  else std::printf("no tracks: every line");
+  std::printf(
+      "), length %.6g; %s\n", s.kept_length,
+      s.samples > 0 ? ("sampled at " + std::to_string(s.samples) + " midpoints per line").c_str() : "measured exactly");
+  if (s.distance.count > 0) {
+    std::printf("          distance of a line to the surface: median %.3e  RMS %.3e\n", s.distance.median,
+                s.distance.rms);
+  }
+  const char* unit = evaluation::SurfaceUnitName(s.unit);
+  for (size_t k = 0; k < s.tau.size(); ++k) {
+    std::printf("  surface tau %.4g %s: recall %.6g (%.1f %% of the kept length)  precision %.1f %% (%d of %d lines)\n",
+                s.tau[k], s.unit == evaluation::SurfaceUnit::kModel ? "(model units)" : unit, s.recall[k],
+                100.0 * (s.kept_length > 0.0 ? s.length_precision[k] : 0.0),
+                100.0 * (s.kept > 0 ? s.precision[k] : 0.0), s.inliers[k], s.kept);
+  }
+  std::string bins;
+  for (const evaluation::TrackLengthBin& bin : s.track_lengths) {
+    bins += (bins.empty() ? "" : ", ") +
+            (bin.max_views < 0                ? ">=" + std::to_string(bin.min_views)
+             : bin.max_views == bin.min_views ? std::to_string(bin.min_views)
+                                              : std::to_string(bin.min_views) + "-" + std::to_string(bin.max_views)) +
+            ": " + std::to_string(bin.lines);
+  }
+  std::printf("          lines by track length (views): %s; fewer than 2: %d\n", bins.c_str(), s.fewer_than_2_views);
+}
+
+}  // namespace
+
 void PrintEvaluation(const evaluation::ModelEvaluation& e) {
+  if (!e.reference_model) {
+    std::printf("evaluation against a reference surface (world frame, estimate not aligned: no reference model)\n");
+    PrintSurfaceEvaluation(e.surface);
+    return;
+  }
   const std::string aligned =
       !e.not_aligned.empty() ? ", NOT aligned (--align " + std::string(evaluation::AlignmentMethodName(e.alignment)) +
                                    "): " + e.not_aligned + "; compared as given"
@@ -225,6 +266,7 @@ void PrintEvaluation(const evaluation::ModelEvaluation& e) {
               e.points_reprojection_px.rms, e.points_reprojection_px.count, e.lines_reprojection_px.rms,
               e.lines_reprojection_px.count);
   PrintCameraErrors(e);
+  if (e.surface.evaluated) PrintSurfaceEvaluation(e.surface);
 }
 
 void PrintCameraErrors(const evaluation::ModelEvaluation& e) {

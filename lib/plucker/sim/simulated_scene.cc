@@ -108,6 +108,26 @@ std::vector<SimulatedSegment> BoxEdges() {
 
 }  // namespace
 
+std::vector<SimulatedTriangle> SimulatedSceneSurface(const std::string& name) {
+  std::vector<SimulatedTriangle> triangles;
+  // The rectangle o, o + u, o + u + v, o + v.
+  auto rectangle = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+    triangles.push_back({o, o + u, o + u + v});
+    triangles.push_back({o, o + u + v, o + v});
+  };
+  if (name == "planes") {
+    rectangle({0, 0, 0}, {0, 2, 0}, {0, 0, 2});
+    rectangle({0, 0, 0}, {2, 0, 0}, {0, 0, 2});
+  } else if (name == "box") {
+    rectangle({-1, -1, 0}, {0, 2, 0}, {0, 0, 1.5});
+    rectangle({1, -1, 0}, {0, 2, 0}, {0, 0, 1.5});
+    rectangle({-1, -1, 0}, {2, 0, 0}, {0, 0, 1.5});
+    rectangle({-1, 1, 0}, {2, 0, 0}, {0, 0, 1.5});
+    rectangle({-1, -1, 1.5}, {2, 0, 0}, {0, 2, 0});
+  }
+  return triangles;
+}
+
 bool IsSimulatedSceneName(const std::string& name) { return name == "planes" || name == "box" || name == "volume"; }
 
 SimulatedScene MakeSimulatedScene(const std::string& name, int views, int points, int segments, std::mt19937_64* rng) {

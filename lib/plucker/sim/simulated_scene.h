@@ -31,6 +31,14 @@ struct SimulatedScene {
   double min_segment_px = 0.0;
 };
 
+// The surfaces the scene's points and segments lie on, as triangles (two per rectangle): "planes" the
+// walls x = 0 and y = 0 over [0, 2] × [0, 2]; "box" the four sides and the top of [−1, 1]² × [0, 1.5];
+// "volume" none (its features fill a cube). Dense ground truth for the surface evaluation's tests.
+struct SimulatedTriangle {
+  Eigen::Vector3d a, b, c;
+};
+std::vector<SimulatedTriangle> SimulatedSceneSurface(const std::string& name);
+
 // True for "planes", "box" and "volume".
 bool IsSimulatedSceneName(const std::string& name);
 

@@ -27,6 +27,7 @@
 #include "plucker/evaluation/geometric_line_evaluation.h"
 #include "plucker/evaluation/model_alignment.h"
 #include "plucker/evaluation/model_evaluation.h"
+#include "plucker/geometry/reference_surface.h"
 #include "plucker/model/model_line_triangulation.h"
 #include "plucker/model/model_point_triangulation.h"
 #include "plucker/model/model_views.h"
@@ -276,9 +277,11 @@ The GIL is released while it runs.)doc");
 // CLI's own writer and parsed by Python's json module, so that the keys, their order and the numbers
 // (shortest round-trip decimals) are the file's.
 
-nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimate, const std::string& frame,
+nb::dict Evaluate(const Reconstruction* reference, const Reconstruction& estimate, const std::string& frame,
                   const std::string& align, const std::string& match, double max_angle_deg, double max_distance,
-                  const std::vector<double>& tau) {
+                  const std::vector<double>& tau, const std::optional<std::string>& reference_points,
+                  const std::optional<std::string>& reference_mesh, double surface_scale, const std::string& unit,
+                  int min_views, int surface_samples, int num_threads) {
   // The options as `plucker evaluate` builds them from its flags (tools/plucker/cmd_evaluate.cc).
   evaluation::EvaluationOptions options;
   if (frame != "world" && frame != "normalized") {
@@ -291,22 +294,52 @@ nb::dict Evaluate(const Reconstruction& reference, const Reconstruction& estimat
   if (!evaluation::ParseLineMatching(match, &options.matching)) {
     throw nb::value_error(("match: expected \"auto\", \"ids\" or \"geometric\", got '" + match + "'").c_str());
   }
+  evaluation::SurfaceUnit surface_unit = evaluation::SurfaceUnit::kModel;
+  if (!evaluation::ParseSurfaceUnit(unit, &surface_unit)) {
+    throw nb::value_error(("unit: expected \"model\", \"m\" or \"mm\", got '" + unit + "'").c_str());
+  }
   if (!(max_angle_deg > 0.0 && max_angle_deg <= 90.0)) throw nb::value_error("max_angle_deg: expected (0, 90]");
   if (!std::isfinite(max_distance) || max_distance < 0.0)
     throw nb::value_error("max_distance: expected ≥ 0 (0: 0.2 S)");
   for (double t : tau) {
     if (!(t > 0.0) || !std::isfinite(t)) throw nb::value_error("tau: expected positive distances");
   }
+  if (reference_points && reference_mesh) throw nb::value_error("give reference_points or reference_mesh, not both");
+  const bool surface_given = reference_points || reference_mesh;
+  if (!reference && !surface_given) {
+    throw nb::value_error("give a reference model, reference_points or reference_mesh");
+  }
+  if (!reference && (frame != "world" || align != "cameras" || match != "auto")) {
+    throw nb::value_error("frame, align and match compare with a reference model: give one");
+  }
+  if (!(surface_scale > 0.0) || !std::isfinite(surface_scale)) throw nb::value_error("surface_scale: expected > 0");
+  if (min_views < 0 || surface_samples < 0) throw nb::value_error("min_views, surface_samples: expected ≥ 0");
   options.geometric.max_angle_deg = max_angle_deg;
   options.geometric.max_distance = max_distance;
-  options.geometric.tau = tau;
-  ThrowIfError(colmap::ValidateReconstruction(reference));
+  for (double t : tau) options.geometric.tau.push_back(evaluation::ToModelLength(t, surface_unit));
+  if (reference) ThrowIfError(colmap::ValidateReconstruction(*reference));
   ThrowIfError(colmap::ValidateReconstruction(estimate));
   steps::EvaluateReport report;
   Status status = Status::Ok();
   {
     nb::gil_scoped_release release;
-    status = steps::Evaluate(reference, estimate, options, &report);
+    ReferenceSurface surface;
+    if (surface_given) {
+      std::vector<std::string> notes;
+      status = steps::ReadReferenceSurface(reference_points ? *reference_points : *reference_mesh,
+                                           reference_points ? steps::SurfaceAs::kPoints : steps::SurfaceAs::kMesh,
+                                           surface_scale, &surface, &notes);
+      options.surface = &surface;
+      options.surface_options.tau = tau;
+      options.surface_options.unit = surface_unit;
+      options.surface_options.min_views = min_views;
+      options.surface_options.samples = surface_samples;
+      options.surface_options.num_threads = num_threads;
+    }
+    if (status.ok()) {
+      status = reference ? steps::Evaluate(*reference, estimate, options, &report)
+                         : steps::EvaluateAgainstSurface(estimate, options, &report);
+    }
   }
   if (!status.ok()) throw ModelError("evaluate: " + status.message());
   return nb::cast<nb::dict>(nb::module_::import_("json").attr("loads")(evaluation::EvaluationJson(report.evaluation)));
@@ -448,8 +481,10 @@ invalid. The GIL is released while it runs.)doc");
 
   BindRefine(m);
 
-  m.def("evaluate", &Evaluate, "reference"_a, "estimate"_a, "frame"_a = "world", "align"_a = "cameras",
-        "match"_a = "auto", "max_angle_deg"_a = 15.0, "max_distance"_a = 0.0, "tau"_a = std::vector<double>(), R"doc(
+  m.def("evaluate", &Evaluate, "reference"_a.none(), "estimate"_a, "frame"_a = "world", "align"_a = "cameras",
+        "match"_a = "auto", "max_angle_deg"_a = 15.0, "max_distance"_a = 0.0, "tau"_a = std::vector<double>(),
+        "reference_points"_a = nb::none(), "reference_mesh"_a = nb::none(), "surface_scale"_a = 1.0, "unit"_a = "model",
+        "min_views"_a = 4, "surface_samples"_a = 0, "num_threads"_a = 0, R"doc(
 Compares an estimated model with a reference, as `plucker evaluate --json` does (same options, same
 defaults), and returns that document as a dict: the CLI's writer, parsed, so the keys, their order and
 the numbers are the file's (plucker_version, frame, aligned, alignment_rms_center, lines {count,
@@ -466,7 +501,16 @@ match:  "auto" (default: by LINE3D_ID when the maps share ids, else by geometry)
         (0: 0.2 S, S the scene scale) that overlap; then coverage at each tau (default S × 0.001, 0.005,
         0.01)).
 Units: d_qr, d_orth in radians, angles in degrees, distances in the frame's units, reprojection in
-pixels. ModelError for invalid models or a geometric match without lines.)doc");
+pixels. ModelError for invalid models or a geometric match without lines.
+
+Dense ground truth, as `plucker evaluate --reference-points/--reference-mesh` (LIMAP's protocol; keys
+under lines.surface): reference_points a point cloud or reference_mesh a triangle mesh, a .ply or .obj
+path, in the reference's world frame, coordinates multiplied by surface_scale; the estimate's lines seen
+in at least min_views images; at each tau (in unit: "mm" or "m" for a model in metres, "model" for its
+own units; default 1, 5, 10 mm) recall, precision, length precision, inliers, track-length bins and
+per-line values; measured exactly (surface_samples 0) or at LIMAP's N midpoints. reference may be None
+with a surface: the estimate is then not aligned and the dict holds only the surface part. ModelError
+naming the file for a surface that does not read.)doc");
 
   m.def("simulate", &Simulate, nb::kw_only(), "scene"_a = "planes", "views"_a = 8, "lines"_a = 40, "points"_a = 200,
         "noise_px"_a = 0.5, "pose_noise_deg"_a = 0.0, "pose_noise_frac"_a = 0.0, "point_noise_frac"_a = 0.02,

@@ -85,6 +85,81 @@ Json GeometricJson(const evaluation::GeometricLineEvaluation& g) {
   return out;
 }
 
+Json SurfaceJson(const evaluation::SurfaceEvaluation& s) {
+  Json out = Json::object();
+  out["reference"] = s.kind == ReferenceSurface::Kind::kPoints ? "points" : "mesh";
+  out["reference_size"] = s.reference_size;
+  out["unit"] = evaluation::SurfaceUnitName(s.unit);
+  PutNumbers(out, "tau", s.tau);
+  PutNumbers(out, "tau_model", s.tau_model);
+  out["method"] = s.samples > 0 ? "sampled" : "exact";
+  out["samples"] = s.samples;
+  out["min_views"] = s.min_views;
+  out["min_views_applied"] = s.min_views_applied;
+  if (!s.min_views_applied) out["min_views_applied_reason"] = s.min_views_not_applied;
+  out["lines"] = s.lines;
+  out["kept"] = s.kept;
+  PutNumber(out, "kept_length", s.kept_length);
+  PutNumbers(out, "recall", s.recall);
+  PutNumbers(out, "precision", s.precision);
+  PutNumbers(out, "length_precision", s.length_precision);
+  if (s.kept == 0) {
+    const std::string why = "no line is kept (none has at least min_views views)";
+    Json reasons = Json::object();
+    for (size_t k = 0; k < s.tau.size(); ++k) reasons[std::to_string(k)] = why;
+    out["precision_reason"] = reasons;
+    out["length_precision_reason"] = reasons;
+  }
+  out["inliers"] = s.inliers;
+  if (s.distance.count > 0) {
+    PutNumber(out, "distance_rms", s.distance.rms);
+    PutNumber(out, "distance_median", s.distance.median);
+  } else {
+    out["distance_rms"] = nullptr;
+    out["distance_rms_reason"] = "no line is kept";
+    out["distance_median"] = nullptr;
+    out["distance_median_reason"] = "no line is kept";
+  }
+  out["fewer_than_2_views"] = s.fewer_than_2_views;
+  Json bins = Json::object();
+  Json labels = Json::array(), starts = Json::array(), lines = Json::array(), length = Json::array(),
+       recall = Json::array(), inliers = Json::array();
+  for (const evaluation::TrackLengthBin& bin : s.track_lengths) {
+    labels.push_back(bin.max_views < 0 ? ">=" + std::to_string(bin.min_views)
+                     : bin.max_views == bin.min_views
+                         ? std::to_string(bin.min_views)
+                         : std::to_string(bin.min_views) + "-" + std::to_string(bin.max_views));
+    starts.push_back(bin.min_views);
+    lines.push_back(bin.lines);
+    Json slot = Json::object();
+    PutNumber(slot, "length", bin.length);
+    length.push_back(slot["length"]);
+    PutNumbers(slot, "recall", bin.recall);
+    recall.push_back(slot["recall"]);
+    inliers.push_back(bin.inliers);
+  }
+  bins["bins"] = std::move(labels);
+  bins["min_views"] = std::move(starts);
+  bins["lines"] = std::move(lines);
+  bins["length"] = std::move(length);
+  bins["recall"] = std::move(recall);
+  bins["inliers"] = std::move(inliers);
+  out["track_lengths"] = std::move(bins);
+  Json per_line = Json::array();
+  for (const evaluation::SurfaceLine& l : s.per_line) {
+    Json line = Json::object();
+    line["id"] = l.id;
+    line["views"] = l.views;
+    line["kept"] = l.kept;
+    PutNumber(line, "length", l.length);
+    PutNumber(line, "distance", l.distance);
+    PutNumbers(line, "within", l.within);
+    per_line.push_back(std::move(line));
+  }
+  out["per_line"] = std::move(per_line);
+  return out;
+}
+
 Json LinesJson(const evaluation::ModelEvaluation& e) {
   Json lines = Json::object();
   lines["count"] = e.qr.count;
@@ -114,6 +189,7 @@ Json LinesJson(const evaluation::ModelEvaluation& e) {
   lines["per_line"] = std::move(per_line);
   lines["match"] = evaluation::LineMatchingName(e.line_matching);
   if (e.line_matching == evaluation::LineMatching::kGeometric) lines["geometric"] = GeometricJson(e.geometric);
+  if (e.surface.evaluated) lines["surface"] = SurfaceJson(e.surface);  // issue 23, last
   return lines;
 }
 
@@ -176,6 +252,16 @@ Json CamerasJson(const evaluation::ModelEvaluation& e) {
 std::string EvaluationJson(const evaluation::ModelEvaluation& e) {
   Json root = Json::object();
   root["plucker_version"] = PLUCKER_VERSION_STRING;
+  if (!e.reference_model) {
+    // Against a surface alone: nothing but the surface part means anything.
+    root["frame"] = "world";
+    root["aligned"] = false;
+    Json lines = Json::object();
+    lines["surface"] = SurfaceJson(e.surface);
+    root["lines"] = std::move(lines);
+    root["alignment"] = "none";
+    return root.dump(2) + "\n";
+  }
   root["frame"] = e.frame == evaluation::EvaluationFrame::kWorld ? "world" : "normalized";
   root["aligned"] = e.aligned;
   PutNumber(root, "alignment_rms_center", e.alignment_rms_center);

@@ -33,6 +33,20 @@
 // (evaluation::CameraEvaluation in plucker/evaluation/camera_comparison.h; images paired by NAME).
 // Added with issue 21, last and only when an alignment asked for could not be applied ("aligned" is
 // then false): "aligned_reason": a string saying why (ModelEvaluation::not_aligned).
+// Added with the dense ground truth (issue 23), last in "lines" and only when a surface was given
+// (evaluate --reference-points / --reference-mesh), the object "lines.surface":
+//   {"reference": "points"|"mesh", "reference_size", "unit": "model"|"m"|"mm", "tau": [.. in unit],
+//    "tau_model": [.. model units], "method": "exact"|"sampled", "samples", "min_views",
+//    "min_views_applied", ["min_views_applied_reason"], "lines", "kept", "kept_length",
+//    "recall": [.. per tau], "precision": [..], "length_precision": [..], "inliers": [..],
+//    "distance_rms", "distance_median", "fewer_than_2_views",
+//    "track_lengths": {"bins": ["2", "3", "4", "5-9", "10-19", "20-49", ">=50"], "min_views": [..],
+//                      "lines": [..], "length": [..], "recall": [[.. per tau] per bin], "inliers": [[..]]},
+//    "per_line": [{"id", "views", "kept", "length", "distance", "within": [.. per tau]}]}
+// (evaluation::SurfaceEvaluation in plucker/evaluation/surface_evaluation.h; precision is a share in
+// [0, 1], LIMAP prints it × 100; lengths in model units). With no reference model (the surface alone)
+// the document is only {"plucker_version", "frame": "world", "aligned": false, "lines": {"surface": ..},
+// "alignment": "none"}.
 //
 // Units and meanings are those of evaluation::ModelEvaluation (plucker/evaluation/model_evaluation.h).
 // Numbers are written as the shortest decimal that reads back to the same double (bit-exact).

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <utility>
 
-#include "plucker/evaluation/segment_geometry.h"
 #include "plucker/evaluation/segment_index.h"
+#include "plucker/geometry/segment_geometry.h"
 
 namespace plucker {
 namespace evaluation {

@@ -185,6 +185,27 @@ bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Recons
   evaluation.cameras = CompareCameras(
       reference, estimate_in, alignment.applied ? alignment.reference_from_estimate : Eigen::Matrix4d::Identity(),
       to_eval.scale);
+  if (options.surface != nullptr &&
+      !EvaluateAgainstSurface(estimate, *options.surface, options.surface_options, &evaluation.surface, error)) {
+    return false;
+  }
+  *out = std::move(evaluation);
+  return true;
+}
+
+bool EvaluateAgainstSurfaceOnly(const colmap::Reconstruction& estimate, const EvaluationOptions& options,
+                                ModelEvaluation* out, std::string* error) {
+  if (options.surface == nullptr) {
+    *error = "no reference surface";
+    return false;
+  }
+  ModelEvaluation evaluation;
+  evaluation.reference_model = false;
+  evaluation.frame = EvaluationFrame::kWorld;
+  evaluation.alignment = AlignmentMethod::kNone;
+  if (!EvaluateAgainstSurface(estimate, *options.surface, options.surface_options, &evaluation.surface, error)) {
+    return false;
+  }
   *out = std::move(evaluation);
   return true;
 }

@@ -9,6 +9,8 @@
 #include "plucker/evaluation/geometric_line_evaluation.h"
 #include "plucker/evaluation/line_comparison.h"
 #include "plucker/evaluation/model_alignment.h"
+#include "plucker/evaluation/surface_evaluation.h"
+#include "plucker/geometry/reference_surface.h"
 
 namespace plucker {
 namespace evaluation {
@@ -42,6 +44,12 @@ struct EvaluationOptions {
   AlignmentMethod alignment = AlignmentMethod::kCameras;
   LineMatching matching = LineMatching::kIds;
   GeometricMatchOptions geometric;  // for kGeometric (and kAuto when it resolves to it)
+  // Dense ground truth in the reference's world frame (issue 23): when set, the estimate's lines, aligned
+  // as above, are also measured against it (surface_evaluation.h) into ModelEvaluation::surface. It is
+  // always measured in the world frame (`frame` does not apply: τ is a length in the surface's units).
+  // Not owned; must outlive the call.
+  const ReferenceSurface* surface = nullptr;
+  SurfaceEvaluationOptions surface_options;
 };
 
 struct PointComparison {
@@ -73,6 +81,10 @@ struct ModelEvaluation {
   // (the identity when none was applied); centre errors in the units of the frame (camera_comparison.h).
   CameraEvaluation cameras;
   int reference_images = 0;
+  // Against EvaluationOptions::surface (surface.evaluated), after the same alignment.
+  SurfaceEvaluation surface;
+  // False for EvaluateAgainstSurfaceOnly: there was no reference model, only `surface` is filled.
+  bool reference_model = true;
 };
 
 // False with a message when geometric matching cannot run (see EvaluateLinesGeometrically); by id
@@ -80,6 +92,12 @@ struct ModelEvaluation {
 // focal length of 0, a point at 1e300); every value of the result is then finite.
 bool EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,
                    const EvaluationOptions& options, ModelEvaluation* evaluation, std::string* error);
+// The estimate against options.surface alone, without a reference model (`plucker evaluate
+// --reference-points/--reference-mesh` without --reference): no alignment (the estimate is taken to be in
+// the surface's frame, as LIMAP takes its maps), only `surface` filled, reference_model false. The
+// estimate must pass colmap::CheckModelForComputation. False with a message as EvaluateAgainstSurface.
+bool EvaluateAgainstSurfaceOnly(const colmap::Reconstruction& estimate, const EvaluationOptions& options,
+                                ModelEvaluation* evaluation, std::string* error);
 // Lines by id; alignment by cameras (align) or none.
 ModelEvaluation EvaluateModel(const colmap::Reconstruction& reference, const colmap::Reconstruction& estimate,
                               EvaluationFrame frame, bool align = true);

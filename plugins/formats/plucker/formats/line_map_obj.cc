@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "plucker/colmap/io/io_util.h"
+#include "plucker/formats/obj_vertex_index.h"
 
 namespace plucker {
 namespace formats {
@@ -22,31 +23,6 @@ void AppendVertex(const Eigen::Vector3d& x, std::string* out) {
   *out += ' ';
   AppendDouble(x.z(), out);
   *out += '\n';
-}
-
-// A vertex reference of an 'l' element: "I", "-I" or "I/T"; returns the 0-based index, or fails.
-long VertexIndex(const Fields& fields, size_t i, long vertices_so_far) {
-  std::string_view field = fields[i];
-  field = field.substr(0, field.find('/'));
-  long value = 0;
-  bool negative = false;
-  size_t k = 0;
-  if (!field.empty() && field[0] == '-') negative = true, k = 1;
-  if (k == field.size()) fields.Fail("vertex reference '" + std::string(fields[i]) + "' is not an integer");
-  for (; k < field.size(); ++k) {
-    if (field[k] < '0' || field[k] > '9' || value > 100000000000L) {
-      fields.Fail("vertex reference '" + std::string(fields[i]) + "' is not an integer");
-    }
-    value = 10 * value + (field[k] - '0');
-  }
-  if (value == 0) fields.Fail("vertex reference 0 (OBJ counts vertices from 1)");
-  if (negative) {
-    if (value > vertices_so_far) {
-      fields.Fail("vertex reference -" + std::to_string(value) + " reaches before the first vertex");
-    }
-    return vertices_so_far - value;
-  }
-  return value - 1;
 }
 
 }  // namespace
@@ -88,9 +64,9 @@ Status ReadLineMapObj(const std::string& path, LineMapFile* map) {
         vertices.emplace_back(fields.Double(1, "X"), fields.Double(2, "Y"), fields.Double(3, "Z"));
       } else if (keyword == "l") {
         fields.RequireAtLeast(3, "l I J [K ...]");
-        long previous = VertexIndex(fields, 1, static_cast<long>(vertices.size()));
+        long previous = internal::ObjVertexIndex(fields, 1, static_cast<long>(vertices.size()));
         for (size_t i = 2; i < fields.size(); ++i) {
-          const long next = VertexIndex(fields, i, static_cast<long>(vertices.size()));
+          const long next = internal::ObjVertexIndex(fields, i, static_cast<long>(vertices.size()));
           segments.push_back({previous, next, file.line_number()});
           previous = next;
         }

@@ -1,11 +1,11 @@
-#include "plucker/evaluation/segment_geometry.h"
+#include "plucker/geometry/segment_geometry.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-namespace plucker::evaluation {
+namespace plucker {
 namespace {
 
 using Eigen::Vector3d;
@@ -121,5 +121,26 @@ TEST(SegmentGeometryTest, DegenerateSegments) {
       ParametersWithin(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 0, 0), Vector3d(1, 0, 0), -1.0, &t0, &t1));
 }
 
+TEST(SegmentGeometryTest, BallIntervalIsTheZeroLengthCapsule) {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Vector3d a1 = RandomPoint(&rng, 1.0), a2 = trial % 50 == 0 ? a1 : RandomPoint(&rng, 1.0);
+    const Vector3d c = RandomPoint(&rng, 1.0);
+    const double tau = std::uniform_real_distribution<double>(0.0, 0.8)(rng);
+    double b0 = 0, b1 = 0, p0 = 0, p1 = 0;
+    const bool ball = BallParametersWithin(a1, a2, c, tau, &b0, &b1);
+    ASSERT_EQ(ball, ParametersWithin(a1, a2, c, c, tau, &p0, &p1));
+    if (!ball) continue;
+    EXPECT_EQ(b0, p0);
+    EXPECT_EQ(b1, p1);
+  }
+  double t0, t1;
+  ASSERT_TRUE(BallParametersWithin(Vector3d(-1, 0.3, 0), Vector3d(1, 0.3, 0), Vector3d::Zero(), 0.5, &t0, &t1));
+  EXPECT_NEAR(t0, 0.3, 1e-15);
+  EXPECT_NEAR(t1, 0.7, 1e-15);
+  EXPECT_FALSE(BallParametersWithin(Vector3d(-1, 0.3, 0), Vector3d(1, 0.3, 0), Vector3d::Zero(), 0.29, &t0, &t1));
+  EXPECT_FALSE(BallParametersWithin(Vector3d(-1, 0, 0), Vector3d(1, 0, 0), Vector3d::Zero(), -1.0, &t0, &t1));
+}
+
 }  // namespace
-}  // namespace plucker::evaluation
+}  // namespace plucker

@@ -3,9 +3,9 @@
 #include <Eigen/Core>
 
 namespace plucker {
-namespace evaluation {
 
-// Closed-form geometry of 3D segments, shared by line association and coverage. A segment is the set
+// Closed-form geometry of 3D segments, shared by line association and coverage (plugins/evaluation) and
+// the reference-surface queries (reference_surface.h, triangle_distance.h). A segment is the set
 // {p1 + t·(p2 − p1) : t ∈ [0, 1]}; a zero-length segment is the point p1. Frames and units are the
 // caller's (all functions are invariant to rigid motions).
 
@@ -20,5 +20,9 @@ double PointSegmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& p1,
 bool ParametersWithin(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& b1,
                       const Eigen::Vector3d& b2, double tau, double* t0, double* t1);
 
-}  // namespace evaluation
+// The same for the ball of radius `tau` around c (one quadratic inequality): what ParametersWithin
+// returns for b1 = b2 = c.
+bool BallParametersWithin(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& c, double tau,
+                          double* t0, double* t1);
+
 }  // namespace plucker

@@ -1,11 +1,10 @@
-#include "plucker/evaluation/segment_geometry.h"
+#include "plucker/geometry/segment_geometry.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace plucker {
-namespace evaluation {
 
 namespace {
 
@@ -97,5 +96,19 @@ bool ParametersWithin(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, cons
   return true;
 }
 
-}  // namespace evaluation
+bool BallParametersWithin(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& c, double tau,
+                          double* t0, double* t1) {
+  if (!(tau >= 0.0)) return false;
+  const Eigen::Vector3d u = a2 - a1;
+  double lo = 0.0, hi = 0.0;
+  if (!WithinBall(a1, u, c, tau, &lo, &hi)) return false;
+  lo = std::max(lo, 0.0);
+  hi = std::min(hi, 1.0);
+  if (lo > hi) return false;
+  if (u.squaredNorm() == 0.0) lo = hi = 0.0;
+  *t0 = lo;
+  *t1 = hi;
+  return true;
+}
+
 }  // namespace plucker
