@@ -14,18 +14,31 @@
 namespace plucker {
 namespace {
 
-// Raises glog's threshold for the scope (Ceres logs through glog), unless verbose; restores it after.
+// Ceres logs through glog. Silent: raises glog's threshold for the scope. Verbose: lets Ceres' per-iteration
+// lines through, which it writes at VLOG(1), to stderr. Restores glog's flags after.
 class CeresLogScope {
  public:
-  explicit CeresLogScope(bool verbose) : saved_(FLAGS_minloglevel) {
-    if (!verbose) FLAGS_minloglevel = google::GLOG_FATAL;
+  explicit CeresLogScope(bool verbose)
+      : saved_level_(FLAGS_minloglevel), saved_v_(FLAGS_v), saved_to_stderr_(FLAGS_logtostderr) {
+    if (verbose) {
+      FLAGS_v = std::max(FLAGS_v, 1);
+      FLAGS_logtostderr = true;
+    } else {
+      FLAGS_minloglevel = google::GLOG_FATAL;
+    }
   }
-  ~CeresLogScope() { FLAGS_minloglevel = saved_; }
+  ~CeresLogScope() {
+    FLAGS_minloglevel = saved_level_;
+    FLAGS_v = saved_v_;
+    FLAGS_logtostderr = saved_to_stderr_;
+  }
   CeresLogScope(const CeresLogScope&) = delete;
   CeresLogScope& operator=(const CeresLogScope&) = delete;
 
  private:
-  int saved_;
+  int saved_level_;
+  int saved_v_;
+  bool saved_to_stderr_;
 };
 
 }  // namespace
