@@ -32,7 +32,8 @@ if(NOT TARGET plucker_opencv)
 endif()
 # Line mapping needs plugins/steps (OpenCV with contrib, and Ceres); without it plucker.map_lines is absent.
 if(NOT TARGET plucker_opencv)
-  list(REMOVE_ITEM PLUCKER_PYTHON_BINDINGS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/bind_mapping.cc)
+  list(REMOVE_ITEM PLUCKER_PYTHON_BINDINGS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/bind_mapping.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/bindings/bind_distributed.cc)
 endif()
 # NOMINSIZE: the batch loops live in the bindings, so they get -O3 like the libraries, not -Os.
 nanobind_add_module(_ext NB_STATIC NOMINSIZE ${PLUCKER_PYTHON_BINDINGS})

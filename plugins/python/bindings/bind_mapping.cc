@@ -17,6 +17,7 @@
 #include "bindings.h"
 #include "errors.h"
 #include "line_matching_bindings.h"
+#include "mapping_result.h"
 #include "parallel.h"
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/steps/map_lines.h"
@@ -28,11 +29,6 @@ namespace {
 
 using namespace nb::literals;
 
-struct MappingResult {
-  steps::MapLinesReport report;
-  ArrayOut<uint8_t> descriptors;  // (S, 32), in segments2D order
-};
-
 MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::path& images_path,
                        const std::optional<std::filesystem::path>& image_maps_dir, const std::string& detector,
                        double min_length_px, int max_segments, int max_image_size, bool subpixel,
@@ -42,19 +38,16 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::pat
   ThrowIfError(colmap::ValidateReconstruction(*model));
   colmap::ImageMaps maps;
   if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(image_maps_dir->string(), &maps));
-  // The CLI's map-lines: one thread count for every stage, one length for detection and matching.
-  const int threads = RequestedThreads(num_threads);
-  steps::MapLinesOptions options;
-  options.detection.detector = detector;
-  options.detection.min_length_px = min_length_px;
-  options.detection.max_segments = max_segments;
-  options.detection.max_image_size = max_image_size;
-  options.detection.subpixel = subpixel;
-  options.detection.num_threads = threads;
-  options.map.matching = matching.value_or(matching::LineMatchingOptions());
-  options.map.matching.min_segment_length_px = min_length_px;
-  options.map.max_segment_error_px = max_segment_error_px;
-  options.map.num_threads = threads;
+  MapLinesArguments arguments;
+  arguments.detector = detector;
+  arguments.min_length_px = min_length_px;
+  arguments.max_segments = max_segments;
+  arguments.max_image_size = max_image_size;
+  arguments.subpixel = subpixel;
+  arguments.matching = matching;
+  arguments.max_segment_error_px = max_segment_error_px;
+  arguments.num_threads = num_threads;
+  const steps::MapLinesOptions options = MapLinesOptionsOf(arguments);
   MappingResult result;
   colmap::LineDescriptors descriptors;
   Status status = Status::Ok();
@@ -71,6 +64,26 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::pat
 }
 
 }  // namespace
+
+steps::MapLinesOptions MapLinesOptionsOf(const MapLinesArguments& arguments) {
+  // The CLI's map-lines: one thread count for every stage, one length for detection and matching.
+  const int threads = RequestedThreads(arguments.num_threads);
+  steps::MapLinesOptions options;
+  options.detection.detector = arguments.detector;
+  options.detection.min_length_px = arguments.min_length_px;
+  options.detection.max_segments = arguments.max_segments;
+  options.detection.max_image_size = arguments.max_image_size;
+  options.detection.max_image_pixels = arguments.max_image_pixels;
+  options.detection.subpixel = arguments.subpixel;
+  options.detection.num_threads = threads;
+  options.map.matching = arguments.matching.value_or(matching::LineMatchingOptions());
+  options.map.matching.min_segment_length_px = arguments.min_length_px;
+  options.map.max_segment_error_px = arguments.max_segment_error_px;
+  options.map.max_line_length_fraction = arguments.max_line_length_fraction;
+  options.map.triangulation.min_plane_angle_deg = arguments.min_line_plane_angle_deg;
+  options.map.num_threads = threads;
+  return options;
+}
 
 void BindMapping(nb::module_& m) {
   nb::class_<MappingResult>(m, "LineMapResult", "What map_lines did.")

@@ -23,5 +23,6 @@ NB_MODULE(_ext, m) {
 #endif
 #ifdef PLUCKER_PYTHON_WITH_MAPPING
   plucker::python::BindMapping(m);
+  plucker::python::BindDistributed(m);
 #endif
 }

@@ -3,13 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <mutex>
 
 #include "plucker/base/parallel_for.h"
-#include "plucker/matching/matching_view.h"
-#include "plucker/matching/neighbor_views.h"
-#include "plucker/matching/third_view_support.h"
 
 namespace plucker {
 namespace matching {
@@ -17,53 +13,6 @@ namespace matching {
 namespace {
 
 double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-// The views that verify the candidates of pair (v, w): the neighbours of v and of w, taken alternately
-// by rank (the most co-visible first), without v and w, at most `max_views` (0: all).
-std::vector<int> SupportViews(const NeighborViews& neighbors, int v, int w, int max_views) {
-  const std::vector<int>& nv = neighbors.neighbors[v];
-  const std::vector<int>& nw = neighbors.neighbors[w];
-  std::vector<int> others;
-  for (size_t rank = 0; rank < std::max(nv.size(), nw.size()); ++rank) {
-    for (const std::vector<int>* list : {&nv, &nw}) {
-      if (rank >= list->size()) continue;
-      const int k = (*list)[rank];
-      if (k == v || k == w || std::find(others.begin(), others.end(), k) != others.end()) continue;
-      if (max_views > 0 && static_cast<int>(others.size()) >= max_views) continue;
-      others.push_back(k);
-    }
-  }
-  std::sort(others.begin(), others.end());
-  return others;
-}
-
-// Keeps the candidates that are among the `k` best by epipolar overlap of their segment in v or of their
-// segment in w (ties by order); all when k is 0.
-void KeepBestByOverlap(int k, std::vector<LineCandidate>* candidates) {
-  if (k <= 0) return;
-  std::vector<char> keep(candidates->size(), 0);
-  for (const bool by_a : {true, false}) {
-    std::map<int, std::vector<int>> groups;
-    for (size_t c = 0; c < candidates->size(); ++c)
-      groups[by_a ? (*candidates)[c].a : (*candidates)[c].b].push_back(static_cast<int>(c));
-    for (auto& [segment, list] : groups) {
-      std::stable_sort(list.begin(), list.end(),
-                       [&](int x, int y) { return (*candidates)[x].overlap > (*candidates)[y].overlap; });
-      for (size_t r = 0; r < list.size() && static_cast<int>(r) < k; ++r) keep[list[r]] = 1;
-    }
-  }
-  size_t out = 0;
-  for (size_t c = 0; c < candidates->size(); ++c) {
-    if (keep[c]) (*candidates)[out++] = (*candidates)[c];
-  }
-  candidates->resize(out);
-}
-
-struct PairResult {
-  std::vector<LineCandidate> accepted;
-  CandidateStats candidates;
-  SelectionStats selection;
-};
 
 }  // namespace
 
@@ -102,48 +51,35 @@ std::string LineMatchingReport::Summary() const {
   return out;
 }
 
-bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
-                     const LineMatchingOptions& options, LineMatchingReport* report,
-                     const std::function<void(int done, int total)>& progress) {
+bool PrepareLineMatching(const colmap::Reconstruction& model, const colmap::LineDescriptors* descriptors,
+                         const LineMatchingOptions& options, LineMatchingSetup* setup, LineMatchingReport* report) {
   *report = LineMatchingReport();
-  const double start = Now();
-  std::vector<MatchingView> views;
-  if (!BuildMatchingViews(*model, descriptors, options, &views, &report->message)) return false;
+  *setup = LineMatchingSetup();
+  setup->start_seconds = Now();
+  std::vector<MatchingView>& views = setup->views;
+  if (!BuildMatchingViews(model, descriptors, options, &views, &report->message)) return false;
   report->images = static_cast<int>(views.size());
-  report->segments = static_cast<int>(model->segments2D.size());
+  report->segments = static_cast<int>(model.segments2D.size());
   for (const MatchingView& view : views) report->segments_used += static_cast<int>(view.segments.size());
-  if (!model->lines3D.empty() || std::any_of(model->segments2D.begin(), model->segments2D.end(),
-                                             [](const auto& s) { return s.second.HasLine3D(); })) {
+  if (!model.lines3D.empty() || std::any_of(model.segments2D.begin(), model.segments2D.end(),
+                                            [](const auto& s) { return s.second.HasLine3D(); })) {
     report->warnings.push_back("the input's line tracks (LINE3D_IDs, lines3D) are replaced by the matched ones");
   }
 
-  const NeighborViews neighbors = FindNeighborViews(*model, views, options);
+  setup->neighbors = FindNeighborViews(model, views, options);
+  const NeighborViews& neighbors = setup->neighbors;
   report->neighbor_source = neighbors.source;
   report->neighbors_from_points = neighbors.from_points;
   report->image_pairs = static_cast<int>(neighbors.pairs.size());
   if (!neighbors.from_points) report->warnings.push_back(neighbors.source);
+  return true;
+}
 
+void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMatches>& results,
+                        const LineMatchingOptions& options, colmap::Reconstruction* model, LineMatchingReport* report) {
+  const std::vector<MatchingView>& views = setup.views;
+  const NeighborViews& neighbors = setup.neighbors;
   const int num_pairs = static_cast<int>(neighbors.pairs.size());
-  std::vector<PairResult> results(num_pairs);
-  std::mutex progress_mutex;
-  int done = 0;
-  ParallelFor(num_pairs, options.num_threads, [&](int p) {
-    const auto [v, w] = neighbors.pairs[p];
-    PairResult& result = results[p];
-    std::vector<LineCandidate> candidates = FindEpipolarCandidates(views[v], views[w], options, &result.candidates);
-    KeepBestByOverlap(options.max_candidates_per_segment, &candidates);
-    if (options.use_third_view) {
-      const std::vector<int> others = SupportViews(neighbors, v, w, options.max_support_views);
-      for (LineCandidate& candidate : candidates) ScoreThirdViewSupport(views, others, options, &candidate);
-    }
-    for (int c : SelectMatches(views[v], views[w], candidates, options, &result.selection)) {
-      result.accepted.push_back(candidates[c]);
-    }
-    if (progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress(++done, num_pairs);
-    }
-  });
   std::vector<PairwiseLineMatch> pairwise;
   for (int p = 0; p < num_pairs; ++p) {
     report->candidates.Add(results[p].candidates);
@@ -152,7 +88,7 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
       pairwise.push_back({neighbors.pairs[p].first, c.a, neighbors.pairs[p].second, c.b, MatchStrength(c, options)});
     }
   }
-  report->seconds_candidates = Now() - start;
+  report->seconds_candidates = Now() - setup.start_seconds;
   // What users of line mappers ask most when little comes out: say which rule took the candidates.
   const CandidateStats& counts = report->candidates;
   const long long passed_overlap = counts.tested - counts.rejected_overlap;
@@ -206,8 +142,29 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
       report->matches.push_back(match);
     }
   }
-  report->seconds_total = Now() - start;
+  report->seconds_total = Now() - setup.start_seconds;
   report->ok = true;
+}
+
+bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
+                     const LineMatchingOptions& options, LineMatchingReport* report,
+                     const std::function<void(int done, int total)>& progress) {
+  LineMatchingSetup setup;
+  if (!PrepareLineMatching(*model, descriptors, options, &setup, report)) return false;
+  const NeighborViews& neighbors = setup.neighbors;
+  const int num_pairs = static_cast<int>(neighbors.pairs.size());
+  std::vector<PairMatches> results(num_pairs);
+  std::mutex progress_mutex;
+  int done = 0;
+  ParallelFor(num_pairs, options.num_threads, [&](int p) {
+    const auto [v, w] = neighbors.pairs[p];
+    results[p] = MatchImagePair(setup.views, v, w, SupportViews(neighbors, v, w, options.max_support_views), options);
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(++done, num_pairs);
+    }
+  });
+  FinishLineMatching(setup, results, options, model, report);
   return true;
 }
 

@@ -31,10 +31,13 @@
 #include "plucker/colmap/scene/line_match.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/matching/epipolar_candidates.h"
+#include "plucker/matching/image_pair_matching.h"
 #include "plucker/matching/line_matching_options.h"
 #include "plucker/matching/line_track_builder.h"
 #include "plucker/matching/line_track_consolidation.h"
 #include "plucker/matching/match_selection.h"
+#include "plucker/matching/matching_view.h"
+#include "plucker/matching/neighbor_views.h"
 
 namespace plucker {
 namespace matching {
@@ -71,6 +74,25 @@ struct LineMatchingReport {
 bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
                      const LineMatchingOptions& options, LineMatchingReport* report,
                      const std::function<void(int done, int total)>& progress = {});
+
+// MatchModelLines in its three stages, for callers that run steps 3–5 elsewhere (a cluster runner:
+// plucker/steps/map_lines_tasks.h); MatchModelLines is these three calls, so both give the same output.
+//   1. PrepareLineMatching: views and neighbours (steps 1–2); false with report->message on bad input.
+//   2. for each pair p of setup.neighbors.pairs, in any order and anywhere:
+//        results[p] = MatchImagePair(setup.views, v, w, SupportViews(setup.neighbors, v, w, ...), options)
+//      (image_pair_matching.h);
+//   3. FinishLineMatching: the results in pair order → tracks (steps 6–7), written into the model as
+//      MatchModelLines writes them, and the report completed.
+// The views point into `descriptors`, which must outlive the setup.
+struct LineMatchingSetup {
+  std::vector<MatchingView> views;
+  NeighborViews neighbors;
+  double start_seconds = 0.0;  // for report->seconds_total
+};
+bool PrepareLineMatching(const colmap::Reconstruction& model, const colmap::LineDescriptors* descriptors,
+                         const LineMatchingOptions& options, LineMatchingSetup* setup, LineMatchingReport* report);
+void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMatches>& results,
+                        const LineMatchingOptions& options, colmap::Reconstruction* model, LineMatchingReport* report);
 
 }  // namespace matching
 }  // namespace plucker

@@ -72,20 +72,11 @@ bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineD
       *error = "segment " + std::to_string(key.second) + " of " + ImageName(key.first) + " has a non-finite endpoint";
       return false;
     }
-    MatchingSegment s;
-    s.segment_id = key.second;
-    s.x1 = model::ToPinholeImage(camera, segment.p1);
-    s.x2 = model::ToPinholeImage(camera, segment.p2);
-    s.length = (s.x2 - s.x1).norm();
-    if (!(s.length >= options.min_segment_length_px) || !std::isfinite(s.length)) continue;
-    s.direction = (s.x2 - s.x1) / s.length;
-    s.line = s.x1.homogeneous().cross(s.x2.homogeneous());
-    s.line /= s.line.head<2>().norm();
-    s.plane = view.P.transpose() * s.line;
-    s.plane /= s.plane.head<3>().norm();
-    const Eigen::Matrix3d ray_from_pixel = view.R.transpose() * view.K.inverse();
-    s.ray1 = ray_from_pixel * s.x1.homogeneous();
-    s.ray2 = ray_from_pixel * s.x2.homogeneous();
+    const Eigen::Vector2d x1 = model::ToPinholeImage(camera, segment.p1);
+    const Eigen::Vector2d x2 = model::ToPinholeImage(camera, segment.p2);
+    const double length = (x2 - x1).norm();
+    if (!(length >= options.min_segment_length_px) || !std::isfinite(length)) continue;
+    MatchingSegment s = MakeMatchingSegment(view, key.second, x1, x2);
     if (descriptors) s.descriptor = &descriptors->at(key.first).at(key.second);
     view.segments.push_back(s);
   }
@@ -112,13 +103,33 @@ bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineD
       (*views)[v].max_depth = far * options.depth_range_factor;
     }
   }
-  for (MatchingView& view : *views) {
-    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> endpoints;
-    endpoints.reserve(view.segments.size());
-    for (const MatchingSegment& s : view.segments) endpoints.emplace_back(s.x1, s.x2);
-    view.index = ImageSegmentIndex(endpoints, Eigen::Vector2d(view.width / 2.0, view.height / 2.0), kIndexAngleBinRad);
-  }
+  for (MatchingView& view : *views) IndexMatchingView(&view);
   return true;
+}
+
+MatchingSegment MakeMatchingSegment(const MatchingView& view, colmap::segment_t segment_id, const Eigen::Vector2d& x1,
+                                    const Eigen::Vector2d& x2) {
+  MatchingSegment s;
+  s.segment_id = segment_id;
+  s.x1 = x1;
+  s.x2 = x2;
+  s.length = (s.x2 - s.x1).norm();
+  s.direction = (s.x2 - s.x1) / s.length;
+  s.line = s.x1.homogeneous().cross(s.x2.homogeneous());
+  s.line /= s.line.head<2>().norm();
+  s.plane = view.P.transpose() * s.line;
+  s.plane /= s.plane.head<3>().norm();
+  const Eigen::Matrix3d ray_from_pixel = view.R.transpose() * view.K.inverse();
+  s.ray1 = ray_from_pixel * s.x1.homogeneous();
+  s.ray2 = ray_from_pixel * s.x2.homogeneous();
+  return s;
+}
+
+void IndexMatchingView(MatchingView* view) {
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> endpoints;
+  endpoints.reserve(view->segments.size());
+  for (const MatchingSegment& s : view->segments) endpoints.emplace_back(s.x1, s.x2);
+  view->index = ImageSegmentIndex(endpoints, Eigen::Vector2d(view->width / 2.0, view->height / 2.0), kIndexAngleBinRad);
 }
 
 Eigen::Matrix3d FundamentalMatrix(const MatchingView& from, const MatchingView& to) {

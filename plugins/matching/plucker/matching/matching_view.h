@@ -63,6 +63,16 @@ struct MatchingView {
 bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineDescriptors* descriptors,
                         const LineMatchingOptions& options, std::vector<MatchingView>* views, std::string* error);
 
+// A segment of `view` from its endpoints in the view's pinhole image: the direction, line, plane and rays
+// every stage reads (and no descriptor). BuildMatchingViews makes each segment with it, and a view rebuilt
+// from its endpoints elsewhere (a cluster worker, plucker/steps/map_lines_tasks.h) does too, so that both
+// hold the same numbers bit for bit. Requires length(x1, x2) > 0 and the view's P, K, R set.
+MatchingSegment MakeMatchingSegment(const MatchingView& view, colmap::segment_t segment_id, const Eigen::Vector2d& x1,
+                                    const Eigen::Vector2d& x2);
+
+// Builds view->index over view->segments (after the last segment is added).
+void IndexMatchingView(MatchingView* view);
+
 // The fundamental matrix that maps pixels of `from` to epipolar lines of `to` (pinhole images):
 // l_to = F·(x_from, 1).
 Eigen::Matrix3d FundamentalMatrix(const MatchingView& from, const MatchingView& to);

@@ -98,9 +98,19 @@ ImageReadOptions CameraImageReadOptions(const colmap::Camera& camera) {
 
 Status ReadImageFile(const std::string& path, const ImageReadOptions& options, cv::Mat* image) {
   *image = cv::Mat();
-  if (Status status = CheckRegularFile(path); !status.ok()) return status;
   std::string bytes;
-  if (Status status = ReadBytes(path, options.max_file_bytes, &bytes); !status.ok()) return status;
+  if (Status status = ReadImageFileBytes(path, options, &bytes); !status.ok()) return status;
+  return DecodeImageFileBytes(bytes, options, image);
+}
+
+Status ReadImageFileBytes(const std::string& path, const ImageReadOptions& options, std::string* bytes) {
+  bytes->clear();
+  if (Status status = CheckRegularFile(path); !status.ok()) return status;
+  return ReadBytes(path, options.max_file_bytes, bytes);
+}
+
+Status DecodeImageFileBytes(const std::string& bytes, const ImageReadOptions& options, cv::Mat* image) {
+  *image = cv::Mat();
   if (bytes.size() > static_cast<size_t>(INT32_MAX)) return Status::Error("too large for OpenCV to decode");
   ImageHeader header;
   std::string error;

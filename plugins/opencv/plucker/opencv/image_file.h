@@ -39,4 +39,11 @@ ImageReadOptions CameraImageReadOptions(const colmap::Camera& camera);
 
 Status ReadImageFile(const std::string& path, const ImageReadOptions& options, cv::Mat* image);
 
+// ReadImageFile in two halves, for a client that ships images to workers without a shared file system:
+// ReadImageFileBytes is step 1 and the reading of step 2 (the file's bytes, not decoded), where the file
+// is; DecodeImageFileBytes the rest (header, decoding, sizes), where the bytes arrive. ReadImageFile is
+// the two calls, so that a shipped image is refused or decoded exactly as a read one.
+Status ReadImageFileBytes(const std::string& path, const ImageReadOptions& options, std::string* bytes);
+Status DecodeImageFileBytes(const std::string& bytes, const ImageReadOptions& options, cv::Mat* image);
+
 }  // namespace plucker::opencv

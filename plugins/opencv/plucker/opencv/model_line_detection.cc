@@ -37,18 +37,6 @@ double MillisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-Status CheckOptions(const LineDetectionOptions& options) {
-  if (FindLineDetector(options.detector) == nullptr) {
-    return Status::Error("unknown line detector '" + options.detector + "' (" + LineDetectorNames() + ")");
-  }
-  if (!(options.min_length_px >= 0.0) || !std::isfinite(options.min_length_px)) {
-    return Status::Error("the minimum segment length must be a finite number of pixels >= 0");
-  }
-  if (options.max_segments < 0) return Status::Error("the maximum number of segments must be >= 0");
-  if (options.max_image_size < 0) return Status::Error("the maximum image size must be >= 0");
-  return Status::Ok();
-}
-
 // Detection views are built once per camera (per image for images with an image map), on first use.
 class ViewCache {
  public:
@@ -72,39 +60,6 @@ class ViewCache {
   std::mutex mutex_;
   std::map<Key, std::shared_ptr<const DetectionView>> views_;
 };
-
-struct ImageResult {
-  std::vector<ImageSegment> segments;
-  std::vector<colmap::LineDescriptor> descriptors;
-  ImageDetectionReport report;
-};
-
-void DetectOneImage(const colmap::Reconstruction& model, const colmap::Image& image, const std::string& images_dir,
-                    const LineDetectionOptions& options, ViewCache* views, ImageResult* result) {
-  const Clock::time_point start = Clock::now();
-  result->report.image_id = image.image_id;
-  const std::string path = (fs::path(images_dir) / image.name).string();
-  const std::string what = path + " (image " + std::to_string(image.image_id) + ")";
-  const colmap::Camera& camera = model.cameras.at(image.camera_id);
-  ImageReadOptions read = CameraImageReadOptions(camera);
-  read.max_pixels = options.max_image_pixels;
-  cv::Mat original;
-  if (const Status status = ReadImageFile(path, read, &original); !status.ok()) {
-    result->report.skipped = what + ": " + status.message();
-    return;
-  }
-  const std::shared_ptr<const DetectionView> view = views->Get(camera, image.image_id);
-  std::string error;
-  if (!DetectImageLines(original, *view, options, &result->segments,
-                        options.compute_descriptors ? &result->descriptors : nullptr, &error)) {
-    result->segments.clear();
-    result->descriptors.clear();
-    result->report.skipped = what + ": " + error;
-    return;
-  }
-  result->report.segments = static_cast<int>(result->segments.size());
-  result->report.milliseconds = MillisecondsSince(start);
-}
 
 }  // namespace
 
@@ -147,29 +102,63 @@ bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const 
   return true;
 }
 
-Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
-                        const colmap::ImageMaps& maps, const LineDetectionOptions& options, ModelLines* lines,
-                        LineDetectionReport* report, const std::function<void(int done, int total)>& progress) {
-  const Clock::time_point start = Clock::now();
-  Status status = CheckOptions(options);
-  if (!status.ok()) return status;
-  std::error_code ec;
-  if (!fs::is_directory(images_dir, ec)) {
-    return Status::Error(images_dir + ": the images directory does not exist (or is not a directory)");
+Status CheckLineDetectionOptions(const LineDetectionOptions& options) {
+  if (FindLineDetector(options.detector) == nullptr) {
+    return Status::Error("unknown line detector '" + options.detector + "' (" + LineDetectorNames() + ")");
   }
-  std::vector<const colmap::Image*> images;
-  for (const auto& [id, image] : model.images) images.push_back(&image);
-  std::vector<ImageResult> results(images.size());
-  ViewCache views(maps, options.max_image_size);
+  if (!(options.min_length_px >= 0.0) || !std::isfinite(options.min_length_px)) {
+    return Status::Error("the minimum segment length must be a finite number of pixels >= 0");
+  }
+  if (options.max_segments < 0) return Status::Error("the maximum number of segments must be >= 0");
+  if (options.max_image_size < 0) return Status::Error("the maximum image size must be >= 0");
+  return Status::Ok();
+}
 
-  // One image per item: images cost alike, and progress counts images.
-  ParallelFor(
-      static_cast<int>(images.size()), options.num_threads,
-      [&](int i) { DetectOneImage(model, *images[i], images_dir, options, &views, &results[i]); }, progress);
+ShippedImage ShipModelImage(const colmap::Camera& camera, const colmap::Image& image, const std::string& images_dir,
+                            const LineDetectionOptions& options) {
+  ImageReadOptions read = CameraImageReadOptions(camera);
+  read.max_pixels = options.max_image_pixels;
+  ShippedImage shipped;
+  shipped.read = ReadImageFileBytes((fs::path(images_dir) / image.name).string(), read, &shipped.bytes);
+  return shipped;
+}
 
+ImageDetection DetectModelImage(const colmap::Camera& camera, const colmap::Image& image, const DetectionView& view,
+                                const std::string& images_dir, const LineDetectionOptions& options,
+                                const ShippedImage* shipped) {
+  const Clock::time_point start = Clock::now();
+  ImageDetection result;
+  result.report.image_id = image.image_id;
+  const std::string path = (fs::path(images_dir) / image.name).string();
+  const std::string what = path + " (image " + std::to_string(image.image_id) + ")";
+  ImageReadOptions read = CameraImageReadOptions(camera);
+  read.max_pixels = options.max_image_pixels;
+  cv::Mat original;
+  const Status status = shipped == nullptr    ? ReadImageFile(path, read, &original)
+                        : !shipped->read.ok() ? shipped->read
+                                              : DecodeImageFileBytes(shipped->bytes, read, &original);
+  if (!status.ok()) {
+    result.report.skipped = what + ": " + status.message();
+    return result;
+  }
+  std::string error;
+  if (!DetectImageLines(original, view, options, &result.segments,
+                        options.compute_descriptors ? &result.descriptors : nullptr, &error)) {
+    result.segments.clear();
+    result.descriptors.clear();
+    result.report.skipped = what + ": " + error;
+    return result;
+  }
+  result.report.segments = static_cast<int>(result.segments.size());
+  result.report.milliseconds = MillisecondsSince(start);
+  return result;
+}
+
+Status CollectModelLines(const std::vector<ImageDetection>& images, const std::string& images_dir,
+                         const LineDetectionOptions& options, ModelLines* lines, LineDetectionReport* report) {
   LineDetectionReport out_report;
   ModelLines out;
-  for (ImageResult& result : results) {
+  for (const ImageDetection& result : images) {
     out_report.images.push_back(result.report);
     if (!result.report.skipped.empty()) {
       ++out_report.images_skipped;
@@ -188,7 +177,6 @@ Status DetectModelLines(const colmap::Reconstruction& model, const std::string& 
     }
     out_report.segments += result.segments.size();
   }
-  out_report.seconds = MillisecondsSince(start) / 1000.0;
   *report = out_report;
   if (out_report.images_detected == 0 && !images.empty()) {
     return Status::Error("no image of the model could be used from " + images_dir +
@@ -196,6 +184,34 @@ Status DetectModelLines(const colmap::Reconstruction& model, const std::string& 
   }
   *lines = std::move(out);
   return Status::Ok();
+}
+
+Status DetectModelLines(const colmap::Reconstruction& model, const std::string& images_dir,
+                        const colmap::ImageMaps& maps, const LineDetectionOptions& options, ModelLines* lines,
+                        LineDetectionReport* report, const std::function<void(int done, int total)>& progress) {
+  const Clock::time_point start = Clock::now();
+  Status status = CheckLineDetectionOptions(options);
+  if (!status.ok()) return status;
+  std::error_code ec;
+  if (!fs::is_directory(images_dir, ec)) {
+    return Status::Error(images_dir + ": the images directory does not exist (or is not a directory)");
+  }
+  std::vector<const colmap::Image*> images;
+  for (const auto& [id, image] : model.images) images.push_back(&image);
+  std::vector<ImageDetection> results(images.size());
+  ViewCache views(maps, options.max_image_size);
+
+  // One image per item: images cost alike, and progress counts images.
+  ParallelFor(
+      static_cast<int>(images.size()), options.num_threads,
+      [&](int i) {
+        const colmap::Camera& camera = model.cameras.at(images[i]->camera_id);
+        results[i] = DetectModelImage(camera, *images[i], *views.Get(camera, images[i]->image_id), images_dir, options);
+      },
+      progress);
+  status = CollectModelLines(results, images_dir, options, lines, report);
+  report->seconds = MillisecondsSince(start) / 1000.0;
+  return status;
 }
 
 }  // namespace plucker::opencv

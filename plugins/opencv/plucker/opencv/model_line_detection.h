@@ -92,6 +92,41 @@ Status DetectModelLines(const colmap::Reconstruction& model, const std::string& 
                         const colmap::ImageMaps& maps, const LineDetectionOptions& options, ModelLines* lines,
                         LineDetectionReport* report, const std::function<void(int done, int total)>& progress = {});
 
+// DetectModelLines in pieces, for a runner that detects each image elsewhere (a cluster worker:
+// plucker/steps/map_lines_tasks.h): DetectModelLines is CheckLineDetectionOptions, the images folder
+// checked, DetectModelImage for each image and CollectModelLines, so that both give the same output.
+Status CheckLineDetectionOptions(const LineDetectionOptions& options);
+
+// One image's detection: its segments in the model's raw pixels (longest first) and their descriptors
+// (when compute_descriptors), or, in report.skipped, why it was skipped, naming the file and IMAGE_ID.
+struct ImageDetection {
+  ImageDetectionReport report;
+  std::vector<ImageSegment> segments;
+  std::vector<colmap::LineDescriptor> descriptors;
+};
+
+// An image file's bytes read where the file is (ReadImageFileBytes), to be decoded where they are sent;
+// `read` says why they could not be read.
+struct ShippedImage {
+  Status read = Status::Ok();
+  std::string bytes;
+};
+ShippedImage ShipModelImage(const colmap::Camera& camera, const colmap::Image& image, const std::string& images_dir,
+                            const LineDetectionOptions& options);
+
+// Reads images_dir/NAME (or decodes `shipped`, when given) and detects through `view`, the image's
+// DetectionView (its camera's and image map's, at options.max_image_size). Options must have passed
+// CheckLineDetectionOptions.
+ImageDetection DetectModelImage(const colmap::Camera& camera, const colmap::Image& image, const DetectionView& view,
+                                const std::string& images_dir, const LineDetectionOptions& options,
+                                const ShippedImage* shipped = nullptr);
+
+// The images' detections, one per image of the model in ascending IMAGE_ID, into the model's segments
+// (SEGMENT_ID 0, 1, … per image) and descriptors; report->seconds is left to the caller. Fails as
+// DetectModelLines does when no image could be used.
+Status CollectModelLines(const std::vector<ImageDetection>& images, const std::string& images_dir,
+                         const LineDetectionOptions& options, ModelLines* lines, LineDetectionReport* report);
+
 // The per-image step, for callers that hold the image already (tests, benchmarks): detects on
 // `original` (8-bit, one channel, the camera's size) through `view` and returns the segments in the
 // model's raw pixels, longest first, with their descriptors (when `descriptors` is not null).

@@ -97,8 +97,8 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
                     const LineMapOptions& options, LineMapReport* report, const StageProgress& progress,
                     const StageSnapshot& snapshot) {
   *report = LineMapReport();
-  const ConfigurableLineTriangulator triangulate = FindConfigurableLineTriangulatorWithCeres(options.line_method);
-  if (!triangulate) {
+  // Checked before the work: a bad name fails at once, not after matching.
+  if (!FindConfigurableLineTriangulatorWithCeres(options.line_method)) {
     return Status::Error("unknown line triangulation method '" + options.line_method + "'");
   }
   colmap::Reconstruction work = *model;
@@ -112,9 +112,20 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
   }
   report->warnings = report->matching.warnings;
   report->seconds_matching = Now() - start;
-  if (snapshot) snapshot("matched", work);
+  if (Status status = MapMatchedLines(&work, options, report, progress, snapshot); !status.ok()) return status;
+  *model = std::move(work);
+  return Status::Ok();
+}
 
-  start = Now();
+Status MapMatchedLines(colmap::Reconstruction* work_model, const LineMapOptions& options, LineMapReport* report,
+                       const StageProgress& progress, const StageSnapshot& snapshot) {
+  const ConfigurableLineTriangulator triangulate = FindConfigurableLineTriangulatorWithCeres(options.line_method);
+  if (!triangulate) {
+    return Status::Error("unknown line triangulation method '" + options.line_method + "'");
+  }
+  colmap::Reconstruction& work = *work_model;
+  if (snapshot) snapshot("matched", work);
+  double start = Now();
   Triangulate(triangulate, options.triangulation, &work, &report->first_triangulation, &report->warnings, progress,
               "triangulate lines");
   report->seconds_triangulation += Now() - start;
@@ -153,7 +164,6 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
   for (const auto& [id, line] : work.lines3D) report->line_segments += static_cast<int>(line.track.size());
   report->rms_px = LineReprojectionRms(work);
   if (snapshot) snapshot("refined", work);
-  *model = std::move(work);
   return Status::Ok();
 }
 

@@ -80,6 +80,13 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
                     const LineMapOptions& options, LineMapReport* report, const StageProgress& progress = {},
                     const StageSnapshot& snapshot = {});
 
+// Steps 2–6 on a model whose segments have just been matched into tracks (step 1), in place: what
+// BuildLineMap does after matching::MatchModelLines, for callers that matched another way (a cluster
+// runner, map_lines_job.h) and filled report->matching, report->warnings (the matching's) and
+// report->seconds_matching. On error `work_model` is partly mapped: call it on a copy.
+Status MapMatchedLines(colmap::Reconstruction* work_model, const LineMapOptions& options, LineMapReport* report,
+                       const StageProgress& progress = {}, const StageSnapshot& snapshot = {});
+
 // RMS distance (pixels, pinhole image) of the endpoints of every segment in a line's track from the
 // projection of that line; 0 without lines.
 double LineReprojectionRms(const colmap::Reconstruction& model, int* endpoints = nullptr);
