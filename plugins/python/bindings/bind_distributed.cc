@@ -9,6 +9,7 @@
 #include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
 
 #include <optional>
@@ -21,6 +22,7 @@
 #include "mapping_result.h"
 #include "plucker/colmap/io/directory_lock.h"
 #include "plucker/colmap/io/image_maps.h"
+#include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/steps/map_lines_job.h"
 #include "plucker/steps/map_lines_tasks.h"
@@ -89,6 +91,7 @@ MappingResult Finish(steps::MapLinesJob* job, colmap::Reconstruction* model, nb:
   hooks.Finish(status.ok() ? result.report.Summary() : "");
   ThrowIfError(status);
   result.descriptors = DescriptorArrayOf(*model, descriptors);
+  result.line_descriptors = std::move(descriptors);
   return result;
 }
 
@@ -221,7 +224,8 @@ image maps and descriptors and the images folder -- all before any work.)doc")
       .def(
           "write",
           [](MapLinesOutput& out, const colmap::Reconstruction& model, const MappingResult& result) {
-            const colmap::LineDescriptors descriptors = DescriptorsOf(model, result.descriptors);
+            const colmap::LineDescriptors& descriptors = result.line_descriptors;
+            ThrowIfError(colmap::CheckLineDescriptors(model, descriptors));
             Status status = Status::Ok();
             {
               nb::gil_scoped_release release;

@@ -60,6 +60,7 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::pat
   hooks.Finish(status.ok() ? result.report.Summary() : "");
   ThrowIfError(status);
   result.descriptors = DescriptorArrayOf(*model, descriptors);
+  result.line_descriptors = std::move(descriptors);
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "arrays.h"
+#include "plucker/colmap/scene/line_descriptor.h"
 #include "plucker/matching/line_matching_options.h"
 #include "plucker/opencv/model_line_detection.h"
 #include "plucker/steps/map_lines.h"
@@ -15,7 +16,8 @@ namespace plucker::python {
 
 struct MappingResult {
   steps::MapLinesReport report;
-  ArrayOut<uint8_t> descriptors;  // (S, 32), in segments2D order
+  ArrayOut<uint8_t> descriptors;             // (S, 32), in segments2D order
+  colmap::LineDescriptors line_descriptors;  // the same, for writing lines2D_descriptors.bin
 };
 
 struct MapLinesArguments {
