@@ -2,8 +2,8 @@
 # CTest's python_package_test: the Python package as a user installs it, then its pytest suite.
 #   1. a fresh virtual environment in the build tree (BUILD/python_test/venv);
 #   2. pip installs the build requirements declared in pyproject.toml, numpy and pytest, and (optional,
-#      for the tests that need them) pycolmap, matplotlib, rerun-sdk (the `viz` extra: plucker.view) and dask[distributed] (the
-#      `distributed` extra: plucker.distributed);
+#      for the tests that need them) pycolmap, matplotlib, rerun-sdk (the `viz` extra: plucker.view) and
+#      dask[distributed] with bokeh (the `distributed` extra: plucker.distributed);
 #   3. `pip install .` from the repository root (scikit-build-core runs CMake with -DPLUCKER_PYTHON=ON);
 #   4. pytest tests/python, with the C++ CLI named in the environment (PLUCKER_CLI) so that the tests
 #      can compare Python's results with the C++ ones.
@@ -55,14 +55,14 @@ PY
 # shellcheck disable=SC2086
 "$venv_python" -m pip install -q $requirements numpy pytest ||
   skip "pip could not install the build requirements ($requirements numpy pytest) from PyPI"
-"$venv_python" -m pip install -q "pycolmap>=4,<5" matplotlib "rerun-sdk>=0.18" "dask[distributed]>=2023.1" || {
+"$venv_python" -m pip install -q "pycolmap>=4,<5" matplotlib "rerun-sdk>=0.18" "dask[distributed]>=2023.1" "bokeh>=3.1" || {
   "$venv_python" -m pip install -q "pycolmap>=4,<5" ||
     echo "python_package_test: pycolmap could not be installed; its round-trip tests will skip"
   "$venv_python" -m pip install -q matplotlib ||
     echo "python_package_test: matplotlib could not be installed; the example's test will skip"
   "$venv_python" -m pip install -q "rerun-sdk>=0.18" ||
     echo "python_package_test: rerun-sdk could not be installed; the viewer's recording tests will skip"
-  "$venv_python" -m pip install -q "dask[distributed]>=2023.1" ||
+  "$venv_python" -m pip install -q "dask[distributed]>=2023.1" "bokeh>=3.1" ||
     echo "python_package_test: dask[distributed] could not be installed; plucker.distributed's tests will skip"
 }
 setup_time=$(elapsed "$start")

@@ -205,3 +205,30 @@ def test_a_worker_killed_mid_run_changes_nothing(scene, tmp_path):
         for process in reversed(processes):
             process.kill()
             process.wait(timeout=30)
+
+
+def test_a_scheduler_lost_mid_run_is_named_and_nothing_is_written(scene, tmp_path):
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    scheduler = subprocess.Popen(dask_command("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"),
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    worker = subprocess.Popen(dask_command("worker", address, "--nthreads", "1", "--no-dashboard"),
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        with distributed.Client(address, timeout=30) as c:
+            c.wait_for_workers(1, timeout=30)
+        run = subprocess.Popen([sys.executable, "-m", "plucker.distributed", "map-lines", "--scheduler", address,
+                                "--timeout", "3", "--input", scene / "input", "--images", scene / "images", "--output", tmp_path / "out"],
+                               stderr=subprocess.PIPE, text=True)
+        stderr = []
+        for line in run.stderr:  # connected: "... tcp://...: 1 workers; dashboard ..."; then the scheduler dies
+            stderr.append(line)
+            if "workers; dashboard" in line:
+                scheduler.kill()
+        assert run.wait(timeout=120) == 1, "".join(stderr)
+        assert any(f"lost the Dask scheduler at {address}" in line for line in stderr), "".join(stderr)
+        assert not (tmp_path / "out").exists()
+    finally:
+        for process in (worker, scheduler):
+            process.kill()
+            process.wait(timeout=30)

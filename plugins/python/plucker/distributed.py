@@ -50,31 +50,61 @@ def _match(task: bytes) -> bytes:
     return _ext.run_matching_task(task)
 
 
+# Tasks submitted ahead of the results: enough to keep every worker busy, few enough that the scheduler
+# never holds a whole large model's task bytes at once (a matching task is ~1 MiB for 1536 × 1024 images).
+_IN_FLIGHT_PER_WORKER = 4
+_MIN_IN_FLIGHT = 16
+
+
 def _run_tasks(client, function, ids, tasks, stage, token):
     """Runs one task per id on the cluster; returns the results by id.
 
-    Keys name the stage, run and image (readable on the dashboard). A task whose worker dies is run
-    again by the scheduler on another worker (distributed's allowed-failures); a task that raises is
-    not retried (the error is the task's, not the worker's). Ctrl-C cancels every task of the stage.
+    Keys name the stage, image and run (readable on the dashboard). Tasks are submitted as results come
+    back, a bounded number ahead. A task whose worker dies is run again by the scheduler on another
+    worker (distributed's allowed-failures): its bytes stay in the graph for that, rather than being
+    scattered to one worker and lost with it. A task that raises is not retried (the error is the
+    task's, not the worker's). Any exception, Ctrl-C included, cancels every task of the stage.
     """
+    import dask
     from distributed import as_completed
 
-    keys = [f"plucker-{stage.replace(' ', '-')}-{image_id}-{token}" for image_id in ids]
-    futures = client.map(function, tasks, key=keys, pure=False, retries=0)
-    image_of = {future.key: image_id for future, image_id in zip(futures, ids)}
-    results = {}
-    done, total, last = 0, len(futures), 0.0
-    try:
-        for future in as_completed(futures):
-            results[image_of[future.key]] = future.result()
-            done += 1
-            now = time.monotonic()
-            if done == total or now - last > 1.0:
-                log.info("%s %d/%d", stage, done, total)
-                last = now
-    except BaseException:
-        client.cancel(futures)
-        raise
+    workers = len(client.scheduler_info().get("workers", {}))
+    window = max(_MIN_IN_FLIGHT, _IN_FLIGHT_PER_WORKER * workers)
+    image_of, submitted, results = {}, [], {}
+    done, total, last = 0, len(ids), 0.0
+
+    def submit(i):
+        key = f"plucker-{stage.replace(' ', '-')}-{ids[i]}-{token}"
+        future = client.submit(function, tasks[i], key=key, pure=False, retries=0)
+        image_of[future.key] = ids[i]
+        submitted.append(future)
+        return future
+
+    # The warning about large graphs is for data that could be loaded by the tasks; ours is the task.
+    with dask.config.set({"distributed.admin.large-graph-warning-threshold": "1TiB"}):
+        try:
+            running = as_completed([submit(i) for i in range(min(window, total))], with_results=True)
+            next_task = min(window, total)
+            for future, result in running:
+                if future.status != "finished":  # cancelled (a lost scheduler) is yielded, not raised
+                    future.result()
+                    raise RuntimeError(f"task {future.key} ended as {future.status}")
+                results[image_of[future.key]] = result
+                future.release()
+                if next_task < total:
+                    running.add(submit(next_task))
+                    next_task += 1
+                done += 1
+                now = time.monotonic()
+                if done == total or now - last > 1.0:
+                    log.info("%s %d/%d", stage, done, total)
+                    last = now
+        except BaseException:
+            try:
+                client.cancel(submitted)
+            except Exception:  # noqa: BLE001 - the scheduler may be the thing that was lost
+                pass
+            raise
     return results
 
 
@@ -157,7 +187,7 @@ def _parser():
     p.add_argument("--overwrite", action="store_true", help="replace a non-empty output directory (as a whole)")
     p.add_argument("--ship-images", action="store_true",
                    help="send each image's bytes with its task (workers without the images folder)")
-    p.add_argument("--timeout", type=float, default=10.0, metavar="S", help="seconds to reach the scheduler")
+    p.add_argument("--timeout", type=float, default=10.0, metavar="S", help="seconds to reach the scheduler, and to reach it again when the connection drops")
     p.add_argument("--quiet", action="store_true", help="no progress or summary (warnings still print)")
     # map-lines' options (plucker map-lines --help), unset ones at the C++ defaults.
     g = p.add_argument_group("map-lines' options")
@@ -230,12 +260,17 @@ def _connect(args):
 
 
 def _dashboard(client):
-    try:
-        if "dashboard" in client.scheduler_info().get("services", {}):
-            return client.dashboard_link
-    except Exception:  # noqa: BLE001 - a dashboard link is a nicety
-        pass
-    return None
+    """The dashboard's address; served when the scheduler has bokeh (the `distributed` extra brings it)."""
+    import importlib.util
+
+    link = client.dashboard_link
+    return link if importlib.util.find_spec("bokeh") else f"{link} (if the scheduler has bokeh)"
+
+
+def _lost_scheduler(client, error):
+    """Whether `error` came from losing the scheduler (the client is no longer running then)."""
+    text = f"{type(error).__name__}: {error}"
+    return client.status != "running" or "scheduler-connection-lost" in text or "CommClosedError" in text
 
 
 def _map_lines_command(args):
@@ -260,9 +295,9 @@ def _map_lines_command(args):
     try:
         workers = len(client.scheduler_info().get("workers", {}))
         if not args.quiet:
-            dashboard = _dashboard(client)
-            print(f"{name}: {where}, {workers} workers" + (f"; dashboard {dashboard}" if dashboard else ""),
-                  file=sys.stderr)
+            print(f"{name}: {where}, {workers} workers; dashboard {_dashboard(client)}", file=sys.stderr)
+        if workers == 0:
+            log.warning("the scheduler has no workers yet: the tasks wait for one")
         try:
             result = map_lines(model, args.images, client, options, image_maps_dir=args.input,
                                ship_images=args.ship_images, progress=None if not args.quiet else (lambda *a: None))
@@ -271,6 +306,8 @@ def _map_lines_command(args):
         except KeyboardInterrupt:
             raise
         except Exception as error:  # the cluster's: a lost scheduler, a task that raised
+            if _lost_scheduler(client, error):
+                raise _Failure(f"lost the Dask scheduler at {where} mid-run; nothing was written") from error
             raise _Failure(f"the run on {where} failed ({type(error).__name__}: {error}); nothing was written") from error
     finally:
         try:
@@ -299,8 +336,11 @@ def _map_lines_command(args):
 
 def main(argv=None):
     args = _parser().parse_args(argv)
-    if not args.quiet:
-        logging.basicConfig(level=logging.INFO, format="%(message)s")
+    # plucker's stages and progress on stderr; of Dask's own log only its warnings (a LocalCluster's
+    # scheduler and workers would log every connection).
+    logging.basicConfig(level=logging.WARNING, format="%(message)s")
+    logging.getLogger("plucker").setLevel(logging.WARNING if args.quiet else logging.INFO)
+    logging.getLogger("distributed").setLevel(logging.WARNING)
     try:
         return _map_lines_command(args)
     except _Failure as failure:
