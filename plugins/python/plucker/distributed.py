@@ -40,64 +40,73 @@ log = logging.getLogger("plucker.distributed")
 __all__ = ["map_lines", "main"]
 
 
-def _detect(task: bytes) -> bytes:
-    """A worker's detection task (module level, so that workers import it by name)."""
-    return _ext.run_detection_task(task)
+def _detect(tasks):
+    """A worker's detection tasks, one image each (module level, so that workers import it by name)."""
+    return [_ext.run_detection_task(task) for task in tasks]
 
 
-def _match(task: bytes) -> bytes:
-    """A worker's matching task."""
-    return _ext.run_matching_task(task)
+def _match(tasks):
+    """A worker's matching tasks, one image's pairs each."""
+    return [_ext.run_matching_task(task) for task in tasks]
 
 
 # Tasks submitted ahead of the results: enough to keep every worker busy, few enough that the scheduler
 # never holds a whole large model's task bytes at once (a matching task is ~1 MiB for 1536 × 1024 images).
 _IN_FLIGHT_PER_WORKER = 4
 _MIN_IN_FLIGHT = 16
+# Images per Dask task: one, unless there are many more images than workers, when a task takes a run of
+# consecutive images, so that Dask's cost per task (a few ms of scheduler and client time) stays small
+# beside the work (~1 ms per small image); about this many tasks per worker.
+_TASKS_PER_WORKER = 16
 
 
 def _run_tasks(client, function, ids, tasks, stage, token):
-    """Runs one task per id on the cluster; returns the results by id.
+    """Runs the tasks on the cluster; returns the results by id.
 
-    Keys name the stage, image and run (readable on the dashboard). Tasks are submitted as results come
-    back, a bounded number ahead. A task whose worker dies is run again by the scheduler on another
-    worker (distributed's allowed-failures): its bytes stay in the graph for that, rather than being
-    scattered to one worker and lost with it. A task that raises is not retried (the error is the
-    task's, not the worker's). Any exception, Ctrl-C included, cancels every task of the stage.
+    Tasks go in batches of consecutive ids (one per Dask task when the images are few); keys name the
+    stage, the first image, the batch's size and the run (readable on the dashboard). Batches are
+    submitted as results come back, a bounded number ahead. A batch whose worker dies is run again by
+    the scheduler on another worker (distributed's allowed-failures): its bytes stay in the graph for
+    that, rather than being scattered to one worker and lost with it. A task that raises is not retried
+    (the error is the task's, not the worker's). Any exception, Ctrl-C included, cancels every task.
     """
     import dask
     from distributed import as_completed
 
-    workers = len(client.scheduler_info().get("workers", {}))
+    workers = max(1, len(client.scheduler_info().get("workers", {})))
+    size = max(1, -(-len(ids) // (_TASKS_PER_WORKER * workers)))
+    batches = [(ids[i:i + size], tasks[i:i + size]) for i in range(0, len(ids), size)]
     window = max(_MIN_IN_FLIGHT, _IN_FLIGHT_PER_WORKER * workers)
-    image_of, submitted, results = {}, [], {}
-    done, total, last = 0, len(ids), 0.0
+    batch_of, submitted, results = {}, [], {}
+    done, last = 0, 0.0
 
-    def submit(i):
-        key = f"plucker-{stage.replace(' ', '-')}-{ids[i]}-{token}"
-        future = client.submit(function, tasks[i], key=key, pure=False, retries=0)
-        image_of[future.key] = ids[i]
+    def submit(b):
+        batch_ids, batch_tasks = batches[b]
+        key = f"plucker-{stage.replace(' ', '-')}-{batch_ids[0]}+{len(batch_ids)}-{token}"
+        future = client.submit(function, batch_tasks, key=key, pure=False, retries=0)
+        batch_of[future.key] = batch_ids
         submitted.append(future)
         return future
 
     # The warning about large graphs is for data that could be loaded by the tasks; ours is the task.
     with dask.config.set({"distributed.admin.large-graph-warning-threshold": "1TiB"}):
         try:
-            running = as_completed([submit(i) for i in range(min(window, total))], with_results=True)
-            next_task = min(window, total)
-            for future, result in running:
+            running = as_completed([submit(b) for b in range(min(window, len(batches)))], with_results=True)
+            next_batch = min(window, len(batches))
+            for future, batch_results in running:
                 if future.status != "finished":  # cancelled (a lost scheduler) is yielded, not raised
                     future.result()
                     raise RuntimeError(f"task {future.key} ended as {future.status}")
-                results[image_of[future.key]] = result
+                for image_id, result in zip(batch_of[future.key], batch_results):
+                    results[image_id] = result
                 future.release()
-                if next_task < total:
-                    running.add(submit(next_task))
-                    next_task += 1
-                done += 1
+                if next_batch < len(batches):
+                    running.add(submit(next_batch))
+                    next_batch += 1
+                done += len(batch_results)
                 now = time.monotonic()
-                if done == total or now - last > 1.0:
-                    log.info("%s %d/%d", stage, done, total)
+                if done == len(ids) or now - last > 1.0:
+                    log.info("%s %d/%d", stage, done, len(ids))
                     last = now
         except BaseException:
             try:
