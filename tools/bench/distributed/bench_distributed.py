@@ -9,13 +9,13 @@ up, every worker having imported plucker, before the clock starts), then plucker
 --repeats times; per stage the best wall time: detection (tasks made, run, gathered), the client's
 merge of the detections (views, neighbours), matching, and the client's finish (tracks, consolidation,
 ml, refinement); the bytes of every task and result; the client's peak resident memory (VmHWM, the
-whole process: model, detections, views). The map of every run is checked to be the one-process
-plucker.map_lines map, bit for bit. Prints a markdown table and the ratio 2 workers / 1 worker on
+whole process: model, detections, views; before the one-process run). The map of every run is checked
+to be the one-process plucker.map_lines map, bit for bit. Prints a markdown table and the ratio 2 workers / 1 worker on
 detection + matching (the stages the workers run), beside what two processes of pure CPU work gain on
 the machine at that moment (its ceiling for the ratio; 0.5 on two free cores).
 
---simulate N: the "volume" scene with N views (320 × 240 px), each line and point kept in its 8 nearest
-views, rendered to PGM images in --work (once; reused when there).
+--simulate N: the "volume" scene with N views (640 × 480 px), 25 N lines and 20 N points, each kept in
+its 8 nearest views, rendered to PGM images in --work (once; reused when there).
 """
 
 import argparse
@@ -49,8 +49,8 @@ def render(width, height, segments, half_width=1.5):
 def simulated(views, work):
     work = pathlib.Path(work)
     if not (work / "input" / "images.txt").exists():
-        model, reference = plucker.simulate(scene="volume", views=views, lines=3 * views, points=20 * views,
-                                            noise_px=0.0, width=320, height=240, focal=250, max_line_track=8,
+        model, reference = plucker.simulate(scene="volume", views=views, lines=25 * views, points=20 * views,
+                                            noise_px=0.0, width=640, height=480, focal=500, max_line_track=8,
                                             max_point_track=8)
         (work / "images").mkdir(parents=True, exist_ok=True)
         by_image = {}
@@ -125,15 +125,9 @@ def main():
     model = plucker.Reconstruction.read(str(input_dir))
     print(f"{input_dir}: {len(model.images)} images, {len(model.points3D)} points", file=sys.stderr)
 
-    # The one-process map (all stages on one thread), the reference every cluster run must equal.
-    expected = model.copy()
-    start = time.perf_counter()
-    one = plucker.map_lines(expected, str(images), image_maps_dir=maps, num_threads=1, progress=lambda *a: None)
-    one_process = time.perf_counter() - start
-    print(f"map_lines, one process, one thread: {one_process:.2f} s; {one.lines} lines", file=sys.stderr)
-
     ceiling = [machine_ceiling()]
     rows = []
+    first_map = None
     for n in [int(w) for w in args.workers.split(",")]:
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
                 Client(cluster) as client:
@@ -144,21 +138,34 @@ def main():
                 stats = {}
                 plucker.distributed.map_lines(mapped, images, client, {"num_threads": 1}, image_maps_dir=maps,
                                               ship_images=args.ship_images, stats=stats, progress=lambda *a: None)
-                assert mapped == expected, "the cluster's map differs from map_lines'"
+                if first_map is None:
+                    first_map = mapped
+                assert mapped == first_map, "two cluster runs differ"
+                del mapped
                 for stage in ("detect", "prepare", "match", "finish"):
                     best[stage] = min(best.get(stage, float("inf")), stats[stage])
-            rows.append((n, best, stats))
+            rows.append((n, best, stats, peak_rss_mib()))
         print(f"{n} workers done", file=sys.stderr)
     ceiling.append(machine_ceiling())
+
+    # The one-process map (all stages on one thread), which every cluster run must equal; after the
+    # cluster runs, so that the client's peak memory above is theirs.
+    expected = model.copy()
+    start = time.perf_counter()
+    one = plucker.map_lines(expected, str(images), image_maps_dir=maps, num_threads=1, progress=lambda *a: None)
+    one_process = time.perf_counter() - start
+    assert first_map == expected, "the cluster's map differs from map_lines'"
+    print(f"map_lines, one process, one thread: {one_process:.2f} s; {one.lines} lines; the cluster's map is "
+          "the same", file=sys.stderr)
 
     print(f"\n{input_dir} ({len(model.images)} images; {one.segments} segments, {one.lines} lines); "
           f"one process, one thread: {one_process:.2f} s\n")
     print("| workers | detection s | matching s | detection + matching s | client merge s | client finish s | "
           "peak client RSS MiB |")
     print("|---|---|---|---|---|---|---|")
-    for n, best, _ in rows:
+    for n, best, _, rss in rows:
         print(f"| {n} | {best['detect']:.2f} | {best['match']:.2f} | {best['detect'] + best['match']:.2f} | "
-              f"{best['prepare']:.2f} | {best['finish']:.2f} | {peak_rss_mib():.0f} |")
+              f"{best['prepare']:.2f} | {best['finish']:.2f} | {rss:.0f} |")
     if len(rows) >= 2:
         first, last = rows[0][1], rows[-1][1]
         ratio = (last["detect"] + last["match"]) / (first["detect"] + first["match"])

@@ -3,7 +3,8 @@
 // `plucker map-lines` as a library call: a posed COLMAP model and its images in, a refined 3D line map
 // out. Detection (plucker/opencv/model_line_detection.h: segments and LBD descriptors in each camera's
 // undistorted pinhole image, endpoints back in the model's pixels) followed by BuildLineMap
-// (line_map.h: match, triangulate, refine, drop outliers, retriangulate).
+// (line_map.h: match, triangulate, refine, drop outliers, retriangulate). Both are made of per-image
+// pieces that a cluster runner calls on its workers (map_lines_job.h), with the same output.
 //
 // Example:
 //   colmap::Reconstruction model;            // cameras, posed images, points (for neighbour views)
