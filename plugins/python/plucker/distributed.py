@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import sys
 import time
 import uuid
@@ -308,7 +309,9 @@ def _map_lines_command(args):
         if workers == 0:
             log.warning("the scheduler has no workers yet: the tasks wait for one")
         try:
-            result = map_lines(model, args.images, client, options, image_maps_dir=args.input,
+            # The workers' working directory is not the client's: they get the folder's absolute path.
+            images = os.path.abspath(args.images)
+            result = map_lines(model, images, client, options, image_maps_dir=args.input,
                                ship_images=args.ship_images, progress=None if not args.quiet else (lambda *a: None))
         except plucker.ModelError as error:
             raise _Failure(str(error)) from error

@@ -1,6 +1,9 @@
 #include "plucker/steps/map_lines_tasks.h"
 
 #include <algorithm>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <type_traits>
 
 #include "plucker/opencv/detection_view.h"
@@ -162,6 +165,31 @@ bool GetCandidate(ByteReader* in, matching::LineCandidate* c) {
          in->Get(&c->descriptor_distance);
 }
 
+// A worker keeps the detection views it built (most models share one camera among many images, and a
+// distorted camera's view is a resampling map as large as its image), as MapLines' threads share them:
+// the view is a function of the camera, the image map and the size cap, which are the key's bytes.
+std::shared_ptr<const opencv::DetectionView> CachedDetectionView(const colmap::Camera& camera,
+                                                                 const colmap::ImageMap* map, int max_image_size) {
+  constexpr size_t kMaxViews = 8;
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const opencv::DetectionView>> views;
+  ByteWriter key;
+  PutCamera(&key, camera);
+  key.Put<uint8_t>(map != nullptr);
+  if (map) PutMatrix(&key, map->model_from_original);
+  key.Put(max_image_size);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto found = views.find(key.bytes());
+    if (found != views.end()) return found->second;
+  }
+  auto view = std::make_shared<const opencv::DetectionView>(camera, map, max_image_size);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (views.size() >= kMaxViews) views.clear();  // a model with many cameras: no reuse to keep
+  views.emplace(key.bytes(), view);
+  return view;
+}
+
 Status Corrupt(const char* kind) {
   return Status::Error(std::string("a ") + kind + " that does not decode (cut short or corrupt)");
 }
@@ -217,9 +245,10 @@ Status RunDetectionTask(const std::string& task, std::string* result) {
       shipped.read = Status::Error(file);
     }
   }
-  const opencv::DetectionView view(camera, has_map ? &map : nullptr, options.max_image_size);
+  const std::shared_ptr<const opencv::DetectionView> view =
+      CachedDetectionView(camera, has_map ? &map : nullptr, options.max_image_size);
   const opencv::ImageDetection detection =
-      opencv::DetectModelImage(camera, image, view, images_dir, options, has_shipped ? &shipped : nullptr);
+      opencv::DetectModelImage(camera, image, *view, images_dir, options, has_shipped ? &shipped : nullptr);
 
   ByteWriter out;
   out.PutString(Header(kDetectionResult));
