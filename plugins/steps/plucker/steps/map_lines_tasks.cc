@@ -134,7 +134,6 @@ bool GetView(ByteReader* in, TaskViews* task, matching::MatchingView* view) {
     colmap::segment_t id = 0;
     Eigen::Vector2d x1, x2;
     if (!in->Get(&id) || !GetMatrix(in, &x1) || !GetMatrix(in, &x2)) return false;
-    if (!((x2 - x1).norm() > 0.0)) return false;  // the client keeps only segments with a length
     matching::MatchingSegment s = matching::MakeMatchingSegment(*view, id, x1, x2);
     if (descriptors) {
       if (task->descriptors.size() == task->descriptors.capacity()) return false;  // more than the task declared
