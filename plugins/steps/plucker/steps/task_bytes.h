@@ -28,7 +28,7 @@ class ByteWriter {
   template <typename T>
   void PutArray(const T* values, size_t count) {
     static_assert(std::is_trivially_copyable_v<T>, "PutArray writes the values' bytes");
-    bytes_.append(reinterpret_cast<const char*>(values), count * sizeof(T));
+    if (count > 0) bytes_.append(reinterpret_cast<const char*>(values), count * sizeof(T));
   }
   std::string& bytes() { return bytes_; }
 
@@ -48,7 +48,8 @@ class ByteReader {
   template <typename T>
   bool GetArray(T* values, size_t count) {
     if (!ok_ || count > (bytes_.size() - offset_) / sizeof(T)) return ok_ = false;
-    std::memcpy(values, bytes_.data() + offset_, count * sizeof(T));
+    // memcpy's pointers must not be null even for no bytes, and an empty vector's data() may be.
+    if (count > 0) std::memcpy(values, bytes_.data() + offset_, count * sizeof(T));
     offset_ += count * sizeof(T);
     return true;
   }
