@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The sanitizer configuration and the fuzzers. One instrumented build, build-asan/: clang 14 with
 # AddressSanitizer + UndefinedBehaviorSanitizer (-fsanitize=address,undefined,float-cast-overflow: GCC's
-# -fsanitize=undefined leaves float-cast-overflow out) and libFuzzer's coverage instrumentation
-# (-fsanitize=fuzzer-no-link), -O1, no benchmarks. It holds the whole test suite and the libFuzzer
-# harnesses of tests/fuzz/ (one per reader; seeds in tests/fuzz/corpus/, made by plucker itself:
-# make_fuzz_seeds, checked by CTest). Any sanitizer report aborts the process (halt_on_error).
+# -fsanitize=undefined leaves float-cast-overflow out; UBSan's object-size check is left out, see
+# configure_and_build) and libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link), -O1, no
+# benchmarks. It holds the whole test suite and the libFuzzer harnesses of tests/fuzz/ (one per reader;
+# seeds in tests/fuzz/corpus/, made by plucker itself: make_fuzz_seeds, checked by CTest). Any sanitizer
+# report aborts the process (halt_on_error).
 #
 # Usage:
 #   scripts/fuzz.sh build                  configure and build build-asan/ (tests, tools, harnesses)
@@ -40,7 +41,12 @@ sanitizer_excluded='^LineOptaTest\.CertifiedOptimumOnRandomAndNearDegenerateProb
 
 configure_and_build() {
   scripts/setup.sh
-  local sanitizers="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
+  # UBSan's object-size check is left out: ASan already catches the out-of-bounds accesses it looks for
+  # (on the heap, the stack and globals, whatever the compiler knows of the object's size), and the
+  # check keeps clang from inlining Eigen's small fixed-size operations, which made the image and
+  # geometry tests 2.5x slower (an Eigen transform loop at -O1: 5.4 s with it, 2.1 s without, 0.24 s
+  # under ASan alone). Every other UBSan check stays.
+  local sanitizers="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize=object-size -fno-sanitize-recover=all"
   local shared=()
   if [ -n "${PLUCKER_SHARED_DIR:-}" ]; then shared=(-DPLUCKER_SHARED_DIR="$PLUCKER_SHARED_DIR"); fi
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

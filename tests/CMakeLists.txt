@@ -12,10 +12,16 @@ add_library(plucker_gmock STATIC ${PLUCKER_GMOCK_SOURCE_DIR}/src/gmock-all.cc)
 target_include_directories(plucker_gmock SYSTEM PUBLIC ${PLUCKER_GMOCK_SOURCE_DIR}/include PRIVATE ${PLUCKER_GMOCK_SOURCE_DIR})
 target_link_libraries(plucker_gmock PUBLIC GTest::gtest)
 
-# One test executable per *_test.cc, named after the file (tests/<component>/<name>_test.cc -> <name>_test),
-# in folders that mirror the code: core/ (lib/), one folder per plugin (colmap/, model/, ceres/ ...), cli/ (tools/).
-# Shared helpers live in support/ and are included as "support/<helper>.h".
+# One test executable per component folder, tests/<component>/*_test.cc -> bin/<component>_tests
+# (core_tests, colmap_tests, ...), in folders that mirror the code: core/ (lib/), one folder per plugin
+# (colmap/, model/, ceres/ ...), cli/ (tools/). CTest discovers every TEST and runs each in its own
+# process, so tests share no state. Each executable is a unity build of batches of PLUCKER_TEST_UNITY_BATCH files:
+# GoogleTest's and Eigen's headers, parsed again for every file, were most of the ~7 s each of the 117
+# test files took to compile, and 107 executables took as many links. Two files in one batch share a
+# translation unit, so their anonymous namespaces must not define the same name (the compiler names any
+# clash). Shared helpers live in support/ and are included as "support/<helper>.h".
 # Tests that read the VGG data find it at PLUCKER_SHARED_DIR (top-level CMakeLists.txt) and skip with a message without it.
+set(PLUCKER_TEST_UNITY_BATCH 6)
 set(PLUCKER_TEST_COMPONENTS core colmap model simulation matching evaluation formats ceres vgg cli)
 if(TARGET plucker_opencv)
   list(APPEND PLUCKER_TEST_COMPONENTS opencv)  # plugins/opencv is optional (see its CMakeLists.txt)
@@ -23,33 +29,25 @@ endif()
 if(TARGET plucker_steps)
   list(APPEND PLUCKER_TEST_COMPONENTS steps)  # plugins/steps; without OpenCV, map_lines_test.cc is left out below
 endif()
-set(PLUCKER_TEST_SOURCES)
 foreach(component ${PLUCKER_TEST_COMPONENTS})
-  if(component STREQUAL "opencv" AND NOT TARGET plucker_opencv)
-    continue()  # OpenCV not found: plugins/opencv is not built
-  endif()
   file(GLOB component_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/*_test.cc)
   if(component STREQUAL "steps" AND NOT TARGET plucker_opencv)
     list(FILTER component_tests EXCLUDE REGEX "/map_lines_test\\.cc$")  # detection needs OpenCV (plugins/steps/CMakeLists.txt)
   endif()
-  list(APPEND PLUCKER_TEST_SOURCES ${component_tests})
-endforeach()
-foreach(test_source ${PLUCKER_TEST_SOURCES})
-  get_filename_component(test_name ${test_source} NAME_WE)
-  add_executable(${test_name} ${test_source})
+  set(test_name ${component}_tests)
+  add_executable(${test_name} ${component_tests})
+  set_target_properties(${test_name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PLUCKER_TEST_UNITY_BATCH})
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings plucker_gmock GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}"
                                                   PLUCKER_CLI="$<TARGET_FILE:plucker>"
                                                   PLUCKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # tests/cli/ tests the command line: they may link its library (tools/plucker, plucker_cli).
-  get_filename_component(test_component ${test_source} DIRECTORY)
-  get_filename_component(test_component ${test_component} NAME)
   # The evaluation JSON's test reads the document with nlohmann_json and checks the version in it.
-  if(test_component STREQUAL "evaluation")
+  if(component STREQUAL "evaluation")
     target_link_libraries(${test_name} PRIVATE plucker_version nlohmann_json::nlohmann_json)
   endif()
-  if(test_component STREQUAL "cli")
+  # tests/cli/ tests the command line: they may link its library (tools/plucker, plucker_cli).
+  if(component STREQUAL "cli")
     target_link_libraries(${test_name} PRIVATE plucker_cli)
     add_dependencies(${test_name} plucker)
   endif()

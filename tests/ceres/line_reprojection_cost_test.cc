@@ -11,6 +11,7 @@
 
 #include "plucker/ceres/cost_functions.h"
 #include "support/colmap_test_util.h"
+#include "support/cost_evaluation.h"
 #include "support/test_scenes.h"
 
 namespace plucker {
@@ -31,7 +32,7 @@ struct LineSetup {
 
 // A camera ~5 units from a line (in front of it), a line block in an anchor frame, two observed
 // endpoints a few pixels off the projection.
-LineSetup MakeSetup(int model_id, std::mt19937_64* rng) {
+LineSetup MakeLineSetup(int model_id, std::mt19937_64* rng) {
   LineSetup s;
   s.model_id = model_id;
   s.params = ExampleParams(model_id);
@@ -64,15 +65,6 @@ void ExpectGradientsCorrect(const ceres::CostFunction& cost, const std::vector<c
 }
 
 // Residuals and Jacobians of `cost` at `blocks`, one vector per block (row-major 2 × size).
-std::vector<std::vector<double>> Evaluate(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
-                                          Eigen::Vector2d* residuals) {
-  std::vector<std::vector<double>> jacobians;
-  std::vector<double*> pointers;
-  for (const int32_t size : cost.parameter_block_sizes()) jacobians.emplace_back(2 * size);
-  for (auto& j : jacobians) pointers.push_back(j.data());
-  EXPECT_TRUE(cost.Evaluate(blocks.data(), residuals->data(), pointers.data()));
-  return jacobians;
-}
 
 double MaxAbs(const std::vector<double>& v) {
   double m = 0.0;
@@ -83,18 +75,18 @@ double MaxAbs(const std::vector<double>& v) {
 TEST(LineReprojectionCostTest, AnalyticEqualsAutoDiffForEveryModelAndLayout) {
   std::mt19937_64 rng(21);
   for (const int model_id : colmap::CameraModelIds()) {
-    const LineSetup s = MakeSetup(model_id, &rng);
+    const LineSetup s = MakeLineSetup(model_id, &rng);
     const std::string name = colmap::CameraModelIdToName(model_id);
     std::unique_ptr<ceres::CostFunction> reference(
         CreateAutoDiffLineReprojectionCost(model_id, s.p1, s.p2, 1.3, s.anchor));
     Eigen::Vector2d r_ref;
-    const auto J_ref = Evaluate(*reference, {s.q, s.t, s.x, s.params.data()}, &r_ref);
+    const auto J_ref = testing::EvaluateWithJacobians(*reference, {s.q, s.t, s.x, s.params.data()}, &r_ref);
 
     // Rotation-translation layout: every block equal.
     std::unique_ptr<ceres::CostFunction> split(
         CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kRotationTranslation, s.p1, s.p2, 1.3, s.anchor));
     Eigen::Vector2d r;
-    const auto J = Evaluate(*split, {s.q, s.t, s.x, s.params.data()}, &r);
+    const auto J = testing::EvaluateWithJacobians(*split, {s.q, s.t, s.x, s.params.data()}, &r);
     EXPECT_LT((r - r_ref).norm(), 1e-10 * (1.0 + r_ref.norm())) << name;
     for (int b = 0; b < 4; ++b) {
       for (size_t i = 0; i < J[b].size(); ++i) {
@@ -105,7 +97,7 @@ TEST(LineReprojectionCostTest, AnalyticEqualsAutoDiffForEveryModelAndLayout) {
     // Pose layout: the pose Jacobian is [rotation | translation].
     std::unique_ptr<ceres::CostFunction> pose(
         CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kPose, s.p1, s.p2, 1.3, s.anchor));
-    const auto J_pose = Evaluate(*pose, {s.pose, s.x, s.params.data()}, &r);
+    const auto J_pose = testing::EvaluateWithJacobians(*pose, {s.pose, s.x, s.params.data()}, &r);
     EXPECT_LT((r - r_ref).norm(), 1e-10 * (1.0 + r_ref.norm())) << name;
     for (int row = 0; row < 2; ++row) {
       for (int c = 0; c < 7; ++c) {
@@ -119,7 +111,7 @@ TEST(LineReprojectionCostTest, AnalyticEqualsAutoDiffForEveryModelAndLayout) {
         CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kPose, s.p1, s.p2, 1.3, s.anchor, s.params.data()));
     ASSERT_EQ(fixed->parameter_block_sizes().size(), 2u);
     Eigen::Vector2d r_fixed;
-    const auto J_fixed = Evaluate(*fixed, {s.pose, s.x}, &r_fixed);
+    const auto J_fixed = testing::EvaluateWithJacobians(*fixed, {s.pose, s.x}, &r_fixed);
     EXPECT_LT((r_fixed - r_ref).norm(), 1e-10 * (1.0 + r_ref.norm())) << name;
     for (size_t i = 0; i < J_fixed[1].size(); ++i) {
       EXPECT_NEAR(J_fixed[1][i], J_ref[2][i], 1e-10 * (1.0 + MaxAbs(J_ref[2]))) << name;
@@ -135,7 +127,7 @@ TEST(LineReprojectionCostTest, GradientCheckerPassesForEveryModelAndLayout) {
   const ceres::ProductManifold<ceres::QuaternionManifold, ceres::EuclideanManifold<3>> pose_manifold;
   const OrthonormalLineManifold line_manifold;
   for (const int model_id : colmap::CameraModelIds()) {
-    const LineSetup s = MakeSetup(model_id, &rng);
+    const LineSetup s = MakeLineSetup(model_id, &rng);
     const std::string name = colmap::CameraModelIdToName(model_id);
     std::unique_ptr<ceres::CostFunction> split(
         CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kRotationTranslation, s.p1, s.p2, 0.8, s.anchor));
@@ -156,7 +148,7 @@ TEST(LineReprojectionCostTest, AmbientJacobiansAreExactOffTheUnitSphere) {
   // Jacobians must be those of the formulas (UnitQuaternionRotatePoint, the 1/|p|² of the line block)
   // also where the quaternions are not unit, or the checker without manifolds would catch them.
   std::mt19937_64 rng(23);
-  LineSetup s = MakeSetup(1, &rng);
+  LineSetup s = MakeLineSetup(1, &rng);
   for (int i = 0; i < 4; ++i) s.q[i] *= 1.1;
   for (int i = 0; i < 4; ++i) s.x[i] *= 0.9;
   std::unique_ptr<ceres::CostFunction> split(

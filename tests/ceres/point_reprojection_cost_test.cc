@@ -11,21 +11,13 @@
 
 #include "plucker/ceres/cost_functions.h"
 #include "support/colmap_test_util.h"
+#include "support/cost_evaluation.h"
 #include "support/test_scenes.h"
 
 namespace plucker {
 namespace {
 
 // Residuals and Jacobians, one row-major 2 × size block each.
-std::vector<std::vector<double>> Evaluate(const ceres::CostFunction& cost, const std::vector<const double*>& blocks,
-                                          Eigen::Vector2d* residuals) {
-  std::vector<std::vector<double>> jacobians;
-  std::vector<double*> pointers;
-  for (const int32_t size : cost.parameter_block_sizes()) jacobians.emplace_back(2 * size);
-  for (auto& j : jacobians) pointers.push_back(j.data());
-  EXPECT_TRUE(cost.Evaluate(blocks.data(), residuals->data(), pointers.data()));
-  return jacobians;
-}
 
 TEST(PointReprojectionCostTest, AnalyticEqualsAutoDiffAndPassesTheCheckerForEveryModel) {
   std::mt19937_64 rng(31);
@@ -41,9 +33,9 @@ TEST(PointReprojectionCostTest, AnalyticEqualsAutoDiffAndPassesTheCheckerForEver
 
     std::unique_ptr<ceres::CostFunction> reference(CreatePosePointReprojectionCost(model_id, observed));
     Eigen::Vector2d r_ref, r;
-    const auto J_ref = Evaluate(*reference, {pose, point.data(), params.data()}, &r_ref);
+    const auto J_ref = testing::EvaluateWithJacobians(*reference, {pose, point.data(), params.data()}, &r_ref);
     std::unique_ptr<ceres::CostFunction> analytic(CreateAnalyticPointReprojectionCost(model_id, observed));
-    const auto J = Evaluate(*analytic, {pose, point.data(), params.data()}, &r);
+    const auto J = testing::EvaluateWithJacobians(*analytic, {pose, point.data(), params.data()}, &r);
     EXPECT_LT((r - r_ref).norm(), 1e-10 * (1.0 + r_ref.norm())) << name;
     for (size_t b = 0; b < J.size(); ++b) {
       double scale = 1.0;
@@ -53,7 +45,7 @@ TEST(PointReprojectionCostTest, AnalyticEqualsAutoDiffAndPassesTheCheckerForEver
     }
     std::unique_ptr<ceres::CostFunction> fixed(CreateAnalyticPointReprojectionCost(model_id, observed, params.data()));
     ASSERT_EQ(fixed->parameter_block_sizes().size(), 2u);
-    const auto J_fixed = Evaluate(*fixed, {pose, point.data()}, &r);
+    const auto J_fixed = testing::EvaluateWithJacobians(*fixed, {pose, point.data()}, &r);
     EXPECT_LT((r - r_ref).norm(), 1e-10 * (1.0 + r_ref.norm())) << name;
     for (int b = 0; b < 2; ++b) {
       for (size_t i = 0; i < J_fixed[b].size(); ++i)

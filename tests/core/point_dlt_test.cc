@@ -11,7 +11,7 @@ namespace {
 TEST(PointDltTest, NoiseFreeDataGivesTheExactPoint) {
   std::mt19937 rng(50);
   for (int m = 2; m <= 31; ++m) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, m, 0.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, 0.0);
     const PointTriangulation result = TriangulatePointDlt(track.views);
     ASSERT_TRUE(result.ok()) << result.message;
     EXPECT_LT((result.point - track.point).norm(), 1e-9 * (track.point - CameraCenter(track.views[0].P)).norm());
@@ -23,7 +23,7 @@ TEST(PointDltTest, NoiseFreeDataGivesTheExactPoint) {
 TEST(PointDltTest, InvariantToCameraScaleAndSign) {
   std::mt19937 rng(51);
   for (int trial = 0; trial < 50; ++trial) {
-    testing::SyntheticTrack track = testing::RandomTrack(rng, 2 + trial % 8, 2.0);
+    testing::SyntheticTrack track = testing::RandomPointTrack(rng, 2 + trial % 8, 2.0);
     const PointTriangulation a = TriangulatePointDlt(track.views);
     for (size_t k = 0; k < track.views.size(); ++k) track.views[k].P *= (k % 2 == 0 ? -1.0 : 1.0) * (0.01 + k);
     const PointTriangulation b = TriangulatePointDlt(track.views);
@@ -35,7 +35,7 @@ TEST(PointDltTest, InvariantToCameraScaleAndSign) {
 // Noisy data: the reprojection error reported is that of the returned point, recomputed here.
 TEST(PointDltTest, ReportsTheReprojectionErrorOfItsPoint) {
   std::mt19937 rng(52);
-  const testing::SyntheticTrack track = testing::RandomTrack(rng, 6, 1.0);
+  const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 6, 1.0);
   const PointTriangulation result = TriangulatePointDlt(track.views);
   ASSERT_TRUE(result.ok());
   double sum = 0.0;

@@ -18,7 +18,7 @@ double SquaredError(const std::vector<PointObservation>& views, const Eigen::Vec
 TEST(PointMlTest, NoiseFreeDataGivesTheExactPoint) {
   std::mt19937 rng(70);
   for (int m = 2; m <= 31; ++m) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, m, 0.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, 0.0);
     const PointTriangulation result = TriangulatePointMl(track.views);
     ASSERT_TRUE(result.ok()) << result.message;
     EXPECT_LT((result.point - track.point).norm(), 1e-9 * (track.point - CameraCenter(track.views[0].P)).norm());
@@ -30,7 +30,7 @@ TEST(PointMlTest, NoiseFreeDataGivesTheExactPoint) {
 TEST(PointMlTest, IsAStationaryMinimumNoWorseThanDlt) {
   std::mt19937 rng(71);
   for (int trial = 0; trial < 200; ++trial) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, 2 + trial % 10, 2.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 2 + trial % 10, 2.0);
     const PointTriangulation ml = TriangulatePointMl(track.views);
     const PointTriangulation dlt = TriangulatePointDlt(track.views);
     ASSERT_TRUE(ml.ok() && dlt.ok());

@@ -11,7 +11,7 @@ namespace {
 TEST(PointProblemTest, NormalisedFrameIsConsistent) {
   std::mt19937 rng(90);
   for (int trial = 0; trial < 20; ++trial) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, 2 + trial % 6, 0.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 2 + trial % 6, 0.0);
     PointProblem problem;
     std::string message;
     ASSERT_EQ(BuildPointProblem(track.views, &problem, &message), PointTriangulationStatus::kOk) << message;
@@ -35,7 +35,7 @@ TEST(PointProblemTest, NormalisedFrameIsConsistent) {
 TEST(PointProblemTest, RepeatedImageIsNamedOnShortAndLongTracks) {
   std::mt19937 rng(92);
   for (const int m : {8, 40}) {
-    testing::SyntheticTrack track = testing::RandomTrack(rng, m, 0.0);
+    testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, 0.0);
     for (int k = 0; k < m; ++k) track.views[k].image_id = 100 + k;
     PointProblem problem;
     std::string message;
@@ -74,7 +74,7 @@ TEST(PointProblemTest, RepeatedImageIsNamedOnShortAndLongTracks) {
 
 TEST(PointProblemTest, FallsBackWithoutImageSize) {
   std::mt19937 rng(91);
-  testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 0.0);
+  testing::SyntheticTrack track = testing::RandomPointTrack(rng, 3, 0.0);
   for (PointObservation& view : track.views) view.width = view.height = 0.0;
   PointProblem problem;
   std::string message;

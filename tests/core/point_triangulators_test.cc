@@ -29,7 +29,7 @@ TEST(PointTriangulatorsTest, NoiseFreeDataGivesTheExactPointForEveryMethod) {
     for (int m = 2; m <= 12; ++m) {
       if (!Accepts(name, m)) continue;
       for (int trial = 0; trial < 20; ++trial) {
-        const testing::SyntheticTrack track = testing::RandomTrack(rng, m, 0.0);
+        const testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, 0.0);
         const PointTriangulation result = triangulate(track.views);
         ASSERT_TRUE(result.ok()) << name << ": " << result.message;
         double distance = 0.0;
@@ -55,7 +55,7 @@ std::vector<Case> BadCases(std::mt19937& rng, int m) {
   std::vector<Case> cases;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  const testing::SyntheticTrack base = testing::RandomTrack(rng, m, 0.5);
+  const testing::SyntheticTrack base = testing::RandomPointTrack(rng, m, 0.5);
   cases.push_back({"good", base.views, PointTriangulationStatus::kOk, ""});
   {
     Case c{"NaN observation", base.views, PointTriangulationStatus::kFailed, "view 1"};
@@ -101,7 +101,7 @@ std::vector<Case> BadCases(std::mt19937& rng, int m) {
     for (PointObservation& view : c.views) view.point = ProjectPoint(view.P, behind);
     cases.push_back(c);
   }
-  cases.push_back({"good again", testing::RandomTrack(rng, m, 0.5).views, PointTriangulationStatus::kOk, ""});
+  cases.push_back({"good again", testing::RandomPointTrack(rng, m, 0.5).views, PointTriangulationStatus::kOk, ""});
   return cases;
 }
 

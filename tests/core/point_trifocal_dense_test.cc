@@ -12,7 +12,7 @@ namespace {
 TEST(PointTrifocalDenseTest, NoiseFreeDataGivesTheExactPoint) {
   std::mt19937 rng(80);
   for (int m = 2; m <= 12; ++m) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, m, 0.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, 0.0);
     const PointTriangulation result = TriangulatePointTrifocalDense(track.views);
     ASSERT_TRUE(result.ok()) << result.message;
     EXPECT_LT((result.point - track.point).norm(), 1e-9 * (track.point - CameraCenter(track.views[0].P)).norm());
@@ -26,7 +26,7 @@ TEST(PointTrifocalDenseTest, AgreesWithMl) {
   int agree = 0;
   const int kTracks = 500;
   for (int trial = 0; trial < kTracks; ++trial) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, 3 + trial % 8, 1.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 3 + trial % 8, 1.0);
     const PointTriangulation dense = TriangulatePointTrifocalDense(track.views);
     const PointTriangulation ml = TriangulatePointMl(track.views);
     ASSERT_TRUE(dense.has_point() && ml.has_point()) << dense.message;

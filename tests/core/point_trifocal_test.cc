@@ -25,7 +25,7 @@ TEST(PointTrifocalTest, NoiseFreeDataGivesTheExactPoint) {
   std::mt19937 rng(10);
   for (int m = 2; m <= 12; ++m) {
     for (int trial = 0; trial < 50; ++trial) {
-      const testing::SyntheticTrack track = testing::RandomTrack(rng, m, 0.0);
+      const testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, 0.0);
       const PointTriangulation result = TriangulatePointTrifocal(track.views);
       ASSERT_TRUE(result.ok()) << result.message;
       EXPECT_LT(RelativePointError(track, result.point), 1e-9) << "M = " << m;
@@ -41,7 +41,7 @@ TEST(PointTrifocalTest, FirstOrderMlExpectation) {
     double sum = 0.0;
     int count = 0;
     for (int trial = 0; trial < 1000; ++trial) {
-      const testing::SyntheticTrack track = testing::RandomTrack(rng, m, sigma);
+      const testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, sigma);
       const PointTriangulation result = TriangulatePointTrifocal(track.views);
       if (!result.has_point()) continue;
       sum += result.squared_error / (2 * m - 3);
@@ -70,7 +70,7 @@ TEST(PointTrifocalTest, AgreesWithMlAndSatisfiesTheConstraints) {
   double worst_constraint = 0.0;
   for (int trial = 0; trial < kTracks; ++trial) {
     const int m = 2 + trial % 11;
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, m, 1.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, 1.0);
     std::vector<Eigen::Vector2d> corrected;
     const PointTriangulation tri = TriangulatePointTrifocal(track.views, &corrected);
     const PointTriangulation ml = TriangulatePointMl(track.views);
@@ -107,7 +107,7 @@ TEST(PointTrifocalTest, BandedSolveMatchesDenseTruncatedPseudoinverse) {
   int compared = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const int m = 3 + trial % 10;
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, m, trial % 2 == 0 ? 1.0 : 3.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, m, trial % 2 == 0 ? 1.0 : 3.0);
     std::vector<Eigen::Vector2d> banded_points, dense_points;
     const PointTriangulation banded = TriangulatePointTrifocal(track.views, &banded_points);
     const PointTriangulation dense = TriangulatePointTrifocalDense(track.views, &dense_points);

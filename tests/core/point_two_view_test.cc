@@ -13,7 +13,7 @@ namespace {
 TEST(PointTwoViewTest, NoiseFreeDataGivesTheExactPoint) {
   std::mt19937 rng(60);
   for (int trial = 0; trial < 100; ++trial) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, 2, 0.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 2, 0.0);
     const PointTriangulation result = TriangulatePointTwoView(track.views);
     ASSERT_TRUE(result.ok()) << result.message;
     EXPECT_LT((result.point - track.point).norm(), 1e-9 * (track.point - CameraCenter(track.views[0].P)).norm());
@@ -22,7 +22,7 @@ TEST(PointTwoViewTest, NoiseFreeDataGivesTheExactPoint) {
 
 TEST(PointTwoViewTest, RejectsOtherViewCounts) {
   std::mt19937 rng(61);
-  const PointTriangulation result = TriangulatePointTwoView(testing::RandomTrack(rng, 3, 0.0).views);
+  const PointTriangulation result = TriangulatePointTwoView(testing::RandomPointTrack(rng, 3, 0.0).views);
   EXPECT_EQ(result.status, PointTriangulationStatus::kFailed);
   EXPECT_NE(result.message.find("exactly 2"), std::string::npos);
 }
@@ -32,7 +32,7 @@ TEST(PointTwoViewTest, BestConditionedViewPairHasTheLargestAngleAtThePoint) {
   // between the directions to the two camera centres.
   std::mt19937 rng(63);
   for (int trial = 0; trial < 200; ++trial) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, 3 + trial % 8, 0.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 3 + trial % 8, 0.0);
     double best = -1.0;
     std::pair<int, int> expected;
     for (size_t i = 0; i < track.views.size(); ++i) {
@@ -53,7 +53,7 @@ TEST(PointTwoViewTest, MatchesMlAndSatisfiesTheEpipolarConstraint) {
   int agree = 0;
   const int kTracks = 2000;
   for (int trial = 0; trial < kTracks; ++trial) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, 2, trial % 2 == 0 ? 1.0 : 5.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 2, trial % 2 == 0 ? 1.0 : 5.0);
     const PointTriangulation two = TriangulatePointTwoView(track.views);
     const PointTriangulation ml = TriangulatePointMl(track.views);
     // Points next to the baseline (observations at the epipoles) may fail to converge: counted, reported.

@@ -9,6 +9,7 @@
 
 #include "plucker/geometry/segment_geometry.h"
 #include "plucker/geometry/triangle_distance.h"
+#include "support/random_points.h"
 
 namespace plucker {
 namespace {
@@ -16,10 +17,7 @@ namespace {
 using Eigen::Vector3d;
 using Intervals = std::vector<std::pair<double, double>>;
 
-Vector3d RandomPoint(std::mt19937_64* rng, double spread) {
-  std::uniform_real_distribution<double> u(-spread, spread);
-  return Vector3d(u(*rng), u(*rng), u(*rng));
-}
+using testing::RandomPoint;
 
 // A random cloud and a random mesh of small triangles (some degenerate), both around the unit cube.
 struct Surfaces {

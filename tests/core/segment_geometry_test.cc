@@ -4,16 +4,14 @@
 
 #include <cmath>
 #include <random>
+#include "support/random_points.h"
 
 namespace plucker {
 namespace {
 
 using Eigen::Vector3d;
 
-Vector3d RandomPoint(std::mt19937_64* rng, double spread) {
-  std::uniform_real_distribution<double> u(-spread, spread);
-  return Vector3d(u(*rng), u(*rng), u(*rng));
-}
+using testing::RandomPoint;
 
 // Independent of the closed form: the distance to a segment by dense search over its parameter.
 double DistanceBySearch(const Vector3d& x, const Vector3d& p1, const Vector3d& p2) {

@@ -8,16 +8,14 @@
 #include <random>
 
 #include "plucker/geometry/segment_geometry.h"
+#include "support/random_points.h"
 
 namespace plucker {
 namespace {
 
 using Eigen::Vector3d;
 
-Vector3d RandomPoint(std::mt19937_64* rng, double spread) {
-  std::uniform_real_distribution<double> u(-spread, spread);
-  return Vector3d(u(*rng), u(*rng), u(*rng));
-}
+using testing::RandomPoint;
 
 // Independent of Ericson's Voronoi regions: the distance to the plane where x projects inside the
 // triangle (sign tests on the projection), else the least distance to the three edges.

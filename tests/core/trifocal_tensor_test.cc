@@ -47,7 +47,7 @@ TEST(TrifocalTensorTest, MatchesDeterminantDefinition) {
 TEST(TrifocalTensorTest, ExactCorrespondencesSatisfyTheConstraints) {
   std::mt19937 rng(2);
   for (int trial = 0; trial < 100; ++trial) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 0.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 3, 0.0);
     const TrifocalTensor t = TrifocalTensorFromCameras(track.views[0].P, track.views[1].P, track.views[2].P);
     Eigen::Vector3d x[3];
     for (int k = 0; k < 3; ++k) x[k] = track.views[k].point.homogeneous();
@@ -64,7 +64,7 @@ TEST(TrifocalTensorTest, ExactCorrespondencesSatisfyTheConstraints) {
 
 TEST(TrifocalTensorTest, JacobianMatchesFiniteDifferences) {
   std::mt19937 rng(3);
-  const testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 1.0);
+  const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 3, 1.0);
   const TrifocalTensor t = TrifocalTensorFromCameras(track.views[0].P, track.views[1].P, track.views[2].P);
   Eigen::Vector3d x[3];
   for (int k = 0; k < 3; ++k) x[k] = track.views[k].point.homogeneous();
@@ -89,7 +89,7 @@ TEST(TrifocalTensorTest, JacobianMatchesFiniteDifferences) {
 TEST(TrifocalTensorTest, FourConstraintsAreTheTopLeftBlock) {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 20; ++trial) {
-    const testing::SyntheticTrack track = testing::RandomTrack(rng, 3, 2.0);
+    const testing::SyntheticTrack track = testing::RandomPointTrack(rng, 3, 2.0);
     const TrifocalTensor t = TrifocalTensorFromCameras(track.views[0].P, track.views[1].P, track.views[2].P);
     Eigen::Vector3d x[3];
     for (int k = 0; k < 3; ++k)

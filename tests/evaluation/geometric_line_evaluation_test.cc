@@ -7,6 +7,7 @@
 #include "plucker/evaluation/model_evaluation.h"
 #include "plucker/simulation/model_perturbation.h"
 #include "plucker/simulation/model_simulation.h"
+#include "support/evaluation_helpers.h"
 #include "support/line_map_edits.h"
 
 namespace plucker::evaluation {
@@ -33,15 +34,6 @@ Reconstruction Noisy(const Reconstruction& reference, double sigma, std::mt19937
   return estimate;
 }
 
-ModelEvaluation Evaluate(const Reconstruction& reference, const Reconstruction& estimate, LineMatching matching) {
-  EvaluationOptions options;
-  options.matching = matching;
-  ModelEvaluation evaluation;
-  std::string error;
-  EXPECT_TRUE(EvaluateModel(reference, estimate, options, &evaluation, &error)) << error;
-  return evaluation;
-}
-
 TEST(GeometricLineEvaluationTest, ShuffledIdsAndExtraSegmentsGiveTheIdMatchedNumbers) {
   Reconstruction input, reference;
   Simulate(&input, &reference);
@@ -52,9 +44,9 @@ TEST(GeometricLineEvaluationTest, ShuffledIdsAndExtraSegmentsGiveTheIdMatchedNum
   const auto added = testing::AddRandomSegments(&shuffled, 0.2, &rng);
   ASSERT_FALSE(added.empty());
 
-  const ModelEvaluation by_id = Evaluate(reference, estimate, LineMatching::kAuto);
+  const ModelEvaluation by_id = testing::EvaluateWithMatching(reference, estimate, LineMatching::kAuto);
   EXPECT_EQ(by_id.line_matching, LineMatching::kIds);  // same tracks under the same ids
-  const ModelEvaluation geometric = Evaluate(reference, shuffled, LineMatching::kAuto);
+  const ModelEvaluation geometric = testing::EvaluateWithMatching(reference, shuffled, LineMatching::kAuto);
   ASSERT_EQ(geometric.line_matching, LineMatching::kGeometric);  // shuffled: tracks disagree
   const GeometricLineEvaluation& g = geometric.geometric;
   ASSERT_EQ(g.pairs.size(), by_id.lines.size());

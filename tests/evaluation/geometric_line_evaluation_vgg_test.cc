@@ -12,6 +12,7 @@
 #include "plucker/evaluation/model_evaluation.h"
 #include "support/cli_runner.h"
 #include "support/coverage_sampling.h"
+#include "support/evaluation_helpers.h"
 #include "support/line_map_edits.h"
 
 namespace plucker::evaluation {
@@ -44,15 +45,6 @@ class GeometricVggTest : public ::testing::TestWithParam<const char*> {
   Reconstruction reference_, estimate_;
 };
 
-ModelEvaluation Evaluate(const Reconstruction& reference, const Reconstruction& estimate, LineMatching matching) {
-  EvaluationOptions options;
-  options.matching = matching;
-  ModelEvaluation evaluation;
-  std::string error;
-  EXPECT_TRUE(EvaluateModel(reference, estimate, options, &evaluation, &error)) << error;
-  return evaluation;
-}
-
 std::vector<MapLine> MapLinesOf(const Reconstruction& model) {
   std::vector<MapLine> lines;
   for (const auto& [id, l] : model.lines3D) lines.push_back({l.line, l.p1, l.p2});
@@ -60,9 +52,10 @@ std::vector<MapLine> MapLinesOf(const Reconstruction& model) {
 }
 
 TEST_P(GeometricVggTest, ShuffledIdsAndRandomExtrasGiveTheIdMatchedDqr) {
-  const ModelEvaluation by_id = Evaluate(reference_, estimate_, LineMatching::kIds);
+  const ModelEvaluation by_id = testing::EvaluateWithMatching(reference_, estimate_, LineMatching::kIds);
   ASSERT_EQ(by_id.lines.size(), reference_.lines3D.size());
-  EXPECT_EQ(Evaluate(reference_, estimate_, LineMatching::kAuto).line_matching, LineMatching::kIds);
+  EXPECT_EQ(testing::EvaluateWithMatching(reference_, estimate_, LineMatching::kAuto).line_matching,
+            LineMatching::kIds);
 
   for (uint64_t seed : {1, 2, 3}) {
     std::mt19937_64 rng(seed);
@@ -70,8 +63,9 @@ TEST_P(GeometricVggTest, ShuffledIdsAndRandomExtrasGiveTheIdMatchedDqr) {
     const auto new_id_of = testing::ShuffleLineIds(&shuffled, &rng);
     const auto added = testing::AddRandomSegments(&shuffled, 0.2, &rng);
     ASSERT_EQ(added.size(), static_cast<size_t>(std::lround(0.2 * estimate_.lines3D.size())));
-    const ModelEvaluation geometric = Evaluate(reference_, shuffled, LineMatching::kGeometric);
-    EXPECT_EQ(Evaluate(reference_, shuffled, LineMatching::kAuto).line_matching, LineMatching::kGeometric);
+    const ModelEvaluation geometric = testing::EvaluateWithMatching(reference_, shuffled, LineMatching::kGeometric);
+    EXPECT_EQ(testing::EvaluateWithMatching(reference_, shuffled, LineMatching::kAuto).line_matching,
+              LineMatching::kGeometric);
     const GeometricLineEvaluation& g = geometric.geometric;
     ASSERT_EQ(g.pairs.size(), by_id.lines.size()) << "seed " << seed;
     for (size_t k = 0; k < g.pairs.size(); ++k) {
@@ -87,7 +81,7 @@ TEST_P(GeometricVggTest, ShuffledIdsAndRandomExtrasGiveTheIdMatchedDqr) {
 }
 
 TEST_P(GeometricVggTest, CoverageAgreesWithDenseSamplingWithinItsBound) {
-  const ModelEvaluation e = Evaluate(reference_, estimate_, LineMatching::kGeometric);
+  const ModelEvaluation e = testing::EvaluateWithMatching(reference_, estimate_, LineMatching::kGeometric);
   const LineCoverage& c = e.geometric.coverage;
   // The estimate as evaluated: aligned to the reference's cameras (the identity to rounding here).
   const Alignment alignment = AlignEstimate(reference_, estimate_, AlignmentMethod::kCameras);

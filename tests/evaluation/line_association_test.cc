@@ -5,15 +5,14 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include "support/evaluation_helpers.h"
 
 namespace plucker::evaluation {
 namespace {
 
 using Eigen::Vector3d;
 
-MapLine Segment(const Vector3d& p1, const Vector3d& p2) {
-  return {PluckerLine::FromPoints(p1, p2).Normalized(), p1, p2};
-}
+using testing::MapSegment;
 
 LineAssociationOptions Options(double max_distance, double max_angle_deg = 15.0) {
   LineAssociationOptions options;
@@ -23,26 +22,26 @@ LineAssociationOptions Options(double max_distance, double max_angle_deg = 15.0)
 }
 
 TEST(LineAssociationTest, GateChecksAngleDistanceAndOverlap) {
-  const MapLine r = Segment(Vector3d(0, 0, 0), Vector3d(2, 0, 0));
+  const MapLine r = MapSegment(Vector3d(0, 0, 0), Vector3d(2, 0, 0));
   LinePair pair;
   // Parallel at 0.05: passes a 0.1 gate, not a 0.04 one; overlap is the shared share of r.
-  EXPECT_TRUE(AllowedLinePair(r, Segment(Vector3d(0.5, 0.05, 0), Vector3d(3, 0.05, 0)), Options(0.1), &pair));
+  EXPECT_TRUE(AllowedLinePair(r, MapSegment(Vector3d(0.5, 0.05, 0), Vector3d(3, 0.05, 0)), Options(0.1), &pair));
   EXPECT_NEAR(pair.distance, 0.05, 1e-15);
   EXPECT_NEAR(pair.overlap, 0.75, 1e-15);
   EXPECT_NEAR(pair.angle_deg, 0.0, 1e-12);
-  EXPECT_FALSE(AllowedLinePair(r, Segment(Vector3d(0.5, 0.05, 0), Vector3d(3, 0.05, 0)), Options(0.04), &pair));
+  EXPECT_FALSE(AllowedLinePair(r, MapSegment(Vector3d(0.5, 0.05, 0), Vector3d(3, 0.05, 0)), Options(0.04), &pair));
   // Collinear but disjoint: no overlap.
-  EXPECT_FALSE(AllowedLinePair(r, Segment(Vector3d(2.1, 0, 0), Vector3d(3, 0, 0)), Options(1.0), &pair));
+  EXPECT_FALSE(AllowedLinePair(r, MapSegment(Vector3d(2.1, 0, 0), Vector3d(3, 0, 0)), Options(1.0), &pair));
   // 20° apart: out of a 15° gate, inside a 25° one.
   const Vector3d d(std::cos(20 * M_PI / 180), std::sin(20 * M_PI / 180), 0);
   EXPECT_FALSE(
-      AllowedLinePair(r, Segment(Vector3d(1, 0, 0) - 0.1 * d, Vector3d(1, 0, 0) + 0.1 * d), Options(1.0), &pair));
-  EXPECT_TRUE(
-      AllowedLinePair(r, Segment(Vector3d(1, 0, 0) - 0.1 * d, Vector3d(1, 0, 0) + 0.1 * d), Options(1.0, 25), &pair));
+      AllowedLinePair(r, MapSegment(Vector3d(1, 0, 0) - 0.1 * d, Vector3d(1, 0, 0) + 0.1 * d), Options(1.0), &pair));
+  EXPECT_TRUE(AllowedLinePair(r, MapSegment(Vector3d(1, 0, 0) - 0.1 * d, Vector3d(1, 0, 0) + 0.1 * d), Options(1.0, 25),
+                              &pair));
   EXPECT_NEAR(pair.angle_deg, 20.0, 1e-9);
   // The distance is measured where e lies over r: a segment that rises to 1.0 beyond r's end but is at
   // most 0.02 off over r passes a 0.03 gate (the slope is 0.1 per unit along x).
-  EXPECT_TRUE(AllowedLinePair(r, Segment(Vector3d(1.8, 0.0, 0), Vector3d(11.8, 1.0, 0)), Options(0.03), &pair));
+  EXPECT_TRUE(AllowedLinePair(r, MapSegment(Vector3d(1.8, 0.0, 0), Vector3d(11.8, 1.0, 0)), Options(0.03), &pair));
   EXPECT_NEAR(pair.distance, 0.02, 1e-12);
 }
 
@@ -69,7 +68,7 @@ Maps MakeMaps(std::mt19937_64* rng, int n, int outliers, double noise) {
   Maps maps;
   for (int i = 0; i < n; ++i) {
     const Vector3d a(u(*rng), u(*rng), u(*rng));
-    maps.reference.push_back(Segment(a, a + len(*rng) * Vector3d(g(*rng), g(*rng), g(*rng)).normalized()));
+    maps.reference.push_back(MapSegment(a, a + len(*rng) * Vector3d(g(*rng), g(*rng), g(*rng)).normalized()));
   }
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
@@ -79,12 +78,12 @@ Maps MakeMaps(std::mt19937_64* rng, int n, int outliers, double noise) {
     const MapLine& r = maps.reference[i];
     const Vector3d a = r.p1 + noise * Vector3d(g(*rng), g(*rng), g(*rng));
     const Vector3d b = r.p2 + noise * Vector3d(g(*rng), g(*rng), g(*rng));
-    maps.estimate.push_back(Segment(a, b));
+    maps.estimate.push_back(MapSegment(a, b));
     maps.truth.push_back(i);
   }
   for (int k = 0; k < outliers; ++k) {
     const Vector3d a(u(*rng), u(*rng), u(*rng));
-    maps.estimate.push_back(Segment(a, a + len(*rng) * Vector3d(g(*rng), g(*rng), g(*rng)).normalized()));
+    maps.estimate.push_back(MapSegment(a, a + len(*rng) * Vector3d(g(*rng), g(*rng), g(*rng)).normalized()));
     maps.truth.push_back(-1);
   }
   return maps;
@@ -125,9 +124,9 @@ TEST(LineAssociationTest, RecoversTheShuffledCorrespondenceAndLeavesOutliersOut)
 }
 
 TEST(LineAssociationTest, PrefersTheCloserOfTwoCandidatesForOneReferenceLine) {
-  const std::vector<MapLine> reference = {Segment(Vector3d(0, 0, 0), Vector3d(1, 0, 0))};
-  const std::vector<MapLine> estimate = {Segment(Vector3d(0, 0.03, 0), Vector3d(1, 0.03, 0)),
-                                         Segment(Vector3d(0, 0.01, 0), Vector3d(1, 0.01, 0))};
+  const std::vector<MapLine> reference = {MapSegment(Vector3d(0, 0, 0), Vector3d(1, 0, 0))};
+  const std::vector<MapLine> estimate = {MapSegment(Vector3d(0, 0.03, 0), Vector3d(1, 0.03, 0)),
+                                         MapSegment(Vector3d(0, 0.01, 0), Vector3d(1, 0.01, 0))};
   LineAssociation association;
   std::string error;
   ASSERT_TRUE(AssociateLines(reference, estimate, Options(0.1), &association, &error));
@@ -143,7 +142,7 @@ TEST(LineAssociationTest, SameAssociationAfterASimilarityWithTheMatchingCostFram
   const double s = 37.0;
   const Vector3d t(1000.0, -250.0, 40.0);
   auto move = [&](std::vector<MapLine> lines) {
-    for (MapLine& l : lines) l = Segment(s * R * l.p1 + t, s * R * l.p2 + t);
+    for (MapLine& l : lines) l = MapSegment(s * R * l.p1 + t, s * R * l.p2 + t);
     return lines;
   };
   LineAssociation here, moved;
@@ -163,7 +162,7 @@ TEST(LineAssociationTest, SameAssociationAfterASimilarityWithTheMatchingCostFram
 }
 
 TEST(LineAssociationTest, RefusesBadOptionsAndNonFiniteLines) {
-  const std::vector<MapLine> one = {Segment(Vector3d::Zero(), Vector3d::UnitX())};
+  const std::vector<MapLine> one = {MapSegment(Vector3d::Zero(), Vector3d::UnitX())};
   LineAssociation a;
   std::string error;
   EXPECT_FALSE(AssociateLines(one, one, Options(0.0), &a, &error));

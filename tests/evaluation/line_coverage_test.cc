@@ -6,15 +6,14 @@
 #include <random>
 
 #include "support/coverage_sampling.h"
+#include "support/evaluation_helpers.h"
 
 namespace plucker::evaluation {
 namespace {
 
 using Eigen::Vector3d;
 
-MapLine Segment(const Vector3d& p1, const Vector3d& p2) {
-  return {PluckerLine::FromPoints(p1, p2).Normalized(), p1, p2};
-}
+using testing::MapSegment;
 
 LineCoverage Coverage(const std::vector<MapLine>& reference, const std::vector<MapLine>& estimate,
                       const std::vector<double>& tau) {
@@ -28,8 +27,8 @@ constexpr double kClosedForm = 1e-9;
 
 TEST(LineCoverageTest, SegmentShiftedSidewaysIsCoveredWhollyOnceTauExceedsTheOffset) {
   const double L = 2.0, d = 0.003;
-  const auto c = Coverage({Segment(Vector3d(0, 0, 0), Vector3d(L, 0, 0))},
-                          {Segment(Vector3d(0, d, 0), Vector3d(L, d, 0))}, {0.001, 0.005, 0.01});
+  const auto c = Coverage({MapSegment(Vector3d(0, 0, 0), Vector3d(L, 0, 0))},
+                          {MapSegment(Vector3d(0, d, 0), Vector3d(L, d, 0))}, {0.001, 0.005, 0.01});
   EXPECT_NEAR(c.recall[0], 0.0, kClosedForm);
   EXPECT_NEAR(c.precision[0], 0.0, kClosedForm);
   EXPECT_EQ(c.inliers[0], 0);
@@ -46,8 +45,8 @@ TEST(LineCoverageTest, SegmentShiftedAlongTheLineGainsTheEndCap) {
   // other segment's end (the end ball), on both maps alike.
   const double L = 2.0, s = 0.5, d = 0.003;
   const std::vector<double> tau = {0.004, 0.01, 0.1};
-  const auto c = Coverage({Segment(Vector3d(0, 0, 0), Vector3d(L, 0, 0))},
-                          {Segment(Vector3d(s, d, 0), Vector3d(L + s, d, 0))}, tau);
+  const auto c = Coverage({MapSegment(Vector3d(0, 0, 0), Vector3d(L, 0, 0))},
+                          {MapSegment(Vector3d(s, d, 0), Vector3d(L + s, d, 0))}, tau);
   for (size_t k = 0; k < tau.size(); ++k) {
     const double covered = L - s + std::sqrt(tau[k] * tau[k] - d * d);
     EXPECT_NEAR(c.recall[k], covered, kClosedForm) << tau[k];
@@ -60,9 +59,9 @@ TEST(LineCoverageTest, SplitSegmentLeavesTheGapBeyondTau) {
   // τ deep from each side: recall L − max(0, g − 2τ), precision 1.
   const double L = 3.0, g = 0.02;
   const std::vector<double> tau = {0.001, 0.005, 0.01, 0.02};
-  const auto c = Coverage({Segment(Vector3d(0, 0, 1), Vector3d(0, L, 1))},
-                          {Segment(Vector3d(0, 0, 1), Vector3d(0, L / 2 - g / 2, 1)),
-                           Segment(Vector3d(0, L / 2 + g / 2, 1), Vector3d(0, L, 1))},
+  const auto c = Coverage({MapSegment(Vector3d(0, 0, 1), Vector3d(0, L, 1))},
+                          {MapSegment(Vector3d(0, 0, 1), Vector3d(0, L / 2 - g / 2, 1)),
+                           MapSegment(Vector3d(0, L / 2 + g / 2, 1), Vector3d(0, L, 1))},
                           tau);
   for (size_t k = 0; k < tau.size(); ++k) {
     EXPECT_NEAR(c.recall[k], L - std::max(0.0, g - 2.0 * tau[k]), kClosedForm) << tau[k];
@@ -77,14 +76,14 @@ TEST(LineCoverageTest, KnownOutliersLowerPrecisionByTheirLength) {
   double true_length = 0.0;
   for (int i = 0; i < 5; ++i) {
     const Vector3d a(i, 0.1 * i, 0), b(i + 0.3, 1.0 + 0.2 * i, 0.5);
-    reference.push_back(Segment(a, b));
-    estimate.push_back(Segment(a, b));
+    reference.push_back(MapSegment(a, b));
+    estimate.push_back(MapSegment(a, b));
     true_length += (b - a).norm();
   }
   const double outlier_lengths[] = {0.7, 1.3, 0.25};
   double outlier_length = 0.0;
   for (int k = 0; k < 3; ++k) {
-    estimate.push_back(Segment(Vector3d(100 + 10 * k, 50, 0), Vector3d(100 + 10 * k + outlier_lengths[k], 50, 0)));
+    estimate.push_back(MapSegment(Vector3d(100 + 10 * k, 50, 0), Vector3d(100 + 10 * k + outlier_lengths[k], 50, 0)));
     outlier_length += outlier_lengths[k];
   }
   const auto c = Coverage(reference, estimate, {0.01});
@@ -96,7 +95,7 @@ TEST(LineCoverageTest, KnownOutliersLowerPrecisionByTheirLength) {
 TEST(LineCoverageTest, CrossingSegmentsCoverTwoTauOverSine) {
   const double tau = 0.01, angle = 0.6;
   const Vector3d dir(std::cos(angle), std::sin(angle), 0.0);
-  const auto c = Coverage({Segment(Vector3d(-1, 0, 0), Vector3d(1, 0, 0))}, {Segment(-dir, dir)}, {tau});
+  const auto c = Coverage({MapSegment(Vector3d(-1, 0, 0), Vector3d(1, 0, 0))}, {MapSegment(-dir, dir)}, {tau});
   EXPECT_NEAR(c.recall[0], 2.0 * tau / std::sin(angle), kClosedForm);
   EXPECT_NEAR(c.precision[0], 2.0 * tau / std::sin(angle) / 2.0, kClosedForm);
 }
@@ -108,22 +107,22 @@ TEST(LineCoverageTest, AgreesWithDenseSamplingOnRandomMapsWithinItsBound) {
   std::vector<MapLine> reference, estimate;
   for (int i = 0; i < 60; ++i) {
     const Vector3d a(u(rng), u(rng), u(rng)), b = a + 0.5 * Vector3d(u(rng), u(rng), u(rng));
-    reference.push_back(Segment(a, b));
+    reference.push_back(MapSegment(a, b));
     if (i % 4 != 0) {
       // A noisy, partly overlapping copy, sometimes split in two.
       const Vector3d a2 = a + (b - a) * 0.1 + Vector3d(noise(rng), noise(rng), noise(rng));
       const Vector3d b2 = b + (b - a) * 0.2 + Vector3d(noise(rng), noise(rng), noise(rng));
       if (i % 3 == 0) {
-        estimate.push_back(Segment(a2, a2 + (b2 - a2) * 0.4));
-        estimate.push_back(Segment(a2 + (b2 - a2) * 0.45, b2));
+        estimate.push_back(MapSegment(a2, a2 + (b2 - a2) * 0.4));
+        estimate.push_back(MapSegment(a2 + (b2 - a2) * 0.45, b2));
       } else {
-        estimate.push_back(Segment(a2, b2));
+        estimate.push_back(MapSegment(a2, b2));
       }
     }
   }
   for (int i = 0; i < 15; ++i) {
     const Vector3d a(u(rng), u(rng), u(rng));
-    estimate.push_back(Segment(a, a + 0.3 * Vector3d(u(rng), u(rng), u(rng))));
+    estimate.push_back(MapSegment(a, a + 0.3 * Vector3d(u(rng), u(rng), u(rng))));
   }
   const std::vector<double> tau = {0.005, 0.02, 0.05};
   const auto c = Coverage(reference, estimate, tau);
@@ -145,7 +144,7 @@ TEST(LineCoverageTest, AgreesWithDenseSamplingOnRandomMapsWithinItsBound) {
 TEST(LineCoverageTest, RefusesBadDistancesAndNonFiniteSegments) {
   LineCoverage c;
   std::string error;
-  const std::vector<MapLine> one = {Segment(Vector3d::Zero(), Vector3d::UnitX())};
+  const std::vector<MapLine> one = {MapSegment(Vector3d::Zero(), Vector3d::UnitX())};
   EXPECT_FALSE(ComputeLineCoverage(one, one, {}, &c, &error));
   EXPECT_FALSE(ComputeLineCoverage(one, one, {0.0}, &c, &error));
   EXPECT_FALSE(ComputeLineCoverage(one, one, {NAN}, &c, &error));

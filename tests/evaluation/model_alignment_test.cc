@@ -12,7 +12,7 @@ namespace {
 
 using colmap::Reconstruction;
 
-Reconstruction Reference() { return plucker::testing::SimulatedReference(); }
+using plucker::testing::SimulatedReference;
 
 // The model in a world moved by X' = s·R·X + t: poses and structure alike.
 Reconstruction Moved(const Reconstruction& model, double s, const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
@@ -32,7 +32,7 @@ Reconstruction Moved(const Reconstruction& model, double s, const Eigen::Matrix3
 }
 
 TEST(ModelAlignmentTest, CamerasAndPointsBothUndoAKnownSimilarity) {
-  const Reconstruction reference = Reference();
+  const Reconstruction reference = SimulatedReference();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.9, Eigen::Vector3d(0.2, 1, -0.4).normalized()).toRotationMatrix();
   const double s = 3.5;
   const Eigen::Vector3d t(4.0, -2.0, 11.0);
@@ -58,7 +58,7 @@ TEST(ModelAlignmentTest, CamerasAndPointsBothUndoAKnownSimilarity) {
 }
 
 TEST(ModelAlignmentTest, NoneAndTooFewCorrespondencesLeaveTheEstimateAlone) {
-  const Reconstruction reference = Reference();
+  const Reconstruction reference = SimulatedReference();
   EXPECT_FALSE(AlignEstimate(reference, reference, AlignmentMethod::kNone).applied);
   Reconstruction no_points = reference;
   no_points.points3D.clear();

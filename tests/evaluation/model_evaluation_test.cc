@@ -10,7 +10,7 @@ namespace {
 
 using colmap::Reconstruction;
 
-Reconstruction Reference() { return plucker::testing::SimulatedReference(); }
+using plucker::testing::SimulatedReference;
 
 // The model after X' = s·R·X + c, poses and structure alike (images see the same pixels).
 Reconstruction Moved(const Reconstruction& model, double s, const Eigen::Quaterniond& q, const Eigen::Vector3d& c) {
@@ -31,7 +31,7 @@ Reconstruction Moved(const Reconstruction& model, double s, const Eigen::Quatern
 }
 
 TEST(ModelEvaluationTest, IdenticalModelsHaveZeroErrors) {
-  const Reconstruction reference = Reference();
+  const Reconstruction reference = SimulatedReference();
   const ModelEvaluation e = EvaluateModel(reference, reference, EvaluationFrame::kWorld);
   EXPECT_EQ(e.qr.count, static_cast<int>(reference.lines3D.size()));
   EXPECT_EQ(e.point_error.count, static_cast<int>(reference.points3D.size()));
@@ -43,7 +43,7 @@ TEST(ModelEvaluationTest, IdenticalModelsHaveZeroErrors) {
 }
 
 TEST(ModelEvaluationTest, KnownOffsetsAreMeasured) {
-  const Reconstruction reference = Reference();
+  const Reconstruction reference = SimulatedReference();
   Reconstruction estimate = reference;
   const Eigen::Vector3d offset(0.0, 0.0, 0.01);
   auto& line = estimate.lines3D.begin()->second;
@@ -62,7 +62,7 @@ TEST(ModelEvaluationTest, KnownOffsetsAreMeasured) {
 }
 
 TEST(ModelEvaluationTest, NormalizedFrameIsInvariantToTheWorldFrame) {
-  const Reconstruction reference = Reference();
+  const Reconstruction reference = SimulatedReference();
   Reconstruction estimate = reference;
   for (auto& [id, line] : estimate.lines3D) {
     line.p1 += Eigen::Vector3d(0.01, -0.02, 0.015);
@@ -97,7 +97,7 @@ TEST(ModelEvaluationTest, SummaryStatistics) {
 }
 
 TEST(ModelEvaluationTest, InputsThatWouldGiveNaNOrInfAreRefusedNamingTheElement) {
-  const Reconstruction reference = Reference();
+  const Reconstruction reference = SimulatedReference();
   ASSERT_TRUE(CheckEvaluationInputs(reference, reference).ok());
   const colmap::camera_t camera_id = reference.cameras.begin()->first;
   for (double focal : {0.0, 1e300}) {

@@ -10,7 +10,7 @@ namespace {
 using colmap::testing::ScratchDirectory;
 using colmap::testing::WriteFile;
 
-Status ReadText(const ScratchDirectory& dir, const std::string& text, LineMapFile* map) {
+Status ReadTracksFromText(const ScratchDirectory& dir, const std::string& text, LineMapFile* map) {
   WriteFile(dir.File("alltracks.txt"), text);
   return ReadLimapTracks(dir.File("alltracks.txt"), map);
 }
@@ -34,7 +34,7 @@ const char kTwoTracks[] =
 TEST(LimapTracksTest, ReadsAHandWrittenFile) {
   ScratchDirectory dir;
   LineMapFile map;
-  const Status status = ReadText(dir, kTwoTracks, &map);
+  const Status status = ReadTracksFromText(dir, kTwoTracks, &map);
   ASSERT_TRUE(status.ok()) << status.message();
   ASSERT_EQ(map.segments.size(), 2u);
   EXPECT_EQ(map.segments[0].id, 0u);
@@ -73,7 +73,7 @@ TEST(LimapTracksTest, BadInputIsNamedByFileAndLine) {
       {"2\n0 4 4\n0 0 0\n1 0 0\n1 2 3 4\n1 1 1 1\n0 1 1\n0 0 0\n1 0 0\n1\n1\n", file + ":7: TRACK_ID 0 appears twice"},
   };
   for (const Case& c : cases) {
-    const Status status = ReadText(dir, c.text, &map);
+    const Status status = ReadTracksFromText(dir, c.text, &map);
     EXPECT_FALSE(status.ok()) << c.text;
     EXPECT_EQ(status.message(), c.message);
   }

@@ -10,7 +10,7 @@ namespace {
 using colmap::testing::ScratchDirectory;
 using colmap::testing::WriteFile;
 
-Status ReadText(const ScratchDirectory& dir, const std::string& text, LineMapFile* map) {
+Status ReadLine3DppFromText(const ScratchDirectory& dir, const std::string& text, LineMapFile* map) {
   WriteFile(dir.File("Line3D++.txt"), text);
   return ReadLine3DppText(dir.File("Line3D++.txt"), map);
 }
@@ -25,7 +25,7 @@ const char kTwoLines[] =
 TEST(Line3DppLinesTest, ReadsAHandWrittenFile) {
   ScratchDirectory dir;
   LineMapFile map;
-  const Status status = ReadText(dir, kTwoLines, &map);
+  const Status status = ReadLine3DppFromText(dir, kTwoLines, &map);
   ASSERT_TRUE(status.ok()) << status.message();
   ASSERT_EQ(map.segments.size(), 3u);  // 1 + 2 collinear segments
   EXPECT_EQ(map.segments[0].p1, Eigen::Vector3d(0.5, 1, -2));
@@ -58,7 +58,7 @@ TEST(Line3DppLinesTest, BadInputIsNamedByFileAndLine) {
        file + ":3: 2D endpoint (field 14): 'nan' is not finite"},
   };
   for (const Case& c : cases) {
-    const Status status = ReadText(dir, c.text, &map);
+    const Status status = ReadLine3DppFromText(dir, c.text, &map);
     EXPECT_FALSE(status.ok()) << c.text;
     EXPECT_EQ(status.message(), c.message);
   }

@@ -11,7 +11,7 @@ namespace {
 using colmap::testing::ScratchDirectory;
 using colmap::testing::WriteFile;
 
-Status ReadText(const ScratchDirectory& dir, const std::string& text, LineMapFile* map) {
+Status ReadObjFromText(const ScratchDirectory& dir, const std::string& text, LineMapFile* map) {
   WriteFile(dir.File("map.obj"), text);
   return ReadLineMapObj(dir.File("map.obj"), map);
 }
@@ -34,7 +34,7 @@ TEST(LineMapObjTest, ReadsAHandWrittenFileAsTheFormatDescribesIt) {
       "f 1 2 3\n";
   ScratchDirectory dir;
   LineMapFile map;
-  const Status status = ReadText(dir, text, &map);
+  const Status status = ReadObjFromText(dir, text, &map);
   ASSERT_TRUE(status.ok()) << status.message();
   ASSERT_EQ(map.segments.size(), 4u);
   EXPECT_EQ(map.segments[0].p1, Eigen::Vector3d(0, 0, 0));
@@ -57,7 +57,7 @@ TEST(LineMapObjTest, RoundTripIsBitExact) {
   const LineMapFile written = LineMapOf(reference, /*with_points=*/true);
   ScratchDirectory dir;
   LineMapFile read;
-  ASSERT_TRUE(ReadText(dir, LineMapObj(written), &read).ok());
+  ASSERT_TRUE(ReadObjFromText(dir, LineMapObj(written), &read).ok());
   ASSERT_EQ(read.segments.size(), written.segments.size());
   for (size_t k = 0; k < read.segments.size(); ++k) {
     EXPECT_EQ(read.segments[k].p1, written.segments[k].p1);
@@ -89,7 +89,7 @@ TEST(LineMapObjTest, BadInputIsNamedByFileAndLine) {
       {"v 0 0 0\nv 1 0 0\nl 1\n", file + ":3: expected at least 3 fields (l I J [K ...]), found 2"},
   };
   for (const Case& c : cases) {
-    const Status status = ReadText(dir, c.text, &map);
+    const Status status = ReadObjFromText(dir, c.text, &map);
     EXPECT_FALSE(status.ok()) << c.text;
     EXPECT_EQ(status.message(), c.message);
   }

@@ -13,7 +13,7 @@ namespace {
 using colmap::testing::ScratchDirectory;
 using colmap::testing::WriteFile;
 
-Status ReadText(const ScratchDirectory& dir, const std::string& text, LineMapFile* map) {
+Status ReadPlyFromText(const ScratchDirectory& dir, const std::string& text, LineMapFile* map) {
   WriteFile(dir.File("map.ply"), text);
   return ReadLineMapPly(dir.File("map.ply"), map);
 }
@@ -37,7 +37,7 @@ TEST(LineMapPlyTest, WrittenFileHasTheDescribedHeaderAndReadsBack) {
   EXPECT_NE(text.find(expected_header), std::string::npos);
   ScratchDirectory dir;
   LineMapFile read;
-  const Status status = ReadText(dir, text, &read);
+  const Status status = ReadPlyFromText(dir, text, &read);
   ASSERT_TRUE(status.ok()) << status.message();
   ASSERT_EQ(read.segments.size(), written.segments.size());
   for (size_t k = 0; k < read.segments.size(); ++k) {
@@ -67,7 +67,7 @@ TEST(LineMapPlyTest, ReadsAHandWrittenBinaryFileWithExtraElementsAndProperties) 
   i32(0), i32(1), i32(2);
   ScratchDirectory dir;
   LineMapFile map;
-  const Status status = ReadText(dir, text, &map);
+  const Status status = ReadPlyFromText(dir, text, &map);
   ASSERT_TRUE(status.ok()) << status.message();
   ASSERT_EQ(map.segments.size(), 2u);
   EXPECT_EQ(map.segments[1].id, 2u);
@@ -76,7 +76,7 @@ TEST(LineMapPlyTest, ReadsAHandWrittenBinaryFileWithExtraElementsAndProperties) 
   EXPECT_EQ(map.segments[0].track_length, 0);
   EXPECT_EQ(map.segments[0].error, -1.0);
   // Truncated by one byte: named by offset.
-  const Status truncated = ReadText(dir, text.substr(0, text.size() - 1), &map);
+  const Status truncated = ReadPlyFromText(dir, text.substr(0, text.size() - 1), &map);
   EXPECT_FALSE(truncated.ok());
   EXPECT_NE(truncated.message().find("file ends inside face 0 vertex_indices (truncated?)"), std::string::npos)
       << truncated.message();
@@ -110,7 +110,7 @@ TEST(LineMapPlyTest, BadInputIsNamed) {
        file + ":4: unknown property type 'quad'"},
   };
   for (const Case& c : cases) {
-    const Status status = ReadText(dir, c.text, &map);
+    const Status status = ReadPlyFromText(dir, c.text, &map);
     EXPECT_FALSE(status.ok()) << c.text;
     EXPECT_EQ(status.message(), c.message);
   }

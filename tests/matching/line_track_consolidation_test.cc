@@ -15,13 +15,13 @@ using testing::SimulateDetections;
 using testing::Views;
 
 // Exact detections of a scene, their true tracks as (view, segment) lists, and the neighbour views.
-struct Fixture {
+struct ConsolidationFixture {
   simulation::SimulatedDetections sim;
   std::vector<MatchingView> views;
   NeighborViews neighbors;
   std::map<colmap::line3D_t, std::vector<TrackNode>> truth;
 
-  explicit Fixture(const simulation::DetectionSimulationOptions& detection = CleanDetections())
+  explicit ConsolidationFixture(const simulation::DetectionSimulationOptions& detection = CleanDetections())
       : sim(SimulateDetections(Scene("planes", 8, 25), detection)), views(Views(sim.model)) {
     neighbors = FindNeighborViews(sim.model, views, LineMatchingOptions());
     for (size_t v = 0; v < views.size(); ++v) {
@@ -36,7 +36,7 @@ struct Fixture {
 // Each true track split in two halves (by view) that pairwise matching failed to join: consolidation
 // merges them back, and adds a member that was left out.
 TEST(LineTrackConsolidationTest, SplitTracksMergeAndMissingMembersJoin) {
-  const Fixture f;
+  const ConsolidationFixture f;
   std::vector<std::vector<TrackNode>> tracks;
   std::vector<TrackNode> left_out;
   for (const auto& [id, members] : f.truth) {
@@ -64,7 +64,7 @@ TEST(LineTrackConsolidationTest, SplitTracksMergeAndMissingMembersJoin) {
 // A segment explained by two tracks whose lines differ (they only coincide in its view) is taken out of
 // its track: here a wrong member — a segment of line B put in track A — that lies on B's line.
 TEST(LineTrackConsolidationTest, SegmentsOnAnotherTracksLineAreRemoved) {
-  const Fixture f;
+  const ConsolidationFixture f;
   std::vector<std::vector<TrackNode>> tracks;
   for (const auto& [id, members] : f.truth) {
     if (members.size() >= 5) tracks.push_back(members);

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <map>
 
+#include "support/angles.h"
 #include "support/synthetic_images.h"
 
 namespace plucker::opencv {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using plucker::testing::kPi;
 
 TEST(LineDetectors, RegistryNamesEveryDetector) {
   EXPECT_EQ(LineDetectorNames(), "lsd|fld|edlines");

@@ -8,12 +8,13 @@
 #include <tuple>
 
 #include "plucker/opencv/lbd_descriptors.h"
+#include "support/angles.h"
 #include "support/synthetic_images.h"
 
 namespace plucker::opencv {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using plucker::testing::kPi;
 constexpr int kWidth = 200, kHeight = 160;
 
 // Rendered once per edge and shared by the detectors (rendering dominates the test's time).

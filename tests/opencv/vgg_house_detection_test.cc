@@ -15,11 +15,12 @@
 #include "plucker/opencv/model_line_detection.h"
 #include "plucker/vgg/vgg_dataset.h"
 #include "plucker/vgg/vgg_import.h"
+#include "support/angles.h"
 
 namespace plucker::opencv {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using plucker::testing::kPi;
 
 // "A detected segment lies on a VGG segment": directions within 3°, and the part of the detected
 // segment that overlaps the VGG segment (projected on its axis) is within 2 px of the VGG segment's

@@ -48,7 +48,7 @@ inline Matrix34d RandomCamera(std::mt19937& rng) {
 }
 
 // M views of a random point in [−1, 1]³ with Gaussian pixel noise of deviation sigma.
-inline SyntheticTrack RandomTrack(std::mt19937& rng, int m, double sigma) {
+inline SyntheticTrack RandomPointTrack(std::mt19937& rng, int m, double sigma) {
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   std::normal_distribution<double> noise(0.0, 1.0);
   SyntheticTrack track;

@@ -20,7 +20,7 @@ const std::vector<std::vector<PointObservation>>& Pool(int m) {
   static std::vector<std::vector<std::vector<PointObservation>>> pools(64);
   if (pools[m].empty()) {
     std::mt19937 rng(1000 + m);
-    for (int i = 0; i < kPoolSize; ++i) pools[m].push_back(testing::RandomTrack(rng, m, 1.0).views);
+    for (int i = 0; i < kPoolSize; ++i) pools[m].push_back(testing::RandomPointTrack(rng, m, 1.0).views);
   }
   return pools[m];
 }
