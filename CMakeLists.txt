@@ -45,6 +45,7 @@ target_include_directories(plucker_version INTERFACE $<BUILD_INTERFACE:${PROJECT
 # The shared data folder (VGG sets) read by some tests and benchmarks, which skip with a message without it.
 set(PLUCKER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Location of the shared data folder")
 
+include(cmake/PluckerUnity.cmake)
 add_subdirectory(lib)
 add_subdirectory(plugins)
 get_property(PLUCKER_PLUGIN_LIBRARIES GLOBAL PROPERTY PLUCKER_PLUGIN_LIBRARIES)

@@ -2,6 +2,7 @@
 file(GLOB_RECURSE PLUCKER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plucker/*.cc)
 add_library(plucker_core ${PLUCKER_CORE_SOURCES})
 add_library(plucker::core ALIAS plucker_core)
+plucker_unity_build(plucker_core)
 target_include_directories(plucker_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include>)

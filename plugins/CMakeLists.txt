@@ -10,6 +10,7 @@ function(plucker_add_plugin name)
   add_library(plucker_${name} ${sources})
   add_library(plucker::${name} ALIAS plucker_${name})
   set_target_properties(plucker_${name} PROPERTIES EXPORT_NAME ${name})
+  plucker_unity_build(plucker_${name})
   target_include_directories(plucker_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:include>)

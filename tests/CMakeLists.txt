@@ -36,7 +36,7 @@ foreach(component ${PLUCKER_TEST_COMPONENTS})
   endif()
   set(test_name ${component}_tests)
   add_executable(${test_name} ${component_tests})
-  set_target_properties(${test_name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PLUCKER_TEST_UNITY_BATCH})
+  plucker_unity_build(${test_name} ${PLUCKER_TEST_UNITY_BATCH})
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${test_name} PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings plucker_gmock GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}"

@@ -5,11 +5,9 @@ find_package(nlohmann_json 3 REQUIRED)
 file(GLOB PLUCKER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plucker/*.cc)
 list(REMOVE_ITEM PLUCKER_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plucker/main.cc)
 add_library(plucker_cli STATIC ${PLUCKER_CLI_SOURCES})
-# A unity build: CLI11 2.1 is header-only and costs ~10 s of the ~15 s each of these files takes to
-# compile, so they are compiled 8 to a translation unit (4 units: both cores busy, CLI11 parsed 4 times
-# instead of 30). The files keep their own anonymous namespaces; a clash of two files' helpers is a
-# compile error here, named by the compiler.
-set_target_properties(plucker_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+# CLI11 2.1 is header-only and costs ~10 s of the ~15 s each of these files takes to compile alone: in
+# batches of 8 (4 units, both cores busy) it is parsed 4 times instead of 29.
+plucker_unity_build(plucker_cli 8)
 # Tests include its headers as "tools/plucker/<name>.h".
 target_include_directories(plucker_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(plucker_cli PUBLIC plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_version CLI11::CLI11

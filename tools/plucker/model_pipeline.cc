@@ -8,16 +8,11 @@
 #include <iostream>
 
 #include "plucker/base/counted.h"
+#include "plucker/base/steady_clock.h"
 
 namespace plucker::cli {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-}  // namespace
 
 namespace {
 
@@ -88,19 +83,19 @@ bool ReadLineDescriptorsOrSay(const std::string& dir, const colmap::Reconstructi
 }
 
 Progress::Progress(bool quiet)
-    : quiet_(quiet), terminal_(::isatty(::fileno(stderr)) == 1), start_(Now()), last_line_(start_) {}
+    : quiet_(quiet), terminal_(::isatty(::fileno(stderr)) == 1), start_(SteadySeconds()), last_line_(start_) {}
 
 void Progress::Update(const std::string& stage, int done, int total) {
   if (quiet_) return;
   if (terminal_) {
-    std::fprintf(stderr, "\r%s %d/%d  %.1f s   ", stage.c_str(), done, total, Now() - start_);
+    std::fprintf(stderr, "\r%s %d/%d  %.1f s   ", stage.c_str(), done, total, SteadySeconds() - start_);
     std::fflush(stderr);
     shown_ = true;
     return;
   }
   // A log file gets whole lines: one when the stage ends, and one every kLogInterval seconds meanwhile.
   constexpr double kLogInterval = 10.0;
-  const double now = Now();
+  const double now = SteadySeconds();
   if (done < total && now - last_line_ < kLogInterval) return;
   std::fprintf(stderr, "%s %d/%d  %.1f s\n", stage.c_str(), done, total, now - start_);
   last_line_ = now;
@@ -109,7 +104,7 @@ void Progress::Update(const std::string& stage, int done, int total) {
 void Progress::Done() {
   if (shown_) std::fprintf(stderr, "\n");
   shown_ = false;
-  last_line_ = Now();
+  last_line_ = SteadySeconds();
 }
 
 steps::StageProgress Progress::AsStageProgress() {

@@ -5,14 +5,13 @@
 #include <limits>
 #include <string>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/geometry/segment_geometry.h"
 #include "plucker/geometry/triangle_distance.h"
 
 namespace plucker {
 
 namespace {
-
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Sorted, disjoint closed intervals; Add merges what overlaps or touches.
 class IntervalUnion {

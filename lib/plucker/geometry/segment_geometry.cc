@@ -1,4 +1,5 @@
 #include "plucker/geometry/segment_geometry.h"
+#include "plucker/base/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@
 namespace plucker {
 
 namespace {
-
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The interval {t : a·t² + 2b·t + c ≤ 0} (a ≥ 0), possibly unbounded; false if empty.
 bool QuadraticBelowZero(double a, double b, double c, double* lo, double* hi) {

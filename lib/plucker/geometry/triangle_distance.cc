@@ -5,14 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/geometry/aabb_tree.h"
 #include "plucker/geometry/segment_geometry.h"
 
 namespace plucker {
 
 namespace {
-
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 Eigen::Vector3d ClosestPointOnSegment(const Eigen::Vector3d& x, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2) {
   const Eigen::Vector3d d = p2 - p1;

@@ -1,4 +1,5 @@
 #include "plucker/sim/simulated_scene.h"
+#include "plucker/base/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +7,6 @@
 namespace plucker {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // "planes" has two walls (faces 0, 1), "box" four sides and a top (faces 0–4).
 int NumFaces(const std::string& scene) { return scene == "planes" ? 2 : 5; }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/sim/synthetic_camera.h"
 
 namespace plucker {
@@ -13,7 +14,6 @@ namespace {
 constexpr double kFocal = 400.0;
 constexpr double kWidth = 640.0;
 constexpr double kHeight = 480.0;
-constexpr double kPi = 3.14159265358979323846;
 
 bool Visible(const TrajectoryScene& scene, const Eigen::Vector3d& x) {
   for (const SimCamera& camera : scene.cameras) {

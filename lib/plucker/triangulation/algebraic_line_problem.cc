@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/geometry/projective_camera.h"
 
 namespace plucker {
@@ -14,8 +15,6 @@ namespace {
 
 // Points closer than this (in units of the half image size) count as one point.
 constexpr double kMinPointSpread = 1e-9;
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string ViewMessage(size_t view, const char* what) { return "view " + std::to_string(view) + ": " + what; }
 

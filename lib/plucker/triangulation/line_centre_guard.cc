@@ -7,14 +7,13 @@
 #include <limits>
 #include <string>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/triangulation/klein.h"
 
 namespace plucker {
 
 namespace {
-
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The plane through the line (m; d) and the centre c has normal c × d − m (the negated moment of the
 // line about c), of norm distance(c, line)·|d|.

@@ -12,7 +12,7 @@ namespace plucker {
 
 namespace {
 
-constexpr int kMaxIterations = 200;
+constexpr int kMaxNewtonIterations = 200;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 using EigenSolver = Eigen::SelfAdjointEigenSolver<Matrix6d>;
@@ -70,7 +70,7 @@ OptaSolution SolveOpta(const Matrix6d& A) {
   if (h < 0.0) lo = 0.0;
   bool bisect_next = false;
   int iterations = 0;
-  while (h != 0.0 && std::abs(h) > 4.0 * kEps && iterations < kMaxIterations &&
+  while (h != 0.0 && std::abs(h) > 4.0 * kEps && iterations < kMaxNewtonIterations &&
          hi - lo > 4.0 * kEps * std::max({std::abs(lo), std::abs(hi), radius * kEps})) {
     double next = 0.5 * (lo + hi);
     if (!bisect_next) {

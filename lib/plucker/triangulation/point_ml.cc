@@ -9,7 +9,7 @@ namespace plucker {
 
 namespace {
 
-constexpr int kMaxIterations = 100;
+constexpr int kMaxGaussNewtonIterations = 100;
 constexpr double kRelativeTolerance = 1e-15;
 
 // Σ_k |π(P_k X) − x_k|², and optionally the Gauss–Newton system JᵀJ, Jᵀr.
@@ -55,7 +55,7 @@ PointTriangulation TriangulatePointMl(const std::vector<PointObservation>& views
   double cost = Cost(problem, x, &jtj, &jtr);
   double lambda = 1e-6;
   int iteration = 0;
-  while (iteration < kMaxIterations) {
+  while (iteration < kMaxGaussNewtonIterations) {
     ++iteration;
     Eigen::Matrix3d a = jtj;
     a.diagonal() *= 1.0 + lambda;

@@ -13,7 +13,7 @@ namespace plucker {
 namespace {
 
 // Floor for noise-free input, where E sits at rounding level (scaled units: 1 ≈ the image size).
-constexpr double kAbsoluteTolerance = 1e-26;
+constexpr double kDenseAbsoluteTolerance = 1e-26;
 
 }  // namespace
 
@@ -62,7 +62,7 @@ PointTriangulation TriangulatePointTrifocalDense(const std::vector<PointObservat
     for (int k = 0; k < m; ++k) hat[k].head<2>() = problem.points[k].head<2>() - tilde.segment<2>(2 * k);
     e = tilde.squaredNorm();
     if (!std::isfinite(e)) break;
-    if (CorrectionConverged(e, e_prev, kAbsoluteTolerance)) {
+    if (CorrectionConverged(e, e_prev, kDenseAbsoluteTolerance)) {
       converged = true;
       break;
     }

@@ -14,7 +14,7 @@ namespace {
 // Floor for E at rounding level (scaled units, 1 ≈ the image size: 1e-20 ≈ 1e-14 px²): noise-free input,
 // and points next to the baseline, where the epipolar gradient is small and rounding in x̂₁ᵀF x̂₀ is
 // amplified.
-constexpr double kAbsoluteTolerance = 1e-20;
+constexpr double kTwoViewAbsoluteTolerance = 1e-20;
 
 }  // namespace
 
@@ -46,7 +46,7 @@ PointTriangulation TriangulatePointTwoView(const std::vector<PointObservation>& 
     xh0.head<2>() = x0.head<2>() - xt0;
     xh1.head<2>() = x1.head<2>() - xt1;
     e = xt0.squaredNorm() + xt1.squaredNorm();
-    if (CorrectionConverged(e, e_prev, kAbsoluteTolerance)) {
+    if (CorrectionConverged(e, e_prev, kTwoViewAbsoluteTolerance)) {
       converged = true;
       break;
     }

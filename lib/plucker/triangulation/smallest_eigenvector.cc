@@ -8,7 +8,7 @@ namespace plucker {
 
 namespace {
 
-constexpr int kMaxIterations = 12;
+constexpr int kMaxInverseIterations = 12;
 constexpr double kMaxRate = 0.3;  // slower than this: the full eigensolver is cheaper and certain
 
 Vector6d FullSolver(const Matrix6d& A) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(A).eigenvectors().col(0); }
@@ -29,7 +29,7 @@ Vector6d SmallestEigenvector(const Matrix6d& A) {
   Vector6d x = Vector6d::Unit(pivot);
   x = llt.solve(x).normalized();
   double previous_step = 2.0;
-  for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+  for (int iteration = 0; iteration < kMaxInverseIterations; ++iteration) {
     Vector6d next = llt.solve(x).normalized();
     if (next.dot(x) < 0.0) next = -next;
     const double step = (next - x).norm();

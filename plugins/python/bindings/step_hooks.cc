@@ -1,4 +1,5 @@
 #include "step_hooks.h"
+#include "plucker/base/steady_clock.h"
 
 #include <nanobind/stl/string.h>
 
@@ -7,8 +8,6 @@
 namespace plucker::python {
 
 namespace {
-
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 constexpr double kForwardInterval = 0.1;  // s between two forwarded updates of one stage
 
@@ -42,7 +41,7 @@ struct StepHooks::State {
   }
   void Forward(const std::string& name, int done, int total) {
     WithGil([&] { progress(name, done, total); });
-    forwarded_at = Now();
+    forwarded_at = SteadySeconds();
     pending = false;
   }
   void Update(const std::string& name, int done, int total) {
@@ -52,7 +51,7 @@ struct StepHooks::State {
       Forward(name, done, total);
       return;
     }
-    if (done >= total || Now() - forwarded_at >= kForwardInterval) return Forward(name, done, total);
+    if (done >= total || SteadySeconds() - forwarded_at >= kForwardInterval) return Forward(name, done, total);
     pending = true;
     pending_done = done;
     pending_total = total;

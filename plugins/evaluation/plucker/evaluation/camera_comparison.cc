@@ -4,14 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/evaluation/model_correspondence.h"
 
 namespace plucker {
 namespace evaluation {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The angle of a rotation matrix, degrees. From the quaternion, not acos((trace − 1)/2), which loses
 // half the digits near 0 (the interesting end: refined cameras differ by hundredths of a degree).

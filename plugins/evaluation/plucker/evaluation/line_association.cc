@@ -5,6 +5,7 @@
 #include <tuple>
 #include <utility>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/evaluation/min_cost_assignment.h"
 #include "plucker/evaluation/segment_index.h"
 #include "plucker/metrics/line_metrics.h"
@@ -13,9 +14,6 @@ namespace plucker {
 namespace evaluation {
 
 namespace {
-
-constexpr double kDegToRad = 0.017453292519943295769;
-constexpr double kRadToDeg = 57.295779513082320876798;
 
 bool IsFinite(const MapLine& line) { return line.line.IsFinite() && line.p1.allFinite() && line.p2.allFinite(); }
 

@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/metrics/line_metrics.h"
 
 namespace plucker {
 namespace evaluation {
-
-namespace {
-constexpr double kRadToDeg = 57.295779513082320876798;
-}  // namespace
 
 LineComparison CompareLines(const colmap::Line3D& reference, const colmap::Line3D& estimate, double scale,
                             const Eigen::Vector3d& shift) {

@@ -13,8 +13,8 @@ namespace {
 
 // Umeyama from `from` to `to`; false when fewer than 3 or all at one point, with out->not_applied
 // saying which (`what` names the correspondences: "images (by NAME)").
-bool Similarity(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to, const char* what,
-                Alignment* out) {
+bool FitSimilarity(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to, const char* what,
+                   Alignment* out) {
   if (from.size() < 3) {
     out->not_applied = (from.empty() ? std::string("no ") : "only " + std::to_string(from.size()) + " ") + what +
                        (from.size() == 1 ? " is" : " are") + " in both models; 3 are needed";
@@ -76,7 +76,7 @@ Alignment AlignEstimate(const colmap::Reconstruction& reference, const colmap::R
     }
   }
   const char* what = method == AlignmentMethod::kCameras ? "images (by NAME)" : "3D points (by POINT3D_ID)";
-  if (method != AlignmentMethod::kNone) Similarity(from, to, what, &alignment);
+  if (method != AlignmentMethod::kNone) FitSimilarity(from, to, what, &alignment);
   return alignment;
 }
 

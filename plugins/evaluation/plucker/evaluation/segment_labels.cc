@@ -1,4 +1,5 @@
 #include "plucker/evaluation/segment_labels.h"
+#include "plucker/base/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +9,6 @@ namespace plucker {
 namespace evaluation {
 
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 colmap::line3D_t Root(std::map<colmap::line3D_t, colmap::line3D_t>* parent, colmap::line3D_t x) {
   while ((*parent)[x] != x) x = (*parent)[x] = (*parent)[(*parent)[x]];

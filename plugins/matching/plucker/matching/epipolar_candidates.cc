@@ -1,4 +1,5 @@
 #include "plucker/matching/epipolar_candidates.h"
+#include "plucker/base/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@ namespace plucker {
 namespace matching {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 // Where the epipolar lines e1, e2 cut the line of `s`, as positions along s measured from s.x1 in
 // pixels. False when an epipolar line is (nearly) parallel to s.

@@ -1,4 +1,5 @@
 #include "plucker/matching/image_segment_index.h"
+#include "plucker/base/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +7,7 @@
 namespace plucker {
 namespace matching {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 void ImageSegmentIndex::LineKey(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& center,
                                 double* theta, double* rho) {

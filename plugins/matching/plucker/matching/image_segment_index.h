@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "plucker/base/math_constants.h"
+
 namespace plucker {
 namespace matching {
 
@@ -53,7 +55,6 @@ class ImageSegmentIndex {
 template <typename Visit>
 void ImageSegmentIndex::Query(double theta, double rho, double angle_tol, double rho_tol, Visit&& visit) const {
   if (num_bins_ == 0) return;
-  constexpr double kPi = 3.14159265358979323846;
   const int first = static_cast<int>(std::floor((theta - angle_tol) / bin_rad_));
   const int last = static_cast<int>(std::floor((theta + angle_tol) / bin_rad_));
   // With a tolerance of at least π/2 every bin is reached twice (once on each side of the wrap): visit

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <set>
 
+#include "plucker/base/math_constants.h"
 #include "plucker/matching/line_track_builder.h"
 #include "plucker/matching/third_view_support.h"
 
@@ -13,8 +14,6 @@ namespace plucker {
 namespace matching {
 
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 struct Hit {
   int track;

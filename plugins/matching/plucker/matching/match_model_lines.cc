@@ -6,15 +6,10 @@
 #include <mutex>
 
 #include "plucker/base/parallel_for.h"
+#include "plucker/base/steady_clock.h"
 
 namespace plucker {
 namespace matching {
-
-namespace {
-
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-}  // namespace
 
 std::string LineMatchingReport::Summary() const {
   char buffer[1024];
@@ -55,7 +50,7 @@ bool PrepareLineMatching(const colmap::Reconstruction& model, const colmap::Line
                          const LineMatchingOptions& options, LineMatchingSetup* setup, LineMatchingReport* report) {
   *report = LineMatchingReport();
   *setup = LineMatchingSetup();
-  setup->start_seconds = Now();
+  setup->start_seconds = SteadySeconds();
   std::vector<MatchingView>& views = setup->views;
   if (!BuildMatchingViews(model, descriptors, options, &views, &report->message)) return false;
   report->images = static_cast<int>(views.size());
@@ -88,7 +83,7 @@ void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMa
       pairwise.push_back({neighbors.pairs[p].first, c.a, neighbors.pairs[p].second, c.b, MatchStrength(c, options)});
     }
   }
-  report->seconds_candidates = Now() - setup.start_seconds;
+  report->seconds_candidates = SteadySeconds() - setup.start_seconds;
   // What users of line mappers ask most when little comes out: say which rule took the candidates.
   const CandidateStats& counts = report->candidates;
   const long long passed_overlap = counts.tested - counts.rejected_overlap;
@@ -106,11 +101,11 @@ void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMa
                                "points; check that the poses are cam_from_world (COLMAP's convention)");
   }
 
-  const double tracks_start = Now();
+  const double tracks_start = SteadySeconds();
   std::vector<std::vector<TrackNode>> tracks = BuildLineTracks(views, pairwise, options, &report->tracks);
   ConsolidateLineTracks(views, neighbors, options, &tracks, &report->consolidation);
   const std::vector<std::vector<int>> track = NumberTracks(views, tracks, options, &report->tracks);
-  report->seconds_tracks = Now() - tracks_start;
+  report->seconds_tracks = SteadySeconds() - tracks_start;
 
   // Write the tracks: LINE3D_ID = track number + 1 (ids start at 1, as COLMAP's point ids do).
   model->lines3D.clear();
@@ -142,7 +137,7 @@ void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMa
       report->matches.push_back(match);
     }
   }
-  report->seconds_total = Now() - setup.start_seconds;
+  report->seconds_total = SteadySeconds() - setup.start_seconds;
   report->ok = true;
 }
 

@@ -1,4 +1,5 @@
 #include "plucker/matching/match_selection.h"
+#include "plucker/base/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@ namespace plucker {
 namespace matching {
 
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 // True when candidate x ranks before y.
 bool RanksBefore(const LineCandidate& x, int ix, const LineCandidate& y, int iy, const LineMatchingOptions& options) {

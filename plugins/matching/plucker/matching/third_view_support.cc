@@ -1,4 +1,5 @@
 #include "plucker/matching/third_view_support.h"
+#include "plucker/base/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +7,7 @@
 namespace plucker {
 namespace matching {
 
-namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-}
+namespace {}
 
 bool ClipSegmentToImage(double width, double height, Eigen::Vector2d* p, Eigen::Vector2d* q) {
   auto inside = [&](const Eigen::Vector2d& x) {

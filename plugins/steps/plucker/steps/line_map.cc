@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plucker/base/steady_clock.h"
 #include "plucker/ceres/line_ml.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/model/model_views.h"
@@ -12,8 +13,6 @@ namespace plucker {
 namespace steps {
 
 namespace {
-
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // The lines alone: refinement moves only lines (cameras, poses, points fixed), so the points' residuals
 // would be constant terms; they are left out of the problem.
@@ -104,14 +103,14 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
   colmap::Reconstruction work = *model;
   matching::LineMatchingOptions matching = options.matching;
   matching.num_threads = options.num_threads;
-  double start = Now();
+  double start = SteadySeconds();
   if (!matching::MatchModelLines(&work, descriptors, matching, &report->matching, [&](int done, int total) {
         if (progress) progress("match lines", done, total);
       })) {
     return Status::Error(report->matching.message);
   }
   report->warnings = report->matching.warnings;
-  report->seconds_matching = Now() - start;
+  report->seconds_matching = SteadySeconds() - start;
   if (Status status = MapMatchedLines(&work, options, report, progress, snapshot); !status.ok()) return status;
   *model = std::move(work);
   return Status::Ok();
@@ -125,30 +124,30 @@ Status MapMatchedLines(colmap::Reconstruction* work_model, const LineMapOptions&
   }
   colmap::Reconstruction& work = *work_model;
   if (snapshot) snapshot("matched", work);
-  double start = Now();
+  double start = SteadySeconds();
   Triangulate(triangulate, options.triangulation, &work, &report->first_triangulation, &report->warnings, progress,
               "triangulate lines");
-  report->seconds_triangulation += Now() - start;
+  report->seconds_triangulation += SteadySeconds() - start;
   if (snapshot) snapshot("triangulated", work);
-  start = Now();
+  start = SteadySeconds();
   if (progress) progress("refine lines", 0, 1);
   report->first_refinement = RefineLines(options, &work);
   if (progress) progress("refine lines", 1, 1);
-  report->seconds_refinement += Now() - start;
+  report->seconds_refinement += SteadySeconds() - start;
   if (!report->first_refinement.ok && !work.lines3D.empty()) {
     return Status::Error("line refinement failed: " + report->first_refinement.message);
   }
 
   report->outliers = model::DropLineOutliers(options.max_segment_error_px, options.matching.min_track_views, &work);
-  start = Now();
+  start = SteadySeconds();
   Triangulate(triangulate, options.triangulation, &work, &report->triangulation, &report->warnings, progress,
               "retriangulate lines");
-  report->seconds_triangulation += Now() - start;
-  start = Now();
+  report->seconds_triangulation += SteadySeconds() - start;
+  start = SteadySeconds();
   if (progress) progress("refine lines again", 0, 1);
   report->refinement = RefineLines(options, &work);
   if (progress) progress("refine lines again", 1, 1);
-  report->seconds_refinement += Now() - start;
+  report->seconds_refinement += SteadySeconds() - start;
   if (!report->refinement.ok && !work.lines3D.empty()) {
     return Status::Error("line refinement failed: " + report->refinement.message);
   }

@@ -1,4 +1,5 @@
 #include "plucker/steps/map_lines.h"
+#include "plucker/base/steady_clock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,10 +7,6 @@
 
 namespace plucker {
 namespace steps {
-
-namespace {
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-}  // namespace
 
 std::string MapLinesReport::Summary() const {
   int fewest = -1, most = 0;
@@ -34,7 +31,7 @@ Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, co
                 const MapLinesOptions& options, colmap::LineDescriptors* descriptors, MapLinesReport* report,
                 const StageProgress& progress, const StageSnapshot& snapshot) {
   *report = MapLinesReport();
-  const double start = Now();
+  const double start = SteadySeconds();
   opencv::LineDetectionOptions detection = options.detection;
   detection.compute_descriptors = true;
   if (detection.num_threads <= 0) detection.num_threads = options.map.num_threads;
@@ -43,7 +40,7 @@ Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, co
                                                    [&](int done, int total) {
                                                      if (progress) progress("detect lines", done, total);
                                                    });
-  report->seconds_detection = Now() - start;
+  report->seconds_detection = SteadySeconds() - start;
   for (const opencv::ImageDetectionReport& image : report->detection.images) {
     if (!image.skipped.empty()) report->warnings.push_back("skipped " + image.skipped);
   }
@@ -60,7 +57,7 @@ Status MapLines(colmap::Reconstruction* model, const std::string& images_dir, co
   report->warnings.insert(report->warnings.end(), report->map.warnings.begin(), report->map.warnings.end());
   *model = std::move(work);
   if (descriptors) *descriptors = std::move(lines.descriptors);
-  report->seconds_total = Now() - start;
+  report->seconds_total = SteadySeconds() - start;
   return Status::Ok();
 }
 

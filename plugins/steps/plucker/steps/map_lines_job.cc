@@ -3,14 +3,13 @@
 #include <chrono>
 #include <filesystem>
 
+#include "plucker/base/steady_clock.h"
 #include "plucker/ceres/line_ml.h"
 
 namespace plucker {
 namespace steps {
 
 namespace {
-
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 std::string ImageText(colmap::image_t id) { return "image " + std::to_string(id); }
 
@@ -22,7 +21,7 @@ MapLinesJob::MapLinesJob(colmap::Reconstruction model, std::string images_dir, c
       images_dir_(std::move(images_dir)),
       maps_(std::move(maps)),
       options_(std::move(options)),
-      start_seconds_(Now()) {
+      start_seconds_(SteadySeconds()) {
   options_.detection.compute_descriptors = true;  // as MapLines: matching uses them
 }
 
@@ -86,7 +85,7 @@ Status MapLinesJob::PrepareMatching() {
   // MapLines from here: the merge, the warnings, the model with the detected segments.
   const Status detected =
       opencv::CollectModelLines(images, images_dir_, options_.detection, &lines_, &report_.detection);
-  report_.detection.seconds = Now() - start_seconds_;
+  report_.detection.seconds = SteadySeconds() - start_seconds_;
   report_.seconds_detection = report_.detection.seconds;
   for (const opencv::ImageDetectionReport& image : report_.detection.images) {
     if (!image.skipped.empty()) report_.warnings.push_back("skipped " + image.skipped);
@@ -157,15 +156,15 @@ Status MapLinesJob::Finish(colmap::Reconstruction* model, colmap::LineDescriptor
   MapLinesReport out = report_;
   colmap::Reconstruction work = work_;
   if (snapshot) snapshot("detected", work);
-  const double start = Now();
+  const double start = SteadySeconds();
   matching::LineMatchingOptions matching = options_.map.matching;
   matching.num_threads = options_.map.num_threads;
   matching::FinishLineMatching(setup_, pair_results_, matching, &work, &out.map.matching);
   out.map.warnings = out.map.matching.warnings;
-  out.map.seconds_matching = Now() - start;
+  out.map.seconds_matching = SteadySeconds() - start;
   if (Status status = MapMatchedLines(&work, options_.map, &out.map, progress, snapshot); !status.ok()) return status;
   out.warnings.insert(out.warnings.end(), out.map.warnings.begin(), out.map.warnings.end());
-  out.seconds_total = Now() - start_seconds_;
+  out.seconds_total = SteadySeconds() - start_seconds_;
   *model = std::move(work);
   if (descriptors) *descriptors = lines_.descriptors;
   *report = std::move(out);

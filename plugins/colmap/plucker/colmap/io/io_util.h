@@ -7,6 +7,7 @@
 // FormatError's message already names the file and the line or byte offset.
 
 #include <cstdint>
+#include <limits>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,10 @@
 namespace plucker {
 namespace colmap {
 namespace internal {
+
+// The largest values the text readers accept for 32- and 64-bit ids and counts.
+constexpr uint64_t kMaxU32 = std::numeric_limits<uint32_t>::max();
+constexpr uint64_t kMaxU64 = std::numeric_limits<uint64_t>::max();
 
 class FormatError : public std::runtime_error {
  public:

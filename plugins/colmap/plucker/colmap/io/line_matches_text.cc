@@ -13,10 +13,9 @@ namespace {
 using internal::AppendDouble;
 using internal::AppendUnsigned;
 using internal::Fields;
+using internal::kMaxU32;
+using internal::kMaxU64;
 using internal::TextFile;
-
-constexpr uint64_t kMaxU32 = std::numeric_limits<uint32_t>::max();
-constexpr uint64_t kMaxU64 = std::numeric_limits<uint64_t>::max();
 
 void AppendSigned(int64_t value, std::string* out) {
   if (value < 0) {
