@@ -51,7 +51,13 @@ foreach(component ${PLUCKER_TEST_COMPONENTS})
     target_link_libraries(${test_name} PRIVATE plucker_cli)
     add_dependencies(${test_name} plucker)
   endif()
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
+  if(component STREQUAL "cli")
+    # Each runs plucker as a process, some dozens of times (CliHelpTest ~1 min): started early (COST,
+    # see tests/python/CMakeLists.txt) they do not end a fresh tree's run alone.
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES COST 10)
+  else()
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
+  endif()
 endforeach()
 
 # The fuzzers' seed corpus is what plucker writes (tests/fuzz/make_fuzz_seeds.cc): checked here, in every
@@ -70,7 +76,7 @@ add_test(NAME layering_self_test
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
 # The style: every C++ file as clang-format 14 formats it (.clang-format); skipped without clang-format-14.
 add_test(NAME format_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(format_test PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(format_test PROPERTIES SKIP_RETURN_CODE 77 COST 100)  # COST: see tests/python
 
 # Instrumented builds (PLUCKER_SANITIZE) skip the tests below: they build an outside project with its
 # own flags against these libraries (the downstream project; the Python package, whose extension an
@@ -84,7 +90,7 @@ endif()
 add_test(NAME golden_outputs_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_outputs.sh $<TARGET_FILE:plucker> ${PROJECT_SOURCE_DIR}
                  ${PLUCKER_SHARED_DIR})
-set_tests_properties(golden_outputs_test PROPERTIES TIMEOUT 600)
+set_tests_properties(golden_outputs_test PROPERTIES TIMEOUT 600 COST 100)
 
 # The Python package: pip install . into a fresh venv, then pytest (tests/python/).
 add_subdirectory(python)
@@ -114,5 +120,5 @@ if(TARGET plucker_steps AND TARGET plucker_opencv)
   add_test(NAME tutorial_test
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_tutorial.sh ${PROJECT_SOURCE_DIR}/docs/tutorial.md
                    ${CMAKE_BINARY_DIR}/bin ${PLUCKER_SHARED_DIR}/data/vgg/model_house)
-  set_tests_properties(tutorial_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties(tutorial_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 200)
 endif()

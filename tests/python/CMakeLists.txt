@@ -9,4 +9,7 @@ endif()
 add_test(NAME python_package_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_python_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                  "${Python3_EXECUTABLE}" $<TARGET_FILE:plucker> ${CMAKE_CXX_COMPILER} ${PLUCKER_SHARED_DIR})
-set_tests_properties(python_package_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 2400)
+# COST: CTest starts the costliest tests first. A fresh build tree has no timings of earlier runs
+# (Testing/Temporary/CTestCostData.txt), and this test (~3 min, one process) would otherwise start last
+# and run alone at the end, as it did in a cold CI run: 339 s for 526 s of tests on 2 slots.
+set_tests_properties(python_package_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 2400 COST 1000)
