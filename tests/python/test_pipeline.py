@@ -165,3 +165,25 @@ def test_simulated_pipeline_recovers_the_scene():
     assert evaluation["lines"]["count"] == 40
     assert evaluation["lines"]["rms_qr"] < 0.05
     assert evaluation["reprojection"]["lines_rms_px"] < 1.0
+
+
+def test_refine_reports_how_well_the_freed_intrinsics_are_determined():
+    """summary.intrinsics: per freed parameter its sigma and whether the data determine it; lines alone
+    with poses held (issue 18's simulation) do not determine the distortion."""
+    model, reference = plucker.simulate(scene="box", views=12, points=0, lines=200, camera_model="SIMPLE_RADIAL",
+                                        cameras=1, point_noise_frac=0.0)
+    plucker.triangulate(model)
+    options = plucker.BundleAdjustmentOptions(refine_focal_length=True, refine_principal_point=True,
+                                              refine_extra_params=True, num_threads=1)
+    summary = plucker.refine(model, options)
+    report = summary.intrinsics
+    assert report.analysed and report.not_analysed == ""
+    (camera,) = report.cameras
+    names = [p.name for p in camera.parameters]
+    assert names == ["f", "cx", "cy", "k"]
+    flagged = {p.name for p in camera.parameters if p.poorly_constrained}
+    assert flagged == {"k"}
+    assert len(report.poorly_constrained()) == 1 and "k =" in report.poorly_constrained()[0]
+    assert "poorly constrained: camera" in summary.report()
+    held = plucker.refine(model, plucker.BundleAdjustmentOptions(num_threads=1))
+    assert not held.intrinsics.analysed and held.intrinsics.cameras == []

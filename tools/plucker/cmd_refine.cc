@@ -51,7 +51,9 @@ Command AddRefine(CLI::App* plucker) {
       "or element, before anything runs; points and lines seen from fewer than two distinct centres are\n"
       "reported and left as they are. Intrinsics follow COLMAP: --refine-intrinsics refines the focal\n"
       "length and the distortion (extra) parameters and holds the principal point; --refine-focal,\n"
-      "--refine-principal-point and --refine-extra-params choose them one by one. Ceres' own log stays\n"
+      "--refine-principal-point and --refine-extra-params choose them one by one; a freed intrinsic the\n"
+      "data do not determine (1 sigma, structure and poses marginalised, moves an image corner by more\n"
+      "than 1 px) is named on a `poorly constrained:` line (docs/ceres.md). Ceres' own log stays\n"
       "off unless --verbose. The input's image_maps.txt, lines2D_descriptors.bin and line_matches.txt go\n"
       "into --output unchanged (its evaluation.json, which the refinement makes stale, does not).");
   auto args = std::make_shared<RefineArgs>();

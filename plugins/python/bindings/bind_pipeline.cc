@@ -248,6 +248,37 @@ the first pose and one coordinate of a second (as COLMAP does).)doc")
       .def_rw("parameter_tolerance", &BundleAdjustmentOptions::parameter_tolerance)
       .def_rw("verbose", &BundleAdjustmentOptions::verbose, "Let Ceres' own log through (stderr); off by default.");
 
+  nb::class_<IntrinsicParameterConstraint>(m, "IntrinsicParameterConstraint",
+                                           "How well the data determine one freed intrinsic parameter "
+                                           "(plucker/ceres/intrinsics_constraint.h).")
+      .def_ro("name", &IntrinsicParameterConstraint::name, "COLMAP's name: \"f\", \"cx\", \"k1\", ...")
+      .def_ro("index", &IntrinsicParameterConstraint::index, "Index in the camera's params.")
+      .def_ro("value", &IntrinsicParameterConstraint::value, "At the solution.")
+      .def_ro("sigma", &IntrinsicParameterConstraint::sigma,
+              "Standard deviation (the parameter's units), whole problem, structure and poses marginalised; "
+              "inf: not determined.")
+      .def_ro("corner_shift_px", &IntrinsicParameterConstraint::corner_shift_px,
+              "How far 1 sigma of it alone moves the image corner that moves most, pixels.")
+      .def_ro("partner", &IntrinsicParameterConstraint::partner,
+              "The camera's other freed intrinsic most correlated with it.")
+      .def_ro("correlation", &IntrinsicParameterConstraint::correlation)
+      .def_ro("poorly_constrained", &IntrinsicParameterConstraint::poorly_constrained,
+              "corner_shift_px above 1 px, or sigma infinite.")
+      .def_ro("reason", &IntrinsicParameterConstraint::reason);
+  nb::class_<CameraIntrinsicsConstraint>(m, "CameraIntrinsicsConstraint")
+      .def_ro("camera_id", &CameraIntrinsicsConstraint::camera_id)
+      .def_ro("model", &CameraIntrinsicsConstraint::model)
+      .def_ro("parameters", &CameraIntrinsicsConstraint::parameters, "The freed ones, in the model's order.");
+  nb::class_<IntrinsicsConstraintReport>(m, "IntrinsicsConstraintReport",
+                                         "BundleAdjustmentSummary.intrinsics: the freed intrinsics' uncertainty.")
+      .def_ro("analysed", &IntrinsicsConstraintReport::analysed)
+      .def_ro("not_analysed", &IntrinsicsConstraintReport::not_analysed, "Why not, when intrinsics were freed.")
+      .def_ro("point_sigma_px", &IntrinsicsConstraintReport::point_sigma_px, "Measured noise per coordinate.")
+      .def_ro("line_sigma_px", &IntrinsicsConstraintReport::line_sigma_px)
+      .def_ro("cameras", &IntrinsicsConstraintReport::cameras)
+      .def("poorly_constrained", &IntrinsicsConstraintReport::PoorlyConstrainedLines,
+           "One line per poorly constrained parameter (empty when all are determined).");
+
   nb::class_<BundleAdjustmentSummary>(m, "BundleAdjustmentSummary",
                                       "What refine() did (costs are Ceres' ½Σρ(r²); RMS in pixels).")
       .def_ro("num_images", &BundleAdjustmentSummary::num_images)
@@ -275,6 +306,8 @@ the first pose and one coordinate of a second (as COLMAP does).)doc")
           [](const BundleAdjustmentSummary& s) { return std::string(ceres::TerminationTypeToString(s.termination)); })
       .def_ro("termination_reason", &BundleAdjustmentSummary::termination_reason)
       .def_ro("message", &BundleAdjustmentSummary::message)
+      .def_ro("intrinsics", &BundleAdjustmentSummary::intrinsics,
+              "With intrinsics freed: how well the data determine each (IntrinsicsConstraintReport).")
       .def("report", &BundleAdjustmentSummary::Report, "The few lines the CLI prints.")
       .def("__repr__", &BundleAdjustmentSummary::Report);
 

@@ -135,6 +135,7 @@ void BundleAdjuster::Clear() {
   point_observations_.clear();
   line_observations_.clear();
   solver_stats_ = LinearSolverStats();
+  gauge_free_ = false;
 }
 
 Status BundleAdjuster::Refuse(const std::string& why) {
@@ -330,6 +331,7 @@ void BundleAdjuster::SetStructureConstant() {
 int BundleAdjuster::FixGauge(const std::map<colmap::image_t, Eigen::Vector3d>& centers) {
   const bool structure_pins_frame =
       (options_.constant_points && summary_.num_points > 0) || (options_.constant_lines && summary_.num_lines > 0);
+  gauge_free_ = options_.gauge == GaugeFixing::kNone && !options_.constant_poses && !structure_pins_frame;
   if (options_.gauge != GaugeFixing::kFirstPoseAndBaseline || options_.constant_poses || structure_pins_frame ||
       poses_.size() < 2) {
     return 0;

@@ -51,6 +51,8 @@
 //   bundle_adjustment_options.h   BundleAdjustmentOptions, RobustLoss, GaugeFixing, ParseRobustLoss,
 //                                 ParseLinearSolver, HoldsAllIntrinsics, ConstantIntrinsics
 //   bundle_adjustment_summary.h   BundleAdjustmentSummary and its Report()
+//   intrinsics_constraint.h       IntrinsicsConstraintReport (summary.intrinsics: how well the data
+//                                 determine each freed intrinsic, the poorly constrained ones flagged)
 //   linear_solver_choice.h        LinearSolverStats, ChooseLinearSolver, SetLinearSolver
 //   one_line_progress.h           OneLineProgress (console progress callback)
 // and the adjuster's own parts, not included here:
@@ -159,6 +161,9 @@ class BundleAdjuster {
   // The raw residuals of `observations`, two per observation, in their order (one multithreaded
   // evaluation).
   void RawResiduals(const std::vector<Observation>& observations, std::vector<double>* residuals);
+  // How well the freed intrinsics are determined at the solution (intrinsics_constraint.h); empty
+  // when every intrinsic is held.
+  IntrinsicsConstraintReport AnalyseIntrinsics() const;
 
   BundleAdjustmentOptions options_;
   colmap::Reconstruction* reconstruction_ = nullptr;
@@ -172,6 +177,7 @@ class BundleAdjuster {
   std::vector<Observation> line_observations_;
   LinearSolverStats solver_stats_;
   int num_threads_ = 1;
+  bool gauge_free_ = false;  // free poses with GaugeFixing::kNone and nothing constant pinning the frame
   BundleAdjustmentSummary summary_;
 };
 

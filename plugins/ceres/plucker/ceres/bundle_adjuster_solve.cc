@@ -7,6 +7,7 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "plucker/base/parallel_for.h"
@@ -141,7 +142,31 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   SetSolveResult(ceres_summary, solver.num_threads, &summary_);
   WriteBack();
   EvaluateRms(true, &summary_.final_rms_point_px, &summary_.final_rms_line_px);
+  if (summary_.ok) {
+    const auto start = std::chrono::steady_clock::now();
+    summary_.intrinsics = AnalyseIntrinsics();
+    summary_.intrinsics.time_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   return summary_;
+}
+
+IntrinsicsConstraintReport BundleAdjuster::AnalyseIntrinsics() const {
+  IntrinsicsConstraintProblem in;
+  in.problem = problem_.get();
+  in.gauge_fixed = !gauge_free_;
+  for (const Observation& observation : point_observations_) in.point_residuals.push_back(observation.id);
+  for (const Observation& observation : line_observations_) in.line_residuals.push_back(observation.id);
+  for (const auto& [image_id, block] : poses_) in.poses.push_back(block.pose);
+  for (const auto& [id, block] : intrinsics_) {
+    const colmap::Camera& camera = reconstruction_->cameras.at(id);
+    const std::vector<int> constant = ConstantIntrinsics(camera.model_id, options_);
+    IntrinsicsConstraintProblem::Intrinsics entry{id, block, {}};
+    for (int i = 0; i < static_cast<int>(camera.params.size()); ++i) {
+      if (!std::binary_search(constant.begin(), constant.end(), i)) entry.free.push_back(i);
+    }
+    in.intrinsics.push_back(std::move(entry));
+  }
+  return AnalyseIntrinsicsConstraint(in, *reconstruction_);
 }
 
 // Writes the blocks back into the model (Ceres leaves the parameters at the best point found); constant

@@ -29,6 +29,10 @@ std::string BundleAdjustmentSummary::Report() const {
     out << "  not adjusted (seen from fewer than two distinct centres): " << unobservable_points.size() << " points, "
         << unobservable_lines.size() << " lines\n";
   }
+  // Only what the user must act on: a freed intrinsic the data do not determine, or why that is unknown.
+  if (!intrinsics.not_analysed.empty())
+    out << "  intrinsics' constraint not analysed: " << intrinsics.not_analysed << "\n";
+  for (const std::string& line : intrinsics.PoorlyConstrainedLines()) out << "  poorly constrained: " << line << "\n";
   return out.str();
 }
 

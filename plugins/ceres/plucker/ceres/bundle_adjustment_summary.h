@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "plucker/ceres/intrinsics_constraint.h"
 #include "plucker/colmap/scene/reconstruction.h"
 
 namespace plucker {
@@ -49,6 +50,8 @@ struct BundleAdjustmentSummary {
   int num_threads = 0;
   ceres::TerminationType termination = ceres::FAILURE;
   std::string termination_reason;
+  // With some intrinsics freed: how well the data determine each of them (intrinsics_constraint.h).
+  IntrinsicsConstraintReport intrinsics;
 
   std::string Report() const;  // a few lines for the CLI
 };
