@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 #include "plucker/colmap/sensor/camera_models.h"
 
@@ -65,81 +67,90 @@ std::vector<std::pair<double*, std::vector<ceres::ResidualBlockId>>> GroupByStru
   return groups;
 }
 
-// The pseudo-inverse of a small symmetric positive semi-definite matrix (structure blocks: a line seen
-// edge-on in every view has a direction its segments do not see).
-Matrix PseudoInverse(const Matrix& h) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(h);
-  const Eigen::VectorXd& values = eigen.eigenvalues();
-  const double floor = 1e-12 * std::max(values.maxCoeff(), 0.0);
-  Eigen::VectorXd inverse = Eigen::VectorXd::Zero(values.size());
-  for (int i = 0; i < values.size(); ++i) {
-    if (values[i] > floor && values[i] > 0.0) inverse[i] = 1.0 / values[i];
-  }
-  return eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
-}
-
-// Adds one structure block's residuals to `kind`: their direct camera-side terms JᵀJ, then minus the
-// Schur term G H⁻¹ Gᵀ of the structure block (H = Σ J_sᵀJ_s, G = Σ J_cᵀJ_s). False if Ceres fails.
+// Adds one structure block's residuals to `kind`: with J_s its Jacobian (stacked over the group's
+// residuals) and J_c theirs with respect to the free camera-side blocks, the structure is eliminated
+// by projecting J_c off the range of J_s, P = (I − Q Qᵀ) J_c (Q from a rank-revealing QR of J_s), and
+// PᵀP is added: the Schur complement J_cᵀJ_c − J_cᵀJ_s (J_sᵀJ_s)⁻¹ J_sᵀJ_c, computed as a Gram matrix so
+// that it stays positive semi-definite when J_s is ill-conditioned (a line seen nearly end-on; the
+// inverse of J_sᵀJ_s squared that condition and made the reduced matrix indefinite on castle-P30), and
+// a direction of the structure that no residual sees is simply not eliminated. False if Ceres fails.
 bool AddStructureGroup(const ceres::Problem& problem, double* structure,
                        const std::vector<ceres::ResidualBlockId>& residuals,
                        const std::unordered_map<const double*, Columns>& camera_columns, KindInformation* kind) {
   const bool free_structure = structure != nullptr && !problem.IsParameterBlockConstant(structure);
   const int t = free_structure ? problem.ParameterBlockTangentSize(structure) : 0;
-  Matrix h = Matrix::Zero(t, t);
-  std::vector<std::pair<Columns, Matrix>> g;  // per touched camera-side block: G (columns.size × t)
+  // The group's rows: per residual block its structure Jacobian and its camera-side Jacobians.
+  std::vector<Columns> touched;  // the camera-side blocks, each once, in order of appearance
+  std::vector<std::vector<CameraJacobian>> rows_camera;
+  std::vector<Matrix> rows_structure;
   std::vector<double*> blocks;
   std::vector<Matrix> jacobians;
-  std::vector<double*> jacobian_pointers;
+  std::vector<double*> pointers;
   std::vector<double> r;
+  int num_rows = 0;
   for (const ceres::ResidualBlockId id : residuals) {
     problem.GetParameterBlocksForResidualBlock(id, &blocks);
     const int m = problem.GetCostFunctionForResidualBlock(id)->num_residuals();
     jacobians.assign(blocks.size(), Matrix());
-    jacobian_pointers.assign(blocks.size(), nullptr);
+    pointers.assign(blocks.size(), nullptr);
     for (size_t i = 0; i < blocks.size(); ++i) {
       if (problem.IsParameterBlockConstant(blocks[i])) continue;
       jacobians[i].resize(m, problem.ParameterBlockTangentSize(blocks[i]));
-      jacobian_pointers[i] = jacobians[i].data();
+      pointers[i] = jacobians[i].data();
     }
     r.assign(m, 0.0);
     double cost = 0.0;
-    if (!problem.EvaluateResidualBlock(id, /*apply_loss_function=*/true, &cost, r.data(), jacobian_pointers.data())) {
+    if (!problem.EvaluateResidualBlock(id, /*apply_loss_function=*/true, &cost, r.data(), pointers.data())) {
       return false;
     }
     for (double value : r) kind->squared_sum += value * value;
     kind->residuals += m;
-    std::vector<CameraJacobian> camera;
-    const Matrix* js = nullptr;
+    num_rows += m;
+    rows_structure.push_back(Matrix::Zero(m, t));
+    rows_camera.emplace_back();
     for (size_t i = 0; i < blocks.size(); ++i) {
-      if (jacobian_pointers[i] == nullptr) continue;
+      if (pointers[i] == nullptr) continue;
       if (blocks[i] == structure) {
-        js = &jacobians[i];
+        rows_structure.back() = jacobians[i];
         continue;
       }
       const auto it = camera_columns.find(blocks[i]);
-      if (it != camera_columns.end()) camera.push_back({it->second, jacobians[i]});
-    }
-    for (const CameraJacobian& a : camera) {
-      for (const CameraJacobian& b : camera) {
-        kind->reduced.block(a.columns.offset, b.columns.offset, a.columns.size, b.columns.size) +=
-            a.jacobian.transpose() * b.jacobian;
-      }
-    }
-    if (js == nullptr) continue;
-    h += js->transpose() * *js;
-    for (const CameraJacobian& a : camera) {
-      auto it = std::find_if(g.begin(), g.end(), [&](const auto& e) { return e.first.offset == a.columns.offset; });
-      if (it == g.end()) it = g.insert(g.end(), {a.columns, Matrix::Zero(a.columns.size, t)});
-      it->second += a.jacobian.transpose() * *js;
+      if (it == camera_columns.end()) continue;
+      rows_camera.back().push_back({it->second, jacobians[i]});
+      const bool seen =
+          std::any_of(touched.begin(), touched.end(), [&](const Columns& c) { return c.offset == it->second.offset; });
+      if (!seen) touched.push_back(it->second);
     }
   }
-  if (t == 0) return true;
-  kind->structure_dims += t;
-  const Matrix h_inverse = PseudoInverse(h);
-  for (const auto& [a, ga] : g) {
-    const Matrix gh = ga * h_inverse;
-    for (const auto& [b, gb] : g) {
-      kind->reduced.block(a.offset, b.offset, a.size, b.size) -= gh * gb.transpose();
+  // Local columns of the touched blocks, then the stacked J_c and J_s.
+  std::vector<int> local(touched.size());
+  int width = 0;
+  for (size_t k = 0; k < touched.size(); ++k) local[k] = std::exchange(width, width + touched[k].size);
+  if (width == 0) return true;
+  Eigen::MatrixXd jc = Eigen::MatrixXd::Zero(num_rows, width), js(num_rows, t);
+  int row = 0;
+  for (size_t b = 0; b < rows_camera.size(); ++b) {
+    const int m = static_cast<int>(rows_structure[b].rows());
+    js.middleRows(row, m) = rows_structure[b];
+    for (const CameraJacobian& a : rows_camera[b]) {
+      const size_t k =
+          std::find_if(touched.begin(), touched.end(), [&](const Columns& c) { return c.offset == a.columns.offset; }) -
+          touched.begin();
+      jc.block(row, local[k], m, a.columns.size) += a.jacobian;
+    }
+    row += m;
+  }
+  if (t > 0) {
+    kind->structure_dims += t;
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(js);
+    const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(num_rows, qr.rank());
+    jc -= q * (q.transpose() * jc);
+  }
+  const Eigen::MatrixXd gram = jc.transpose() * jc;
+  for (size_t a = 0; a < touched.size(); ++a) {
+    for (size_t b = 0; b < touched.size(); ++b) {
+      kind->reduced.block(touched[a].offset, touched[b].offset, touched[a].size, touched[b].size) +=
+          gram.block(local[a], local[b], touched[a].size, touched[b].size);
     }
   }
   return true;

@@ -6,14 +6,16 @@
 //
 // Quantity: the standard deviation of each freed intrinsic from the Gauss–Newton information of the whole
 // problem at the solution, with every point and line eliminated (an exact Schur complement per
-// structure block) and every free pose marginalised (a dense Schur complement over the poses), so the
-// σ of a focal length includes its coupling with depth and translation, that of a distortion parameter
-// its coupling with the lines' freedom to bend their projections, etc. Each kind of residual is weighted
-// by its own measured noise: σ̂² = Σ r̃² / (m − d) over the kind's m scalar residuals, d the tangent
-// dimension of its free structure blocks (3 per point, 4 per line; a segment's two residuals against a
-// line's 4 degrees of freedom make the plain RMS ~40 % low on 3-view lines), r̃ and the Jacobians with
-// the solve's robust loss, line weight and length weights applied (Ceres' corrected residuals), so an
-// observation the loss discounts adds little information and the user's line weight cancels out.
+// structure block, computed as the Gram matrix of the camera-side Jacobian projected off the block's
+// own Jacobian, so that it stays positive semi-definite) and every free pose marginalised (a dense
+// Schur complement over the poses), so the σ of a focal length includes its coupling with depth and
+// translation, that of a distortion parameter its coupling with where the points and lines may move.
+// Each kind of residual is weighted by its own measured noise: σ̂² = Σ r̃² / (m − d) over the kind's m
+// scalar residuals, d the tangent dimension of its free structure blocks (3 per point, 4 per line: a
+// 3-view line's 6 residuals against its 4 degrees of freedom make the plain RMS ~40 % low), r̃ and the
+// Jacobians with the solve's robust loss, line weight and length weights applied (Ceres' corrected
+// residuals), so an observation the loss discounts adds little information and the user's line weight
+// cancels out.
 // Covariance = σ̂²-weighted (JᵀJ)⁻¹ restricted to the intrinsics (a pseudo-inverse: a direction the data
 // do not see at all gets σ = +inf).
 //
