@@ -75,3 +75,40 @@ TEST(CliOutputTest, CoverageRecallIsAShare) {
 
 }  // namespace
 }  // namespace plucker::testing
+
+namespace plucker::testing {
+namespace {
+
+// With intrinsics freed, `run` and `refine` name each freed intrinsic the data do not determine, one
+// line each, and print no such line when all are determined (intrinsics_constraint.h): lines in the
+// middle of the frame leave the distortion at the corners undetermined (issue 18's simulation); held
+// intrinsics are not analysed at all.
+TEST(CliOutputTest, APoorlyConstrainedIntrinsicIsNamedOnOneLine) {
+  const fs::path dir = FreshTestDirectory("plucker_cli_intrinsics");
+  ASSERT_EQ(RunPlucker("simulate --quiet --scene box --views 12 --points 0 --lines 200 --camera SIMPLE_RADIAL "
+                       "--cameras 1 --output " +
+                       (dir / "sim").string())
+                .status,
+            0);
+  const std::string input = (dir / "sim/input").string();
+  const CommandResult run = RunPlucker("run --threads 1 --refine-intrinsics --refine-principal-point --input " + input +
+                                       " --output " + (dir / "out").string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto count = [](const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(run.output, "poorly constrained: "), 1u) << run.output;
+  EXPECT_NE(run.output.find("poorly constrained: camera 1 (SIMPLE_RADIAL) k = "), std::string::npos) << run.output;
+  // The focal length alone freed (and the principal point held) on the same lines: determined, nothing said.
+  const CommandResult focal = RunPlucker("refine --threads 1 --refine-focal --input " + (dir / "out").string() +
+                                         " --output " + (dir / "focal").string());
+  ASSERT_EQ(focal.status, 0) << focal.output;
+  EXPECT_EQ(count(focal.output, "poorly constrained"), 0u) << focal.output;
+  EXPECT_EQ(count(focal.output, "not analysed"), 0u) << focal.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace plucker::testing
