@@ -1,13 +1,17 @@
 // Line mapping benchmarks that are one measured run each (too slow, or not timings, for Google
 // Benchmark):
 //
-//   plucker_line_bench house [--data DIR] [--threads N] [--no-colmap] [--work DIR]
+//   plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both] [--colmap-model DIR]
+//                            [--no-colmap] [--work DIR]
 //     VGG's model house (DIR defaults to ../shared/data/vgg/model_house): map-lines end to end on its 10
 //     images (detect, match, triangulate, refine, drop, retriangulate), stage times and the scores
 //     against VGG's own line tracks (issue 11: track precision, pairwise precision and recall, reference
-//     lines recovered, line reprojection RMS); then, in the same run, Debian's COLMAP 3.8 SIFT
-//     extraction and exhaustive matching on the same images (CPU: --SiftExtraction.use_gpu 0
-//     --SiftMatching.use_gpu 0, QT_QPA_PLATFORM=offscreen), and the ratio of the two times.
+//     lines recovered, line reprojection RMS; issue 20: pure tracks, lines that are the majority of a
+//     pure track), with two camera sets: VGG's own, and the COLMAP model the tutorial builds (Debian's
+//     COLMAP 3.8: SIFT with one SIMPLE_RADIAL camera, exhaustive matching, mapper, on the CPU,
+//     QT_QPA_PLATFORM=offscreen, in --work), judged alike with VGG's cameras (segment_transfer.h). The
+//     times of COLMAP's extraction and matching in the same run give the ratio of the two times.
+//     --colmap-model DIR uses a model built before; with --no-colmap COLMAP is not run at all.
 //   plucker_line_bench ablation [--data DIR] [--threads N]
 //     Every rule of line matching switched off in turn (docs/line_matching.md): the same scores on the
 //     house (one detection, the map rebuilt per row) and on a simulated scene (detector-like segments
@@ -18,10 +22,17 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "plucker/colmap/io/reconstruction_io.h"
 #include "plucker/evaluation/line_track_scoring.h"
+#include "plucker/evaluation/segment_transfer.h"
+#include "plucker/geometry/projective_camera.h"
+#include "plucker/matching/matching_view.h"
+#include "plucker/matching/track_geometry.h"
+#include "plucker/model/model_views.h"
 #include "plucker/simulation/model_simulation.h"
 #include "plucker/simulation/simulated_detections.h"
 #include "plucker/steps/map_lines.h"
@@ -76,6 +87,137 @@ evaluation::TrackScore ScoreOnHouse(const House& house, const colmap::Reconstruc
   return evaluation::ScoreLineTracks(map, labels, &matches);
 }
 
+// One map-lines run on the house with the given cameras (`model`: cameras, poses, points) and its
+// scores, judged with VGG's cameras (segment_transfer.h) so that both camera sets face the same judge.
+struct HouseRun {
+  colmap::Reconstruction map;     // the estimate, with its own cameras
+  colmap::Reconstruction judged;  // its segments in VGG's images (segment_transfer.h)
+  evaluation::SegmentLabels labels;
+  steps::MapLinesReport report;
+  evaluation::TrackScore score;
+  double seconds = 0.0;
+};
+
+// `maps` are the model's image maps: VGG's cameras need them, and then the segments come out in VGG's
+// model pixels already; COLMAP's pixels are the images' (no maps), and its segments are taken to VGG's
+// model pixels by VGG's maps.
+bool RunHouse(const House& house, const colmap::Reconstruction& model, const colmap::ImageMaps& maps, bool vgg_cameras,
+              int threads, HouseRun* run) {
+  steps::MapLinesOptions options;
+  options.map.num_threads = threads;
+  options.detection.num_threads = threads;
+  if (getenv("XO")) options.map.matching.purity_outlier_px = atof(getenv("XO"));  // TEMP
+  if (getenv("XS")) options.map.matching.purity_separation_px = atof(getenv("XS"));  // TEMP
+  colmap::Reconstruction& map = run->map;
+  map = model;
+  const Clock::time_point start = Clock::now();
+  const Status status = steps::MapLines(&map, house.images, maps, options, nullptr, &run->report);
+  run->seconds = Seconds(start);
+  if (!status.ok()) {
+    std::cerr << "plucker_line_bench: " << status.message() << "\n";
+    return false;
+  }
+  colmap::Reconstruction& judged = run->judged;
+  colmap::LineMatches matches;
+  const Status transferred = evaluation::TransferTracksByImageName(
+      house.imported.input, vgg_cameras ? colmap::ImageMaps() : house.imported.image_maps, map,
+      &run->report.map.matching.matches, &judged, &matches);
+  if (!transferred.ok()) {
+    std::cerr << "plucker_line_bench: " << transferred.message() << "\n";
+    return false;
+  }
+  run->labels = evaluation::LabelSegmentsOnReference(house.imported.input, house.imported.reference.lines3D, judged);
+  run->score = evaluation::ScoreLineTracks(judged, run->labels, &matches);
+  return true;
+}
+
+// Distance (pinhole pixels, both endpoints, the larger) of a segment of `model` from `line`'s image.
+double SegmentLineDistance(const colmap::Reconstruction& model, const colmap::LineSegment2D& s,
+                           const PluckerLine& line) {
+  const colmap::Image& image = model.images.at(s.image_id);
+  const colmap::Camera& camera = model.cameras.at(image.camera_id);
+  const Eigen::Vector3d l = ProjectLine(model::PinholeProjection(camera, image), line);
+  return std::max(std::abs(l.dot(model::ToPinholeImage(camera, s.p1).homogeneous())),
+                  std::abs(l.dot(model::ToPinholeImage(camera, s.p2).homogeneous())));
+}
+
+// --list-impure: every judged track with a wrong member, member by member: its label, its distance from
+// the track's majority VGG line (VGG's cameras) and from the track's own line (the estimate's cameras).
+void ListImpureTracks(const HouseRun& run) {
+  // The leave-one-view-out residual of each member (line_track_purification.h), with the estimate's
+  // cameras as matching sees them.
+  std::vector<matching::MatchingView> views;
+  std::string error;
+  matching::LineMatchingOptions matching_options;
+  matching_options.min_segment_length_px = 0.0;
+  matching::BuildMatchingViews(run.map, nullptr, matching_options, &views, &error);
+  std::map<colmap::image_t, int> slot;
+  for (size_t v = 0; v < views.size(); ++v) slot[views[v].image_id] = static_cast<int>(v);
+  auto node_of = [&](const colmap::LineSegment2D& s) {
+    const int v = slot.at(s.image_id);
+    const auto& segments = views[v].segments;
+    int k = 0;
+    while (k < static_cast<int>(segments.size()) && segments[k].segment_id != s.segment_id) ++k;
+    return matching::TrackNode{v, k};
+  };
+  std::map<std::string, colmap::image_t> judged_id;
+  for (const auto& [id, image] : run.judged.images) judged_id[image.name] = id;
+  // Per track, its members as (estimate segment, judged segment).
+  std::map<colmap::line3D_t, std::vector<std::pair<colmap::LineSegment2D, colmap::LineSegment2D>>> tracks;
+  for (const auto& [key, s] : run.map.segments2D) {
+    if (!s.HasLine3D()) continue;
+    const colmap::image_t j = judged_id.at(run.map.images.at(key.first).name);
+    tracks[s.line3D_id].push_back({s, run.judged.segments2D.at({j, key.second})});
+  }
+  auto label_of = [&](const colmap::LineSegment2D& s) {
+    const auto found = run.labels.label.find({s.image_id, s.segment_id});
+    return found == run.labels.label.end() ? -1 : found->second;
+  };
+  for (const auto& [id, members] : tracks) {
+    std::map<int, int> votes;
+    for (const auto& m : members) {
+      if (label_of(m.second) >= 0) ++votes[label_of(m.second)];
+    }
+    if (votes.empty()) continue;
+    int majority = votes.begin()->first;
+    for (const auto& [label, count] : votes) {
+      if (count > votes[majority]) majority = label;
+    }
+    const auto line = run.map.lines3D.find(id);
+    std::vector<matching::TrackNode> nodes;
+    for (const auto& m : members) nodes.push_back(node_of(m.first));
+    std::sort(nodes.begin(), nodes.end());
+    std::string rows;
+    bool pure = true;
+    for (const auto& [own, s] : members) {
+      double to_label = 1e9;
+      for (const PluckerLine& l : run.labels.lines.at(majority))
+        to_label = std::min(to_label, SegmentLineDistance(run.judged, s, l));
+      const double to_own = line == run.map.lines3D.end() ? -1.0 : SegmentLineDistance(run.map, own, line->second.line);
+      const matching::TrackNode node = node_of(own);
+      std::vector<matching::TrackNode> others;
+      for (const auto& n : nodes) {
+        if (n.view != node.view) others.push_back(n);
+      }
+      PluckerLine without;
+      const double loo =
+          matching::CountTrackViews(others) >= 2 && matching::TriangulateTrackLine(views, others, &without)
+              ? matching::MaxTrackResidual(views, {node}, without)
+              : -1.0;
+      const bool correct = label_of(s) == majority || to_label <= 3.0;
+      pure &= correct;
+      char row[256];
+      std::snprintf(
+          row, sizeof(row),
+          "  %s %s segment %u: label %d, %.2f px from line %d, %.2f px from its own, %.2f px from the others'\n",
+          correct ? "  " : "!!", run.judged.images.at(s.image_id).name.c_str(), s.segment_id, label_of(s), to_label,
+          majority, to_own, loo);
+      rows += row;
+    }
+    if (!pure) std::printf("track %u (majority line %d):\n%s", id, majority, rows.c_str());
+  }
+}
+
 // The command with its wall time; -1 if it failed.
 double Timed(const std::string& command) {
   const Clock::time_point start = Clock::now();
@@ -83,65 +225,115 @@ double Timed(const std::string& command) {
   return status == 0 ? Seconds(start) : -1.0;
 }
 
+// The tutorial's COLMAP model of the images (docs/tutorial.md, section 1) in `work`, with the times of
+// feature extraction and matching; the mapper's sub-model 0. False (and a message) when COLMAP fails.
+bool BuildColmapModel(const std::string& images, const fs::path& work, int threads, double* extract, double* match,
+                      std::string* sparse) {
+  fs::remove_all(work);
+  fs::create_directories(work / "sparse");
+  const std::string db = (work / "database.db").string();
+  const std::string quiet = " >> " + (work / "colmap.log").string() + " 2>&1";
+  const std::string env = "QT_QPA_PLATFORM=offscreen colmap ";
+  const std::string t = std::to_string(threads);
+  *extract = Timed(env + "feature_extractor --database_path " + db + " --image_path " + images +
+                   " --ImageReader.single_camera 1 --ImageReader.camera_model SIMPLE_RADIAL --SiftExtraction.use_gpu 0"
+                   " --SiftExtraction.num_threads " +
+                   t + quiet);
+  *match = *extract < 0 ? -1.0
+                        : Timed(env + "exhaustive_matcher --database_path " + db +
+                                " --SiftMatching.use_gpu 0 --SiftMatching.num_threads " + t + quiet);
+  const double mapped =
+      *match < 0 ? -1.0
+                 : Timed(env + "mapper --database_path " + db + " --image_path " + images + " --output_path " +
+                         (work / "sparse").string() + " --Mapper.num_threads " + t + quiet);
+  *sparse = (work / "sparse" / "0").string();
+  if (mapped < 0 || !fs::exists(*sparse)) {
+    std::cerr << "plucker_line_bench: colmap failed (see " << (work / "colmap.log").string() << ")\n";
+    return false;
+  }
+  return true;
+}
+
+void PrintRunRow(const char* cameras, const HouseRun& run) {
+  const evaluation::TrackScore& s = run.score;
+  std::printf("| %s | %d / %d = %.3f | %d / %d | %.3f | %.3f | %d / %d | %d | %.3f px | %.2f s |\n", cameras,
+              s.pure_tracks, s.judged_tracks, s.PureFraction(), s.pure_recovered, s.labels, s.TrackPrecision(),
+              s.PairPrecision(), s.recovered, s.labels, run.report.map.lines, run.report.map.rms_px, run.seconds);
+}
+
 int HouseBench(int argc, char** argv) {
   const std::string dir = Flag(argc, argv, "--data", std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house");
   const int threads = std::atoi(Flag(argc, argv, "--threads", "2").c_str());
+  const std::string cameras = Flag(argc, argv, "--cameras", "both");
+  if (cameras != "vgg" && cameras != "colmap" && cameras != "both") {
+    std::cerr << "plucker_line_bench: --cameras must be vgg, colmap or both (not " << cameras << ")\n";
+    return 2;
+  }
   House house;
   if (!LoadHouse(dir, &house)) return 1;
-
-  steps::MapLinesOptions options;
-  options.map.num_threads = threads;
-  options.detection.num_threads = threads;
-  colmap::Reconstruction map = house.model;
-  steps::MapLinesReport report;
-  const Clock::time_point start = Clock::now();
-  const Status status = steps::MapLines(&map, house.images, house.imported.image_maps, options, nullptr, &report);
-  const double plucker_seconds = Seconds(start);
-  if (!status.ok()) {
-    std::cerr << "plucker_line_bench: " << status.message() << "\n";
-    return 1;
-  }
-  std::cout << report.Summary();
-  const evaluation::TrackScore score = ScoreOnHouse(house, map, report.map.matching.matches);
-  std::printf("\nscores against VGG's tracks: %s\n", score.Summary().c_str());
-  std::printf("\n| map-lines on the house (%d threads) | seconds |\n|---|---|\n", threads);
-  std::printf("| detection (%s, %zu segments) | %.3f |\n", options.detection.detector.c_str(),
-              report.detection.segments, report.seconds_detection);
-  std::printf("| matching (%d image pairs) | %.3f |\n", report.map.matching.image_pairs, report.map.seconds_matching);
-  std::printf("| triangulation (ml, twice) | %.3f |\n", report.map.seconds_triangulation);
-  std::printf("| refinement (Cauchy, twice) | %.3f |\n", report.map.seconds_refinement);
-  std::printf("| **total** | **%.3f** |\n", plucker_seconds);
-  std::printf(
-      "\n| track precision | pairwise precision | pairwise recall | lines recovered | line RMS "
-      "|\n|---|---|---|---|---|\n");
-  std::printf("| %.3f | %.3f | %.3f | %d / %d | %.3f px |\n", score.TrackPrecision(), score.PairPrecision(),
-              score.PairRecall(), score.recovered, score.labels, report.map.rms_px);
-
-  if (Has(argc, argv, "--no-colmap")) return 0;
-  if (std::system("command -v colmap > /dev/null 2>&1") != 0) {
-    std::cout << "\ncolmap is not on PATH: no comparison\n";
-    return 0;
-  }
+  const bool has_colmap = std::system("command -v colmap > /dev/null 2>&1") == 0;
   const fs::path work = Flag(argc, argv, "--work", (fs::temp_directory_path() / "plucker_line_bench_colmap").string());
-  fs::remove_all(work);
-  fs::create_directories(work);
-  const std::string db = (work / "database.db").string();
-  const std::string quiet = " > " + (work / "colmap.log").string() + " 2>&1";
-  const double extract = Timed("QT_QPA_PLATFORM=offscreen colmap feature_extractor --database_path " + db +
-                               " --image_path " + house.images + " --SiftExtraction.use_gpu 0" + quiet);
-  const double match = extract < 0 ? -1.0
-                                   : Timed("QT_QPA_PLATFORM=offscreen colmap exhaustive_matcher --database_path " + db +
-                                           " --SiftMatching.use_gpu 0" + quiet);
-  fs::remove_all(work);
-  if (extract < 0 || match < 0) {
-    std::cout << "\ncolmap failed (see its log): no comparison\n";
-    return 1;
+
+  HouseRun vgg_run, colmap_run;
+  bool ran_vgg = false, ran_colmap = false;
+  if (cameras != "colmap") {
+    if (!RunHouse(house, house.model, house.imported.image_maps, true, threads, &vgg_run)) return 1;
+    ran_vgg = true;
+    std::cout << "VGG's cameras:\n" << vgg_run.report.Summary();
+    std::printf("scores against VGG's tracks: %s\n", vgg_run.score.Summary().c_str());
+    if (Has(argc, argv, "--list-impure")) ListImpureTracks(vgg_run);
+    std::printf("\n| map-lines on the house, VGG's cameras (%d threads) | seconds |\n|---|---|\n", threads);
+    std::printf("| detection (edlines, %zu segments) | %.3f |\n", vgg_run.report.detection.segments,
+                vgg_run.report.seconds_detection);
+    std::printf("| matching (%d image pairs) | %.3f |\n", vgg_run.report.map.matching.image_pairs,
+                vgg_run.report.map.seconds_matching);
+    std::printf("| triangulation (ml, twice) | %.3f |\n", vgg_run.report.map.seconds_triangulation);
+    std::printf("| refinement (Cauchy, twice) | %.3f |\n", vgg_run.report.map.seconds_refinement);
+    std::printf("| **total** | **%.3f** |\n\n", vgg_run.seconds);
   }
+  // COLMAP runs (for its model and its times) unless --no-colmap; --colmap-model names a model built
+  // before (the fast loop while tuning: no COLMAP run, no time comparison).
+  double extract = -1.0, match = -1.0;
+  std::string sparse = Flag(argc, argv, "--colmap-model", "");
+  if (!Has(argc, argv, "--no-colmap")) {
+    if (!has_colmap) {
+      std::cout << "\ncolmap is not on PATH: no COLMAP model and no time comparison\n";
+    } else {
+      std::string built;
+      if (!BuildColmapModel(house.images, work, threads, &extract, &match, &built)) return 1;
+      if (sparse.empty()) sparse = built;
+    }
+  }
+  if (cameras != "vgg" && sparse.empty()) {
+    std::cout << "\nno COLMAP model (give --colmap-model DIR, or let the benchmark run colmap): VGG's cameras only\n";
+  } else if (cameras != "vgg") {
+    colmap::Reconstruction model;
+    if (const Status read = colmap::ReadModel(sparse, &model); !read.ok()) {
+      std::cerr << "plucker_line_bench: " << read.message() << "\n";
+      return 1;
+    }
+    model.segments2D.clear();
+    model.lines3D.clear();
+    if (!RunHouse(house, model, {}, false, threads, &colmap_run)) return 1;
+    ran_colmap = true;
+    std::cout << "\nCOLMAP's cameras (" << sparse << "):\n" << colmap_run.report.Summary();
+    std::printf("scores against VGG's tracks: %s\n\n", colmap_run.score.Summary().c_str());
+    if (Has(argc, argv, "--list-impure")) ListImpureTracks(colmap_run);
+  }
+  std::printf(
+      "| cameras | pure tracks | lines as the majority of a pure track | track precision | pairwise precision | "
+      "lines recovered | lines in the map | line RMS | map-lines |\n|---|---|---|---|---|---|---|---|---|\n");
+  if (ran_vgg) PrintRunRow("VGG's", vgg_run);
+  if (ran_colmap) PrintRunRow("COLMAP's", colmap_run);
+  if (extract < 0 || match < 0) return 0;
+  const double plucker_seconds = ran_colmap ? colmap_run.seconds : vgg_run.seconds;
   std::printf("\n| same run | seconds |\n|---|---|\n");
-  std::printf("| colmap feature_extractor (CPU SIFT) | %.2f |\n| colmap exhaustive_matcher (CPU) | %.2f |\n", extract,
-              match);
-  std::printf("| COLMAP total | %.2f |\n| plucker map-lines | %.2f |\n", extract + match, plucker_seconds);
-  std::printf("| **map-lines / COLMAP** | **%.3f** (target <= 0.5) |\n", plucker_seconds / (extract + match));
+  std::printf(
+      "| colmap feature_extractor (CPU SIFT, %d threads) | %.2f |\n| colmap exhaustive_matcher (CPU) | %.2f |\n",
+      threads, extract, match);
+  std::printf("| COLMAP total | %.2f |\n| plucker map-lines (%s cameras) | %.2f |\n", extract + match,
+              ran_colmap ? "COLMAP's" : "VGG's", plucker_seconds);
+  std::printf("| **map-lines / COLMAP** | **%.3f** (target <= 0.1) |\n", plucker_seconds / (extract + match));
   return 0;
 }
 
@@ -268,7 +460,8 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "house") return plucker::HouseBench(argc, argv);
   if (mode == "ablation") return plucker::Ablation(argc, argv);
-  std::cerr << "usage: plucker_line_bench house [--data DIR] [--threads N] [--no-colmap] [--work DIR]\n"
+  std::cerr << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
+               "                          [--colmap-model DIR] [--no-colmap] [--work DIR]\n"
                "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
   return 2;
 }

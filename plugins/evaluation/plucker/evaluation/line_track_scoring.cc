@@ -40,21 +40,21 @@ bool NearLabelLine(const colmap::Reconstruction& model, const SegmentLabels& lab
 }  // namespace
 
 std::string TrackScore::Summary() const {
-  char buffer[512];
+  char buffer[640];
   std::snprintf(buffer, sizeof(buffer),
                 "tracks %d (judged %d, pure %d): track precision %.3f (%lld/%lld members); pairwise precision %.3f "
-                "(%lld/%lld), recall %.3f (of %lld); matches precision %.3f (%lld/%lld); lines recovered %d of %d "
-                "(%d seen in enough images; %d duplicate tracks)",
+                "(%lld/%lld), recall %.3f (of %lld); matches precision %.3f (%lld/%lld); lines recovered %d of %d, "
+                "%d by a pure track (%d seen in enough images; %d duplicate tracks)",
                 tracks, judged_tracks, pure_tracks, TrackPrecision(), correct_members, judged_members, PairPrecision(),
                 correct_pairs, judged_pairs, PairRecall(), true_pairs, MatchPrecision(), correct_matches,
-                judged_matches, recovered, labels, labels_seen, duplicate_tracks);
+                judged_matches, recovered, labels, pure_recovered, labels_seen, duplicate_tracks);
   return buffer;
 }
 
 TrackScore ScoreLineTracks(const colmap::Reconstruction& model, const SegmentLabels& labels,
                            const colmap::LineMatches* matches, const TrackScoringOptions& options) {
   TrackScore score;
-  std::set<int> recovered;
+  std::set<int> recovered, pure_recovered;
   std::map<int, int> tracks_per_label;
   for (const auto& [id, track] : model::LineTracksFromSegments(model)) {
     ++score.tracks;
@@ -85,6 +85,7 @@ TrackScore ScoreLineTracks(const colmap::Reconstruction& model, const SegmentLab
     score.pure_tracks += pure;
     if (static_cast<int>(images.size()) >= options.min_track_views) {
       recovered.insert(majority);
+      if (pure) pure_recovered.insert(majority);
       ++tracks_per_label[majority];
     }
     for (size_t i = 0; i < track.size(); ++i) {
@@ -116,6 +117,7 @@ TrackScore ScoreLineTracks(const colmap::Reconstruction& model, const SegmentLab
     score.labels_seen += static_cast<int>(per_image.size()) >= options.min_track_views;
   }
   score.recovered = static_cast<int>(recovered.size());
+  score.pure_recovered = static_cast<int>(pure_recovered.size());
   for (const auto& [label, count] : tracks_per_label) score.duplicate_tracks += count - 1;
   if (matches) {
     for (const colmap::LineMatch& m : *matches) {

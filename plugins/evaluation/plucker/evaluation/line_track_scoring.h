@@ -20,8 +20,9 @@ namespace evaluation {
 //    both are labelled and correct when the labels agree. Recall = correct pairs / all pairs of
 //    labelled segments in different images with the same label;
 //  - a label is recovered when it is the label of some judged track with at least `min_track_views`
-//    images; `labels` counts the reference lines (labels), `labels_seen` those with labelled segments in
-//    at least `min_track_views` images (the ones a matcher could recover).
+//    images, and recovered pure when that track is pure (issue 20: a line a user can trust); `labels` counts the
+//    reference lines (labels), `labels_seen` those with labelled segments in at least `min_track_views` images (the
+//    ones a matcher could recover).
 // The same pairwise rule is applied to a list of matches (line_matches.txt) when given.
 struct TrackScore {
   int tracks = 0;
@@ -37,8 +38,10 @@ struct TrackScore {
   int labels = 0;
   int labels_seen = 0;
   int recovered = 0;
+  int pure_recovered = 0;    // labels that are the majority of a pure judged track in ≥ min_track_views images
   int duplicate_tracks = 0;  // judged tracks beyond the first for a label (a line split into tracks)
 
+  double PureFraction() const { return judged_tracks ? double(pure_tracks) / judged_tracks : 0.0; }
   double TrackPrecision() const { return judged_members ? double(correct_members) / judged_members : 0.0; }
   double PairPrecision() const { return judged_pairs ? double(correct_pairs) / judged_pairs : 0.0; }
   double PairRecall() const { return true_pairs ? double(correct_pairs) / true_pairs : 0.0; }

@@ -81,6 +81,11 @@ struct LineMatchingOptions {
   bool merge_duplicate_tracks = true;
   bool remove_ambiguous_segments = true;
   bool complete_tracks = true;
+  // Last pass (line_track_purification.h): a member that the line of its track's other views misses by
+  // more than purity_outlier_px leaves (0: no test); a member within purity_separation_px of another
+  // track's line (a parallel edge) leaves (0: no test).
+  double purity_outlier_px = 2.5;
+  double purity_separation_px = 3.0;
 
   // Results do not depend on it.
   int num_threads = 1;

@@ -59,6 +59,16 @@ void KeepBestByOverlap(int k, std::vector<LineCandidate>* candidates) {
   candidates->resize(out);
 }
 
+double MedianPointError(const std::vector<MatchingView>& views) {
+  std::vector<double> errors;
+  for (const MatchingView& view : views) {
+    if (view.point_error_px >= 0.0) errors.push_back(view.point_error_px);
+  }
+  if (errors.empty()) return -1.0;
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  return errors[errors.size() / 2];
+}
+
 struct PairResult {
   std::vector<LineCandidate> accepted;
   CandidateStats candidates;
@@ -96,6 +106,12 @@ std::string LineMatchingReport::Summary() const {
                 "  consolidation: %d duplicate tracks merged, %d ambiguous segments removed, %d free segments added\n",
                 consolidation.merged_duplicates, consolidation.ambiguous_removed, consolidation.completed);
   out += buffer;
+  std::snprintf(buffer, sizeof(buffer),
+                "  purity: %d members the rest of their track misses removed (%d moved to another track), %d on a "
+                "parallel track's line removed; the cameras fit their points to %.2f px (median)\n",
+                purification.outliers_removed, purification.outliers_moved, purification.ambiguous_removed,
+                median_point_error_px);
+  out += buffer;
   std::snprintf(buffer, sizeof(buffer), "  time: %.3f s (candidates, verification, selection %.3f s; tracks %.3f s)\n",
                 seconds_total, seconds_candidates, seconds_tracks);
   out += buffer;
@@ -112,6 +128,7 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
   report->images = static_cast<int>(views.size());
   report->segments = static_cast<int>(model->segments2D.size());
   for (const MatchingView& view : views) report->segments_used += static_cast<int>(view.segments.size());
+  report->median_point_error_px = MedianPointError(views);
   if (!model->lines3D.empty() || std::any_of(model->segments2D.begin(), model->segments2D.end(),
                                              [](const auto& s) { return s.second.HasLine3D(); })) {
     report->warnings.push_back("the input's line tracks (LINE3D_IDs, lines3D) are replaced by the matched ones");
@@ -173,6 +190,7 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
   const double tracks_start = Now();
   std::vector<std::vector<TrackNode>> tracks = BuildLineTracks(views, pairwise, options, &report->tracks);
   ConsolidateLineTracks(views, neighbors, options, &tracks, &report->consolidation);
+  PurifyLineTracks(views, neighbors, options, &tracks, &report->purification);
   const std::vector<std::vector<int>> track = NumberTracks(views, tracks, options, &report->tracks);
   report->seconds_tracks = Now() - tracks_start;
 

@@ -11,6 +11,8 @@
 //   5. selection    mutual best, uniqueness margin, LBD distance (match_selection.h)
 //   6. tracks       union–find with the same-image and reprojection checks (line_track_builder.h)
 //   7. consolidation duplicates merged, ambiguous segments out, free segments in (line_track_consolidation.h)
+//   8. purification  members the rest of their track disagrees with, or a parallel track explains too, out
+//                   (line_track_purification.h)
 // Steps 3–5 run per image pair in parallel; each pair writes only its own results and step 6 runs in
 // a fixed order, so the output is the same for any thread count.
 //
@@ -34,6 +36,7 @@
 #include "plucker/matching/line_matching_options.h"
 #include "plucker/matching/line_track_builder.h"
 #include "plucker/matching/line_track_consolidation.h"
+#include "plucker/matching/line_track_purification.h"
 #include "plucker/matching/match_selection.h"
 
 namespace plucker {
@@ -53,6 +56,8 @@ struct LineMatchingReport {
   SelectionStats selection;
   TrackBuildStats tracks;
   TrackConsolidationStats consolidation;
+  TrackPurificationStats purification;
+  double median_point_error_px = -1.0;  // over the views' point_error_px (matching_view.h); −1: no points
   // The accepted pairwise matches (line_matches.txt), in the order of image pairs and segments.
   colmap::LineMatches matches;
   double seconds_candidates = 0.0;  // steps 3–5

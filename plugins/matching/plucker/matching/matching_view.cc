@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/model/model_views.h"
@@ -21,6 +22,48 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 }
 
 std::string ImageName(colmap::image_t id) { return "image " + std::to_string(id); }
+
+// Per view, the depth range of its 3D points (MatchingView::min_depth, max_depth; when
+// depth_range_factor > 0) and their median reprojection error (point_error_px).
+void SetPointDepthsAndErrors(const colmap::Reconstruction& model, const std::map<colmap::image_t, size_t>& slot,
+                             const LineMatchingOptions& options, std::vector<MatchingView>* views) {
+  std::vector<std::vector<double>> depths(views->size()), errors(views->size());
+  for (const auto& [id, point] : model.points3D) {
+    if (!point.xyz.allFinite()) continue;
+    for (const colmap::TrackElement& element : point.track) {
+      const auto found = slot.find(element.image_id);
+      if (found == slot.end()) continue;
+      const MatchingView& view = (*views)[found->second];
+      const double depth = view.Depth(point.xyz);
+      depths[found->second].push_back(depth);
+      const colmap::Image& image = model.images.at(element.image_id);
+      if (depth <= 0.0 || element.point2D_idx >= image.points2D.size()) continue;
+      const Eigen::Vector2d observed =
+          model::ToPinholeImage(model.cameras.at(image.camera_id), image.points2D[element.point2D_idx].xy);
+      const double error = (view.Project(point.xyz) - observed).norm();
+      if (std::isfinite(error)) errors[found->second].push_back(error);
+    }
+  }
+  for (size_t v = 0; v < views->size(); ++v) {
+    std::vector<double>& e = errors[v];
+    if (e.size() >= 10) {
+      std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
+      (*views)[v].point_error_px = e[e.size() / 2];
+    }
+    if (!(options.depth_range_factor > 0.0)) continue;
+    std::vector<double>& d = depths[v];
+    d.erase(std::remove_if(d.begin(), d.end(), [](double z) { return !(z > 0.0); }), d.end());
+    if (d.size() < 10) continue;  // too few points to say where the scene is
+    // The 2nd and 98th percentiles, so that a few stray points do not widen the range.
+    const size_t lo = d.size() / 50, hi = d.size() - 1 - d.size() / 50;
+    std::nth_element(d.begin(), d.begin() + lo, d.end());
+    const double near = d[lo];
+    std::nth_element(d.begin(), d.begin() + hi, d.end());
+    const double far = d[hi];
+    (*views)[v].min_depth = near / options.depth_range_factor;
+    (*views)[v].max_depth = far * options.depth_range_factor;
+  }
+}
 
 }  // namespace
 
@@ -89,29 +132,7 @@ bool BuildMatchingViews(const colmap::Reconstruction& model, const colmap::LineD
     if (descriptors) s.descriptor = &descriptors->at(key.first).at(key.second);
     view.segments.push_back(s);
   }
-  if (options.depth_range_factor > 0.0) {
-    std::vector<std::vector<double>> depths(views->size());
-    for (const auto& [id, point] : model.points3D) {
-      if (!point.xyz.allFinite()) continue;
-      for (const colmap::TrackElement& element : point.track) {
-        const auto found = slot.find(element.image_id);
-        if (found != slot.end()) depths[found->second].push_back((*views)[found->second].Depth(point.xyz));
-      }
-    }
-    for (size_t v = 0; v < views->size(); ++v) {
-      std::vector<double>& d = depths[v];
-      d.erase(std::remove_if(d.begin(), d.end(), [](double z) { return !(z > 0.0); }), d.end());
-      if (d.size() < 10) continue;  // too few points to say where the scene is
-      // The 2nd and 98th percentiles, so that a few stray points do not widen the range.
-      const size_t lo = d.size() / 50, hi = d.size() - 1 - d.size() / 50;
-      std::nth_element(d.begin(), d.begin() + lo, d.end());
-      const double near = d[lo];
-      std::nth_element(d.begin(), d.begin() + hi, d.end());
-      const double far = d[hi];
-      (*views)[v].min_depth = near / options.depth_range_factor;
-      (*views)[v].max_depth = far * options.depth_range_factor;
-    }
-  }
+  SetPointDepthsAndErrors(model, slot, options, views);
   for (MatchingView& view : *views) {
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> endpoints;
     endpoints.reserve(view.segments.size());

@@ -47,6 +47,10 @@ struct MatchingView {
   // (0 and ∞ when the image sees no points or the rule is off): where its lines can be.
   double min_depth = 0.0;
   double max_depth = std::numeric_limits<double>::infinity();
+  // How well this camera fits the model's 3D points: the median distance (pinhole pixels) between the
+  // points it sees and their observations; −1 when it sees fewer than 10. The gates that adapt to the
+  // model's accuracy (ModelAccuracy, line_matching_options.h) are scaled by it.
+  double point_error_px = -1.0;
   // Segments at least min_segment_length_px long (in the pinhole image), by ascending SEGMENT_ID.
   std::vector<MatchingSegment> segments;
   ImageSegmentIndex index;  // over `segments`
