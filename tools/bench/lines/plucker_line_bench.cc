@@ -106,8 +106,6 @@ bool RunHouse(const House& house, const colmap::Reconstruction& model, const col
   steps::MapLinesOptions options;
   options.map.num_threads = threads;
   options.detection.num_threads = threads;
-  if (getenv("XO")) options.map.matching.purity_outlier_px = atof(getenv("XO"));  // TEMP
-  if (getenv("XS")) options.map.matching.purity_separation_px = atof(getenv("XS"));  // TEMP
   colmap::Reconstruction& map = run->map;
   map = model;
   const Clock::time_point start = Clock::now();

@@ -58,6 +58,15 @@ void RemoveInconsistentMembers(const std::vector<MatchingView>& views, double ga
   }
 }
 
+// `track` without the members in `gone`.
+std::vector<TrackNode> Without(const std::vector<TrackNode>& track, const std::set<TrackNode>& gone) {
+  std::vector<TrackNode> rest;
+  for (const TrackNode& n : track) {
+    if (!gone.count(n)) rest.push_back(n);
+  }
+  return rest;
+}
+
 // A track's line and 3D extent projected into one view.
 struct ProjectedTrack {
   int track = 0;
@@ -169,6 +178,9 @@ void PurifyLineTracks(const std::vector<MatchingView>& views, const NeighborView
             found = one_line.emplace(key, same).first;
           }
           if (found->second) continue;
+          // A member leaves only while its track keeps min_track_views views: purification costs no line
+          // of the map (a short track's doubtful member is the refinement's outlier drop's to judge).
+          if (CountTrackViews(Without(Without((*tracks)[t], ambiguous), {n})) < options.min_track_views) break;
           ambiguous.insert(n);
           break;
         }

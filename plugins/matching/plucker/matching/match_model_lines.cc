@@ -8,6 +8,7 @@
 
 #include "plucker/base/parallel_for.h"
 #include "plucker/matching/matching_view.h"
+#include "plucker/matching/model_accuracy.h"
 #include "plucker/matching/neighbor_views.h"
 #include "plucker/matching/third_view_support.h"
 
@@ -59,16 +60,6 @@ void KeepBestByOverlap(int k, std::vector<LineCandidate>* candidates) {
   candidates->resize(out);
 }
 
-double MedianPointError(const std::vector<MatchingView>& views) {
-  std::vector<double> errors;
-  for (const MatchingView& view : views) {
-    if (view.point_error_px >= 0.0) errors.push_back(view.point_error_px);
-  }
-  if (errors.empty()) return -1.0;
-  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
-  return errors[errors.size() / 2];
-}
-
 struct PairResult {
   std::vector<LineCandidate> accepted;
   CandidateStats candidates;
@@ -106,11 +97,12 @@ std::string LineMatchingReport::Summary() const {
                 "  consolidation: %d duplicate tracks merged, %d ambiguous segments removed, %d free segments added\n",
                 consolidation.merged_duplicates, consolidation.ambiguous_removed, consolidation.completed);
   out += buffer;
-  std::snprintf(buffer, sizeof(buffer),
-                "  purity: %d members the rest of their track misses removed (%d moved to another track), %d on a "
-                "parallel track's line removed; the cameras fit their points to %.2f px (median)\n",
-                purification.outliers_removed, purification.outliers_moved, purification.ambiguous_removed,
-                median_point_error_px);
+  std::snprintf(
+      buffer, sizeof(buffer),
+      "  purity: %d members the rest of their track misses removed (%d moved to another track), %d on a "
+      "parallel track's line removed; the cameras fit their points to %.2f px (median), gates scaled by %.2f\n",
+      purification.outliers_removed, purification.outliers_moved, purification.ambiguous_removed, median_point_error_px,
+      gate_scale);
   out += buffer;
   std::snprintf(buffer, sizeof(buffer), "  time: %.3f s (candidates, verification, selection %.3f s; tracks %.3f s)\n",
                 seconds_total, seconds_candidates, seconds_tracks);
@@ -119,16 +111,20 @@ std::string LineMatchingReport::Summary() const {
 }
 
 bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
-                     const LineMatchingOptions& options, LineMatchingReport* report,
+                     const LineMatchingOptions& options_in, LineMatchingReport* report,
                      const std::function<void(int done, int total)>& progress) {
   *report = LineMatchingReport();
   const double start = Now();
   std::vector<MatchingView> views;
-  if (!BuildMatchingViews(*model, descriptors, options, &views, &report->message)) return false;
+  if (!BuildMatchingViews(*model, descriptors, options_in, &views, &report->message)) return false;
   report->images = static_cast<int>(views.size());
   report->segments = static_cast<int>(model->segments2D.size());
   for (const MatchingView& view : views) report->segments_used += static_cast<int>(view.segments.size());
-  report->median_point_error_px = MedianPointError(views);
+  // From here on every stage uses the gates of this model's accuracy.
+  const ModelAccuracy accuracy = MeasureModelAccuracy(views, options_in);
+  report->median_point_error_px = accuracy.point_error_px;
+  report->gate_scale = accuracy.gate_scale;
+  const LineMatchingOptions options = ScaleGates(options_in, accuracy.gate_scale);
   if (!model->lines3D.empty() || std::any_of(model->segments2D.begin(), model->segments2D.end(),
                                              [](const auto& s) { return s.second.HasLine3D(); })) {
     report->warnings.push_back("the input's line tracks (LINE3D_IDs, lines3D) are replaced by the matched ones");

@@ -57,7 +57,8 @@ struct LineMatchingReport {
   TrackBuildStats tracks;
   TrackConsolidationStats consolidation;
   TrackPurificationStats purification;
-  double median_point_error_px = -1.0;  // over the views' point_error_px (matching_view.h); −1: no points
+  double median_point_error_px = -1.0;  // over the views' point_error_px (model_accuracy.h); −1: no points
+  double gate_scale = 1.0;              // the pixel gates' factor from it (model_accuracy.h)
   // The accepted pairwise matches (line_matches.txt), in the order of image pairs and segments.
   colmap::LineMatches matches;
   double seconds_candidates = 0.0;  // steps 3–5
