@@ -16,6 +16,7 @@
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/opencv/image_file.h"
 #include "plucker/opencv/model_overlay.h"
+#include "plucker/opencv/track_overlay.h"
 #endif
 
 namespace plucker::cli {
@@ -28,6 +29,7 @@ struct OverlayArgs {
   std::string output;
   bool overwrite = false;
   bool quiet = false;
+  long long track = -1;  // --track: one LINE3D_ID, drawn alone (track_overlay.h); −1: the whole model
 };
 
 int Overlay(const OverlayArgs& args) {
@@ -50,6 +52,16 @@ int Overlay(const OverlayArgs& args) {
     std::cerr << "plucker overlay: " << status.message() << "\n";
     return 1;
   }
+  const colmap::line3D_t track = static_cast<colmap::line3D_t>(args.track);
+  if (args.track >= 0) {
+    int members = 0;
+    for (const auto& [key, segment] : model.segments2D) members += segment.HasLine3D() && segment.line3D_id == track;
+    if (members == 0 && !model.lines3D.count(track)) {
+      std::cerr << "plucker overlay: --track " << args.track << ": no segment of " << model_dir
+                << " has that LINE3D_ID and lines3D has no such line\n";
+      return 1;
+    }
+  }
   int written = 0, missing = 0;
   for (const auto& [id, image] : model.images) {
     const std::string path = images + "/" + image.name;
@@ -64,9 +76,18 @@ int Overlay(const OverlayArgs& args) {
     }
     cv::Mat canvas = original.clone();
     const auto map = maps.find(id);
-    const opencv::OverlayStats stats =
-        opencv::DrawModelOverlay(model, id, map == maps.end() ? nullptr : &map->second, &canvas);
-    canvas = opencv::WithOverlayLegend(canvas);  // a band below the image says what each mark is
+    const colmap::ImageMap* image_map = map == maps.end() ? nullptr : &map->second;
+    std::string what;
+    if (args.track >= 0) {
+      const opencv::TrackOverlayStats stats = opencv::DrawTrackOverlay(model, track, id, image_map, &canvas);
+      what = "track " + std::to_string(args.track) + ": " + std::to_string(stats.members) + " members of " +
+             std::to_string(stats.segments) + " segments, " + (stats.line_drawn ? "its line drawn" : "no 3D line");
+    } else {
+      const opencv::OverlayStats stats = opencv::DrawModelOverlay(model, id, image_map, &canvas);
+      canvas = opencv::WithOverlayLegend(canvas);  // a band below the image says what each mark is
+      what = std::to_string(stats.segments) + " segments, " + std::to_string(stats.tracked_segments) + " in tracks, " +
+             std::to_string(stats.lines) + " lines, " + std::to_string(stats.points) + " points";
+    }
     std::vector<uchar> png;
     if (!cv::imencode(".png", canvas, png)) {
       std::cerr << "plucker overlay: cannot encode " << image.name << "\n";
@@ -80,8 +101,7 @@ int Overlay(const OverlayArgs& args) {
     }
     ++written;
     if (!args.quiet) {
-      std::cerr << "overlay: " << image.name << ".png (" << stats.segments << " segments, " << stats.tracked_segments
-                << " in tracks, " << stats.lines << " lines, " << stats.points << " points)\n";
+      std::cerr << "overlay: " << image.name << ".png (" << what << ")\n";
     }
   }
   if (written == 0) {
@@ -105,6 +125,9 @@ Command AddOverlay(CLI::App* plucker) {
       "reprojected points as red crosses; a band below the image is the legend. Labels do not overlap (one\n"
       "that fits nowhere free beside its segment is left out). Uses image_maps.txt beside the model when\n"
       "present (import-vgg writes it).\n"
+      "--track ID draws one line track alone, to look at one that seems wrong: every segment thin grey, the\n"
+      "track's members thick in its colour with their SEGMENT_IDs, and its 3D line (when triangulated)\n"
+      "reprojected in every image, also those where the track has no member; no legend band.\n"
       "Needs the OpenCV plugin (plugins/opencv).");
   auto args = std::make_shared<OverlayArgs>();
   sub->add_option("--model", args->model, "the model directory to draw")->required()->type_name("DIR");
@@ -112,6 +135,9 @@ Command AddOverlay(CLI::App* plucker) {
   sub->add_option("--output", args->output, "the directory for the PNGs (must be empty or absent unless --overwrite)")
       ->required()
       ->type_name("DIR");
+  sub->add_option("--track", args->track, "draw only this line track (LINE3D_ID) and its reprojected line")
+      ->type_name("ID")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("--overwrite", args->overwrite, "write into a non-empty output directory, replacing its PNGs");
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return Overlay(*args); }};

@@ -29,7 +29,10 @@ void SplitByView(const std::vector<TrackNode>& track, int view, std::vector<Trac
 void RemoveInconsistentMembers(const std::vector<MatchingView>& views, double gate, int min_views,
                                std::vector<TrackNode>* track, std::vector<TrackNode>* removed) {
   std::vector<TrackNode> in_view, others;
-  while (CountTrackViews(*track) > min_views) {
+  // Down to min_views + 1 views, not min_views: the refinement's outlier drop (steps/line_map.h) may
+  // still take one view, and a track left at the minimum would then be dissolved (measured on the house:
+  // three lines of the map lost on COLMAP's cameras, none gained in purity).
+  while (CountTrackViews(*track) > min_views + 1) {
     double worst = gate;
     std::vector<TrackNode> worst_members;
     for (size_t k = 0; k < track->size(); ++k) {

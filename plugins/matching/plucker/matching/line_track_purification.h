@@ -21,7 +21,7 @@ struct TrackPurificationStats {
 //     (TriangulateTrackLine, at least two of them) misses by more than purity_outlier_px is not an
 //     image of that line, however well the line of all members fits it (with two or three wide-baseline
 //     views a wrong member pulls the line onto itself). The worst view goes first, then the line is
-//     fitted again, while the track keeps three views. A removed member that lies on exactly one other
+//     fitted again, while the track keeps min_track_views + 1 views. A removed member that lies on exactly one other
 //     track (within max_track_reprojection_px, TracksMayMerge) moves there.
 //  2. Parallel neighbours: a member both of whose endpoints lie within purity_separation_px of the
 //     projected line (and extent) of another track — a different edge, 3–5 px away in most views, that

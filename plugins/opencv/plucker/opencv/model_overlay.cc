@@ -40,6 +40,8 @@ uint64_t Mix(uint64_t x) {
   return x ^ (x >> 31);
 }
 
+}  // namespace
+
 void DrawReprojectedLine(const colmap::Line3D& line, const colmap::Image& image, const colmap::Camera& camera,
                          const colmap::ImageMap* map, const cv::Scalar& color, cv::Mat* bgr) {
   // The 3D segment, sampled: under distortion its image is a curve.
@@ -60,6 +62,8 @@ void DrawReprojectedLine(const colmap::Line3D& line, const colmap::Image& image,
     have_previous = true;
   }
 }
+
+namespace {
 
 constexpr int kLabelFont = cv::FONT_HERSHEY_PLAIN;
 constexpr double kLabelScale = 0.9;

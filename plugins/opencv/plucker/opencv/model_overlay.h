@@ -38,6 +38,11 @@ OverlayStats DrawModelOverlay(const colmap::Reconstruction& model, colmap::image
 // keypoints and the reprojected points. The band's height is returned in `band_height` (may be null).
 cv::Mat WithOverlayLegend(const cv::Mat& overlay, int* band_height = nullptr);
 
+// `line`'s 3D extent P1–P2 in `image`, 1 px in `color`, sampled so that lens distortion bends it; the parts
+// behind the camera are left out. `map` as for DrawModelOverlay.
+void DrawReprojectedLine(const colmap::Line3D& line, const colmap::Image& image, const colmap::Camera& camera,
+                         const colmap::ImageMap* map, const cv::Scalar& color, cv::Mat* bgr);
+
 // A bright, saturated BGR colour that depends on the id alone (a hash of it), so that a track has one
 // colour in every image and in every run; neighbouring ids get unrelated hues.
 cv::Scalar TrackColor(colmap::line3D_t line3D_id);
