@@ -75,6 +75,9 @@ TEST(LineTrackScoringTest, CountsFollowTheRules) {
   EXPECT_EQ(score.labels, 2);
   EXPECT_EQ(score.labels_seen, 1);  // label 1 is seen in two images only
   EXPECT_EQ(score.recovered, 2);
+  // Label 0 is the majority of the pure track 1; label 1 only of the impure track 2.
+  EXPECT_EQ(score.pure_recovered, 1);
+  EXPECT_DOUBLE_EQ(score.PureFraction(), 0.5);
   EXPECT_EQ(score.duplicate_tracks, 0);
   EXPECT_NE(score.Summary().find("track precision 0.857"), std::string::npos) << score.Summary();
 

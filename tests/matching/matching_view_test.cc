@@ -56,6 +56,21 @@ TEST(MatchingViewTest, FundamentalMatrixMapsPointsToTheirEpipolarLines) {
   }
 }
 
+// Exact points fit their cameras to rounding; every observation moved by (0.6, 0.8) px — 1 px — makes
+// each image's median point error 1 px (PINHOLE: the pinhole image is the image).
+TEST(MatchingViewTest, PointErrorIsTheMedianReprojectionErrorOfTheImagesPoints) {
+  simulation::SimulatedDetections sim = SimulateDetections(Scene("planes", 4, 10), CleanDetections());
+  ASSERT_GT(sim.model.points3D.size(), 100u);
+  for (const MatchingView& view : testing::Views(sim.model)) EXPECT_NEAR(view.point_error_px, 0.0, 1e-6);
+  for (auto& [id, image] : sim.model.images) {
+    for (colmap::Point2D& point : image.points2D) point.xy += Eigen::Vector2d(0.6, 0.8);
+  }
+  for (const MatchingView& view : testing::Views(sim.model)) EXPECT_NEAR(view.point_error_px, 1.0, 1e-6);
+  // Without points, no error is claimed.
+  sim.model.points3D.clear();
+  for (const MatchingView& view : testing::Views(sim.model)) EXPECT_EQ(view.point_error_px, -1.0);
+}
+
 TEST(MatchingViewTest, ShortSegmentsAreLeftOut) {
   simulation::SimulatedDetections sim = SimulateDetections(Scene("planes", 3, 10), CleanDetections());
   auto& segment = sim.model.segments2D.begin()->second;

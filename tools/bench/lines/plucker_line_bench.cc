@@ -100,12 +100,17 @@ struct HouseRun {
 
 // `maps` are the model's image maps: VGG's cameras need them, and then the segments come out in VGG's
 // model pixels already; COLMAP's pixels are the images' (no maps), and its segments are taken to VGG's
-// model pixels by VGG's maps.
+// model pixels by VGG's maps. `purify` false: the purification pass off (line_track_purification.h), the
+// matcher as it was before issue 20.
 bool RunHouse(const House& house, const colmap::Reconstruction& model, const colmap::ImageMaps& maps, bool vgg_cameras,
-              int threads, HouseRun* run) {
+              int threads, HouseRun* run, bool purify = true) {
   steps::MapLinesOptions options;
   options.map.num_threads = threads;
   options.detection.num_threads = threads;
+  if (!purify) {
+    options.map.matching.purity_outlier_px = 0.0;
+    options.map.matching.purity_separation_px = 0.0;
+  }
   colmap::Reconstruction& map = run->map;
   map = model;
   const Clock::time_point start = Clock::now();
@@ -272,10 +277,13 @@ int HouseBench(int argc, char** argv) {
   const bool has_colmap = std::system("command -v colmap > /dev/null 2>&1") == 0;
   const fs::path work = Flag(argc, argv, "--work", (fs::temp_directory_path() / "plucker_line_bench_colmap").string());
 
-  HouseRun vgg_run, colmap_run;
+  HouseRun vgg_run, colmap_run, vgg_before, colmap_before;
   bool ran_vgg = false, ran_colmap = false;
   if (cameras != "colmap") {
-    if (!RunHouse(house, house.model, house.imported.image_maps, true, threads, &vgg_run)) return 1;
+    if (!RunHouse(house, house.model, house.imported.image_maps, true, threads, &vgg_run) ||
+        !RunHouse(house, house.model, house.imported.image_maps, true, threads, &vgg_before, false)) {
+      return 1;
+    }
     ran_vgg = true;
     std::cout << "VGG's cameras:\n" << vgg_run.report.Summary();
     std::printf("scores against VGG's tracks: %s\n", vgg_run.score.Summary().c_str());
@@ -312,7 +320,10 @@ int HouseBench(int argc, char** argv) {
     }
     model.segments2D.clear();
     model.lines3D.clear();
-    if (!RunHouse(house, model, {}, false, threads, &colmap_run)) return 1;
+    if (!RunHouse(house, model, {}, false, threads, &colmap_run) ||
+        !RunHouse(house, model, {}, false, threads, &colmap_before, false)) {
+      return 1;
+    }
     ran_colmap = true;
     std::cout << "\nCOLMAP's cameras (" << sparse << "):\n" << colmap_run.report.Summary();
     std::printf("scores against VGG's tracks: %s\n\n", colmap_run.score.Summary().c_str());
@@ -321,7 +332,9 @@ int HouseBench(int argc, char** argv) {
   std::printf(
       "| cameras | pure tracks | lines as the majority of a pure track | track precision | pairwise precision | "
       "lines recovered | lines in the map | line RMS | map-lines |\n|---|---|---|---|---|---|---|---|---|\n");
+  if (ran_vgg) PrintRunRow("VGG's, without purification", vgg_before);
   if (ran_vgg) PrintRunRow("VGG's", vgg_run);
+  if (ran_colmap) PrintRunRow("COLMAP's, without purification", colmap_before);
   if (ran_colmap) PrintRunRow("COLMAP's", colmap_run);
   if (extract < 0 || match < 0) return 0;
   const double plucker_seconds = ran_colmap ? colmap_run.seconds : vgg_run.seconds;
@@ -369,6 +382,9 @@ std::vector<Rule> Rules() {
       {"ambiguous-segment removal", [](O* o) { o->matching.remove_ambiguous_segments = false; }},
       {"track completion", [](O* o) { o->matching.complete_tracks = false; }},
       {"outlier drop after refinement", [](O* o) { o->max_segment_error_px = 1e9; }},
+      {"purification: leave one view out", [](O* o) { o->matching.purity_outlier_px = 0.0; }},
+      {"purification: parallel neighbours", [](O* o) { o->matching.purity_separation_px = 0.0; }},
+      {"gates from the model's accuracy", [](O* o) { o->matching.adapt_to_model_accuracy = false; }},
   };
 }
 
