@@ -139,6 +139,10 @@ false flag switches a rule off. num_threads 0 means one per hardware thread; res
       .def_rw("merge_duplicate_tracks", &O::merge_duplicate_tracks)
       .def_rw("remove_ambiguous_segments", &O::remove_ambiguous_segments)
       .def_rw("complete_tracks", &O::complete_tracks)
+      .def_rw("purity_outlier_px", &O::purity_outlier_px)
+      .def_rw("purity_separation_px", &O::purity_separation_px)
+      .def_rw("adapt_to_model_accuracy", &O::adapt_to_model_accuracy)
+      .def_rw("reference_point_error_px", &O::reference_point_error_px)
       .def_rw("num_threads", &O::num_threads);
 
   nb::class_<MatchingResult>(m, "LineMatchingResult", "What match_lines did.")
