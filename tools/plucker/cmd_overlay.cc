@@ -135,9 +135,9 @@ Command AddOverlay(CLI::App* plucker) {
   sub->add_option("--output", args->output, "the directory for the PNGs (must be empty or absent unless --overwrite)")
       ->required()
       ->type_name("DIR");
-  sub->add_option("--track", args->track, "draw only this line track (LINE3D_ID) and its reprojected line")
-      ->type_name("ID")
-      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--track", args->track,
+                  "draw only this line track (LINE3D_ID) and its reprojected line (negative: the whole model)")
+      ->type_name("ID");
   sub->add_flag("--overwrite", args->overwrite, "write into a non-empty output directory, replacing its PNGs");
   AddQuietFlag(sub, &args->quiet);
   return {sub, [args] { return Overlay(*args); }};

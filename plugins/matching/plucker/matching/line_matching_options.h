@@ -84,7 +84,7 @@ struct LineMatchingOptions {
   // Last pass (line_track_purification.h): a member that the line of its track's other views misses by
   // more than purity_outlier_px leaves (0: no test); a member within purity_separation_px of another
   // track's line (a parallel edge) leaves (0: no test).
-  double purity_outlier_px = 1.5;
+  double purity_outlier_px = 2.5;
   double purity_separation_px = 3.0;
 
   // ---- Model accuracy (model_accuracy.h)
