@@ -13,7 +13,7 @@
 //   7. consolidation duplicates merged, ambiguous segments out, free segments in (line_track_consolidation.h)
 //   8. purification  members the rest of their track disagrees with, or a parallel track explains too, out
 //                   (line_track_purification.h)
-// Steps 3–5 run per image pair in parallel; each pair writes only its own results and step 6 runs in
+// Steps 3–5 run per image pair in parallel; each pair writes only its own results and steps 6–8 run in
 // a fixed order, so the output is the same for any thread count.
 //
 // Example:
@@ -33,11 +33,14 @@
 #include "plucker/colmap/scene/line_match.h"
 #include "plucker/colmap/scene/reconstruction.h"
 #include "plucker/matching/epipolar_candidates.h"
+#include "plucker/matching/image_pair_matching.h"
 #include "plucker/matching/line_matching_options.h"
 #include "plucker/matching/line_track_builder.h"
 #include "plucker/matching/line_track_consolidation.h"
 #include "plucker/matching/line_track_purification.h"
 #include "plucker/matching/match_selection.h"
+#include "plucker/matching/matching_view.h"
+#include "plucker/matching/neighbor_views.h"
 
 namespace plucker {
 namespace matching {
@@ -77,6 +80,29 @@ struct LineMatchingReport {
 bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptors* descriptors,
                      const LineMatchingOptions& options, LineMatchingReport* report,
                      const std::function<void(int done, int total)>& progress = {});
+
+// MatchModelLines in its three stages, for callers that run steps 3–5 elsewhere (a cluster runner:
+// plucker/steps/map_lines_tasks.h); MatchModelLines is these three calls, so both give the same output.
+//   1. PrepareLineMatching: views and neighbours (steps 1–2), and the options with the gates scaled to
+//      the model's accuracy (model_accuracy.h) as setup.options; false with report->message on bad input.
+//   2. for each pair p of setup.neighbors.pairs, in any order and anywhere:
+//        results[p] = MatchImagePair(setup.views, v, w, SupportViews(setup.neighbors, v, w, ...), setup.options)
+//      (image_pair_matching.h): setup.options, not the caller's, so that a pair is gated as MatchModelLines
+//      gates it;
+//   3. FinishLineMatching: the results in pair order → tracks (steps 6–8, which need every pair's
+//      matches: they run here, on the caller's side), written into the model as MatchModelLines writes
+//      them, and the report completed.
+// The views point into `descriptors`, which must outlive the setup.
+struct LineMatchingSetup {
+  std::vector<MatchingView> views;
+  NeighborViews neighbors;
+  LineMatchingOptions options;  // the caller's, gates scaled (ScaleGates): what steps 3–8 use
+  double start_seconds = 0.0;   // for report->seconds_total
+};
+bool PrepareLineMatching(const colmap::Reconstruction& model, const colmap::LineDescriptors* descriptors,
+                         const LineMatchingOptions& options, LineMatchingSetup* setup, LineMatchingReport* report);
+void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMatches>& results,
+                        colmap::Reconstruction* model, LineMatchingReport* report);
 
 }  // namespace matching
 }  // namespace plucker
