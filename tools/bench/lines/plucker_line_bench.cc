@@ -2,7 +2,8 @@
 // Benchmark):
 //
 //   plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both] [--colmap-model DIR]
-//                            [--no-colmap] [--work DIR]
+//                            [--no-colmap] [--work DIR] [--purity-outlier-px PX] [--purity-min-pull-px PX]
+//                            [--list-impure]
 //     VGG's model house (DIR defaults to ../shared/data/vgg/model_house): map-lines end to end on its 10
 //     images (detect, match, triangulate, refine, drop, retriangulate), stage times and the scores
 //     against VGG's own line tracks (issue 11: track precision, pairwise precision and recall, reference
@@ -12,6 +13,8 @@
 //     QT_QPA_PLATFORM=offscreen, in --work), judged alike with VGG's cameras (segment_transfer.h). The
 //     times of COLMAP's extraction and matching in the same run give the ratio of the two times.
 //     --colmap-model DIR uses a model built before; with --no-colmap COLMAP is not run at all.
+//     --purity-outlier-px and --purity-min-pull-px set the leave-one-view-out test of the purified runs
+//     (line_matching_options.h; the defaults otherwise).
 //   plucker_line_bench ablation [--data DIR] [--threads N]
 //     Every rule of line matching switched off in turn (docs/line_matching.md): the same scores on the
 //     house (one detection, the map rebuilt per row) and on a simulated scene (detector-like segments
@@ -101,12 +104,9 @@ struct HouseRun {
 // `maps` are the model's image maps: VGG's cameras need them, and then the segments come out in VGG's
 // model pixels already; COLMAP's pixels are the images' (no maps), and its segments are taken to VGG's
 // model pixels by VGG's maps. `purify` false: the purification pass off (line_track_purification.h), the
-// matcher as it was before issue 20.
+// matcher as it was before issue 20. `options`: map-lines' (threads, the gates), as the command line set them.
 bool RunHouse(const House& house, const colmap::Reconstruction& model, const colmap::ImageMaps& maps, bool vgg_cameras,
-              int threads, HouseRun* run, bool purify = true) {
-  steps::MapLinesOptions options;
-  options.map.num_threads = threads;
-  options.detection.num_threads = threads;
+              steps::MapLinesOptions options, HouseRun* run, bool purify = true) {
   if (!purify) {
     options.map.matching.purity_outlier_px = 0.0;
     options.map.matching.purity_separation_px = 0.0;
@@ -217,7 +217,8 @@ void ListImpureTracks(const HouseRun& run) {
           majority, to_own, loo);
       rows += row;
     }
-    if (!pure) std::printf("track %u (majority line %d):\n%s", id, majority, rows.c_str());
+    if (!pure)
+      std::printf("track %llu (majority line %d):\n%s", static_cast<unsigned long long>(id), majority, rows.c_str());
   }
 }
 
@@ -259,14 +260,25 @@ bool BuildColmapModel(const std::string& images, const fs::path& work, int threa
 
 void PrintRunRow(const char* cameras, const HouseRun& run) {
   const evaluation::TrackScore& s = run.score;
-  std::printf("| %s | %d / %d = %.3f | %d / %d | %.3f | %.3f | %d / %d | %d | %.3f px | %.2f s |\n", cameras,
+  std::printf("| %s | %d / %d = %.3f | %d / %d | %.3f | %.3f | %.3f | %d / %d | %d | %.3f px | %.2f s |\n", cameras,
               s.pure_tracks, s.judged_tracks, s.PureFraction(), s.pure_recovered, s.labels, s.TrackPrecision(),
-              s.PairPrecision(), s.recovered, s.labels, run.report.map.lines, run.report.map.rms_px, run.seconds);
+              s.PairPrecision(), s.PairRecall(), s.recovered, s.labels, run.report.map.lines, run.report.map.rms_px,
+              run.seconds);
 }
 
 int HouseBench(int argc, char** argv) {
   const std::string dir = Flag(argc, argv, "--data", std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house");
   const int threads = std::atoi(Flag(argc, argv, "--threads", "2").c_str());
+  steps::MapLinesOptions options;
+  options.map.num_threads = threads;
+  options.detection.num_threads = threads;
+  const std::string gate = Flag(argc, argv, "--purity-outlier-px", "");
+  if (!gate.empty()) options.map.matching.purity_outlier_px = std::atof(gate.c_str());
+  const std::string pull = Flag(argc, argv, "--purity-min-pull-px", "");
+  if (!pull.empty()) options.map.matching.purity_min_pull_px = std::atof(pull.c_str());
+  std::printf("purity_outlier_px %.2f, purity_min_pull_px %.2f, purity_separation_px %.2f\n",
+              options.map.matching.purity_outlier_px, options.map.matching.purity_min_pull_px,
+              options.map.matching.purity_separation_px);
   const std::string cameras = Flag(argc, argv, "--cameras", "both");
   if (cameras != "vgg" && cameras != "colmap" && cameras != "both") {
     std::cerr << "plucker_line_bench: --cameras must be vgg, colmap or both (not " << cameras << ")\n";
@@ -280,8 +292,8 @@ int HouseBench(int argc, char** argv) {
   HouseRun vgg_run, colmap_run, vgg_before, colmap_before;
   bool ran_vgg = false, ran_colmap = false;
   if (cameras != "colmap") {
-    if (!RunHouse(house, house.model, house.imported.image_maps, true, threads, &vgg_run) ||
-        !RunHouse(house, house.model, house.imported.image_maps, true, threads, &vgg_before, false)) {
+    if (!RunHouse(house, house.model, house.imported.image_maps, true, options, &vgg_run) ||
+        !RunHouse(house, house.model, house.imported.image_maps, true, options, &vgg_before, false)) {
       return 1;
     }
     ran_vgg = true;
@@ -320,8 +332,8 @@ int HouseBench(int argc, char** argv) {
     }
     model.segments2D.clear();
     model.lines3D.clear();
-    if (!RunHouse(house, model, {}, false, threads, &colmap_run) ||
-        !RunHouse(house, model, {}, false, threads, &colmap_before, false)) {
+    if (!RunHouse(house, model, {}, false, options, &colmap_run) ||
+        !RunHouse(house, model, {}, false, options, &colmap_before, false)) {
       return 1;
     }
     ran_colmap = true;
@@ -331,7 +343,8 @@ int HouseBench(int argc, char** argv) {
   }
   std::printf(
       "| cameras | pure tracks | lines as the majority of a pure track | track precision | pairwise precision | "
-      "lines recovered | lines in the map | line RMS | map-lines |\n|---|---|---|---|---|---|---|---|---|\n");
+      "pairwise recall | lines recovered | lines in the map | line RMS | map-lines |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n");
   if (ran_vgg) PrintRunRow("VGG's, without purification", vgg_before);
   if (ran_vgg) PrintRunRow("VGG's", vgg_run);
   if (ran_colmap) PrintRunRow("COLMAP's, without purification", colmap_before);
@@ -383,6 +396,8 @@ std::vector<Rule> Rules() {
       {"track completion", [](O* o) { o->matching.complete_tracks = false; }},
       {"outlier drop after refinement", [](O* o) { o->max_segment_error_px = 1e9; }},
       {"purification: leave one view out", [](O* o) { o->matching.purity_outlier_px = 0.0; }},
+      {"purification: leave one view out without the pull condition",
+       [](O* o) { o->matching.purity_min_pull_px = -1.0; }},
       {"purification: parallel neighbours", [](O* o) { o->matching.purity_separation_px = 0.0; }},
       {"gates from the model's accuracy", [](O* o) { o->matching.adapt_to_model_accuracy = false; }},
   };
@@ -475,7 +490,8 @@ int main(int argc, char** argv) {
   if (mode == "house") return plucker::HouseBench(argc, argv);
   if (mode == "ablation") return plucker::Ablation(argc, argv);
   std::cerr << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
-               "                          [--colmap-model DIR] [--no-colmap] [--work DIR]\n"
+               "                          [--colmap-model DIR] [--no-colmap] [--work DIR] [--purity-outlier-px PX]\n"
+               "                          [--purity-min-pull-px PX] [--list-impure]\n"
                "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
   return 2;
 }

@@ -82,9 +82,12 @@ struct LineMatchingOptions {
   bool remove_ambiguous_segments = true;
   bool complete_tracks = true;
   // Last pass (line_track_purification.h): a member that the line of its track's other views misses by
-  // more than purity_outlier_px leaves (0: no test); a member within purity_separation_px of another
-  // track's line (a parallel edge) leaves (0: no test).
-  double purity_outlier_px = 2.5;
+  // more than purity_outlier_px leaves (0: no test) if that line, fitted without it, fits the other views
+  // better by at least purity_min_pull_px (their largest residual, against the line of all members;
+  // negative: no such condition); a member within purity_separation_px of another track's line (a
+  // parallel edge) leaves (0: no test).
+  double purity_outlier_px = 1.5;
+  double purity_min_pull_px = 0.1;
   double purity_separation_px = 3.0;
 
   // ---- Model accuracy (model_accuracy.h)

@@ -24,15 +24,28 @@ void SplitByView(const std::vector<TrackNode>& track, int view, std::vector<Trac
   for (const TrackNode& n : track) (n.view == view ? in_view : others)->push_back(n);
 }
 
+// How much better the line `without` (fitted to `others`) fits `others` than `all` (fitted to every
+// member) does: the difference of their largest residuals. A wrong member bends the line of all
+// members away from the other views; a true one in a view the others fix poorly (a turntable's end
+// view, where the line of the others extrapolates) misses their line by as much but bends nothing.
+double Pull(const std::vector<MatchingView>& views, const std::vector<TrackNode>& others, const PluckerLine& all,
+            const PluckerLine& without) {
+  return MaxTrackResidual(views, others, all) - MaxTrackResidual(views, others, without);
+}
+
 // Test 1 on one track: removes, worst view first, the members that the line of the other views misses
-// by more than `gate`; appends them to `removed`.
-void RemoveInconsistentMembers(const std::vector<MatchingView>& views, double gate, int min_views,
+// by more than `options.purity_outlier_px` and that pull the track's line (Pull at least
+// purity_min_pull_px); appends them to `removed`.
+void RemoveInconsistentMembers(const std::vector<MatchingView>& views, const LineMatchingOptions& options,
                                std::vector<TrackNode>* track, std::vector<TrackNode>* removed) {
+  const double gate = options.purity_outlier_px;
   std::vector<TrackNode> in_view, others;
   // Down to min_views + 1 views, not min_views: the refinement's outlier drop (steps/line_map.h) may
   // still take one view, and a track left at the minimum would then be dissolved (measured on the house:
   // three lines of the map lost on COLMAP's cameras, none gained in purity).
-  while (CountTrackViews(*track) > min_views + 1) {
+  while (CountTrackViews(*track) > options.min_track_views + 1) {
+    PluckerLine all;
+    const bool pull_test = options.purity_min_pull_px >= 0.0 && TriangulateTrackLine(views, *track, &all);
     double worst = gate;
     std::vector<TrackNode> worst_members;
     for (size_t k = 0; k < track->size(); ++k) {
@@ -41,6 +54,7 @@ void RemoveInconsistentMembers(const std::vector<MatchingView>& views, double ga
       SplitByView(*track, view, &in_view, &others);
       PluckerLine line;
       if (CountTrackViews(others) < 2 || !TriangulateTrackLine(views, others, &line)) continue;
+      if (pull_test && Pull(views, others, all, line) < options.purity_min_pull_px) continue;
       std::vector<TrackNode> bad;
       double view_worst = 0.0;
       for (const TrackNode& n : in_view) {
@@ -146,7 +160,7 @@ void PurifyLineTracks(const std::vector<MatchingView>& views, const NeighborView
   std::vector<TrackNode> removed;
   if (options.purity_outlier_px > 0.0) {
     for (std::vector<TrackNode>& track : *tracks) {
-      RemoveInconsistentMembers(views, options.purity_outlier_px, options.min_track_views, &track, &removed);
+      RemoveInconsistentMembers(views, options, &track, &removed);
     }
   }
   stats->outliers_removed += static_cast<int>(removed.size());

@@ -20,9 +20,14 @@ struct TrackPurificationStats {
 //  1. Self-consistency, leave one view out: a member whose view the line of the track's other views
 //     (TriangulateTrackLine, at least two of them) misses by more than purity_outlier_px is not an
 //     image of that line, however well the line of all members fits it (with two or three wide-baseline
-//     views a wrong member pulls the line onto itself). The worst view goes first, then the line is
-//     fitted again, while the track keeps min_track_views + 1 views. A removed member that lies on exactly one other
-//     track (within max_track_reprojection_px, TracksMayMerge) moves there.
+//     views a wrong member pulls the line onto itself) — and when it pulls: the other views' line fits
+//     them better by purity_min_pull_px than the line of all members. A true member in a view that
+//     the others fix poorly (narrow baselines, the line extrapolated) misses as much but pulls nothing;
+//     without this condition the test took such members out of tracks that were pure, and the lines,
+//     left with narrower baselines, lost accuracy (steps/line_map_test.cc, simulated map: median angle
+//     0.51° → 0.62° at 1.5 px). The worst view goes first, then the line is fitted again, while the
+//     track keeps min_track_views + 1 views. A removed member that lies on exactly one other track
+//     (within max_track_reprojection_px, TracksMayMerge) moves there.
 //  2. Parallel neighbours: a member both of whose endpoints lie within purity_separation_px of the
 //     projected line (and extent) of another track — a different edge, 3–5 px away in most views, that
 //     comes closer in this one — cannot be told from that edge with the model's accuracy: it leaves its
