@@ -48,9 +48,11 @@ def test_match_lines_options_and_bad_input(planes_input):
     assert options.min_overlap == 0.3 and options.min_track_views == 4
     with pytest.raises(ValueError, match=r"descriptors: expected shape \(\d+, 32\)"):
         plucker.match_lines(model, np.zeros((3, 32), np.uint8))
-    # Stricter rules, fewer tracks: the options reach the matcher.
+    # Stricter rules, fewer tracks: the options reach the matcher. A track in all 8 images: the planes'
+    # perturbed cameras fit their points to ~5 px, so the gates widen (model_accuracy.h) and every
+    # track of 3 or more views already reaches 6.
     loose = plucker.match_lines(untracked(plucker.Reconstruction.read(str(planes_input)))).tracks
-    strict = plucker.match_lines(model, options=plucker.LineMatchingOptions(min_track_views=6)).tracks
+    strict = plucker.match_lines(model, options=plucker.LineMatchingOptions(min_track_views=8)).tracks
     assert strict < loose
 
 

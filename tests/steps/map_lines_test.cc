@@ -76,7 +76,7 @@ TEST_F(MapLinesHouseTest, TracksAgreeWithVggs) {
   EXPECT_GT(report.map.lines, 100);
   // Issue 20 on VGG's cameras: not below what the matcher gave before its purification pass (0.80 of
   // the judged tracks pure, 23 VGG lines the majority of a pure track; docs/line_matching.md). The
-  // issue's 0.90 and 24 are not reached on these cameras (0.84, 23 measured).
+  // issue's 0.90 and 24 are not reached on these cameras (0.875, 23 measured on 2026-12-24).
   EXPECT_GE(score.PureFraction(), 0.80) << score.Summary();
   EXPECT_GE(score.pure_recovered, 23) << score.Summary();
 }

@@ -25,7 +25,7 @@ struct TrackPurificationStats {
 //     the others fix poorly (narrow baselines, the line extrapolated) misses as much but pulls nothing;
 //     without this condition the test took such members out of tracks that were pure, and the lines,
 //     left with narrower baselines, lost accuracy (steps/line_map_test.cc, simulated map: median angle
-//     0.51° → 0.62° at 1.5 px). The worst view goes first, then the line is fitted again, while the
+//     0.54° → 0.69° at 1.5 px). The worst view goes first, then the line is fitted again, while the
 //     track keeps min_track_views + 1 views. A removed member that lies on exactly one other track
 //     (within max_track_reprojection_px, TracksMayMerge) moves there.
 //  2. Parallel neighbours: a member both of whose endpoints lie within purity_separation_px of the
