@@ -7,6 +7,7 @@
 
 #include "plucker/base/parallel_for.h"
 #include "plucker/base/steady_clock.h"
+#include "plucker/matching/model_accuracy.h"
 
 namespace plucker {
 namespace matching {
@@ -40,6 +41,13 @@ std::string LineMatchingReport::Summary() const {
                 "  consolidation: %d duplicate tracks merged, %d ambiguous segments removed, %d free segments added\n",
                 consolidation.merged_duplicates, consolidation.ambiguous_removed, consolidation.completed);
   out += buffer;
+  std::snprintf(
+      buffer, sizeof(buffer),
+      "  purity: %d members the rest of their track misses removed (%d moved to another track), %d on a "
+      "parallel track's line removed; the cameras fit their points to %.2f px (median), gates scaled by %.2f\n",
+      purification.outliers_removed, purification.outliers_moved, purification.ambiguous_removed, median_point_error_px,
+      gate_scale);
+  out += buffer;
   std::snprintf(buffer, sizeof(buffer), "  time: %.3f s (candidates, verification, selection %.3f s; tracks %.3f s)\n",
                 seconds_total, seconds_candidates, seconds_tracks);
   out += buffer;
@@ -47,15 +55,22 @@ std::string LineMatchingReport::Summary() const {
 }
 
 bool PrepareLineMatching(const colmap::Reconstruction& model, const colmap::LineDescriptors* descriptors,
-                         const LineMatchingOptions& options, LineMatchingSetup* setup, LineMatchingReport* report) {
+                         const LineMatchingOptions& options_in, LineMatchingSetup* setup, LineMatchingReport* report) {
   *report = LineMatchingReport();
   *setup = LineMatchingSetup();
   setup->start_seconds = SteadySeconds();
   std::vector<MatchingView>& views = setup->views;
-  if (!BuildMatchingViews(model, descriptors, options, &views, &report->message)) return false;
+  if (!BuildMatchingViews(model, descriptors, options_in, &views, &report->message)) return false;
   report->images = static_cast<int>(views.size());
   report->segments = static_cast<int>(model.segments2D.size());
   for (const MatchingView& view : views) report->segments_used += static_cast<int>(view.segments.size());
+  // From here on every stage uses the gates of this model's accuracy: the pairs' (wherever they run)
+  // through setup->options, and the tracks'.
+  const ModelAccuracy accuracy = MeasureModelAccuracy(views, options_in);
+  report->median_point_error_px = accuracy.point_error_px;
+  report->gate_scale = accuracy.gate_scale;
+  setup->options = ScaleGates(options_in, accuracy.gate_scale);
+  const LineMatchingOptions& options = setup->options;
   if (!model.lines3D.empty() || std::any_of(model.segments2D.begin(), model.segments2D.end(),
                                             [](const auto& s) { return s.second.HasLine3D(); })) {
     report->warnings.push_back("the input's line tracks (LINE3D_IDs, lines3D) are replaced by the matched ones");
@@ -71,7 +86,8 @@ bool PrepareLineMatching(const colmap::Reconstruction& model, const colmap::Line
 }
 
 void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMatches>& results,
-                        const LineMatchingOptions& options, colmap::Reconstruction* model, LineMatchingReport* report) {
+                        colmap::Reconstruction* model, LineMatchingReport* report) {
+  const LineMatchingOptions& options = setup.options;
   const std::vector<MatchingView>& views = setup.views;
   const NeighborViews& neighbors = setup.neighbors;
   const int num_pairs = static_cast<int>(neighbors.pairs.size());
@@ -104,6 +120,7 @@ void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMa
   const double tracks_start = SteadySeconds();
   std::vector<std::vector<TrackNode>> tracks = BuildLineTracks(views, pairwise, options, &report->tracks);
   ConsolidateLineTracks(views, neighbors, options, &tracks, &report->consolidation);
+  PurifyLineTracks(views, neighbors, options, &tracks, &report->purification);
   const std::vector<std::vector<int>> track = NumberTracks(views, tracks, options, &report->tracks);
   report->seconds_tracks = SteadySeconds() - tracks_start;
 
@@ -153,13 +170,14 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
   int done = 0;
   ParallelFor(num_pairs, options.num_threads, [&](int p) {
     const auto [v, w] = neighbors.pairs[p];
-    results[p] = MatchImagePair(setup.views, v, w, SupportViews(neighbors, v, w, options.max_support_views), options);
+    results[p] = MatchImagePair(setup.views, v, w, SupportViews(neighbors, v, w, setup.options.max_support_views),
+                                setup.options);
     if (progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       progress(++done, num_pairs);
     }
   });
-  FinishLineMatching(setup, results, options, model, report);
+  FinishLineMatching(setup, results, model, report);
   return true;
 }
 

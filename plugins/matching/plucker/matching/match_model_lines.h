@@ -11,7 +11,9 @@
 //   5. selection    mutual best, uniqueness margin, LBD distance (match_selection.h)
 //   6. tracks       union–find with the same-image and reprojection checks (line_track_builder.h)
 //   7. consolidation duplicates merged, ambiguous segments out, free segments in (line_track_consolidation.h)
-// Steps 3–5 run per image pair in parallel; each pair writes only its own results and step 6 runs in
+//   8. purification  members the rest of their track disagrees with, or a parallel track explains too, out
+//                   (line_track_purification.h)
+// Steps 3–5 run per image pair in parallel; each pair writes only its own results and steps 6–8 run in
 // a fixed order, so the output is the same for any thread count.
 //
 // Example:
@@ -35,6 +37,7 @@
 #include "plucker/matching/line_matching_options.h"
 #include "plucker/matching/line_track_builder.h"
 #include "plucker/matching/line_track_consolidation.h"
+#include "plucker/matching/line_track_purification.h"
 #include "plucker/matching/match_selection.h"
 #include "plucker/matching/matching_view.h"
 #include "plucker/matching/neighbor_views.h"
@@ -56,6 +59,9 @@ struct LineMatchingReport {
   SelectionStats selection;
   TrackBuildStats tracks;
   TrackConsolidationStats consolidation;
+  TrackPurificationStats purification;
+  double median_point_error_px = -1.0;  // over the views' point_error_px (model_accuracy.h); −1: no points
+  double gate_scale = 1.0;              // the pixel gates' factor from it (model_accuracy.h)
   // The accepted pairwise matches (line_matches.txt), in the order of image pairs and segments.
   colmap::LineMatches matches;
   double seconds_candidates = 0.0;  // steps 3–5
@@ -77,22 +83,26 @@ bool MatchModelLines(colmap::Reconstruction* model, const colmap::LineDescriptor
 
 // MatchModelLines in its three stages, for callers that run steps 3–5 elsewhere (a cluster runner:
 // plucker/steps/map_lines_tasks.h); MatchModelLines is these three calls, so both give the same output.
-//   1. PrepareLineMatching: views and neighbours (steps 1–2); false with report->message on bad input.
+//   1. PrepareLineMatching: views and neighbours (steps 1–2), and the options with the gates scaled to
+//      the model's accuracy (model_accuracy.h) as setup.options; false with report->message on bad input.
 //   2. for each pair p of setup.neighbors.pairs, in any order and anywhere:
-//        results[p] = MatchImagePair(setup.views, v, w, SupportViews(setup.neighbors, v, w, ...), options)
-//      (image_pair_matching.h);
-//   3. FinishLineMatching: the results in pair order → tracks (steps 6–7), written into the model as
-//      MatchModelLines writes them, and the report completed.
+//        results[p] = MatchImagePair(setup.views, v, w, SupportViews(setup.neighbors, v, w, ...), setup.options)
+//      (image_pair_matching.h): setup.options, not the caller's, so that a pair is gated as MatchModelLines
+//      gates it;
+//   3. FinishLineMatching: the results in pair order → tracks (steps 6–8, which need every pair's
+//      matches: they run here, on the caller's side), written into the model as MatchModelLines writes
+//      them, and the report completed.
 // The views point into `descriptors`, which must outlive the setup.
 struct LineMatchingSetup {
   std::vector<MatchingView> views;
   NeighborViews neighbors;
-  double start_seconds = 0.0;  // for report->seconds_total
+  LineMatchingOptions options;  // the caller's, gates scaled (ScaleGates): what steps 3–8 use
+  double start_seconds = 0.0;   // for report->seconds_total
 };
 bool PrepareLineMatching(const colmap::Reconstruction& model, const colmap::LineDescriptors* descriptors,
                          const LineMatchingOptions& options, LineMatchingSetup* setup, LineMatchingReport* report);
 void FinishLineMatching(const LineMatchingSetup& setup, const std::vector<PairMatches>& results,
-                        const LineMatchingOptions& options, colmap::Reconstruction* model, LineMatchingReport* report);
+                        colmap::Reconstruction* model, LineMatchingReport* report);
 
 }  // namespace matching
 }  // namespace plucker

@@ -121,7 +121,8 @@ Status MapLinesJob::MatchingTask(colmap::image_t image_id, std::string* task) co
   if (!prepared_) return Status::Error("matching is not prepared (PrepareMatching)");
   const auto found = view_of_image_.find(image_id);
   if (found == view_of_image_.end()) return Status::Error("the model has no " + ImageText(image_id));
-  matching::LineMatchingOptions matching = options_.map.matching;
+  // The gates scaled to the model's accuracy (setup_.options), as MatchModelLines matches a pair.
+  matching::LineMatchingOptions matching = setup_.options;
   matching.num_threads = 1;
   *task = EncodeMatchingTask(setup_, found->second, matching);
   return Status::Ok();
@@ -157,9 +158,7 @@ Status MapLinesJob::Finish(colmap::Reconstruction* model, colmap::LineDescriptor
   colmap::Reconstruction work = work_;
   if (snapshot) snapshot("detected", work);
   const double start = SteadySeconds();
-  matching::LineMatchingOptions matching = options_.map.matching;
-  matching.num_threads = options_.map.num_threads;
-  matching::FinishLineMatching(setup_, pair_results_, matching, &work, &out.map.matching);
+  matching::FinishLineMatching(setup_, pair_results_, &work, &out.map.matching);
   out.map.warnings = out.map.matching.warnings;
   out.map.seconds_matching = SteadySeconds() - start;
   if (Status status = MapMatchedLines(&work, options_.map, &out.map, progress, snapshot); !status.ok()) return status;
