@@ -15,13 +15,13 @@ using testing::SimulateDetections;
 using testing::Views;
 
 // Exact detections of a scene and their true tracks as (view, segment) lists.
-struct Fixture {
+struct PurificationFixture {
   simulation::SimulatedDetections sim;
   std::vector<MatchingView> views;
   NeighborViews neighbors;
   std::map<colmap::line3D_t, std::vector<TrackNode>> truth;
 
-  Fixture() : sim(SimulateDetections(Scene("planes", 8, 25), CleanDetections())), views(Views(sim.model)) {
+  PurificationFixture() : sim(SimulateDetections(Scene("planes", 8, 25), CleanDetections())), views(Views(sim.model)) {
     neighbors = FindNeighborViews(sim.model, views, LineMatchingOptions());
     for (size_t v = 0; v < views.size(); ++v) {
       for (size_t s = 0; s < views[v].segments.size(); ++s) {
@@ -40,7 +40,7 @@ struct Fixture {
 };
 
 TEST(LineTrackPurificationTest, TrueTracksAreLeftAlone) {
-  const Fixture f;
+  const PurificationFixture f;
   std::vector<std::vector<TrackNode>> tracks = f.TrueTracks(3);
   ASSERT_GE(tracks.size(), 10u);
   const std::vector<std::vector<TrackNode>> before = tracks;
@@ -55,7 +55,7 @@ TEST(LineTrackPurificationTest, TrueTracksAreLeftAlone) {
 // misses it by far more than the gate, so it leaves A, and since it lies on B's line alone it goes back
 // to B.
 TEST(LineTrackPurificationTest, AWrongMemberLeavesAndMovesToTheTrackItLiesOn) {
-  const Fixture f;
+  const PurificationFixture f;
   std::vector<std::vector<TrackNode>> tracks = f.TrueTracks(6);
   ASSERT_GE(tracks.size(), 2u);
   std::vector<TrackNode>& a = tracks[0];
@@ -101,7 +101,7 @@ TEST(LineTrackPurificationTest, AWrongMemberLeavesAndMovesToTheTrackItLiesOn) {
 // leave-one-out test off, the parallel-neighbour test takes it out (B's line explains it as well), and
 // leaves every true member where it is.
 TEST(LineTrackPurificationTest, AMemberOnAParallelTracksLineLeaves) {
-  Fixture f;
+  PurificationFixture f;
   std::vector<std::vector<TrackNode>> tracks = f.TrueTracks(6);
   ASSERT_GE(tracks.size(), 2u);
   const TrackNode beside = tracks[1][1];

@@ -4,16 +4,10 @@
 
 #include <algorithm>
 #include <set>
+#include "support/pixel_colors.h"
 
 namespace plucker::opencv {
 namespace {
-
-bool Near(const cv::Vec3b& pixel, const cv::Scalar& color, int tolerance = 2) {
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(pixel[k] - static_cast<int>(color[k])) > tolerance) return false;
-  }
-  return true;
-}
 
 TEST(ModelOverlay, TrackColoursAreStableDistinctAndNotGrey) {
   std::set<std::tuple<int, int, int>> colours;
@@ -71,16 +65,18 @@ TEST(ModelOverlay, SegmentsInTrackColoursUntrackedGreyReprojectionsInTheirTracks
   EXPECT_EQ(stats.lines, 1);
   EXPECT_EQ(stats.points, 0);
   // Plucker's y = 20.5 is the centre of pixel row 20.
-  EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(20, 120), TrackColor(7))) << canvas.at<cv::Vec3b>(20, 120);
+  EXPECT_TRUE(plucker::testing::NearColor(canvas.at<cv::Vec3b>(20, 120), TrackColor(7)))
+      << canvas.at<cv::Vec3b>(20, 120);
   // 1 px anti-aliased: ~90 % of the colour on the pixel row it is centred on.
-  EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(80, 120), kUntrackedColor, 20)) << canvas.at<cv::Vec3b>(80, 120);
-  EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(50, 30), TrackColor(9))) << canvas.at<cv::Vec3b>(50, 30);
+  EXPECT_TRUE(plucker::testing::NearColor(canvas.at<cv::Vec3b>(80, 120), kUntrackedColor, 20))
+      << canvas.at<cv::Vec3b>(80, 120);
+  EXPECT_TRUE(plucker::testing::NearColor(canvas.at<cv::Vec3b>(50, 30), TrackColor(9))) << canvas.at<cv::Vec3b>(50, 30);
   // The reprojected line y = 40 lies between pixel rows 39 and 40, drawn in line 7's colour (dimmer
   // where anti-aliasing splits it over the two rows).
   const cv::Vec3b above = canvas.at<cv::Vec3b>(39, 100), below = canvas.at<cv::Vec3b>(40, 100);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(above[k] + below[k], TrackColor(7)[k], 0.35 * TrackColor(7)[k] + 4) << k;
-  EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(40, 170), cv::Scalar(0, 0, 0)));  // beyond the 3D extent
-  EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(60, 120), cv::Scalar(0, 0, 0)));
+  EXPECT_TRUE(plucker::testing::NearColor(canvas.at<cv::Vec3b>(40, 170), cv::Scalar(0, 0, 0)));  // beyond the 3D extent
+  EXPECT_TRUE(plucker::testing::NearColor(canvas.at<cv::Vec3b>(60, 120), cv::Scalar(0, 0, 0)));
 }
 
 // Untracked segments are grey — a mid grey, distinct from white and from every track's colour.
@@ -135,7 +131,7 @@ TEST(ModelOverlay, LegendBandBelowTheImage) {
   auto shows = [&](const cv::Scalar& colour) {
     for (int y = 0; y < legend.rows; ++y)
       for (int x = 0; x < legend.cols; ++x)
-        if (Near(legend.at<cv::Vec3b>(y, x), colour, 12)) return true;
+        if (plucker::testing::NearColor(legend.at<cv::Vec3b>(y, x), colour, 12)) return true;
     return false;
   };
   EXPECT_TRUE(shows(TrackColor(7)));
@@ -161,8 +157,9 @@ TEST(ModelOverlay, ImageMapsTakeModelPixelsBackToTheOriginal) {
   map.model_from_original << 1.0, 0.0, -10.0, 0.0, 1.0, 0.0;  // model = original shifted left by 10
   cv::Mat canvas(100, 200, CV_8UC3, cv::Scalar(0, 0, 0));
   DrawModelOverlay(model, 3, &map, &canvas);
-  EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(50, 40), TrackColor(9))) << canvas.at<cv::Vec3b>(50, 40);
-  EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(50, 30), cv::Scalar(0, 0, 0))) << canvas.at<cv::Vec3b>(50, 30);
+  EXPECT_TRUE(plucker::testing::NearColor(canvas.at<cv::Vec3b>(50, 40), TrackColor(9))) << canvas.at<cv::Vec3b>(50, 40);
+  EXPECT_TRUE(plucker::testing::NearColor(canvas.at<cv::Vec3b>(50, 30), cv::Scalar(0, 0, 0)))
+      << canvas.at<cv::Vec3b>(50, 30);
 }
 
 }  // namespace

@@ -3,16 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "plucker/opencv/model_overlay.h"
+#include "support/pixel_colors.h"
 
 namespace plucker::opencv {
 namespace {
-
-bool Near(const cv::Vec3b& pixel, const cv::Scalar& color, int tolerance) {
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(pixel[k] - static_cast<int>(color[k])) > tolerance) return false;
-  }
-  return true;
-}
 
 // A PINHOLE camera looking down +z from the origin (image 3) and the same camera 0.2 to the right
 // (image 4). Line 7, y = −0.1 at z = 1, projects to row y = 40 in both; its track holds segment 0 of image
@@ -55,9 +49,11 @@ TEST(TrackOverlay, MembersInTheTracksColourOthersGreyItsLineInEveryImage) {
   EXPECT_EQ(in_first.members, 1);
   EXPECT_TRUE(in_first.line_drawn);
   // The member (row 20.5 = pixel row 20), thick in line 7's colour, away from its SEGMENT_ID label.
-  EXPECT_TRUE(Near(first.at<cv::Vec3b>(20, 40), TrackColor(7), 2)) << first.at<cv::Vec3b>(20, 40);
+  EXPECT_TRUE(plucker::testing::NearColor(first.at<cv::Vec3b>(20, 40), TrackColor(7), 2))
+      << first.at<cv::Vec3b>(20, 40);
   // Line 9's segment is not drawn in its colour: only the track asked for has one.
-  EXPECT_FALSE(Near(first.at<cv::Vec3b>(60, 30), TrackColor(9), 60)) << first.at<cv::Vec3b>(60, 30);
+  EXPECT_FALSE(plucker::testing::NearColor(first.at<cv::Vec3b>(60, 30), TrackColor(9), 60))
+      << first.at<cv::Vec3b>(60, 30);
   EXPECT_GT(first.at<cv::Vec3b>(60, 30)[0], 40);  // ...but grey is there
   // The reprojected line: x = 100 ± 100·0.5 at y = 40, between pixel rows 39 and 40.
   const cv::Vec3b above = first.at<cv::Vec3b>(39, 100), below = first.at<cv::Vec3b>(40, 100);
@@ -83,7 +79,8 @@ TEST(TrackOverlay, ATrackWithoutALineDrawsItsMembersOnly) {
   const TrackOverlayStats stats = DrawTrackOverlay(model, 9, 3, nullptr, &canvas);
   EXPECT_EQ(stats.members, 1);
   EXPECT_FALSE(stats.line_drawn);
-  EXPECT_TRUE(Near(canvas.at<cv::Vec3b>(50, 30), TrackColor(9), 2)) << canvas.at<cv::Vec3b>(50, 30);
+  EXPECT_TRUE(plucker::testing::NearColor(canvas.at<cv::Vec3b>(50, 30), TrackColor(9), 2))
+      << canvas.at<cv::Vec3b>(50, 30);
 }
 
 }  // namespace

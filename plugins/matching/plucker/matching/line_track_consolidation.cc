@@ -71,14 +71,6 @@ std::vector<Hit> AllHits(const std::vector<MatchingView>& views, const NeighborV
   return hits;
 }
 
-// True when at least half of `members` have both endpoints within `distance` of `line`'s projection.
-bool MostlyOnLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
-                  const PluckerLine& line, double distance) {
-  int on = 0;
-  for (const TrackNode& n : members) on += MaxTrackResidual(views, {n}, line) <= distance;
-  return 2 * on >= static_cast<int>(members.size());
-}
-
 // owner[v][s] = track index or −1.
 std::vector<std::vector<int>> Owners(const std::vector<MatchingView>& views,
                                      const std::vector<std::vector<TrackNode>>& tracks) {

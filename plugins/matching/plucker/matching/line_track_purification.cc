@@ -144,14 +144,6 @@ bool AlongProjectedTrack(const MatchingSegment& s, const ProjectedTrack& p, doub
   return true;
 }
 
-// True when at least half of `members` have both endpoints within `distance` of `line`'s projection.
-bool MostlyOnLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
-                  const PluckerLine& line, double distance) {
-  int on = 0;
-  for (const TrackNode& n : members) on += MaxTrackResidual(views, {n}, line) <= distance;
-  return 2 * on >= static_cast<int>(members.size());
-}
-
 }  // namespace
 
 void PurifyLineTracks(const std::vector<MatchingView>& views, const NeighborViews& neighbors,

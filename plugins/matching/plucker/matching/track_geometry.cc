@@ -51,6 +51,14 @@ double MaxTrackResidual(const std::vector<MatchingView>& views, const std::vecto
   return worst;
 }
 
+// True when at least half of `members` have both endpoints within `distance` of `line`'s projection.
+bool MostlyOnLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
+                  const PluckerLine& line, double distance) {
+  int on = 0;
+  for (const TrackNode& n : members) on += MaxTrackResidual(views, {n}, line) <= distance;
+  return 2 * on >= static_cast<int>(members.size());
+}
+
 bool TrackExtent(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members, const PluckerLine& line,
                  Eigen::Vector3d* X1, Eigen::Vector3d* X2) {
   const Eigen::Vector3d origin = line.PointClosestToOrigin();

@@ -34,6 +34,11 @@ bool TriangulateTrackLine(const std::vector<MatchingView>& views, const std::vec
 double MaxTrackResidual(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
                         const PluckerLine& line);
 
+// True when at least half of `members` have both endpoints within `distance` of `line`'s projection
+// (two tracks that are one line: consolidation's merge, purification's parallel-neighbour test).
+bool MostlyOnLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
+                  const PluckerLine& line, double distance);
+
 // The 3D extent of the members along `line`: the points of the line nearest the viewing rays of the
 // extreme member endpoints. False when no ray fixes an extent (every ray runs along the line).
 bool TrackExtent(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members, const PluckerLine& line,
