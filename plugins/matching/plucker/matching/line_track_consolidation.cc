@@ -30,13 +30,7 @@ void FindHits(const std::vector<MatchingView>& views, const NeighborViews& neigh
       !TrackExtent(views, members, line, &X1, &X2)) {
     return;
   }
-  std::vector<int> search;
-  for (const TrackNode& n : members) {
-    search.push_back(n.view);
-    search.insert(search.end(), neighbors.neighbors[n.view].begin(), neighbors.neighbors[n.view].end());
-  }
-  std::sort(search.begin(), search.end());
-  search.erase(std::unique(search.begin(), search.end()), search.end());
+  const std::vector<int> search = TrackSearchViews(members, neighbors);
   const double distance =
       options.max_track_reprojection_px > 0.0 ? options.max_track_reprojection_px : options.collinear_distance_px;
   const double angle_tol = options.collinear_angle_deg * kDegToRad;

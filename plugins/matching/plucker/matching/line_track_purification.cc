@@ -108,13 +108,7 @@ std::vector<std::vector<ProjectedTrack>> ProjectTracks(const std::vector<Matchin
       continue;
     }
     (*has_line)[t] = true;
-    std::vector<int> search;
-    for (const TrackNode& n : members) {
-      search.push_back(n.view);
-      search.insert(search.end(), neighbors.neighbors[n.view].begin(), neighbors.neighbors[n.view].end());
-    }
-    std::sort(search.begin(), search.end());
-    search.erase(std::unique(search.begin(), search.end()), search.end());
+    const std::vector<int> search = TrackSearchViews(members, neighbors);
     for (int k : search) {
       const MatchingView& view = views[k];
       if (view.Depth(X1) <= 0.0 || view.Depth(X2) <= 0.0) continue;

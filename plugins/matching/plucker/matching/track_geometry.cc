@@ -1,5 +1,6 @@
 #include "plucker/matching/track_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -83,6 +84,17 @@ bool TrackExtent(const std::vector<MatchingView>& views, const std::vector<Track
   *X1 = origin + t_min * direction;
   *X2 = origin + t_max * direction;
   return X1->allFinite() && X2->allFinite();
+}
+
+std::vector<int> TrackSearchViews(const std::vector<TrackNode>& members, const NeighborViews& neighbors) {
+  std::vector<int> search;
+  for (const TrackNode& n : members) {
+    search.push_back(n.view);
+    search.insert(search.end(), neighbors.neighbors[n.view].begin(), neighbors.neighbors[n.view].end());
+  }
+  std::sort(search.begin(), search.end());
+  search.erase(std::unique(search.begin(), search.end()), search.end());
+  return search;
 }
 
 }  // namespace matching

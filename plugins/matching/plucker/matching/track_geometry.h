@@ -5,6 +5,7 @@
 
 #include "plucker/geometry/plucker_line.h"
 #include "plucker/matching/matching_view.h"
+#include "plucker/matching/neighbor_views.h"
 
 namespace plucker {
 namespace matching {
@@ -38,6 +39,9 @@ double MaxTrackResidual(const std::vector<MatchingView>& views, const std::vecto
 // (two tracks that are one line: consolidation's merge, purification's parallel-neighbour test).
 bool MostlyOnLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
                   const PluckerLine& line, double distance);
+
+// The views a track's line is looked for in: its members' views and their neighbours, sorted, each once.
+std::vector<int> TrackSearchViews(const std::vector<TrackNode>& members, const NeighborViews& neighbors);
 
 // The 3D extent of the members along `line`: the points of the line nearest the viewing rays of the
 // extreme member endpoints. False when no ray fixes an extent (every ray runs along the line).
