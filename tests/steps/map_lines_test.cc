@@ -145,9 +145,12 @@ TEST_F(MapLinesHouseTest, ModelWithoutPointsFallsBackToFrusta) {
 
 // Issue 20: map-lines on the cameras users have, COLMAP's (the tutorial's recipe: SIFT with one
 // SIMPLE_RADIAL camera, exhaustive matching, mapper), judged with VGG's cameras (segment_transfer.h).
-// COLMAP's mapper is not deterministic: models built in different runs differ (pure tracks 0.74 and 0.90
-// measured on two), so this test compares the matcher with and without its purification pass on the
-// same model, in the same run, rather than against a fixed figure.
+// COLMAP 3.8 is not deterministic even on one thread (its CPU matcher's randomised k-d trees give
+// different raw matches on every image pair from run to run), and the figures move with the model:
+// member precision after purification 0.90 to 0.97 over twelve models, and 0.88 on CI's
+// (docs/line_matching.md). So this test compares the matcher with and without its purification pass on
+// the same model, in the same run, rather than against a fixed figure; the fixed figures are asserted
+// on VGG's cameras above.
 class MapLinesColmapHouseTest : public MapLinesHouseTest {
  protected:
   static void SetUpTestSuite() {
@@ -215,7 +218,6 @@ TEST_F(MapLinesColmapHouseTest, PurificationMakesTracksPurerWithoutLosingLines) 
   const evaluation::TrackScore with = Score(MapLinesOptions(), &report_after);
   EXPECT_GE(with.PureFraction(), without.PureFraction()) << with.Summary() << "\n" << without.Summary();
   EXPECT_GT(with.TrackPrecision(), without.TrackPrecision()) << with.Summary() << "\n" << without.Summary();
-  EXPECT_GE(with.TrackPrecision(), 0.90) << with.Summary();
   // Issue 20: no line lost. The pass takes members out, never a track (test 1 stops at min_track_views
   // + 1 views, test 2 at min_track_views), so matching gives as many tracks as without it; and no VGG
   // line the matcher found is lost, nor one that a pure track found. (The map's own line count is not

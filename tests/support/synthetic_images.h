@@ -16,33 +16,60 @@ namespace plucker::opencv::testing {
 // the image to the point where `inside` is evaluated (identity by default), so that a scene defined
 // in one frame can be rendered through a camera's distortion; it is evaluated at the pixel corners
 // and interpolated bilinearly inside each pixel (smooth maps only: ~1e-4 px for lens distortion).
+//
+// Only pixels near a boundary are supersampled: those within one pixel of a pixel whose four corners
+// disagree; every other pixel takes its corners' value. That is exact (equal to supersampling every
+// pixel, tests/opencv/synthetic_images_test.cc) for regions whose parts and gaps are wider than a few
+// pixels and whose boundaries bend little within a pixel — half-planes, rectangles, lens-distorted
+// edges — and it is what keeps the detection tests affordable under the sanitizers, where rendering
+// every pixel at 64 samples took most of each test's 30–90 s (each test is its own process).
 inline cv::Mat RenderRegion(int width, int height, const std::function<bool(const Eigen::Vector2d&)>& inside,
                             int samples = 8, int dark = 50, int bright = 200,
-                            const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {}) {
-  std::vector<Eigen::Vector2d> corners;
-  if (at) {
-    corners.reserve(static_cast<size_t>(width + 1) * (height + 1));
-    for (int r = 0; r <= height; ++r) {
-      for (int c = 0; c <= width; ++c) corners.push_back(at(Eigen::Vector2d(c, r)));
+                            const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {},
+                            bool supersample_every_pixel = false) {
+  const size_t stride = static_cast<size_t>(width) + 1;
+  std::vector<Eigen::Vector2d> corners(stride * (height + 1));
+  std::vector<char> corner_inside(corners.size());
+  for (int r = 0; r <= height; ++r) {
+    for (int c = 0; c <= width; ++c) {
+      const size_t i = r * stride + c;
+      corners[i] = at ? at(Eigen::Vector2d(c, r)) : Eigen::Vector2d(c, r);
+      corner_inside[i] = inside(corners[i]);
     }
   }
-  auto corner = [&](int c, int r) -> const Eigen::Vector2d& {
-    return corners[static_cast<size_t>(r) * (width + 1) + c];
+  auto corner = [&](int c, int r) -> const Eigen::Vector2d& { return corners[r * stride + c]; };
+  auto mixed = [&](int c, int r) {  // the pixel's corners disagree (out-of-image pixels do not)
+    if (c < 0 || r < 0 || c >= width || r >= height) return false;
+    const char a = corner_inside[r * stride + c];
+    return a != corner_inside[r * stride + c + 1] || a != corner_inside[(r + 1) * stride + c] ||
+           a != corner_inside[(r + 1) * stride + c + 1];
+  };
+  auto near_boundary = [&](int c, int r) {
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (mixed(c + dc, r + dr)) return true;
+      }
+    }
+    return false;
+  };
+  auto coverage = [&](int c, int r) {
+    int hits = 0;
+    for (int sy = 0; sy < samples; ++sy) {
+      for (int sx = 0; sx < samples; ++sx) {
+        const double fx = (sx + 0.5) / samples, fy = (sy + 0.5) / samples;
+        const Eigen::Vector2d p = at ? Eigen::Vector2d((1 - fy) * ((1 - fx) * corner(c, r) + fx * corner(c + 1, r)) +
+                                                       fy * ((1 - fx) * corner(c, r + 1) + fx * corner(c + 1, r + 1)))
+                                     : Eigen::Vector2d(c + fx, r + fy);
+        if (inside(p)) ++hits;
+      }
+    }
+    return static_cast<double>(hits) / (samples * samples);
   };
   cv::Mat image(height, width, CV_8U);
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c) {
-      int hits = 0;
-      for (int sy = 0; sy < samples; ++sy) {
-        for (int sx = 0; sx < samples; ++sx) {
-          const double fx = (sx + 0.5) / samples, fy = (sy + 0.5) / samples;
-          const Eigen::Vector2d p = at ? Eigen::Vector2d((1 - fy) * ((1 - fx) * corner(c, r) + fx * corner(c + 1, r)) +
-                                                         fy * ((1 - fx) * corner(c, r + 1) + fx * corner(c + 1, r + 1)))
-                                       : Eigen::Vector2d(c + fx, r + fy);
-          if (inside(p)) ++hits;
-        }
-      }
-      const double f = static_cast<double>(hits) / (samples * samples);
+      const double f = supersample_every_pixel || near_boundary(c, r) ? coverage(c, r)
+                                                                      : (corner_inside[r * stride + c] ? 1.0 : 0.0);
       image.at<uchar>(r, c) = static_cast<uchar>(std::lround(dark + (bright - dark) * f));
     }
   }
