@@ -13,11 +13,12 @@ namespace {
 using Eigen::Vector3d;
 
 // Distance between two segments by ternary search over a's parameter (the distance from a moving
-// point to a convex set is convex), independent of the index and of the capsule code.
+// point to a convex set is convex), independent of the index and of the capsule code. 90 steps shrink
+// the interval by (2/3)^90 ~ 1e-16, to the last bit of the parameter.
 double SegmentDistance(const SegmentIndex::Segment& a, const SegmentIndex::Segment& b) {
   double lo = 0.0, hi = 1.0;
   auto f = [&](double t) { return PointSegmentDistance(a.p1 + t * (a.p2 - a.p1), b.p1, b.p2); };
-  for (int i = 0; i < 200; ++i) {
+  for (int i = 0; i < 90; ++i) {
     const double m1 = lo + (hi - lo) / 3.0, m2 = hi - (hi - lo) / 3.0;
     if (f(m1) < f(m2)) hi = m2;
     else lo = m1;
@@ -46,6 +47,8 @@ TEST(SegmentIndexTest, CandidatesIncludeEverySegmentWithinTheRadius) {
     const auto queries = RandomSegments(&rng, 100, 2.5, 1.5);
     size_t total_candidates = 0, total_within = 0;
     for (const auto& q : queries) {
+      std::vector<double> distance(segments.size());  // once per query, for every radius
+      for (size_t i = 0; i < segments.size(); ++i) distance[i] = SegmentDistance(q, segments[i]);
       for (double radius : {0.0, 0.05, 0.2}) {
         const std::vector<int> candidates = index.Candidates(q.p1, q.p2, radius);
         EXPECT_TRUE(std::is_sorted(candidates.begin(), candidates.end()));
@@ -54,7 +57,7 @@ TEST(SegmentIndexTest, CandidatesIncludeEverySegmentWithinTheRadius) {
         std::sort(reused.begin(), reused.end());
         EXPECT_EQ(reused, candidates);
         for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
-          if (SegmentDistance(q, segments[i]) > radius) continue;
+          if (distance[i] > radius) continue;
           ++total_within;
           EXPECT_TRUE(std::binary_search(candidates.begin(), candidates.end(), i))
               << "segment " << i << " within " << radius << " was not a candidate (cell " << cell << ")";

@@ -56,14 +56,16 @@ cv::Mat RenderScene(const colmap::Camera& camera, const colmap::ImageMap* map = 
             : original;
     return model::ToPinholeImage(camera, raw);
   };
-  // Grey levels by coverage: one binary render per level boundary, summed.
+  // Grey levels by coverage: one binary render per level boundary, summed; the corners are taken
+  // through the camera once for all of them.
+  const testing::PixelCorners corners = testing::MapPixelCorners(kWidth, kHeight, to_pinhole);
   cv::Mat sum(kHeight, kWidth, CV_32F, cv::Scalar(30.0));
   int previous = 30;
   for (const Rect& r : kRects) {
-    const cv::Mat inside = testing::RenderRegion(
-        kWidth, kHeight,
+    const cv::Mat inside = testing::RenderRegionThrough(
+        corners,
         [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; }, 8, 0,
-        255, to_pinhole);
+        255);
     cv::Mat f;
     inside.convertTo(f, CV_32F, (r.level - previous) / 255.0);
     sum += f;

@@ -11,11 +11,31 @@
 
 namespace plucker::opencv::testing {
 
+// The (width + 1) × (height + 1) pixel corners of an image, row by row, each taken by a map `at` to
+// the point where a scene is evaluated (the identity when `at` is empty). Computed once, it serves every
+// region rendered through the same map (RenderRegionThrough).
+struct PixelCorners {
+  int width = 0, height = 0;
+  bool identity = true;
+  std::vector<Eigen::Vector2d> points;
+  const Eigen::Vector2d& at(int c, int r) const { return points[static_cast<size_t>(r) * (width + 1) + c]; }
+};
+
+inline PixelCorners MapPixelCorners(int width, int height,
+                                    const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {}) {
+  PixelCorners corners{width, height, !at, {}};
+  corners.points.reserve(static_cast<size_t>(width + 1) * (height + 1));
+  for (int r = 0; r <= height; ++r) {
+    for (int c = 0; c <= width; ++c) corners.points.push_back(at ? at(Eigen::Vector2d(c, r)) : Eigen::Vector2d(c, r));
+  }
+  return corners;
+}
+
 // An 8-bit image whose pixel values are the area-weighted mean of `inside` over each pixel
-// (supersampled `samples` × `samples`): `dark` where false, `bright` where true. `at` maps a point of
-// the image to the point where `inside` is evaluated (identity by default), so that a scene defined
-// in one frame can be rendered through a camera's distortion; it is evaluated at the pixel corners
-// and interpolated bilinearly inside each pixel (smooth maps only: ~1e-4 px for lens distortion).
+// (supersampled `samples` × `samples`): `dark` where false, `bright` where true. The pixel corners
+// give the points where `inside` is evaluated, so that a scene defined in one frame can be rendered
+// through a camera's distortion: a sample inside a pixel is interpolated bilinearly between its
+// mapped corners (smooth maps only: ~1e-4 px for lens distortion).
 //
 // Only pixels near a boundary are supersampled: those within one pixel of a pixel whose four corners
 // disagree; every other pixel takes its corners' value. That is exact (equal to supersampling every
@@ -23,21 +43,13 @@ namespace plucker::opencv::testing {
 // pixels and whose boundaries bend little within a pixel — half-planes, rectangles, lens-distorted
 // edges — and it is what keeps the detection tests affordable under the sanitizers, where rendering
 // every pixel at 64 samples took most of each test's 30–90 s (each test is its own process).
-inline cv::Mat RenderRegion(int width, int height, const std::function<bool(const Eigen::Vector2d&)>& inside,
-                            int samples = 8, int dark = 50, int bright = 200,
-                            const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {},
-                            bool supersample_every_pixel = false) {
+inline cv::Mat RenderRegionThrough(const PixelCorners& corners, const std::function<bool(const Eigen::Vector2d&)>& inside,
+                                   int samples = 8, int dark = 50, int bright = 200,
+                                   bool supersample_every_pixel = false) {
+  const int width = corners.width, height = corners.height;
   const size_t stride = static_cast<size_t>(width) + 1;
-  std::vector<Eigen::Vector2d> corners(stride * (height + 1));
-  std::vector<char> corner_inside(corners.size());
-  for (int r = 0; r <= height; ++r) {
-    for (int c = 0; c <= width; ++c) {
-      const size_t i = r * stride + c;
-      corners[i] = at ? at(Eigen::Vector2d(c, r)) : Eigen::Vector2d(c, r);
-      corner_inside[i] = inside(corners[i]);
-    }
-  }
-  auto corner = [&](int c, int r) -> const Eigen::Vector2d& { return corners[r * stride + c]; };
+  std::vector<char> corner_inside(corners.points.size());
+  for (size_t i = 0; i < corners.points.size(); ++i) corner_inside[i] = inside(corners.points[i]);
   auto mixed = [&](int c, int r) {  // the pixel's corners disagree (out-of-image pixels do not)
     if (c < 0 || r < 0 || c >= width || r >= height) return false;
     const char a = corner_inside[r * stride + c];
@@ -57,9 +69,11 @@ inline cv::Mat RenderRegion(int width, int height, const std::function<bool(cons
     for (int sy = 0; sy < samples; ++sy) {
       for (int sx = 0; sx < samples; ++sx) {
         const double fx = (sx + 0.5) / samples, fy = (sy + 0.5) / samples;
-        const Eigen::Vector2d p = at ? Eigen::Vector2d((1 - fy) * ((1 - fx) * corner(c, r) + fx * corner(c + 1, r)) +
-                                                       fy * ((1 - fx) * corner(c, r + 1) + fx * corner(c + 1, r + 1)))
-                                     : Eigen::Vector2d(c + fx, r + fy);
+        const Eigen::Vector2d p =
+            corners.identity
+                ? Eigen::Vector2d(c + fx, r + fy)
+                : Eigen::Vector2d((1 - fy) * ((1 - fx) * corners.at(c, r) + fx * corners.at(c + 1, r)) +
+                                  fy * ((1 - fx) * corners.at(c, r + 1) + fx * corners.at(c + 1, r + 1)));
         if (inside(p)) ++hits;
       }
     }
@@ -74,6 +88,16 @@ inline cv::Mat RenderRegion(int width, int height, const std::function<bool(cons
     }
   }
   return image;
+}
+
+// RenderRegionThrough with the corners of a `width` × `height` image taken by `at` (the identity by
+// default).
+inline cv::Mat RenderRegion(int width, int height, const std::function<bool(const Eigen::Vector2d&)>& inside,
+                            int samples = 8, int dark = 50, int bright = 200,
+                            const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& at = {},
+                            bool supersample_every_pixel = false) {
+  return RenderRegionThrough(MapPixelCorners(width, height, at), inside, samples, dark, bright,
+                             supersample_every_pixel);
 }
 
 // The position of the edge crossed by row `row` of `image` between columns `from` and `to`: the
