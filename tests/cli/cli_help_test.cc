@@ -86,6 +86,9 @@ class CliHelpTest : public ::testing::Test {
       if (option == "--points") return "30";
     }
     if (sub == "experiment" && option == "--trials") return "1";
+    // Each image's 40 longest segments: a map-lines run on the house takes ~1 s under the sanitizers
+    // instead of ~5 s with all of them (26 such runs).
+    if (option == "--max-segments") return "40";
     if (option == "--point-loss" || option == "--line-loss") return "cauchy:1";  // default: --loss's
     return "";
   }

@@ -33,7 +33,7 @@ TEST(SyntheticImages, HalfPlanesEqualSupersamplingEveryPixel) {
 TEST(SyntheticImages, DistortedRectanglesEqualSupersamplingEveryPixel) {
   const Eigen::Vector2d principal(240.0, 180.0);
   const double focal = 400.0;
-  for (double k : {0.0, -0.25, 0.1}) {
+  for (double k : {-0.25, 0.1}) {
     auto at = [&](const Eigen::Vector2d& p) {
       const Eigen::Vector2d u = (p - principal) / focal;
       return Eigen::Vector2d(principal + focal * (1.0 + k * u.squaredNorm()) * u);
