@@ -24,6 +24,9 @@
 #include "plucker/formats/surface_ply.h"
 #include "plucker/sim/simulated_scene.h"
 #include "support/vgg_test_set.h"
+#if PLUCKER_FUZZ_SEEDS_WITH_STEPS
+#include "map_lines_task_seeds.h"
+#endif
 
 namespace {
 
@@ -209,6 +212,12 @@ Corpus MakeCorpus() {
     corpus["vgg_dataset/" + name] = std::string(1, static_cast<char>(i)) + files[i].second;
   }
   fs::remove_all(vgg_dir);
+#if PLUCKER_FUZZ_SEEDS_WITH_STEPS
+  // The map-lines task harness (its first byte 3 or 4: a valid header, then these bytes).
+  const fuzz::TaskSample sample = fuzz::BaseMatchingTask();
+  corpus["map_lines_task/matching_task"] = '\3' + sample.task.substr(fuzz::HeaderBytes(sample.task));
+  corpus["map_lines_task/matching_result"] = '\4' + sample.result.substr(fuzz::HeaderBytes(sample.result));
+#endif
   return corpus;
 }
 
@@ -245,7 +254,11 @@ int main(int argc, char** argv) {
     }
   }
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    if (entry.is_regular_file() && corpus.count(entry.path().lexically_relative(dir).string()) == 0) {
+    const std::string name = entry.path().lexically_relative(dir).string();
+#if !PLUCKER_FUZZ_SEEDS_WITH_STEPS
+    if (name.rfind("map_lines_task/", 0) == 0) continue;  // a build without OpenCV cannot write these
+#endif
+    if (entry.is_regular_file() && corpus.count(name) == 0) {
       std::cerr << "make_fuzz_seeds: " << entry.path().string() << " is not part of the corpus plucker writes\n";
       ++problems;
     }

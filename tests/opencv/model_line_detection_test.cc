@@ -63,9 +63,8 @@ cv::Mat RenderScene(const colmap::Camera& camera, const colmap::ImageMap* map = 
   int previous = 30;
   for (const Rect& r : kRects) {
     const cv::Mat inside = testing::RenderRegionThrough(
-        corners,
-        [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; }, 8, 0,
-        255);
+        corners, [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; },
+        8, 0, 255);
     cv::Mat f;
     inside.convertTo(f, CV_32F, (r.level - previous) / 255.0);
     sum += f;

@@ -43,9 +43,9 @@ inline PixelCorners MapPixelCorners(int width, int height,
 // pixels and whose boundaries bend little within a pixel — half-planes, rectangles, lens-distorted
 // edges — and it is what keeps the detection tests affordable under the sanitizers, where rendering
 // every pixel at 64 samples took most of each test's 30–90 s (each test is its own process).
-inline cv::Mat RenderRegionThrough(const PixelCorners& corners, const std::function<bool(const Eigen::Vector2d&)>& inside,
-                                   int samples = 8, int dark = 50, int bright = 200,
-                                   bool supersample_every_pixel = false) {
+inline cv::Mat RenderRegionThrough(const PixelCorners& corners,
+                                   const std::function<bool(const Eigen::Vector2d&)>& inside, int samples = 8,
+                                   int dark = 50, int bright = 200, bool supersample_every_pixel = false) {
   const int width = corners.width, height = corners.height;
   const size_t stride = static_cast<size_t>(width) + 1;
   std::vector<char> corner_inside(corners.points.size());
@@ -70,10 +70,9 @@ inline cv::Mat RenderRegionThrough(const PixelCorners& corners, const std::funct
       for (int sx = 0; sx < samples; ++sx) {
         const double fx = (sx + 0.5) / samples, fy = (sy + 0.5) / samples;
         const Eigen::Vector2d p =
-            corners.identity
-                ? Eigen::Vector2d(c + fx, r + fy)
-                : Eigen::Vector2d((1 - fy) * ((1 - fx) * corners.at(c, r) + fx * corners.at(c + 1, r)) +
-                                  fy * ((1 - fx) * corners.at(c, r + 1) + fx * corners.at(c + 1, r + 1)));
+            corners.identity ? Eigen::Vector2d(c + fx, r + fy)
+                             : Eigen::Vector2d((1 - fy) * ((1 - fx) * corners.at(c, r) + fx * corners.at(c + 1, r)) +
+                                               fy * ((1 - fx) * corners.at(c, r + 1) + fx * corners.at(c + 1, r + 1)));
         if (inside(p)) ++hits;
       }
     }
@@ -82,8 +81,8 @@ inline cv::Mat RenderRegionThrough(const PixelCorners& corners, const std::funct
   cv::Mat image(height, width, CV_8U);
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c) {
-      const double f = supersample_every_pixel || near_boundary(c, r) ? coverage(c, r)
-                                                                      : (corner_inside[r * stride + c] ? 1.0 : 0.0);
+      const double f =
+          supersample_every_pixel || near_boundary(c, r) ? coverage(c, r) : (corner_inside[r * stride + c] ? 1.0 : 0.0);
       image.at<uchar>(r, c) = static_cast<uchar>(std::lround(dark + (bright - dark) * f));
     }
   }

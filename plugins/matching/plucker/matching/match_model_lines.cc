@@ -7,6 +7,7 @@
 
 #include "plucker/base/parallel_for.h"
 #include "plucker/base/steady_clock.h"
+#include "plucker/matching/line_matching_options_check.h"
 #include "plucker/matching/model_accuracy.h"
 
 namespace plucker {
@@ -59,6 +60,10 @@ bool PrepareLineMatching(const colmap::Reconstruction& model, const colmap::Line
   *report = LineMatchingReport();
   *setup = LineMatchingSetup();
   setup->start_seconds = SteadySeconds();
+  if (Status status = CheckLineMatchingOptions(options_in); !status.ok()) {
+    report->message = status.message();
+    return false;
+  }
   std::vector<MatchingView>& views = setup->views;
   if (!BuildMatchingViews(model, descriptors, options_in, &views, &report->message)) return false;
   report->images = static_cast<int>(views.size());

@@ -1,11 +1,14 @@
 #include "plucker/steps/map_lines_tasks.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <type_traits>
 
+#include "plucker/matching/line_matching_option_fields.h"
+#include "plucker/matching/line_matching_options_check.h"
 #include "plucker/opencv/detection_view.h"
 #include "plucker/steps/task_bytes.h"
 #include "plucker/version.h"
@@ -20,8 +23,8 @@ constexpr const char* kDetectionResult = "plucker detection result";
 constexpr const char* kMatchingTask = "plucker matching task";
 constexpr const char* kMatchingResult = "plucker matching result";
 
-// The options cross as their bytes: every field, including ones added later, without a list to keep.
-static_assert(std::is_trivially_copyable_v<matching::LineMatchingOptions>);
+// The matching options cross field by field (line_matching_option_fields.h), a flag as one byte that
+// must be 0 or 1: copied as the struct's bytes, a corrupt task could make a bool that is neither.
 static_assert(std::is_trivially_copyable_v<matching::CandidateStats>);
 static_assert(std::is_trivially_copyable_v<matching::SelectionStats>);
 
@@ -91,6 +94,31 @@ bool GetDetectionOptions(ByteReader* in, opencv::LineDetectionOptions* options) 
   return ok;
 }
 
+void PutMatchingOptions(ByteWriter* out, const matching::LineMatchingOptions& options) {
+  matching::ForEachLineMatchingOption(options, [&](const char*, const auto& field) {
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<T, bool>) {
+      out->Put<uint8_t>(field ? 1 : 0);
+    } else {
+      out->Put(field);
+    }
+  });
+}
+bool GetMatchingOptions(ByteReader* in, matching::LineMatchingOptions* options) {
+  bool ok = true;
+  matching::ForEachLineMatchingOption(*options, [&](const char*, auto& field) {
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<T, bool>) {
+      uint8_t flag = 0;
+      ok = ok && in->Get(&flag) && flag <= 1;
+      field = flag == 1;
+    } else {
+      ok = ok && in->Get(&field);
+    }
+  });
+  return ok;
+}
+
 // A view as the client built it, without what is derived from its segments' endpoints.
 void PutView(ByteWriter* out, const matching::MatchingView& view) {
   out->Put(view.image_id);
@@ -129,11 +157,21 @@ bool GetView(ByteReader* in, TaskViews* task, matching::MatchingView* view) {
       !in->GetCount(sizeof(colmap::segment_t) + 4 * sizeof(double), &segments)) {
     return false;
   }
+  // What BuildMatchingViews guarantees of the views it builds, so that a corrupt task is refused
+  // rather than matched with NaNs.
+  if (!view->P.allFinite() || !view->K.allFinite() || !view->R.allFinite() || !view->t.allFinite() ||
+      !view->center.allFinite() || !(view->width > 0.0 && view->width < 1e9) ||
+      !(view->height > 0.0 && view->height < 1e9) || !(view->min_depth >= 0.0) ||
+      !(view->max_depth >= view->min_depth) || !(std::abs(view->K.determinant()) >= 1e-12) ||
+      !((view->R * view->R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-9)) {
+    return false;
+  }
   view->segments.reserve(segments);
   for (uint64_t k = 0; k < segments; ++k) {
     colmap::segment_t id = 0;
     Eigen::Vector2d x1, x2;
     if (!in->Get(&id) || !GetMatrix(in, &x1) || !GetMatrix(in, &x2)) return false;
+    if (!x1.allFinite() || !x2.allFinite() || x1 == x2) return false;  // MakeMatchingSegment needs a length
     matching::MatchingSegment s = matching::MakeMatchingSegment(*view, id, x1, x2);
     if (descriptors) {
       if (task->descriptors.size() == task->descriptors.capacity()) return false;  // more than the task declared
@@ -316,7 +354,7 @@ std::string EncodeMatchingTask(const matching::LineMatchingSetup& setup, int v,
   ByteWriter out;
   out.PutString(Header(kMatchingTask));
   out.Put(setup.views[v].image_id);
-  out.Put(options);
+  PutMatchingOptions(&out, options);
   uint64_t descriptors = 0;
   for (int k : views) {
     if (!setup.views[k].segments.empty() && setup.views[k].segments.front().descriptor) {
@@ -346,9 +384,13 @@ Status RunMatchingTask(const std::string& task, std::string* result) {
   colmap::image_t image_id = 0;
   matching::LineMatchingOptions options;
   uint64_t descriptors = 0, num_views = 0;
-  if (!in.Get(&image_id) || !in.Get(&options) || !in.GetCount(sizeof(colmap::LineDescriptor), &descriptors) ||
+  if (!in.Get(&image_id) || !GetMatchingOptions(&in, &options) ||
+      !in.GetCount(sizeof(colmap::LineDescriptor), &descriptors) ||
       !in.GetCount(sizeof(matching::MatchingView::image_id), &num_views)) {
     return Corrupt(kMatchingTask);
+  }
+  if (Status status = matching::CheckLineMatchingOptions(options); !status.ok()) {
+    return Status::Error("a matching task for image " + std::to_string(image_id) + ": " + status.message());
   }
   TaskViews task_views;
   task_views.descriptors.reserve(descriptors);
