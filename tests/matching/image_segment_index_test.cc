@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -72,6 +73,33 @@ TEST(ImageSegmentIndexTest, QueryFindsExactlyWhatBruteForceFinds) {
     nonempty += !found.empty();
   }
   EXPECT_GT(nonempty, 300);  // the comparison is not vacuous
+}
+
+// Tolerances wider than π/2 (which reaches every angle), as options from a script or a corrupt cluster
+// task may ask (found by map_lines_task_fuzzer: a bin index beyond the index's arrays): the segments
+// brute force finds, each once; a query that is not a number finds nothing.
+TEST(ImageSegmentIndexTest, ToleranceBeyondAQuarterTurnAndNonFiniteQueries) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(0.0, 640.0), y(0.0, 480.0);
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> segments;
+  for (int k = 0; k < 200; ++k) segments.push_back({{x(rng), y(rng)}, {x(rng), y(rng)}});
+  const Eigen::Vector2d center(320.0, 240.0);
+  const ImageSegmentIndex index(segments, center, 2.0 * kPi / 180.0);
+  for (double angle_tol : {kPi / 2.0, 3.0, 1e6, 1e300, std::numeric_limits<double>::infinity()}) {
+    for (double theta : {0.0, 0.4, kPi - 1e-9}) {
+      std::set<int> found;
+      index.Query(theta, 30.0, angle_tol, 80.0, [&](int s) { EXPECT_TRUE(found.insert(s).second) << "visited twice"; });
+      EXPECT_EQ(found, BruteForce(segments, center, theta, 30.0, angle_tol, 80.0)) << angle_tol << " " << theta;
+      EXPECT_FALSE(found.empty());
+    }
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  int visits = 0;
+  index.Query(nan, 0.0, 0.1, 10.0, [&](int) { ++visits; });
+  index.Query(0.5, nan, 0.1, 10.0, [&](int) { ++visits; });
+  index.Query(0.5, 0.0, nan, 10.0, [&](int) { ++visits; });
+  index.Query(std::numeric_limits<double>::infinity(), 0.0, 0.1, 10.0, [&](int) { ++visits; });
+  EXPECT_EQ(visits, 0);
 }
 
 TEST(ImageSegmentIndexTest, EmptyIndexFindsNothing) {

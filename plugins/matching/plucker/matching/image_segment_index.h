@@ -54,7 +54,10 @@ class ImageSegmentIndex {
 
 template <typename Visit>
 void ImageSegmentIndex::Query(double theta, double rho, double angle_tol, double rho_tol, Visit&& visit) const {
-  if (num_bins_ == 0) return;
+  if (num_bins_ == 0 || !std::isfinite(theta) || !std::isfinite(rho) || !(angle_tol >= 0.0)) return;
+  // Two lines differ in θ by at most π/2 (modulo π): a wider tolerance reaches the bins π/2 reaches, all
+  // of them, and the bins computed below stay within one wrap of [0, num_bins_).
+  angle_tol = std::min(angle_tol, kPi / 2.0);
   const int first = static_cast<int>(std::floor((theta - angle_tol) / bin_rad_));
   const int last = static_cast<int>(std::floor((theta + angle_tol) / bin_rad_));
   // With a tolerance of at least π/2 every bin is reached twice (once on each side of the wrap): visit
