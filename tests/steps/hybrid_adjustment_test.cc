@@ -219,6 +219,83 @@ TEST(HybridAdjustmentTest, ThePrincipalPointStartedTwentyPixelsOffIsRecoveredWit
   EXPECT_LT(points_only, 0.2 * 20.0);
 }
 
+// The points-first pass (PointsFirstApplies): on the principal-point scene above it runs, solves
+// without the lines, and ends where the direct joint solve ends or lower (the same cost function: the
+// same problem, only the start differs), with the principal point as close to the truth. No simulation
+// here reproduces the stall it is for (Herz-Jesus-P25, docs/ceres.md); this checks that the detour
+// costs nothing where there is none to avoid.
+TEST(HybridAdjustmentTest, ThePointsFirstPassEndsNoWorseThanTheDirectJointSolve) {
+  simulation::SimulationOptions options;
+  options.scene = "box";
+  options.views = 12;
+  options.points = 60;
+  options.lines = 120;
+  options.noise_px = 0.5;
+  options.pose_noise_deg = 1.0;
+  options.pose_noise_frac = 0.01;
+  options.camera_model = "SIMPLE_RADIAL";
+  options.cameras = 1;
+  for (uint64_t seed : {1, 2}) {
+    options.seed = seed;
+    Scene scene;
+    std::string error;
+    ASSERT_TRUE(simulation::SimulateModels(options, &scene.input, &scene.reference, &error)) << error;
+    scene.input.cameras.begin()->second.params[1] += 20.0;
+    const std::vector<double> truth = scene.reference.cameras.begin()->second.params;
+    TriangulateReport triangulation;
+    ASSERT_TRUE(Triangulate(TriangulateOptions(), &scene.input, &triangulation).ok());
+    BundleAdjustmentOptions refine = PosesFree();
+    refine.constant_intrinsics = false;
+    refine.refine_principal_point = true;
+    refine.loss = RobustLoss::kNone;
+    ASSERT_TRUE(PointsFirstApplies(refine, scene.input));
+    Reconstruction staged = scene.input, direct = scene.input;
+    RefineReport staged_report, direct_report;
+    ASSERT_TRUE(Refine(refine, &staged, &staged_report).ok());
+    refine.points_first = false;
+    ASSERT_FALSE(PointsFirstApplies(refine, scene.input));
+    ASSERT_TRUE(Refine(refine, &direct, &direct_report).ok());
+    ASSERT_TRUE(staged_report.points_first);
+    EXPECT_FALSE(direct_report.points_first);
+    EXPECT_EQ(staged_report.points_first_pass.num_line_observations, 0);
+    EXPECT_GT(staged_report.points_first_pass.num_point_observations, 0);
+    EXPECT_EQ(staged_report.summary.num_line_observations, direct_report.summary.num_line_observations);
+    const auto pp_error = [&](const Reconstruction& model) {
+      const std::vector<double>& p = model.cameras.begin()->second.params;
+      return std::hypot(p[1] - truth[1], p[2] - truth[2]);
+    };
+    std::printf("seed %d: final cost staged %.6e, direct %.6e; principal point error staged %.2f px, direct %.2f px\n",
+                static_cast<int>(seed), staged_report.summary.final_cost, direct_report.summary.final_cost,
+                pp_error(staged), pp_error(direct));
+    EXPECT_LE(staged_report.summary.final_cost, direct_report.summary.final_cost * (1.0 + 1e-4)) << "seed " << seed;
+    EXPECT_LT(pp_error(staged), pp_error(direct) + 0.5) << "seed " << seed;
+  }
+}
+
+// The pass is skipped where it would not be determined or not needed: an image that observes lines
+// with fewer than kPointsFirstMinPointsPerImage points, every intrinsic held, poses held, no lines.
+TEST(HybridAdjustmentTest, ThePointsFirstPassIsSkippedWhenThePointsCannotCarryIt) {
+  // Triangulated (the simulator's input has line tracks but no 3D lines yet).
+  const auto triangulated = [](int points, int lines) {
+    Reconstruction model = Simulate(points, lines, 1).input;
+    TriangulateReport triangulation;
+    EXPECT_TRUE(Triangulate(TriangulateOptions(), &model, &triangulation).ok());
+    EXPECT_FALSE(model.lines3D.empty());
+    return model;
+  };
+  BundleAdjustmentOptions refine = PosesFree();
+  refine.constant_intrinsics = false;
+  const Reconstruction few = triangulated(/*points=*/12, /*lines=*/40);
+  EXPECT_FALSE(PointsFirstApplies(refine, few)) << "12 points: fewer than 20 in every image";
+  const Reconstruction many = triangulated(/*points=*/300, /*lines=*/40);
+  EXPECT_TRUE(PointsFirstApplies(refine, many));
+  EXPECT_FALSE(PointsFirstApplies(PosesFree(), many)) << "intrinsics held";
+  BundleAdjustmentOptions held = refine;
+  held.constant_poses = true;
+  EXPECT_FALSE(PointsFirstApplies(held, many));
+  EXPECT_FALSE(PointsFirstApplies(refine, WithoutLines(many)));
+}
+
 TEST(HybridAdjustmentTest, LineWeightScalesTheLinesCostOnly) {
   const Scene scene = Simulate(/*points=*/40, /*lines=*/40, 1);
   Reconstruction model = scene.input;

@@ -153,6 +153,13 @@ void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* 
     print("points", report.losses.point_loss, report.losses.scales.points);
     print("lines", report.losses.line_loss, report.losses.scales.lines);
   }
+  if (report.points_first) {  // the summary above is the joint pass's, started where this one ended
+    const BundleAdjustmentSummary& first = report.points_first_pass;
+    std::fprintf(stderr,
+                 "  points first: cost %.6e -> %.6e in %d iterations, %.3f s; the lines re-fitted to those cameras, "
+                 "then the joint pass above\n",
+                 first.initial_cost, first.final_cost, first.iterations, first.time_seconds);
+  }
   // How far the cameras moved, when they could (the summary says cost and RMS only).
   if (report.filtered) {
     const auto print = [](const char* kind, const model::ObservationFilterKindReport& f) {

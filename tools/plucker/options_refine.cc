@@ -66,6 +66,10 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
       ->type_name("K")
       ->check(FiniteInRange(0.0, 1000.0))
       ->group(group);
+  app->add_flag("--no-points-first", flags->no_points_first,
+                "solve the joint problem from the input directly; by default, with poses and an intrinsic free and "
+                "both points and lines, the points are solved first and the lines re-fitted to those cameras")
+      ->group(group);
   app->add_option("--line-weight", flags->line_weight,
                   "every line residual's cost times this, against the points' (after its loss)")
       ->type_name("W")
@@ -110,6 +114,7 @@ BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
     *kind = loss;
   }
   options.line_weight = flags.line_weight;
+  options.points_first = !flags.no_points_first;
   ParseLinearSolver(flags.solver, &options.linear_solver);  // checked at parse time
   options.num_threads = flags.threads;
   return options;

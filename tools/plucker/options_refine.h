@@ -34,8 +34,9 @@ struct RefineFlags {
   double line_weight = 1.0;
   bool filter_outliers = false;  // two passes with filtering between them (model/observation_filter.h)
   double filter_sigmas = 3.0;
-  std::string solver = "auto";  // ChooseLinearSolver (plucker/ceres/linear_solver_choice.h)
-  int threads = 0;              // 0: the machine's cores
+  bool no_points_first = false;  // BundleAdjustmentOptions::points_first off (steps/refine.h)
+  std::string solver = "auto";   // ChooseLinearSolver (plucker/ceres/linear_solver_choice.h)
+  int threads = 0;               // 0: the machine's cores
 };
 
 void AddRefineOptions(CLI::App* app, RefineFlags* flags);

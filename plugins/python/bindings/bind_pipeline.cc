@@ -235,6 +235,9 @@ the first pose and one coordinate of a second (as COLMAP does).)doc")
             o.gauge = fix ? GaugeFixing::kFirstPoseAndBaseline : GaugeFixing::kNone;
           },
           "Fix the 7 gauge freedoms when poses are free (first pose + one baseline coordinate).")
+      .def_rw("points_first", &BundleAdjustmentOptions::points_first,
+              "With poses and an intrinsic free and both points and lines: solve with the points first, re-fit "
+              "the lines, then solve everything (default True; the C++ steps::PointsFirstApplies).")
       .def_rw("weight_lines_by_length", &BundleAdjustmentOptions::weight_lines_by_length,
               "Scale each segment's residuals by √(length / mean length).")
       .def_prop_rw(

@@ -86,6 +86,10 @@ struct BundleAdjustmentOptions {
   double function_tolerance = 1e-6;
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
+  // Read by steps::Refine, not by the adjuster: with the poses and some intrinsic free and both points
+  // and lines in the model, solve with the points alone first, re-fit the lines to the cameras that
+  // gives (cameras held), then solve the joint problem from there (plucker/steps/refine.h says why).
+  bool points_first = true;
   // Called after every iteration (not owned), e.g. OneLineProgress (one_line_progress.h).
   std::vector<ceres::IterationCallback*> callbacks;
   // Ceres' own log (glog warnings and errors, e.g. a dump of every residual block that fails to

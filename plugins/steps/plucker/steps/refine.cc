@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <utility>
 
 #include "plucker/colmap/sensor/camera_models.h"
@@ -105,6 +106,50 @@ BundleAdjustmentOptions ResolveLossScales(const BundleAdjustmentOptions& options
   return resolved;
 }
 
+bool PointsFirstApplies(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model) {
+  if (!options.points_first || options.constant_poses || HoldsAllIntrinsics(options) || model.points3D.empty() ||
+      model.lines3D.empty()) {
+    return false;
+  }
+  std::map<colmap::image_t, int> points_seen;
+  for (const auto& [id, point] : model.points3D) {
+    for (const colmap::TrackElement& element : point.track) ++points_seen[element.image_id];
+  }
+  for (const auto& [id, line] : model.lines3D) {
+    for (const colmap::LineTrackElement& element : line.track) {
+      if (points_seen[element.image_id] < kPointsFirstMinPointsPerImage) return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+// The points-first pass and the lines' re-fit (PointsFirstApplies) on `model`: the points alone move the
+// cameras, then each line is re-fitted to them with everything else held (each line its own problem,
+// under the plain loss, as the automatic loss would choose with the cameras held).
+Status SolvePointsFirst(const BundleAdjustmentOptions& options, colmap::Reconstruction* model, RefineReport* report) {
+  colmap::Reconstruction points_only = *model;
+  points_only.lines3D.clear();  // their segments stay, in no track the adjuster reads
+  report->points_first = true;
+  report->points_first_pass = AdjustBundle(options, &points_only);
+  if (!report->points_first_pass.ok) {
+    return Status::Error("refinement failed (points-first pass): " + report->points_first_pass.message);
+  }
+  model->cameras = points_only.cameras;
+  for (auto& [id, image] : model->images) image.cam_from_world = points_only.images.at(id).cam_from_world;
+  model->points3D = std::move(points_only.points3D);
+  BundleAdjustmentOptions refit = options;
+  refit.constant_poses = refit.constant_intrinsics = refit.constant_points = true;
+  refit.constant_lines = false;
+  refit.point_loss = refit.line_loss = ResidualLoss{RobustLoss::kNone, 1.0, false};
+  const BundleAdjustmentSummary refitted = AdjustBundle(refit, model);
+  if (!refitted.ok) return Status::Error("refinement failed (re-fitting the lines): " + refitted.message);
+  return Status::Ok();
+}
+
+}  // namespace
+
 Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction* model, RefineReport* report,
               const StageProgress& progress) {
   *report = RefineReport();
@@ -112,7 +157,14 @@ Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction*
   IterationProgress iterations(progress, options.max_iterations);
   if (progress) options.callbacks.push_back(&iterations);
   const colmap::Reconstruction before = CamerasAndPoses(*model);
-  report->summary = AdjustBundle(options, model);
+  if (PointsFirstApplies(options, *model)) {
+    colmap::Reconstruction work = *model;  // the model stays untouched unless every pass succeeds
+    if (Status status = SolvePointsFirst(options, &work, report); !status.ok()) return status;
+    report->summary = AdjustBundle(options, &work);
+    if (report->summary.ok) *model = std::move(work);
+  } else {
+    report->summary = AdjustBundle(options, model);
+  }
   const BundleAdjustmentSummary& summary = report->summary;
   if (!summary.ok) return Status::Error("refinement failed: " + summary.message);
   for (colmap::point3D_t id : summary.unobservable_points) {

@@ -69,7 +69,27 @@ struct RefineReport {
   bool filtered = false;
   BundleAdjustmentSummary first_pass;
   model::ObservationFilterReport filter;
+  // The points-first pass (PointsFirstApplies): its summary (points alone, no lines); `summary` is then
+  // the joint pass's, which starts from the cameras this pass left and the lines re-fitted to them.
+  bool points_first = false;
+  BundleAdjustmentSummary points_first_pass;
 };
+
+// Images that a line observes need this many points of their own for the points-first pass: the pass
+// solves each such pose (and the shared intrinsics) from its points alone, which must determine it.
+constexpr int kPointsFirstMinPointsPerImage = 20;
+
+// Whether Refine solves with the points first (BundleAdjustmentOptions::points_first): the poses and
+// some intrinsic are free, the model has points and lines, and every image that observes a line sees at
+// least kPointsFirstMinPointsPerImage points. Why: started from a mapper's model, the joint problem can
+// stall where the points alone do not. On Herz-Jesus-P25 (principal point freed, plain loss)
+// Levenberg-Marquardt stopped 13 iterations in, the principal point moved 0.3 px, at a cost 2.9 %
+// above the one it reaches from the points-only cameras (there the principal point moves 7.5 px, as
+// with the points alone, and the centres are 3x closer to the truth); 300 iterations at tolerance 1e-12
+// or Ceres' inner iterations do not get it out (docs/ceres.md). Lines seen nearly end-on (their extent
+// up to 9x the scene) are what stall it: their residuals resist a camera move until the line has moved
+// far along its poorly determined direction, which the linearisation does not foresee.
+bool PointsFirstApplies(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model);
 
 // The refinement step's defaults, the one set that `plucker refine` / `run` without flags, Python's
 // BundleAdjustmentOptions() and refine(model), and RunOptions use: points and lines refined, poses and
@@ -91,8 +111,10 @@ Status RefineWithFiltering(const BundleAdjustmentOptions& options,
                            const std::optional<model::ObservationFilterOptions>& filter, colmap::Reconstruction* model,
                            RefineReport* report, const StageProgress& progress = {});
 
-// Runs the adjuster; afterwards the lines' extents follow their observations again (poses and lines
-// moved). An error, with the model untouched, when the adjuster refuses the model or Ceres fails.
+// Runs the adjuster (three passes when PointsFirstApplies: points alone, the lines re-fitted with the
+// cameras held, then everything; one otherwise); afterwards the lines' extents follow their
+// observations again (poses and lines moved). An error, with the model untouched, when the adjuster refuses the model
+// or Ceres fails.
 Status Refine(const BundleAdjustmentOptions& options, colmap::Reconstruction* model, RefineReport* report,
               const StageProgress& progress = {});
 
