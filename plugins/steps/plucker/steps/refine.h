@@ -83,12 +83,12 @@ constexpr int kPointsFirstMinPointsPerImage = 20;
 // some intrinsic are free, the model has points and lines, and every image that observes a line sees at
 // least kPointsFirstMinPointsPerImage points. Why: started from a mapper's model, the joint problem can
 // stall where the points alone do not. On Herz-Jesus-P25 (principal point freed, plain loss)
-// Levenberg-Marquardt stopped 13 iterations in, the principal point moved 0.3 px, at a cost 2.9 %
-// above the one it reaches from the points-only cameras (there the principal point moves 7.5 px, as
-// with the points alone, and the centres are 3x closer to the truth); 300 iterations at tolerance 1e-12
-// or Ceres' inner iterations do not get it out (docs/ceres.md). Lines seen nearly end-on (their extent
-// up to 9x the scene) are what stall it: their residuals resist a camera move until the line has moved
-// far along its poorly determined direction, which the linearisation does not foresee.
+// Levenberg-Marquardt stopped after 13 iterations (5 of them rejected steps) with the principal point
+// moved 0.3 px, at a cost 2.9 % above the one it reaches from the points-only cameras, where the
+// principal point has moved ~7.5 px, as with the points alone, and the centres are 3x closer to the
+// truth. 300 iterations at tolerance 1e-12 or Ceres' inner iterations do not get it out; leaving out
+// the 34 lines longer than half the scene (extents from near end-on views) does, holding them
+// constant does not (docs/ceres.md). The pass is the cure measured, not a diagnosis of the mechanism.
 bool PointsFirstApplies(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model);
 
 // The refinement step's defaults, the one set that `plucker refine` / `run` without flags, Python's
