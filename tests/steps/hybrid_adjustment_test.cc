@@ -14,6 +14,7 @@
 #include "plucker/simulation/model_simulation.h"
 #include "plucker/steps/refine.h"
 #include "plucker/steps/triangulate.h"
+#include "support/posed_box.h"
 
 namespace plucker::steps {
 namespace {
@@ -26,15 +27,7 @@ struct Scene {
 };
 
 Scene Simulate(int points, int lines, uint64_t seed) {
-  simulation::SimulationOptions options;
-  options.scene = "box";
-  options.views = 10;
-  options.points = points;
-  options.lines = lines;
-  options.noise_px = 0.5;
-  options.pose_noise_deg = 1.0;
-  options.pose_noise_frac = 0.01;
-  options.seed = seed;
+  const simulation::SimulationOptions options = testing::PosedBoxOptions(points, lines, seed);
   Scene scene;
   std::string error;
   EXPECT_TRUE(simulation::SimulateModels(options, &scene.input, &scene.reference, &error)) << error;
@@ -178,14 +171,8 @@ TEST(HybridAdjustmentTest, FilteringBetweenPassesHoldsAgainstOutlierObservations
 // problem (and the poses, focal length and distortion free), under pose noise; points alone beside it. The truth is the
 // simulator's camera, read from the reference model (an independent source: the adjuster never sees it).
 TEST(HybridAdjustmentTest, ThePrincipalPointStartedTwentyPixelsOffIsRecoveredWithLines) {
-  simulation::SimulationOptions options;
-  options.scene = "box";
+  simulation::SimulationOptions options = testing::PosedBoxOptions(60, 120, 1);
   options.views = 12;
-  options.points = 60;
-  options.lines = 120;
-  options.noise_px = 0.5;
-  options.pose_noise_deg = 1.0;
-  options.pose_noise_frac = 0.01;
   options.camera_model = "SIMPLE_RADIAL";
   options.cameras = 1;
   Scene scene;
@@ -225,14 +212,8 @@ TEST(HybridAdjustmentTest, ThePrincipalPointStartedTwentyPixelsOffIsRecoveredWit
 // here reproduces the stall it is for (Herz-Jesus-P25, docs/ceres.md); this checks that the detour
 // costs nothing where there is none to avoid.
 TEST(HybridAdjustmentTest, ThePointsFirstPassEndsNoWorseThanTheDirectJointSolve) {
-  simulation::SimulationOptions options;
-  options.scene = "box";
+  simulation::SimulationOptions options = testing::PosedBoxOptions(60, 120, 1);
   options.views = 12;
-  options.points = 60;
-  options.lines = 120;
-  options.noise_px = 0.5;
-  options.pose_noise_deg = 1.0;
-  options.pose_noise_frac = 0.01;
   options.camera_model = "SIMPLE_RADIAL";
   options.cameras = 1;
   for (uint64_t seed : {1, 2}) {
@@ -248,6 +229,9 @@ TEST(HybridAdjustmentTest, ThePointsFirstPassEndsNoWorseThanTheDirectJointSolve)
     refine.constant_intrinsics = false;
     refine.refine_principal_point = true;
     refine.loss = RobustLoss::kNone;
+    // The same problem from both starts: lines held out as poorly determined are chosen at the cameras
+    // the joint pass starts from, so they would differ between the two.
+    refine.max_line_sigma = 0.0;
     ASSERT_TRUE(PointsFirstApplies(refine, scene.input));
     Reconstruction staged = scene.input, direct = scene.input;
     RefineReport staged_report, direct_report;

@@ -160,6 +160,12 @@ void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* 
                  "then the joint pass above\n",
                  first.initial_cost, first.final_cost, first.iterations, first.time_seconds);
   }
+  if (!report.held_out_lines.empty()) {
+    std::fprintf(stderr,
+                 "  %s poorly determined by their views (sigma above %g of their depth per px) kept out of the "
+                 "cameras' solve, then re-fitted to its cameras\n",
+                 Counted(static_cast<int>(report.held_out_lines.size()), "line").c_str(), report.max_line_sigma);
+  }
   // How far the cameras moved, when they could (the summary says cost and RMS only).
   if (report.filtered) {
     const auto print = [](const char* kind, const model::ObservationFilterKindReport& f) {

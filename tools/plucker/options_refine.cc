@@ -70,6 +70,13 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
                 "solve the joint problem from the input directly; by default, with poses and an intrinsic free and "
                 "both points and lines, the points are solved first and the lines re-fitted to those cameras")
       ->group(group);
+  app->add_option("--max-line-sigma", flags->max_line_sigma,
+                  "when the cameras move, lines whose views leave them uncertain by more than this fraction of "
+                  "their depth per pixel of noise stay out of the cameras' solve and are re-fitted to its cameras "
+                  "(0: every line in)")
+      ->type_name("FRACTION")
+      ->check(FiniteInRange(0.0, 1e6))
+      ->group(group);
   app->add_option("--line-weight", flags->line_weight,
                   "every line residual's cost times this, against the points' (after its loss)")
       ->type_name("W")
@@ -115,6 +122,7 @@ BundleAdjustmentOptions ToBundleAdjustmentOptions(const RefineFlags& flags) {
   }
   options.line_weight = flags.line_weight;
   options.points_first = !flags.no_points_first;
+  options.max_line_sigma = flags.max_line_sigma;
   ParseLinearSolver(flags.solver, &options.linear_solver);  // checked at parse time
   options.num_threads = flags.threads;
   return options;

@@ -35,8 +35,9 @@ struct RefineFlags {
   bool filter_outliers = false;  // two passes with filtering between them (model/observation_filter.h)
   double filter_sigmas = 3.0;
   bool no_points_first = false;  // BundleAdjustmentOptions::points_first off (steps/refine.h)
-  std::string solver = "auto";   // ChooseLinearSolver (plucker/ceres/linear_solver_choice.h)
-  int threads = 0;               // 0: the machine's cores
+  double max_line_sigma = BundleAdjustmentOptions().max_line_sigma;  // steps/refine.h, HoldOutApplies
+  std::string solver = "auto";  // ChooseLinearSolver (plucker/ceres/linear_solver_choice.h)
+  int threads = 0;              // 0: the machine's cores
 };
 
 void AddRefineOptions(CLI::App* app, RefineFlags* flags);

@@ -238,6 +238,10 @@ the first pose and one coordinate of a second (as COLMAP does).)doc")
       .def_rw("points_first", &BundleAdjustmentOptions::points_first,
               "With poses and an intrinsic free and both points and lines: solve with the points first, re-fit "
               "the lines, then solve everything (default True; the C++ steps::PointsFirstApplies).")
+      .def_rw("max_line_sigma", &BundleAdjustmentOptions::max_line_sigma,
+              "When the cameras move: lines uncertain by more than this fraction of their depth per pixel of "
+              "noise stay out of the cameras' solve and are re-fitted after it (default 0.01; 0: every line in; "
+              "the C++ steps::HoldOutApplies).")
       .def_rw("weight_lines_by_length", &BundleAdjustmentOptions::weight_lines_by_length,
               "Scale each segment's residuals by √(length / mean length).")
       .def_prop_rw(

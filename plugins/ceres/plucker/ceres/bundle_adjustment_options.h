@@ -90,6 +90,11 @@ struct BundleAdjustmentOptions {
   // and lines in the model, solve with the points alone first, re-fit the lines to the cameras that
   // gives (cameras held), then solve the joint problem from there (plucker/steps/refine.h says why).
   bool points_first = true;
+  // Read by steps::Refine, not by the adjuster: when the cameras move (poses or an intrinsic free), the
+  // lines whose views leave them uncertain by more than this fraction of their depth per pixel of noise
+  // (plucker/triangulation/line_conditioning.h) stay out of the cameras' solve and are re-fitted to its
+  // cameras afterwards. 0 keeps every line in.
+  double max_line_sigma = 0.01;
   // Called after every iteration (not owned), e.g. OneLineProgress (one_line_progress.h).
   std::vector<ceres::IterationCallback*> callbacks;
   // Ceres' own log (glog warnings and errors, e.g. a dump of every residual block that fails to

@@ -9,7 +9,8 @@
 // 0.3 px with them and 10.4 px (as without lines) once the 34 longer than half the scene were gone
 // (docs/ceres.md). Length alone does not tell a bogus line from a long real one, though: on VGG's house
 // the same rule drops two lines seen in 11 views each. So the rule is opt-in (map-lines
-// --max-line-length); a rule from each line's conditioning is what should replace it.
+// --max-line-length). The rule from each line's conditioning (poorly_determined_lines.h) is what refine
+// and run apply by default: it keeps such lines out of the cameras' solve instead of out of the map.
 //
 // The scene's diagonal is that of the box holding the middle 98 % of the 3D points along each axis
 // (at least 10 points; else the camera centres'; 0 when neither spans anything, and then nothing is

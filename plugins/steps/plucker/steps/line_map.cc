@@ -89,6 +89,13 @@ std::string LineMapReport::Summary() const {
                   overlong.lines_dropped, overlong.limit, overlong.scene_diagonal, overlong.segments_freed);
     out += buffer;
   }
+  if (poorly_determined_lines > 0) {
+    std::snprintf(buffer, sizeof(buffer),
+                  "  %d lines poorly determined by their views (sigma above %g of their depth per px): kept in the "
+                  "map, kept out of the cameras' solve by refine and run\n",
+                  poorly_determined_lines, max_line_sigma);
+    out += buffer;
+  }
   return out;
 }
 
@@ -162,6 +169,9 @@ Status MapMatchedLines(colmap::Reconstruction* work_model, const LineMapOptions&
   report->lines = static_cast<int>(work.lines3D.size());
   for (const auto& [id, line] : work.lines3D) report->line_segments += static_cast<int>(line.track.size());
   report->rms_px = LineReprojectionRms(work);
+  report->max_line_sigma = BundleAdjustmentOptions().max_line_sigma;
+  report->poorly_determined_lines =
+      static_cast<int>(model::FindPoorlyDeterminedLines(work, report->max_line_sigma).size());
   if (snapshot) snapshot("refined", work);
   return Status::Ok();
 }

@@ -31,6 +31,7 @@
 #include "plucker/model/model_line_outliers.h"
 #include "plucker/model/model_line_triangulation.h"
 #include "plucker/model/overlong_lines.h"
+#include "plucker/model/poorly_determined_lines.h"
 #include "plucker/steps/stage_progress.h"
 
 namespace plucker {
@@ -63,6 +64,11 @@ struct LineMapReport {
   model::ModelLineTriangulationReport triangulation;
   BundleAdjustmentSummary refinement;
   model::OverlongLinesReport overlong;
+  // Lines of the final map that their views leave poorly determined at the default limit
+  // (BundleAdjustmentOptions::max_line_sigma, model/poorly_determined_lines.h): they stay in the map, and
+  // a refinement that moves the cameras keeps them out of the cameras' solve (steps/refine.h).
+  int poorly_determined_lines = 0;
+  double max_line_sigma = 0.0;
   int images = 0;
   int segments = 0;
   int lines = 0;          // in the final map

@@ -6,10 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <utility>
+#include <vector>
 
+#include "plucker/ceres/line_ml.h"
 #include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/model/model_line_triangulation.h"
+#include "plucker/model/model_views.h"
+#include "plucker/model/poorly_determined_lines.h"
 #include "plucker/model/residual_scale.h"
 
 namespace plucker {
@@ -123,7 +128,48 @@ bool PointsFirstApplies(const BundleAdjustmentOptions& options, const colmap::Re
   return true;
 }
 
+bool HoldOutApplies(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model) {
+  return (!options.constant_poses || !HoldsAllIntrinsics(options)) && options.max_line_sigma > 0.0 &&
+         !model.lines3D.empty();
+}
+
 namespace {
+
+// The poorly determined lines taken out of `model` (their segments keep their LINE3D_IDs, in no track the
+// adjuster reads) and returned. None when that would leave the model with neither points nor lines.
+std::map<colmap::line3D_t, colmap::Line3D> HoldOutPoorlyDeterminedLines(double max_line_sigma,
+                                                                        colmap::Reconstruction* model) {
+  std::map<colmap::line3D_t, colmap::Line3D> held;
+  const std::vector<colmap::line3D_t> ids = model::FindPoorlyDeterminedLines(*model, max_line_sigma);
+  if (model->points3D.empty() && ids.size() == model->lines3D.size()) return held;
+  for (colmap::line3D_t id : ids) {
+    auto node = model->lines3D.extract(id);
+    held.insert(std::move(node));
+  }
+  return held;
+}
+
+// Puts the held-out lines back, each re-fitted alone to the model's (now solved) cameras: the maximum-
+// likelihood line of its segments in the pinhole image (plucker/ceres/line_ml.h), started from where it
+// was; a line whose re-fit fails stays as it was.
+void RefitHeldOutLines(std::map<colmap::line3D_t, colmap::Line3D> held, colmap::Reconstruction* model) {
+  if (held.empty()) return;
+  const model::ImageProjections projections = model::MakeImageProjections(*model);
+  for (auto& [id, line] : held) {
+    std::vector<LineObservation> views;
+    std::string error;
+    if (model::LineTrackObservations(*model, projections, line, &views, &error)) {
+      LineMlOptions ml;
+      ml.start = line.line;
+      // No degeneracy check: it judges a start of its own (OPTa's), and this line is the start. A line
+      // whose planes nearly coincide is among those held out; the solve only moves it where the data say.
+      ml.triangulation.min_plane_angle_deg = 0.0;
+      const LineMlResult refitted = RefineLineMl(views, ml);
+      if (refitted.triangulation.ok()) line.line = refitted.triangulation.line;
+    }
+  }
+  model->lines3D.merge(held);
+}
 
 // The points-first pass and the lines' re-fit (PointsFirstApplies) on `model`: the points alone move the
 // cameras, then each line is re-fitted to them with everything else held (each line its own problem,
@@ -157,11 +203,23 @@ Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction*
   IterationProgress iterations(progress, options.max_iterations);
   if (progress) options.callbacks.push_back(&iterations);
   const colmap::Reconstruction before = CamerasAndPoses(*model);
-  if (PointsFirstApplies(options, *model)) {
+  const bool points_first = PointsFirstApplies(options, *model);
+  if (points_first || HoldOutApplies(options, *model)) {
     colmap::Reconstruction work = *model;  // the model stays untouched unless every pass succeeds
-    if (Status status = SolvePointsFirst(options, &work, report); !status.ok()) return status;
+    if (points_first) {
+      if (Status status = SolvePointsFirst(options, &work, report); !status.ok()) return status;
+    }
+    std::map<colmap::line3D_t, colmap::Line3D> held;
+    if (HoldOutApplies(options, work)) {
+      report->max_line_sigma = options.max_line_sigma;
+      held = HoldOutPoorlyDeterminedLines(options.max_line_sigma, &work);
+    }
+    for (const auto& [id, line] : held) report->held_out_lines.push_back(id);
     report->summary = AdjustBundle(options, &work);
-    if (report->summary.ok) *model = std::move(work);
+    if (report->summary.ok) {
+      RefitHeldOutLines(std::move(held), &work);
+      *model = std::move(work);
+    }
   } else {
     report->summary = AdjustBundle(options, model);
   }

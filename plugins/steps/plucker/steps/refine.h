@@ -73,6 +73,11 @@ struct RefineReport {
   // the joint pass's, which starts from the cameras this pass left and the lines re-fitted to them.
   bool points_first = false;
   BundleAdjustmentSummary points_first_pass;
+  // The lines kept out of the cameras' solve as poorly determined (BundleAdjustmentOptions::
+  // max_line_sigma, HoldOutPoorlyDeterminedLines), ascending ids; each was re-fitted alone afterwards
+  // to the cameras that solve gave (its own maximum-likelihood problem, plucker/ceres/line_ml.h).
+  std::vector<colmap::line3D_t> held_out_lines;
+  double max_line_sigma = 0.0;  // the limit that chose them (0: HoldOutApplies was false)
 };
 
 // Images that a line observes need this many points of their own for the points-first pass: the pass
@@ -90,6 +95,16 @@ constexpr int kPointsFirstMinPointsPerImage = 20;
 // the 34 lines longer than half the scene (extents from near end-on views) does, holding them
 // constant does not (docs/ceres.md). The pass is the cure measured, not a diagnosis of the mechanism.
 bool PointsFirstApplies(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model);
+
+// Whether Refine keeps poorly determined lines out of the cameras' solve: the cameras move (poses or an
+// intrinsic free), max_line_sigma > 0 and the model has lines. Which lines: model/poorly_determined_lines.h,
+// measured on the model the joint pass starts from (after the points-first pass when that runs). Why:
+// such a line fits its segments at any of a range of depths or directions, so it adds nothing to the
+// cameras but a nearly flat block that slows Levenberg–Marquardt, and it can hold the cameras where a
+// wrong depth fits best. On Strecha's scenes (default loss, docs/ceres.md) leaving out the lines above
+// 0.01 moved castle-P30's centres 48.9 → 48.2 mm and Herz-Jesus-P25's 5.94 → 5.89 mm, in fewer
+// iterations; at 0.005 castle was worse again (49.7 mm).
+bool HoldOutApplies(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model);
 
 // The refinement step's defaults, the one set that `plucker refine` / `run` without flags, Python's
 // BundleAdjustmentOptions() and refine(model), and RunOptions use: points and lines refined, poses and
@@ -112,7 +127,8 @@ Status RefineWithFiltering(const BundleAdjustmentOptions& options,
                            RefineReport* report, const StageProgress& progress = {});
 
 // Runs the adjuster (three passes when PointsFirstApplies: points alone, the lines re-fitted with the
-// cameras held, then everything; one otherwise); afterwards the lines' extents follow their
+// cameras held, then everything; one otherwise; with HoldOutApplies the poorly determined lines sit out
+// the last and are re-fitted after it); afterwards the lines' extents follow their
 // observations again (poses and lines moved). An error, with the model untouched, when the adjuster refuses the model
 // or Ceres fails.
 Status Refine(const BundleAdjustmentOptions& options, colmap::Reconstruction* model, RefineReport* report,
