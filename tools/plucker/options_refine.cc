@@ -75,7 +75,7 @@ void AddRefineOptions(CLI::App* app, RefineFlags* flags) {
                   "their depth per pixel of noise stay out of the cameras' solve and are re-fitted to its cameras "
                   "(0: every line in)")
       ->type_name("FRACTION")
-      ->check(FiniteInRange(0.0, 1e6))
+      ->check(FiniteAtLeast(0.0))
       ->group(group);
   app->add_option("--line-weight", flags->line_weight,
                   "every line residual's cost times this, against the points' (after its loss)")

@@ -101,9 +101,9 @@ bool PointsFirstApplies(const BundleAdjustmentOptions& options, const colmap::Re
 // measured on the model the joint pass starts from (after the points-first pass when that runs). Why:
 // such a line fits its segments at any of a range of depths or directions, so it adds nothing to the
 // cameras but a nearly flat block that slows Levenberg–Marquardt, and it can hold the cameras where a
-// wrong depth fits best. On Strecha's scenes (default loss, docs/ceres.md) leaving out the lines above
-// 0.01 moved castle-P30's centres 48.9 → 48.2 mm and Herz-Jesus-P25's 5.94 → 5.89 mm, in fewer
-// iterations; at 0.005 castle was worse again (49.7 mm).
+// wrong depth fits best. On Strecha's scenes (default loss) the limit 0.01 holds out ~5 % and ~9 % of
+// the mapped lines, changes the cameras by about 1 % and shortens the joint pass (docs/ceres.md, where
+// the limit was chosen between 0.005 and 0.02).
 bool HoldOutApplies(const BundleAdjustmentOptions& options, const colmap::Reconstruction& model);
 
 // The refinement step's defaults, the one set that `plucker refine` / `run` without flags, Python's
