@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "plucker/triangulation/klein.h"
+#include "plucker/triangulation/line_opta_newton.h"
 #include "plucker/triangulation/plucker_correction.h"
 
 namespace plucker {
@@ -54,7 +55,7 @@ bool KleinPointInLowestPair(const EigenSolver& eigen, Vector6d* line) {
 
 }  // namespace
 
-OptaSolution SolveOpta(const Matrix6d& A) {
+OptaSolution SolveOptaDual(const Matrix6d& A) {
   const Matrix6d K = KleinMatrix();
   EigenSolver eigen(A);
   const double spread = eigen.eigenvalues()(5) - eigen.eigenvalues()(0);
@@ -98,6 +99,12 @@ OptaSolution SolveOpta(const Matrix6d& A) {
   solution.alpha = alpha;
   solution.iterations = iterations;
   return solution;
+}
+
+OptaSolution SolveOpta(const Matrix6d& A) {
+  OptaSolution solution;
+  if (SolveOptaNewton(A, &solution) == OptaNewtonOutcome::kCertified) return solution;
+  return SolveOptaDual(A);
 }
 
 LineTriangulation TriangulateLineOpta(const AlgebraicLineProblem& problem) {
