@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "plucker/sim/line_scene.h"
+#include "plucker/triangulation/line_opta.h"
 #include "plucker/triangulation/line_triangulators.h"
 #include "plucker/triangulation/smallest_eigenvector.h"
 
@@ -89,6 +90,21 @@ void BM_InverseIteration6(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_InverseIteration6);
+
+// OPTa's solve alone (A built): SolveOpta (Newton, certified, the dual solver where it declines) and
+// the dual solver on its own (one full eigendecomposition per dual step).
+void RunOptaSolve(benchmark::State& state, OptaSolution (*solve)(const Matrix6d&)) {
+  const std::vector<Matrix6d> matrices = MakeMatrices();
+  size_t i = 0;
+  for (auto _ : state) {
+    OptaSolution solution = solve(matrices[i++ % matrices.size()]);
+    benchmark::DoNotOptimize(solution);
+  }
+}
+void BM_SolveOpta6(benchmark::State& state) { RunOptaSolve(state, SolveOpta); }
+void BM_SolveOptaDual6(benchmark::State& state) { RunOptaSolve(state, SolveOptaDual); }
+BENCHMARK(BM_SolveOpta6);
+BENCHMARK(BM_SolveOptaDual6);
 
 }  // namespace
 }  // namespace plucker

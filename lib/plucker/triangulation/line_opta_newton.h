@@ -13,18 +13,21 @@ namespace plucker {
 // triangular solves (inverse iteration on A + δI, δ = 1e-12·trace A), each Newton step one 8×8 LU.
 //
 // Why the result is certified, not merely a stationary point: at the returned (L, α) with cost c = LᵀAL,
-// a successful Cholesky factorisation of A − αK − (c − μ)I (μ = 16ε·s, s = trace A + |α| ≥ ‖A − αK‖₂
-// for positive semi-definite A) proves λ_min(A − αK) ≥ c − μ − e, where e = 84ε·s bounds that
-// factorisation's backward error (Higham, Thm. 10.3: (n+1)·n·ε·‖A − αK − (c − μ)I‖₂ with n = 6 and that
-// norm ≤ 2s). So dual_bound = c − 100ε·s ≤ g(α) ≤ the optimum ≤ c: the line is optimal to within the
-// reported gap (~2e-14 relative to trace A), whatever the start. A stationary point that is not the
-// minimum (λ_min(A − αK) < c) fails the factorisation.
+// a successful Cholesky factorisation of M' = A − αK − (c − μ)I, μ = 16ε·s with s = trace A + |α|
+// (≥ ‖A − αK‖₂ for positive semi-definite A, so ‖M'‖₂ ≤ 2s), proves λ_min(A − αK) ≥ c − μ − e. Here
+// e = 84ε·s is twice the bound n(n+1)·u·‖M'‖₂ on that factorisation's backward error (Higham 2002,
+// Thm. 10.3, with n = 6 and the unit roundoff u = ε/2), the rest covering the rounding in forming M'.
+// So dual_bound = c − 100ε·s ≤ g(α) ≤ the optimum ≤ c: the line is optimal to within the reported gap
+// (~2e-14 relative to trace A), whatever the start. A stationary point that is not the minimum
+// (λ_min(A − αK) < c − μ − e) has no Cholesky factor there.
 //
-// Declines (returns false; `solution` then holds no certified result) and leaves the problem to
-// SolveOptaDual when: trace A is not positive or A is not finite; A + δI has no Cholesky factor (A is not
-// positive semi-definite); inverse iteration converges slowly (rate (λ₀+δ)/(λ₁+δ) ≥ 0.1: a near-double
-// λ_min, e.g. rank-deficient A, where the minimum eigenvector is ill-determined and the optimum may sit
-// at a kink of the dual); Newton does not converge in 10 steps; or the certificate fails.
+// It declines (an outcome other than kCertified; SolveOpta then runs SolveOptaDual) when: trace A is
+// not positive or A is not finite; A + δI has no Cholesky factor (A is not positive semi-definite);
+// inverse iteration does not reach a step of 1e-6 in 8 steps or converges at a measured rate ≥ 0.1 (a
+// near-double λ_min, where the minimum eigenvector is ill-determined and the optimum may sit at a kink of
+// the dual; with an exactly double one the iteration usually stalls at rounding noise, a rate near 1);
+// Newton does not converge in 10 steps; or the certificate fails. Whichever start is accepted, only the
+// certificate decides that the result is the minimum.
 enum class OptaNewtonOutcome {
   kCertified,
   kNotApplicable,  // trace, finiteness or factorisation of A + δI

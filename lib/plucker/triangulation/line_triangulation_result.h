@@ -26,7 +26,8 @@ struct LineTriangulation {
   double algebraic_cost = 0.0;
   // mᵀd/|L|² of the normalised-frame solution.
   double klein_residual = 0.0;
-  // OPTa only: primal cost minus the dual bound λ_min(A − α*K), relative to trace(A). ≥ 0 by weak duality.
+  // OPTa only: primal cost minus a certified lower bound on the optimum (line_opta.h: λ_min(A − α*K), or
+  // the bound a Cholesky test proves), relative to trace(A). ≥ 0 by weak duality.
   double duality_gap = 0.0;
   int iterations = 0;
   // Set (with status kOk) when the method's own solution was not used and says why, e.g. when the
