@@ -166,6 +166,13 @@ void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* 
                  "cameras' solve, then re-fitted to its cameras\n",
                  Counted(static_cast<int>(report.held_out_lines.size()), "line").c_str(), report.max_line_sigma);
   }
+  if (report.points_first || report.max_line_sigma > 0.0) {
+    std::fprintf(stderr,
+                 "  time: points first %.2f s, lines re-fitted %.2f s, poorly determined lines found %.2f s, joint "
+                 "pass %.2f s, held-out lines re-fitted %.2f s\n",
+                 report.seconds_points_first, report.seconds_line_refit, report.seconds_hold_out, report.seconds_joint,
+                 report.seconds_held_out_refit);
+  }
   // How far the cameras moved, when they could (the summary says cost and RMS only).
   if (report.filtered) {
     const auto print = [](const char* kind, const model::ObservationFilterKindReport& f) {

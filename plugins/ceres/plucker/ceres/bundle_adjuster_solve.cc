@@ -142,7 +142,7 @@ BundleAdjustmentSummary BundleAdjuster::Solve() {
   SetSolveResult(ceres_summary, solver.num_threads, &summary_);
   WriteBack();
   EvaluateRms(true, &summary_.final_rms_point_px, &summary_.final_rms_line_px);
-  if (summary_.ok) {
+  if (summary_.ok && options_.analyse_intrinsics) {
     const auto start = std::chrono::steady_clock::now();
     summary_.intrinsics = AnalyseIntrinsics();
     summary_.intrinsics.time_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

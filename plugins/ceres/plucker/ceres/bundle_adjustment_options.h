@@ -95,6 +95,10 @@ struct BundleAdjustmentOptions {
   // (plucker/triangulation/line_conditioning.h) stay out of the cameras' solve and are re-fitted to its
   // cameras afterwards. 0 keeps every line in.
   double max_line_sigma = 0.01;
+  // After a successful solve with some intrinsic free, estimate how well the data determine each freed
+  // intrinsic (BundleAdjustmentSummary::intrinsics, intrinsics_constraint.h). steps::Refine turns it off
+  // for its points-first pass, whose cameras are not the result.
+  bool analyse_intrinsics = true;
   // Called after every iteration (not owned), e.g. OneLineProgress (one_line_progress.h).
   std::vector<ceres::IterationCallback*> callbacks;
   // Ceres' own log (glog warnings and errors, e.g. a dump of every residual block that fails to

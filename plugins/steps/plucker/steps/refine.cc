@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "plucker/base/parallel_for.h"
+#include "plucker/base/steady_clock.h"
 #include "plucker/ceres/line_ml.h"
 #include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/model/model_line_triangulation.h"
@@ -149,25 +151,34 @@ std::map<colmap::line3D_t, colmap::Line3D> HoldOutPoorlyDeterminedLines(double m
   return held;
 }
 
-// Puts the held-out lines back, each re-fitted alone to the model's (now solved) cameras: the maximum-
-// likelihood line of its segments in the pinhole image (plucker/ceres/line_ml.h), started from where it
-// was; a line whose re-fit fails stays as it was.
-void RefitHeldOutLines(std::map<colmap::line3D_t, colmap::Line3D> held, colmap::Reconstruction* model) {
-  if (held.empty()) return;
-  const model::ImageProjections projections = model::MakeImageProjections(*model);
-  for (auto& [id, line] : held) {
+// Each line of `lines` re-fitted alone to the model's cameras (held): the maximum-likelihood line of its
+// segments in the pinhole image (plucker/ceres/line_ml.h), started from where it is, under the plain
+// loss, as the adjuster would solve it with everything else held; in parallel over lines. A line whose
+// re-fit fails (e.g. fewer than two distinct centres) stays as it was.
+void RefitLines(const colmap::Reconstruction& model, std::vector<colmap::Line3D*> lines, int num_threads) {
+  const model::ImageProjections projections = model::MakeImageProjections(model);
+  ParallelFor(static_cast<int>(lines.size()), num_threads, [&](int i) {
+    colmap::Line3D& line = *lines[static_cast<size_t>(i)];
     std::vector<LineObservation> views;
     std::string error;
-    if (model::LineTrackObservations(*model, projections, line, &views, &error)) {
-      LineMlOptions ml;
-      ml.start = line.line;
-      // No degeneracy check: it judges a start of its own (OPTa's), and this line is the start. A line
-      // whose planes nearly coincide is among those held out; the solve only moves it where the data say.
-      ml.triangulation.min_plane_angle_deg = 0.0;
-      const LineMlResult refitted = RefineLineMl(views, ml);
-      if (refitted.triangulation.ok()) line.line = refitted.triangulation.line;
-    }
-  }
+    if (!model::LineTrackObservations(model, projections, line, &views, &error)) return;
+    LineMlOptions ml;
+    ml.start = line.line;
+    // No degeneracy check: it judges a start of its own (OPTa's), and this line is the start. A line
+    // whose planes nearly coincide only moves where the data say.
+    ml.triangulation.min_plane_angle_deg = 0.0;
+    const LineMlResult refitted = RefineLineMl(views, ml);
+    if (refitted.triangulation.ok()) line.line = refitted.triangulation.line;
+  });
+}
+
+// Puts the held-out lines back, each re-fitted to the model's (now solved) cameras.
+void RefitHeldOutLines(std::map<colmap::line3D_t, colmap::Line3D> held, int num_threads,
+                       colmap::Reconstruction* model) {
+  if (held.empty()) return;
+  std::vector<colmap::Line3D*> lines;
+  for (auto& [id, line] : held) lines.push_back(&line);
+  RefitLines(*model, std::move(lines), num_threads);
   model->lines3D.merge(held);
 }
 
@@ -178,19 +189,22 @@ Status SolvePointsFirst(const BundleAdjustmentOptions& options, colmap::Reconstr
   colmap::Reconstruction points_only = *model;
   points_only.lines3D.clear();  // their segments stay, in no track the adjuster reads
   report->points_first = true;
-  report->points_first_pass = AdjustBundle(options, &points_only);
+  double start = SteadySeconds();
+  BundleAdjustmentOptions first = options;
+  first.analyse_intrinsics = false;  // its cameras are not the result
+  report->points_first_pass = AdjustBundle(first, &points_only);
+  report->seconds_points_first = SteadySeconds() - start;
   if (!report->points_first_pass.ok) {
     return Status::Error("refinement failed (points-first pass): " + report->points_first_pass.message);
   }
   model->cameras = points_only.cameras;
   for (auto& [id, image] : model->images) image.cam_from_world = points_only.images.at(id).cam_from_world;
   model->points3D = std::move(points_only.points3D);
-  BundleAdjustmentOptions refit = options;
-  refit.constant_poses = refit.constant_intrinsics = refit.constant_points = true;
-  refit.constant_lines = false;
-  refit.point_loss = refit.line_loss = ResidualLoss{RobustLoss::kNone, 1.0, false};
-  const BundleAdjustmentSummary refitted = AdjustBundle(refit, model);
-  if (!refitted.ok) return Status::Error("refinement failed (re-fitting the lines): " + refitted.message);
+  start = SteadySeconds();
+  std::vector<colmap::Line3D*> lines;
+  for (auto& [id, line] : model->lines3D) lines.push_back(&line);
+  RefitLines(*model, std::move(lines), options.num_threads);
+  report->seconds_line_refit = SteadySeconds() - start;
   return Status::Ok();
 }
 
@@ -210,18 +224,26 @@ Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction*
       if (Status status = SolvePointsFirst(options, &work, report); !status.ok()) return status;
     }
     std::map<colmap::line3D_t, colmap::Line3D> held;
+    double start = SteadySeconds();
     if (HoldOutApplies(options, work)) {
       report->max_line_sigma = options.max_line_sigma;
       held = HoldOutPoorlyDeterminedLines(options.max_line_sigma, &work);
     }
     for (const auto& [id, line] : held) report->held_out_lines.push_back(id);
+    report->seconds_hold_out = SteadySeconds() - start;
+    start = SteadySeconds();
     report->summary = AdjustBundle(options, &work);
+    report->seconds_joint = SteadySeconds() - start;
     if (report->summary.ok) {
-      RefitHeldOutLines(std::move(held), &work);
+      start = SteadySeconds();
+      RefitHeldOutLines(std::move(held), options.num_threads, &work);
+      report->seconds_held_out_refit = SteadySeconds() - start;
       *model = std::move(work);
     }
   } else {
+    const double start = SteadySeconds();
     report->summary = AdjustBundle(options, model);
+    report->seconds_joint = SteadySeconds() - start;
   }
   const BundleAdjustmentSummary& summary = report->summary;
   if (!summary.ok) return Status::Error("refinement failed: " + summary.message);

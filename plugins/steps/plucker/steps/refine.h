@@ -78,6 +78,14 @@ struct RefineReport {
   // to the cameras that solve gave (its own maximum-likelihood problem, plucker/ceres/line_ml.h).
   std::vector<colmap::line3D_t> held_out_lines;
   double max_line_sigma = 0.0;  // the limit that chose them (0: HoldOutApplies was false)
+  // Wall time of each part (s): the points-first pass and the lines' re-fit after it, the search for
+  // poorly determined lines, the joint pass (`summary`, its analysis of the intrinsics included) and
+  // the held-out lines' re-fit. Zero for a part that did not run.
+  double seconds_points_first = 0.0;
+  double seconds_line_refit = 0.0;
+  double seconds_hold_out = 0.0;
+  double seconds_joint = 0.0;
+  double seconds_held_out_refit = 0.0;
 };
 
 // Images that a line observes need this many points of their own for the points-first pass: the pass
