@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "plucker/base/counted.h"
 #include "plucker/base/steady_clock.h"
@@ -166,12 +167,19 @@ void PrintRefinement(const steps::RefineReport& report, bool quiet, const char* 
                  "cameras' solve, then re-fitted to its cameras\n",
                  Counted(static_cast<int>(report.held_out_lines.size()), "line").c_str(), report.max_line_sigma);
   }
-  if (report.points_first || report.max_line_sigma > 0.0) {
-    std::fprintf(stderr,
-                 "  time: points first %.2f s, lines re-fitted %.2f s, poorly determined lines found %.2f s, joint "
-                 "pass %.2f s, held-out lines re-fitted %.2f s\n",
-                 report.seconds_points_first, report.seconds_line_refit, report.seconds_hold_out, report.seconds_joint,
-                 report.seconds_held_out_refit);
+  if (report.points_first || report.max_line_sigma > 0.0) {  // several parts: each one's time
+    std::string parts;
+    char part[96];
+    const auto add = [&](const char* name, double seconds) {
+      std::snprintf(part, sizeof(part), "%s%s %.2f s", parts.empty() ? "" : ", ", name, seconds);
+      parts += part;
+    };
+    if (report.points_first) add("points first", report.seconds_points_first);
+    if (report.points_first) add("lines re-fitted", report.seconds_line_refit);
+    if (report.max_line_sigma > 0.0) add("poorly determined lines found", report.seconds_hold_out);
+    add("joint pass", report.seconds_joint);
+    if (!report.held_out_lines.empty()) add("held-out lines re-fitted", report.seconds_held_out_refit);
+    std::fprintf(stderr, "  time: %s\n", parts.c_str());
   }
   // How far the cameras moved, when they could (the summary says cost and RMS only).
   if (report.filtered) {

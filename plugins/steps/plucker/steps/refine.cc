@@ -208,6 +208,35 @@ Status SolvePointsFirst(const BundleAdjustmentOptions& options, colmap::Reconstr
   return Status::Ok();
 }
 
+// The passes (PointsFirstApplies, HoldOutApplies) on a copy of `model`, which is replaced only when every
+// pass succeeds: the points-first pass and the lines' re-fit, then the joint pass without the poorly
+// determined lines, then their re-fit. An error only from the points-first pass; the joint pass's outcome
+// is report->summary.
+Status SolveInPasses(const BundleAdjustmentOptions& options, bool points_first, colmap::Reconstruction* model,
+                     RefineReport* report) {
+  colmap::Reconstruction work = *model;
+  if (points_first) {
+    if (Status status = SolvePointsFirst(options, &work, report); !status.ok()) return status;
+  }
+  std::map<colmap::line3D_t, colmap::Line3D> held;
+  double start = SteadySeconds();
+  if (HoldOutApplies(options, work)) {
+    report->max_line_sigma = options.max_line_sigma;
+    held = HoldOutPoorlyDeterminedLines(options.max_line_sigma, &work);
+  }
+  for (const auto& [id, line] : held) report->held_out_lines.push_back(id);
+  report->seconds_hold_out = SteadySeconds() - start;
+  start = SteadySeconds();
+  report->summary = AdjustBundle(options, &work);
+  report->seconds_joint = SteadySeconds() - start;
+  if (!report->summary.ok) return Status::Ok();
+  start = SteadySeconds();
+  RefitHeldOutLines(std::move(held), options.num_threads, &work);
+  report->seconds_held_out_refit = SteadySeconds() - start;
+  *model = std::move(work);
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction* model, RefineReport* report,
@@ -219,27 +248,7 @@ Status Refine(const BundleAdjustmentOptions& options_in, colmap::Reconstruction*
   const colmap::Reconstruction before = CamerasAndPoses(*model);
   const bool points_first = PointsFirstApplies(options, *model);
   if (points_first || HoldOutApplies(options, *model)) {
-    colmap::Reconstruction work = *model;  // the model stays untouched unless every pass succeeds
-    if (points_first) {
-      if (Status status = SolvePointsFirst(options, &work, report); !status.ok()) return status;
-    }
-    std::map<colmap::line3D_t, colmap::Line3D> held;
-    double start = SteadySeconds();
-    if (HoldOutApplies(options, work)) {
-      report->max_line_sigma = options.max_line_sigma;
-      held = HoldOutPoorlyDeterminedLines(options.max_line_sigma, &work);
-    }
-    for (const auto& [id, line] : held) report->held_out_lines.push_back(id);
-    report->seconds_hold_out = SteadySeconds() - start;
-    start = SteadySeconds();
-    report->summary = AdjustBundle(options, &work);
-    report->seconds_joint = SteadySeconds() - start;
-    if (report->summary.ok) {
-      start = SteadySeconds();
-      RefitHeldOutLines(std::move(held), options.num_threads, &work);
-      report->seconds_held_out_refit = SteadySeconds() - start;
-      *model = std::move(work);
-    }
+    if (Status status = SolveInPasses(options, points_first, model, report); !status.ok()) return status;
   } else {
     const double start = SteadySeconds();
     report->summary = AdjustBundle(options, model);
