@@ -4,15 +4,11 @@
 
 namespace plucker {
 
-namespace {
-
 Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d s;
   s << 0.0, -v(2), v(1), v(2), 0.0, -v(0), -v(1), v(0), 0.0;
   return s;
 }
-
-}  // namespace
 
 Eigen::Matrix3d Cofactor(const Eigen::Matrix3d& M) {
   // Columns of cof(M) are cross products of M's columns: then Mᵀ·cof(M) = det(M)·I.

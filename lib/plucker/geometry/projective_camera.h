@@ -12,6 +12,9 @@ namespace plucker {
 // Pixel coordinates are whatever P produces; plucker's COLMAP layer uses COLMAP's convention (origin at
 // the upper-left corner of the image, first pixel centre at (0.5, 0.5)).
 
+// [v]×, the cross-product matrix: [v]×·w = v × w.
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v);
+
 // cof(M) = det(M)·M⁻ᵀ, computed from cross products of M's columns (defined for singular M too).
 Eigen::Matrix3d Cofactor(const Eigen::Matrix3d& M);
 

@@ -1,33 +1,20 @@
 #include "plucker/triangulation/line_conditioning.h"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "plucker/geometry/projective_camera.h"
+
 namespace plucker {
 namespace {
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
 
 // A unit vector perpendicular to the unit `u`, from the world axis least aligned with it.
 Eigen::Vector3d Perpendicular(const Eigen::Vector3d& u) {
   Eigen::Index axis = 0;
   u.cwiseAbs().minCoeff(&axis);
   return u.cross(Eigen::Vector3d::Unit(axis)).normalized();
-}
-
-bool CameraCentre(const Matrix34d& P, Eigen::Vector3d* centre) {
-  const Eigen::Matrix3d M = P.leftCols<3>();
-  Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
-  if (!lu.isInvertible()) return false;
-  *centre = -lu.solve(P.col(3));
-  return centre->allFinite();
 }
 
 // Adds one view's rows JᵀJ to `information`; false when the view sees the line as a point.
@@ -73,8 +60,8 @@ LineConditioning MeasureLineConditioning(const Eigen::Vector3d& p1, const Eigen:
   for (const LineObservation& view : views) {
     if (!AddView(view, p1, p2, p1_from_delta, p2_from_delta, &result.information)) continue;
     ++result.views_used;
-    Eigen::Vector3d centre;
-    if (CameraCentre(view.P, &centre)) distances.push_back((centre - midpoint).norm());
+    const Eigen::Vector3d centre = CameraCenter(view.P);  // not finite for a camera at infinity
+    if (centre.allFinite()) distances.push_back((centre - midpoint).norm());
   }
   if (!distances.empty()) {
     std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());

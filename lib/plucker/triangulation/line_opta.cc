@@ -56,7 +56,6 @@ bool KleinPointInLowestPair(const EigenSolver& eigen, Vector6d* line) {
 }  // namespace
 
 OptaSolution SolveOptaDual(const Matrix6d& A) {
-  const Matrix6d K = KleinMatrix();
   EigenSolver eigen(A);
   const double spread = eigen.eigenvalues()(5) - eigen.eigenvalues()(0);
   const double radius = spread * (1.0 + 1e-9) + std::numeric_limits<double>::min();
@@ -80,7 +79,7 @@ OptaSolution SolveOptaDual(const Matrix6d& A) {
     }
     const double previous_h = h;
     alpha = next;
-    eigen.compute(A - alpha * K);
+    eigen.compute(MinusAlphaKlein(A, alpha));  // A − αK, the same bits
     ++iterations;
     h = KleinProduct(eigen.eigenvectors().col(0), eigen.eigenvectors().col(0));
     best_bound = std::max(best_bound, eigen.eigenvalues()(0));

@@ -25,20 +25,6 @@ constexpr int kMaxLagrangeSteps = 10;
 // A step this small (trace-normalised units) leaves an error of its square: the last bits.
 constexpr double kLagrangeTolerance = 1e-8;
 
-// A − αK without forming K.
-Matrix6d MinusAlphaKlein(const Matrix6d& A, double alpha) {
-  Matrix6d M = A;
-  M.topRightCorner<3, 3>().diagonal().array() -= alpha;
-  M.bottomLeftCorner<3, 3>().diagonal().array() -= alpha;
-  return M;
-}
-
-Vector6d KleinTimes(const Vector6d& x) {
-  Vector6d y;
-  y << x.tail<3>(), x.head<3>();
-  return y;
-}
-
 // The smallest eigenvector of A at trace 1 (unit, to ~kStartTolerance) by inverse iteration on A + δI,
 // δ = 1e-12. Fails, saying why in `failure`, with kNotApplicable if A + δI has no Cholesky factor and
 // kSlowStart if the iteration converges at a rate ≥ kMaxStartRate.

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "plucker/colmap/io/line_descriptors_io.h"
+#include "plucker/geometry/projective_camera.h"
 #include "plucker/model/model_views.h"
 
 namespace plucker {
@@ -14,12 +15,6 @@ namespace matching {
 namespace {
 
 constexpr double kIndexAngleBinRad = 2.0 * 3.14159265358979323846 / 180.0;
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return S;
-}
 
 std::string ImageName(colmap::image_t id) { return "image " + std::to_string(id); }
 
