@@ -17,8 +17,12 @@ find_program(PLUCKER_CCACHE ccache)
 if(PLUCKER_CCACHE)
   # Paths below the source tree are hashed relative to it (CCACHE_BASEDIR), so that every build of a
   # clone, wherever it lies (build/, the Python wheel's build-python/, the sanitizer build), and every
-  # other clone share the compiled objects.
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${PLUCKER_CCACHE})
+  # other clone share the compiled objects. ccache also hashes the locale (LANG, LC_ALL, LC_CTYPE,
+  # LC_MESSAGES: they change the compiler's messages), and pip's Python, started without a locale,
+  # sets LC_CTYPE=C.UTF-8 for its children (PEP 538): a fresh machine's wheel build then missed every
+  # object the C++ build had just compiled. Every compile gets one locale.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} LANG=C.UTF-8
+                                  LC_ALL=C.UTF-8 LC_CTYPE=C.UTF-8 LC_MESSAGES=C.UTF-8 ${PLUCKER_CCACHE})
 endif()
 
 option(PLUCKER_BUILD_TESTS "Build the GoogleTest suite" ON)

@@ -9,12 +9,13 @@
 #
 # Usage:
 #   scripts/fuzz.sh build                  configure and build build-asan/ (tests, tools, harnesses)
-#   scripts/fuzz.sh test                   the CTest suite under ASan + UBSan, but for one long
-#                                          arithmetic test (below); python_package_test,
+#   scripts/fuzz.sh test                   the CTest suite under ASan + UBSan, but for a few long
+#                                          arithmetic tests (below); python_package_test,
 #                                          downstream_package_test, downstream_version_check and
 #                                          tutorial_test are not registered in this build (they build
 #                                          outside projects with their own flags, or run colmap/Python)
-#   scripts/fuzz.sh smoke [SECONDS]        every harness for SECONDS each (default 3) from its seeds
+#   scripts/fuzz.sh smoke [SECONDS]        every harness for SECONDS each (default 3) from its seeds,
+#                                          two at a time (one per core)
 #   scripts/fuzz.sh run NAME [SECONDS] [libFuzzer flags...]
 #                                          one harness (e.g. images_text) for SECONDS (default 0: until
 #                                          stopped with Ctrl-C), growing its corpus in
@@ -34,10 +35,30 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_stri
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # Leaks inside system libraries (each one explained in the file).
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0}"
-# Left out of the sanitizer run (they pass in the README's run): LineOptaTest.CertifiedOptimum... solves
-# 10,000 random 6×6 problems twice (OPTa and the 18-point enumeration): 15 min under ASan at -O1, for
-# arithmetic the other OPTa tests run through the same code in seconds.
-sanitizer_excluded='^LineOptaTest\.CertifiedOptimumOnRandomAndNearDegenerateProblems$'
+# Left out of the sanitizer run (they pass in the README's run): tests that repeat arithmetic many
+# times over, mostly in their own brute-force references, whose library code other tests run under the
+# sanitizers in seconds (the times are under ASan at -O1, 2026-12-23):
+#   LineOptaTest.CertifiedOptimum...        10,000 random 6×6 problems, OPTa and the 18-point
+#                                            enumeration (15 min); the other OPTa tests run both
+#   ReferenceSurfaceTest.LengthWithin...    80 segments × 2,000 brute-force distances (64 s); the library's
+#                                            LengthWithin / ParametersWithin / SamplesWithin run in
+#                                            IntervalsMatchTheUnionOverEveryPrimitive and the surface
+#                                            evaluation tests
+#   GeometricVggTest.Coverage.../"corridor" dense sampling of the corridor's coverage (51 s); the
+#                                            model_house instance runs the same code
+#   LineMetricsTest.Quadrature...           20 trials of adaptive quadrature (24 s);
+#                                            CoplanarClosedFormAgreesWithQuadrature runs it
+#   IntrinsicsConstraintTest.SigmaAgrees... Monte Carlo over repeated solves (19 s and more); the other
+#                                            IntrinsicsConstraint tests run the analysis
+#   BundleAdjusterTest.IntrinsicsRefine...  several full solves with intrinsics freed (45 s);
+#                                            FreeIntrinsicsWithDistortionNoiseFree and the hybrid tests
+#                                            free them
+sanitizer_excluded='^(LineOptaTest\.CertifiedOptimumOnRandomAndNearDegenerateProblems'
+sanitizer_excluded+='|ReferenceSurfaceTest\.LengthWithinMatchesDenseSamplingAndSamplesWithinCountsLikeBruteForce'
+sanitizer_excluded+='|Vgg/GeometricVggTest\.CoverageAgreesWithDenseSamplingWithinItsBound/"corridor"'
+sanitizer_excluded+='|LineMetricsTest\.QuadratureMatchesTheArcLengthOfTheProjectedChord'
+sanitizer_excluded+='|IntrinsicsConstraintTest\.SigmaAgreesWithTheMonteCarloSpread.*'
+sanitizer_excluded+='|BundleAdjusterTest\.IntrinsicsRefineFocalPrincipalPointAndExtraSeparately)$'
 
 configure_and_build() {
   scripts/setup.sh
@@ -49,8 +70,11 @@ configure_and_build() {
   local sanitizers="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize=object-size -fno-sanitize-recover=all"
   local shared=()
   if [ -n "${PLUCKER_SHARED_DIR:-}" ]; then shared=(-DPLUCKER_SHARED_DIR="$PLUCKER_SHARED_DIR"); fi
+  # libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link) is not in these flags: the harnesses'
+  # CMakeLists.txt gives it to the libraries the harnesses exercise (the readers and the cluster tasks),
+  # not to the core's arithmetic, the CLI or the tests, where its comparison hooks only cost time.
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS="$sanitizers -fsanitize=fuzzer-no-link -fno-omit-frame-pointer" \
+    -DCMAKE_CXX_FLAGS="$sanitizers -fno-omit-frame-pointer" \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" \
     -DPLUCKER_BUILD_BENCHMARKS=OFF -DPLUCKER_BUILD_FUZZERS=ON -DPLUCKER_SANITIZE=ON "${shared[@]}" >/dev/null
@@ -79,6 +103,20 @@ run_harness() {
     -artifact_prefix="$artifacts/" "$@" "$work" "$seeds"
 }
 
+# smoke_one NAME SECONDS SCRATCH: one harness's smoke run, its log in SCRATCH; its tail and the saved
+# input's place on failure.
+smoke_one() {
+  local name=$1 seconds=$2 scratch=$3
+  run_harness "$name" "$seconds" "$scratch/$name" 2>"$scratch/$name.log" || {
+    tail -n 60 "$scratch/$name.log" >&2
+    echo "fuzz: $name failed (the input that did it is in $build/artifacts/$name/)" >&2
+    return 1
+  }
+  local runs
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$scratch/$name.log")
+  echo "fuzz: $name: ${runs:-?} inputs in ${seconds} s, no failure" >&2
+}
+
 command=${1:-all}
 case "$command" in
   build) configure_and_build ;;
@@ -88,14 +126,17 @@ case "$command" in
     seconds=${2:-3}
     scratch=$(mktemp -d)
     trap 'rm -rf "$scratch"' EXIT
-    for name in $(harnesses); do
-      run_harness "$name" "$seconds" "$scratch/$name" 2>"$scratch/$name.log" || {
-        tail -n 60 "$scratch/$name.log" >&2
-        echo "fuzz: $name failed (the input that did it is in $build/artifacts/$name/)" >&2
-        exit 1
-      }
-      runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$scratch/$name.log")
-      echo "fuzz: $name: ${runs:-?} inputs in ${seconds} s, no failure" >&2
+    # Two harnesses at a time, one per core (each is one process): half the wall time of one by one.
+    mapfile -t names < <(harnesses)
+    failed=0
+    for ((i = 0; i < ${#names[@]}; i += 2)); do
+      pids=()
+      for name in "${names[@]:i:2}"; do
+        smoke_one "$name" "$seconds" "$scratch" &
+        pids+=($!)
+      done
+      for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+      [ "$failed" = 0 ] || exit 1
     done
     ;;
   run)

@@ -1,10 +1,19 @@
 # libFuzzer harnesses, one per reader: tests/fuzz/<name>_fuzzer.cc -> bin/<name>_fuzzer, seeds in
 # tests/fuzz/corpus/<name>/. Built only in the sanitizer configuration (scripts/fuzz.sh), where
-# CMAKE_CXX_FLAGS instrument everything with ASan + UBSan and -fsanitize=fuzzer-no-link (coverage); the
-# harnesses add libFuzzer's main.
+# CMAKE_CXX_FLAGS instrument everything with ASan + UBSan; coverage (-fsanitize=fuzzer-no-link) is added
+# below to the libraries the harnesses read through; the harnesses add libFuzzer's main.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PLUCKER_BUILD_FUZZERS needs clang (libFuzzer); run scripts/fuzz.sh")
 endif()
+# libFuzzer's coverage instrumentation (inline counters, comparison hooks) for the code the harnesses
+# exercise: the readers (colmap, formats, vgg, evaluation's surfaces, opencv's image headers) and the
+# cluster tasks (steps, matching); scripts/fuzz.sh leaves it out of everything else.
+foreach(library plucker_colmap plucker_formats plucker_vgg plucker_evaluation plucker_opencv plucker_steps
+                plucker_matching)
+  if(TARGET ${library})
+    target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endforeach()
 file(GLOB PLUCKER_FUZZERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzzer.cc)
 foreach(source ${PLUCKER_FUZZERS})
   get_filename_component(name ${source} NAME_WE)

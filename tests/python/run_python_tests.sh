@@ -72,10 +72,11 @@ if [ -n "$compiler" ] && [ -f "$wheel_build/CMakeCache.txt" ] &&
    ! grep -qx "CMAKE_CXX_COMPILER:[A-Z]*=$compiler" "$wheel_build/CMakeCache.txt"; then
   rm -rf "$wheel_build"
 fi
+# --config-settings, not its short form -C, which pip only knows from 23.1 (a Debian 12 venv has 23.0.1).
 start=$(seconds)
 CMAKE_ARGS="${CMAKE_ARGS:-} ${compiler:+-DCMAKE_CXX_COMPILER=$compiler}" \
 CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} \
-  "$venv_python" -m pip install --no-build-isolation -C build-dir="$wheel_build" "$source_dir"
+  "$venv_python" -m pip install --no-build-isolation --config-settings=build-dir="$wheel_build" "$source_dir"
 install_time=$(elapsed "$start")
 
 start=$(seconds)
