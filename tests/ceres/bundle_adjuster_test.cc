@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -100,6 +101,78 @@ TEST(BundleAdjusterTest, NoiseFreeDataConvergesToZeroCost) {
   EXPECT_LT(summary.final_cost, 1e-18);
   EXPECT_LT(RmsPointError(model, truth), 1e-8);
   EXPECT_LT(RmsLineError(model, truth), 1e-8);
+}
+
+// The reprojection errors of a model, computed here from its cameras, points, lines and observations
+// (not by the adjuster's cost functions): RMS over observations of |x̂ − x| for points and of the
+// endpoints' perpendicular distances to the projected line for lines (pinhole cameras: the projected
+// line is straight in the image), and per point / line the means the adjuster writes into `error`.
+struct ReprojectionErrors {
+  double rms_point = 0.0;
+  double rms_line = 0.0;
+  std::map<colmap::point3D_t, double> point_error;
+  std::map<colmap::line3D_t, double> line_error;
+};
+ReprojectionErrors MeasureReprojectionErrors(const Reconstruction& model) {
+  ReprojectionErrors errors;
+  double point_sum = 0.0, line_sum = 0.0;
+  int point_count = 0, line_count = 0;
+  for (const auto& [id, point] : model.points3D) {
+    double sum = 0.0;
+    for (const colmap::TrackElement& element : point.track) {
+      const colmap::Image& image = model.images.at(element.image_id);
+      const Eigen::Vector2d r = model.cameras.at(image.camera_id).ImgFromCam(image.cam_from_world * point.xyz) -
+                                image.points2D[element.point2D_idx].xy;
+      point_sum += r.squaredNorm();
+      sum += r.norm();
+      ++point_count;
+    }
+    errors.point_error[id] = sum / point.track.size();
+  }
+  for (const auto& [id, line] : model.lines3D) {
+    const Eigen::Vector3d x1 = line.line.PointClosestToOrigin();
+    const Eigen::Vector3d x2 = x1 + line.line.UnitDirection();
+    double sum = 0.0;
+    for (const colmap::LineTrackElement& element : line.track) {
+      const colmap::Image& image = model.images.at(element.image_id);
+      const colmap::Camera& camera = model.cameras.at(image.camera_id);
+      const Eigen::Vector2d a = camera.ImgFromCam(image.cam_from_world * x1);
+      const Eigen::Vector2d b = camera.ImgFromCam(image.cam_from_world * x2);
+      const Eigen::Vector2d u = (b - a).normalized();
+      const colmap::LineSegment2D& segment = model.segments2D.at({element.image_id, element.segment_id});
+      for (const Eigen::Vector2d& p : {segment.p1, segment.p2}) {
+        const double d = u.x() * (p - a).y() - u.y() * (p - a).x();
+        line_sum += d * d;
+        sum += std::abs(d);
+        ++line_count;
+      }
+    }
+    errors.line_error[id] = sum / (2.0 * line.track.size());
+  }
+  errors.rms_point = std::sqrt(point_sum / point_count);
+  errors.rms_line = std::sqrt(line_sum / line_count);
+  return errors;
+}
+
+// The summary's RMS errors before and after, and the per-point and per-line errors written into the
+// model, are the model's reprojection errors computed independently (above).
+TEST(BundleAdjusterTest, ReportedErrorsAreTheModelsReprojectionErrors) {
+  const Reconstruction truth = SimulatedScene(0.5, colmap::PinholeCameraModel::kModelId);
+  Reconstruction model = Perturbed(truth);
+  const ReprojectionErrors before = MeasureReprojectionErrors(model);
+  BundleAdjustmentOptions options = TightOptions();
+  options.function_tolerance = 1e-10;
+  options.num_threads = 2;
+  const BundleAdjustmentSummary summary = AdjustBundle(options, &model);
+  ASSERT_TRUE(summary.ok) << summary.message;
+  const ReprojectionErrors after = MeasureReprojectionErrors(model);
+  EXPECT_GT(before.rms_point, 10.0 * after.rms_point);
+  EXPECT_NEAR(summary.initial_rms_point_px, before.rms_point, 1e-9 * before.rms_point);
+  EXPECT_NEAR(summary.initial_rms_line_px, before.rms_line, 1e-9 * before.rms_line);
+  EXPECT_NEAR(summary.final_rms_point_px, after.rms_point, 1e-9 * after.rms_point);
+  EXPECT_NEAR(summary.final_rms_line_px, after.rms_line, 1e-9 * after.rms_line);
+  for (const auto& [id, point] : model.points3D) EXPECT_NEAR(point.error, after.point_error.at(id), 1e-9) << id;
+  for (const auto& [id, line] : model.lines3D) EXPECT_NEAR(line.error, after.line_error.at(id), 1e-9) << id;
 }
 
 TEST(BundleAdjusterTest, NoisyDataIsRecoveredWithinTheNoise) {

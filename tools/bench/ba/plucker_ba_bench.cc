@@ -1,7 +1,7 @@
 // Bundle adjustment benchmarks that are too slow for a Google Benchmark loop (one measured run each):
 //
 //   plucker_ba_bench colmap [--scene dense|sparse] [--images N] [--points N] [--threads N] [--solver S]
-//                           [--python PYTHON] [--peers yes|no] [--work DIR] [--plucker_ftol X]
+//                           [--python PYTHON] [--peers yes|pycolmap|no] [--work DIR] [--plucker_ftol X] [--repeats N]
 //     The same points-only problem (same model files, poses and points free, intrinsics fixed, same
 //     tolerances, all cores) solved by plucker's bundle adjuster, pycolmap's bundle adjustment
 //     (tools/bench/ba/pycolmap_ba.py run by PYTHON, e.g. a venv with pycolmap 4.2) and Debian's
@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "plucker/ceres/bundle_adjuster.h"
 #include "plucker/ceres/cost_functions.h"
@@ -74,6 +76,26 @@ double PointCost(const colmap::Reconstruction& model) {
 }
 
 bool HaveColmap() { return std::system("command -v colmap > /dev/null 2>&1") == 0; }
+
+// One solver's run: seconds inside the solver and build + solve (wall), ½ Σ |r|² of its result.
+struct SolverRun {
+  double solver = -1.0;
+  double wall = -1.0;
+  double cost = -1.0;
+  int iterations = -1;
+};
+
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// The run of median wall time (the lower middle one for an even count: a real run, not an average).
+SolverRun MedianRun(std::vector<SolverRun> runs) {
+  std::sort(runs.begin(), runs.end(), [](const SolverRun& a, const SolverRun& b) { return a.wall < b.wall; });
+  return runs[(runs.size() - 1) / 2];
+}
 
 // Tolerances shared by both solvers (Ceres' defaults; COLMAP's CLI defaults are all 0).
 constexpr double kFunctionTolerance = 1e-6;
@@ -175,8 +197,10 @@ int RunColmapComparison(int argc, char** argv) {
   // COLMAP 3.8.
   double colmap_solver_time = -1.0, colmap_wall = -1.0, colmap_cost = -1.0;
   int colmap_iterations = -1;
-  const bool peers = StringFlag(argc, argv, "--peers", "yes") != "no";
-  if (peers && HaveColmap()) {
+  // --peers yes (both), pycolmap (not COLMAP: its runs take the longest) or no.
+  const std::string peers_flag = StringFlag(argc, argv, "--peers", "yes");
+  const bool peers = peers_flag != "no";
+  if (peers && peers_flag != "pycolmap" && HaveColmap()) {
     std::ostringstream command;
     command << "colmap bundle_adjuster --input_path " << (work / "input") << " --output_path " << (work / "colmap")
             << " --BundleAdjustment.max_num_iterations " << kMaxIterations << " --BundleAdjustment.function_tolerance "
@@ -201,39 +225,13 @@ int RunColmapComparison(int argc, char** argv) {
     }
     colmap_cost = PointCost(colmap_result);
   } else {
-    std::printf("COLMAP 3.8: SKIPPED (%s)\n", peers ? "`colmap` is not on PATH; Debian package colmap" : "--peers no");
+    std::printf("COLMAP 3.8: SKIPPED (%s)\n", !peers ? "--peers no"
+                                              : peers_flag == "pycolmap"
+                                                  ? "--peers pycolmap"
+                                                  : "`colmap` is not on PATH; Debian package colmap");
   }
 
-  // pycolmap.
-  double pycolmap_wall = -1.0, pycolmap_solver = -1.0, pycolmap_cost = -1.0;
-  int pycolmap_iterations = -1;
-  if (peers) {
-    std::ostringstream command;
-    command << python << " " << script << " " << (work / "input") << " " << (work / "pycolmap") << " --threads "
-            << threads << " --function-tolerance " << kFunctionTolerance << " --gradient-tolerance "
-            << kGradientTolerance << " --parameter-tolerance " << kParameterTolerance << " --max-iterations "
-            << kMaxIterations << " > " << (work / "pycolmap.json") << " 2> " << (work / "pycolmap.log");
-    const int rc = std::system(command.str().c_str());
-    const std::string json = ReadFile(work / "pycolmap.json");
-    if (rc != 0 || json.rfind("SKIPPED", 0) == 0 || json.empty()) {
-      std::printf("pycolmap: SKIPPED (%s)\n", rc != 0        ? ("see " + (work / "pycolmap.log").string()).c_str()
-                                              : json.empty() ? "no output"
-                                                             : json.substr(0, json.find('\n')).c_str());
-    } else {
-      pycolmap_wall = JsonNumber(json, "wall_s");
-      pycolmap_solver = JsonNumber(json, "total_time_in_seconds");
-      pycolmap_iterations = static_cast<int>(JsonNumber(json, "num_iterations"));
-      colmap::Reconstruction result;
-      status = colmap::ReadModel((work / "pycolmap").string(), &result);
-      if (!status.ok()) {
-        std::fprintf(stderr, "%s\n", status.message().c_str());
-        return 1;
-      }
-      pycolmap_cost = PointCost(result);
-    }
-  }
-
-  // plucker.
+  // plucker's options; its run and pycolmap's, each from the same input files.
   BundleAdjustmentOptions options;
   options.constant_intrinsics = true;
   options.num_threads = threads;
@@ -249,32 +247,97 @@ int RunColmapComparison(int argc, char** argv) {
   options.gradient_tolerance = kGradientTolerance;
   options.parameter_tolerance = kParameterTolerance;
   options.max_iterations = kMaxIterations;
-  // Build + solve, as pycolmap_ba.py times pycolmap (the adjuster's teardown is outside both).
-  auto adjuster = std::make_unique<BundleAdjuster>(options);
-  const Clock::time_point ours_start = Clock::now();
-  BundleAdjustmentSummary summary = adjuster->Build(&ours).ok() ? adjuster->Solve() : adjuster->summary();
-  const double ours_wall = Seconds(ours_start);
-  adjuster.reset();
-  if (!summary.ok) {
-    std::fprintf(stderr, "%s\n", summary.message.c_str());
-    return 1;
+  const bool verbose = StringFlag(argc, argv, "--verbose", "no") == "yes";
+  const colmap::Reconstruction input = ours;
+
+  auto run_plucker = [&](SolverRun* run, std::string* name) {
+    colmap::Reconstruction model = input;
+    // Build + solve, as pycolmap_ba.py times pycolmap (the adjuster's teardown is outside both).
+    auto adjuster = std::make_unique<BundleAdjuster>(options);
+    const Clock::time_point solve_start = Clock::now();
+    BundleAdjustmentSummary summary = adjuster->Build(&model).ok() ? adjuster->Solve() : adjuster->summary();
+    run->wall = Seconds(solve_start);
+    adjuster.reset();
+    if (!summary.ok) {
+      std::fprintf(stderr, "%s\n", summary.message.c_str());
+      return false;
+    }
+    if (verbose) std::printf("%s\n", summary.ceres_report.c_str());
+    run->solver = summary.time_seconds;
+    run->iterations = summary.iterations;
+    run->cost = PointCost(model);
+    *name = std::string("plucker (") + summary.linear_solver + ")";
+    return true;
+  };
+  // False (with a message) when pycolmap is not there; exits on a failure of a run that started.
+  bool have_pycolmap = peers;
+  auto run_pycolmap = [&](SolverRun* run) {
+    std::ostringstream command;
+    command << python << " " << script << " " << (work / "input") << " " << (work / "pycolmap") << " --threads "
+            << threads << " --function-tolerance " << kFunctionTolerance << " --gradient-tolerance "
+            << kGradientTolerance << " --parameter-tolerance " << kParameterTolerance << " --max-iterations "
+            << kMaxIterations << " > " << (work / "pycolmap.json") << " 2> " << (work / "pycolmap.log");
+    const int rc = std::system(command.str().c_str());
+    const std::string json = ReadFile(work / "pycolmap.json");
+    if (rc != 0 || json.rfind("SKIPPED", 0) == 0 || json.empty()) {
+      std::printf("pycolmap: SKIPPED (%s)\n", rc != 0        ? ("see " + (work / "pycolmap.log").string()).c_str()
+                                              : json.empty() ? "no output"
+                                                             : json.substr(0, json.find('\n')).c_str());
+      have_pycolmap = false;
+      return true;
+    }
+    run->wall = JsonNumber(json, "wall_s");
+    run->solver = JsonNumber(json, "total_time_in_seconds");
+    run->iterations = static_cast<int>(JsonNumber(json, "num_iterations"));
+    colmap::Reconstruction result;
+    const Status read = colmap::ReadModel((work / "pycolmap").string(), &result);
+    if (!read.ok()) {
+      std::fprintf(stderr, "%s\n", read.message().c_str());
+      return false;
+    }
+    run->cost = PointCost(result);
+    return true;
+  };
+
+  // --repeats N: N runs of each, alternating which goes first (the machine's speed drifts), the ratio
+  // of each pair and their median and range.
+  const int repeats = std::max(1, IntFlag(argc, argv, "--repeats", 1));
+  std::vector<SolverRun> plucker_runs, pycolmap_runs;
+  std::vector<double> ratios;
+  std::string ours_name;
+  for (int r = 0; r < repeats; ++r) {
+    SolverRun mine, theirs;
+    const bool pycolmap_first = r % 2 == 1;
+    if (pycolmap_first && have_pycolmap && !run_pycolmap(&theirs)) return 1;
+    if (!run_plucker(&mine, &ours_name)) return 1;
+    if (!pycolmap_first && have_pycolmap && !run_pycolmap(&theirs)) return 1;
+    plucker_runs.push_back(mine);
+    if (have_pycolmap) {
+      pycolmap_runs.push_back(theirs);
+      ratios.push_back(mine.wall / theirs.wall);
+    }
   }
-  const double ours_cost = PointCost(ours);
-  if (StringFlag(argc, argv, "--verbose", "no") == "yes") std::printf("%s\n", summary.ceres_report.c_str());
+  const SolverRun ours_run = MedianRun(plucker_runs);
   std::printf("%-34s %10s %12s %12s %16s %10s %14s\n", "solver", "iterations", "solver s", "wall s", "final cost",
               "wall ratio", "cost rel. diff");
-  auto row = [&](const char* name, int iterations, double solver_s, double wall_s, double cost) {
-    if (wall_s < 0.0) return;
-    std::printf("%-34s %10d %12.3f %12.3f %16.9e %10.3f %14.2e\n", name, iterations, solver_s, wall_s, cost,
-                ours_wall / wall_s, (ours_cost - cost) / cost);
+  auto row = [&](const std::string& name, const SolverRun& run) {
+    if (run.wall < 0.0) return;
+    std::printf("%-34s %10d %12.3f %12.3f %16.9e %10.3f %14.2e\n", name.c_str(), run.iterations, run.solver, run.wall,
+                run.cost, ours_run.wall / run.wall, (ours_run.cost - run.cost) / run.cost);
   };
-  const std::string ours_name = std::string("plucker (") + summary.linear_solver + ")";
-  row(ours_name.c_str(), summary.iterations, summary.time_seconds, ours_wall, ours_cost);
-  row("pycolmap 4.2 (build+solve)", pycolmap_iterations, pycolmap_solver, pycolmap_wall, pycolmap_cost);
-  row("COLMAP 3.8 bundle_adjuster (proc)", colmap_iterations, colmap_solver_time, colmap_wall, colmap_cost);
+  row(ours_name, ours_run);
+  if (have_pycolmap) row("pycolmap 4.2 (build+solve)", MedianRun(pycolmap_runs));
+  row("COLMAP 3.8 bundle_adjuster (proc)", SolverRun{colmap_solver_time, colmap_wall, colmap_cost, colmap_iterations});
   std::printf(
       "(wall ratio = plucker's build+solve wall / the row's; cost rel. diff = (plucker - row) / row; COLMAP's "
-      "wall includes its process start and model I/O, its solver time does not)\n");
+      "wall includes its process start and model I/O, its solver time does not; with --repeats, the median "
+      "run of each)\n");
+  if (repeats > 1 && !ratios.empty()) {
+    std::printf("plucker / pycolmap wall, %d alternated pairs:", repeats);
+    for (double ratio : ratios) std::printf(" %.3f", ratio);
+    std::sort(ratios.begin(), ratios.end());
+    std::printf("; median %.3f, range %.3f–%.3f\n", Median(ratios), ratios.front(), ratios.back());
+  }
   return 0;
 }
 

@@ -44,14 +44,25 @@ class CeresLogScope {
 
 }  // namespace
 
+// Two raw residuals (no loss) per observation, in `observations`' order: each residual block's cost
+// function called on its parameter blocks, in parallel. Problem::Evaluate over a subset of the blocks
+// would first build a Ceres program of them, which costs as much as Ceres' own preprocessing (0.1–0.2 s
+// for 160,000 observations, twice per Solve: before and after); Problem::EvaluateResidualBlock is not
+// safe to call concurrently (Ceres 2.1 resets each parameter block's state and manifold Jacobian in it).
+// The cost functions are (Ceres calls them from its threads), and this is the call Ceres makes, on the
+// same values: the same residuals to the bit.
 void BundleAdjuster::RawResiduals(const std::vector<Observation>& observations, std::vector<double>* residuals) {
-  ceres::Problem::EvaluateOptions evaluate;
-  evaluate.apply_loss_function = false;
-  evaluate.num_threads = std::max(1, num_threads_);
-  evaluate.residual_blocks.reserve(observations.size());
-  for (const Observation& observation : observations) evaluate.residual_blocks.push_back(observation.id);
-  residuals->clear();
-  if (!observations.empty()) problem_->Evaluate(evaluate, nullptr, residuals, nullptr, nullptr);
+  const long n = static_cast<long>(observations.size());
+  residuals->assign(2 * n, 0.0);
+  const int threads = static_cast<int>(std::min<long>(std::max(1, num_threads_), std::max<long>(1, n / 4096)));
+  ParallelForRanges(n, threads, [&](long begin, long end, int) {
+    std::vector<double*> parameters;
+    for (long i = begin; i < end; ++i) {
+      problem_->GetParameterBlocksForResidualBlock(observations[i].id, &parameters);
+      problem_->GetCostFunctionForResidualBlock(observations[i].id)
+          ->Evaluate(parameters.data(), residuals->data() + 2 * i, nullptr);
+    }
+  });
 }
 
 void BundleAdjuster::EvaluateRms(bool write, double* rms_point, double* rms_line) {
