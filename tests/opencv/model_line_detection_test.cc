@@ -12,6 +12,7 @@
 
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/model/model_views.h"
+#include "plucker/opencv/opencv_threads.h"
 #include "support/colmap_test_util.h"
 #include "support/synthetic_images.h"
 
@@ -295,6 +296,30 @@ TEST_F(ModelLineDetection, OutputDoesNotDependOnTheNumberOfThreads) {
       const ModelLines many = Detect(options);
       EXPECT_TRUE(many.segments2D == one.segments2D) << detector.name << " with " << threads << " threads";
       EXPECT_TRUE(many.descriptors == one.descriptors) << detector.name << " with " << threads << " threads";
+    }
+  }
+}
+
+// OpenCV's own thread pool (opencv_threads.h; a Dask worker sets 1) changes nothing either: the same
+// segments and descriptors with its loops on the calling thread as on every core, through a resized and
+// remapped canvas (max_image_size) as through the original.
+TEST_F(ModelLineDetection, OutputDoesNotDependOnOpenCvsThreads) {
+  const int default_threads = OpenCvThreads();
+  for (const LineDetectorInfo& detector : LineDetectors()) {
+    for (int max_image_size : {0, 400}) {
+      LineDetectionOptions options;
+      options.detector = detector.name;
+      options.max_image_size = max_image_size;
+      options.num_threads = 1;
+      SetOpenCvThreads(1);
+      ASSERT_EQ(OpenCvThreads(), 1);
+      const ModelLines one = Detect(options);
+      SetOpenCvThreads(0);
+      ASSERT_EQ(OpenCvThreads(), default_threads);
+      const ModelLines all = Detect(options);
+      EXPECT_FALSE(one.segments2D.empty());
+      EXPECT_TRUE(one.segments2D == all.segments2D) << detector.name << " at " << max_image_size;
+      EXPECT_TRUE(one.descriptors == all.descriptors) << detector.name << " at " << max_image_size;
     }
   }
 }

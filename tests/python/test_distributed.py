@@ -109,6 +109,15 @@ def test_two_workers_write_the_clis_files(scene, client, tmp_path):
     assert_same_files(scene / "cli", tmp_path / "shipped")
 
 
+def test_a_worker_runs_opencvs_loops_on_one_thread_and_the_client_keeps_its_own(client):
+    # plucker.distributed._tune_worker, on each worker's first task: one thread per worker thread.
+    before = plucker._ext.opencv_threads()
+    for address in client.scheduler_info()["workers"]:
+        client.submit(plucker.distributed._detect, [], workers=[address], pure=False).result()
+    assert set(client.run(lambda: plucker._ext.opencv_threads()).values()) == {1}
+    assert plucker._ext.opencv_threads() == before
+
+
 def test_the_command_line_on_the_vgg_house_writes_the_clis_files(tmp_path):
     if not (HOUSE / "images").is_dir():
         pytest.skip(f"the VGG model house is not at {HOUSE} (set PLUCKER_SHARED_DIR)")

@@ -24,6 +24,7 @@
 #include "plucker/colmap/io/image_maps.h"
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/colmap/io/line_matches_text.h"
+#include "plucker/opencv/opencv_threads.h"
 #include "plucker/steps/map_lines_job.h"
 #include "plucker/steps/map_lines_tasks.h"
 #include "plucker/steps/model_io.h"
@@ -211,6 +212,11 @@ keyword arguments are map_lines' (and the CLI's --max-line-length, --min-line-pl
   m.def(
       "run_matching_task", [](const nb::bytes& task) { return RunTask(task, steps::RunMatchingTask); }, "task"_a,
       "A worker's matching of one image's pairs: task bytes in, result bytes out (GIL released).");
+
+  m.def("set_opencv_threads", &opencv::SetOpenCvThreads, "num_threads"_a,
+        "How many threads OpenCV's own loops may use in this process (0: every core); a cluster worker sets 1, "
+        "its parallelism being its worker threads. Results do not depend on it.");
+  m.def("opencv_threads", &opencv::OpenCvThreads, "The threads OpenCV's loops use now in this process.");
 
   nb::class_<MapLinesOutput>(m, "MapLinesOutput", R"doc(
 The output rules of `plucker map-lines` for another runner's command line (plucker.distributed): made by

@@ -41,13 +41,51 @@ log = logging.getLogger("plucker.distributed")
 __all__ = ["map_lines", "main"]
 
 
+# glibc's mallopt parameter M_MMAP_THRESHOLD, and the value glibc's own adaptive threshold stops at on
+# 64-bit systems (DEFAULT_MMAP_THRESHOLD_MAX).
+_M_MMAP_THRESHOLD = -3
+_MMAP_THRESHOLD_BYTES = 32 << 20
+_worker_tuned = False
+
+
+def _tune_worker():
+    """Makes a worker process run plucker's tasks as fast as one process does (once per process).
+
+    - One thread for OpenCV's own loops. A Dask worker's parallelism is its threads (one per core here);
+      Dask sets OMP_NUM_THREADS=1 for that reason, but OpenCV's loops run on a TBB pool of one thread per
+      core, so two workers on two cores ran four busy threads. The results do not depend on it.
+    - glibc's heap for image-sized buffers again. A Dask nanny starts its worker with
+      MALLOC_TRIM_THRESHOLD_=65536 (distributed's nanny.pre-spawn-environ), so that freed memory goes
+      back to the system; setting that threshold also freezes glibc's mmap threshold at 128 KiB, and
+      every larger buffer (an image, its resampling maps, the detectors' pyramids: several MiB per image)
+      became a fresh mmap, its pages faulted in and zeroed, unmapped when freed. Detection took 2.2x as
+      long on a worker as in one process (10.9 s against 5.0 s, the simulated 1,000 images of
+      docs/distributed.md). Raising only the mmap threshold gives the speed back and keeps the nanny's
+      trimming: what is freed at the top of the heap still returns to the system. Outside glibc
+      nothing is changed.
+    """
+    global _worker_tuned
+    if _worker_tuned:
+        return
+    _worker_tuned = True
+    _ext.set_opencv_threads(1)
+    try:
+        import ctypes
+
+        ctypes.CDLL(None).mallopt(_M_MMAP_THRESHOLD, _MMAP_THRESHOLD_BYTES)
+    except (OSError, AttributeError):  # not glibc
+        pass
+
+
 def _detect(tasks):
     """A worker's detection tasks, one image each (module level, so that workers import it by name)."""
+    _tune_worker()
     return [_ext.run_detection_task(task) for task in tasks]
 
 
 def _match(tasks):
     """A worker's matching tasks, one image's pairs each."""
+    _tune_worker()
     return [_ext.run_matching_task(task) for task in tasks]
 
 
