@@ -4,14 +4,16 @@
 #   tools/bench/hybrid/run.sh [--work DIR] [--scenes castle-P30,Herz-Jesus-P25,model_house]
 #                             [--shared DIR] [--plucker BIN] [--python PY] [--repeats N]
 #                             [--configs a,b,...] [--threads N] [--lock FILE]
-#                             [--rebuild-models] [--models-only]
+#                             [--rebuild-models] [--models-only] [--limap-python PY]
 #
 # For each scene: a COLMAP 3.8 model built from the images (cached in WORK/<scene>/sparse_model and
 # reused: the mapper is not deterministic, so every configuration starts from the same model), the
 # ground-truth cameras as a COLMAP model, every configuration run from that model (timed, each
 # `--repeats` times: the first run's cameras are judged, the time is the median), and every
 # result compared with the truth by compare_cameras.py. The table is printed and written to
-# WORK/results.md and WORK/results.csv. See README.md beside this script.
+# WORK/results.md and WORK/results.csv; docs/ceres.md has the results. Configuration l, the peer,
+# runs LIMAP 2.0's point + line adjuster (limap_hybrid_ba.py) on f's map with a Python that has
+# pylimap (--limap-python, default WORK/limap-venv/bin/python; skipped, and said so, without one).
 set -euo pipefail
 # The whole script is one brace group, so bash reads it all before running it: editing this file
 # during a (long) run does not change what the run does.
@@ -23,15 +25,16 @@ WORK="${BENCH_WORK:-$REPO/../bench-hybrid}"  # outside the repository: models an
 SHARED="$REPO/../shared"
 PLUCKER="$REPO/build/bin/plucker"
 SCENES="castle-P30,Herz-Jesus-P25,model_house"
-CONFIGS="a,b,c,d,k,e,f,g,h,i,j"
+CONFIGS="a,b,c,d,k,e,f,g,h,i,j,l"
 REPEATS=3
 THREADS=2
 LOCK="${BENCH_LOCK-/tmp/plucker-heavy.lock}"  # --lock "" runs without one
 PY=""
+LIMAP_PY=""
 REBUILD=0
 MODELS_ONLY=0
 
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -45,6 +48,7 @@ while [[ $# -gt 0 ]]; do
     --threads) THREADS="$2"; shift 2 ;;
     --lock) LOCK="$2"; shift 2 ;;
     --rebuild-models) REBUILD=1; shift ;;
+    --limap-python) LIMAP_PY="$2"; shift 2 ;;
     --models-only) MODELS_ONLY=1; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
@@ -220,6 +224,18 @@ run_config() {
          "${refine_flags[@]}" --refine-principal-point --threads "$THREADS" ;;
     h) run_repeated h_run_no_images out "$PLUCKER" run --input "$M" --output @OUT@ \
          "${refine_flags[@]}" --refine-principal-point --threads "$THREADS" ;;
+    # The peer: LIMAP 2.0's adjuster on the same map (run f first), points only and with the lines.
+    l) local L="$RUNS/f_map_lines/lines" P="${LIMAP_PY:-$WORK/limap-venv/bin/python}"
+       [[ -d "$L" ]] || { say "$SCENE: configuration l needs f's map ($L)"; return 1; }
+       if ! "$P" -c 'import limap' > /dev/null 2>&1; then
+         say "$SCENE: SKIP configuration l: no pylimap in $P (python3 -m venv DIR && DIR/bin/pip install pylimap," \
+             "then --limap-python DIR/bin/python)"
+         return 0
+       fi
+       run_repeated l1_limap_points out "$P" "$HERE/limap_hybrid_ba.py" --model "$L" --output @OUT@ --no-lines \
+         --threads "$THREADS"
+       run_repeated l2_limap_lines out "$P" "$HERE/limap_hybrid_ba.py" --model "$L" --output @OUT@ \
+         --threads "$THREADS" ;;
     *) say "unknown configuration $c" >&2; return 1 ;;
   esac
 }

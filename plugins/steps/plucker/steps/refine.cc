@@ -192,6 +192,7 @@ Status SolvePointsFirst(const BundleAdjustmentOptions& options, colmap::Reconstr
   double start = SteadySeconds();
   BundleAdjustmentOptions first = options;
   first.analyse_intrinsics = false;  // its cameras are not the result
+  first.function_tolerance = std::max(options.function_tolerance, kPointsFirstFunctionTolerance);
   report->points_first_pass = AdjustBundle(first, &points_only);
   report->seconds_points_first = SteadySeconds() - start;
   if (!report->points_first_pass.ok) {

@@ -92,6 +92,14 @@ struct RefineReport {
 // solves each such pose (and the shared intrinsics) from its points alone, which must determine it.
 constexpr int kPointsFirstMinPointsPerImage = 20;
 
+// The points-first pass stops when an iteration changes the cost by less than this fraction (or at the
+// caller's tolerance, if looser): its cameras are the joint pass's start, not the result, and the joint
+// pass goes on at the caller's tolerance. On Herz-Jesus-P25 (2 threads, a map of 3,183 lines) the pass
+// took 30 iterations (6.1 s) at 1e-6 and 9 (1.7 s) at 1e-4; the joint pass then took 15 and 17, and the
+// cameras ended within 0.001 mm of each other (5.883 mm centre RMS against the truth) at final costs
+// 1e-5 apart. On castle-P30: 9.7 → 7.7 s in all, 39.3 → 37.4 mm.
+constexpr double kPointsFirstFunctionTolerance = 1e-4;
+
 // Whether Refine solves with the points first (BundleAdjustmentOptions::points_first): the poses and
 // some intrinsic are free, the model has points and lines, and every image that observes a line sees at
 // least kPointsFirstMinPointsPerImage points. Why: started from a mapper's model, the joint problem can
