@@ -1,9 +1,13 @@
 // The generated --help of `plucker` and every subcommand, read as a script would (support/cli_help.h):
 // every subcommand listed by `plucker --help` has a help, and every option a help lists is accepted
 // when given once with a valid value (its shown default, its first allowed value, or a path into a
-// scratch directory with small simulated models made by `plucker simulate`).
+// scratch directory with small simulated models made by `plucker simulate`), and every numeric option
+// refuses "nan".
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -169,6 +173,59 @@ TEST_F(CliHelpTest, EveryListedOptionIsAcceptedOnce) {
     }
   }
   EXPECT_GT(runs, 60);
+}
+
+// A number the help shows as a default: "2", "0.01", "1e-6", a list "0.01,0.05".
+bool IsNumberList(const std::string& text) {
+  if (text.empty()) return false;
+  for (size_t at = 0; at <= text.size();) {
+    const size_t comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(value)) return false;
+    at = comma + 1;
+  }
+  return true;
+}
+
+// CLI11 reads "nan" into a double as a number: every numeric option must refuse it itself, before any
+// work, as a usage error that names the option (a NaN that got through would reach the outputs). The
+// required options get values that pass the parser's own checks (an existing directory or file, a fresh
+// output, an allowed value), so that NaN is the only fault; nothing runs, so no model is needed.
+TEST(CliNumericOptionTest, EveryNumericOptionRefusesNotANumberNamingIt) {
+  const fs::path scratch = fs::temp_directory_path() / ("plucker_cli_nan_" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch / "in");
+  const std::string existing_dir = (scratch / "in").string();  // outputs go beside it, not into it
+  const std::string existing_file = (scratch / "file.txt").string();
+  std::ofstream(existing_file) << "\n";
+  int checked = 0;
+  for (const std::string& sub : HelpSubcommands(RunPlucker("--help").output)) {
+    const std::vector<HelpOption> options = HelpOptions(RunPlucker(sub + " --help").output);
+    std::string required;
+    for (const HelpOption& option : options) {
+      if (!option.required) continue;
+      std::string value = option.allowed.empty() ? existing_dir : option.allowed.front();
+      if (option.name == "--output") value = (scratch / ("out-" + sub)).string();
+      if (sub == "import-lines" && option.name == "--input") value = existing_file;
+      required += " " + option.name + " " + value;
+    }
+    for (const HelpOption& option : options) {
+      if (!option.takes_value || option.required || !option.allowed.empty() || !IsNumberList(option.default_value)) {
+        continue;
+      }
+      ++checked;
+      const std::string line = sub + required + " " + option.name + " nan";
+      const CommandResult run = RunPlucker(line);
+      const std::string context = "plucker " + line + "\n" + run.output;
+      EXPECT_EQ(run.status, 2) << context;
+      EXPECT_NE(run.output.find(option.name), std::string::npos) << context;
+      EXPECT_EQ(run.output.find("is required"), std::string::npos) << context;
+    }
+  }
+  EXPECT_GT(checked, 30);
+  fs::remove_all(scratch);
 }
 
 }  // namespace

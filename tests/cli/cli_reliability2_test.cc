@@ -63,8 +63,8 @@ TEST_F(CliReliability2Test, EvaluateJsonNeverWritesIntoAnInput) {
   const auto reference = Snapshot(Path("sim/reference")), estimate = Snapshot(Path("tri"));
   fs::create_symlink(Path("sim/reference/images.txt"), Path("link.json"));
   fs::create_hard_link(Path("tri/cameras.txt"), Path("hard.json"));
-  for (const std::string json : {Path("tri/lines3D.txt"), Path("sim/reference/new.json"), Path("link.json"),
-                                 Path("hard.json"), Path("tri/../tri/points3D.txt")}) {
+  for (const std::string& json : {Path("tri/lines3D.txt"), Path("sim/reference/new.json"), Path("link.json"),
+                                  Path("hard.json"), Path("tri/../tri/points3D.txt")}) {
     for (const char* overwrite : {"", " --overwrite"}) {
       const CommandResult run = RunPlucker("evaluate" + models + " --json " + json + overwrite);
       EXPECT_EQ(run.status, 1) << json << overwrite << "\n" << run.output;
@@ -86,7 +86,7 @@ TEST_F(CliReliability2Test, ExportAndRenderNeverWriteIntoTheirInputEvenWithOverw
   const auto before = Snapshot(Path("sim/reference"));
   fs::create_hard_link(Path("sim/reference/lines3D.txt"), Path("hard.ply"));
   std::vector<std::string> commands;
-  for (const std::string output : {Path("sim/reference/lines2D_descriptors.bin"), Path("hard.ply")}) {
+  for (const std::string& output : {Path("sim/reference/lines2D_descriptors.bin"), Path("hard.ply")}) {
     commands.push_back("export --format ply --input " + Path("sim/reference") + " --output " + output);
 #ifdef PLUCKER_HAVE_OPENCV
     commands.push_back("render --input " + Path("sim/reference") + " --output " + output);
@@ -105,7 +105,7 @@ TEST_F(CliReliability2Test, ExportAndRenderNeverWriteIntoTheirInputEvenWithOverw
 TEST_F(CliReliability2Test, ModelOutputsInsideOrAliasingTheInputAreRefused) {
   const auto before = Snapshot(Path("sim/input"));
   fs::create_directory_symlink(Path("sim/input"), Path("alias"));
-  for (const std::string output : {Path("sim/input/refined"), Path("alias"), Path("alias/refined")}) {
+  for (const std::string& output : {Path("sim/input/refined"), Path("alias"), Path("alias/refined")}) {
     const CommandResult run =
         RunPlucker("triangulate --quiet --input " + Path("sim/input") + " --output " + output + " --overwrite");
     EXPECT_EQ(run.status, 1) << output << "\n" << run.output;
@@ -117,7 +117,7 @@ TEST_F(CliReliability2Test, ModelOutputsInsideOrAliasingTheInputAreRefused) {
 // 5. Options that size an allocation are bounded: a usage error (2), not an abort.
 TEST_F(CliReliability2Test, OptionsThatAllocateAreBounded) {
   const std::string model = " --input " + Path("sim/reference") + " --output " + Path("out");
-  for (const std::string args :
+  for (const std::string& args :
        {"render --width 100000" + model, "render --height 100000" + model, "refine --threads 100000" + model,
         "detect-lines --max-image-size 1000000 --images " + Path("sim") + model,
         "simulate --views 2000000000 --output " + Path("out")}) {
@@ -143,7 +143,7 @@ TEST_F(CliReliability2Test, ImportLinesRefusesWhatTheModelReadersWouldRefuse) {
   std::ofstream(Path("id.ply")) << "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
                                    "property double z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
                                    "property double line3d_id\nend_header\n0 0 0\n1 0 0\n0 1 4294967296\n";
-  for (const std::string file : {"far.obj", "id.ply"}) {
+  for (const char* file : {"far.obj", "id.ply"}) {
     const CommandResult run = RunPlucker("import-lines --input " + Path(file) + " --output " + Path("imported"));
     EXPECT_EQ(run.status, 1) << file << "\n" << run.output;
     EXPECT_TRUE(Has(run, Path(file))) << run.output;

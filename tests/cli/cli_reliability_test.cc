@@ -352,7 +352,9 @@ TEST_F(CliReliabilityTest, MatchLinesOutputWithDescriptorsAndMatchesIsOneUnit) {
       ++faults;
       EXPECT_EQ(seen, (std::map<std::string, std::string>{{"<absent>", ""}})) << fault << " at step " << step;
       // A failed writer removes its temporary; a killed one cannot (the next writer does).
-      if (std::string(fault) == "fail") EXPECT_EQ(Temporaries(dir_, "out"), 0) << fault << " step " << step;
+      if (std::string(fault) == "fail") {
+        EXPECT_EQ(Temporaries(dir_, "out"), 0) << fault << " step " << step;
+      }
       ASSERT_LT(step, 200);
     }
     EXPECT_GE(faults, 3 * 8) << fault;  // 8 files

@@ -158,7 +158,7 @@ void BM_LineMatchingScale(benchmark::State& state) {
   // per image.
   Run(state, FacadeDetections(static_cast<int>(state.range(0))), 8);
 }
-BENCHMARK(BM_LineMatchingScale)->Arg(10)->Arg(40)->Arg(160)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_LineMatchingScale)->Arg(10)->Arg(40)->Arg(160)->Arg(640)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace plucker
