@@ -175,6 +175,32 @@ TEST(BundleAdjusterTest, ReportedErrorsAreTheModelsReprojectionErrors) {
   for (const auto& [id, line] : model.lines3D) EXPECT_NEAR(line.error, after.line_error.at(id), 1e-9) << id;
 }
 
+// With two threads the points and lines sit in other slots of the parameter buffer (EliminationSlots):
+// the same minimum as one thread's solve, every block written back to its own point and line.
+TEST(BundleAdjusterTest, TwoThreadsReachTheOneThreadSolution) {
+  const Reconstruction truth = SimulatedScene(0.5);
+  Reconstruction one = Perturbed(truth), two = one;
+  BundleAdjustmentOptions options = TightOptions();
+  options.function_tolerance = 1e-12;
+  options.num_threads = 1;
+  const BundleAdjustmentSummary summary_one = AdjustBundle(options, &one);
+  options.num_threads = 2;
+  const BundleAdjustmentSummary summary_two = AdjustBundle(options, &two);
+  ASSERT_TRUE(summary_one.ok && summary_two.ok) << summary_one.message << summary_two.message;
+  EXPECT_NEAR(summary_two.final_cost, summary_one.final_cost, 1e-9 * summary_one.final_cost);
+  for (const auto& [id, point] : one.points3D) {
+    EXPECT_LT((two.points3D.at(id).xyz - point.xyz).norm(), 1e-6) << "point " << id;
+    EXPECT_NEAR(two.points3D.at(id).error, point.error, 1e-6) << "point " << id;
+  }
+  for (const auto& [id, line] : one.lines3D) {
+    EXPECT_LT((two.lines3D.at(id).p1 - line.p1).norm(), 1e-6) << "line " << id;
+    EXPECT_LT((two.lines3D.at(id).p2 - line.p2).norm(), 1e-6) << "line " << id;
+  }
+  for (const auto& [id, image] : one.images) {
+    EXPECT_LT((two.images.at(id).ProjectionCenter() - image.ProjectionCenter()).norm(), 1e-6) << "image " << id;
+  }
+}
+
 TEST(BundleAdjusterTest, NoisyDataIsRecoveredWithinTheNoise) {
   const double sigma = 0.5;
   const Reconstruction truth = SimulatedScene(sigma);
@@ -484,7 +510,8 @@ std::string StderrOfSolve(bool verbose) {
   // On a block already in the problem (a point), so that the solver's ordering covers it.
   double* point = adjuster.point_block(model.points3D.begin()->first);
   EXPECT_NE(point, nullptr);
-  adjuster.problem()->AddResidualBlock(new ceres::AutoDiffCostFunction<NanCost, 1, 3>(new NanCost), nullptr, point);
+  adjuster.problem()->AddResidualBlock(
+      adjuster.AdoptCostFunction(new ceres::AutoDiffCostFunction<NanCost, 1, 3>(new NanCost)), nullptr, point);
   std::fflush(stderr);
   char path[] = "/tmp/plucker_ba_stderr_XXXXXX";
   const int capture = ::mkstemp(path);

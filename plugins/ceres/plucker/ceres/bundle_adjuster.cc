@@ -7,8 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "plucker/base/parallel_for.h"
 #include "plucker/ceres/bundle_adjustment_checks.h"
+#include "plucker/ceres/elimination_slots.h"
 #include "plucker/ceres/gauge_pose_manifold.h"
 #include "plucker/ceres/line_reprojection_cost.h"
 #include "plucker/ceres/point_reprojection_cost.h"
@@ -78,6 +81,14 @@ double* Take(double** next, size_t n) {
   return block;
 }
 
+// The lowest image id of a point's or line's track (the key of EliminationSlots).
+template <typename Track>
+uint32_t LowestImageId(const Track& track) {
+  uint32_t lowest = std::numeric_limits<uint32_t>::max();
+  for (const auto& element : track) lowest = std::min<uint32_t>(lowest, element.image_id);
+  return lowest;
+}
+
 void AddTrack(size_t track_length, LinearSolverStats* stats) {
   stats->observations += static_cast<double>(track_length);
   stats->squared_tracks += static_cast<double>(track_length) * static_cast<double>(track_length);
@@ -100,10 +111,13 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
   std::map<colmap::image_t, Eigen::Vector3d> centers;
   const double scale = SceneScale(*reconstruction, &centers);
 
+  num_threads_ = ThreadCount(options_.num_threads);
   ceres::Problem::Options problem_options;
   problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
   problem_options.loss_function_ownership = ceres::TAKE_OWNERSHIP;
-  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  // The adjuster owns its cost functions (AdoptCostFunction): a problem that owns them counts each in
+  // a std::map (Ceres 2.1), 16 ms of the 87 ms build of 160,000 residuals.
+  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(problem_options);
 
   // With constant intrinsics the cost functions hold them (no intrinsics block; see the header).
@@ -127,6 +141,7 @@ Status BundleAdjuster::Build(colmap::Reconstruction* reconstruction) {
 void BundleAdjuster::Clear() {
   summary_ = BundleAdjustmentSummary();
   problem_.reset();
+  cost_functions_.clear();  // after the problem that refers to them
   poses_.clear();
   lines_.clear();
   points_.clear();
@@ -174,8 +189,9 @@ BundleAdjuster::Selection BundleAdjuster::SelectObservable(const std::map<colmap
   return selection;
 }
 
-// Every parameter block lives in one buffer, in a fixed order: points, lines, poses, intrinsics, each
-// by id. Ceres orders the blocks of an elimination group by address (ParameterBlockOrdering holds
+// Every parameter block lives in one buffer, in a fixed order: points, lines, poses, intrinsics; poses
+// and intrinsics by id, points and lines in the slots of EliminationSlots (by id with one thread). Ceres
+// orders the blocks of an elimination group by address (ParameterBlockOrdering holds
 // std::set<double*>), and that order sets the rounding of the Schur complement: with the blocks in
 // the model's own allocations the last bits of a solve depended on where the heap put them (two
 // processes reading the same model could differ by 1e-17). Here the addresses follow the ids.
@@ -196,8 +212,14 @@ Status BundleAdjuster::CopyParameterBlocks(const Selection& selection, double sc
 }
 
 void BundleAdjuster::CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, double** next) {
-  for (const colmap::point3D_t id : ids) {
-    double* xyz = Take(next, 3);
+  std::vector<uint32_t> keys;
+  keys.reserve(ids.size());
+  for (const colmap::point3D_t id : ids) keys.push_back(LowestImageId(reconstruction_->points3D.at(id).track));
+  const std::vector<size_t> slots = EliminationSlots(keys, num_threads_, 0);
+  double* base = Take(next, 3 * ids.size());
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const colmap::point3D_t id = ids[i];
+    double* xyz = base + 3 * slots[i];
     const Eigen::Vector3d& value = reconstruction_->points3D.at(id).xyz;
     std::copy(value.data(), value.data() + 3, xyz);
     points_.emplace_back(id, xyz);
@@ -206,9 +228,16 @@ void BundleAdjuster::CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, 
 
 // Each line in its own anchor frame (LineAnchor: see the header).
 Status BundleAdjuster::CopyLineBlocks(const std::vector<colmap::line3D_t>& ids, double scale, double** next) {
-  for (const colmap::line3D_t id : ids) {
+  std::vector<uint32_t> keys;
+  keys.reserve(ids.size());
+  for (const colmap::line3D_t id : ids) keys.push_back(LowestImageId(reconstruction_->lines3D.at(id).track));
+  // The lines' chunks follow the free points' (constant blocks leave the solver's program).
+  const std::vector<size_t> slots = EliminationSlots(keys, num_threads_, options_.constant_points ? 0 : points_.size());
+  double* base = Take(next, kOrthonormalLineAmbientSize * ids.size());
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const colmap::line3D_t id = ids[i];
     LineBlock& block = lines_[id];
-    block.x = Take(next, kOrthonormalLineAmbientSize);
+    block.x = base + kOrthonormalLineAmbientSize * slots[i];
     const PluckerLine world_line = reconstruction_->lines3D.at(id).line.Normalized();
     block.anchor = MakeLineAnchor(world_line, scale);
     if (!PluckerToOrthonormal(LineInAnchorFrame(world_line, block.anchor).coords(), block.x)) {
@@ -252,12 +281,12 @@ void BundleAdjuster::AddPointResiduals(ceres::LossFunction* loss, bool intrinsic
       double* pose = poses_.at(element.image_id).pose;
       const Eigen::Vector2d& observed = image.points2D[element.point2D_idx].xy;
       const ceres::ResidualBlockId block =
-          intrinsics_in_costs
-              ? problem_->AddResidualBlock(
-                    CreateAnalyticPointReprojectionCost(camera.model_id, observed, camera.params.data()), loss, pose,
-                    xyz)
-              : problem_->AddResidualBlock(CreateAnalyticPointReprojectionCost(camera.model_id, observed), loss, pose,
-                                           xyz, intrinsics_.at(image.camera_id));
+          intrinsics_in_costs ? problem_->AddResidualBlock(AdoptCostFunction(CreateAnalyticPointReprojectionCost(
+                                                               camera.model_id, observed, camera.params.data())),
+                                                           loss, pose, xyz)
+                              : problem_->AddResidualBlock(
+                                    AdoptCostFunction(CreateAnalyticPointReprojectionCost(camera.model_id, observed)),
+                                    loss, pose, xyz, intrinsics_.at(image.camera_id));
       point_observations_.push_back({block, id});
     }
     ++summary_.num_points;
@@ -283,9 +312,9 @@ void BundleAdjuster::AddLineResiduals(ceres::LossFunction* loss, bool intrinsics
       const double weight = options_.weight_lines_by_length && mean_length > 0.0
                                 ? std::sqrt((segment.p2 - segment.p1).norm() / mean_length)
                                 : 1.0;
-      ceres::CostFunction* cost =
+      ceres::CostFunction* cost = AdoptCostFunction(
           CreateAnalyticLineReprojectionCost(camera.model_id, PoseLayout::kPose, segment.p1, segment.p2, weight,
-                                             block.anchor, intrinsics_in_costs ? camera.params.data() : nullptr);
+                                             block.anchor, intrinsics_in_costs ? camera.params.data() : nullptr));
       const ceres::ResidualBlockId residual =
           intrinsics_in_costs ? problem_->AddResidualBlock(cost, loss, pose, block.x)
                               : problem_->AddResidualBlock(cost, loss, pose, block.x, intrinsics_.at(image.camera_id));
@@ -361,6 +390,11 @@ void BundleAdjuster::CountProblem(int gauge_held_coordinates) {
   for (const auto& [id, block] : intrinsics_) {
     if (!problem.IsParameterBlockConstant(block)) ++solver_stats_.free_camera_blocks;
   }
+}
+
+ceres::CostFunction* BundleAdjuster::AdoptCostFunction(ceres::CostFunction* cost) {
+  cost_functions_.emplace_back(cost);
+  return cost;
 }
 
 double* BundleAdjuster::point_block(colmap::point3D_t id) {

@@ -61,6 +61,7 @@
 // Whether a refinement would move nothing (the pipeline's policy) is plucker::steps::NoOpRefinementReason
 // (plugins/steps/plucker/steps/refinement_policy.h).
 
+#include <ceres/cost_function.h>
 #include <ceres/iteration_callback.h>
 #include <ceres/ordered_groups.h>
 #include <ceres/problem.h>
@@ -100,8 +101,12 @@ class BundleAdjuster {
   Status Build(colmap::Reconstruction* reconstruction);
   // The problem (after a successful Build), e.g. to add more residuals before solving. Its parameter
   // blocks are the adjuster's own copies of the model's values (written back by Solve): a point's is
-  // point_block(id).
+  // point_block(id). It does not own cost functions (Problem::Options::cost_function_ownership is
+  // DO_NOT_TAKE_OWNERSHIP): pass a new one through AdoptCostFunction, or keep it alive yourself until
+  // the adjuster is destroyed or built again. Loss functions and manifolds it owns.
   ceres::Problem* problem() { return problem_.get(); }
+  // Takes ownership of `cost` (deleted with the problem) and returns it, for problem()->AddResidualBlock.
+  ceres::CostFunction* AdoptCostFunction(ceres::CostFunction* cost);
   // The parameter block of point `id` (3 doubles, xyz) in problem(), or nullptr if it is not in it.
   double* point_block(colmap::point3D_t id);
   // Solves and writes poses (normalised quaternions), intrinsics, points and lines back into the model;
@@ -167,6 +172,7 @@ class BundleAdjuster {
 
   BundleAdjustmentOptions options_;
   colmap::Reconstruction* reconstruction_ = nullptr;
+  std::vector<std::unique_ptr<ceres::CostFunction>> cost_functions_;  // before problem_: outlive it
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<double> parameters_;                             // every parameter block (allocated once per Build)
   std::vector<std::pair<colmap::point3D_t, double*>> points_;  // xyz, in id order

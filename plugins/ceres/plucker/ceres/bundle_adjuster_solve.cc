@@ -65,37 +65,55 @@ void BundleAdjuster::RawResiduals(const std::vector<Observation>& observations, 
   });
 }
 
+namespace {
+
+// Each element's error: the Σ of its observations' `error` (of their two raw residuals) over its run
+// of observations, divided by `terms` per observation. The observations come element by element
+// (AddPointResiduals, AddLineResiduals), so a run is one element's whole track.
+template <typename Observations, typename ErrorOf, typename Elements>
+void WriteMeanErrors(const Observations& observations, const std::vector<double>& residuals, ErrorOf error,
+                     double terms, Elements* elements) {
+  for (size_t begin = 0; begin < observations.size();) {
+    size_t end = begin;
+    double sum = 0.0;
+    for (; end < observations.size() && observations[end].element_id == observations[begin].element_id; ++end) {
+      sum += error(residuals[2 * end], residuals[2 * end + 1]);
+    }
+    elements->at(observations[begin].element_id).error = sum / (terms * static_cast<double>(end - begin));
+    begin = end;
+  }
+}
+
+double SumOfSquaredPairs(const std::vector<double>& residuals) {
+  double sum = 0.0;
+  for (size_t i = 0; i + 1 < residuals.size(); i += 2)
+    sum += residuals[i] * residuals[i] + residuals[i + 1] * residuals[i + 1];
+  return sum;
+}
+
+}  // namespace
+
 void BundleAdjuster::EvaluateRms(bool write, double* rms_point, double* rms_line) {
   colmap::Reconstruction& model = *reconstruction_;
   std::vector<double> residuals;
-  std::map<colmap::point3D_t, std::pair<double, int>> point_errors;
-  std::map<colmap::line3D_t, std::pair<double, int>> line_errors;
-  double sum_point = 0.0, sum_line = 0.0;
   RawResiduals(point_observations_, &residuals);
-  for (size_t i = 0; i < point_observations_.size() && 2 * i + 1 < residuals.size(); ++i) {
-    const double squared = residuals[2 * i] * residuals[2 * i] + residuals[2 * i + 1] * residuals[2 * i + 1];
-    sum_point += squared;
-    if (write) {
-      auto& e = point_errors[point_observations_[i].element_id];
-      e.first += std::sqrt(squared);
-      ++e.second;
-    }
+  const double sum_point = SumOfSquaredPairs(residuals);
+  // A point's error: the mean distance of its reprojections from its keypoints.
+  if (write) {
+    WriteMeanErrors(
+        point_observations_, residuals, [](double x, double y) { return std::sqrt(x * x + y * y); }, 1.0,
+        &model.points3D);
   }
   RawResiduals(line_observations_, &residuals);
-  for (size_t i = 0; i < line_observations_.size() && 2 * i + 1 < residuals.size(); ++i) {
-    sum_line += residuals[2 * i] * residuals[2 * i] + residuals[2 * i + 1] * residuals[2 * i + 1];
-    if (write) {
-      auto& e = line_errors[line_observations_[i].element_id];
-      e.first += std::abs(residuals[2 * i]) + std::abs(residuals[2 * i + 1]);
-      e.second += 2;
-    }
+  const double sum_line = SumOfSquaredPairs(residuals);
+  // A line's: the mean distance of its segments' endpoints from its projections.
+  if (write) {
+    WriteMeanErrors(
+        line_observations_, residuals, [](double a, double b) { return std::abs(a) + std::abs(b); }, 2.0,
+        &model.lines3D);
   }
   *rms_point = point_observations_.empty() ? 0.0 : std::sqrt(sum_point / point_observations_.size());
   *rms_line = line_observations_.empty() ? 0.0 : std::sqrt(sum_line / (2.0 * line_observations_.size()));
-  if (write) {
-    for (const auto& [id, e] : point_errors) model.points3D.at(id).error = e.first / e.second;
-    for (const auto& [id, e] : line_errors) model.lines3D.at(id).error = e.first / e.second;
-  }
 }
 
 ceres::Solver::Options BundleAdjuster::SolverOptions() const {
