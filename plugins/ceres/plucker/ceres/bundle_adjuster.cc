@@ -269,11 +269,15 @@ void BundleAdjuster::CopyIntrinsicsBlocks(const std::set<colmap::camera_t>& ids,
   }
 }
 
-// One residual block per keypoint of each point track, point by point in id order: (pose, xyz) or
-// (pose, xyz, intrinsics). The problem owns `loss` once a residual uses it.
+// One residual block per keypoint of each point track, point by point in slot order (id order with one thread): (pose,
+// xyz) or (pose, xyz, intrinsics). The problem owns `loss` once a residual uses it.
 void BundleAdjuster::AddPointResiduals(ceres::LossFunction* loss, bool intrinsics_in_costs) {
   const colmap::Reconstruction& model = *reconstruction_;
-  for (const auto& [id, xyz] : points_) {
+  // In slot order (by id with one thread): the order in which Ceres evaluates and eliminates them, so
+  // that the cost functions and Ceres' residual blocks lie in memory in the order they are visited.
+  std::vector<std::pair<colmap::point3D_t, double*>> by_slot = points_;
+  std::sort(by_slot.begin(), by_slot.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  for (const auto& [id, xyz] : by_slot) {
     const colmap::Point3D& point = model.points3D.at(id);
     for (const colmap::TrackElement& element : point.track) {
       const colmap::Image& image = model.images.at(element.image_id);
@@ -295,13 +299,17 @@ void BundleAdjuster::AddPointResiduals(ceres::LossFunction* loss, bool intrinsic
   if (loss != nullptr && point_observations_.empty()) delete loss;
 }
 
-// Line by line in id order: its block (on OrthonormalLineManifold), then one residual block per segment
-// of its track: (pose, line) or (pose, line, intrinsics), optionally weighted by √(length / mean length).
-// The problem owns `loss` once a residual uses it.
+// Line by line in slot order (id order with one thread): its block (on OrthonormalLineManifold), then one residual
+// block per segment of its track: (pose, line) or (pose, line, intrinsics), optionally weighted by √(length / mean
+// length). The problem owns `loss` once a residual uses it.
 void BundleAdjuster::AddLineResiduals(ceres::LossFunction* loss, bool intrinsics_in_costs) {
   const colmap::Reconstruction& model = *reconstruction_;
   const double mean_length = MeanSegmentLength(model);
-  for (auto& [id, block] : lines_) {
+  std::vector<std::pair<colmap::line3D_t, const LineBlock*>> by_slot;  // as AddPointResiduals
+  for (const auto& [id, block] : lines_) by_slot.emplace_back(id, &block);
+  std::sort(by_slot.begin(), by_slot.end(), [](const auto& a, const auto& b) { return a.second->x < b.second->x; });
+  for (const auto& [id, line_block] : by_slot) {
+    const LineBlock& block = *line_block;
     const colmap::Line3D& line = model.lines3D.at(id);
     problem_->AddParameterBlock(block.x, kOrthonormalLineAmbientSize, new OrthonormalLineManifold);
     for (const colmap::LineTrackElement& element : line.track) {
