@@ -204,18 +204,21 @@ Status BundleAdjuster::CopyParameterBlocks(const Selection& selection, double sc
   }
   parameters_.assign(size, 0.0);
   double* next = parameters_.data();
-  CopyPointBlocks(selection.point_ids, &next);
-  if (Status status = CopyLineBlocks(selection.line_ids, scale, &next); !status.ok()) return status;
+  // The slots matter only for the reduced camera matrix: with no free camera block there is none, and
+  // the blocks stay in id order.
+  const int work_items = options_.constant_poses && intrinsics_in_costs ? 1 : num_threads_;
+  CopyPointBlocks(selection.point_ids, work_items, &next);
+  if (Status status = CopyLineBlocks(selection.line_ids, scale, work_items, &next); !status.ok()) return status;
   CopyPoseBlocks(selection.used_images, &next);
   if (!intrinsics_in_costs) CopyIntrinsicsBlocks(selection.used_cameras, &next);
   return Status::Ok();
 }
 
-void BundleAdjuster::CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, double** next) {
+void BundleAdjuster::CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, int work_items, double** next) {
   std::vector<uint32_t> keys;
   keys.reserve(ids.size());
   for (const colmap::point3D_t id : ids) keys.push_back(LowestImageId(reconstruction_->points3D.at(id).track));
-  const std::vector<size_t> slots = EliminationSlots(keys, num_threads_, 0);
+  const std::vector<size_t> slots = EliminationSlots(keys, work_items, 0);
   double* base = Take(next, 3 * ids.size());
   for (size_t i = 0; i < ids.size(); ++i) {
     const colmap::point3D_t id = ids[i];
@@ -227,12 +230,13 @@ void BundleAdjuster::CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, 
 }
 
 // Each line in its own anchor frame (LineAnchor: see the header).
-Status BundleAdjuster::CopyLineBlocks(const std::vector<colmap::line3D_t>& ids, double scale, double** next) {
+Status BundleAdjuster::CopyLineBlocks(const std::vector<colmap::line3D_t>& ids, double scale, int work_items,
+                                      double** next) {
   std::vector<uint32_t> keys;
   keys.reserve(ids.size());
   for (const colmap::line3D_t id : ids) keys.push_back(LowestImageId(reconstruction_->lines3D.at(id).track));
   // The lines' chunks follow the free points' (constant blocks leave the solver's program).
-  const std::vector<size_t> slots = EliminationSlots(keys, num_threads_, options_.constant_points ? 0 : points_.size());
+  const std::vector<size_t> slots = EliminationSlots(keys, work_items, options_.constant_points ? 0 : points_.size());
   double* base = Take(next, kOrthonormalLineAmbientSize * ids.size());
   for (size_t i = 0; i < ids.size(); ++i) {
     const colmap::line3D_t id = ids[i];
@@ -277,12 +281,24 @@ void BundleAdjuster::AddPointResiduals(ceres::LossFunction* loss, bool intrinsic
   // that the cost functions and Ceres' residual blocks lie in memory in the order they are visited.
   std::vector<std::pair<colmap::point3D_t, double*>> by_slot = points_;
   std::sort(by_slot.begin(), by_slot.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  // Each used image with its camera and pose block: one lookup per observation instead of three.
+  struct View {
+    const colmap::Image* image;
+    const colmap::Camera* camera;
+    double* pose;
+  };
+  std::map<colmap::image_t, View> views;
+  for (const auto& [image_id, block] : poses_) {
+    const colmap::Image& image = model.images.at(image_id);
+    views.emplace(image_id, View{&image, &model.cameras.at(image.camera_id), block.pose});
+  }
   for (const auto& [id, xyz] : by_slot) {
     const colmap::Point3D& point = model.points3D.at(id);
     for (const colmap::TrackElement& element : point.track) {
-      const colmap::Image& image = model.images.at(element.image_id);
-      const colmap::Camera& camera = model.cameras.at(image.camera_id);
-      double* pose = poses_.at(element.image_id).pose;
+      const View& view = views.at(element.image_id);
+      const colmap::Image& image = *view.image;
+      const colmap::Camera& camera = *view.camera;
+      double* pose = view.pose;
       const Eigen::Vector2d& observed = image.points2D[element.point2D_idx].xy;
       const ceres::ResidualBlockId block =
           intrinsics_in_costs ? problem_->AddResidualBlock(AdoptCostFunction(CreateAnalyticPointReprojectionCost(
@@ -385,19 +401,22 @@ int BundleAdjuster::FixGauge(const std::map<colmap::image_t, Eigen::Vector3d>& c
 void BundleAdjuster::CountProblem(int gauge_held_coordinates) {
   const ceres::Problem& problem = *problem_;
   summary_.num_residuals = problem.NumResiduals();
+  // Points and lines are constant only by the options (SetStructureConstant); asking the problem about
+  // each of 20,000 blocks costs a map lookup apiece.
   int free_parameters = 0;
-  std::vector<double*> blocks;
-  problem.GetParameterBlocks(&blocks);
-  for (double* block : blocks) {
-    if (!problem.IsParameterBlockConstant(block)) free_parameters += problem.ParameterBlockTangentSize(block);
-  }
-  summary_.num_free_parameters = free_parameters - gauge_held_coordinates;
+  if (!options_.constant_points) free_parameters += 3 * static_cast<int>(points_.size());
+  if (!options_.constant_lines) free_parameters += kOrthonormalLineTangentSize * static_cast<int>(lines_.size());
   for (const auto& [image_id, pose] : poses_) {
-    if (!problem.IsParameterBlockConstant(pose.pose)) ++solver_stats_.free_camera_blocks;
+    if (problem.IsParameterBlockConstant(pose.pose)) continue;
+    free_parameters += problem.ParameterBlockTangentSize(pose.pose);
+    ++solver_stats_.free_camera_blocks;
   }
   for (const auto& [id, block] : intrinsics_) {
-    if (!problem.IsParameterBlockConstant(block)) ++solver_stats_.free_camera_blocks;
+    if (problem.IsParameterBlockConstant(block)) continue;
+    free_parameters += problem.ParameterBlockTangentSize(block);
+    ++solver_stats_.free_camera_blocks;
   }
+  summary_.num_free_parameters = free_parameters - gauge_held_coordinates;
 }
 
 ceres::CostFunction* BundleAdjuster::AdoptCostFunction(ceres::CostFunction* cost) {

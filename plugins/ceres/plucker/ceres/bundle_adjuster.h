@@ -145,8 +145,9 @@ class BundleAdjuster {
   Status Refuse(const std::string& why);  // summary_.message = "refusing to adjust: " + why
   Selection SelectObservable(const std::map<colmap::image_t, Eigen::Vector3d>& centers, double scale);
   Status CopyParameterBlocks(const Selection& selection, double scale, bool intrinsics_in_costs);
-  void CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, double** next);
-  Status CopyLineBlocks(const std::vector<colmap::line3D_t>& ids, double scale, double** next);
+  // At the slots of EliminationSlots for `work_items` (elimination_slots.h).
+  void CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, int work_items, double** next);
+  Status CopyLineBlocks(const std::vector<colmap::line3D_t>& ids, double scale, int work_items, double** next);
   void CopyPoseBlocks(const std::set<colmap::image_t>& ids, double** next);
   void CopyIntrinsicsBlocks(const std::set<colmap::camera_t>& ids, double** next);
   void AddPointResiduals(ceres::LossFunction* loss, bool intrinsics_in_costs);

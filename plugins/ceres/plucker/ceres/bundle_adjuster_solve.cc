@@ -209,8 +209,15 @@ void BundleAdjuster::WriteBack() {
     cam_from_world.rotation = Eigen::Quaterniond(pose[0], pose[1], pose[2], pose[3]).normalized();
     cam_from_world.translation = Eigen::Vector3d(pose[4], pose[5], pose[6]);
   }
-  for (const auto& [id, xyz] : points_) {
-    if (!problem_->IsParameterBlockConstant(xyz)) model.points3D.at(id).xyz = Eigen::Map<const Eigen::Vector3d>(xyz);
+  // Points are constant only by the options (SetStructureConstant); points_ is in id order, a subset of
+  // the model's: one walk instead of a lookup each.
+  if (!options_.constant_points) {
+    auto point = model.points3D.begin();
+    for (const auto& [id, xyz] : points_) {
+      while (point != model.points3D.end() && point->first != id) ++point;
+      if (point == model.points3D.end()) break;  // not reached: points_ is taken from the model
+      point->second.xyz = Eigen::Map<const Eigen::Vector3d>(xyz);
+    }
   }
   for (const auto& [id, block] : intrinsics_) {
     if (problem_->IsParameterBlockConstant(block)) continue;
