@@ -106,15 +106,34 @@ TEST(LineReprojectionCostTest, AnalyticEqualsAutoDiffForEveryModelAndLayout) {
       }
     }
 
-    // Constant intrinsics: endpoints normalised once; same residuals and pose / line Jacobians.
+    // Constant intrinsics: endpoints undistorted once, the distance in the ideal pinhole image. The
+    // reference is the autodiff functor of a PINHOLE camera with the same focal lengths and principal
+    // point, on the endpoints undistorted by the model's own CamFromImg (for a pinhole model: the same
+    // camera): the same residuals and line Jacobian.
     std::unique_ptr<ceres::CostFunction> fixed(
         CreateAnalyticLineReprojectionCost(model_id, PoseLayout::kPose, s.p1, s.p2, 1.3, s.anchor, s.params.data()));
     ASSERT_EQ(fixed->parameter_block_sizes().size(), 2u);
+    const bool one_focal = colmap::CameraModelParamsInfo(model_id).find("fy") == std::string::npos;
+    const int nf = one_focal ? 1 : 2;
+    std::vector<double> pinhole = {s.params[0], s.params[nf - 1], s.params[nf], s.params[nf + 1]};
+    Eigen::Vector2d ideal[2];
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d n = colmap::CameraModelCamFromImg(model_id, s.params, k == 0 ? s.p1 : s.p2);
+      ideal[k] = Eigen::Vector2d(pinhole[0] * n.x() / n.z() + pinhole[2], pinhole[1] * n.y() / n.z() + pinhole[3]);
+    }
+    std::unique_ptr<ceres::CostFunction> ideal_reference(
+        CreateAutoDiffLineReprojectionCost(colmap::PinholeCameraModel::kModelId, ideal[0], ideal[1], 1.3, s.anchor));
+    Eigen::Vector2d r_ideal;
+    const auto J_ideal = testing::EvaluateWithJacobians(*ideal_reference, {s.q, s.t, s.x, pinhole.data()}, &r_ideal);
     Eigen::Vector2d r_fixed;
     const auto J_fixed = testing::EvaluateWithJacobians(*fixed, {s.pose, s.x}, &r_fixed);
-    EXPECT_LT((r_fixed - r_ref).norm(), 1e-10 * (1.0 + r_ref.norm())) << name;
+    EXPECT_LT((r_fixed - r_ideal).norm(), 1e-8 * (1.0 + r_ideal.norm())) << name;
     for (size_t i = 0; i < J_fixed[1].size(); ++i) {
-      EXPECT_NEAR(J_fixed[1][i], J_ref[2][i], 1e-10 * (1.0 + MaxAbs(J_ref[2]))) << name;
+      EXPECT_NEAR(J_fixed[1][i], J_ideal[2][i], 1e-8 * (1.0 + MaxAbs(J_ideal[2]))) << name;
+    }
+    // With free intrinsics a distorting model measures in the image, not in the ideal image.
+    if (model_id != colmap::SimplePinholeCameraModel::kModelId && model_id != colmap::PinholeCameraModel::kModelId) {
+      EXPECT_GT((r_ref - r_ideal).norm(), 1e-6) << name;
     }
   }
   EXPECT_EQ(CreateAnalyticLineReprojectionCost(99, PoseLayout::kPose, Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones()),

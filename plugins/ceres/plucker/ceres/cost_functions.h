@@ -13,14 +13,21 @@
 //  - Parameter block order of every pose functor: rotation, translation, point or line, intrinsics
 //    (COLMAP's order). Residuals are in pixels.
 //
-// Line residuals under lens distortion: each observed endpoint is undistorted to the ideal pinhole
-// image of the same camera (same focal lengths and principal point, no distortion), and the residual is
-// the signed perpendicular distance there, in pixels of that pinhole image, to the projection of the 3D
-// line (which is straight in that image). The undistortion is differentiated exactly with respect to the
-// intrinsics: the endpoint's normalised coordinates are first found in double precision with the
-// model's CamFromImg, then one Newton step on ImgFromCam is taken in the Jet type, whose derivative is
-// the implicit-function derivative. So line residuals constrain distortion parameters too.
-// For the pinhole models the observed pixels are used as they are.
+// Line residuals under lens distortion: the signed distance, in pixels of the image itself, from each
+// observed endpoint to the image of the 3D line, the curve that the camera's distortion makes of the
+// straight projected line (DistortedLineDistance below). Why not the distance in the ideal pinhole
+// image (undistort the endpoint, measure to the straight line): that distance differs from the image's
+// at second order, by an amount that depends on the curve's curvature, so with noise its expected value
+// depends on the distortion itself and a solve biases it. In a simulation (12 views, 200 lines,
+// SIMPLE_RADIAL k = −0.05, poses held, f, principal point and k free, 0.5 px of noise) k came out
+// biased towards 0 by ~σ² (on one scene at +0.005 to +0.034 instead of −0.05); measured in the image
+// it is unbiased (docs/ceres.md, "Line residuals in the image"). The endpoint's undistortion is
+// differentiated exactly with respect to the intrinsics: its normalised coordinates are first found in
+// double precision with the model's CamFromImg, then one Newton step on ImgFromCam is taken in the Jet
+// type, whose derivative is the implicit-function derivative. For the pinhole models the image is the
+// pinhole image and the residual the perpendicular distance to the straight projected line. With the
+// intrinsics held (the analytic cost's constant_intrinsics), the endpoints are undistorted once and the
+// residual is the ideal-image distance: nothing there can move the distortion.
 //
 // The heavy instantiations (all models, with Jets) live in cost_functions.cc; use the Create* factories
 // unless you need a functor directly.
@@ -77,6 +84,64 @@ template <typename CameraModel, typename T>
 void FocalLengths(const T* params, T* fx, T* fy) {
   *fx = params[0];
   *fy = CameraModel::kNumFocal == 1 ? params[0] : params[1];
+}
+
+// The point of the distorted image of a line nearest an observed pixel, in double precision. l: the line
+// in normalised image coordinates (l0·u + l1·v + l2 = 0, (l0, l1) ≠ 0); (u, v): the pixel's normalised
+// undistorted coordinates. The curve is ImgFromCam(foot + t·d), foot the point of the line nearest
+// (u, v), d = (−l1, l0)/|(l0, l1)|; `t` minimises |ImgFromCam(foot + t·d) − pixel| (Gauss–Newton from
+// t = 0, where the distance is already within the curve's second-order deviation), and `normal` is the
+// curve's unit normal there, (T_y, −T_x)/|T| for its tangent T (for a pinhole camera: the line's own
+// normal (l0, l1)/|(l0, l1)|).
+template <typename CameraModel>
+void NearestOnDistortedLine(const double* params, const Eigen::Vector2d& pixel, double u, double v, const double* l,
+                            double* t, Eigen::Vector2d* normal) {
+  using Jet1 = ceres::Jet<double, 1>;
+  const double nn = l[0] * l[0] + l[1] * l[1];
+  const double s = std::sqrt(nn);
+  const double e = l[0] * u + l[1] * v + l[2];
+  const double fu = u - e * l[0] / nn, fv = v - e * l[1] / nn;
+  const double du = -l[1] / s, dv = l[0] / s;
+  Jet1 params_jet[CameraModel::kNumParams];
+  for (int i = 0; i < CameraModel::kNumParams; ++i) params_jet[i] = Jet1(params[i]);
+  *t = 0.0;
+  Eigen::Vector2d tangent(du, dv);
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const Jet1 tt(*t, 0);
+    Jet1 x, y;
+    CameraModel::ImgFromCam(params_jet, Jet1(fu) + tt * du, Jet1(fv) + tt * dv, Jet1(1.0), &x, &y);
+    tangent = Eigen::Vector2d(x.v(0), y.v(0));
+    const double step = ((x.a - pixel.x()) * tangent.x() + (y.a - pixel.y()) * tangent.y()) / tangent.squaredNorm();
+    if (!std::isfinite(step)) break;
+    *t -= step;
+    if (std::abs(step) < 1e-15 * (1.0 + std::abs(*t))) break;
+  }
+  *normal = Eigen::Vector2d(tangent.y(), -tangent.x()).normalized();
+}
+
+// The signed distance, in image pixels, from `pixel` (normalised undistorted coordinates (u, v)) to the
+// distorted image of the normalised line l: n·(pixel − ImgFromCam(foot + t·d)) with t and n from
+// NearestOnDistortedLine, evaluated there in doubles and held constant in T. Its derivative is exact: at
+// the nearest point the distance does not change with t (first order), and n is perpendicular to the
+// offset, so n's own change does not enter either. Positive on the side the line's normal (l0, l1) points
+// to, as l0·u + l1·v + l2.
+template <typename CameraModel, typename T>
+T DistortedLineDistance(const T* params, const Eigen::Vector2d& pixel, const T& u, const T& v, const T* l) {
+  using std::sqrt;
+  double params_value[CameraModel::kNumParams], l_value[3];
+  for (int i = 0; i < CameraModel::kNumParams; ++i) params_value[i] = ScalarValue(params[i]);
+  for (int i = 0; i < 3; ++i) l_value[i] = ScalarValue(l[i]);
+  double t;
+  Eigen::Vector2d n;
+  NearestOnDistortedLine<CameraModel>(params_value, pixel, ScalarValue(u), ScalarValue(v), l_value, &t, &n);
+  const T nn = l[0] * l[0] + l[1] * l[1];
+  const T s = sqrt(nn);
+  const T e = l[0] * u + l[1] * v + l[2];
+  const T curve_u = u - e * l[0] / nn - T(t) * l[1] / s;
+  const T curve_v = v - e * l[1] / nn + T(t) * l[0] / s;
+  T x, y;
+  CameraModel::ImgFromCam(params, curve_u, curve_v, T(1.0), &x, &y);
+  return T(n.x()) * (T(pixel.x()) - x) + T(n.y()) * (T(pixel.y()) - y);
 }
 
 // Normalised undistorted coordinates (u, v) of the observed pixel, differentiable in the intrinsics
@@ -216,8 +281,8 @@ class FixedIntrinsicsPointReprojectionCost {
   double params_[CameraModel::kNumParams];
 };
 
-// Line reprojection: the signed perpendicular distances of the observed segment's two endpoints to the
-// projected line, in pixels of the camera's ideal pinhole image (see the file comment), times `weight`
+// Line reprojection: the signed distances of the observed segment's two endpoints to the image of the
+// line, in image pixels (see the file comment: under distortion the image of the line is a curve), times `weight`
 // (2 residuals). The sign follows the image line's orientation; only |r| has a meaning.
 // Blocks: rotation (4), translation (3), line (5, orthonormal, in `anchor`'s frame), intrinsics.
 template <typename CameraModel>
@@ -240,11 +305,16 @@ class LineReprojectionCost {
     const T normal_norm = sqrt(nx * nx + ny * ny);
     if (!(internal::ScalarValue(normal_norm) > 0.0)) return false;  // the line passes through the centre
     const T scale = T(weight_) / normal_norm;
-    T u, v;
-    internal::NormalizedFromPixel<CameraModel>(params, endpoint1_, &u, &v);
-    residuals[0] = scale * (l[0] * u + l[1] * v + l[2]);
-    internal::NormalizedFromPixel<CameraModel>(params, endpoint2_, &u, &v);
-    residuals[1] = scale * (l[0] * u + l[1] * v + l[2]);
+    const Eigen::Vector2d* endpoints[2] = {&endpoint1_, &endpoint2_};
+    for (int k = 0; k < 2; ++k) {
+      T u, v;
+      internal::NormalizedFromPixel<CameraModel>(params, *endpoints[k], &u, &v);
+      if constexpr (internal::IsPinholeModel<CameraModel>()) {
+        residuals[k] = scale * (l[0] * u + l[1] * v + l[2]);
+      } else {
+        residuals[k] = T(weight_) * internal::DistortedLineDistance<CameraModel>(params, *endpoints[k], u, v, l);
+      }
+    }
     return true;
   }
 

@@ -211,42 +211,75 @@ class AnalyticLineReprojectionCost final : public ceres::CostFunction {
       } else {
         NormalizeEndpoint<CameraModel>(params, endpoints_[k], &u, &v, J_params != nullptr ? &duv : nullptr);
       }
-      const double e = l[0] * u + l[1] * v + l[2];
-      residuals[k] = scale * e;
+      double g[3];  // ∂r/∂l
+      double* J_params_row = J_params != nullptr ? J_params + k * kNumParams : nullptr;
+      if (!IsPinholeModel<CameraModel>() && !constant_intrinsics_) {
+        residuals[k] = DistanceInImage(params, k, u, v, duv, l, jacobians != nullptr ? g : nullptr, J_params_row);
+      } else {
+        const double e = l[0] * u + l[1] * v + l[2];
+        residuals[k] = scale * e;
+        // ∂r/∂l = scale·(u − e·n0/(fx|n|²), v − e·n1/(fy|n|²), 1).
+        g[0] = scale * (u - e * kx);
+        g[1] = scale * (v - e * ky);
+        g[2] = scale;
+        if (J_params_row != nullptr) {
+          // Through the endpoint's normalisation, and through the focal lengths in the normal's length:
+          // ∂r/∂fx = r·n0²/(fx·|n|²), ∂r/∂fy = r·n1²/(fy·|n|²).
+          const double ru = scale * l[0], rv = scale * l[1];
+          for (int i = 0; i < kNumParams; ++i) J_params_row[i] = ru * duv[0][i] + rv * duv[1][i];
+          J_params_row[0] += residuals[k] * n0 * kx;
+          J_params_row[kNumFocal - 1] += residuals[k] * n1 * ky;
+        }
+      }
       if (jacobians == nullptr) continue;
-      // ∂r/∂l = scale·(u − e·n0/(fx|n|²), v − e·n1/(fy|n|²), 1).
-      const double g0 = scale * (u - e * kx);
-      const double g1 = scale * (v - e * ky);
-      const double g2 = scale;
       if (J_pose != nullptr) {
         double* row = J_pose + k * (split_pose_ ? 4 : kPoseBlockSize);
-        for (int i = 0; i < 4; ++i) row[i] = g0 * dl_dq[i] + g1 * dl_dq[4 + i] + g2 * dl_dq[8 + i];
+        for (int i = 0; i < 4; ++i) row[i] = g[0] * dl_dq[i] + g[1] * dl_dq[4 + i] + g[2] * dl_dq[8 + i];
         if (!split_pose_) {
-          for (int i = 0; i < 3; ++i) row[4 + i] = g0 * dl_dt[i] + g1 * dl_dt[3 + i] + g2 * dl_dt[6 + i];
+          for (int i = 0; i < 3; ++i) row[4 + i] = g[0] * dl_dt[i] + g[1] * dl_dt[3 + i] + g[2] * dl_dt[6 + i];
         }
       }
       if (J_translation != nullptr) {
         double* row = J_translation + k * 3;
-        for (int i = 0; i < 3; ++i) row[i] = g0 * dl_dt[i] + g1 * dl_dt[3 + i] + g2 * dl_dt[6 + i];
+        for (int i = 0; i < 3; ++i) row[i] = g[0] * dl_dt[i] + g[1] * dl_dt[3 + i] + g[2] * dl_dt[6 + i];
       }
       if (J_line != nullptr) {
         double* row = J_line + k * kOrthonormalLineAmbientSize;
-        for (int i = 0; i < 5; ++i) row[i] = g0 * dl_dx[i] + g1 * dl_dx[5 + i] + g2 * dl_dx[10 + i];
-      }
-      if (J_params != nullptr) {
-        double* row = J_params + k * kNumParams;
-        // Through the endpoint's normalisation, and through the focal lengths in the normal's length:
-        // ∂r/∂fx = r·n0²/(fx·|n|²), ∂r/∂fy = r·n1²/(fy·|n|²).
-        const double ru = scale * l[0], rv = scale * l[1];
-        for (int i = 0; i < kNumParams; ++i) row[i] = ru * duv[0][i] + rv * duv[1][i];
-        row[0] += residuals[k] * n0 * kx;
-        row[kNumFocal - 1] += residuals[k] * n1 * ky;
+        for (int i = 0; i < 5; ++i) row[i] = g[0] * dl_dx[i] + g[1] * dl_dx[5 + i] + g[2] * dl_dx[10 + i];
       }
     }
     return true;
   }
 
  private:
+  // Under distortion with free intrinsics: the weighted distance in the image (DistortedLineDistance,
+  // cost_functions.h) of endpoint k, at normalised (u, v) with derivatives `duv` in the intrinsics, and
+  // if wanted its derivatives in l (`dr_dl`, 3) and the intrinsics (`dr_dparams`, kNumParams), from one
+  // Jet pass.
+  double DistanceInImage(const double* params, int k, double u, double v,
+                         const std::array<std::array<double, kNumParams>, 2>& duv, const double* l, double* dr_dl,
+                         double* dr_dparams) const {
+    using Jet = ceres::Jet<double, 3 + kNumParams>;
+    Jet l_jet[3], params_jet[kNumParams];
+    for (int i = 0; i < 3; ++i) l_jet[i] = Jet(l[i], i);
+    for (int i = 0; i < kNumParams; ++i) params_jet[i] = Jet(params[i], 3 + i);
+    Jet u_jet(u), v_jet(v);
+    if (dr_dparams != nullptr) {
+      for (int i = 0; i < kNumParams; ++i) {
+        u_jet.v(3 + i) = duv[0][i];
+        v_jet.v(3 + i) = duv[1][i];
+      }
+    }
+    const Jet r = DistortedLineDistance<CameraModel>(params_jet, endpoints_[k], u_jet, v_jet, l_jet);
+    if (dr_dl != nullptr) {
+      for (int i = 0; i < 3; ++i) dr_dl[i] = weight_ * r.v(i);
+    }
+    if (dr_dparams != nullptr) {
+      for (int i = 0; i < kNumParams; ++i) dr_dparams[i] = weight_ * r.v(3 + i);
+    }
+    return weight_ * r.a;
+  }
+
   bool split_pose_;
   bool constant_intrinsics_;
   double weight_;
