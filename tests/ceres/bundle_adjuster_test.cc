@@ -539,3 +539,74 @@ TEST(BundleAdjusterTest, CeresLoggingIsOffUnlessVerbose) {
 
 }  // namespace
 }  // namespace plucker
+
+namespace plucker {
+namespace {
+
+// Issue 18's plumb-line case: 12 views, 200 lines (no points), SIMPLE_RADIAL k = −0.05, 0.5 px of noise,
+// the poses held, the intrinsics free (focal length, principal point, k), started with the principal
+// point 20 px off and k at 0. Returns the refined k (and the truth's in `truth_k`).
+double PlumbLineK(const std::string& scene, uint64_t seed, bool use_samples, double* truth_k,
+                  BundleAdjustmentSummary* summary) {
+  simulation::SimulationOptions options;
+  options.scene = scene;
+  options.views = 12;
+  options.points = 0;
+  options.lines = 200;
+  options.camera_model = "SIMPLE_RADIAL";
+  options.cameras = 1;
+  options.noise_px = 0.5;
+  options.segment_samples = 6;
+  options.seed = seed;
+  Reconstruction model;
+  std::string error;
+  EXPECT_TRUE(simulation::SimulateNoisyScene(options, &model, &error)) << error;
+  colmap::Camera& camera = model.cameras.begin()->second;
+  *truth_k = camera.params[3];
+  camera.params[1] += 20.0;
+  camera.params[3] = 0.0;
+  BundleAdjustmentOptions refine;
+  refine.constant_poses = true;
+  refine.refine_principal_point = true;
+  refine.use_segment_samples = use_samples;
+  refine.function_tolerance = 1e-10;
+  refine.num_threads = 1;
+  *summary = AdjustBundle(refine, &model);
+  EXPECT_TRUE(summary->ok) << summary->message;
+  return model.cameras.begin()->second.params[3];
+}
+
+// The lines' residuals, measured in the image, leave k unbiased, and the segments' interior samples
+// determine it better than the endpoints alone. (Measured in the ideal pinhole image, as before
+// 2026-12-24, k came out biased towards 0 by ~σ²: on the box by +0.010 at 0.5 px with samples, on the
+// planes at +0.005 to +0.034 for −0.05. docs/ceres.md, "Line residuals in the image".)
+TEST(BundleAdjusterTest, LinesLeaveTheDistortionUnbiasedAndInteriorSamplesDetermineIt) {
+  for (const char* scene : {"box", "planes"}) {
+    double sum_with = 0.0, sum_without = 0.0, squares_with = 0.0, squares_without = 0.0;
+    const int seeds = 4;
+    for (uint64_t seed = 1; seed <= seeds; ++seed) {
+      double truth = 0.0;
+      BundleAdjustmentSummary with_summary, without_summary;
+      const double with = PlumbLineK(scene, seed, true, &truth, &with_summary);
+      const double without = PlumbLineK(scene, seed, false, &truth, &without_summary);
+      EXPECT_GT(with_summary.num_segment_samples, 0) << scene;
+      EXPECT_EQ(without_summary.num_segment_samples, 0) << scene;
+      EXPECT_EQ(with_summary.num_line_observations, without_summary.num_line_observations) << scene;
+      std::printf("%s seed %d: k %+.4f with samples, %+.4f without (truth %+.4f)\n", scene, static_cast<int>(seed),
+                  with, without, truth);
+      sum_with += with - truth;
+      sum_without += without - truth;
+      squares_with += (with - truth) * (with - truth);
+      squares_without += (without - truth) * (without - truth);
+    }
+    const double rms_with = std::sqrt(squares_with / seeds), rms_without = std::sqrt(squares_without / seeds);
+    std::printf("%s: mean error of k %+.4f with samples, %+.4f without; RMS %.4f, %.4f\n", scene, sum_with / seeds,
+                sum_without / seeds, rms_with, rms_without);
+    EXPECT_LT(std::abs(sum_with / seeds), 0.004) << scene;
+    EXPECT_LT(rms_with, 0.01) << scene;
+    EXPECT_LT(rms_with, rms_without) << scene;
+  }
+}
+
+}  // namespace
+}  // namespace plucker

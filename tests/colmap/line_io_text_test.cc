@@ -46,7 +46,7 @@ TEST(LineIoText, RoundTripIsBitExact) {
 TEST(LineIoText, HeadersStateTheColumns) {
   Reconstruction model;
   model.images[1].image_id = 1;
-  model.segments2D[{1, 0}] = LineSegment2D{1, 0, {0.5, 0.5}, {10.25, 3.0}, kInvalidLine3DId};
+  model.segments2D[{1, 0}] = LineSegment2D{1, 0, {0.5, 0.5}, {10.25, 3.0}, kInvalidLine3DId, {}};
   const std::string lines2D = Lines2DText(model);
   EXPECT_EQ(lines2D.rfind("# 2D line segment list with one line of data per segment:\n"
                           "#   IMAGE_ID, SEGMENT_ID, X1, Y1, X2, Y2, LINE3D_ID\n",
@@ -64,9 +64,9 @@ class LineIoTextBadInput : public ::testing::Test {
   void SetUp() override {
     model_.images[1].image_id = 1;
     model_.images[2].image_id = 2;
-    model_.segments2D[{1, 0}] = LineSegment2D{1, 0, {0.5, 0.5}, {10.0, 3.0}, 7};
-    model_.segments2D[{2, 4}] = LineSegment2D{2, 4, {1.5, 2.5}, {11.0, 4.0}, 7};
-    model_.segments2D[{2, 5}] = LineSegment2D{2, 5, {1.5, 2.5}, {11.0, 4.0}, kInvalidLine3DId};
+    model_.segments2D[{1, 0}] = LineSegment2D{1, 0, {0.5, 0.5}, {10.0, 3.0}, 7, {}};
+    model_.segments2D[{2, 4}] = LineSegment2D{2, 4, {1.5, 2.5}, {11.0, 4.0}, 7, {}};
+    model_.segments2D[{2, 5}] = LineSegment2D{2, 5, {1.5, 2.5}, {11.0, 4.0}, kInvalidLine3DId, {}};
     Line3D line;
     line.line3D_id = 7;
     line.p1 = {0.0, 0.0, 1.0};

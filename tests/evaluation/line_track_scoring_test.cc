@@ -29,7 +29,7 @@ struct Scene {
     labels.lines[1] = {PluckerLine::FromPoints({0, 0.2, 1}, {1, 0.2, 1})};
   }
   void Add(colmap::image_t image, colmap::segment_t id, double row, colmap::line3D_t track, int label) {
-    model.segments2D[{image, id}] = {image, id, {10, row}, {90, row}, track};
+    model.segments2D[{image, id}] = {image, id, {10, row}, {90, row}, track, {}};
     if (label >= 0) labels.label[{image, id}] = label;
   }
 };

@@ -17,7 +17,7 @@ colmap::Reconstruction OneImage() {
 
 void Add(colmap::Reconstruction* model, colmap::image_t image, colmap::segment_t id, Eigen::Vector2d p1,
          Eigen::Vector2d p2, colmap::line3D_t line = colmap::kInvalidLine3DId) {
-  model->segments2D[{image, id}] = {image, id, p1, p2, line};
+  model->segments2D[{image, id}] = {image, id, p1, p2, line, {}};
 }
 
 TEST(SegmentLabelsTest, DetectedSegmentsTakeTheLabelOfTheReferenceSegmentTheyLieOn) {

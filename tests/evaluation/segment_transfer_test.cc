@@ -26,8 +26,8 @@ struct Models {
     estimate.cameras[1] = colmap::Camera{1, colmap::PinholeCameraModel::kModelId, 100, 100, {80, 80, 50, 50}};
     estimate.images[5] = Named(5, "b.png");
     estimate.images[6] = Named(6, "a.png");
-    estimate.segments2D[{5, 0}] = {5, 0, {10, 20}, {30, 40}, 7};
-    estimate.segments2D[{6, 3}] = {6, 3, {10, 20}, {30, 40}, colmap::kInvalidLine3DId};
+    estimate.segments2D[{5, 0}] = {5, 0, {10, 20}, {30, 40}, 7, {}};
+    estimate.segments2D[{6, 3}] = {6, 3, {10, 20}, {30, 40}, colmap::kInvalidLine3DId, {}};
     maps[1].model_from_original << 1.0, -0.1, 0.0, 0.0, 1.0, 0.0;  // u' = u − 0.1·v
   }
 };

@@ -25,7 +25,7 @@ colmap::Reconstruction TwoImages() {
   }
   auto add = [&](colmap::image_t image, colmap::segment_t id, Eigen::Vector2d p1, Eigen::Vector2d p2,
                  colmap::line3D_t line) {
-    model.segments2D[{image, id}] = {image, id, p1, p2, line};
+    model.segments2D[{image, id}] = {image, id, p1, p2, line, {}};
   };
   add(3, 0, {20.0, 20.5}, {180.0, 20.5}, 7);
   add(3, 1, {30.5, 35.0}, {30.5, 70.0}, 9);

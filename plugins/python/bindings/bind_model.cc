@@ -288,7 +288,7 @@ id of the 3D line whose track it belongs to (INVALID_LINE3D_ID for none).)doc")
           [](LineSegment2D* self, colmap::image_t image_id, colmap::segment_t segment_id, const ArrayLike& p1,
              const ArrayLike& p2, colmap::line3D_t line3D_id) {
             new (self)
-                LineSegment2D{image_id, segment_id, FixedVector<2>(p1, "p1"), FixedVector<2>(p2, "p2"), line3D_id};
+                LineSegment2D{image_id, segment_id, FixedVector<2>(p1, "p1"), FixedVector<2>(p2, "p2"), line3D_id, {}};
           },
           "image_id"_a, "segment_id"_a, "p1"_a, "p2"_a, "line3D_id"_a = colmap::kInvalidLine3DId)
       .def_rw("image_id", &LineSegment2D::image_id)

@@ -149,6 +149,7 @@ void BundleAdjuster::Clear() {
   parameters_.clear();
   point_observations_.clear();
   line_observations_.clear();
+  sample_observations_.clear();
   solver_stats_ = LinearSolverStats();
   gauge_free_ = false;
 }
@@ -321,6 +322,7 @@ void BundleAdjuster::AddPointResiduals(ceres::LossFunction* loss, bool intrinsic
 void BundleAdjuster::AddLineResiduals(ceres::LossFunction* loss, bool intrinsics_in_costs) {
   const colmap::Reconstruction& model = *reconstruction_;
   const double mean_length = MeanSegmentLength(model);
+  const bool use_samples = options_.use_segment_samples && !intrinsics_in_costs;
   std::vector<std::pair<colmap::line3D_t, const LineBlock*>> by_slot;  // as AddPointResiduals
   for (const auto& [id, block] : lines_) by_slot.emplace_back(id, &block);
   std::sort(by_slot.begin(), by_slot.end(), [](const auto& a, const auto& b) { return a.second->x < b.second->x; });
@@ -343,11 +345,29 @@ void BundleAdjuster::AddLineResiduals(ceres::LossFunction* loss, bool intrinsics
           intrinsics_in_costs ? problem_->AddResidualBlock(cost, loss, pose, block.x)
                               : problem_->AddResidualBlock(cost, loss, pose, block.x, intrinsics_.at(image.camera_id));
       line_observations_.push_back({residual, id});
+      if (use_samples) AddSampleResiduals(id, segment, camera, pose, block, weight, loss);
     }
     ++summary_.num_lines;
     AddTrack(line.track.size(), &solver_stats_);
   }
   if (loss != nullptr && line_observations_.empty()) delete loss;
+}
+
+// The segment's interior samples two by two (an odd last one alone at weight 1/√2: the same cost as one
+// residual), in the line residual's layout with the intrinsics block (they are used only when it is free).
+void BundleAdjuster::AddSampleResiduals(colmap::line3D_t id, const colmap::LineSegment2D& segment,
+                                        const colmap::Camera& camera, double* pose, const LineBlock& block,
+                                        double weight, ceres::LossFunction* loss) {
+  const std::vector<Eigen::Vector2d>& samples = segment.samples;
+  for (size_t i = 0; i < samples.size(); i += 2) {
+    const bool pair = i + 1 < samples.size();
+    ceres::CostFunction* cost = AdoptCostFunction(CreateAnalyticLineReprojectionCost(
+        camera.model_id, PoseLayout::kPose, samples[i], pair ? samples[i + 1] : samples[i],
+        pair ? weight : weight * std::sqrt(0.5), block.anchor));
+    sample_observations_.push_back(
+        {problem_->AddResidualBlock(cost, loss, pose, block.x, intrinsics_.at(camera.camera_id)), id});
+  }
+  summary_.num_segment_samples += static_cast<int>(samples.size());
 }
 
 void BundleAdjuster::SetPoseManifolds() {

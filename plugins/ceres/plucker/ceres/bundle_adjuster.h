@@ -152,6 +152,8 @@ class BundleAdjuster {
   void CopyIntrinsicsBlocks(const std::set<colmap::camera_t>& ids, double** next);
   void AddPointResiduals(ceres::LossFunction* loss, bool intrinsics_in_costs);
   void AddLineResiduals(ceres::LossFunction* loss, bool intrinsics_in_costs);
+  void AddSampleResiduals(colmap::line3D_t id, const colmap::LineSegment2D& segment, const colmap::Camera& camera,
+                          double* pose, const LineBlock& block, double weight, ceres::LossFunction* loss);
   void SetPoseManifolds();
   void SetIntrinsicsManifolds();
   void SetStructureConstant();
@@ -182,6 +184,7 @@ class BundleAdjuster {
   std::map<colmap::camera_t, double*> intrinsics_;  // only when some intrinsics are refined
   std::vector<Observation> point_observations_;
   std::vector<Observation> line_observations_;
+  std::vector<Observation> sample_observations_;  // interior samples (use_segment_samples): not in the RMS
   LinearSolverStats solver_stats_;
   int num_threads_ = 1;
   bool gauge_free_ = false;  // free poses with GaugeFixing::kNone and nothing constant pinning the frame

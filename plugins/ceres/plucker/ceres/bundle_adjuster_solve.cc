@@ -185,6 +185,7 @@ IntrinsicsConstraintReport BundleAdjuster::AnalyseIntrinsics() const {
   in.gauge_fixed = !gauge_free_;
   for (const Observation& observation : point_observations_) in.point_residuals.push_back(observation.id);
   for (const Observation& observation : line_observations_) in.line_residuals.push_back(observation.id);
+  for (const Observation& observation : sample_observations_) in.line_residuals.push_back(observation.id);
   for (const auto& [image_id, block] : poses_) in.poses.push_back(block.pose);
   for (const auto& [id, block] : intrinsics_) {
     const colmap::Camera& camera = reconstruction_->cameras.at(id);

@@ -78,6 +78,15 @@ struct BundleAdjustmentOptions {
   // Scale each segment's residuals by √(length / mean length), so that a segment's squared error
   // counts in proportion to its length.
   bool weight_lines_by_length = false;
+  // With some intrinsics free, each segment's interior samples (LineSegment2D::samples) add residuals
+  // of the same kind as its endpoints (distances to the projected line, in the ideal pinhole image, two
+  // samples per residual block; an odd one alone at weight 1/√2), under the line loss and weight. Why:
+  // the endpoints alone lie on any straight line through them, so they do not see the curvature that
+  // distortion gives a line's image — in a simulation (12 views, 200 lines, SIMPLE_RADIAL k = −0.05,
+  // poses held, intrinsics free) k ended at +0.09 to +0.15 from endpoints alone (docs/ceres.md). With
+  // every intrinsic held the samples are not used (they would only count the endpoints' evidence
+  // again). They do not enter the reported line RMS, which stays the endpoints'.
+  bool use_segment_samples = true;
   // Unset: ChooseLinearSolver (linear_solver_choice.h). SPARSE_SCHUR, DENSE_SCHUR or ITERATIVE_SCHUR
   // (with the SCHUR_JACOBI preconditioner); points and lines are eliminated first in each case.
   std::optional<ceres::LinearSolverType> linear_solver;

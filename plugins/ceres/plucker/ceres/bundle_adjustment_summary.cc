@@ -15,8 +15,9 @@ std::string BundleAdjustmentSummary::Report() const {
   }
   out << "bundle adjustment: " << Counted(num_images, "image") << ", " << Counted(num_cameras, "camera") << ", "
       << Counted(num_points, "point") << " (" << num_point_observations << " obs), " << Counted(num_lines, "line")
-      << " (" << Counted(num_line_observations, "segment") << "), " << Counted(num_residuals, "residual") << ", "
-      << Counted(num_free_parameters, "free parameter") << "\n";
+      << " (" << Counted(num_line_observations, "segment")
+      << (num_segment_samples > 0 ? ", " + Counted(num_segment_samples, "interior sample") : std::string()) << "), "
+      << Counted(num_residuals, "residual") << ", " << Counted(num_free_parameters, "free parameter") << "\n";
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer),
                 "  cost %.6e -> %.6e; RMS points %.4f -> %.4f px, lines %.4f -> %.4f px\n"

@@ -30,6 +30,7 @@ struct BundleAdjustmentSummary {
   int num_lines = 0;
   int num_point_observations = 0;
   int num_line_observations = 0;  // segments
+  int num_segment_samples = 0;    // their interior samples in the problem (use_segment_samples)
   int num_residuals = 0;          // scalar residuals
   int num_free_parameters = 0;    // tangent-space dimension of the non-constant blocks, gauge removed
   std::vector<colmap::point3D_t> unobservable_points;

@@ -204,7 +204,7 @@ class AnalyticLineReprojectionCost final : public ceres::CostFunction {
 
     for (int k = 0; k < 2; ++k) {
       double u, v;
-      std::array<std::array<double, kNumParams>, 2> duv;
+      std::array<std::array<double, kNumParams>, 2> duv{};
       if (constant_intrinsics_) {
         u = normalized_[k].x();
         v = normalized_[k].y();

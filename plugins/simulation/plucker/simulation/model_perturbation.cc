@@ -40,6 +40,10 @@ void AddObservationNoise(double sigma_px, uint64_t seed, colmap::Reconstruction*
     perturb(&segment.p1);
     perturb(&segment.p2);
   }
+  // After every endpoint, so that the endpoints' noise does not depend on whether there are samples.
+  for (auto& [key, segment] : model->segments2D) {
+    for (Eigen::Vector2d& sample : segment.samples) perturb(&sample);
+  }
 }
 
 void PerturbReconstruction(const PerturbationOptions& options, colmap::Reconstruction* model) {

@@ -42,6 +42,9 @@ bool CheckOptions(const SimulationOptions& o, std::string* error) {
   if (o.max_point_track < 0 || o.max_line_track < 0 || o.max_point_track == 1 || o.max_line_track == 1) {
     return *error = "--max-track-length must be 0 (every view) or at least 2", false;
   }
+  if (o.segment_samples < 0 || o.segment_samples > 100) {
+    return *error = "--segment-samples must be in 0…100", false;
+  }
   if (o.min_point_track < 0 || o.min_point_track == 1 ||
       (o.min_point_track > 0 && o.min_point_track > o.max_point_track)) {
     return *error = "--min-track-length must be 0 or in 2…max-track-length", false;
@@ -163,8 +166,13 @@ void AddLines(const SimulationOptions& o, const SimulatedScene& scene, colmap::R
     for (const auto& [distance, observation] : seen) {
       const colmap::image_t image_id = observation.first;
       const colmap::segment_t segment_id = next_segment[image_id]++;
-      model->segments2D[{image_id, segment_id}] = {image_id, segment_id, observation.second.first,
-                                                   observation.second.second, line.line3D_id};
+      colmap::LineSegment2D& segment = model->segments2D[{image_id, segment_id}];
+      segment = {image_id, segment_id, observation.second.first, observation.second.second, line.line3D_id, {}};
+      for (int j = 1; j <= o.segment_samples; ++j) {
+        const double fraction = static_cast<double>(j) / (o.segment_samples + 1);
+        Eigen::Vector2d x;
+        if (Observe(*model, model->images.at(image_id), s.a + fraction * (s.b - s.a), &x)) segment.samples.push_back(x);
+      }
       line.track.push_back({image_id, segment_id});
     }
     model->lines3D[line.line3D_id] = line;

@@ -51,6 +51,10 @@ struct SimulationOptions {
   // [min_point_track, max_point_track] (0: exactly max_point_track), as in a real model.
   int min_point_track = 0;
   int max_line_track = 0;
+  // Interior samples per segment (LineSegment2D::samples): the images of the 3D segment's points at
+  // fractions 1/(n+1) … n/(n+1) along it, through the camera's distortion, with the endpoints' noise;
+  // a sample outside the image is left out. 0–100.
+  int segment_samples = 0;
   uint64_t seed = 1;
 };
 

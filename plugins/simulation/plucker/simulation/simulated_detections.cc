@@ -135,7 +135,7 @@ bool SimulateLineDetections(const colmap::Reconstruction& reference, const Detec
     std::shuffle(ids.begin(), ids.end(), rng);
     for (size_t k = 0; k < list.size(); ++k) {
       const colmap::segment_t sid = ids[k];
-      out->model.segments2D[{image_id, sid}] = {image_id, sid, list[k].p1, list[k].p2, colmap::kInvalidLine3DId};
+      out->model.segments2D[{image_id, sid}] = {image_id, sid, list[k].p1, list[k].p2, colmap::kInvalidLine3DId, {}};
       if (list[k].truth != colmap::kInvalidLine3DId) {
         out->truth[{image_id, sid}] = list[k].truth;
         out->lines[list[k].truth].track.push_back({image_id, sid});

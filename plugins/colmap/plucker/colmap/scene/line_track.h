@@ -25,11 +25,16 @@ struct LineSegment2D {
   Eigen::Vector2d p1 = Eigen::Vector2d::Zero();
   Eigen::Vector2d p2 = Eigen::Vector2d::Zero();
   line3D_t line3D_id = kInvalidLine3DId;
+  // Optional: points of the image of the line strictly between p1 and p2, in pixels, in order from p1.
+  // In a distorting camera the image of a 3D line is a curve and the segment's chord is not; these
+  // samples show the curve (plumb-line evidence for the distortion: bundle_adjustment_options.h,
+  // use_segment_samples). Not written to lines2D.txt; the simulator makes them (segment_samples).
+  std::vector<Eigen::Vector2d> samples;
 
   bool HasLine3D() const { return line3D_id != kInvalidLine3DId; }
   bool operator==(const LineSegment2D& other) const {
     return image_id == other.image_id && segment_id == other.segment_id && p1 == other.p1 && p2 == other.p2 &&
-           line3D_id == other.line3D_id;
+           line3D_id == other.line3D_id && samples == other.samples;
   }
 };
 
