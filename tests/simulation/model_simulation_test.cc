@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "plucker/colmap/sensor/camera_models.h"
 #include "plucker/evaluation/model_evaluation.h"
+#include "plucker/geometry/projective_camera.h"
 
 namespace plucker::simulation {
 namespace {
@@ -53,6 +55,47 @@ TEST(ModelSimulationTest, BadOptionsAreNamed) {
   options.camera_model = "FISHEYE42";
   EXPECT_FALSE(SimulateModels(options, &input, &reference, &error));
   EXPECT_NE(error.find("--camera"), std::string::npos);
+  for (int samples : {-1, 101}) {
+    options = SimulationOptions();
+    options.segment_samples = samples;
+    EXPECT_FALSE(SimulateModels(options, &input, &reference, &error)) << samples;
+    EXPECT_NE(error.find("segment_samples"), std::string::npos) << error;
+  }
+}
+
+// Noise-free samples lie on the image of their 3D line: undistorted (the camera model's own CamFromImg),
+// each is on the line's projection through the normalised camera [R | t] (ProjectLine, an independent
+// projection of the Plücker line), strictly between the endpoints' images.
+TEST(ModelSimulationTest, SegmentSamplesLieOnTheImageOfTheirLine) {
+  SimulationOptions options;
+  options.camera_model = "SIMPLE_RADIAL";
+  options.noise_px = 0.0;
+  options.segment_samples = 4;
+  Reconstruction input, reference;
+  std::string error;
+  ASSERT_TRUE(SimulateModels(options, &input, &reference, &error)) << error;
+  int checked = 0;
+  for (const auto& [key, segment] : reference.segments2D) {
+    if (!segment.HasLine3D()) continue;
+    EXPECT_LE(segment.samples.size(), 4u);
+    const colmap::Image& image = reference.images.at(segment.image_id);
+    const colmap::Camera& camera = reference.cameras.at(image.camera_id);
+    Matrix34d P;
+    P << image.cam_from_world.rotation.toRotationMatrix(), image.cam_from_world.translation;
+    const Eigen::Vector3d l = ProjectLine(P, reference.lines3D.at(segment.line3D_id).line);
+    const Eigen::Vector2d along = segment.p2 - segment.p1;
+    for (const Eigen::Vector2d& sample : segment.samples) {
+      const Eigen::Vector3d ray = colmap::CameraModelCamFromImg(camera.model_id, camera.params, sample);
+      EXPECT_LT(std::abs(l.dot(ray / ray.z())) / l.head<2>().norm(), 1e-9) << "segment " << key.second;
+      const double fraction = along.dot(sample - segment.p1) / along.squaredNorm();
+      EXPECT_GT(fraction, 0.0);
+      EXPECT_LT(fraction, 1.0);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+  // Input and reference carry the same samples up to the noise (none here).
+  EXPECT_EQ(input.segments2D.begin()->second.samples, reference.segments2D.begin()->second.samples);
 }
 
 TEST(ModelSimulationTest, EveryCameraModelSimulatesExactly) {

@@ -81,12 +81,18 @@ double* Take(double** next, size_t n) {
   return block;
 }
 
-// The lowest image id of a point's or line's track (the key of EliminationSlots).
-template <typename Track>
-uint32_t LowestImageId(const Track& track) {
-  uint32_t lowest = std::numeric_limits<uint32_t>::max();
-  for (const auto& element : track) lowest = std::min<uint32_t>(lowest, element.image_id);
-  return lowest;
+// The key of EliminationSlots for each of `ids` in `elements` (points3D or lines3D): the lowest image id
+// of its track.
+template <typename Id, typename Elements>
+std::vector<uint32_t> LowestImageIds(const std::vector<Id>& ids, const Elements& elements) {
+  std::vector<uint32_t> keys;
+  keys.reserve(ids.size());
+  for (const Id id : ids) {
+    uint32_t lowest = std::numeric_limits<uint32_t>::max();
+    for (const auto& element : elements.at(id).track) lowest = std::min<uint32_t>(lowest, element.image_id);
+    keys.push_back(lowest);
+  }
+  return keys;
 }
 
 void AddTrack(size_t track_length, LinearSolverStats* stats) {
@@ -216,10 +222,7 @@ Status BundleAdjuster::CopyParameterBlocks(const Selection& selection, double sc
 }
 
 void BundleAdjuster::CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, int work_items, double** next) {
-  std::vector<uint32_t> keys;
-  keys.reserve(ids.size());
-  for (const colmap::point3D_t id : ids) keys.push_back(LowestImageId(reconstruction_->points3D.at(id).track));
-  const std::vector<size_t> slots = EliminationSlots(keys, work_items, 0);
+  const std::vector<size_t> slots = EliminationSlots(LowestImageIds(ids, reconstruction_->points3D), work_items, 0);
   double* base = Take(next, 3 * ids.size());
   for (size_t i = 0; i < ids.size(); ++i) {
     const colmap::point3D_t id = ids[i];
@@ -233,11 +236,9 @@ void BundleAdjuster::CopyPointBlocks(const std::vector<colmap::point3D_t>& ids, 
 // Each line in its own anchor frame (LineAnchor: see the header).
 Status BundleAdjuster::CopyLineBlocks(const std::vector<colmap::line3D_t>& ids, double scale, int work_items,
                                       double** next) {
-  std::vector<uint32_t> keys;
-  keys.reserve(ids.size());
-  for (const colmap::line3D_t id : ids) keys.push_back(LowestImageId(reconstruction_->lines3D.at(id).track));
   // The lines' chunks follow the free points' (constant blocks leave the solver's program).
-  const std::vector<size_t> slots = EliminationSlots(keys, work_items, options_.constant_points ? 0 : points_.size());
+  const std::vector<size_t> slots = EliminationSlots(LowestImageIds(ids, reconstruction_->lines3D), work_items,
+                                                     options_.constant_points ? 0 : points_.size());
   double* base = Take(next, kOrthonormalLineAmbientSize * ids.size());
   for (size_t i = 0; i < ids.size(); ++i) {
     const colmap::line3D_t id = ids[i];

@@ -79,12 +79,12 @@ struct BundleAdjustmentOptions {
   // counts in proportion to its length.
   bool weight_lines_by_length = false;
   // With some intrinsics free, each segment's interior samples (LineSegment2D::samples) add residuals
-  // of the same kind as its endpoints (distances to the projected line, in the ideal pinhole image, two
-  // samples per residual block; an odd one alone at weight 1/√2), under the line loss and weight. Why:
-  // the endpoints alone lie on any straight line through them, so they do not see the curvature that
-  // distortion gives a line's image — in a simulation (12 views, 200 lines, SIMPLE_RADIAL k = −0.05,
-  // poses held, intrinsics free) k ended at +0.09 to +0.15 from endpoints alone (docs/ceres.md). With
-  // every intrinsic held the samples are not used (they would only count the endpoints' evidence
+  // of the same kind as its endpoints (distances in the image to the image of the line, cost_functions.h;
+  // two samples per residual block, an odd one alone at weight 1/√2), under the line loss and weight.
+  // Why: they show the curvature that distortion gives a line's image, which two endpoints cannot. In a
+  // simulation (12 views, 200 lines, SIMPLE_RADIAL k = −0.05, poses held, intrinsics free, 0.5 px) they
+  // halved k's RMS error where the endpoints determine it least (docs/ceres.md, "Line residuals in the
+  // image"). With every intrinsic held they are not used (they would only count the endpoints' evidence
   // again). They do not enter the reported line RMS, which stays the endpoints'.
   bool use_segment_samples = true;
   // Unset: ChooseLinearSolver (linear_solver_choice.h). SPARSE_SCHUR, DENSE_SCHUR or ITERATIVE_SCHUR

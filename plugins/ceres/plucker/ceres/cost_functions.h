@@ -20,7 +20,8 @@
 // at second order, by an amount that depends on the curve's curvature, so with noise its expected value
 // depends on the distortion itself and a solve biases it. In a simulation (12 views, 200 lines,
 // SIMPLE_RADIAL k = −0.05, poses held, f, principal point and k free, 0.5 px of noise) k came out
-// biased towards 0 by ~σ² (on one scene at +0.005 to +0.034 instead of −0.05); measured in the image
+// biased towards 0 by ~σ² (on one scene from the endpoints alone at −0.010 to +0.034 over four seeds,
+// for −0.05); measured in the image
 // it is unbiased (docs/ceres.md, "Line residuals in the image"). The endpoint's undistortion is
 // differentiated exactly with respect to the intrinsics: its normalised coordinates are first found in
 // double precision with the model's CamFromImg, then one Newton step on ImgFromCam is taken in the Jet

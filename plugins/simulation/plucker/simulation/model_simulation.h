@@ -53,7 +53,8 @@ struct SimulationOptions {
   int max_line_track = 0;
   // Interior samples per segment (LineSegment2D::samples): the images of the 3D segment's points at
   // fractions 1/(n+1) … n/(n+1) along it, through the camera's distortion, with the endpoints' noise;
-  // a sample outside the image is left out. 0–100.
+  // a sample outside the image is left out. 0–100. Library only: the line files do not store samples, so
+  // `plucker simulate` has no flag for it.
   int segment_samples = 0;
   uint64_t seed = 1;
 };
