@@ -61,6 +61,22 @@ TEST_F(MatchLinesCliTest, MatchesASimulatedModelThenTriangulateBuildsTheLines) {
   EXPECT_GE(score.TrackPrecision(), 0.99) << score.Summary();
   EXPECT_GE(score.recovered, 36) << score.Summary();
 
+  // --polarity: the simulator draws every segment p1 → p2 as its line runs, so the rule rejects pairs
+  // (the report counts them) and no true one: the same tracks come back.
+  const CommandResult oriented =
+      RunPlucker("match-lines --polarity --input " + Path("sim/input") + " --output " + Path("oriented"));
+  ASSERT_EQ(oriented.status, 0) << oriented.output;
+  EXPECT_EQ(oriented.output.find(" 0 by polarity"), std::string::npos) << oriented.output;
+  EXPECT_NE(run.output.find(" 0 by polarity"), std::string::npos) << run.output;
+  colmap::Reconstruction oriented_model;
+  ASSERT_TRUE(colmap::ReadModel(Path("oriented"), &oriented_model).ok());
+  colmap::LineMatches oriented_matches;
+  ASSERT_TRUE(colmap::ReadLineMatches(Path("oriented/line_matches.txt"), oriented_model, &oriented_matches).ok());
+  const evaluation::TrackScore oriented_score = evaluation::ScoreLineTracks(
+      oriented_model, evaluation::LabelsFromTruth(labels, reference.lines3D), &oriented_matches);
+  EXPECT_GE(oriented_score.TrackPrecision(), 0.99) << oriented_score.Summary();
+  EXPECT_GE(oriented_score.recovered, score.recovered) << oriented_score.Summary();
+
   ASSERT_EQ(RunPlucker("triangulate --quiet --input " + Path("matched") + " --output " + Path("lines")).status, 0);
   colmap::Reconstruction lines;
   ASSERT_TRUE(colmap::ReadModel(Path("lines"), &lines).ok());

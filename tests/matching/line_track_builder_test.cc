@@ -85,6 +85,29 @@ TEST(LineTrackBuilderTest, WrongMergesAreRefused) {
   EXPECT_EQ(stats.refused_reprojection + stats.refused_same_image, 0);
 }
 
+// Two segments of one image on one line but of opposite orientation (two edges of opposite contrast
+// that meet there) may not share a track under the polarity rule; collinear fragments of one
+// orientation may.
+TEST(LineTrackBuilderTest, OneImageSegmentsOfOppositeOrientationDoNotMerge) {
+  const Fixture f;
+  std::vector<MatchingView> views = f.views;
+  MatchingView& view = views[0];
+  const MatchingSegment s = view.segments[0];
+  const Eigen::Vector2d middle = 0.5 * (s.x1 + s.x2);
+  view.segments.push_back(MakeMatchingSegment(view, 1000, s.x2, middle));  // a fragment, reversed
+  view.segments.push_back(MakeMatchingSegment(view, 1001, middle, s.x2));  // a fragment
+  const int reversed = static_cast<int>(view.segments.size()) - 2, fragment = reversed + 1;
+  LineMatchingOptions options;
+  options.use_polarity = true;
+  bool refused_same_image = false;
+  EXPECT_FALSE(TracksMayMerge(views, {{0, 0}}, {{0, reversed}}, options, &refused_same_image));
+  EXPECT_TRUE(refused_same_image);
+  EXPECT_TRUE(TracksMayMerge(views, {{0, 0}}, {{0, fragment}}, options, &refused_same_image));
+  LineMatchingOptions any_orientation = options;
+  any_orientation.use_polarity = false;
+  EXPECT_TRUE(TracksMayMerge(views, {{0, 0}}, {{0, reversed}}, any_orientation, &refused_same_image));
+}
+
 TEST(LineTrackBuilderTest, NumberTracksDropsShortOnes) {
   const Fixture f;
   TrackBuildStats stats;

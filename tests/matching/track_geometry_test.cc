@@ -50,6 +50,31 @@ TEST(TrackGeometryTest, ExactTracksGiveTheTrueLineAndExtent) {
   }
 }
 
+// The simulator draws every segment p1 → p2 as its 3D line runs: the oriented extent runs p1 → p2
+// whichever order it came in.
+TEST(TrackGeometryTest, OrientedExtentFollowsTheMembers) {
+  const simulation::SimulatedDetections sim = SimulateDetections(Scene("box", 8, 30), CleanDetections());
+  const std::vector<MatchingView> views = Views(sim.model);
+  int checked = 0;
+  for (const auto& [id, line] : sim.lines) {
+    const std::vector<TrackNode> members = Members(views, line);
+    PluckerLine estimate;
+    Eigen::Vector3d X1, X2;
+    if (CountTrackViews(members) < 3 || !TriangulateTrackLine(views, members, &estimate) ||
+        !TrackExtent(views, members, estimate, &X1, &X2)) {
+      continue;
+    }
+    for (int order = 0; order < 2; ++order) {
+      if (order == 1) std::swap(X1, X2);
+      Eigen::Vector3d Y1 = X1, Y2 = X2;
+      OrientTrackExtent(views, members, &Y1, &Y2);
+      EXPECT_GT((Y2 - Y1).dot(line.p2 - line.p1), 0.0) << "line " << id;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
+
 TEST(TrackGeometryTest, ResidualIsTheLargestEndpointDistance) {
   const simulation::SimulatedDetections sim = SimulateDetections(Scene("planes", 6, 10), CleanDetections());
   std::vector<MatchingView> views = Views(sim.model);

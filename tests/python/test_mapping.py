@@ -27,11 +27,15 @@ def read_line_matches(path):
     return np.array(rows, dtype=float).reshape(-1, 10)
 
 
-def test_match_lines_is_the_clis(planes_input, tmp_path, cli):
+@pytest.mark.parametrize("polarity", [False, True])
+def test_match_lines_is_the_clis(planes_input, tmp_path, cli, polarity):
     model = untracked(plucker.Reconstruction.read(str(planes_input)))
     model.write(str(tmp_path / "in"))
-    cli("match-lines", "--input", tmp_path / "in", "--output", tmp_path / "out", "--quiet")
-    result = plucker.match_lines(model, options=plucker.LineMatchingOptions(num_threads=1))
+    cli("match-lines", "--input", tmp_path / "in", "--output", tmp_path / "out", "--quiet",
+        *(["--polarity"] if polarity else []))
+    options = plucker.LineMatchingOptions(num_threads=1, use_polarity=polarity)
+    assert options.use_polarity == polarity
+    result = plucker.match_lines(model, options=options)
     assert result.tracks > 0
     expected = plucker.Reconstruction.read(str(tmp_path / "out"))
     assert {k: s.line3D_id for k, s in model.segments2D.items()} == \

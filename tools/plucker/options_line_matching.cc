@@ -29,6 +29,10 @@ void AddLineMatchingOptions(CLI::App* app, matching::LineMatchingOptions* o, boo
       ->type_name("DEG")
       ->check(FiniteAtLeast(0.0))
       ->group(group);
+  app->add_flag("--polarity", o->use_polarity,
+                "match only segments of one orientation (p1 -> p2 with the darker side on the left, as "
+                "detect-lines writes them): two edges of opposite contrast never match")
+      ->group(group);
   app->add_option("--support-distance", o->support_distance_px,
                   "a segment in a third view supports a pair when within this of its projected line (pixels)")
       ->type_name("PX")

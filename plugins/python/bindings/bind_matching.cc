@@ -119,6 +119,7 @@ false flag switches a rule off. num_threads 0 means one per hardware thread; res
       .def_rw("min_plane_angle_deg", &O::min_plane_angle_deg)
       .def_rw("require_positive_depth", &O::require_positive_depth)
       .def_rw("depth_range_factor", &O::depth_range_factor)
+      .def_rw("use_polarity", &O::use_polarity)
       .def_rw("max_candidates_per_segment", &O::max_candidates_per_segment)
       .def_rw("use_third_view", &O::use_third_view)
       .def_rw("support_distance_px", &O::support_distance_px)

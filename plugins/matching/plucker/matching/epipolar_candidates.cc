@@ -46,6 +46,7 @@ void CandidateStats::Add(const CandidateStats& other) {
   rejected_overlap += other.rejected_overlap;
   rejected_plane_angle += other.rejected_plane_angle;
   rejected_depth += other.rejected_depth;
+  rejected_polarity += other.rejected_polarity;
   candidates += other.candidates;
 }
 
@@ -129,8 +130,15 @@ std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const M
         ++local.rejected_depth;
         continue;
       }
+      // points[0] → points[1] is a's x1 → x2 on the 3D line, points[2] → points[3] b's.
+      const double agreement = (points[1] - points[0]).dot(points[3] - points[2]);
+      if (options.use_polarity && !(agreement > 0.0)) {
+        ++local.rejected_polarity;
+        continue;
+      }
       // The 3D segment spans all four points along the line.
-      const Eigen::Vector3d direction = a.plane.head<3>().cross(b.plane.head<3>()).normalized();
+      Eigen::Vector3d direction = a.plane.head<3>().cross(b.plane.head<3>()).normalized();
+      if (options.use_polarity && direction.dot(points[1] - points[0]) < 0.0) direction = -direction;
       double lo = 0.0, hi = 0.0;
       for (int k = 1; k < 4; ++k) {
         const double s = (points[k] - points[0]).dot(direction);

@@ -30,8 +30,9 @@ struct CandidateStats {
   long long tested = 0;            // segment pairs whose epipolar bands were compared
   long long rejected_overlap = 0;  // epipolar overlap below min_overlap (or none)
   long long rejected_plane_angle = 0;
-  long long rejected_depth = 0;  // 3D segment behind a camera or outside its depth range
-  long long candidates = 0;      // passed all three
+  long long rejected_depth = 0;     // 3D segment behind a camera or outside its depth range
+  long long rejected_polarity = 0;  // 3D directions of opposite sign (use_polarity)
+  long long candidates = 0;         // passed all four
   void Add(const CandidateStats& other);
 };
 
@@ -43,7 +44,9 @@ struct CandidateStats {
 //     at no less than min_plane_angle_deg (tested once the intervals overlap at all and before the
 //     overlap threshold, so that pairs seen along their line are counted here);
 //  3. depth — the four points where the rays meet the other plane lie in front of both cameras and
-//     within their depth ranges (require_positive_depth, MatchingView::min_depth / max_depth).
+//     within their depth ranges (require_positive_depth, MatchingView::min_depth / max_depth);
+//  4. polarity (use_polarity) — a's x1 → x2 and b's x1 → x2, taken to 3D on the other's plane, point the
+//     same way; the candidate's X1 → X2 then follows them.
 std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const MatchingView& w,
                                                   const LineMatchingOptions& options, CandidateStats* stats);
 

@@ -24,6 +24,7 @@ constexpr void ForEachLineMatchingOption(Options& o, Visit&& visit) {
   visit("min_plane_angle_deg", o.min_plane_angle_deg);
   visit("require_positive_depth", o.require_positive_depth);
   visit("depth_range_factor", o.depth_range_factor);
+  visit("use_polarity", o.use_polarity);
   visit("max_candidates_per_segment", o.max_candidates_per_segment);
   visit("use_third_view", o.use_third_view);
   visit("support_distance_px", o.support_distance_px);

@@ -71,8 +71,10 @@ bool TracksMayMerge(const std::vector<MatchingView>& views, const std::vector<Tr
     for (const TrackNode& x : a) {
       for (const TrackNode& y : b) {
         if (x.view != y.view) continue;
-        if (!SegmentsCollinear(views[x.view].segments[x.segment], views[y.view].segments[y.segment],
-                               options.collinear_angle_deg, options.collinear_distance_px)) {
+        const MatchingSegment& s = views[x.view].segments[x.segment];
+        const MatchingSegment& t = views[y.view].segments[y.segment];
+        if (!SegmentsCollinear(s, t, options.collinear_angle_deg, options.collinear_distance_px) ||
+            (options.use_polarity && !(s.direction.dot(t.direction) > 0.0))) {
           if (refused_same_image) *refused_same_image = true;
           return false;
         }

@@ -22,9 +22,9 @@ std::string LineMatchingReport::Summary() const {
   out += buffer;
   std::snprintf(buffer, sizeof(buffer),
                 "  candidates: %lld segment pairs tested, %lld rejected by epipolar overlap, %lld by plane angle, "
-                "%lld by depth; %lld candidates\n",
+                "%lld by depth, %lld by polarity; %lld candidates\n",
                 candidates.tested, candidates.rejected_overlap, candidates.rejected_plane_angle,
-                candidates.rejected_depth, candidates.candidates);
+                candidates.rejected_depth, candidates.rejected_polarity, candidates.candidates);
   out += buffer;
   std::snprintf(buffer, sizeof(buffer),
                 "  selection: %lld without third-view support, %lld by descriptor, %lld not mutual best, %lld by "
