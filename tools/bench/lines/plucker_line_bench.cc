@@ -3,7 +3,7 @@
 //
 //   plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both] [--colmap-model DIR]
 //                            [--no-colmap] [--work DIR] [--purity-outlier-px PX] [--purity-min-pull-px PX]
-//                            [--list-impure]
+//                            [--list-impure] [--polarity]
 //     VGG's model house (DIR defaults to ../shared/data/vgg/model_house): map-lines end to end on its 10
 //     images (detect, match, triangulate, refine, drop, retriangulate), stage times and the scores
 //     against VGG's own line tracks (issue 11: track precision, pairwise precision and recall, reference
@@ -14,7 +14,8 @@
 //     times of COLMAP's extraction and matching in the same run give the ratio of the two times.
 //     --colmap-model DIR uses a model built before; with --no-colmap COLMAP is not run at all.
 //     --purity-outlier-px and --purity-min-pull-px set the leave-one-view-out test of the purified runs
-//     (line_matching_options.h; the defaults otherwise).
+//     (line_matching_options.h; the defaults otherwise). --polarity matches only segments of one
+//     orientation (LineMatchingOptions::use_polarity).
 //   plucker_line_bench ablation [--data DIR] [--threads N]
 //     Every rule of line matching switched off in turn (docs/line_matching.md): the same scores on the
 //     house (one detection, the map rebuilt per row) and on a simulated scene (detector-like segments
@@ -176,6 +177,7 @@ void ListImpureTracks(const HouseRun& run) {
     const auto found = run.labels.label.find({s.image_id, s.segment_id});
     return found == run.labels.label.end() ? -1 : found->second;
   };
+  int correct_members = 0, correct_against = 0, wrong_members = 0, wrong_against = 0;
   for (const auto& [id, members] : tracks) {
     std::map<int, int> votes;
     for (const auto& m : members) {
@@ -190,6 +192,12 @@ void ListImpureTracks(const HouseRun& run) {
     std::vector<matching::TrackNode> nodes;
     for (const auto& m : members) nodes.push_back(node_of(m.first));
     std::sort(nodes.begin(), nodes.end());
+    // The track's orientation (the members' vote, track_geometry.h), to mark members against it.
+    Eigen::Vector3d X1, X2;
+    PluckerLine all;
+    const bool oriented =
+        matching::TriangulateTrackLine(views, nodes, &all) && matching::TrackExtent(views, nodes, all, &X1, &X2);
+    if (oriented) matching::OrientTrackExtent(views, nodes, &X1, &X2);
     std::string rows;
     bool pure = true;
     for (const auto& [own, s] : members) {
@@ -207,19 +215,26 @@ void ListImpureTracks(const HouseRun& run) {
           matching::CountTrackViews(others) >= 2 && matching::TriangulateTrackLine(views, others, &without)
               ? matching::MaxTrackResidual(views, {node}, without)
               : -1.0;
+      const matching::MatchingView& view = views[node.view];
+      const bool against =
+          oriented && (view.Project(X2) - view.Project(X1)).dot(view.segments[node.segment].direction) < 0.0;
       const bool correct = label_of(s) == majority || to_label <= 3.0;
       pure &= correct;
+      ++(correct ? correct_members : wrong_members);
+      if (against) ++(correct ? correct_against : wrong_against);
       char row[256];
       std::snprintf(
           row, sizeof(row),
-          "  %s %s segment %u: label %d, %.2f px from line %d, %.2f px from its own, %.2f px from the others'\n",
-          correct ? "  " : "!!", run.judged.images.at(s.image_id).name.c_str(), s.segment_id, label_of(s), to_label,
-          majority, to_own, loo);
+          "  %s%s %s segment %u: label %d, %.2f px from line %d, %.2f px from its own, %.2f px from the others'\n",
+          correct ? "  " : "!!", against ? "-" : " ", run.judged.images.at(s.image_id).name.c_str(), s.segment_id,
+          label_of(s), to_label, majority, to_own, loo);
       rows += row;
     }
     if (!pure)
       std::printf("track %llu (majority line %d):\n%s", static_cast<unsigned long long>(id), majority, rows.c_str());
   }
+  std::printf("orientation against the track's ('-'): %d of %d correct members, %d of %d wrong ones\n", correct_against,
+              correct_members, wrong_against, wrong_members);
 }
 
 // The command with its wall time; -1 if it failed.
@@ -276,9 +291,10 @@ int HouseBench(int argc, char** argv) {
   if (!gate.empty()) options.map.matching.purity_outlier_px = std::atof(gate.c_str());
   const std::string pull = Flag(argc, argv, "--purity-min-pull-px", "");
   if (!pull.empty()) options.map.matching.purity_min_pull_px = std::atof(pull.c_str());
-  std::printf("purity_outlier_px %.2f, purity_min_pull_px %.2f, purity_separation_px %.2f\n",
-              options.map.matching.purity_outlier_px, options.map.matching.purity_min_pull_px,
-              options.map.matching.purity_separation_px);
+  if (Has(argc, argv, "--polarity")) options.map.matching.use_polarity = true;
+  std::printf("use_polarity %d, purity_outlier_px %.2f, purity_min_pull_px %.2f, purity_separation_px %.2f\n",
+              options.map.matching.use_polarity ? 1 : 0, options.map.matching.purity_outlier_px,
+              options.map.matching.purity_min_pull_px, options.map.matching.purity_separation_px);
   const std::string cameras = Flag(argc, argv, "--cameras", "both");
   if (cameras != "vgg" && cameras != "colmap" && cameras != "both") {
     std::cerr << "plucker_line_bench: --cameras must be vgg, colmap or both (not " << cameras << ")\n";
@@ -376,6 +392,7 @@ std::vector<Rule> Rules() {
       {"plane angle", [](O* o) { o->matching.min_plane_angle_deg = 0.0; }},
       {"depth (in front)", [](O* o) { o->matching.require_positive_depth = false; }},
       {"depth range of the points", [](O* o) { o->matching.depth_range_factor = 0.0; }},
+      {"polarity (segment orientation) on, which is off by default", [](O* o) { o->matching.use_polarity = true; }},
       {"third-view support",
        [](O* o) {
          o->matching.use_third_view = false;
@@ -491,7 +508,7 @@ int main(int argc, char** argv) {
   if (mode == "ablation") return plucker::Ablation(argc, argv);
   std::cerr << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
                "                          [--colmap-model DIR] [--no-colmap] [--work DIR] [--purity-outlier-px PX]\n"
-               "                          [--purity-min-pull-px PX] [--list-impure]\n"
+               "                          [--purity-min-pull-px PX] [--list-impure] [--polarity]\n"
                "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
   return 2;
 }
