@@ -116,7 +116,6 @@ TEST(EpipolarCandidatesTest, RulesRejectWhatTheyShould) {
   // The simulator draws every segment p1 → p2 as its 3D line runs. View 1's segment reversed (the darker
   // side on its other side: an edge of the opposite contrast) is rejected by the polarity rule and
   // accepted without it.
-  const colmap::Line3D& line = sim.lines.begin()->second;
   MatchingView reversed = views[1];
   const MatchingSegment original = reversed.segments[0];
   reversed.segments[0] = MakeMatchingSegment(reversed, original.segment_id, original.x2, original.x1);
@@ -130,10 +129,6 @@ TEST(EpipolarCandidatesTest, RulesRejectWhatTheyShould) {
   stats = CandidateStats();
   EXPECT_EQ(FindEpipolarCandidates(views[0], reversed, options, &stats).size(), 1u);  // the default: off
   EXPECT_EQ(stats.rejected_polarity, 0);
-  // With the rule, X1 → X2 follows view 0's segment even when view 1's would give the other order.
-  const std::vector<LineCandidate> oriented = FindEpipolarCandidates(views[0], views[1], polarity, &stats);
-  ASSERT_EQ(oriented.size(), 1u);
-  EXPECT_GT((oriented[0].X2 - oriented[0].X1).dot(line.p2 - line.p1), 0.0);
 }
 
 }  // namespace

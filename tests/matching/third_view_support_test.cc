@@ -73,43 +73,5 @@ TEST(ThirdViewSupportTest, TrueLinesAreSupportedByEveryViewThatSeesThem) {
   EXPECT_GT(checked, 10);
 }
 
-// The polarity rule: a view whose segments all run against their 3D lines (every edge of the opposite
-// contrast) supports nothing, nor does any view support a candidate whose X1 → X2 runs against its
-// segments; without the rule both support as before.
-TEST(ThirdViewSupportTest, SegmentsAgainstTheCandidatesOrientationDoNotSupportIt) {
-  const simulation::SimulatedDetections sim = SimulateDetections(Scene("planes", 6, 20), CleanDetections());
-  LineMatchingOptions options;
-  options.use_polarity = true;
-  const std::vector<MatchingView> views = Views(sim.model, options);
-  std::vector<MatchingView> reversed = views;
-  for (MatchingView& view : reversed) {
-    for (MatchingSegment& s : view.segments) s = MakeMatchingSegment(view, s.segment_id, s.x2, s.x1);
-    IndexMatchingView(&view);
-  }
-  std::vector<int> all(views.size());
-  for (size_t k = 0; k < views.size(); ++k) all[k] = static_cast<int>(k);
-  LineMatchingOptions any_orientation = options;
-  any_orientation.use_polarity = false;
-  int checked = 0;
-  for (const auto& [id, line] : sim.lines) {
-    LineCandidate along, against;
-    along.X1 = against.X2 = line.p1;
-    along.X2 = against.X1 = line.p2;
-    ScoreThirdViewSupport(views, all, options, &along);
-    if (along.support_views < 2) continue;
-    LineCandidate on_reversed = along;
-    ScoreThirdViewSupport(reversed, all, options, &on_reversed);
-    EXPECT_EQ(on_reversed.support_views, 0) << "line " << id;
-    ScoreThirdViewSupport(views, all, options, &against);
-    EXPECT_EQ(against.support_views, 0) << "line " << id;
-    ScoreThirdViewSupport(views, all, any_orientation, &against);
-    EXPECT_EQ(against.support_views, along.support_views) << "line " << id;
-    ScoreThirdViewSupport(reversed, all, any_orientation, &on_reversed);
-    EXPECT_EQ(on_reversed.support_views, along.support_views) << "line " << id;
-    ++checked;
-  }
-  EXPECT_GT(checked, 10);
-}
-
 }  // namespace
 }  // namespace plucker::matching

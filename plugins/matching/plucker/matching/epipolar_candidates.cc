@@ -137,8 +137,7 @@ std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const M
         continue;
       }
       // The 3D segment spans all four points along the line.
-      Eigen::Vector3d direction = a.plane.head<3>().cross(b.plane.head<3>()).normalized();
-      if (options.use_polarity && direction.dot(points[1] - points[0]) < 0.0) direction = -direction;
+      const Eigen::Vector3d direction = a.plane.head<3>().cross(b.plane.head<3>()).normalized();
       double lo = 0.0, hi = 0.0;
       for (int k = 1; k < 4; ++k) {
         const double s = (points[k] - points[0]).dot(direction);

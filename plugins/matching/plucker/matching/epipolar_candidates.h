@@ -46,7 +46,7 @@ struct CandidateStats {
 //  3. depth — the four points where the rays meet the other plane lie in front of both cameras and
 //     within their depth ranges (require_positive_depth, MatchingView::min_depth / max_depth);
 //  4. polarity (use_polarity) — a's x1 → x2 and b's x1 → x2, taken to 3D on the other's plane, point the
-//     same way; the candidate's X1 → X2 then follows them.
+//     same way.
 std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const MatchingView& w,
                                                   const LineMatchingOptions& options, CandidateStats* stats);
 

@@ -35,11 +35,12 @@ struct LineMatchingOptions {
   // OpenCV's detector and OrientSegment, lbd_descriptors.h, orient them so, and the lines2D.txt files
   // plucker writes keep it). A 3D edge seen from cameras on one side of its surfaces keeps that side in
   // every view, so two segments whose 3D directions disagree are two edges of opposite contrast — the
-  // inner and the outer edge of a window frame, 3–5 px apart. With use_polarity, candidates,
-  // supporting segments and two segments of one track in one image must agree in orientation (never
-  // for segments of arbitrary orientation: hand-drawn or other tools' files). Off by default: measured
-  // in docs/line_matching.md ("Segment orientation"), it gives more lines and better cameras from
-  // `run --images`, and costs the house's track precision on VGG's cameras below issue 11's 0.90.
+  // inner and the outer edge of a window frame, 3–5 px apart. With use_polarity, the two segments of a
+  // candidate and two segments of one track in one image must agree in orientation (never for segments
+  // of arbitrary orientation: hand-drawn or other tools' files). Third-view support ignores orientation:
+  // asking it there too cost the house's track precision on VGG's cameras (0.931 → 0.899) and bought
+  // nothing. Off by default: measured in docs/line_matching.md ("Segment orientation"), it gives more
+  // lines and better cameras from `run --images`, and fewer pure tracks on VGG's cameras.
   bool use_polarity = false;
 
   // Per segment, only the candidates among its best this many by overlap (in either image) go on to

@@ -62,8 +62,6 @@ void ScoreThirdViewSupport(const std::vector<MatchingView>& views, const std::ve
     double best = 0.0;
     view.index.Query(theta, rho, angle_tol, rho_tol, [&](int s) {
       const MatchingSegment& c = view.segments[s];
-      // The candidate's X1 → X2 follows its segments' orientation (epipolar_candidates.h).
-      if (options.use_polarity && !(c.direction.dot(direction) > 0.0)) return;
       const double d1 = std::abs(normal.dot(c.x1 - u1));
       const double d2 = std::abs(normal.dot(c.x2 - u1));
       const double d = std::max(d1, d2);
