@@ -216,8 +216,8 @@ void ListImpureTracks(const HouseRun& run) {
               ? matching::MaxTrackResidual(views, {node}, without)
               : -1.0;
       const matching::MatchingView& view = views[node.view];
-      const bool against =
-          oriented && (view.Project(X2) - view.Project(X1)).dot(view.segments[node.segment].direction) < 0.0;
+      const bool against = oriented && view.Depth(X1) > 0.0 && view.Depth(X2) > 0.0 &&
+                           !matching::ProjectsAlongSegment(view, view.segments[node.segment], X1, X2);
       const bool correct = label_of(s) == majority || to_label <= 3.0;
       pure &= correct;
       ++(correct ? correct_members : wrong_members);

@@ -131,8 +131,7 @@ std::vector<LineCandidate> FindEpipolarCandidates(const MatchingView& v, const M
         continue;
       }
       // points[0] → points[1] is a's x1 → x2 on the 3D line, points[2] → points[3] b's.
-      const double agreement = (points[1] - points[0]).dot(points[3] - points[2]);
-      if (options.use_polarity && !(agreement > 0.0)) {
+      if (options.use_polarity && !((points[1] - points[0]).dot(points[3] - points[2]) > 0.0)) {
         ++local.rejected_polarity;
         continue;
       }

@@ -86,6 +86,11 @@ bool TrackExtent(const std::vector<MatchingView>& views, const std::vector<Track
   return X1->allFinite() && X2->allFinite();
 }
 
+bool ProjectsAlongSegment(const MatchingView& view, const MatchingSegment& s, const Eigen::Vector3d& X1,
+                          const Eigen::Vector3d& X2) {
+  return (view.Project(X2) - view.Project(X1)).dot(s.direction) > 0.0;
+}
+
 void OrientTrackExtent(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
                        Eigen::Vector3d* X1, Eigen::Vector3d* X2) {
   double vote = 0.0;
@@ -93,8 +98,7 @@ void OrientTrackExtent(const std::vector<MatchingView>& views, const std::vector
     const MatchingView& view = views[n.view];
     if (view.Depth(*X1) <= 0.0 || view.Depth(*X2) <= 0.0) continue;
     const MatchingSegment& s = view.segments[n.segment];
-    const Eigen::Vector2d projected = view.Project(*X2) - view.Project(*X1);
-    vote += projected.dot(s.direction) > 0.0 ? s.length : -s.length;
+    vote += ProjectsAlongSegment(view, s, *X1, *X2) ? s.length : -s.length;
   }
   if (vote < 0.0) std::swap(*X1, *X2);
 }

@@ -48,9 +48,13 @@ std::vector<int> TrackSearchViews(const std::vector<TrackNode>& members, const N
 bool TrackExtent(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members, const PluckerLine& line,
                  Eigen::Vector3d* X1, Eigen::Vector3d* X2);
 
-// For oriented segments (LineMatchingOptions::use_polarity): swaps X1 and X2 unless X1 → X2 projects
-// along the members' x1 → x2 (their vote weighted by length), so that the extent carries the track's
-// orientation; a member whose projected X1 → X2 then runs against it is of the other contrast
+// Whether X1 → X2, projected into `view` (both in front of it), runs along segment `s`'s x1 → x2.
+bool ProjectsAlongSegment(const MatchingView& view, const MatchingSegment& s, const Eigen::Vector3d& X1,
+                          const Eigen::Vector3d& X2);
+
+// For segments oriented by their edge's contrast (LineMatchingOptions::use_polarity): swaps X1 and X2
+// unless X1 → X2 projects along the members' x1 → x2 (their vote weighted by length), so that the extent
+// carries the track's orientation; a member it then does not project along is of the other contrast
 // (`plucker_line_bench house --list-impure` marks those).
 void OrientTrackExtent(const std::vector<MatchingView>& views, const std::vector<TrackNode>& members,
                        Eigen::Vector3d* X1, Eigen::Vector3d* X2);
