@@ -18,6 +18,7 @@
 #include "plucker/colmap/io/line_matches_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
+#include "plucker/colmap/io/segment_samples_text.h"
 #include "plucker/formats/line_map_obj.h"
 #include "plucker/formats/line_map_ply.h"
 #include "plucker/formats/surface_obj.h"
@@ -76,6 +77,12 @@ Corpus MakeCorpus() {
   corpus["points3d_text/base"] = colmap::Points3DText(base);
   corpus["points3d_binary/base"] = colmap::Points3DBinary(base);
   corpus["lines2d_text/base"] = colmap::Lines2DText(base);
+  colmap::Reconstruction sampled = base;  // two edge samples per segment, at a third and two thirds
+  for (auto& [key, segment] : sampled.segments2D) {
+    segment.samples = {segment.p1 + (segment.p2 - segment.p1) / 3.0,
+                       segment.p1 + (segment.p2 - segment.p1) * (2.0 / 3.0)};
+  }
+  corpus["lines2d_samples/base"] = colmap::SegmentSamplesText(sampled);
   corpus["lines3d_text/base"] = colmap::Lines3DText(base);
   corpus["lines3d_text/none"] = colmap::Lines3DText(untriangulated);
   colmap::ImageMaps maps;

@@ -10,6 +10,7 @@
 #include "plucker/colmap/io/line_io_text.h"
 #include "plucker/colmap/io/reconstruction_io_binary.h"
 #include "plucker/colmap/io/reconstruction_io_text.h"
+#include "plucker/colmap/io/segment_samples_text.h"
 
 namespace plucker {
 namespace colmap {
@@ -79,6 +80,11 @@ Status ReadModel(const std::string& directory, Reconstruction* reconstruction, M
     read_info.has_line_files = true;
     status = ReadLines2DText(lines2D, &model);
     if (!status.ok()) return status;
+    const std::string samples = Join(directory, kSegmentSamplesFileName);
+    if (IsFile(samples)) {
+      status = ReadSegmentSamplesText(samples, &model);
+      if (!status.ok()) return status;
+    }
   }
   if (IsFile(lines3D)) {
     read_info.has_line_files = true;
@@ -110,6 +116,7 @@ const std::vector<std::string> kSupersededFiles = {"cameras.txt",
                                                    "lines2D.txt",
                                                    "lines3D.txt",
                                                    "lines2D_descriptors.bin",
+                                                   "lines2D_samples.txt",
                                                    "image_maps.txt",
                                                    "evaluation.json",
                                                    "line_matches.txt"};
@@ -143,6 +150,9 @@ Status WriteModel(const std::string& directory, const Reconstruction& reconstruc
       {"points3D." + extension, binary ? Points3DBinary(reconstruction) : Points3DText(reconstruction)});
   contents.files.push_back({"lines2D.txt", Lines2DText(reconstruction)});
   contents.files.push_back({"lines3D.txt", Lines3DText(reconstruction)});
+  if (HasSegmentSamples(reconstruction)) {
+    contents.files.push_back({kSegmentSamplesFileName, SegmentSamplesText(reconstruction)});
+  }
   if (descriptors != nullptr) {
     std::string bytes;
     const Status described = LineDescriptorsBinary(reconstruction, *descriptors, &bytes);

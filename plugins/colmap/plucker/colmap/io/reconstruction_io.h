@@ -1,7 +1,8 @@
 #pragma once
 
 // A plucker model directory: a COLMAP sparse model (cameras, images, points3D as .txt or .bin) plus
-// lines2D.txt and lines3D.txt beside it (see line_io_text.h).
+// lines2D.txt and lines3D.txt beside it (see line_io_text.h), and lines2D_samples.txt when segments have
+// edge samples (segment_samples_text.h).
 //
 // Reading prefers the binary files when all three are present (as COLMAP does), else the text files;
 // the line files are optional. rigs.* / frames.* (COLMAP 4.x) are not read: COLMAP 4.x writes in

@@ -28,7 +28,8 @@ struct LineSegment2D {
   // Optional: points of the image of the line strictly between p1 and p2, in pixels, in order from p1.
   // In a distorting camera the image of a 3D line is a curve and the segment's chord is not; these
   // samples show the curve (plumb-line evidence for the distortion: bundle_adjustment_options.h,
-  // use_segment_samples). Not written to lines2D.txt; the simulator makes them (segment_samples).
+  // use_segment_samples). Stored in lines2D_samples.txt (io/segment_samples_text.h); the detector makes
+  // them on request (edge_samples), and so does the simulator (segment_samples).
   std::vector<Eigen::Vector2d> samples;
 
   bool HasLine3D() const { return line3D_id != kInvalidLine3DId; }

@@ -51,6 +51,13 @@ Status CheckModelForComputation(const Reconstruction& model) {
       return Status::Error(OutOfRange("segment (" + std::to_string(key.first) + ", " + std::to_string(key.second) + ")",
                                       std::max(segment.p1.cwiseAbs().maxCoeff(), segment.p2.cwiseAbs().maxCoeff())));
     }
+    for (const Eigen::Vector2d& sample : segment.samples) {
+      if (!InRange(sample)) {
+        return Status::Error(
+            OutOfRange("segment (" + std::to_string(key.first) + ", " + std::to_string(key.second) + ") edge sample",
+                       sample.cwiseAbs().maxCoeff()));
+      }
+    }
   }
   for (const auto& [id, line] : model.lines3D) {
     if (!InRange(line.p1) || !InRange(line.p2)) {

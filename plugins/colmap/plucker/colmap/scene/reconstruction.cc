@@ -173,6 +173,11 @@ Status ValidateReconstruction(const Reconstruction& reconstruction) {
       return Status::Error(name + ": image " + std::to_string(segment.image_id) + " does not exist");
     }
     if (!segment.p1.allFinite() || !segment.p2.allFinite()) return Status::Error(name + ": not finite");
+    for (size_t k = 0; k < segment.samples.size(); ++k) {
+      if (!segment.samples[k].allFinite()) {
+        return Status::Error(name + ": edge sample " + std::to_string(k) + " is not finite");
+      }
+    }
   }
   for (const auto& [line3D_id, line3D] : reconstruction.lines3D) {
     const std::string name = "3D line " + std::to_string(line3D_id);
