@@ -101,13 +101,29 @@ TEST_F(CliTest, UnknownOptionsAndMethodsAreRefused) {
 }
 
 TEST_F(CliTest, ConvertRoundTripsBinaryAndText) {
-  ASSERT_EQ(Plucker("simulate --quiet --camera OPENCV --output " + Path("sim")).status, 0);
+  ASSERT_EQ(Plucker("simulate --quiet --camera OPENCV --segment-samples 2 --output " + Path("sim")).status, 0);
   ASSERT_EQ(Plucker("convert --input " + Path("sim/input") + " --output " + Path("bin") + " --format bin").status, 0);
   EXPECT_TRUE(fs::exists(Path("bin/cameras.bin")));
   ASSERT_EQ(Plucker("convert --input " + Path("bin") + " --output " + Path("txt") + " --format txt").status, 0);
-  for (const char* file : {"cameras.txt", "images.txt", "points3D.txt", "lines2D.txt", "lines3D.txt"}) {
+  for (const char* file :
+       {"cameras.txt", "images.txt", "points3D.txt", "lines2D.txt", "lines3D.txt", "lines2D_samples.txt"}) {
     EXPECT_EQ(Slurp(Path(std::string("txt/") + file)), Slurp(Path(std::string("sim/input/") + file))) << file;
   }
+}
+
+// Segments' samples from the simulator reach the adjustment when intrinsics are free, and only then.
+TEST_F(CliTest, SimulatedSegmentSamplesReachTheAdjustmentWithFreeIntrinsics) {
+  ASSERT_EQ(Plucker("simulate --quiet --camera SIMPLE_RADIAL --segment-samples 3 --output " + Path("sim")).status, 0);
+  EXPECT_TRUE(fs::exists(Path("sim/input/lines2D_samples.txt")));
+  const CommandResult free = Plucker("run --input " + Path("sim/input") + " --output " + Path("free") +
+                                     " --refine-poses --refine-intrinsics --threads 1");
+  ASSERT_EQ(free.status, 0) << free.output;
+  EXPECT_NE(free.output.find("interior samples"), std::string::npos) << free.output;
+  EXPECT_EQ(Slurp(Path("free/lines2D_samples.txt")), Slurp(Path("sim/input/lines2D_samples.txt")));
+  const CommandResult held =
+      Plucker("run --input " + Path("sim/input") + " --output " + Path("held") + " --refine-poses --threads 1");
+  ASSERT_EQ(held.status, 0) << held.output;
+  EXPECT_EQ(held.output.find("interior sample"), std::string::npos) << held.output;
 }
 
 TEST_F(CliTest, EvaluateWritesJsonWithTheDocumentedKeys) {
@@ -255,13 +271,28 @@ TEST_F(CliTest, DetectLinesOnModelHouse) {
       Plucker("overlay --quiet --model " + Path("det") + " --images " + data + "/images --output " + Path("ov")).status,
       0);
   // Binary layout on request.
+  EXPECT_FALSE(fs::exists(Path("det/lines2D_samples.txt")));  // no edge samples unless asked for
+  // Binary layout on request, here with edge samples, which the next command keeps.
   ASSERT_EQ(Plucker("detect-lines --quiet --format bin --detector lsd --max-segments 50 --max-image-size 400 "
-                    "--subpixel --input " +
+                    "--subpixel --edge-samples 4 --input " +
                     Path("house/input") + " --images " + data + "/images --output " + Path("det_bin"))
                 .status,
             0);
   EXPECT_TRUE(fs::exists(Path("det_bin/images.bin")));
   EXPECT_FALSE(fs::exists(Path("det_bin/images.txt")));
+  std::istringstream samples(Slurp(Path("det_bin/lines2D_samples.txt")));
+  int sampled = 0;
+  while (std::getline(samples, row)) {
+    if (row.empty() || row[0] == '#') continue;
+    ++sampled;
+    std::istringstream fields(row);
+    int image_id = 0, segment_id = 0, count = 0;
+    fields >> image_id >> segment_id >> count;
+    EXPECT_TRUE(count >= 1 && count <= 4) << row;
+  }
+  EXPECT_GT(sampled, 250);  // of the 10 × 50 segments
+  ASSERT_EQ(Plucker("triangulate --quiet --input " + Path("det_bin") + " --output " + Path("tri_bin")).status, 0);
+  EXPECT_EQ(Slurp(Path("tri_bin/lines2D_samples.txt")), Slurp(Path("det_bin/lines2D_samples.txt")));
 }
 
 TEST_F(CliTest, DetectLinesNamesMissingAndBrokenImagesAndWritesTheRest) {

@@ -1,7 +1,9 @@
 #include "plucker/opencv/model_line_detection.h"
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <filesystem>
@@ -12,6 +14,7 @@
 
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/model/model_views.h"
+#include "plucker/opencv/edge_samples.h"
 #include "plucker/opencv/opencv_threads.h"
 #include "support/colmap_test_util.h"
 #include "support/synthetic_images.h"
@@ -451,6 +454,115 @@ TEST_F(ModelLineDetection, WithoutDescriptorsOnlySegments) {
   const ModelLines lines = Detect(options);
   EXPECT_TRUE(lines.descriptors.empty());
   EXPECT_TRUE(lines.segments2D == Detect({}).segments2D);
+}
+
+}  // namespace
+}  // namespace plucker::opencv
+
+namespace plucker::opencv {
+namespace {
+
+// The segment's true edge: the one of TrueEdges nearest to both its endpoints in `camera`'s pinhole
+// image, and the larger of the two distances.
+std::pair<TrueEdge, double> NearestTrueEdge(const colmap::Camera& camera, const colmap::LineSegment2D& segment) {
+  const Eigen::Vector2d a = model::ToPinholeImage(camera, segment.p1), b = model::ToPinholeImage(camera, segment.p2);
+  std::pair<TrueEdge, double> best{TrueEdge{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()}, 1e9};
+  for (const TrueEdge& edge : TrueEdges()) {
+    const double d = std::max(testing::DistanceToLine(a, edge.a, edge.b), testing::DistanceToLine(b, edge.a, edge.b));
+    if (d < best.second) best = {edge, d};
+  }
+  return best;
+}
+
+// With the model's own cameras, every edge sample (in the model's raw pixels, through distortion and
+// skew maps) lies on its segment's true edge in the pinhole image, as the endpoints do, and the
+// segments are the same as without samples.
+TEST_F(ModelLineDetection, EdgeSamplesLieOnTheTrueEdges) {
+  LineDetectionOptions options;
+  options.edge_samples = 4;
+  const ModelLines lines = Detect(options);
+  ModelLines plain = Detect({});
+  size_t samples = 0;
+  for (const auto& [key, segment] : lines.segments2D) {
+    const colmap::Camera& camera = model_->cameras.at(model_->images.at(key.first).camera_id);
+    const auto [edge, endpoints] = NearestTrueEdge(camera, segment);
+    ASSERT_LT(endpoints, 0.7);
+    EXPECT_LE(segment.samples.size(), 4u);
+    for (const Eigen::Vector2d& p : segment.samples) {
+      EXPECT_LT(testing::DistanceToLine(model::ToPinholeImage(camera, p), edge.a, edge.b), 0.3)
+          << "segment " << key.first << "/" << key.second;
+    }
+    samples += segment.samples.size();
+    colmap::LineSegment2D without = segment;
+    without.samples.clear();
+    EXPECT_TRUE(without == plain.segments2D.at(key));
+  }
+  // Most segments have all their samples (a short one on a corner may lose one).
+  EXPECT_GT(samples, 3.5 * lines.segments2D.size());
+  EXPECT_TRUE(lines.descriptors == plain.descriptors);
+  options.edge_samples = kMaxEdgeSamples + 1;
+  ModelLines refused;
+  LineDetectionReport report;
+  const Status status = DetectModelLines(*model_, Images(), *maps_, options, &refused, &report);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("edge samples"), std::string::npos) << status.message();
+}
+
+// RMS distance of points to their total-least-squares line.
+double StraightnessRms(const std::vector<Eigen::Vector2d>& points) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& p : points) scatter += (p - mean) * (p - mean).transpose();
+  return std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvalues()(0) / points.size());
+}
+
+// The samples are measured on the image, not on the segment: when the model's camera misses the lens's
+// distortion (it says k = 0; the picture was taken with k = −0.1), the edges are curves in the image the
+// detector sees and its segments are their chords, yet the samples lie on the true edges through the true
+// camera. Undistorted by the true camera they are straight; by the model's they bend. That bend is what
+// a bundle adjustment with free intrinsics fits k to (plumb-line calibration).
+TEST(ModelLineDetectionSamples, FollowTheLensWhereTheModelMissesItsDistortion) {
+  const colmap::Camera truth = MakeCamera(1, colmap::SimpleRadialCameraModel::kModelId, {400.0, 240.0, 180.0, -0.1});
+  colmap::Camera assumed = truth;
+  assumed.params[3] = 0.0;
+  const cv::Mat image = RenderScene(truth);
+  const DetectionView view(assumed, nullptr, 0);
+  LineDetectionOptions options;
+  options.edge_samples = 6;
+  std::vector<ImageSegment> segments;
+  SegmentSamples samples;
+  std::string error;
+  ASSERT_TRUE(DetectImageLines(image, view, options, &segments, nullptr, &error, &samples)) << error;
+  ASSERT_EQ(samples.size(), segments.size());
+  double bend_truth = 0.0, bend_assumed = 0.0;
+  int bent = 0, sampled = 0;
+  for (size_t k = 0; k < segments.size(); ++k) {
+    if (samples[k].size() < 5) continue;
+    ++sampled;
+    std::vector<Eigen::Vector2d> by_truth, by_assumed;
+    for (const Eigen::Vector2d& p : samples[k]) {
+      by_truth.push_back(model::ToPinholeImage(truth, p));
+      by_assumed.push_back(model::ToPinholeImage(assumed, p));
+    }
+    double nearest = 1e9;
+    for (const TrueEdge& edge : TrueEdges()) {
+      double farthest = 0.0;
+      for (const Eigen::Vector2d& q : by_truth)
+        farthest = std::max(farthest, testing::DistanceToLine(q, edge.a, edge.b));
+      nearest = std::min(nearest, farthest);
+    }
+    EXPECT_LT(nearest, 0.15) << "segment " << k;
+    const double truth_rms = StraightnessRms(by_truth), assumed_rms = StraightnessRms(by_assumed);
+    bend_truth = std::max(bend_truth, truth_rms);
+    bend_assumed = std::max(bend_assumed, assumed_rms);
+    bent += assumed_rms > 2.0 * truth_rms;
+  }
+  EXPECT_GE(sampled, 8);
+  EXPECT_LT(bend_truth, 0.05);
+  EXPECT_GT(bend_assumed, 0.1);
+  EXPECT_GT(bent, sampled / 2);
 }
 
 }  // namespace

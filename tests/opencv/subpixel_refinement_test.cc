@@ -15,14 +15,14 @@ namespace plucker::opencv {
 namespace {
 
 using plucker::testing::kPi;
-constexpr int kWidth = 200, kHeight = 160;
+constexpr int kEdgeWidth = 200, kEdgeHeight = 160;
 
 // Rendered once per edge and shared by the detectors (rendering dominates the test's time).
 const cv::Mat& EdgeImage(double angle_deg, int k, bool bright_on_normal_side, double blur_sigma) {
   static std::map<std::tuple<double, int, bool, double>, cv::Mat> cache;
   cv::Mat& image = cache[{angle_deg, k, bright_on_normal_side, blur_sigma}];
   if (image.empty()) {
-    image = testing::RenderHalfPlane(kWidth, kHeight, angle_deg * kPi / 180.0, k / 8.0, bright_on_normal_side);
+    image = testing::RenderHalfPlane(kEdgeWidth, kEdgeHeight, angle_deg * kPi / 180.0, k / 8.0, bright_on_normal_side);
     if (blur_sigma > 0.0) cv::GaussianBlur(image, image, cv::Size(0, 0), blur_sigma);
   }
   return image;
@@ -41,7 +41,7 @@ struct Errors {
 Errors MeasureEdge(const LineDetectorInfo& detector, double angle_deg, bool refine, double blur_sigma = 0.0) {
   const double angle = angle_deg * kPi / 180.0;
   const Eigen::Vector2d n(std::cos(angle), std::sin(angle));
-  const Eigen::Vector2d centre(kWidth / 2.0, kHeight / 2.0);
+  const Eigen::Vector2d centre(kEdgeWidth / 2.0, kEdgeHeight / 2.0);
   Errors errors;
   double sum = 0.0;
   for (int k = 0; k < 8; ++k) {
@@ -104,7 +104,7 @@ TEST(SubpixelRefinement, BlurredEdgesStayUnbiased) {
 
 TEST(SubpixelRefinement, LeavesSegmentsWithoutANearbyEdgeAlone) {
   // Bright where x > 100.25 (a multiple of the renderer's 1/8 px supersampling, so exactly there).
-  const cv::Mat image = testing::RenderHalfPlane(kWidth, kHeight, 0.0, 0.25);
+  const cv::Mat image = testing::RenderHalfPlane(kEdgeWidth, kEdgeHeight, 0.0, 0.25);
   // 0.6 px off the edge, oriented (dark on the left walking up): moved onto it.
   ImageSegment near{{100.9, 140.0}, {100.9, 20.0}};
   EXPECT_TRUE(RefineSegmentToSubpixel(image, &near));
@@ -122,7 +122,7 @@ TEST(SubpixelRefinement, LeavesSegmentsWithoutANearbyEdgeAlone) {
   EXPECT_EQ(reversed.p1, Eigen::Vector2d(100.9, 20.0));
   // A flat image: nothing to refine onto.
   ImageSegment flat{{50.0, 20.0}, {50.0, 140.0}};
-  EXPECT_FALSE(RefineSegmentToSubpixel(cv::Mat(kHeight, kWidth, CV_8U, cv::Scalar(90)), &flat));
+  EXPECT_FALSE(RefineSegmentToSubpixel(cv::Mat(kEdgeHeight, kEdgeWidth, CV_8U, cv::Scalar(90)), &flat));
   // Too short for 5 profiles.
   ImageSegment tiny{{100.9, 52.0}, {100.9, 49.0}};
   EXPECT_FALSE(RefineSegmentToSubpixel(image, &tiny));

@@ -74,6 +74,34 @@ def test_equals_the_cli(rendered, cli, tmp_path):
     assert model == plucker.Reconstruction.read(str(tmp_path / "cpp"))
 
 
+def test_edge_samples_equal_the_cli_and_round_trip(rendered, cli, tmp_path):
+    root, _, _ = rendered
+    cli("detect-lines", "--input", root / "input", "--images", root / "images", "--output", tmp_path / "cpp",
+        "--edge-samples", "3", "--quiet")
+    model = plucker.Reconstruction.read(str(root / "input"))
+    plucker.detect_lines(model, str(root / "images"), edge_samples=3)
+    assert model == plucker.Reconstruction.read(str(tmp_path / "cpp"))
+    counts = [len(s.samples) for s in model.segments2D.values()]
+    assert max(counts) == 3 and sum(counts) > 2 * len(counts)
+    for s in model.segments2D.values():
+        assert s.samples.shape == (len(s.samples), 2)
+        for p in s.samples:  # strictly between the endpoints, within a pixel of the segment's line
+            d = s.p2 - s.p1
+            t = (p - s.p1).dot(d) / d.dot(d)
+            assert 0.0 < t < 1.0
+            v = p - s.p1
+            assert abs(d[0] * v[1] - d[1] * v[0]) / np.linalg.norm(d) < 1.0
+    model.write(str(tmp_path / "py"))
+    assert (tmp_path / "py" / "lines2D_samples.txt").read_text() == (tmp_path / "cpp" / "lines2D_samples.txt").read_text()
+    segment = next(iter(model.segments2D.values()))
+    segment.samples = [[1.0, 2.0], [3.0, 4.0]]
+    assert segment.samples.tolist() == [[1.0, 2.0], [3.0, 4.0]]
+    with pytest.raises(ValueError, match="samples"):
+        segment.samples = [[1.0, 2.0, 3.0]]
+    with pytest.raises(ValueError, match="samples"):
+        segment.samples = [[1.0, float("nan")]]
+
+
 def test_missing_images_are_reported(rendered, tmp_path):
     _, model, _ = rendered
     with pytest.raises(plucker.ModelError):

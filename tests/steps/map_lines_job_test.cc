@@ -99,17 +99,21 @@ TEST_F(MapLinesJobTest, TasksInAnyOrderGiveMapLinesMap) {
   }
 }
 
-TEST_F(MapLinesJobTest, AnUndecodableImageIsNamedAndSkippedAsMapLinesSkipsIt) {
+TEST_F(MapLinesJobTest, AnUndecodableImageIsNamedAndSkippedAsMapLinesSkipsItAndSamplesCross) {
   const fs::path scratch = plucker::testing::FreshTestDirectory("plucker_map_lines_job");
   const fs::path images = scratch / "images";
   fs::create_directories(images);
   for (const auto& [id, image] : model_.images) fs::copy_file(data_ + "/images/" + image.name, images / image.name);
   const std::string broken = model_.images.at(3).name;
   std::ofstream(images / broken, std::ios::binary | std::ios::trunc) << "not an image";
+  options_.detection.edge_samples = 3;  // the samples cross the task bytes too
   colmap::Reconstruction expected = model_;
   colmap::LineDescriptors expected_descriptors;
   MapLinesReport expected_report;
   ASSERT_TRUE(MapLines(&expected, images.string(), maps_, options_, &expected_descriptors, &expected_report).ok());
+  size_t samples = 0;
+  for (const auto& [key, segment] : expected.segments2D) samples += segment.samples.size();
+  EXPECT_GT(samples, expected.segments2D.size());
   for (const bool ship : {false, true}) {
     colmap::Reconstruction model;
     colmap::LineDescriptors descriptors;

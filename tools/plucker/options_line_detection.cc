@@ -47,6 +47,12 @@ void AddLineDetectionOptions(CLI::App* app, LineDetectionFlags* flags, bool with
   app->add_flag("--subpixel", flags->subpixel,
                 "move each segment onto the centre of its edge's intensity step (exact on clean edges)")
       ->group(group);
+  app->add_option("--edge-samples", flags->edge_samples,
+                  "per segment, up to N points of its edge between the endpoints (lines2D_samples.txt): the "
+                  "curvature that a bundle adjustment with free intrinsics fits the distortion to (0: none)")
+      ->type_name("N")
+      ->check(IntegerInRange(0, 32))
+      ->group(group);
   if (with_threads) {
     app->add_option("--threads", flags->threads,
                     "images processed in parallel (0, the default: all cores; results do not depend on it)")
@@ -66,6 +72,7 @@ opencv::LineDetectionOptions ToLineDetectionOptions(const LineDetectionFlags& fl
   options.max_image_pixels = static_cast<uint64_t>(flags.max_megapixels) << 20;
   options.num_threads = flags.threads;
   options.subpixel = flags.subpixel;
+  options.edge_samples = flags.edge_samples;
   return options;
 }
 #endif

@@ -1,7 +1,8 @@
 #pragma once
 
 // The line-detection options shared by `detect-lines`, `map-lines` and `run --images`: --detector,
-// --min-length, --max-segments, --max-image-size, --max-megapixels, --subpixel and (detect-lines only; the others have
+// --min-length, --max-segments, --max-image-size, --max-megapixels, --subpixel,
+// --edge-samples and (detect-lines only; the others have
 // one --threads for every stage) --threads. Values are checked at parse time.
 #include <string>
 
@@ -18,6 +19,7 @@ struct LineDetectionFlags {
   int max_image_size = 0;
   int max_megapixels = 256;  // 2^28 pixels: opencv::LineDetectionOptions::max_image_pixels
   bool subpixel = false;
+  int edge_samples = 0;
   int threads = 0;  // 0: one per hardware thread
 };
 

@@ -35,6 +35,12 @@ void AddSimulationOptions(CLI::App* app, simulation::SimulationOptions* o) {
       ->type_name("PX")
       ->check(FiniteAtLeast(0.0))
       ->group(group);
+  app->add_option("--segment-samples", o->segment_samples,
+                  "per segment, N points of the line's image between its endpoints, with the same noise "
+                  "(lines2D_samples.txt; 0: none)")
+      ->type_name("N")
+      ->check(IntegerInRange(0, 100))
+      ->group(group);
   app->add_option("--pose-noise", o->pose_noise_deg, "rotation noise of the input poses, degrees (0: exact poses)")
       ->type_name("DEG")
       ->check(FiniteAtLeast(0.0))

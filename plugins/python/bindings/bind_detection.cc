@@ -34,7 +34,7 @@ struct DetectionResult {
 
 DetectionResult DetectLines(colmap::Reconstruction* model, const std::filesystem::path& images_path,
                             const std::optional<std::filesystem::path>& image_maps_dir, const std::string& detector,
-                            double min_length_px, int max_segments, int max_image_size, bool subpixel,
+                            double min_length_px, int max_segments, int max_image_size, bool subpixel, int edge_samples,
                             bool compute_descriptors, int num_threads, nb::object progress, nb::object on_stage) {
   const std::string images_dir = images_path.string();
   ThrowIfError(colmap::ValidateReconstruction(*model));
@@ -46,6 +46,7 @@ DetectionResult DetectLines(colmap::Reconstruction* model, const std::filesystem
   options.max_segments = max_segments;
   options.max_image_size = max_image_size;
   options.subpixel = subpixel;
+  options.edge_samples = edge_samples;
   options.compute_descriptors = compute_descriptors;
   options.num_threads = num_threads;
   DetectionResult result;
@@ -98,8 +99,8 @@ void BindDetection(nb::module_& m) {
 
   m.def("detect_lines", &DetectLines, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),
         "detector"_a = opencv::kDefaultLineDetector, "min_length_px"_a = 20.0, "max_segments"_a = 0,
-        "max_image_size"_a = 0, "subpixel"_a = false, "compute_descriptors"_a = true, "num_threads"_a = 0,
-        "progress"_a = nb::none(), "on_stage"_a = nb::none(), R"doc(
+        "max_image_size"_a = 0, "subpixel"_a = false, "edge_samples"_a = 0, "compute_descriptors"_a = true,
+        "num_threads"_a = 0, "progress"_a = nb::none(), "on_stage"_a = nb::none(), R"doc(
 Detects 2D line segments in every image of `model`, as `plucker detect-lines` does, and replaces the
 model's segments2D with them (LINE3D_ID none; lines3D is cleared, their tracks being gone).
 
@@ -108,7 +109,9 @@ size. Lines are detected in the camera's pinhole image (undistorted through pluc
 image_maps.txt from `image_maps_dir` applied), oriented with the darker side on the left, filtered by
 length (min_length_px, pinhole pixels), sorted longest first and numbered SEGMENT_ID 0, 1, ...; the
 endpoints are stored in the model's raw pixels (COLMAP's convention). detector: "edlines" (default),
-"fld" or "lsd". Images that are missing or of the wrong size are reported in the result and skipped;
+"fld" or "lsd". edge_samples N > 0 (at most 32) also gives each segment up to N points of its edge
+between the endpoints (LineSegment2D.samples, lines2D_samples.txt when written): the curvature that a
+bundle adjustment with free intrinsics fits the distortion to. Images that are missing or of the wrong size are reported in the result and skipped;
 ModelError when none could be used or an option is bad. The GIL is released; the output does not
 depend on num_threads (0: one per hardware thread).
 

@@ -58,8 +58,9 @@ nb::bytes RunTask(const nb::bytes& task, Run run) {
 void MakeJob(steps::MapLinesJob* self, const colmap::Reconstruction& model, const std::filesystem::path& images_dir,
              const std::optional<std::filesystem::path>& image_maps_dir, const std::string& detector,
              double min_length_px, int max_segments, int max_image_size, uint64_t max_image_pixels, bool subpixel,
-             const std::optional<matching::LineMatchingOptions>& matching, double max_segment_error_px,
-             double max_line_length_fraction, double min_line_plane_angle_deg, int num_threads) {
+             int edge_samples, const std::optional<matching::LineMatchingOptions>& matching,
+             double max_segment_error_px, double max_line_length_fraction, double min_line_plane_angle_deg,
+             int num_threads) {
   ThrowIfError(colmap::ValidateReconstruction(model));
   colmap::ImageMaps maps;
   if (image_maps_dir) ThrowIfError(colmap::ReadImageMaps(image_maps_dir->string(), model, &maps));
@@ -70,6 +71,7 @@ void MakeJob(steps::MapLinesJob* self, const colmap::Reconstruction& model, cons
   arguments.max_image_size = max_image_size;
   arguments.max_image_pixels = max_image_pixels;
   arguments.subpixel = subpixel;
+  arguments.edge_samples = edge_samples;
   arguments.matching = matching;
   arguments.max_segment_error_px = max_segment_error_px;
   arguments.max_line_length_fraction = max_line_length_fraction;
@@ -147,7 +149,7 @@ keyword arguments are map_lines' (and the CLI's --max-line-length, --min-line-pl
       .def("__init__", &MakeJob, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),
            "detector"_a = opencv::kDefaultLineDetector, "min_length_px"_a = 20.0, "max_segments"_a = 0,
            "max_image_size"_a = 0, "max_image_pixels"_a = opencv::LineDetectionOptions{}.max_image_pixels,
-           "subpixel"_a = false, "matching"_a = nb::none(), "max_segment_error_px"_a = 1.5,
+           "subpixel"_a = false, "edge_samples"_a = 0, "matching"_a = nb::none(), "max_segment_error_px"_a = 1.5,
            "max_line_length_fraction"_a = 0.0,
            "min_line_plane_angle_deg"_a = LineTriangulationOptions{}.min_plane_angle_deg, "num_threads"_a = 0)
       .def("image_ids", &steps::MapLinesJob::ImageIds, "The model's IMAGE_IDs, ascending: one detection task each.")

@@ -31,7 +31,7 @@ using namespace nb::literals;
 
 MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::path& images_path,
                        const std::optional<std::filesystem::path>& image_maps_dir, const std::string& detector,
-                       double min_length_px, int max_segments, int max_image_size, bool subpixel,
+                       double min_length_px, int max_segments, int max_image_size, bool subpixel, int edge_samples,
                        const std::optional<matching::LineMatchingOptions>& matching, double max_segment_error_px,
                        int num_threads, nb::object progress, nb::object on_stage) {
   const std::string images_dir = images_path.string();
@@ -44,6 +44,7 @@ MappingResult MapLines(colmap::Reconstruction* model, const std::filesystem::pat
   arguments.max_segments = max_segments;
   arguments.max_image_size = max_image_size;
   arguments.subpixel = subpixel;
+  arguments.edge_samples = edge_samples;
   arguments.matching = matching;
   arguments.max_segment_error_px = max_segment_error_px;
   arguments.num_threads = num_threads;
@@ -76,6 +77,7 @@ steps::MapLinesOptions MapLinesOptionsOf(const MapLinesArguments& arguments) {
   options.detection.max_image_size = arguments.max_image_size;
   options.detection.max_image_pixels = arguments.max_image_pixels;
   options.detection.subpixel = arguments.subpixel;
+  options.detection.edge_samples = arguments.edge_samples;
   options.detection.num_threads = threads;
   options.map.matching = arguments.matching.value_or(matching::LineMatchingOptions());
   options.map.matching.min_segment_length_px = arguments.min_length_px;
@@ -116,10 +118,11 @@ void BindMapping(nb::module_& m) {
 
   m.def("map_lines", &MapLines, "model"_a, "images_dir"_a, nb::kw_only(), "image_maps_dir"_a = nb::none(),
         "detector"_a = opencv::kDefaultLineDetector, "min_length_px"_a = 20.0, "max_segments"_a = 0,
-        "max_image_size"_a = 0, "subpixel"_a = false, "matching"_a = nb::none(), "max_segment_error_px"_a = 1.5,
-        "num_threads"_a = 0, "progress"_a = nb::none(), "on_stage"_a = nb::none(), R"doc(
+        "max_image_size"_a = 0, "subpixel"_a = false, "edge_samples"_a = 0, "matching"_a = nb::none(),
+        "max_segment_error_px"_a = 1.5, "num_threads"_a = 0, "progress"_a = nb::none(), "on_stage"_a = nb::none(),
+        R"doc(
 Makes a refined 3D line map of a posed model from its images, as `plucker map-lines` does, in place:
-detect segments (detect_lines' detection, with LBD), match them into tracks (match_lines; `matching` a
+detect segments (detect_lines' detection, with LBD; edge_samples as there), match them into tracks (match_lines; `matching` a
 LineMatchingOptions, its min_segment_length_px taken from min_length_px as in the CLI), triangulate
 (maximum likelihood from OPTa), refine the lines with a robust loss (poses fixed), drop segments still
 farther than max_segment_error_px from their line, triangulate and refine again. The model's segments2D

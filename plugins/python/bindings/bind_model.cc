@@ -296,6 +296,27 @@ id of the 3D line whose track it belongs to (INVALID_LINE3D_ID for none).)doc")
       .def_rw("p1", &LineSegment2D::p1, "pixels (2,)")
       .def_rw("p2", &LineSegment2D::p2, "pixels (2,)")
       .def_rw("line3D_id", &LineSegment2D::line3D_id)
+      .def_prop_rw(
+          "samples",
+          [](const LineSegment2D& s) {
+            double* out = nullptr;
+            ArrayOut<double> array = NewArray<double>({s.samples.size(), 2}, &out);
+            for (size_t k = 0; k < s.samples.size(); ++k) {
+              out[2 * k] = s.samples[k].x();
+              out[2 * k + 1] = s.samples[k].y();
+            }
+            return array;
+          },
+          [](LineSegment2D& s, const ArrayLike& samples) {
+            const ArrayIn& array = samples.array;
+            CheckShape(array, "samples", {-1, 2}, "(N, 2)");
+            CheckFinite(array, "samples");
+            s.samples.resize(array.shape(0));
+            for (size_t k = 0; k < s.samples.size(); ++k) s.samples[k] = Vector2At(array, k);
+          },
+          nb::for_getter(nb::rv_policy::move),
+          "(N, 2) pixels: points of the segment's edge strictly between p1 and p2, in order from p1 (edge "
+          "samples, lines2D_samples.txt; a copy: assign the whole array to change them)")
       .def_prop_ro("has_line3D", &LineSegment2D::HasLine3D)
       .def("__eq__", [](const LineSegment2D& a, const LineSegment2D& b) { return a == b; });
 

@@ -27,6 +27,7 @@ struct MapLinesArguments {
   int max_image_size = 0;
   uint64_t max_image_pixels = opencv::LineDetectionOptions{}.max_image_pixels;
   bool subpixel = false;
+  int edge_samples = 0;
   std::optional<matching::LineMatchingOptions> matching;
   double max_segment_error_px = 1.5;
   double max_line_length_fraction = 0.0;

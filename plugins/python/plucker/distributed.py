@@ -166,7 +166,7 @@ def map_lines(model, images_dir, client, options=None, *, image_maps_dir=None, s
       ship_images the client reads each file and sends its bytes with the task).
     client: a dask.distributed.Client.
     options: a dict of MapLinesJob's keyword arguments (map_lines' own: detector, min_length_px,
-      max_segments, max_image_size, subpixel, matching (a LineMatchingOptions), max_segment_error_px,
+      max_segments, max_image_size, subpixel, edge_samples, matching (a LineMatchingOptions), max_segment_error_px,
       num_threads (the client's threads for refinement); and max_line_length_fraction,
       min_line_plane_angle_deg, max_image_pixels).
     image_maps_dir: a directory holding image_maps.txt (e.g. the model's), as map_lines takes it.
@@ -245,6 +245,7 @@ def _parser():
     g.add_argument("--max-image-size", type=int)
     g.add_argument("--max-megapixels", type=int)
     g.add_argument("--subpixel", action="store_true", default=None)
+    g.add_argument("--edge-samples", type=int, dest="edge_samples")
     g.add_argument("--max-segment-error", type=float, dest="max_segment_error_px")
     g.add_argument("--max-line-length", type=float, dest="max_line_length_fraction")
     g.add_argument("--min-line-plane-angle", type=float, dest="min_line_plane_angle_deg")
@@ -252,6 +253,7 @@ def _parser():
     m = p.add_argument_group("line matching (LineMatchingOptions)")
     for flag, field, kind in _MATCHING_FLAGS:
         m.add_argument(flag, type=kind, dest="matching_" + field)
+    m.add_argument("--polarity", action="store_true", default=None, dest="matching_use_polarity")
     return parser
 
 
@@ -272,7 +274,8 @@ def _job_options(args):
     import plucker
 
     options = {}
-    for name in ("detector", "min_length_px", "max_segments", "max_image_size", "subpixel", "max_segment_error_px",
+    for name in ("detector", "min_length_px", "max_segments", "max_image_size", "subpixel", "edge_samples",
+                 "max_segment_error_px",
                  "max_line_length_fraction", "min_line_plane_angle_deg", "num_threads"):
         value = getattr(args, name)
         if value is not None:
@@ -281,6 +284,8 @@ def _job_options(args):
         options["max_image_pixels"] = args.max_megapixels << 20
     matching = {field: getattr(args, "matching_" + field) for _, field, _ in _MATCHING_FLAGS
                 if getattr(args, "matching_" + field) is not None}
+    if args.matching_use_polarity:
+        matching["use_polarity"] = True
     if matching:
         options["matching"] = plucker.LineMatchingOptions(**matching)
     return options

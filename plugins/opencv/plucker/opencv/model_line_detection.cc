@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "plucker/base/parallel_for.h"
+#include "plucker/opencv/edge_samples.h"
 #include "plucker/opencv/image_file.h"
 #include "plucker/opencv/lbd_descriptors.h"
 #include "plucker/opencv/subpixel_refinement.h"
@@ -31,6 +32,19 @@ bool RunsAlongTheFrame(const DetectionView& view, const ImageSegment& segment) {
     }
   }
   return true;
+}
+
+// The segment's edge samples found on the canvas, in the model's raw pixels: those where the canvas
+// shows the image and that map to finite points.
+std::vector<Eigen::Vector2d> SamplesInModel(const cv::Mat& canvas, const DetectionView& view,
+                                            const ImageSegment& segment, int count) {
+  std::vector<Eigen::Vector2d> in_model;
+  for (const Eigen::Vector2d& sample : SampleSegmentEdge(canvas, segment, count)) {
+    if (!view.IsValid(sample)) continue;
+    const Eigen::Vector2d p = view.ToModel(sample);
+    if (p.allFinite()) in_model.push_back(p);
+  }
+  return in_model;
 }
 
 double MillisecondsSince(Clock::time_point start) {
@@ -65,7 +79,7 @@ class ViewCache {
 
 bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const LineDetectionOptions& options,
                       std::vector<ImageSegment>* segments, std::vector<colmap::LineDescriptor>* descriptors,
-                      std::string* error) {
+                      std::string* error, SegmentSamples* samples) {
   const LineDetectorInfo* detector = FindLineDetector(options.detector);
   const cv::Mat canvas = view.Render(original);
   // Segments in the canvas, with their length in full-resolution pinhole pixels.
@@ -99,6 +113,13 @@ bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const 
   segments->clear();
   segments->reserve(candidates.size());
   for (const Candidate& c : candidates) segments->push_back(c.model);
+  if (samples != nullptr) {
+    samples->assign(candidates.size(), {});
+    if (options.edge_samples > 0) {
+      for (size_t k = 0; k < candidates.size(); ++k)
+        (*samples)[k] = SamplesInModel(canvas, view, candidates[k].canvas, options.edge_samples);
+    }
+  }
   return true;
 }
 
@@ -111,6 +132,9 @@ Status CheckLineDetectionOptions(const LineDetectionOptions& options) {
   }
   if (options.max_segments < 0) return Status::Error("the maximum number of segments must be >= 0");
   if (options.max_image_size < 0) return Status::Error("the maximum image size must be >= 0");
+  if (options.edge_samples < 0 || options.edge_samples > kMaxEdgeSamples) {
+    return Status::Error("the number of edge samples per segment must be 0 to " + std::to_string(kMaxEdgeSamples));
+  }
   return Status::Ok();
 }
 
@@ -143,9 +167,11 @@ ImageDetection DetectModelImage(const colmap::Camera& camera, const colmap::Imag
   }
   std::string error;
   if (!DetectImageLines(original, view, options, &result.segments,
-                        options.compute_descriptors ? &result.descriptors : nullptr, &error)) {
+                        options.compute_descriptors ? &result.descriptors : nullptr, &error,
+                        options.edge_samples > 0 ? &result.samples : nullptr)) {
     result.segments.clear();
     result.descriptors.clear();
+    result.samples.clear();
     result.report.skipped = what + ": " + error;
     return result;
   }
@@ -172,6 +198,7 @@ Status CollectModelLines(const std::vector<ImageDetection>& images, const std::s
       segment.segment_id = static_cast<colmap::segment_t>(k);
       segment.p1 = result.segments[k].p1;
       segment.p2 = result.segments[k].p2;
+      if (k < result.samples.size()) segment.samples = result.samples[k];
       out.segments2D.emplace(std::make_pair(image_id, segment.segment_id), segment);
       if (options.compute_descriptors) out.descriptors[image_id][segment.segment_id] = result.descriptors[k];
     }

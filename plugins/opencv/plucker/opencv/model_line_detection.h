@@ -20,9 +20,9 @@
 // applied; detection_view.h), clipped to where that image shows the original, dropped if they run
 // along the edge of the frame (within 5 px of it over their whole length), oriented with the darker
 // side on the left (lbd_descriptors.h), optionally refined to sub-pixel (subpixel_refinement.h),
-// filtered by length, sorted longest first and numbered
+// filtered by length, sorted longest first, optionally sampled along their edge (edge_samples.h) and numbered
 // SEGMENT_ID 0, 1, … in that order, described with LBD on the image they were detected in, and their
-// endpoints mapped back to the model's raw pixels. A straight segment in the pinhole image is thus
+// endpoints (and samples) mapped back to the model's raw pixels. A straight segment in the pinhole image is thus
 // stored by its two endpoints in raw pixels, exactly what plucker's line residuals expect
 // (ToPinholeImage of each endpoint gives the straight segment back).
 //
@@ -30,6 +30,7 @@
 // short, larger than max_image_pixels, do not decode or have the wrong size are reported (by file name,
 // IMAGE_ID and reason) and skipped; the others complete. Output does not depend on the number of threads.
 
+#include <Eigen/Core>
 #include <functional>
 #include <map>
 #include <string>
@@ -60,6 +61,11 @@ struct LineDetectionOptions {
   // Move each segment onto the centre of its edge's intensity step (subpixel_refinement.h). Off by
   // default: exact on clean step edges, but no better on VGG's house (see plugins/opencv/README.md).
   bool subpixel = false;
+  // Per segment, up to this many points of its edge strictly between the endpoints (edge_samples.h),
+  // in the model's raw pixels (LineSegment2D::samples, lines2D_samples.txt): the curvature that a
+  // distortion the model does not yet know gives the edge, for a bundle adjustment with free
+  // intrinsics. 0 (the default): none. At most kMaxEdgeSamples.
+  int edge_samples = 0;
   // Images processed in parallel (0: one per hardware thread).
   int num_threads = 0;
 };
@@ -99,10 +105,14 @@ Status CheckLineDetectionOptions(const LineDetectionOptions& options);
 
 // One image's detection: its segments in the model's raw pixels (longest first) and their descriptors
 // (when compute_descriptors), or, in report.skipped, why it was skipped, naming the file and IMAGE_ID.
+// Each segment's edge samples (edge_samples.h), in the model's raw pixels.
+using SegmentSamples = std::vector<std::vector<Eigen::Vector2d>>;
+
 struct ImageDetection {
   ImageDetectionReport report;
   std::vector<ImageSegment> segments;
   std::vector<colmap::LineDescriptor> descriptors;
+  SegmentSamples samples;  // one list per segment when edge_samples > 0, else empty
 };
 
 // An image file's bytes read where the file is (ReadImageFileBytes), to be decoded where they are sent;
@@ -129,10 +139,11 @@ Status CollectModelLines(const std::vector<ImageDetection>& images, const std::s
 
 // The per-image step, for callers that hold the image already (tests, benchmarks): detects on
 // `original` (8-bit, one channel, the camera's size) through `view` and returns the segments in the
-// model's raw pixels, longest first, with their descriptors (when `descriptors` is not null).
+// model's raw pixels, longest first, with their descriptors (when `descriptors` is not null) and their
+// options.edge_samples edge samples (when `samples` is not null; one list per segment).
 // `options.detector` must be a known name. False with a message if LBD fails.
 bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const LineDetectionOptions& options,
                       std::vector<ImageSegment>* segments, std::vector<colmap::LineDescriptor>* descriptors,
-                      std::string* error);
+                      std::string* error, SegmentSamples* samples = nullptr);
 
 }  // namespace plucker::opencv

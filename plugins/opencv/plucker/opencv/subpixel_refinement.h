@@ -7,15 +7,10 @@
 // buildings. Refinement brings both within ~0.1 px on the synthetic edges of
 // tests/opencv/subpixel_refinement_test.cc.
 //
-// How: on every pixel row the segment crosses (every column for edges closer to horizontal; at most
-// 200), the 12 pixels around the crossing give the edge's position as the centroid of their
-// differences of the segment's polarity (brighter on the right of p1 → p2, see lbd_descriptors.h),
-// each difference placed on the border between its two pixels. That is exact for an area-sampled
-// straight edge at any angle up to 45° from the profile (the differences add up the pixels'
-// coverage) and unbiased under a symmetric blur. A total-least-squares line through those positions
-// replaces the segment's line; the endpoints are projected onto it. The segment is left as it was when
-// fewer than 5 profiles have a whole edge of that polarity in their window (its differences still above
-// 10 % of the peak at the window's end), or when the new line is
+// How: the edge's crossings of the pixel rows (columns) the segment spans, at most 200 of them
+// (edge_profile.h: exact for an area-sampled straight edge, unbiased under a symmetric blur). A
+// total-least-squares line through them replaces the segment's line; the endpoints are projected onto
+// it. The segment is left as it was when fewer than 5 profiles give a crossing, or when the new line is
 // more than 1 px from the old one at either endpoint (another edge, or texture, nearby).
 //
 // Points in plucker's pixel convention of `gray` (8-bit, one channel). Returns whether it moved the

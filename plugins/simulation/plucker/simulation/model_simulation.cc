@@ -43,7 +43,7 @@ bool CheckOptions(const SimulationOptions& o, std::string* error) {
     return *error = "--max-track-length must be 0 (every view) or at least 2", false;
   }
   if (o.segment_samples < 0 || o.segment_samples > 100) {
-    return *error = "segment_samples must be in 0…100 (it has no command-line flag)", false;
+    return *error = "--segment-samples must be in 0…100", false;
   }
   if (o.min_point_track < 0 || o.min_point_track == 1 ||
       (o.min_point_track > 0 && o.min_point_track > o.max_point_track)) {

@@ -53,8 +53,7 @@ struct SimulationOptions {
   int max_line_track = 0;
   // Interior samples per segment (LineSegment2D::samples): the images of the 3D segment's points at
   // fractions 1/(n+1) … n/(n+1) along it, through the camera's distortion, with the endpoints' noise;
-  // a sample outside the image is left out. 0–100. Library only: the line files do not store samples, so
-  // `plucker simulate` has no flag for it.
+  // a sample outside the image is left out. 0–100 (--segment-samples; lines2D_samples.txt stores them).
   int segment_samples = 0;
   uint64_t seed = 1;
 };

@@ -82,12 +82,14 @@ void PutDetectionOptions(ByteWriter* out, const opencv::LineDetectionOptions& op
   out->Put(options.max_image_pixels);
   out->Put<uint8_t>(options.compute_descriptors);
   out->Put<uint8_t>(options.subpixel);
+  out->Put(options.edge_samples);
 }
 bool GetDetectionOptions(ByteReader* in, opencv::LineDetectionOptions* options) {
   uint8_t descriptors = 0, subpixel = 0;
   const bool ok = in->GetString(&options->detector) && in->Get(&options->min_length_px) &&
                   in->Get(&options->max_segments) && in->Get(&options->max_image_size) &&
-                  in->Get(&options->max_image_pixels) && in->Get(&descriptors) && in->Get(&subpixel);
+                  in->Get(&options->max_image_pixels) && in->Get(&descriptors) && in->Get(&subpixel) &&
+                  in->Get(&options->edge_samples);
   options->compute_descriptors = descriptors != 0;
   options->subpixel = subpixel != 0;
   options->num_threads = 1;  // one image per task
@@ -300,6 +302,11 @@ Status RunDetectionTask(const std::string& task, std::string* result) {
   }
   out.Put<uint64_t>(detection.descriptors.size());
   out.PutArray(detection.descriptors.data(), detection.descriptors.size());
+  out.Put<uint64_t>(detection.samples.size());
+  for (const std::vector<Eigen::Vector2d>& samples : detection.samples) {
+    out.Put<uint64_t>(samples.size());
+    for (const Eigen::Vector2d& p : samples) PutMatrix(&out, p);
+  }
   *result = std::move(out.bytes());
   return Status::Ok();
 }
@@ -320,7 +327,20 @@ Status DecodeImageDetection(const std::string& result, opencv::ImageDetection* d
   }
   if (!in.GetCount(sizeof(colmap::LineDescriptor), &descriptors)) return Corrupt(kDetectionResult);
   detection->descriptors.resize(descriptors);
-  if (!in.GetArray(detection->descriptors.data(), descriptors) || !in.AtEnd()) return Corrupt(kDetectionResult);
+  if (!in.GetArray(detection->descriptors.data(), descriptors)) return Corrupt(kDetectionResult);
+  // Samples: none, or one list per segment.
+  uint64_t lists = 0;
+  if (!in.GetCount(sizeof(uint64_t), &lists) || (lists != 0 && lists != segments)) return Corrupt(kDetectionResult);
+  detection->samples.resize(lists);
+  for (std::vector<Eigen::Vector2d>& samples : detection->samples) {
+    uint64_t count = 0;
+    if (!in.GetCount(2 * sizeof(double), &count)) return Corrupt(kDetectionResult);
+    samples.resize(count);
+    for (Eigen::Vector2d& p : samples) {
+      if (!GetMatrix(&in, &p)) return Corrupt(kDetectionResult);
+    }
+  }
+  if (!in.AtEnd()) return Corrupt(kDetectionResult);
   return Status::Ok();
 }
 
