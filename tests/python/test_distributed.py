@@ -241,3 +241,15 @@ def test_a_scheduler_lost_mid_run_is_named_and_nothing_is_written(scene, tmp_pat
         for process in (worker, scheduler):
             process.kill()
             process.wait(timeout=30)
+
+
+def test_the_command_lines_detection_and_matching_flags_reach_the_job():
+    args = plucker.distributed._parser().parse_args(
+        ["map-lines", "--local", "1", "--input", "in", "--images", "img", "--output", "out", "--edge-samples", "3",
+         "--polarity", "--subpixel", "--neighbors", "4"])
+    options = plucker.distributed._job_options(args)
+    assert options["edge_samples"] == 3 and options["subpixel"] is True
+    assert options["matching"].use_polarity and options["matching"].num_neighbors == 4
+    options = plucker.distributed._job_options(plucker.distributed._parser().parse_args(
+        ["map-lines", "--local", "1", "--input", "in", "--images", "img", "--output", "out"]))
+    assert options == {}  # unset flags keep the C++ defaults
