@@ -475,14 +475,23 @@ std::pair<TrueEdge, double> NearestTrueEdge(const colmap::Camera& camera, const 
 }
 
 // With the model's own cameras, every edge sample (in the model's raw pixels, through distortion and
-// skew maps) lies on its segment's true edge in the pinhole image, as the endpoints do, and the
-// segments are the same as without samples.
+// skew maps) lies on its segment's true edge in the pinhole image, and the endpoints, put on the edge with
+// the samples, lie nearer it than the detector's own (EDLines puts axis-aligned edges on the nearest
+// pixel centre), each within 1 px of one of them.
 TEST_F(ModelLineDetection, EdgeSamplesLieOnTheTrueEdges) {
   LineDetectionOptions options;
   options.edge_samples = 4;
   const ModelLines lines = Detect(options);
-  ModelLines plain = Detect({});
+  const ModelLines plain = Detect({});
+  ASSERT_EQ(lines.segments2D.size(), plain.segments2D.size());
+  EXPECT_EQ(lines.descriptors.size(), plain.descriptors.size());
   size_t samples = 0;
+  double endpoint_error = 0.0, plain_error = 0.0;
+  auto error_of = [&](const colmap::LineSegment2D& segment, const colmap::Camera& camera) {
+    const TrueEdge edge = NearestTrueEdge(camera, segment).first;
+    return testing::DistanceToLine(model::ToPinholeImage(camera, segment.p1), edge.a, edge.b) +
+           testing::DistanceToLine(model::ToPinholeImage(camera, segment.p2), edge.a, edge.b);
+  };
   for (const auto& [key, segment] : lines.segments2D) {
     const colmap::Camera& camera = model_->cameras.at(model_->images.at(key.first).camera_id);
     const auto [edge, endpoints] = NearestTrueEdge(camera, segment);
@@ -493,13 +502,22 @@ TEST_F(ModelLineDetection, EdgeSamplesLieOnTheTrueEdges) {
           << "segment " << key.first << "/" << key.second;
     }
     samples += segment.samples.size();
-    colmap::LineSegment2D without = segment;
-    without.samples.clear();
-    EXPECT_TRUE(without == plain.segments2D.at(key));
+    double nearest = 1e9;  // the plain detection's segment with the same ends
+    for (auto it = plain.segments2D.lower_bound({key.first, 0});
+         it != plain.segments2D.end() && it->first.first == key.first; ++it) {
+      nearest = std::min(nearest, std::max((it->second.p1 - segment.p1).norm(), (it->second.p2 - segment.p2).norm()));
+    }
+    EXPECT_LE(nearest, 1.0 + 1e-9) << "segment " << key.first << "/" << key.second;
+    endpoint_error += error_of(segment, camera);
   }
+  for (const auto& [key, segment] : plain.segments2D) {
+    plain_error += error_of(segment, model_->cameras.at(model_->images.at(key.first).camera_id));
+  }
+  std::printf("mean endpoint distance from the true edges: %.3f px as detected, %.3f px on the edge\n",
+              plain_error / (2 * plain.segments2D.size()), endpoint_error / (2 * lines.segments2D.size()));
+  EXPECT_LT(endpoint_error, 0.5 * plain_error);
   // Most segments have all their samples (a short one on a corner may lose one).
   EXPECT_GT(samples, 3.5 * lines.segments2D.size());
-  EXPECT_TRUE(lines.descriptors == plain.descriptors);
   options.edge_samples = kMaxEdgeSamples + 1;
   ModelLines refused;
   LineDetectionReport report;

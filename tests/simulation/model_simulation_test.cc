@@ -59,7 +59,7 @@ TEST(ModelSimulationTest, BadOptionsAreNamed) {
     options = SimulationOptions();
     options.segment_samples = samples;
     EXPECT_FALSE(SimulateModels(options, &input, &reference, &error)) << samples;
-    EXPECT_NE(error.find("segment_samples"), std::string::npos) << error;
+    EXPECT_NE(error.find("--segment-samples"), std::string::npos) << error;
   }
 }
 

@@ -1,5 +1,6 @@
 #include "plucker/opencv/edge_samples.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
@@ -18,7 +19,60 @@ double Median(std::vector<double> values) {
   return values[middle];
 }
 
+// offset(t) = c0 + c1 t + c2 t² through the (t, offset) pairs whose `keep` is set (least squares).
+Eigen::Vector3d FitQuadratic(const std::vector<EdgeCrossing>& crossings, const std::vector<double>& offsets,
+                             const std::vector<char>& keep) {
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < crossings.size(); ++k) {
+    if (!keep[k]) continue;
+    const Eigen::Vector3d basis(1.0, crossings[k].t, crossings[k].t * crossings[k].t);
+    normal += basis * basis.transpose();
+    right += basis * offsets[k];
+  }
+  return normal.ldlt().solve(right);
+}
+
+double Evaluate(const Eigen::Vector3d& c, double t) { return c(0) + t * (c(1) + t * c(2)); }
+
 }  // namespace
+
+int PutEndpointsOnEdge(const cv::Mat& gray, ImageSegment* segment) {
+  constexpr int kMinAll = 8, kMinAtEnd = 3;
+  constexpr double kMaxMovePx = 1.0;
+  const std::vector<EdgeCrossing> crossings = EdgeCrossings(gray, *segment, 0);
+  const Eigen::Vector2d along = segment->p2 - segment->p1;
+  const double length = along.norm();
+  if (static_cast<int>(crossings.size()) < kMinAll || !(length > 0.0)) return 0;
+  const Eigen::Vector2d normal = Eigen::Vector2d(-along.y(), along.x()) / length;
+  std::vector<double> offsets;
+  for (const EdgeCrossing& c : crossings) offsets.push_back(normal.dot(c.point - segment->p1));
+  const double median = Median(offsets);
+  std::vector<char> keep(crossings.size());
+  for (size_t k = 0; k < crossings.size(); ++k) keep[k] = std::abs(offsets[k] - median) <= kMaxOffsetPx;
+  Eigen::Vector3d fit = FitQuadratic(crossings, offsets, keep);
+  int kept = 0, first = 0, last = 0;
+  for (size_t k = 0; k < crossings.size(); ++k) {
+    keep[k] = keep[k] && std::abs(offsets[k] - Evaluate(fit, crossings[k].t)) <= kInlierPx;
+    kept += keep[k];
+    first += keep[k] && crossings[k].t <= 0.25;
+    last += keep[k] && crossings[k].t >= 0.75;
+  }
+  if (kept < kMinAll) return 0;
+  fit = FitQuadratic(crossings, offsets, keep);
+  if (!fit.allFinite()) return 0;
+  const double move1 = Evaluate(fit, 0.0), move2 = Evaluate(fit, 1.0);
+  int moved = 0;
+  if (first >= kMinAtEnd && std::abs(move1) <= kMaxMovePx) {
+    segment->p1 += move1 * normal;
+    ++moved;
+  }
+  if (last >= kMinAtEnd && std::abs(move2) <= kMaxMovePx) {
+    segment->p2 += move2 * normal;
+    ++moved;
+  }
+  return moved;
+}
 
 std::vector<Eigen::Vector2d> SampleSegmentEdge(const cv::Mat& gray, const ImageSegment& segment, int count) {
   std::vector<Eigen::Vector2d> samples;

@@ -16,6 +16,11 @@
 // fewer than `count`) when fewer than 3 crossings, or fewer than half of its part's rows, remain, or
 // when the median offset exceeds 3 px (another edge; the profile window reaches ~4 px).
 //
+// The endpoints go with them (PutEndpointsOnEdge): a detector's straight segment of a curved edge is
+// its chord (fitted to whole-pixel chains, for EDLines and FLD), whose ends lie off the curve (0.3–1 px
+// for a 200 px edge 2–3 px from straight), and in a bundle adjustment those ends pull the distortion
+// towards none however good the samples are (tests/steps/edge_samples_adjustment_test.cc).
+//
 // Points in plucker's pixel convention of `gray` (8-bit, one channel), like the segment's.
 
 #include <Eigen/Core>
@@ -30,5 +35,13 @@ namespace plucker::opencv {
 constexpr int kMaxEdgeSamples = 32;
 
 std::vector<Eigen::Vector2d> SampleSegmentEdge(const cv::Mat& gray, const ImageSegment& segment, int count);
+
+// Moves each endpoint along the segment's normal onto the edge where the segment ends: a quadratic in
+// the position along the segment fitted to the offsets of all its edge crossings from its line (the
+// crossings more than 3 px from their median left out, then those more than 0.5 px from the first fit),
+// evaluated at the endpoint. An endpoint stays where it is when fewer than 3 of the kept crossings lie in
+// its quarter of the segment or the move would exceed 1 px; fewer than 8 kept crossings in all move
+// neither. Returns how many endpoints moved.
+int PutEndpointsOnEdge(const cv::Mat& gray, ImageSegment* segment);
 
 }  // namespace plucker::opencv

@@ -94,6 +94,7 @@ bool DetectImageLines(const cv::Mat& original, const DetectionView& view, const 
     if (!view.ClipToValid(&segment.p1, &segment.p2) || RunsAlongTheFrame(view, segment)) continue;
     OrientSegment(canvas, &segment);
     if (options.subpixel) RefineSegmentToSubpixel(canvas, &segment);
+    if (options.edge_samples > 0) PutEndpointsOnEdge(canvas, &segment);
     const double length = (view.ToPinhole(segment.p2) - view.ToPinhole(segment.p1)).norm();
     if (!(length >= options.min_length_px) || !(length > 0.0)) continue;
     const ImageSegment in_model{view.ToModel(segment.p1), view.ToModel(segment.p2)};

@@ -64,7 +64,8 @@ struct LineDetectionOptions {
   // Per segment, up to this many points of its edge strictly between the endpoints (edge_samples.h),
   // in the model's raw pixels (LineSegment2D::samples, lines2D_samples.txt): the curvature that a
   // distortion the model does not yet know gives the edge, for a bundle adjustment with free
-  // intrinsics. 0 (the default): none. At most kMaxEdgeSamples.
+  // intrinsics. With samples the endpoints, too, are put on the edge (PutEndpointsOnEdge, ≤ 1 px).
+  // 0 (the default): none. At most kMaxEdgeSamples.
   int edge_samples = 0;
   // Images processed in parallel (0: one per hardware thread).
   int num_threads = 0;
