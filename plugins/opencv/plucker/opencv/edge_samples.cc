@@ -9,7 +9,8 @@
 namespace plucker::opencv {
 namespace {
 
-constexpr double kInlierPx = 0.5;     // a crossing this far from its part's median offset is dropped
+// A crossing this far from its part's median offset (or from the fitted quadratic) is dropped.
+constexpr double kInlierPx = 0.5;
 constexpr double kMaxOffsetPx = 3.0;  // a part whose median offset is larger holds another edge
 constexpr int kMinCrossings = 3;
 
