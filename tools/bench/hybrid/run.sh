@@ -25,7 +25,7 @@ WORK="${BENCH_WORK:-$REPO/../bench-hybrid}"  # outside the repository: models an
 SHARED="$REPO/../shared"
 PLUCKER="$REPO/build/bin/plucker"
 SCENES="castle-P30,Herz-Jesus-P25,model_house"
-CONFIGS="a,b,c,d,k,e,f,g,h,i,j,l"
+CONFIGS="a,b,c,d,k,e,f,g,h,m,i,j,l"
 REPEATS=3
 THREADS=2
 LOCK="${BENCH_LOCK-/tmp/plucker-heavy.lock}"  # --lock "" runs without one
@@ -224,6 +224,9 @@ run_config() {
          "${refine_flags[@]}" --refine-principal-point --threads "$THREADS" ;;
     h) run_repeated h_run_no_images out "$PLUCKER" run --input "$M" --output @OUT@ \
          "${refine_flags[@]}" --refine-principal-point --threads "$THREADS" ;;
+    # g with the two opt-in line options of 2026-12-24 (docs/ceres.md, "Edge samples from the detector").
+    m) run_repeated m_run_images_polarity_samples out "$PLUCKER" run --input "$M" --images "$I" --output @OUT@ \
+         "${refine_flags[@]}" --refine-principal-point --polarity --edge-samples 6 --threads "$THREADS" ;;
     # The peer: LIMAP 2.0's adjuster on the same map (run f first), points only and with the lines.
     l) local L="$RUNS/f_map_lines/lines" P="${LIMAP_PY:-$WORK/limap-venv/bin/python}"
        [[ -d "$L" ]] || { say "$SCENE: configuration l needs f's map ($L)"; return 1; }

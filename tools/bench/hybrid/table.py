@@ -38,6 +38,7 @@ CONFIGS = [
     ("j2_lines_pp_filter_line_cauchy", "j2", "j + cauchy:1 on lines", ["out"]),
     ("g_run_images", "g", "run --images (one command, lines), pp freed, default loss", ["out"]),
     ("h_run_no_images", "h", "run without --images (points only), pp freed, default loss", ["out"]),
+    ("m_run_images_polarity_samples", "m", "g with --polarity --edge-samples 6", ["out"]),
     ("l1_limap_points", "l1", "LIMAP 2.0's adjuster on f's map, points only, pp freed, its defaults", ["out"]),
     ("l2_limap_lines", "l2", "LIMAP 2.0's hybrid adjuster on f's map, points + lines, pp freed, its defaults", ["out"]),
 ]
