@@ -29,11 +29,7 @@ constexpr int kWidth = 480, kHeight = 360;
 
 // Three nested rectangles of different grey levels, straight in the pinhole image of every camera:
 // 12 edges whose lines are known exactly.
-struct Rect {
-  double x0, y0, x1, y1;
-  int level;
-};
-const std::vector<Rect> kRects = {
+const std::vector<testing::GreyRectangle> kRects = {
     {60.3, 50.6, 420.2, 310.4, 90}, {120.7, 100.2, 360.5, 260.9, 170}, {200.4, 150.8, 290.1, 210.3, 240}};
 
 struct TrueEdge {
@@ -41,7 +37,7 @@ struct TrueEdge {
 };
 std::vector<TrueEdge> TrueEdges() {
   std::vector<TrueEdge> edges;
-  for (const Rect& r : kRects) {
+  for (const testing::GreyRectangle& r : kRects) {
     const Eigen::Vector2d c00(r.x0, r.y0), c10(r.x1, r.y0), c11(r.x1, r.y1), c01(r.x0, r.y1);
     edges.push_back({c00, c10});
     edges.push_back({c10, c11});
@@ -60,23 +56,7 @@ cv::Mat RenderScene(const colmap::Camera& camera, const colmap::ImageMap* map = 
             : original;
     return model::ToPinholeImage(camera, raw);
   };
-  // Grey levels by coverage: one binary render per level boundary, summed; the corners are taken
-  // through the camera once for all of them.
-  const testing::PixelCorners corners = testing::MapPixelCorners(kWidth, kHeight, to_pinhole);
-  cv::Mat sum(kHeight, kWidth, CV_32F, cv::Scalar(30.0));
-  int previous = 30;
-  for (const Rect& r : kRects) {
-    const cv::Mat inside = testing::RenderRegionThrough(
-        corners, [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; },
-        8, 0, 255);
-    cv::Mat f;
-    inside.convertTo(f, CV_32F, (r.level - previous) / 255.0);
-    sum += f;
-    previous = r.level;
-  }
-  cv::Mat image;
-  sum.convertTo(image, CV_8U);
-  return image;
+  return testing::RenderGreyRectanglesThrough(testing::MapPixelCorners(kWidth, kHeight, to_pinhole), kRects);
 }
 
 colmap::Camera MakeCamera(colmap::camera_t id, int model_id, std::vector<double> params) {

@@ -24,11 +24,7 @@ constexpr int kImageWidth = 480, kImageHeight = 360;
 constexpr double kTrueK = -0.08;
 
 // Rectangles on the wall Z = 0 (metres), each a grey level over the one before.
-struct WallRectangle {
-  double x0, y0, x1, y1;
-  int level;
-};
-const std::vector<WallRectangle> kWall = {
+const std::vector<opencv::testing::GreyRectangle> kWall = {
     {-1.6, -1.1, 1.6, 1.1, 90}, {-0.9, -0.6, 0.9, 0.6, 170}, {-0.3, -0.2, 0.4, 0.25, 240}};
 
 struct WallEdge {
@@ -36,7 +32,7 @@ struct WallEdge {
 };
 std::vector<WallEdge> WallEdges() {
   std::vector<WallEdge> edges;
-  for (const WallRectangle& r : kWall) {
+  for (const opencv::testing::GreyRectangle& r : kWall) {
     const Eigen::Vector3d c00(r.x0, r.y0, 0), c10(r.x1, r.y0, 0), c11(r.x1, r.y1, 0), c01(r.x0, r.y1, 0);
     edges.push_back({c00, c10});
     edges.push_back({c10, c11});
@@ -84,40 +80,33 @@ cv::Mat Photograph(const colmap::Camera& lens, const colmap::Rigid3d& pose) {
     const Eigen::Vector3d X = centre - (centre.z() / ray.z()) * ray;
     return Eigen::Vector2d(X.x(), X.y());
   };
-  const opencv::testing::PixelCorners corners = opencv::testing::MapPixelCorners(kImageWidth, kImageHeight, on_wall);
-  cv::Mat sum(kImageHeight, kImageWidth, CV_32F, cv::Scalar(30.0));
-  int previous = 30;
-  for (const WallRectangle& r : kWall) {
-    const cv::Mat inside = opencv::testing::RenderRegionThrough(
-        corners, [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; },
-        8, 0, 255);
-    cv::Mat f;
-    inside.convertTo(f, CV_32F, (r.level - previous) / 255.0);
-    sum += f;
-    previous = r.level;
-  }
-  cv::Mat image;
-  sum.convertTo(image, CV_8U);
-  return image;
+  return opencv::testing::RenderGreyRectanglesThrough(
+      opencv::testing::MapPixelCorners(kImageWidth, kImageHeight, on_wall), kWall);
 }
 
-// The largest distance of the segment's endpoints from the edge's image through the lens (a dense
-// polyline of the projected 3D edge).
-double DistanceToEdgeImage(const colmap::Camera& lens, const colmap::Rigid3d& pose, const WallEdge& edge,
-                           const opencv::ImageSegment& segment) {
-  std::vector<Eigen::Vector2d> curve;
-  for (int i = 0; i <= 2000; ++i) {
-    const Eigen::Vector3d X = edge.a + (edge.b - edge.a) * (i / 2000.0);
-    const Eigen::Vector3d x = pose.rotation * X + pose.translation;
-    curve.push_back(lens.ImgFromCam(x));
+// Each 3D edge's image through the lens in each view ([view][edge]): a dense polyline of the projected edge.
+using EdgeImages = std::vector<std::vector<std::vector<Eigen::Vector2d>>>;
+EdgeImages ProjectWallEdges() {
+  const colmap::Camera lens = WallCamera(kTrueK);
+  EdgeImages images;
+  for (const colmap::Rigid3d& pose : WallPoses()) {
+    images.emplace_back();
+    for (const WallEdge& edge : WallEdges()) {
+      std::vector<Eigen::Vector2d>& curve = images.back().emplace_back();
+      for (int i = 0; i <= 2000; ++i) {
+        curve.push_back(
+            lens.ImgFromCam(pose.rotation * (edge.a + (edge.b - edge.a) * (i / 2000.0)) + pose.translation));
+      }
+    }
   }
-  double farthest = 0.0;
-  for (const Eigen::Vector2d& p : {segment.p1, segment.p2}) {
-    double nearest = 1e9;
-    for (const Eigen::Vector2d& q : curve) nearest = std::min(nearest, (q - p).norm());
-    farthest = std::max(farthest, nearest);
-  }
-  return farthest;
+  return images;
+}
+
+// A point's distance from a polyline: from its nearest vertex.
+double DistanceToCurve(const std::vector<Eigen::Vector2d>& curve, const Eigen::Vector2d& p) {
+  double nearest = 1e9;
+  for (const Eigen::Vector2d& q : curve) nearest = std::min(nearest, (q - p).norm());
+  return nearest;
 }
 
 // The model as a user would have it after detection and matching: the camera without its distortion,
@@ -128,6 +117,7 @@ colmap::Reconstruction DetectedWall(int edge_samples, int* tracked) {
   const colmap::Camera assumed = WallCamera(0.0);
   const std::vector<WallEdge> edges = WallEdges();
   const std::vector<colmap::Rigid3d> poses = WallPoses();
+  const EdgeImages edge_images = ProjectWallEdges();
   colmap::Reconstruction model;
   model.cameras[1] = assumed;
   for (size_t e = 0; e < edges.size(); ++e) {
@@ -159,7 +149,8 @@ colmap::Reconstruction DetectedWall(int edge_samples, int* tracked) {
       segment = {image_id,       static_cast<colmap::segment_t>(k), segments[k].p1,
                  segments[k].p2, colmap::kInvalidLine3DId,          samples[k]};
       for (size_t e = 0; e < edges.size(); ++e) {
-        if (DistanceToEdgeImage(lens, poses[v], edges[e], segments[k]) < 1.0) {
+        const std::vector<Eigen::Vector2d>& curve = edge_images[v][e];
+        if (std::max(DistanceToCurve(curve, segments[k].p1), DistanceToCurve(curve, segments[k].p2)) < 1.0) {
           segment.line3D_id = e + 1;
           model.lines3D.at(e + 1).track.push_back({image_id, segment.segment_id});
           ++*tracked;
@@ -191,21 +182,18 @@ double AdjustedK(colmap::Reconstruction model, bool use_samples, BundleAdjustmen
 
 // The mean distance of the tracked segments' endpoints and samples from their true edge's image.
 std::pair<double, double> DetectionErrors(const colmap::Reconstruction& model) {
-  const std::vector<WallEdge> edges = WallEdges();
-  const std::vector<colmap::Rigid3d> poses = WallPoses();
-  const colmap::Camera lens = WallCamera(kTrueK);
+  const EdgeImages edge_images = ProjectWallEdges();
   double endpoints = 0.0, samples = 0.0;
   int num_endpoints = 0, num_samples = 0;
   for (const auto& [key, segment] : model.segments2D) {
     if (!segment.HasLine3D()) continue;
-    const colmap::Rigid3d& pose = poses[key.first - 1];
-    const WallEdge& edge = edges[segment.line3D_id - 1];
+    const std::vector<Eigen::Vector2d>& curve = edge_images[key.first - 1][segment.line3D_id - 1];
     for (const Eigen::Vector2d& p : {segment.p1, segment.p2}) {
-      endpoints += DistanceToEdgeImage(lens, pose, edge, {p, p});
+      endpoints += DistanceToCurve(curve, p);
       ++num_endpoints;
     }
     for (const Eigen::Vector2d& p : segment.samples) {
-      samples += DistanceToEdgeImage(lens, pose, edge, {p, p});
+      samples += DistanceToCurve(curve, p);
       ++num_samples;
     }
   }

@@ -99,6 +99,34 @@ inline cv::Mat RenderRegion(int width, int height, const std::function<bool(cons
                              supersample_every_pixel);
 }
 
+// An axis-parallel rectangle [x0, x1] × [y0, y1] of a scene (in the frame PixelCorners map to), drawn
+// at `level` over whatever lies under it.
+struct GreyRectangle {
+  double x0, y0, x1, y1;
+  int level;
+};
+
+// Rectangles drawn one over the other on `background`, by coverage through `corners` (each a binary
+// render of RenderRegionThrough, added as its step from the level before): the scenes of the detection
+// tests, whose edges are known exactly in the scene's frame.
+inline cv::Mat RenderGreyRectanglesThrough(const PixelCorners& corners, const std::vector<GreyRectangle>& rectangles,
+                                           int background = 30) {
+  cv::Mat sum(corners.height, corners.width, CV_32F, cv::Scalar(background));
+  int previous = background;
+  for (const GreyRectangle& r : rectangles) {
+    const cv::Mat inside = RenderRegionThrough(
+        corners, [&](const Eigen::Vector2d& p) { return p.x() > r.x0 && p.x() < r.x1 && p.y() > r.y0 && p.y() < r.y1; },
+        8, 0, 255);
+    cv::Mat step;
+    inside.convertTo(step, CV_32F, (r.level - previous) / 255.0);
+    sum += step;
+    previous = r.level;
+  }
+  cv::Mat image;
+  sum.convertTo(image, CV_8U);
+  return image;
+}
+
 // The position of the edge crossed by row `row` of `image` between columns `from` and `to`: the
 // centroid of the absolute intensity differences between neighbouring pixels (the difference of
 // pixels c and c + 1 sits at their shared border, x = c + 1 in plucker's convention). Unbiased for a
