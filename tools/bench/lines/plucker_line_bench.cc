@@ -3,7 +3,7 @@
 //
 //   plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both] [--colmap-model DIR]
 //                            [--no-colmap] [--work DIR] [--purity-outlier-px PX] [--purity-min-pull-px PX]
-//                            [--list-impure] [--polarity]
+//                            [--list-impure] [--list-missing] [--polarity]
 //     VGG's model house (DIR defaults to ../shared/data/vgg/model_house): map-lines end to end on its 10
 //     images (detect, match, triangulate, refine, drop, retriangulate), stage times and the scores
 //     against VGG's own line tracks (issue 11: track precision, pairwise precision and recall, reference
@@ -15,11 +15,13 @@
 //     --colmap-model DIR uses a model built before; with --no-colmap COLMAP is not run at all.
 //     --purity-outlier-px and --purity-min-pull-px set the leave-one-view-out test of the purified runs
 //     (line_matching_options.h; the defaults otherwise). --polarity matches only segments of one
-//     orientation (LineMatchingOptions::use_polarity).
+//     orientation (LineMatchingOptions::use_polarity). --list-impure lists the impure tracks member by
+//     member, --list-missing the reference lines that no pure track recovers and where their segments went.
 //   plucker_line_bench ablation [--data DIR] [--threads N]
 //     Every rule of line matching switched off in turn (docs/line_matching.md): the same scores on the
 //     house (one detection, the map rebuilt per row) and on a simulated scene (detector-like segments
 //     with clutter, fragments and parallel twins, scored against the simulation's truth); markdown.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +29,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -145,9 +148,58 @@ double SegmentLineDistance(const colmap::Reconstruction& model, const colmap::Li
                   std::abs(l.dot(model::ToPinholeImage(camera, s.p2).homogeneous())));
 }
 
+// The judge's rules (line_track_scoring.h), for the listings: a segment's label (-1: none), a track's
+// majority label (ties: the smaller; -1 when no member is labelled), and a member's distance (px) from
+// a label's VGG line; a member is correct with the label or within kCorrectPx of that line.
+constexpr double kCorrectPx = 3.0;
+
+int LabelOf(const HouseRun& run, const colmap::LineSegment2D& s) {
+  const auto found = run.labels.label.find({s.image_id, s.segment_id});
+  return found == run.labels.label.end() ? -1 : found->second;
+}
+
+int MajorityLabel(const HouseRun& run, const std::vector<const colmap::LineSegment2D*>& judged_members) {
+  std::map<int, int> votes;
+  for (const auto* s : judged_members) {
+    if (LabelOf(run, *s) >= 0) ++votes[LabelOf(run, *s)];
+  }
+  int majority = -1;
+  for (const auto& [label, count] : votes) {
+    if (majority < 0 || count > votes[majority]) majority = label;
+  }
+  return majority;
+}
+
+double DistanceFromLabel(const HouseRun& run, const colmap::LineSegment2D& s, int label) {
+  double distance = 1e9;
+  for (const PluckerLine& l : run.labels.lines.at(label))
+    distance = std::min(distance, SegmentLineDistance(run.judged, s, l));
+  return distance;
+}
+
+// VGG's rows (LINE3D_IDs) merged into `label`, and the images where VGG annotates one of them: elsewhere
+// the judge has only the reference line's projection to go by (line_track_scoring.h), extrapolated.
+std::vector<colmap::line3D_t> ReferenceRows(const House& house, const evaluation::SegmentLabels& labels, int label) {
+  std::vector<colmap::line3D_t> rows;
+  for (const PluckerLine& l : labels.lines.at(label)) {
+    for (const auto& [id, reference] : house.imported.reference.lines3D) {
+      if (reference.line.coords() == l.coords()) rows.push_back(id);
+    }
+  }
+  return rows;
+}
+
+std::set<colmap::image_t> AnnotatedImages(const House& house, const evaluation::SegmentLabels& labels, int label) {
+  std::set<colmap::image_t> images;
+  for (const colmap::line3D_t row : ReferenceRows(house, labels, label)) {
+    for (const auto& element : house.imported.reference.lines3D.at(row).track) images.insert(element.image_id);
+  }
+  return images;
+}
+
 // --list-impure: every judged track with a wrong member, member by member: its label, its distance from
 // the track's majority VGG line (VGG's cameras) and from the track's own line (the estimate's cameras).
-void ListImpureTracks(const HouseRun& run) {
+void ListImpureTracks(const House& house, const HouseRun& run) {
   // The leave-one-view-out residual of each member (line_track_purification.h), with the estimate's
   // cameras as matching sees them.
   std::vector<matching::MatchingView> views;
@@ -173,21 +225,15 @@ void ListImpureTracks(const HouseRun& run) {
     const colmap::image_t j = judged_id.at(run.map.images.at(key.first).name);
     tracks[s.line3D_id].push_back({s, run.judged.segments2D.at({j, key.second})});
   }
-  auto label_of = [&](const colmap::LineSegment2D& s) {
-    const auto found = run.labels.label.find({s.image_id, s.segment_id});
-    return found == run.labels.label.end() ? -1 : found->second;
-  };
   int correct_members = 0, correct_against = 0, wrong_members = 0, wrong_against = 0;
+  int wrong_unannotated = 0;               // wrong members in a view where VGG does not annotate their track's line
+  int wrong_labelled = 0;                  // wrong members that carry another line's label (VGG's segments say so)
+  std::vector<double> labelled_distances;  // members carrying their track's label: px from that line's projection
   for (const auto& [id, members] : tracks) {
-    std::map<int, int> votes;
-    for (const auto& m : members) {
-      if (label_of(m.second) >= 0) ++votes[label_of(m.second)];
-    }
-    if (votes.empty()) continue;
-    int majority = votes.begin()->first;
-    for (const auto& [label, count] : votes) {
-      if (count > votes[majority]) majority = label;
-    }
+    std::vector<const colmap::LineSegment2D*> judged_members;
+    for (const auto& m : members) judged_members.push_back(&m.second);
+    const int majority = MajorityLabel(run, judged_members);
+    if (majority < 0) continue;
     const auto line = run.map.lines3D.find(id);
     std::vector<matching::TrackNode> nodes;
     for (const auto& m : members) nodes.push_back(node_of(m.first));
@@ -200,10 +246,9 @@ void ListImpureTracks(const HouseRun& run) {
     if (oriented) matching::OrientTrackExtent(views, nodes, &X1, &X2);
     std::string rows;
     bool pure = true;
+    const std::set<colmap::image_t> annotated = AnnotatedImages(house, run.labels, majority);
     for (const auto& [own, s] : members) {
-      double to_label = 1e9;
-      for (const PluckerLine& l : run.labels.lines.at(majority))
-        to_label = std::min(to_label, SegmentLineDistance(run.judged, s, l));
+      const double to_label = DistanceFromLabel(run, s, majority);
       const double to_own = line == run.map.lines3D.end() ? -1.0 : SegmentLineDistance(run.map, own, line->second.line);
       const matching::TrackNode node = node_of(own);
       std::vector<matching::TrackNode> others;
@@ -218,16 +263,20 @@ void ListImpureTracks(const HouseRun& run) {
       const matching::MatchingView& view = views[node.view];
       const bool against = oriented && view.Depth(X1) > 0.0 && view.Depth(X2) > 0.0 &&
                            !matching::ProjectsAlongSegment(view, view.segments[node.segment], X1, X2);
-      const bool correct = label_of(s) == majority || to_label <= 3.0;
+      const bool correct = LabelOf(run, s) == majority || to_label <= kCorrectPx;
       pure &= correct;
       ++(correct ? correct_members : wrong_members);
       if (against) ++(correct ? correct_against : wrong_against);
-      char row[256];
+      const bool unannotated = annotated.count(s.image_id) == 0;
+      if (!correct && unannotated) ++wrong_unannotated;
+      if (!correct && LabelOf(run, s) >= 0) ++wrong_labelled;
+      if (LabelOf(run, s) == majority) labelled_distances.push_back(to_label);
+      char row[320];
       std::snprintf(
           row, sizeof(row),
-          "  %s%s %s segment %u: label %d, %.2f px from line %d, %.2f px from its own, %.2f px from the others'\n",
+          "  %s%s %s segment %u: label %d, %.2f px from line %d%s, %.2f px from its own, %.2f px from the others'\n",
           correct ? "  " : "!!", against ? "-" : " ", run.judged.images.at(s.image_id).name.c_str(), s.segment_id,
-          label_of(s), to_label, majority, to_own, loo);
+          LabelOf(run, s), to_label, majority, unannotated ? " (not annotated in this view)" : "", to_own, loo);
       rows += row;
     }
     if (!pure)
@@ -235,6 +284,77 @@ void ListImpureTracks(const HouseRun& run) {
   }
   std::printf("orientation against the track's ('-'): %d of %d correct members, %d of %d wrong ones\n", correct_against,
               correct_members, wrong_against, wrong_members);
+  std::printf(
+      "wrong members in a view where VGG does not annotate their track's line (judged by its projection "
+      "alone): %d of %d\n",
+      wrong_unannotated, wrong_members);
+  std::printf(
+      "wrong members that carry another line's label: %d of %d (the rest are unlabelled, judged by the "
+      "projection of VGG's line)\n",
+      wrong_labelled, wrong_members);
+  // How far VGG's own projection is from segments VGG's annotation puts on the line: the judge's own error.
+  std::sort(labelled_distances.begin(), labelled_distances.end());
+  const size_t n = labelled_distances.size();
+  if (n > 0) {
+    const long over =
+        std::count_if(labelled_distances.begin(), labelled_distances.end(), [](double d) { return d > kCorrectPx; });
+    std::printf(
+        "members carrying their track's label, px from that VGG line's projection: median %.2f, 90th percentile "
+        "%.2f, max %.2f; %ld of %zu beyond 3 px\n",
+        labelled_distances[n / 2], labelled_distances[(9 * n) / 10], labelled_distances[n - 1], over, n);
+  }
+}
+
+// --list-missing: every reference line seen in enough images that is not the majority of a pure track,
+// with where its labelled segments went, image by image: the track (its majority label and whether it
+// is pure) or "no track". Tells a line that was never matched from one split into short tracks or
+// outvoted in a mixed one.
+void ListMissingLines(const House& house, const HouseRun& run) {
+  // Per track: members' labels, majority, purity by the judge's rule (line_track_scoring.h).
+  std::map<colmap::line3D_t, std::vector<const colmap::LineSegment2D*>> tracks;
+  for (const auto& [key, s] : run.judged.segments2D) {
+    if (s.HasLine3D()) tracks[s.line3D_id].push_back(&s);
+  }
+  struct TrackFacts {
+    int majority = -1;
+    bool pure = true;
+    std::set<colmap::image_t> images;
+  };
+  std::map<colmap::line3D_t, TrackFacts> facts;
+  for (const auto& [id, members] : tracks) {
+    TrackFacts& f = facts[id];
+    for (const auto* s : members) f.images.insert(s->image_id);
+    f.majority = MajorityLabel(run, members);
+    if (f.majority < 0) continue;
+    for (const auto* s : members)
+      f.pure &= LabelOf(run, *s) == f.majority || DistanceFromLabel(run, *s, f.majority) <= kCorrectPx;
+  }
+  // Per label: its labelled segments by image.
+  std::map<int, std::map<colmap::image_t, std::vector<const colmap::LineSegment2D*>>> by_label;
+  for (const auto& [key, label] : run.labels.label)
+    by_label[label][key.first].push_back(&run.judged.segments2D.at(key));
+  for (const auto& [label, images] : by_label) {
+    if (images.size() < 3) continue;
+    bool pure_majority = false;
+    for (const auto& [id, f] : facts) pure_majority |= f.majority == label && f.pure && f.images.size() >= 3;
+    if (pure_majority) continue;
+    std::string rows;
+    for (const colmap::line3D_t row : ReferenceRows(house, run.labels, label)) rows += " " + std::to_string(row);
+    std::printf("line %d (VGG's row(s)%s; labelled segments in %zu images):\n", label, rows.c_str(), images.size());
+    for (const auto& [image_id, segments] : images) {
+      for (const auto* s : segments) {
+        std::printf("    %s segment %u, %.0f px: ", run.judged.images.at(image_id).name.c_str(), s->segment_id,
+                    (s->p2 - s->p1).norm());
+        if (!s->HasLine3D()) {
+          std::printf("no track\n");
+          continue;
+        }
+        const TrackFacts& f = facts.at(s->line3D_id);
+        std::printf("track %llu (%zu images, majority line %d, %s)\n", static_cast<unsigned long long>(s->line3D_id),
+                    f.images.size(), f.majority, f.pure ? "pure" : "impure");
+      }
+    }
+  }
 }
 
 // The command with its wall time; -1 if it failed.
@@ -315,7 +435,8 @@ int HouseBench(int argc, char** argv) {
     ran_vgg = true;
     std::cout << "VGG's cameras:\n" << vgg_run.report.Summary();
     std::printf("scores against VGG's tracks: %s\n", vgg_run.score.Summary().c_str());
-    if (Has(argc, argv, "--list-impure")) ListImpureTracks(vgg_run);
+    if (Has(argc, argv, "--list-impure")) ListImpureTracks(house, vgg_run);
+    if (Has(argc, argv, "--list-missing")) ListMissingLines(house, vgg_run);
     std::printf("\n| map-lines on the house, VGG's cameras (%d threads) | seconds |\n|---|---|\n", threads);
     std::printf("| detection (edlines, %zu segments) | %.3f |\n", vgg_run.report.detection.segments,
                 vgg_run.report.seconds_detection);
@@ -355,7 +476,8 @@ int HouseBench(int argc, char** argv) {
     ran_colmap = true;
     std::cout << "\nCOLMAP's cameras (" << sparse << "):\n" << colmap_run.report.Summary();
     std::printf("scores against VGG's tracks: %s\n\n", colmap_run.score.Summary().c_str());
-    if (Has(argc, argv, "--list-impure")) ListImpureTracks(colmap_run);
+    if (Has(argc, argv, "--list-impure")) ListImpureTracks(house, colmap_run);
+    if (Has(argc, argv, "--list-missing")) ListMissingLines(house, colmap_run);
   }
   std::printf(
       "| cameras | pure tracks | lines as the majority of a pure track | track precision | pairwise precision | "
@@ -508,7 +630,7 @@ int main(int argc, char** argv) {
   if (mode == "ablation") return plucker::Ablation(argc, argv);
   std::cerr << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
                "                          [--colmap-model DIR] [--no-colmap] [--work DIR] [--purity-outlier-px PX]\n"
-               "                          [--purity-min-pull-px PX] [--list-impure] [--polarity]\n"
+               "                          [--purity-min-pull-px PX] [--list-impure] [--list-missing] [--polarity]\n"
                "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
   return 2;
 }
