@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "plucker/base/upper_median.h"
 #include "plucker/geometry/projective_camera.h"
 
 namespace plucker {
@@ -63,10 +64,7 @@ LineConditioning MeasureLineConditioning(const Eigen::Vector3d& p1, const Eigen:
     const Eigen::Vector3d centre = CameraCenter(view.P);  // not finite for a camera at infinity
     if (centre.allFinite()) distances.push_back((centre - midpoint).norm());
   }
-  if (!distances.empty()) {
-    std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
-    result.depth = distances[distances.size() / 2];
-  }
+  if (!distances.empty()) result.depth = UpperMedian(std::move(distances));
   if (result.views_used < 2 || !result.information.allFinite()) return result;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eigen(result.information, Eigen::EigenvaluesOnly);
   const double smallest = eigen.eigenvalues()(0);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "plucker/base/upper_median.h"
 #include "plucker/ceres/line_ml.h"
 #include "plucker/sim/trajectory_scene.h"
 #include "plucker/triangulation/line_opta.h"
@@ -48,11 +49,7 @@ bool Recovered(const PluckerLine& estimate, const Segment3D& truth, const Trajec
   return *angle_deg < 1.0 && distance < 0.02 * (mid - camera).norm();
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+double Median(std::vector<double> v) { return v.empty() ? 0.0 : UpperMedian(std::move(v)); }
 
 LineTriangulation RawOpta(const std::vector<LineObservation>& views) {
   AlgebraicLineProblem problem;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plucker/base/upper_median.h"
+
 namespace plucker {
 namespace evaluation {
 
@@ -27,10 +29,7 @@ double SegmentIndex::SuggestedCellSize(const std::vector<Segment>& segments, dou
   lengths.reserve(segments.size());
   for (const Segment& s : segments) lengths.push_back((s.p2 - s.p1).norm());
   double median = 0.0;
-  if (!lengths.empty()) {
-    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-    median = lengths[lengths.size() / 2];
-  }
+  if (!lengths.empty()) median = UpperMedian(std::move(lengths));
   return std::max(radius, median);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "plucker/base/upper_median.h"
 #include "plucker/colmap/io/line_descriptors_io.h"
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/model/model_views.h"
@@ -41,10 +42,7 @@ void SetPointDepthsAndErrors(const colmap::Reconstruction& model, const std::map
   }
   for (size_t v = 0; v < views->size(); ++v) {
     std::vector<double>& e = errors[v];
-    if (e.size() >= 10) {
-      std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
-      (*views)[v].point_error_px = e[e.size() / 2];
-    }
+    if (e.size() >= 10) (*views)[v].point_error_px = UpperMedian(e);
     if (!(options.depth_range_factor > 0.0)) continue;
     std::vector<double>& d = depths[v];
     d.erase(std::remove_if(d.begin(), d.end(), [](double z) { return !(z > 0.0); }), d.end());

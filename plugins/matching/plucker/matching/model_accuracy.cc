@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "plucker/base/upper_median.h"
+
 namespace plucker {
 namespace matching {
 
@@ -12,8 +14,7 @@ ModelAccuracy MeasureModelAccuracy(const std::vector<MatchingView>& views, const
     if (view.point_error_px >= 0.0) errors.push_back(view.point_error_px);
   }
   if (errors.empty()) return accuracy;
-  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
-  accuracy.point_error_px = errors[errors.size() / 2];
+  accuracy.point_error_px = UpperMedian(std::move(errors));
   if (options.adapt_to_model_accuracy && options.reference_point_error_px > 0.0)
     accuracy.gate_scale = std::max(1.0, accuracy.point_error_px / options.reference_point_error_px);
   return accuracy;

@@ -4,6 +4,8 @@
 #include <map>
 #include <set>
 
+#include "plucker/base/upper_median.h"
+
 namespace plucker {
 namespace matching {
 
@@ -77,8 +79,7 @@ std::vector<std::vector<Scored>> FrustaOverlap(const std::vector<MatchingView>& 
       if (w != v) distances.push_back((views[w].center - views[v].center).norm());
     }
     if (distances.empty()) continue;
-    std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
-    const double typical = distances[distances.size() / 2];
+    const double typical = UpperMedian(std::move(distances));
     if (!(typical > 0.0)) continue;
     for (size_t w = 0; w < views.size(); ++w) {
       if (w == v) continue;

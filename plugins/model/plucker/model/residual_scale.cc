@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "plucker/base/upper_median.h"
 #include "plucker/geometry/projective_camera.h"
 
 namespace plucker {
@@ -43,9 +44,7 @@ double SegmentObservationResidual(const ImageProjections& projections, const col
 
 double RobustResidualScale(std::vector<double> residuals) {
   if (residuals.empty()) return 0.0;
-  const auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
-  std::nth_element(residuals.begin(), middle, residuals.end());
-  return kMadToSigma * *middle;
+  return kMadToSigma * UpperMedian(std::move(residuals));
 }
 
 ResidualScales MeasureResidualScales(const colmap::Reconstruction& model) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plucker/base/upper_median.h"
 #include "plucker/opencv/edge_profile.h"
 
 namespace plucker::opencv {
@@ -13,12 +14,6 @@ namespace {
 constexpr double kInlierPx = 0.5;
 constexpr double kMaxOffsetPx = 3.0;  // a part whose median offset is larger holds another edge
 constexpr int kMinCrossings = 3;
-
-double Median(std::vector<double> values) {
-  const size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle), values.end());
-  return values[middle];
-}
 
 // offset(t) = c0 + c1 t + c2 t² through the (t, offset) pairs whose `keep` is set (least squares).
 Eigen::Vector3d FitQuadratic(const std::vector<EdgeCrossing>& crossings, const std::vector<double>& offsets,
@@ -48,7 +43,7 @@ int PutEndpointsOnEdge(const cv::Mat& gray, ImageSegment* segment) {
   const Eigen::Vector2d normal = Eigen::Vector2d(-along.y(), along.x()) / length;
   std::vector<double> offsets;
   for (const EdgeCrossing& c : crossings) offsets.push_back(normal.dot(c.point - segment->p1));
-  const double median = Median(offsets);
+  const double median = UpperMedian(offsets);
   std::vector<char> keep(crossings.size());
   for (size_t k = 0; k < crossings.size(); ++k) keep[k] = std::abs(offsets[k] - median) <= kMaxOffsetPx;
   Eigen::Vector3d fit = FitQuadratic(crossings, offsets, keep);
@@ -98,7 +93,7 @@ std::vector<Eigen::Vector2d> SampleSegmentEdge(const cv::Mat& gray, const ImageS
       }
     }
     if (static_cast<int>(part.size()) < kMinCrossings) continue;
-    const double median = Median(offsets);
+    const double median = UpperMedian(offsets);
     if (!(std::abs(median) <= kMaxOffsetPx)) continue;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int kept = 0;
