@@ -37,7 +37,11 @@
 #include "plucker/evaluation/line_track_scoring.h"
 #include "plucker/evaluation/segment_transfer.h"
 #include "plucker/geometry/projective_camera.h"
+#include "plucker/matching/epipolar_candidates.h"
+#include "plucker/matching/image_pair_matching.h"
+#include "plucker/matching/match_model_lines.h"
 #include "plucker/matching/matching_view.h"
+#include "plucker/matching/third_view_support.h"
 #include "plucker/matching/track_geometry.h"
 #include "plucker/model/model_views.h"
 #include "plucker/simulation/model_simulation.h"
@@ -102,6 +106,8 @@ struct HouseRun {
   evaluation::SegmentLabels labels;
   steps::MapLinesReport report;
   evaluation::TrackScore score;
+  colmap::LineDescriptors descriptors;  // the detector's, for --trace-row
+  steps::MapLinesOptions options;       // as run, for --trace-row
   double seconds = 0.0;
 };
 
@@ -118,7 +124,8 @@ bool RunHouse(const House& house, const colmap::Reconstruction& model, const col
   colmap::Reconstruction& map = run->map;
   map = model;
   const Clock::time_point start = Clock::now();
-  const Status status = steps::MapLines(&map, house.images, maps, options, nullptr, &run->report);
+  run->options = options;
+  const Status status = steps::MapLines(&map, house.images, maps, options, &run->descriptors, &run->report);
   run->seconds = Seconds(start);
   if (!status.ok()) {
     std::cerr << "plucker_line_bench: " << status.message() << "\n";
@@ -357,6 +364,102 @@ void ListMissingLines(const House& house, const HouseRun& run) {
   }
 }
 
+// --trace-row ROW: how matching treated VGG row ROW's labelled segments, pair by pair of the model's
+// image pairs (match_model_lines.h, steps 2-4): for two of its segments in the two views, whether they
+// are a candidate (overlap, plane angle), their third-view support and descriptor distance, and each
+// one's best-ranked candidate (its partner's label); "accepted" when the pair's matching kept them.
+void TraceRow(const House& house, const HouseRun& run, colmap::line3D_t row) {
+  int label = -1;
+  for (const auto& [l, lines] : run.labels.lines) {
+    for (const colmap::line3D_t r : ReferenceRows(house, run.labels, l)) label = r == row ? l : label;
+  }
+  if (label < 0) {
+    std::printf("row %llu: no label\n", static_cast<unsigned long long>(row));
+    return;
+  }
+  matching::LineMatchingSetup setup;
+  matching::LineMatchingReport report;
+  if (!matching::PrepareLineMatching(run.map, &run.descriptors, run.options.map.matching, &setup, &report)) return;
+  const std::vector<matching::MatchingView>& views = setup.views;
+  std::map<std::string, colmap::image_t> judged_id;
+  for (const auto& [id, image] : run.judged.images) judged_id[image.name] = id;
+  auto label_in = [&](int v, int k) {
+    const colmap::image_t j = judged_id.at(run.map.images.at(views[v].image_id).name);
+    return LabelOf(run, run.judged.segments2D.at({j, views[v].segments[k].segment_id}));
+  };
+  auto of_row = [&](int v) {
+    std::vector<int> ks;
+    for (size_t k = 0; k < views[v].segments.size(); ++k)
+      if (label_in(v, static_cast<int>(k)) == label) ks.push_back(static_cast<int>(k));
+    return ks;
+  };
+  std::printf("row %llu (line %d):\n", static_cast<unsigned long long>(row), label);
+  for (const auto& [v, w] : setup.neighbors.pairs) {
+    const std::vector<int> in_v = of_row(v), in_w = of_row(w);
+    if (in_v.empty() || in_w.empty()) continue;
+    const std::vector<int> support = matching::SupportViews(setup.neighbors, v, w, setup.options.max_support_views);
+    matching::CandidateStats stats;
+    std::vector<matching::LineCandidate> candidates =
+        matching::FindEpipolarCandidates(views[v], views[w], setup.options, &stats);
+    for (auto& c : candidates) matching::ScoreThirdViewSupport(views, support, setup.options, &c);
+    const matching::PairMatches pair = matching::MatchImagePair(views, v, w, support, setup.options);
+    auto best_of = [&](bool by_a, int k) {
+      const matching::LineCandidate* best = nullptr;
+      for (const auto& c : candidates) {
+        if ((by_a ? c.a : c.b) != k) continue;
+        if (!best || matching::MatchStrength(c, setup.options) > matching::MatchStrength(*best, setup.options))
+          best = &c;
+      }
+      return best;
+    };
+    for (const int a : in_v) {
+      for (const int b : in_w) {
+        std::printf("  %s seg %u - %s seg %u: ", run.map.images.at(views[v].image_id).name.c_str(),
+                    views[v].segments[a].segment_id, run.map.images.at(views[w].image_id).name.c_str(),
+                    views[w].segments[b].segment_id);
+        const matching::LineCandidate* c = nullptr;
+        for (const auto& x : candidates) c = x.a == a && x.b == b ? &x : c;
+        if (!c) {
+          // The first rule whose removal (the earlier ones removed too) makes them a candidate.
+          matching::LineMatchingOptions relaxed = setup.options;
+          const char* reason = "none of the rules (overlap, plane angle, depth)";
+          const std::vector<std::pair<const char*, std::function<void()>>> rules = {
+              {"epipolar overlap", [&] { relaxed.min_overlap = 0.0; }},
+              {"plane angle", [&] { relaxed.min_plane_angle_deg = 0.0; }},
+              {"depth", [&] {
+                 relaxed.require_positive_depth = false;
+                 relaxed.depth_range_factor = 0.0;
+               }}};
+          for (const auto& [name, relax] : rules) {
+            relax();
+            matching::CandidateStats ignored;
+            bool found = false;
+            for (const auto& x : matching::FindEpipolarCandidates(views[v], views[w], relaxed, &ignored))
+              found |= x.a == a && x.b == b;
+            if (found) {
+              reason = name;
+              break;
+            }
+          }
+          std::printf("not a candidate (%s)\n", reason);
+          continue;
+        }
+        bool accepted = false;
+        for (const auto& x : pair.accepted) accepted |= x.a == a && x.b == b;
+        const matching::LineCandidate* ba = best_of(true, a);
+        const matching::LineCandidate* bb = best_of(false, b);
+        std::printf(
+            "overlap %.2f, plane angle %.1f deg, support %d views (%.2f), LBD %d, strength %.3f; best of the first: "
+            "seg %u (line %d, %.3f), of the second: seg %u (line %d, %.3f)%s\n",
+            c->overlap, c->plane_angle_deg, c->support_views, c->score, c->descriptor_distance,
+            matching::MatchStrength(*c, setup.options), views[w].segments[ba->b].segment_id, label_in(w, ba->b),
+            matching::MatchStrength(*ba, setup.options), views[v].segments[bb->a].segment_id, label_in(v, bb->a),
+            matching::MatchStrength(*bb, setup.options), accepted ? "; accepted" : "");
+      }
+    }
+  }
+}
+
 // The command with its wall time; -1 if it failed.
 double Timed(const std::string& command) {
   const Clock::time_point start = Clock::now();
@@ -412,9 +515,14 @@ int HouseBench(int argc, char** argv) {
   const std::string pull = Flag(argc, argv, "--purity-min-pull-px", "");
   if (!pull.empty()) options.map.matching.purity_min_pull_px = std::atof(pull.c_str());
   if (Has(argc, argv, "--polarity")) options.map.matching.use_polarity = true;
-  std::printf("use_polarity %d, purity_outlier_px %.2f, purity_min_pull_px %.2f, purity_separation_px %.2f\n",
-              options.map.matching.use_polarity ? 1 : 0, options.map.matching.purity_outlier_px,
-              options.map.matching.purity_min_pull_px, options.map.matching.purity_separation_px);
+  const std::string plane_angle = Flag(argc, argv, "--min-plane-angle", "");
+  if (!plane_angle.empty()) options.map.matching.min_plane_angle_deg = std::atof(plane_angle.c_str());
+  std::printf(
+      "min_plane_angle_deg %.2f, use_polarity %d, purity_outlier_px %.2f, purity_min_pull_px %.2f, "
+      "purity_separation_px %.2f\n",
+      options.map.matching.min_plane_angle_deg, options.map.matching.use_polarity ? 1 : 0,
+      options.map.matching.purity_outlier_px, options.map.matching.purity_min_pull_px,
+      options.map.matching.purity_separation_px);
   const std::string cameras = Flag(argc, argv, "--cameras", "both");
   if (cameras != "vgg" && cameras != "colmap" && cameras != "both") {
     std::cerr << "plucker_line_bench: --cameras must be vgg, colmap or both (not " << cameras << ")\n";
@@ -437,6 +545,8 @@ int HouseBench(int argc, char** argv) {
     std::printf("scores against VGG's tracks: %s\n", vgg_run.score.Summary().c_str());
     if (Has(argc, argv, "--list-impure")) ListImpureTracks(house, vgg_run);
     if (Has(argc, argv, "--list-missing")) ListMissingLines(house, vgg_run);
+    if (!Flag(argc, argv, "--trace-row", "").empty())
+      TraceRow(house, vgg_run, std::stoull(Flag(argc, argv, "--trace-row", "")));
     std::printf("\n| map-lines on the house, VGG's cameras (%d threads) | seconds |\n|---|---|\n", threads);
     std::printf("| detection (edlines, %zu segments) | %.3f |\n", vgg_run.report.detection.segments,
                 vgg_run.report.seconds_detection);
@@ -478,6 +588,8 @@ int HouseBench(int argc, char** argv) {
     std::printf("scores against VGG's tracks: %s\n\n", colmap_run.score.Summary().c_str());
     if (Has(argc, argv, "--list-impure")) ListImpureTracks(house, colmap_run);
     if (Has(argc, argv, "--list-missing")) ListMissingLines(house, colmap_run);
+    if (!Flag(argc, argv, "--trace-row", "").empty())
+      TraceRow(house, colmap_run, std::stoull(Flag(argc, argv, "--trace-row", "")));
   }
   std::printf(
       "| cameras | pure tracks | lines as the majority of a pure track | track precision | pairwise precision | "
