@@ -74,11 +74,12 @@ TEST_F(MapLinesHouseTest, TracksAgreeWithVggs) {
   EXPECT_GE(score.recovered, 24) << score.Summary();
   EXPECT_LE(report.map.rms_px, 0.6) << report.Summary();
   EXPECT_GT(report.map.lines, 100);
-  // Issue 20 on VGG's cameras: not below what the matcher gave before its purification pass (0.80 of
-  // the judged tracks pure, 23 VGG lines the majority of a pure track; docs/line_matching.md). The
-  // issue's 0.90 and 24 are not reached on these cameras (0.875, 23 measured on 2026-12-24).
-  EXPECT_GE(score.PureFraction(), 0.80) << score.Summary();
-  EXPECT_GE(score.pure_recovered, 23) << score.Summary();
+  // Issue 20 on VGG's cameras: 24 VGG lines the majority of a pure track (the issue's target; 25 since
+  // the plane angle went to 1°, 23 at 2°), and pure tracks not below the 0.875 of the 2° matcher (the
+  // issue's 0.90 is not reached: 31 / 35 = 0.886 measured on 2026-12-25; docs/line_matching.md).
+  // The house run is the same for any thread count, so these floors do not flake.
+  EXPECT_GE(score.PureFraction(), 0.875) << score.Summary();
+  EXPECT_GE(score.pure_recovered, 24) << score.Summary();
 }
 
 TEST_F(MapLinesHouseTest, SameMapForAnyThreadCount) {

@@ -25,8 +25,11 @@ struct LineMatchingOptions {
   double min_overlap = 0.2;
   // The smallest angle between a viewing ray of one segment's endpoints and the other segment's
   // back-projected plane. Near zero the pair's 3D line is undetermined (a line seen under motion along
-  // it, or a segment along the epipolar lines).
-  double min_plane_angle_deg = 2.0;
+  // it, or a segment along the epipolar lines). 1°, the line triangulator's own degeneracy threshold
+  // (LineTriangulationOptions::min_plane_angle_deg); at 2° (before 25 December) the house's roof ridge,
+  // nearly along the turntable's epipolar lines in views 0–6, was never a candidate
+  // (docs/line_matching.md, "The plane angle").
+  double min_plane_angle_deg = 1.0;
   // The triangulated 3D segment must lie in front of both cameras, and within each camera's depth
   // range of the model's 3D points (2nd–98th percentile) widened by depth_range_factor (0: no range).
   bool require_positive_depth = true;
