@@ -3,7 +3,8 @@
 //
 //   plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both] [--colmap-model DIR]
 //                            [--no-colmap] [--work DIR] [--purity-outlier-px PX] [--purity-min-pull-px PX]
-//                            [--list-impure] [--list-missing] [--polarity]
+//                            [--list-impure] [--list-missing] [--trace-row ROW] [--polarity]
+//                            [--min-plane-angle DEG] [--set NAME=VALUE]...
 //     VGG's model house (DIR defaults to ../shared/data/vgg/model_house): map-lines end to end on its 10
 //     images (detect, match, triangulate, refine, drop, retriangulate), stage times and the scores
 //     against VGG's own line tracks (issue 11: track precision, pairwise precision and recall, reference
@@ -16,7 +17,9 @@
 //     --purity-outlier-px and --purity-min-pull-px set the leave-one-view-out test of the purified runs
 //     (line_matching_options.h; the defaults otherwise). --polarity matches only segments of one
 //     orientation (LineMatchingOptions::use_polarity). --list-impure lists the impure tracks member by
-//     member, --list-missing the reference lines that no pure track recovers and where their segments went.
+//     member, --list-missing the reference lines that no pure track recovers and where their segments went,
+//     --trace-row ROW how matching treated one VGG row's segments. --set NAME=VALUE sets any field of
+//     LineMatchingOptions by name (repeatable), for sweeps.
 //   plucker_line_bench ablation [--data DIR] [--threads N]
 //     Every rule of line matching switched off in turn (docs/line_matching.md): the same scores on the
 //     house (one detection, the map rebuilt per row) and on a simulated scene (detector-like segments
@@ -31,6 +34,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "plucker/colmap/io/reconstruction_io.h"
@@ -39,6 +43,7 @@
 #include "plucker/geometry/projective_camera.h"
 #include "plucker/matching/epipolar_candidates.h"
 #include "plucker/matching/image_pair_matching.h"
+#include "plucker/matching/line_matching_option_fields.h"
 #include "plucker/matching/match_model_lines.h"
 #include "plucker/matching/matching_view.h"
 #include "plucker/matching/third_view_support.h"
@@ -504,6 +509,25 @@ void PrintRunRow(const char* cameras, const HouseRun& run) {
               run.seconds);
 }
 
+// --set NAME=VALUE: one field of LineMatchingOptions by its name (line_matching_option_fields.h), for
+// sweeps; a flag takes 0 or 1. False (and a message) for an unknown name or a value that is not a number.
+bool SetMatchingOption(const std::string& assignment, matching::LineMatchingOptions* options) {
+  const size_t equals = assignment.find('=');
+  const std::string name = assignment.substr(0, equals);
+  char* end = nullptr;
+  const double value = equals == std::string::npos ? 0.0 : std::strtod(assignment.c_str() + equals + 1, &end);
+  bool found = false;
+  if (end && *end == '\0' && end != assignment.c_str() + equals + 1) {
+    matching::ForEachLineMatchingOption(*options, [&](const char* field_name, auto& field) {
+      if (name != field_name) return;
+      field = static_cast<std::remove_reference_t<decltype(field)>>(value);
+      found = true;
+    });
+  }
+  if (!found) std::cerr << "plucker_line_bench: --set " << assignment << ": not NAME=NUMBER of a matching option\n";
+  return found;
+}
+
 int HouseBench(int argc, char** argv) {
   const std::string dir = Flag(argc, argv, "--data", std::string(PLUCKER_SHARED_DIR) + "/data/vgg/model_house");
   const int threads = std::atoi(Flag(argc, argv, "--threads", "2").c_str());
@@ -517,6 +541,9 @@ int HouseBench(int argc, char** argv) {
   if (Has(argc, argv, "--polarity")) options.map.matching.use_polarity = true;
   const std::string plane_angle = Flag(argc, argv, "--min-plane-angle", "");
   if (!plane_angle.empty()) options.map.matching.min_plane_angle_deg = std::atof(plane_angle.c_str());
+  for (int i = 2; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--set" && !SetMatchingOption(argv[i + 1], &options.map.matching)) return 2;
+  }
   std::printf(
       "min_plane_angle_deg %.2f, use_polarity %d, purity_outlier_px %.2f, purity_min_pull_px %.2f, "
       "purity_separation_px %.2f\n",
@@ -740,9 +767,11 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "house") return plucker::HouseBench(argc, argv);
   if (mode == "ablation") return plucker::Ablation(argc, argv);
-  std::cerr << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
-               "                          [--colmap-model DIR] [--no-colmap] [--work DIR] [--purity-outlier-px PX]\n"
-               "                          [--purity-min-pull-px PX] [--list-impure] [--list-missing] [--polarity]\n"
-               "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
+  std::cerr
+      << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
+         "                          [--colmap-model DIR] [--no-colmap] [--work DIR] [--purity-outlier-px PX]\n"
+         "                          [--purity-min-pull-px PX] [--list-impure] [--list-missing] [--trace-row ROW]\n"
+         "                          [--polarity] [--min-plane-angle DEG] [--set NAME=VALUE]...\n"
+         "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
   return 2;
 }
