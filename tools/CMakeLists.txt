@@ -40,7 +40,9 @@ endif()
 
 # Line mapping benchmarks (VGG house end to end vs COLMAP's SIFT, rule ablation); see tools/bench/lines/.
 if(TARGET plucker_steps AND TARGET plucker_opencv AND PLUCKER_BUILD_BENCHMARKS)
-  add_executable(plucker_line_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/lines/plucker_line_bench.cc)
+  add_executable(plucker_line_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/lines/plucker_line_bench.cc
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/bench/lines/house_run.cc
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/bench/lines/house_listings.cc)
   target_link_libraries(plucker_line_bench PRIVATE plucker_core ${PLUCKER_PLUGIN_LIBRARIES} plucker_warnings)
   target_compile_definitions(plucker_line_bench PRIVATE PLUCKER_SHARED_DIR="${PLUCKER_SHARED_DIR}")
 endif()
