@@ -81,6 +81,39 @@ std::set<colmap::image_t> AnnotatedImages(const House& house, const evaluation::
   return images;
 }
 
+// Why segments a (of v) and b (of w) are not a candidate: the first rule of FindEpipolarCandidates whose
+// removal (with the earlier ones removed too) makes them one.
+const char* CandidateRefusal(const matching::MatchingView& v, const matching::MatchingView& w, int a, int b,
+                             const matching::LineMatchingOptions& options) {
+  matching::LineMatchingOptions relaxed = options;
+  const std::vector<std::pair<const char*, std::function<void()>>> rules = {
+      {"epipolar overlap", [&] { relaxed.min_overlap = 0.0; }},
+      {"plane angle", [&] { relaxed.min_plane_angle_deg = 0.0; }},
+      {"depth", [&] {
+         relaxed.require_positive_depth = false;
+         relaxed.depth_range_factor = 0.0;
+       }}};
+  for (const auto& [name, relax] : rules) {
+    relax();
+    matching::CandidateStats ignored;
+    for (const auto& c : matching::FindEpipolarCandidates(v, w, relaxed, &ignored)) {
+      if (c.a == a && c.b == b) return name;
+    }
+  }
+  return "none of the rules (overlap, plane angle, depth)";
+}
+
+// The strongest candidate (MatchStrength) of segment k of the pair's first view (`by_a`) or second.
+const matching::LineCandidate* StrongestCandidate(const std::vector<matching::LineCandidate>& candidates, bool by_a,
+                                                  int k, const matching::LineMatchingOptions& options) {
+  const matching::LineCandidate* best = nullptr;
+  for (const auto& c : candidates) {
+    if ((by_a ? c.a : c.b) != k) continue;
+    if (!best || matching::MatchStrength(c, options) > matching::MatchStrength(*best, options)) best = &c;
+  }
+  return best;
+}
+
 }  // namespace
 
 // --list-impure: every judged track with a wrong member, member by member: its label, its distance from
@@ -282,15 +315,6 @@ void TraceRow(const House& house, const HouseRun& run, colmap::line3D_t row) {
         matching::FindEpipolarCandidates(views[v], views[w], setup.options, &stats);
     for (auto& c : candidates) matching::ScoreThirdViewSupport(views, support, setup.options, &c);
     const matching::PairMatches pair = matching::MatchImagePair(views, v, w, support, setup.options);
-    auto best_of = [&](bool by_a, int k) {
-      const matching::LineCandidate* best = nullptr;
-      for (const auto& c : candidates) {
-        if ((by_a ? c.a : c.b) != k) continue;
-        if (!best || matching::MatchStrength(c, setup.options) > matching::MatchStrength(*best, setup.options))
-          best = &c;
-      }
-      return best;
-    };
     for (const int a : in_v) {
       for (const int b : in_w) {
         std::printf("  %s seg %u - %s seg %u: ", run.map.images.at(views[v].image_id).name.c_str(),
@@ -299,34 +323,13 @@ void TraceRow(const House& house, const HouseRun& run, colmap::line3D_t row) {
         const matching::LineCandidate* c = nullptr;
         for (const auto& x : candidates) c = x.a == a && x.b == b ? &x : c;
         if (!c) {
-          // The first rule whose removal (the earlier ones removed too) makes them a candidate.
-          matching::LineMatchingOptions relaxed = setup.options;
-          const char* reason = "none of the rules (overlap, plane angle, depth)";
-          const std::vector<std::pair<const char*, std::function<void()>>> rules = {
-              {"epipolar overlap", [&] { relaxed.min_overlap = 0.0; }},
-              {"plane angle", [&] { relaxed.min_plane_angle_deg = 0.0; }},
-              {"depth", [&] {
-                 relaxed.require_positive_depth = false;
-                 relaxed.depth_range_factor = 0.0;
-               }}};
-          for (const auto& [name, relax] : rules) {
-            relax();
-            matching::CandidateStats ignored;
-            bool found = false;
-            for (const auto& x : matching::FindEpipolarCandidates(views[v], views[w], relaxed, &ignored))
-              found |= x.a == a && x.b == b;
-            if (found) {
-              reason = name;
-              break;
-            }
-          }
-          std::printf("not a candidate (%s)\n", reason);
+          std::printf("not a candidate (%s)\n", CandidateRefusal(views[v], views[w], a, b, setup.options));
           continue;
         }
         bool accepted = false;
         for (const auto& x : pair.accepted) accepted |= x.a == a && x.b == b;
-        const matching::LineCandidate* ba = best_of(true, a);
-        const matching::LineCandidate* bb = best_of(false, b);
+        const matching::LineCandidate* ba = StrongestCandidate(candidates, true, a, setup.options);
+        const matching::LineCandidate* bb = StrongestCandidate(candidates, false, b, setup.options);
         std::printf(
             "overlap %.2f, plane angle %.1f deg, support %d views (%.2f), LBD %d, strength %.3f; best of the first: "
             "seg %u (line %d, %.3f), of the second: seg %u (line %d, %.3f)%s\n",
