@@ -32,26 +32,20 @@ double SegmentLineDistance(const colmap::Reconstruction& model, const colmap::Li
                   std::abs(l.dot(model::ToPinholeImage(camera, s.p2).homogeneous())));
 }
 
-// The judge's rules (line_track_scoring.h), for the listings: a segment's label (-1: none), a track's
-// majority label (ties: the smaller; -1 when no member is labelled), and a member's distance (px) from
-// a label's VGG line; a member is correct with the label or within kCorrectPx of that line.
-constexpr double kCorrectPx = 3.0;
+// The judge (line_track_scoring.h) for the listings: a segment's label (-1: none) and a member's distance
+// (px) from a label's VGG line, for printing; JudgeTrack says which members are correct.
+const evaluation::TrackScoringOptions kJudge;
 
 int LabelOf(const HouseRun& run, const colmap::LineSegment2D& s) {
   const auto found = run.labels.label.find({s.image_id, s.segment_id});
   return found == run.labels.label.end() ? -1 : found->second;
 }
 
-int MajorityLabel(const HouseRun& run, const std::vector<const colmap::LineSegment2D*>& judged_members) {
-  std::map<int, int> votes;
-  for (const auto* s : judged_members) {
-    if (LabelOf(run, *s) >= 0) ++votes[LabelOf(run, *s)];
-  }
-  int majority = -1;
-  for (const auto& [label, count] : votes) {
-    if (majority < 0 || count > votes[majority]) majority = label;
-  }
-  return majority;
+// A track of run.judged from its members.
+evaluation::TrackJudgement Judge(const HouseRun& run, const std::vector<const colmap::LineSegment2D*>& members) {
+  std::vector<colmap::LineTrackElement> track;
+  for (const auto* s : members) track.push_back({s->image_id, s->segment_id});
+  return evaluation::JudgeTrack(run.judged, run.labels, track, kJudge);
 }
 
 double DistanceFromLabel(const HouseRun& run, const colmap::LineSegment2D& s, int label) {
@@ -151,7 +145,8 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
   for (const auto& [id, members] : tracks) {
     std::vector<const colmap::LineSegment2D*> judged_members;
     for (const auto& m : members) judged_members.push_back(&m.second);
-    const int majority = MajorityLabel(run, judged_members);
+    const evaluation::TrackJudgement judgement = Judge(run, judged_members);
+    const int majority = judgement.majority;
     if (majority < 0) continue;
     const auto line = run.map.lines3D.find(id);
     std::vector<matching::TrackNode> nodes;
@@ -164,9 +159,9 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
         matching::TriangulateTrackLine(views, nodes, &all) && matching::TrackExtent(views, nodes, all, &X1, &X2);
     if (oriented) matching::OrientTrackExtent(views, nodes, &X1, &X2);
     std::string rows;
-    bool pure = true;
     const std::set<colmap::image_t> annotated = AnnotatedImages(house, run.labels, majority);
-    for (const auto& [own, s] : members) {
+    for (size_t i = 0; i < members.size(); ++i) {
+      const auto& [own, s] = members[i];
       const double to_label = DistanceFromLabel(run, s, majority);
       const double to_own = line == run.map.lines3D.end() ? -1.0 : SegmentLineDistance(run.map, own, line->second.line);
       const matching::TrackNode node = node_of(own);
@@ -182,8 +177,7 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
       const matching::MatchingView& view = views[node.view];
       const bool against = oriented && view.Depth(X1) > 0.0 && view.Depth(X2) > 0.0 &&
                            !matching::ProjectsAlongSegment(view, view.segments[node.segment], X1, X2);
-      const bool correct = LabelOf(run, s) == majority || to_label <= kCorrectPx;
-      pure &= correct;
+      const bool correct = judgement.correct[i];
       ++(correct ? correct_members : wrong_members);
       if (against) ++(correct ? correct_against : wrong_against);
       const bool unannotated = annotated.count(s.image_id) == 0;
@@ -198,7 +192,7 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
           LabelOf(run, s), to_label, majority, unannotated ? " (not annotated in this view)" : "", to_own, loo);
       rows += row;
     }
-    if (!pure)
+    if (!judgement.Pure())
       std::printf("track %llu (majority line %d):\n%s", static_cast<unsigned long long>(id), majority, rows.c_str());
   }
   std::printf("orientation against the track's ('-'): %d of %d correct members, %d of %d wrong ones\n", correct_against,
@@ -215,12 +209,13 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
   std::sort(labelled_distances.begin(), labelled_distances.end());
   const size_t n = labelled_distances.size();
   if (n > 0) {
-    const long over =
-        std::count_if(labelled_distances.begin(), labelled_distances.end(), [](double d) { return d > kCorrectPx; });
+    const long over = std::count_if(labelled_distances.begin(), labelled_distances.end(),
+                                    [](double d) { return d > kJudge.correct_distance_px; });
     std::printf(
         "members carrying their track's label, px from that VGG line's projection: median %.2f, 90th percentile "
-        "%.2f, max %.2f; %ld of %zu beyond 3 px\n",
-        labelled_distances[n / 2], labelled_distances[(9 * n) / 10], labelled_distances[n - 1], over, n);
+        "%.2f, max %.2f; %ld of %zu beyond %.0f px\n",
+        labelled_distances[n / 2], labelled_distances[(9 * n) / 10], labelled_distances[n - 1], over, n,
+        kJudge.correct_distance_px);
   }
 }
 
@@ -243,19 +238,19 @@ void ListMissingLines(const House& house, const HouseRun& run) {
   for (const auto& [id, members] : tracks) {
     TrackFacts& f = facts[id];
     for (const auto* s : members) f.images.insert(s->image_id);
-    f.majority = MajorityLabel(run, members);
-    if (f.majority < 0) continue;
-    for (const auto* s : members)
-      f.pure &= LabelOf(run, *s) == f.majority || DistanceFromLabel(run, *s, f.majority) <= kCorrectPx;
+    const evaluation::TrackJudgement judgement = Judge(run, members);
+    f.majority = judgement.majority;
+    f.pure = judgement.Pure();
   }
   // Per label: its labelled segments by image.
   std::map<int, std::map<colmap::image_t, std::vector<const colmap::LineSegment2D*>>> by_label;
   for (const auto& [key, label] : run.labels.label)
     by_label[label][key.first].push_back(&run.judged.segments2D.at(key));
   for (const auto& [label, images] : by_label) {
-    if (images.size() < 3) continue;
+    if (static_cast<int>(images.size()) < kJudge.min_track_views) continue;
     bool pure_majority = false;
-    for (const auto& [id, f] : facts) pure_majority |= f.majority == label && f.pure && f.images.size() >= 3;
+    for (const auto& [id, f] : facts)
+      pure_majority |= f.majority == label && f.pure && static_cast<int>(f.images.size()) >= kJudge.min_track_views;
     if (pure_majority) continue;
     std::string rows;
     for (const colmap::line3D_t row : ReferenceRows(house, run.labels, label)) rows += " " + std::to_string(row);

@@ -51,6 +51,35 @@ std::string TrackScore::Summary() const {
   return buffer;
 }
 
+bool TrackJudgement::Pure() const {
+  for (const char c : correct) {
+    if (!c) return false;
+  }
+  return true;
+}
+
+TrackJudgement JudgeTrack(const colmap::Reconstruction& model, const SegmentLabels& labels,
+                          const std::vector<colmap::LineTrackElement>& track, const TrackScoringOptions& options) {
+  TrackJudgement judgement;
+  std::map<int, int> votes;
+  for (const colmap::LineTrackElement& e : track) {
+    const int label = LabelOf(labels, {e.image_id, e.segment_id});
+    if (label >= 0) ++votes[label];
+  }
+  if (votes.empty()) return judgement;
+  int majority = votes.begin()->first;
+  for (const auto& [label, count] : votes) {
+    if (count > votes[majority]) majority = label;
+  }
+  judgement.majority = majority;
+  for (const colmap::LineTrackElement& e : track) {
+    const Key key{e.image_id, e.segment_id};
+    judgement.correct.push_back(LabelOf(labels, key) == majority ||
+                                NearLabelLine(model, labels, majority, key, options.correct_distance_px));
+  }
+  return judgement;
+}
+
 TrackScore ScoreLineTracks(const colmap::Reconstruction& model, const SegmentLabels& labels,
                            const colmap::LineMatches* matches, const TrackScoringOptions& options) {
   TrackScore score;
@@ -58,30 +87,15 @@ TrackScore ScoreLineTracks(const colmap::Reconstruction& model, const SegmentLab
   std::map<int, int> tracks_per_label;
   for (const auto& [id, track] : model::LineTracksFromSegments(model)) {
     ++score.tracks;
-    std::map<int, int> votes;
+    const TrackJudgement judgement = JudgeTrack(model, labels, track, options);
+    if (judgement.majority < 0) continue;
+    const int majority = judgement.majority;
     std::set<colmap::image_t> images;
-    for (const colmap::LineTrackElement& e : track) {
-      images.insert(e.image_id);
-      const int label = LabelOf(labels, {e.image_id, e.segment_id});
-      if (label >= 0) ++votes[label];
-    }
-    if (votes.empty()) continue;
-    int majority = votes.begin()->first;
-    for (const auto& [label, count] : votes) {
-      if (count > votes[majority]) majority = label;
-    }
+    for (const colmap::LineTrackElement& e : track) images.insert(e.image_id);
     ++score.judged_tracks;
-    bool pure = true;
-    for (const colmap::LineTrackElement& e : track) {
-      const Key key{e.image_id, e.segment_id};
-      ++score.judged_members;
-      if (LabelOf(labels, key) == majority ||
-          NearLabelLine(model, labels, majority, key, options.correct_distance_px)) {
-        ++score.correct_members;
-      } else {
-        pure = false;
-      }
-    }
+    score.judged_members += static_cast<long long>(track.size());
+    for (const char correct : judgement.correct) score.correct_members += correct;
+    const bool pure = judgement.Pure();
     score.pure_tracks += pure;
     if (static_cast<int>(images.size()) >= options.min_track_views) {
       recovered.insert(majority);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "plucker/colmap/scene/line_match.h"
 #include "plucker/colmap/scene/reconstruction.h"
@@ -53,6 +54,16 @@ struct TrackScoringOptions {
   double correct_distance_px = 3.0;
   int min_track_views = 3;
 };
+
+// One track (elements of `model`) judged by the rules above: its majority label (-1 when no member is
+// labelled: the track is not judged) and, per element in the track's order, whether it is correct.
+struct TrackJudgement {
+  int majority = -1;
+  std::vector<char> correct;
+  bool Pure() const;
+};
+TrackJudgement JudgeTrack(const colmap::Reconstruction& model, const SegmentLabels& labels,
+                          const std::vector<colmap::LineTrackElement>& track, const TrackScoringOptions& options = {});
 
 TrackScore ScoreLineTracks(const colmap::Reconstruction& model, const SegmentLabels& labels,
                            const colmap::LineMatches* matches = nullptr, const TrackScoringOptions& options = {});
