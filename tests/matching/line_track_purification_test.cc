@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "support/line_matching_scenes.h"
@@ -95,6 +96,87 @@ TEST(LineTrackPurificationTest, AWrongMemberLeavesAndMovesToTheTrackItLiesOn) {
   PurifyLineTracks(f.views, f.neighbors, off, &kept, &none);
   EXPECT_EQ(none.outliers_removed + none.ambiguous_removed, 0);
   EXPECT_EQ(kept, mixed);
+}
+
+// The far-miss test: in a track of min_track_views + 1 views, where the ordinary test does not act, a
+// segment of line B in place of A's member of one view leaves (and goes back to B); a true member moved
+// across itself by less than purity_far_outlier_px stays. The parallel-neighbour test is off, so that
+// only the leave-one-out test acts.
+TEST(LineTrackPurificationTest, AFarMissLeavesATrackOfFewViews) {
+  const PurificationFixture f;
+  std::vector<std::vector<TrackNode>> tracks = f.TrueTracks(6);
+  ASSERT_GE(tracks.size(), 2u);
+  LineMatchingOptions options;
+  options.purity_separation_px = 0.0;
+  const int min_views = options.min_track_views;
+  std::vector<TrackNode>& a = tracks[0];
+  std::vector<TrackNode>& b = tracks[1];
+  const colmap::Line3D& line_a = f.sim.lines.at(
+      f.sim.truth.at({f.views[a[0].view].image_id, f.views[a[0].view].segments[a[0].segment].segment_id}));
+  // A wrong member from a view that both tracks see; A keeps that view and min_views others.
+  TrackNode wrong{-1, -1};
+  for (const TrackNode& n : b) {
+    if (std::any_of(a.begin(), a.end(), [&](const TrackNode& m) { return m.view == n.view; })) wrong = n;
+  }
+  ASSERT_GE(wrong.view, 0);
+  std::vector<TrackNode> kept;
+  int other_views = 0;
+  for (const TrackNode& n : a) {
+    if (n.view != wrong.view && other_views < min_views) {
+      kept.push_back(n);
+      ++other_views;
+    }
+  }
+  ASSERT_EQ(other_views, min_views);
+  a = kept;
+  const std::vector<std::vector<TrackNode>> expected = tracks;  // A of min_views views, B whole
+  b.erase(std::find(b.begin(), b.end(), wrong));
+  a.insert(std::upper_bound(a.begin(), a.end(), wrong), wrong);
+  ASSERT_EQ(CountTrackViews(a), min_views + 1);
+  // Independently: A's true line (the simulation's) misses the wrong member by more than the far gate.
+  ASSERT_GT(MaxTrackResidual(f.views, {wrong}, line_a.line), options.purity_far_outlier_px);
+  const std::vector<std::vector<TrackNode>> mixed = tracks;
+
+  std::vector<std::vector<TrackNode>> purified = mixed;
+  TrackPurificationStats stats;
+  PurifyLineTracks(f.views, f.neighbors, options, &purified, &stats);
+  EXPECT_EQ(stats.outliers_removed, 1);
+  EXPECT_EQ(stats.outliers_moved, 1);
+  EXPECT_EQ(purified, expected);
+
+  // Without the far-miss test the ordinary one leaves a track of min_views + 1 views alone.
+  LineMatchingOptions no_far = options;
+  no_far.purity_far_outlier_px = 0.0;
+  std::vector<std::vector<TrackNode>> left = mixed;
+  TrackPurificationStats none;
+  PurifyLineTracks(f.views, f.neighbors, no_far, &left, &none);
+  EXPECT_EQ(none.outliers_removed, 0);
+  EXPECT_EQ(left, mixed);
+}
+
+TEST(LineTrackPurificationTest, AMissBetweenTheGatesStaysInATrackOfFewViews) {
+  PurificationFixture f;
+  std::vector<std::vector<TrackNode>> tracks = f.TrueTracks(6);
+  ASSERT_FALSE(tracks.empty());
+  LineMatchingOptions options;
+  options.purity_separation_px = 0.0;
+  std::vector<TrackNode> a(tracks[0].begin(), tracks[0].begin() + options.min_track_views + 1);
+  ASSERT_EQ(CountTrackViews(a), options.min_track_views + 1);
+  // One member moved 2 px across itself: between purity_outlier_px (1.5) and purity_far_outlier_px (3).
+  const TrackNode moved = a.back();
+  MatchingSegment& s = f.views[moved.view].segments[moved.segment];
+  const Eigen::Vector2d shift = 2.0 * Eigen::Vector2d(-s.direction.y(), s.direction.x());
+  s.x1 += shift;
+  s.x2 += shift;
+  s.line = s.x1.homogeneous().cross(s.x2.homogeneous());
+  s.line /= s.line.head<2>().norm();
+  ASSERT_GT(2.0, options.purity_outlier_px);
+  ASSERT_LT(2.0, options.purity_far_outlier_px);
+  std::vector<std::vector<TrackNode>> purified{a};
+  TrackPurificationStats stats;
+  PurifyLineTracks(f.views, f.neighbors, options, &purified, &stats);
+  EXPECT_EQ(stats.outliers_removed, 0);
+  EXPECT_EQ(purified[0], a);
 }
 
 // A parallel twin: in one view a new segment 1 px beside a member of track B, put into track A. With the

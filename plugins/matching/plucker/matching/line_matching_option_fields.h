@@ -47,6 +47,7 @@ constexpr void ForEachLineMatchingOption(Options& o, Visit&& visit) {
   visit("complete_tracks", o.complete_tracks);
   visit("purity_outlier_px", o.purity_outlier_px);
   visit("purity_min_pull_px", o.purity_min_pull_px);
+  visit("purity_far_outlier_px", o.purity_far_outlier_px);
   visit("purity_separation_px", o.purity_separation_px);
   visit("adapt_to_model_accuracy", o.adapt_to_model_accuracy);
   visit("reference_point_error_px", o.reference_point_error_px);

@@ -98,16 +98,19 @@ struct LineMatchingOptions {
   // Last pass (line_track_purification.h): a member that the line of its track's other views misses by
   // more than purity_outlier_px leaves (0: no test) if that line, fitted without it, fits the other views
   // better by at least purity_min_pull_px (their largest residual, against the line of all members;
-  // negative: no such condition); a member within purity_separation_px of another track's line (a
-  // parallel edge) leaves (0: no test).
+  // negative: no such condition); one it misses by more than purity_far_outlier_px leaves whether or not
+  // it pulls, down to min_track_views views (0: no such test); a member within purity_separation_px of
+  // another track's line (a parallel edge) leaves (0: no test).
   double purity_outlier_px = 1.5;
   double purity_min_pull_px = 0.1;
+  double purity_far_outlier_px = 3.0;
   double purity_separation_px = 3.0;
 
   // ---- Model accuracy (model_accuracy.h)
   // The gates that compare a 3D line with a 2D segment (support_distance_px, max_track_reprojection_px,
-  // purity_outlier_px, purity_separation_px) widen by max(1, e / reference_point_error_px) on a model
-  // whose cameras fit their points to a median error e worse than that.
+  // purity_outlier_px, purity_far_outlier_px, purity_separation_px) widen by
+  // max(1, e / reference_point_error_px) on a model whose cameras fit their points to a median error e
+  // worse than that.
   bool adapt_to_model_accuracy = true;
   double reference_point_error_px = 0.5;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -33,40 +34,58 @@ double Pull(const std::vector<MatchingView>& views, const std::vector<TrackNode>
   return MaxTrackResidual(views, others, all) - MaxTrackResidual(views, others, without);
 }
 
+// The members of `in_view` that `line` misses by more than `gate`.
+std::vector<TrackNode> OffLine(const std::vector<MatchingView>& views, const std::vector<TrackNode>& in_view,
+                               const PluckerLine& line, double gate) {
+  std::vector<TrackNode> off;
+  for (const TrackNode& n : in_view) {
+    if (MaxTrackResidual(views, {n}, line) > gate) off.push_back(n);
+  }
+  return off;
+}
+
 // Test 1 on one track: removes, worst view first, the members that the line of the other views misses
 // by more than `options.purity_outlier_px` and that pull the track's line (Pull at least
-// purity_min_pull_px); appends them to `removed`.
+// purity_min_pull_px), or that it misses by more than purity_far_outlier_px; appends them to `removed`.
 void RemoveInconsistentMembers(const std::vector<MatchingView>& views, const LineMatchingOptions& options,
                                std::vector<TrackNode>* track, std::vector<TrackNode>* removed) {
   const double gate = options.purity_outlier_px;
+  const double far_gate = options.purity_far_outlier_px > 0.0 ? std::max(gate, options.purity_far_outlier_px)
+                                                              : std::numeric_limits<double>::infinity();
   std::vector<TrackNode> in_view, others;
   // Down to min_views + 1 views, not min_views: the refinement's outlier drop (steps/line_map.h) may
   // still take one view, and a track left at the minimum would then be dissolved (measured on the house:
-  // three lines of the map lost on COLMAP's cameras, none gained in purity).
-  while (CountTrackViews(*track) > options.min_track_views + 1) {
+  // three lines of the map lost on COLMAP's cameras, none gained in purity). A far miss leaves down to
+  // min_views.
+  while (CountTrackViews(*track) > options.min_track_views) {
+    const bool ordinary = CountTrackViews(*track) > options.min_track_views + 1;
     PluckerLine all;
     const bool pull_test = options.purity_min_pull_px >= 0.0 && TriangulateTrackLine(views, *track, &all);
-    double worst = gate;
-    std::vector<TrackNode> worst_members;
+    double worst = 0.0, best_rest = std::numeric_limits<double>::infinity();
+    std::vector<TrackNode> worst_members, far_members;
     for (size_t k = 0; k < track->size(); ++k) {
       const int view = (*track)[k].view;
       if (k > 0 && (*track)[k - 1].view == view) continue;  // members are sorted: one test per view
       SplitByView(*track, view, &in_view, &others);
       PluckerLine line;
       if (CountTrackViews(others) < 2 || !TriangulateTrackLine(views, others, &line)) continue;
+      double miss = 0.0;
+      for (const TrackNode& n : in_view) miss = std::max(miss, MaxTrackResidual(views, {n}, line));
+      // The far test takes the view whose removal leaves the others agreeing best, if its miss is far: in
+      // a track of four views one wrong member bends the line of every three that include it, so that
+      // true members miss that line by more than the wrong one misses the true members' line.
+      const double rest = MaxTrackResidual(views, others, line);
+      if (rest < best_rest) {
+        best_rest = rest;
+        far_members = miss > far_gate ? OffLine(views, in_view, line, gate) : std::vector<TrackNode>();
+      }
+      if (!(miss > gate)) continue;
+      if (!ordinary || miss <= worst) continue;
       if (pull_test && Pull(views, others, all, line) < options.purity_min_pull_px) continue;
-      std::vector<TrackNode> bad;
-      double view_worst = 0.0;
-      for (const TrackNode& n : in_view) {
-        const double residual = MaxTrackResidual(views, {n}, line);
-        if (residual > gate) bad.push_back(n);
-        view_worst = std::max(view_worst, residual);
-      }
-      if (view_worst > worst) {
-        worst = view_worst;
-        worst_members = bad;
-      }
+      worst = miss;
+      worst_members = OffLine(views, in_view, line, gate);
     }
+    if (worst_members.empty()) worst_members = far_members;
     if (worst_members.empty()) return;
     for (const TrackNode& n : worst_members) {
       track->erase(std::lower_bound(track->begin(), track->end(), n));

@@ -25,6 +25,7 @@ LineMatchingOptions ScaleGates(const LineMatchingOptions& options, double scale)
   scaled.support_distance_px *= scale;
   scaled.max_track_reprojection_px *= scale;
   scaled.purity_outlier_px *= scale;
+  scaled.purity_far_outlier_px *= scale;
   scaled.purity_separation_px *= scale;
   return scaled;
 }
