@@ -10,7 +10,7 @@ errors to B's over the samples (median, range, in how many A is better). The spr
 how far the reference's own sampling moves the verdict.
 
     house_reference_bootstrap.py --vgg DIR/model_house --work DIR --estimate h=DIR --estimate g=DIR
-                                 [--samples 30] [--ratio g/h] [--colmap colmap]
+                                 [--samples 30] [--ratio g/h] [--colmap colmap] [--model RADIAL]
 """
 
 import argparse
@@ -25,10 +25,10 @@ import compare_cameras
 import vgg_readjusted_reference
 
 
-def adjust(colmap, vgg, folder, seed):
+def adjust(colmap, vgg, folder, seed, model):
     """The re-adjusted reference of one sample (seed None: every track) in folder/out."""
     shutil.rmtree(folder, ignore_errors=True)
-    vgg_readjusted_reference.write_model(vgg, os.path.join(folder, "in"), seed)
+    vgg_readjusted_reference.write_model(vgg, os.path.join(folder, "in"), seed, model)
     os.makedirs(os.path.join(folder, "out"))
     log = os.path.join(folder, "bundle_adjuster.log")
     with open(log, "w") as f:
@@ -49,6 +49,8 @@ def main():
     parser.add_argument("--samples", type=int, default=30)
     parser.add_argument("--ratio", action="append", default=[], help="A/B: A's errors over B's")
     parser.add_argument("--colmap", default="colmap")
+    parser.add_argument("--model", default="SIMPLE_RADIAL", choices=["SIMPLE_RADIAL", "RADIAL"],
+                        help="the reference's camera model")
     args = parser.parse_args()
     estimates = {}
     for e in args.estimate:
@@ -58,7 +60,7 @@ def main():
     results = []  # per sample: {name: (centre RMS, rotation RMS)}
     for seed in [None] + list(range(1, args.samples + 1)):
         label = "all" if seed is None else "s%d" % seed
-        reference = adjust(args.colmap, args.vgg, os.path.join(args.work, label), seed)
+        reference = adjust(args.colmap, args.vgg, os.path.join(args.work, label), seed, args.model)
         camera = list(reference.cameras.values())[0]
         errors = {}
         for name, estimate in estimates.items():
@@ -66,8 +68,8 @@ def main():
             errors[name] = (report["center"]["rms"], report["rotation_deg"]["rms"])
         if seed is not None:
             results.append(errors)
-        print("%-4s f %.1f cx %.1f cy %.1f k %.3f | %s" % (
-            label, *camera.params[:4], " ".join("%s %.5f / %.3f°" % (n, *errors[n]) for n in estimates)), flush=True)
+        print("%-4s f %.1f cx %.1f cy %.1f k %s | %s" % (
+            label, *camera.params[:3], " ".join("%.3f" % k for k in camera.params[3:]), " ".join("%s %.5f / %.3f°" % (n, *errors[n]) for n in estimates)), flush=True)
 
     for ratio in args.ratio:
         a, _, b = ratio.partition("/")

@@ -14,6 +14,9 @@
 # WORK/results.md and WORK/results.csv; docs/ceres.md has the results. Configuration l, the peer,
 # runs LIMAP 2.0's point + line adjuster (limap_hybrid_ba.py) on f's map with a Python that has
 # pylimap (--limap-python, default WORK/limap-venv/bin/python; skipped, and said so, without one).
+# The house's outputs are judged a second time, against VGG's corner tracks re-adjusted by COLMAP under
+# one SIMPLE_RADIAL camera and 30 bootstrap samples of them (house_reference_bootstrap.py), in
+# WORK/model_house/second_reference.txt.
 set -euo pipefail
 # The whole script is one brace group, so bash reads it all before running it: editing this file
 # during a (long) run does not change what the run does.
@@ -149,6 +152,27 @@ build_reference() {
   esac
 }
 
+# The house's second reference (docs/ceres.md): VGG's corner tracks re-adjusted under one
+# SIMPLE_RADIAL camera, and 30 bootstrap samples of them; every kept output judged against each, with
+# g against h when both ran. Written to WORK/model_house/second_reference.txt.
+second_reference() {
+  local estimates=() run
+  for run in "$RUNS"/*/; do
+    [[ -d "$run/out" ]] && estimates+=(--estimate "$(basename "$run" | cut -d_ -f1)=$run/out")
+  done
+  [[ ${#estimates[@]} -eq 0 ]] && return 0
+  local ratio=()
+  [[ -d "$RUNS/g_run_images/out" && -d "$RUNS/h_run_no_images/out" ]] && ratio=(--ratio g/h)
+  if "$PY" "$HERE/house_reference_bootstrap.py" --vgg "$SHARED/data/vgg/model_house" \
+      --work "$SCENE_DIR/second_reference" --samples 30 "${estimates[@]}" "${ratio[@]}" \
+      > "$SCENE_DIR/second_reference.txt" 2>&1; then
+    say "$SCENE: judged by VGG's re-adjusted corner tracks too ($SCENE_DIR/second_reference.txt):"
+    grep -E '^(all|g/h)' "$SCENE_DIR/second_reference.txt" | sed 's/^/    /'
+  else
+    say "$SCENE: the second reference failed (log $SCENE_DIR/second_reference.txt)"
+  fi
+}
+
 # --- 3. the configurations ----------------------------------------------------------------------
 # run_repeated NAME STEP COMMAND...: COMMAND with OUT standing for the output folder, REPEATS times;
 # the first output is kept as runs/NAME/STEP, the later ones are removed after their time is taken.
@@ -271,6 +295,7 @@ for SCENE in "${scene_list[@]}"; do
     done
   done
   echo "$REFERENCE" > "$SCENE_DIR/reference_path"
+  if [[ "$SCENE" == model_house ]]; then second_reference; fi
   done_scenes+=("$SCENE")
 done
 

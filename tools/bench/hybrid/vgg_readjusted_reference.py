@@ -20,7 +20,7 @@ that explain VGG's hand-checked correspondences under the lens model the images 
 correspondences share nothing with SIFT, COLMAP's matcher or plucker's line maps; what the reference
 shares with the estimates is the camera model (SIMPLE_RADIAL) and the images.
 
-    vgg_readjusted_reference.py --vgg DIR/model_house --output DIR [--resample SEED]
+    vgg_readjusted_reference.py --vgg DIR/model_house --output DIR [--resample SEED] [--model RADIAL]
 
 `--resample SEED` draws the 672 tracks with replacement (a bootstrap sample; a track drawn twice
 becomes two points): the spread of the adjusted cameras over such samples is how far the reference's
@@ -71,7 +71,7 @@ def read_cameras(vgg, names):
     return cameras, mirror
 
 
-def write_model(vgg, output, resample=None):
+def write_model(vgg, output, resample=None, model="SIMPLE_RADIAL"):
     """Writes the starting model to `output`; returns (images, points, observations, mirrored, f)."""
     names = ["house.%03d" % i for i in range(10)]
     cameras, mirror = read_cameras(vgg, names)
@@ -102,8 +102,9 @@ def write_model(vgg, output, resample=None):
     os.makedirs(output, exist_ok=True)
     focal = float(np.mean([0.5 * (K[0, 0] + K[1, 1]) for K, _, _ in cameras]))
     with open(os.path.join(output, "cameras.txt"), "w") as f:
-        f.write("# VGG's corner tracks under one SIMPLE_RADIAL camera (starting values)\n")
-        f.write("1 SIMPLE_RADIAL %d %d %.6f %.6f %.6f 0\n" % (WIDTH, HEIGHT, focal, WIDTH / 2, HEIGHT / 2))
+        f.write("# VGG's corner tracks under one %s camera (starting values)\n" % model)
+        extra = {"SIMPLE_RADIAL": " 0", "RADIAL": " 0 0"}[model]
+        f.write("1 %s %d %d %.6f %.6f %.6f%s\n" % (model, WIDTH, HEIGHT, focal, WIDTH / 2, HEIGHT / 2, extra))
     with open(os.path.join(output, "images.txt"), "w") as f:
         for i, (name, (K, R, t)) in enumerate(zip(names, cameras)):
             q = colmap_model.rotation_to_quaternion(R)
@@ -123,8 +124,10 @@ def main():
     parser.add_argument("--vgg", required=True, help="VGG's model_house folder (2D/, 3D/)")
     parser.add_argument("--output", required=True, help="folder for the COLMAP text model (created)")
     parser.add_argument("--resample", type=int, help="seed of a bootstrap sample of the tracks")
+    parser.add_argument("--model", default="SIMPLE_RADIAL", choices=["SIMPLE_RADIAL", "RADIAL"],
+                        help="the camera model of the re-adjustment (RADIAL: k1 and k2)")
     args = parser.parse_args()
-    summary = write_model(args.vgg, args.output, args.resample)
+    summary = write_model(args.vgg, args.output, args.resample, args.model)
     print("vgg_readjusted_reference: %d images, %d points, %d observations, mirrored %s, start f %.1f px" % summary)
 
 
