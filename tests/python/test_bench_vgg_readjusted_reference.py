@@ -38,7 +38,8 @@ def _synthetic_vgg(root, rng, mirrored):
         x = (K @ (R @ points.T + t[:, None])).T
         corners = x[:, :2] / x[:, 2:]
         order = rng.permutation(len(points))
-        np.savetxt(root / "2D" / ("house.%03d.corners" % i), corners[order])
+        # VGG writes pixels with the first pixel centre at (0, 0), half a pixel off COLMAP's
+        np.savetxt(root / "2D" / ("house.%03d.corners" % i), corners[order] - 0.5)
         position = np.argsort(order)
         for p in range(len(points)):
             rows[p].append("-1" if (p + i) % 4 == 0 else ("*" if (p + i) % 7 == 0 else str(position[p])))

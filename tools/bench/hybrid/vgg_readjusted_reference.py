@@ -36,6 +36,8 @@ import numpy as np
 import colmap_model
 
 WIDTH, HEIGHT = 768, 576
+# VGG's first pixel centre is at (0, 0), COLMAP's at (0.5, 0.5) (plugins/vgg/plucker/vgg/vgg_import.h).
+VGG_TO_COLMAP_PIXELS = 0.5
 
 
 def rq(A):
@@ -75,7 +77,8 @@ def write_model(vgg, output, resample=None, model="SIMPLE_RADIAL"):
     """Writes the starting model to `output`; returns (images, points, observations, mirrored, f)."""
     names = ["house.%03d" % i for i in range(10)]
     cameras, mirror = read_cameras(vgg, names)
-    corners = [np.array(read_rows(os.path.join(vgg, "2D", n + ".corners")), dtype=float)[:, :2] for n in names]
+    corners = [np.array(read_rows(os.path.join(vgg, "2D", n + ".corners")), dtype=float)[:, :2] + VGG_TO_COLMAP_PIXELS
+               for n in names]
     tracks = read_rows(os.path.join(vgg, "2D", "house.nview-corners"))
     points = np.array(read_rows(os.path.join(vgg, "3D", "house.p3d")), dtype=float)
     if len(tracks) != len(points):
