@@ -90,3 +90,27 @@ def test_a_resample_draws_tracks_with_replacement(tmp_path):
     assert read("a") == read("b") and read("a") != read("c")
     xyz = np.loadtxt(tmp_path / "a" / "points3D.txt", usecols=(1, 2, 3))
     assert len(np.unique(xyz, axis=0)) < len(xyz)  # some track drawn twice
+
+
+def test_line_tracks_keep_vgg_s_rows_and_duplicates(tmp_path):
+    (tmp_path / "2D").mkdir()
+    for i in range(10):
+        # three segments per view, VGG's pixels (the first pixel centre at (0, 0)), two extra columns
+        np.savetxt(tmp_path / "2D" / ("house.%03d.lines" % i),
+                   [[10.0 * k, i, 10.0 * k + 5, i + 50, 1.0, 2.0] for k in range(3)])
+    rows = [["0"] * 10, ["1", "-1"] + ["1"] * 8, ["0"] + ["*"] * 9]  # row 3 reuses row 1's segment in view 0
+    with open(tmp_path / "2D" / "house.nview-lines", "w") as f:
+        f.write("\n".join(" ".join(r) for r in rows) + "\n")
+    (tmp_path / "model").mkdir()
+    written, tracks = reference.write_line_tracks(str(tmp_path), str(tmp_path / "model"))
+    assert (written, tracks) == (31, 3)
+    got = {}
+    for line in (tmp_path / "model" / "lines2D.txt").read_text().splitlines():
+        if line.startswith("#"):
+            continue
+        image, segment, x1, y1, x2, y2, track = line.split()
+        got[(int(image), int(segment))] = (float(x1), float(y1), int(track))
+    assert got[(1, 0)] == (0.5, 0.5, 1) and got[(1, 1)][2] == 2 and got[(1, 2)][2] == -1
+    assert got[(2, 1)][2] == -1  # row 2 has -1 in view 1
+    assert got[(1, 10000)] == (0.5, 0.5, 3)  # the duplicate: the same segment, a new id, the other row
+    assert sum(1 for t in got.values() if t[2] == 1) == 10

@@ -21,6 +21,11 @@ correspondences share nothing with SIFT, COLMAP's matcher or plucker's line maps
 shares with the estimates is the camera model (SIMPLE_RADIAL) and the images.
 
     vgg_readjusted_reference.py --vgg DIR/model_house --output DIR [--resample SEED] [--model RADIAL]
+    vgg_readjusted_reference.py --vgg DIR/model_house --output MODEL --line-tracks
+
+`--line-tracks` adds VGG's annotated segments and line tracks to a text model of the house, so that
+`plucker triangulate` gives VGG's lines under the adjusted cameras: a judge of line tracks built like
+VGG's but with a lens-aware camera (plucker_line_bench house --judge).
 
 `--resample SEED` draws the 672 tracks with replacement (a bootstrap sample; a track drawn twice
 becomes two points): the spread of the adjusted cameras over such samples is how far the reference's
@@ -122,6 +127,41 @@ def write_model(vgg, output, resample=None, model="SIMPLE_RADIAL"):
     return len(names), len(point_tracks), sum(len(o) for o in observations), mirror, focal
 
 
+def write_line_tracks(vgg, model_dir):
+    """Writes model_dir/lines2D.txt: VGG's annotated segments (house.###.lines, in COLMAP's pixels) with
+    the track of each row of house.nview-lines as its LINE3D_ID (the row's index + 1). A segment that a
+    second row uses too (VGG's duplicate rows) is written again with a new SEGMENT_ID (10000 + n), as
+    `plucker import-vgg` does, so that the judge merges the two rows into one label. Returns
+    (segments, tracks)."""
+    names = ["house.%03d" % i for i in range(10)]
+    segments = [np.array(read_rows(os.path.join(vgg, "2D", n + ".lines")), dtype=float)[:, :4] + VGG_TO_COLMAP_PIXELS
+                for n in names]
+    rows = read_rows(os.path.join(vgg, "2D", "house.nview-lines"))
+    track_of = [dict() for _ in names]  # per view: segment index -> LINE3D_ID
+    extra = [[] for _ in names]  # per view: (segment index, LINE3D_ID) of second uses
+    for row_index, row in enumerate(rows):
+        for view, entry in enumerate(row[: len(names)]):
+            if entry == "*" or int(entry) < 0:
+                continue
+            k = int(entry)
+            if k in track_of[view]:
+                extra[view].append((k, row_index + 1))
+            else:
+                track_of[view][k] = row_index + 1
+    written = 0
+    with open(os.path.join(model_dir, "lines2D.txt"), "w") as f:
+        f.write("# VGG's annotated segments and line tracks (house.nview-lines), COLMAP's pixels\n")
+        for view in range(len(names)):
+            for k, (x1, y1, x2, y2) in enumerate(segments[view]):
+                f.write("%d %d %.6f %.6f %.6f %.6f %d\n" % (view + 1, k, x1, y1, x2, y2, track_of[view].get(k, -1)))
+                written += 1
+            for n, (k, track) in enumerate(extra[view]):
+                x1, y1, x2, y2 = segments[view][k]
+                f.write("%d %d %.6f %.6f %.6f %.6f %d\n" % (view + 1, 10000 + n, x1, y1, x2, y2, track))
+                written += 1
+    return written, len(rows)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--vgg", required=True, help="VGG's model_house folder (2D/, 3D/)")
@@ -129,7 +169,13 @@ def main():
     parser.add_argument("--resample", type=int, help="seed of a bootstrap sample of the tracks")
     parser.add_argument("--model", default="SIMPLE_RADIAL", choices=["SIMPLE_RADIAL", "RADIAL"],
                         help="the camera model of the re-adjustment (RADIAL: k1 and k2)")
+    parser.add_argument("--line-tracks", action="store_true",
+                        help="write only lines2D.txt (VGG's segments and line tracks) into --output, an "
+                             "existing text model of the house (say the adjusted reference, converted)")
     args = parser.parse_args()
+    if args.line_tracks:
+        print("vgg_readjusted_reference: %d segments, %d line tracks" % write_line_tracks(args.vgg, args.output))
+        return 0
     summary = write_model(args.vgg, args.output, args.resample, args.model)
     print("vgg_readjusted_reference: %d images, %d points, %d observations, mirrored %s, start f %.1f px" % summary)
 

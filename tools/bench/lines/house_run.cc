@@ -61,5 +61,19 @@ bool RunHouse(const House& house, const colmap::Reconstruction& model, const col
   return true;
 }
 
+bool ScoreWithJudge(const colmap::Reconstruction& judge, const HouseRun& run, evaluation::TrackScore* score) {
+  colmap::Reconstruction judged;
+  colmap::LineMatches matches;
+  const Status transferred = evaluation::TransferTracksByImageName(judge, colmap::ImageMaps(), run.map,
+                                                                   &run.report.map.matching.matches, &judged, &matches);
+  if (!transferred.ok()) {
+    std::cerr << "plucker_line_bench: --judge: " << transferred.message() << "\n";
+    return false;
+  }
+  const evaluation::SegmentLabels labels = evaluation::LabelSegmentsOnReference(judge, judge.lines3D, judged);
+  *score = evaluation::ScoreLineTracks(judged, labels, &matches);
+  return true;
+}
+
 }  // namespace line_bench
 }  // namespace plucker

@@ -53,5 +53,13 @@ struct HouseRun {
 bool RunHouse(const House& house, const colmap::Reconstruction& model, const colmap::ImageMaps& maps, bool vgg_cameras,
               steps::MapLinesOptions options, HouseRun* run, bool purify = true);
 
+// The scores of a run on COLMAP's cameras (segments in the images' own pixels) against another judge:
+// a model of the same images whose segments carry LINE3D_IDs and whose lines3D are those tracks' lines
+// — say VGG's tracks triangulated under VGG's corner tracks re-adjusted with a lens-aware camera
+// (tools/bench/hybrid/vgg_readjusted_reference.py --line-tracks, then plucker triangulate). The same
+// rules as `score` (issue 11's), another reference. False (and a message on stderr) when the transfer
+// fails.
+bool ScoreWithJudge(const colmap::Reconstruction& judge, const HouseRun& run, evaluation::TrackScore* score);
+
 }  // namespace line_bench
 }  // namespace plucker

@@ -4,7 +4,7 @@
 //   plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both] [--colmap-model DIR]
 //                            [--no-colmap] [--work DIR] [--purity-outlier-px PX] [--purity-min-pull-px PX]
 //                            [--list-impure] [--list-missing] [--trace-row ROW] [--polarity]
-//                            [--min-plane-angle DEG] [--set NAME=VALUE]...
+//                            [--min-plane-angle DEG] [--set NAME=VALUE]... [--judge MODEL]
 //     VGG's model house (DIR defaults to ../shared/data/vgg/model_house): map-lines end to end on its 10
 //     images (detect, match, triangulate, refine, drop, retriangulate), stage times and the scores
 //     against VGG's own line tracks (issue 11: track precision, pairwise precision and recall, reference
@@ -19,7 +19,8 @@
 //     orientation (LineMatchingOptions::use_polarity). --list-impure lists the impure tracks member by
 //     member, --list-missing the reference lines that no pure track recovers and where their segments went,
 //     --trace-row ROW how matching treated one VGG row's segments. --set NAME=VALUE sets any field of
-//     LineMatchingOptions by name (repeatable), for sweeps.
+//     LineMatchingOptions by name (repeatable), for sweeps. --judge MODEL scores the runs on COLMAP's
+//     cameras a second time, against MODEL's labelled segments and lines (house_run.h, ScoreWithJudge).
 //   plucker_line_bench ablation [--data DIR] [--threads N]
 //     Every rule of line matching switched off in turn (docs/line_matching.md): the same scores on the
 //     house (one detection, the map rebuilt per row) and on a simulated scene (detector-like segments
@@ -108,8 +109,7 @@ bool BuildColmapModel(const std::string& images, const fs::path& work, int threa
   return true;
 }
 
-void PrintRunRow(const char* cameras, const HouseRun& run) {
-  const evaluation::TrackScore& s = run.score;
+void PrintRunRow(const char* cameras, const HouseRun& run, const evaluation::TrackScore& s) {
   std::printf("| %s | %d / %d = %.3f | %d / %d | %.3f | %.3f | %.3f | %d / %d | %d | %.3f px | %.2f s |\n", cameras,
               s.pure_tracks, s.judged_tracks, s.PureFraction(), s.pure_recovered, s.labels, s.TrackPrecision(),
               s.PairPrecision(), s.PairRecall(), s.recovered, s.labels, run.report.map.lines, run.report.map.rms_px,
@@ -164,6 +164,19 @@ int HouseBench(int argc, char** argv) {
   }
   House house;
   if (!LoadHouse(dir, &house)) return 1;
+  // --judge DIR: a second judge of the runs on COLMAP's cameras (house_run.h, ScoreWithJudge).
+  const std::string judge_dir = Flag(argc, argv, "--judge", "");
+  colmap::Reconstruction judge;
+  if (!judge_dir.empty()) {
+    if (const Status read = colmap::ReadModel(judge_dir, &judge); !read.ok()) {
+      std::cerr << "plucker_line_bench: --judge: " << read.message() << "\n";
+      return 1;
+    }
+    if (judge.lines3D.empty()) {
+      std::cerr << "plucker_line_bench: --judge " << judge_dir << ": the model has no 3D lines to judge by\n";
+      return 1;
+    }
+  }
   const bool has_colmap = std::system("command -v colmap > /dev/null 2>&1") == 0;
   const fs::path work = Flag(argc, argv, "--work", (fs::temp_directory_path() / "plucker_line_bench_colmap").string());
 
@@ -229,10 +242,16 @@ int HouseBench(int argc, char** argv) {
       "| cameras | pure tracks | lines as the majority of a pure track | track precision | pairwise precision | "
       "pairwise recall | lines recovered | lines in the map | line RMS | map-lines |\n"
       "|---|---|---|---|---|---|---|---|---|---|\n");
-  if (ran_vgg) PrintRunRow("VGG's, without purification", vgg_before);
-  if (ran_vgg) PrintRunRow("VGG's", vgg_run);
-  if (ran_colmap) PrintRunRow("COLMAP's, without purification", colmap_before);
-  if (ran_colmap) PrintRunRow("COLMAP's", colmap_run);
+  if (ran_vgg) PrintRunRow("VGG's, without purification", vgg_before, vgg_before.score);
+  if (ran_vgg) PrintRunRow("VGG's", vgg_run, vgg_run.score);
+  if (ran_colmap) PrintRunRow("COLMAP's, without purification", colmap_before, colmap_before.score);
+  if (ran_colmap) PrintRunRow("COLMAP's", colmap_run, colmap_run.score);
+  if (ran_colmap && !judge_dir.empty()) {
+    evaluation::TrackScore before, after;
+    if (!ScoreWithJudge(judge, colmap_before, &before) || !ScoreWithJudge(judge, colmap_run, &after)) return 1;
+    PrintRunRow("COLMAP's, without purification, judged by --judge", colmap_before, before);
+    PrintRunRow("COLMAP's, judged by --judge", colmap_run, after);
+  }
   if (extract < 0 || match < 0) return 0;
   const double plucker_seconds = ran_colmap ? colmap_run.seconds : vgg_run.seconds;
   std::printf("\n| same run | seconds |\n|---|---|\n");
@@ -378,7 +397,7 @@ int main(int argc, char** argv) {
       << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
          "                          [--colmap-model DIR] [--no-colmap] [--work DIR] [--purity-outlier-px PX]\n"
          "                          [--purity-min-pull-px PX] [--list-impure] [--list-missing] [--trace-row ROW]\n"
-         "                          [--polarity] [--min-plane-angle DEG] [--set NAME=VALUE]...\n"
+         "                          [--polarity] [--min-plane-angle DEG] [--set NAME=VALUE]... [--judge MODEL]\n"
          "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
   return 2;
 }
