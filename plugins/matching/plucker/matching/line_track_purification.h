@@ -26,13 +26,16 @@ struct TrackPurificationStats {
 //     without this condition the test took such members out of tracks that were pure, and the lines,
 //     left with narrower baselines, lost accuracy (steps/line_map_test.cc, simulated map: median angle
 //     0.54° → 0.69° at 1.5 px). The worst view goes first, then the line is fitted again, while the
-//     track keeps min_track_views + 1 views. A miss beyond purity_far_outlier_px (3 px, twice the
-//     gate) leaves without the pull condition, and while the track keeps min_track_views views: on the
-//     house the wrong members that pull nothing miss by 3–8 px (an end view of the turntable, a track of
-//     four views), while the simulated map's true members miss by at most ~2.5 px (its accuracy is the
-//     same with this test as without at 2.75 px and above, and lower at 2.5 px and below). A removed
-//     member that lies on exactly one other track (within max_track_reprojection_px, TracksMayMerge)
-//     moves there.
+//     track keeps min_track_views + 1 views. When that finds nothing, a far miss leaves: the view whose
+//     removal leaves the other views agreeing best (the smallest largest residual of their line) goes
+//     if their line misses it by more than purity_far_outlier_px (3 px, twice the gate), without the
+//     pull condition and while the track keeps min_track_views views. On the house the wrong members
+//     this is for miss the others' line by 3.2–4.1 px and pull nothing (an end view of the turntable, a
+//     track of four views). In a track of four views one wrong member bends the line of every three that
+//     include it, so the view of the largest miss is often a true member's: taking that dissolved
+//     tracks and, below 2.75 px, cost the simulated map accuracy; the best-agreement choice at 3 px
+//     leaves it unchanged (docs/line_matching.md, "The far miss"). A removed member that lies on
+//     exactly one other track (within max_track_reprojection_px, TracksMayMerge) moves there.
 //  2. Parallel neighbours: a member both of whose endpoints lie within purity_separation_px of the
 //     projected line (and extent) of another track — a different edge, 3–5 px away in most views, that
 //     comes closer in this one — cannot be told from that edge with the model's accuracy: it leaves its
