@@ -98,9 +98,10 @@ struct LineMatchingOptions {
   // Last pass (line_track_purification.h): a member that the line of its track's other views misses by
   // more than purity_outlier_px leaves (0: no test) if that line, fitted without it, fits the other views
   // better by at least purity_min_pull_px (their largest residual, against the line of all members;
-  // negative: no such condition); one it misses by more than purity_far_outlier_px leaves whether or not
-  // it pulls, down to min_track_views views (0: no such test); a member within purity_separation_px of
-  // another track's line (a parallel edge) leaves (0: no test).
+  // negative: no such condition); when none does, the view whose removal leaves the other views agreeing
+  // best leaves if their line misses it by more than purity_far_outlier_px, whether or not it pulls, down
+  // to min_track_views views (0: no such test); a member within purity_separation_px of another track's
+  // line (a parallel edge) leaves (0: no test).
   double purity_outlier_px = 1.5;
   double purity_min_pull_px = 0.1;
   double purity_far_outlier_px = 3.0;
