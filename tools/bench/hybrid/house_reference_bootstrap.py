@@ -52,6 +52,11 @@ def main():
     parser.add_argument("--model", default="SIMPLE_RADIAL", choices=["SIMPLE_RADIAL", "RADIAL"],
                         help="the reference's camera model")
     args = parser.parse_args()
+    if shutil.which(args.colmap) is None:
+        sys.exit("house_reference_bootstrap.py: %s is not on PATH (COLMAP adjusts the reference)" % args.colmap)
+    for needed in ("2D/house.nview-corners", "3D/house.p3d"):
+        if not os.path.isfile(os.path.join(args.vgg, needed)):
+            sys.exit("house_reference_bootstrap.py: no %s under --vgg %s" % (needed, args.vgg))
     estimates = {}
     for e in args.estimate:
         name, _, path = e.partition("=")

@@ -173,6 +173,9 @@ def main():
                         help="write only lines2D.txt (VGG's segments and line tracks) into --output, an "
                              "existing text model of the house (say the adjusted reference, converted)")
     args = parser.parse_args()
+    for needed in ("2D", "3D"):
+        if not os.path.isdir(os.path.join(args.vgg, needed)):
+            sys.exit("vgg_readjusted_reference.py: --vgg %s has no %s/ folder (VGG's model_house)" % (args.vgg, needed))
     if args.line_tracks:
         print("vgg_readjusted_reference: %d segments, %d line tracks" % write_line_tracks(args.vgg, args.output))
         return 0
