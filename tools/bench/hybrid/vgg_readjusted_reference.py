@@ -43,6 +43,7 @@ import colmap_model
 WIDTH, HEIGHT = 768, 576
 # VGG's first pixel centre is at (0, 0), COLMAP's at (0.5, 0.5) (plugins/vgg/plucker/vgg/vgg_import.h).
 VGG_TO_COLMAP_PIXELS = 0.5
+NAMES = ["house.%03d" % i for i in range(10)]
 
 
 def rq(A):
@@ -53,6 +54,14 @@ def rq(A):
     R = flip @ Q.T
     signs = np.diag(np.sign(np.diag(K)))
     return K @ signs, signs @ R
+
+
+def row_entries(row):
+    """(view, feature index) of one row of an n-view match file; views without one are skipped (the
+    README says *, the house's files have -1)."""
+    for view, entry in enumerate(row[: len(NAMES)]):
+        if entry != "*" and int(entry) >= 0:
+            yield view, int(entry)
 
 
 def read_rows(path):
@@ -80,10 +89,9 @@ def read_cameras(vgg, names):
 
 def write_model(vgg, output, resample=None, model="SIMPLE_RADIAL"):
     """Writes the starting model to `output`; returns (images, points, observations, mirrored, f)."""
-    names = ["house.%03d" % i for i in range(10)]
-    cameras, mirror = read_cameras(vgg, names)
+    cameras, mirror = read_cameras(vgg, NAMES)
     corners = [np.array(read_rows(os.path.join(vgg, "2D", n + ".corners")), dtype=float)[:, :2] + VGG_TO_COLMAP_PIXELS
-               for n in names]
+               for n in NAMES]
     tracks = read_rows(os.path.join(vgg, "2D", "house.nview-corners"))
     points = np.array(read_rows(os.path.join(vgg, "3D", "house.p3d")), dtype=float)
     if len(tracks) != len(points):
@@ -96,14 +104,12 @@ def write_model(vgg, output, resample=None, model="SIMPLE_RADIAL"):
         points = points[drawn]
 
     # Observations per image: (x, y, point id); a point id per track row, from 1.
-    observations = [[] for _ in names]
+    observations = [[] for _ in NAMES]
     point_tracks = {}
     for row_index, row in enumerate(tracks):
         point_id = row_index + 1
-        for view, entry in enumerate(row[: len(names)]):
-            if entry == "*" or int(entry) < 0:  # the README says *, the house's file has -1
-                continue
-            xy = corners[view][int(entry)]
+        for view, k in row_entries(row):
+            xy = corners[view][k]
             point_tracks.setdefault(point_id, []).append((view + 1, len(observations[view])))
             observations[view].append((xy[0], xy[1], point_id))
 
@@ -114,7 +120,7 @@ def write_model(vgg, output, resample=None, model="SIMPLE_RADIAL"):
         extra = {"SIMPLE_RADIAL": " 0", "RADIAL": " 0 0"}[model]
         f.write("1 %s %d %d %.6f %.6f %.6f%s\n" % (model, WIDTH, HEIGHT, focal, WIDTH / 2, HEIGHT / 2, extra))
     with open(os.path.join(output, "images.txt"), "w") as f:
-        for i, (name, (K, R, t)) in enumerate(zip(names, cameras)):
+        for i, (name, (K, R, t)) in enumerate(zip(NAMES, cameras)):
             q = colmap_model.rotation_to_quaternion(R)
             pose = " ".join("%.17g" % v for v in list(q) + list(t))
             f.write("%d %s 1 %s.pgm\n" % (i + 1, pose, name))
@@ -124,7 +130,7 @@ def write_model(vgg, output, resample=None, model="SIMPLE_RADIAL"):
             X = points[point_id - 1]
             elements = " ".join("%d %d" % e for e in track)
             f.write("%d %.17g %.17g %.17g 0 0 0 0 %s\n" % (point_id, X[0], X[1], X[2], elements))
-    return len(names), len(point_tracks), sum(len(o) for o in observations), mirror, focal
+    return len(NAMES), len(point_tracks), sum(len(o) for o in observations), mirror, focal
 
 
 def write_line_tracks(vgg, model_dir):
@@ -133,17 +139,13 @@ def write_line_tracks(vgg, model_dir):
     second row uses too (VGG's duplicate rows) is written again with a new SEGMENT_ID (10000 + n), as
     `plucker import-vgg` does, so that the judge merges the two rows into one label. Returns
     (segments, tracks)."""
-    names = ["house.%03d" % i for i in range(10)]
     segments = [np.array(read_rows(os.path.join(vgg, "2D", n + ".lines")), dtype=float)[:, :4] + VGG_TO_COLMAP_PIXELS
-                for n in names]
+                for n in NAMES]
     rows = read_rows(os.path.join(vgg, "2D", "house.nview-lines"))
-    track_of = [dict() for _ in names]  # per view: segment index -> LINE3D_ID
-    extra = [[] for _ in names]  # per view: (segment index, LINE3D_ID) of second uses
+    track_of = [dict() for _ in NAMES]  # per view: segment index -> LINE3D_ID
+    extra = [[] for _ in NAMES]  # per view: (segment index, LINE3D_ID) of second uses
     for row_index, row in enumerate(rows):
-        for view, entry in enumerate(row[: len(names)]):
-            if entry == "*" or int(entry) < 0:
-                continue
-            k = int(entry)
+        for view, k in row_entries(row):
             if k in track_of[view]:
                 extra[view].append((k, row_index + 1))
             else:
@@ -151,7 +153,7 @@ def write_line_tracks(vgg, model_dir):
     written = 0
     with open(os.path.join(model_dir, "lines2D.txt"), "w") as f:
         f.write("# VGG's annotated segments and line tracks (house.nview-lines), COLMAP's pixels\n")
-        for view in range(len(names)):
+        for view in range(len(NAMES)):
             for k, (x1, y1, x2, y2) in enumerate(segments[view]):
                 f.write("%d %d %.6f %.6f %.6f %.6f %d\n" % (view + 1, k, x1, y1, x2, y2, track_of[view].get(k, -1)))
                 written += 1

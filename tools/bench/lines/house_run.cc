@@ -1,6 +1,7 @@
 #include "house_run.h"
 
 #include <iostream>
+#include <map>
 
 #include "plucker/evaluation/segment_transfer.h"
 #include "plucker/vgg/vgg_dataset.h"
@@ -31,6 +32,30 @@ evaluation::TrackScore ScoreOnHouse(const House& house, const colmap::Reconstruc
   return evaluation::ScoreLineTracks(map, labels, &matches);
 }
 
+namespace {
+
+// `map`'s segments and tracks taken to `reference`'s images (segment_transfer.h, through
+// `reference_maps`), labelled on its segments and lines and scored. False (and a message on stderr,
+// after `what`) when the transfer fails.
+bool JudgeOnReference(const colmap::Reconstruction& reference, const colmap::ImageMaps& reference_maps,
+                      const std::map<colmap::line3D_t, colmap::Line3D>& reference_lines,
+                      const colmap::Reconstruction& map, const colmap::LineMatches& matches, const char* what,
+                      colmap::Reconstruction* judged, evaluation::SegmentLabels* labels,
+                      evaluation::TrackScore* score) {
+  colmap::LineMatches judged_matches;
+  const Status transferred =
+      evaluation::TransferTracksByImageName(reference, reference_maps, map, &matches, judged, &judged_matches);
+  if (!transferred.ok()) {
+    std::cerr << "plucker_line_bench: " << what << transferred.message() << "\n";
+    return false;
+  }
+  *labels = evaluation::LabelSegmentsOnReference(reference, reference_lines, *judged);
+  *score = evaluation::ScoreLineTracks(*judged, *labels, &judged_matches);
+  return true;
+}
+
+}  // namespace
+
 bool RunHouse(const House& house, const colmap::Reconstruction& model, const colmap::ImageMaps& maps, bool vgg_cameras,
               steps::MapLinesOptions options, HouseRun* run, bool purify) {
   if (!purify) {
@@ -47,32 +72,16 @@ bool RunHouse(const House& house, const colmap::Reconstruction& model, const col
     std::cerr << "plucker_line_bench: " << status.message() << "\n";
     return false;
   }
-  colmap::Reconstruction& judged = run->judged;
-  colmap::LineMatches matches;
-  const Status transferred = evaluation::TransferTracksByImageName(
-      house.imported.input, vgg_cameras ? colmap::ImageMaps() : house.imported.image_maps, map,
-      &run->report.map.matching.matches, &judged, &matches);
-  if (!transferred.ok()) {
-    std::cerr << "plucker_line_bench: " << transferred.message() << "\n";
-    return false;
-  }
-  run->labels = evaluation::LabelSegmentsOnReference(house.imported.input, house.imported.reference.lines3D, judged);
-  run->score = evaluation::ScoreLineTracks(judged, run->labels, &matches);
-  return true;
+  return JudgeOnReference(house.imported.input, vgg_cameras ? colmap::ImageMaps() : house.imported.image_maps,
+                          house.imported.reference.lines3D, map, run->report.map.matching.matches, "", &run->judged,
+                          &run->labels, &run->score);
 }
 
 bool ScoreWithJudge(const colmap::Reconstruction& judge, const HouseRun& run, evaluation::TrackScore* score) {
   colmap::Reconstruction judged;
-  colmap::LineMatches matches;
-  const Status transferred = evaluation::TransferTracksByImageName(judge, colmap::ImageMaps(), run.map,
-                                                                   &run.report.map.matching.matches, &judged, &matches);
-  if (!transferred.ok()) {
-    std::cerr << "plucker_line_bench: --judge: " << transferred.message() << "\n";
-    return false;
-  }
-  const evaluation::SegmentLabels labels = evaluation::LabelSegmentsOnReference(judge, judge.lines3D, judged);
-  *score = evaluation::ScoreLineTracks(judged, labels, &matches);
-  return true;
+  evaluation::SegmentLabels labels;
+  return JudgeOnReference(judge, colmap::ImageMaps(), judge.lines3D, run.map, run.report.map.matching.matches,
+                          "--judge: ", &judged, &labels, score);
 }
 
 }  // namespace line_bench
