@@ -38,6 +38,13 @@ class MapLinesCliTest : public ::testing::Test {
     if (!dir_.empty()) fs::remove_all(dir_, ec);
   }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  // The candidates the summary says were rejected by polarity ("…, N by polarity; …"), -1 if none said.
+  static long long RejectedByPolarity(const std::string& output) {
+    const size_t end = output.find(" by polarity;");
+    if (end == std::string::npos) return -1;
+    const size_t begin = output.rfind(' ', end - 1);
+    return std::stoll(output.substr(begin + 1, end - begin - 1));
+  }
   std::string data_;
   fs::path dir_;
 };
@@ -51,6 +58,7 @@ TEST_F(MapLinesCliTest, WritesTheMapAndLeavesTheInputAlone) {
                            "segments per image"}) {
     EXPECT_NE(run.output.find(part), std::string::npos) << part << "\n" << run.output;
   }
+  EXPECT_EQ(RejectedByPolarity(run.output), 0) << "map-lines matches either orientation by default\n" << run.output;
   EXPECT_EQ(ReadWholeFile(Path("sparse/images.txt")), before);
   EXPECT_FALSE(fs::exists(Path("sparse/lines2D.txt")));
   colmap::Reconstruction map;
@@ -84,6 +92,12 @@ TEST_F(MapLinesCliTest, RunWithImagesMapsTheLinesFirst) {
   EXPECT_GT(out.lines3D.size(), 100u);
   EXPECT_TRUE(fs::exists(Path("case/out/evaluation.json")));
   EXPECT_TRUE(fs::exists(Path("case/out/line_matches.txt")));
+  // run matches the detected segments by orientation (RunOptions::polarity_with_images) unless told not to.
+  EXPECT_GT(RejectedByPolarity(run.output), 0) << run.output;
+  const CommandResult either = RunPlucker("run --no-refine --input " + Path("case/input") + " --images " + data_ +
+                                          "/images --no-polarity --output " + Path("either"));
+  ASSERT_EQ(either.status, 0) << either.output;
+  EXPECT_EQ(RejectedByPolarity(either.output), 0) << either.output;
   // An input with tracks: --images is noted and not used.
   const CommandResult tracked = RunPlucker("run --no-refine --input " + Path("house/input") + " --images " + data_ +
                                            "/images --output " + Path("t"));

@@ -69,7 +69,10 @@ inline std::vector<HelpOption> HelpOptions(const std::string& help) {
     }
     if (option.name.empty()) continue;
     const size_t spec_start = names_end + 1;
-    if (spec_start < line.size() && std::isupper(static_cast<unsigned char>(line[spec_start]))) {
+    // CLI11 lists an option's conflicts after its name ("--a Excludes: --b"): not a value's type.
+    const bool constraint = spec_start < line.size() && (line.compare(spec_start, 9, "Excludes:") == 0 ||
+                                                         line.compare(spec_start, 6, "Needs:") == 0);
+    if (spec_start < line.size() && !constraint && std::isupper(static_cast<unsigned char>(line[spec_start]))) {
       option.takes_value = true;
       const size_t spec_end = std::min(line.find(' ', spec_start), line.size());
       const std::string spec = line.substr(spec_start, spec_end - spec_start);

@@ -38,6 +38,7 @@ struct PipelineOptions {
   std::string images;
   LineDetectionFlags detection;
   matching::LineMatchingOptions matching;
+  bool polarity_with_images = true;  // steps::RunOptions::polarity_with_images
 };
 
 steps::RunOptions ToRunOptions(const PipelineOptions& options, colmap::ModelFormat format) {
@@ -49,6 +50,7 @@ steps::RunOptions ToRunOptions(const PipelineOptions& options, colmap::ModelForm
   run.images = options.images;
   run.output_format = format;
   run.map.matching = options.matching;
+  run.polarity_with_images = options.polarity_with_images;
   run.map.matching.min_segment_length_px = options.detection.min_length;
   run.map.triangulation = options.triangulate.line_options;
   run.map.num_threads = options.refinement.num_threads;
@@ -143,6 +145,7 @@ struct RunArgs {
   std::string images;
   LineDetectionFlags detection;
   matching::LineMatchingOptions matching;
+  bool no_polarity = false;
 };
 
 int Run(const RunArgs& args) {
@@ -156,6 +159,7 @@ int Run(const RunArgs& args) {
   options.images = args.images;
   options.detection = args.detection;
   options.matching = args.matching;
+  options.polarity_with_images = !args.no_polarity;
   return RunPipeline(args.paths.input, args.paths.output, options, args.paths.Format(), "run");
 }
 
@@ -240,6 +244,11 @@ Command AddRun(CLI::App* plucker) {
       ->group("Line map");
   AddLineDetectionOptions(sub, &args->detection, /*with_threads=*/false);
   AddLineMatchingOptions(sub, &args->matching, /*with_min_length=*/false);
+  sub->add_flag("--no-polarity", args->no_polarity,
+                "match the segments detected in --images in either orientation (run matches only segments of "
+                "one orientation by default, which gives better cameras; map-lines does not: docs/ceres.md)")
+      ->excludes("--polarity")
+      ->group("Line matching");
   AddQuietFlag(sub, &args->triangulate.quiet);
   return {sub, [args] { return Run(*args); }};
 }

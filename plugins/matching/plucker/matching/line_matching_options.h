@@ -43,7 +43,8 @@ struct LineMatchingOptions {
   // of arbitrary orientation: hand-drawn or other tools' files). Third-view support ignores orientation:
   // asking it there too cost the house's track precision on VGG's cameras (0.931 → 0.899) and bought
   // nothing. Off by default: measured in docs/line_matching.md ("Segment orientation"), it gives more
-  // lines and better cameras from `run --images`, and fewer pure tracks on VGG's cameras.
+  // lines and better cameras from `run --images`, and fewer pure tracks on VGG's cameras. `run --images`
+  // turns it on for the segments it detects (steps::RunOptions::polarity_with_images).
   bool use_polarity = false;
 
   // Per segment, only the candidates among its best this many by overlap (in either image) go on to

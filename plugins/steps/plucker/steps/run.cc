@@ -37,6 +37,7 @@ Status Map(const std::string& input_dir, const RunOptions& options, RunOutput* o
     MapLinesOptions map_lines;
     map_lines.detection = options.detection;
     map_lines.map = map;
+    if (options.polarity_with_images) map_lines.map.matching.use_polarity = true;
     report->detected = true;
     const Status status = MapLines(&output->model, options.images, output->maps, map_lines, &output->descriptors,
                                    &report->map_lines, progress);

@@ -50,6 +50,14 @@ struct RunOptions {
   opencv::LineDetectionOptions detection;
 #endif
   LineMapOptions map;
+  // Segments detected in `images` are oriented by their edge's contrast, so the map matches only
+  // segments of one orientation (map.matching.use_polarity turned on for them). On here and off in
+  // map-lines because each command is judged by what it gives: over six COLMAP draws of castle-P30 it
+  // makes the cameras of `run --images` 4 % better in the centres and better or equal in the rotations
+  // on every draw, Herz-Jesus within ±1 %; the map it gives has 5 % more lines and fewer pure tracks by
+  // the house's judge (docs/ceres.md, "Segment orientation in `run --images`"). A model's own segments
+  // (no `images`) may come oriented any way: they are matched with map.matching.use_polarity as given.
+  bool polarity_with_images = true;
   colmap::ModelFormat output_format = colmap::ModelFormat::kText;  // checked against the input (CheckWritable)
   // With a reference beside the input and a refinement to run, also evaluate the model just before it
   // (RunReport::evaluation_before), to show what the refinement bought (`plucker demo`). Costs one more
