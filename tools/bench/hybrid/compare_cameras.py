@@ -9,7 +9,12 @@ least-squares similarity (Umeyama 1991: X_ref ≈ s R X_est + t); then, per pair
                                                                 R_est Rᵀ is the estimate's camera
                                                                 rotation in the reference's frame)
 
-with RMS / median / max over the paired images. The intrinsics of both sides are summarised
+with RMS / median / max over the paired images. Also the rotation errors with their common part
+removed (`rotation_offset_free_deg`): E_i = R_est_i Rᵀ R_ref_iᵀ is a rotation of camera i's frame; a
+principal point that one side has wrong for every image (a camera's cy off by Δ tilts every view by
+atan(Δ / f)) makes every E_i the same rotation T, which aligning the centres cannot remove. T is the
+chordal mean of the E_i (the rotation nearest Σ E_i) and the offset-free error of image i is the angle
+of Tᵀ E_i; `rotation_offset_deg` is T's angle. The intrinsics of both sides are summarised
 (focal lengths, principal point, distortion) so that a run can say where each ends.
 
     compare_cameras.py --reference DIR --estimate DIR [--scale 1000] [--json FILE] [--no-align]
@@ -61,6 +66,13 @@ def rotation_angle_deg(R):
     return float(np.degrees(np.arctan2(0.5 * np.linalg.norm(skew), 0.5 * (np.trace(R) - 1.0))))
 
 
+def common_rotation(rotations):
+    """The rotation nearest (Frobenius) the sum of the given ones: their chordal L2 mean."""
+    U, _, Vt = np.linalg.svd(np.sum(rotations, axis=0))
+    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt))])
+    return U @ D @ Vt
+
+
 def _stats(values):
     values = np.asarray(values, dtype=float)
     if values.size == 0:
@@ -108,10 +120,10 @@ def compare(reference, estimate, scale=1.0, align=True):
         s, R_align, t = 1.0, np.eye(3), np.zeros(3)
     aligned = (s * (R_align @ est_centers.T)).T + t
     center_errors = np.linalg.norm(aligned - ref_centers, axis=1) * scale
-    rotation_errors = []
-    for n in names:
-        R_est_in_ref = est_by_name[n].rotation() @ R_align.T
-        rotation_errors.append(rotation_angle_deg(R_est_in_ref @ ref_by_name[n].rotation().T))
+    errors = [est_by_name[n].rotation() @ R_align.T @ ref_by_name[n].rotation().T for n in names]
+    rotation_errors = [rotation_angle_deg(E) for E in errors]
+    offset = common_rotation(errors)
+    offset_free_errors = [rotation_angle_deg(offset.T @ E) for E in errors]
     centroid = ref_centers.mean(axis=0)
     scene_scale = float(np.sqrt(np.mean(np.sum((ref_centers - centroid) ** 2, axis=1)))) * scale
     return {
@@ -125,8 +137,11 @@ def compare(reference, estimate, scale=1.0, align=True):
         "scene_scale": scene_scale,
         "center": _stats(center_errors),
         "rotation_deg": _stats(rotation_errors),
-        "per_image": [{"name": n, "center_error": float(c), "rotation_deg": float(r)}
-                      for n, c, r in zip(names, center_errors, rotation_errors)],
+        "rotation_offset_deg": rotation_angle_deg(offset),
+        "rotation_offset_free_deg": _stats(offset_free_errors),
+        "per_image": [{"name": n, "center_error": float(c), "rotation_deg": float(r),
+                       "rotation_offset_free_deg": float(o)}
+                      for n, c, r, o in zip(names, center_errors, rotation_errors, offset_free_errors)],
         "intrinsics": {"reference": intrinsics_summary(reference, set(names)),
                        "estimate": intrinsics_summary(estimate, set(names))},
         "num_points3D": estimate.num_points3D,
@@ -154,6 +169,9 @@ def main(argv=None):
           % (report["paired"], len(report["missing_in_estimate"])))
     print("centre error: RMS %.6g  median %.6g  max %.6g" % (c["rms"], c["median"], c["max"]))
     print("rotation error (deg): RMS %.6g  median %.6g  max %.6g" % (r["rms"], r["median"], r["max"]))
+    o = report["rotation_offset_free_deg"]
+    print("rotation error without the common offset of %.6g deg: RMS %.6g  median %.6g  max %.6g"
+          % (report["rotation_offset_deg"], o["rms"], o["median"], o["max"]))
     if args.per_image:
         for item in report["per_image"]:
             print("  %-24s %12.6g %10.5f" % (item["name"], item["center_error"], item["rotation_deg"]))

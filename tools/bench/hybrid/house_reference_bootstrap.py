@@ -5,9 +5,11 @@
 For the full set of tracks and for each of `--samples` resamples (seeds 1…N): the starting model is
 written, `colmap bundle_adjuster` frees the focal length, the principal point and k, and every
 estimate is compared with the result (compare_cameras.compare). Printed: the reference's intrinsics
-per sample, each estimate's centre and rotation RMS, and for a pair `--ratio A/B` the ratio of A's
-errors to B's over the samples (median, range, in how many A is better). The spread over samples is
-how far the reference's own sampling moves the verdict.
+per sample, each estimate's centre and rotation RMS (and the rotation RMS without the common
+camera-frame offset that the reference's uncertain principal point puts into every view,
+compare_cameras.py), and for a pair `--ratio A/B` the ratio of A's errors to B's over the samples
+(median, range, in how many A is better). The spread over samples is how far the reference's own
+sampling moves the verdict.
 
     house_reference_bootstrap.py --vgg DIR/model_house --work DIR --estimate h=DIR --estimate g=DIR
                                  [--samples 30] [--ratio g/h] [--colmap colmap] [--model RADIAL]
@@ -62,7 +64,7 @@ def main():
         name, _, path = e.partition("=")
         estimates[name] = colmap_model.read_model(path)
 
-    results = []  # per sample: {name: (centre RMS, rotation RMS)}
+    results = []  # per sample: {name: (centre RMS, rotation RMS, offset-free rotation RMS)}
     for seed in [None] + list(range(1, args.samples + 1)):
         label = "all" if seed is None else "s%d" % seed
         reference = adjust(args.colmap, args.vgg, os.path.join(args.work, label), seed, args.model)
@@ -70,15 +72,16 @@ def main():
         errors = {}
         for name, estimate in estimates.items():
             report = compare_cameras.compare(reference, estimate)
-            errors[name] = (report["center"]["rms"], report["rotation_deg"]["rms"])
+            errors[name] = (report["center"]["rms"], report["rotation_deg"]["rms"],
+                            report["rotation_offset_free_deg"]["rms"])
         if seed is not None:
             results.append(errors)
         print("%-4s f %.1f cx %.1f cy %.1f k %s | %s" % (
-            label, *camera.params[:3], " ".join("%.3f" % k for k in camera.params[3:]), " ".join("%s %.5f / %.3f°" % (n, *errors[n]) for n in estimates)), flush=True)
+            label, *camera.params[:3], " ".join("%.3f" % k for k in camera.params[3:]), " ".join("%s %.5f / %.3f° (%.3f°)" % (n, *errors[n]) for n in estimates)), flush=True)
 
     for ratio in args.ratio:
         a, _, b = ratio.partition("/")
-        for index, what in ((0, "centres"), (1, "rotations")):
+        for index, what in ((0, "centres"), (1, "rotations"), (2, "rotations without the common offset")):
             values = [r[a][index] / r[b][index] for r in results]
             print("%s %s: median %.3f (%.3f–%.3f); %s better in %d of %d samples" % (
                 ratio, what, statistics.median(values), min(values), max(values), a,
