@@ -175,6 +175,16 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
               ? matching::MaxTrackResidual(views, {node}, without)
               : -1.0;
       const matching::MatchingView& view = views[node.view];
+      // How much of the member lies within the others' extent projected into its view (0–1; -1 unknown).
+      double overlap = -1.0;
+      Eigen::Vector3d Y1, Y2;
+      if (loo >= 0.0 && matching::TrackExtent(views, others, without, &Y1, &Y2) && view.Depth(Y1) > 0.0 &&
+          view.Depth(Y2) > 0.0) {
+        const matching::MatchingSegment& m = view.segments[node.segment];
+        const double c = (view.Project(Y1) - m.x1).dot(m.direction), d = (view.Project(Y2) - m.x1).dot(m.direction);
+        const double inside = std::min(m.length, std::max(c, d)) - std::max(0.0, std::min(c, d));
+        overlap = std::max(0.0, inside) / m.length;
+      }
       const bool against = oriented && view.Depth(X1) > 0.0 && view.Depth(X2) > 0.0 &&
                            !matching::ProjectsAlongSegment(view, view.segments[node.segment], X1, X2);
       const bool correct = judgement.correct[i];
@@ -187,9 +197,11 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
       char row[320];
       std::snprintf(
           row, sizeof(row),
-          "  %s%s %s segment %u: label %d, %.2f px from line %d%s, %.2f px from its own, %.2f px from the others'\n",
+          "  %s%s %s segment %u: label %d, %.2f px from line %d%s, %.2f px from its own, %.2f px from the others', "
+          "%.2f inside their extent\n",
           correct ? "  " : "!!", against ? "-" : " ", run.judged.images.at(s.image_id).name.c_str(), s.segment_id,
-          LabelOf(run, s), to_label, majority, unannotated ? " (not annotated in this view)" : "", to_own, loo);
+          LabelOf(run, s), to_label, majority, unannotated ? " (not annotated in this view)" : "", to_own, loo,
+          overlap);
       rows += row;
     }
     if (!judgement.Pure())

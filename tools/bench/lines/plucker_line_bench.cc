@@ -3,7 +3,7 @@
 //
 //   plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both] [--colmap-model DIR]
 //                            [--no-colmap] [--work DIR] [--purity-outlier-px PX] [--purity-min-pull-px PX]
-//                            [--list-impure] [--list-missing] [--trace-row ROW] [--polarity]
+//                            [--list-impure] [--list-missing] [--trace-row ROW] [--polarity] [--subpixel]
 //                            [--min-plane-angle DEG] [--set NAME=VALUE]... [--judge MODEL]
 //     VGG's model house (DIR defaults to ../shared/data/vgg/model_house): map-lines end to end on its 10
 //     images (detect, match, triangulate, refine, drop, retriangulate), stage times and the scores
@@ -16,7 +16,8 @@
 //     --colmap-model DIR uses a model built before; with --no-colmap COLMAP is not run at all.
 //     --purity-outlier-px and --purity-min-pull-px set the leave-one-view-out test of the purified runs
 //     (line_matching_options.h; the defaults otherwise). --polarity matches only segments of one
-//     orientation (LineMatchingOptions::use_polarity). --list-impure lists the impure tracks member by
+//     orientation (LineMatchingOptions::use_polarity); --subpixel refines the detected segments to
+//     sub-pixel (LineDetectionOptions::subpixel). --list-impure lists the impure tracks member by
 //     member, --list-missing the reference lines that no pure track recovers and where their segments went,
 //     --trace-row ROW how matching treated one VGG row's segments. --set NAME=VALUE sets any field of
 //     LineMatchingOptions by name (repeatable), for sweeps. --judge MODEL scores the runs on COLMAP's
@@ -146,6 +147,7 @@ int HouseBench(int argc, char** argv) {
   const std::string pull = Flag(argc, argv, "--purity-min-pull-px", "");
   if (!pull.empty()) options.map.matching.purity_min_pull_px = std::atof(pull.c_str());
   if (Has(argc, argv, "--polarity")) options.map.matching.use_polarity = true;
+  if (Has(argc, argv, "--subpixel")) options.detection.subpixel = true;
   const std::string plane_angle = Flag(argc, argv, "--min-plane-angle", "");
   if (!plane_angle.empty()) options.map.matching.min_plane_angle_deg = std::atof(plane_angle.c_str());
   for (int i = 2; i + 1 < argc; ++i) {
@@ -397,7 +399,8 @@ int main(int argc, char** argv) {
       << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
          "                          [--colmap-model DIR] [--no-colmap] [--work DIR] [--purity-outlier-px PX]\n"
          "                          [--purity-min-pull-px PX] [--list-impure] [--list-missing] [--trace-row ROW]\n"
-         "                          [--polarity] [--min-plane-angle DEG] [--set NAME=VALUE]... [--judge MODEL]\n"
+         "                          [--polarity] [--subpixel] [--min-plane-angle DEG] [--set NAME=VALUE]... [--judge "
+         "MODEL]\n"
          "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
   return 2;
 }
