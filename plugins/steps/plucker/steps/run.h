@@ -54,7 +54,7 @@ struct RunOptions {
   // segments of one orientation (map.matching.use_polarity turned on for them). On here and off in
   // map-lines because each command is judged by what it gives: over six COLMAP draws of castle-P30 it
   // makes the cameras of `run --images` 4 % better in the centres and better or equal in the rotations
-  // on every draw, Herz-Jesus within ±1 %; the map it gives has 5 % more lines and fewer pure tracks by
+  // on every draw, Herz-Jesus within ±1 %; the map it gives has 2–8 % more lines and fewer pure tracks by
   // the house's judge (docs/ceres.md, "Segment orientation in `run --images`"). A model's own segments
   // (no `images`) may come oriented any way: they are matched with map.matching.use_polarity as given.
   bool polarity_with_images = true;
