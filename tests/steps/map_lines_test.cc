@@ -219,11 +219,14 @@ TEST_F(MapLinesColmapHouseTest, PurificationMakesTracksPurerWithoutLosingLines) 
   const evaluation::TrackScore with = Score(MapLinesOptions(), &report_after);
   EXPECT_GE(with.PureFraction(), without.PureFraction()) << with.Summary() << "\n" << without.Summary();
   EXPECT_GT(with.TrackPrecision(), without.TrackPrecision()) << with.Summary() << "\n" << without.Summary();
-  // Issue 20: no line lost. The pass takes members out, never a track (test 1 stops at min_track_views
-  // + 1 views, test 2 at min_track_views), so matching gives as many tracks as without it; and no VGG
-  // line the matcher found is lost, nor one that a pure track found. (The map's own line count is not
-  // compared: the refinement's outlier drop, after matching, may dissolve a track that the pass thinned
-  // to min_track_views + 1 views — one line of 223 on one COLMAP model of three.)
+  // Issue 20: no line lost. The pass takes members out, never a track (test 1's leave-one-out stops at
+  // min_track_views + 1 views, its far miss and test 2 at min_track_views), so matching gives as many
+  // tracks as without it; and no VGG line the matcher found is lost, nor one that a pure track found.
+  // The last two are measured, not guaranteed: a track thinned to three views can lose a labelled
+  // member. They held on the 17 camera sets of docs/line_matching.md and failed once, on the COLMAP
+  // model of one CI run (25 → 24 lines recovered, pure lines 23 either way). (The map's own line count is
+  // not compared: the refinement's outlier drop, after matching, may dissolve a track that the pass
+  // thinned to min_track_views + 1 views — one line of 223 on one COLMAP model of three.)
   EXPECT_EQ(report_after.map.matching.tracks.tracks, report_before.map.matching.tracks.tracks)
       << report_after.map.matching.Summary() << report_before.map.matching.Summary();
   EXPECT_GE(with.recovered, without.recovered) << with.Summary() << "\n" << without.Summary();
