@@ -117,6 +117,11 @@ TEST_F(MatchLinesCliTest, ModelHouseTracksFromVggSegments) {
   EXPECT_GE(score.PairPrecision(), 0.90) << score.Summary();
   EXPECT_GE(score.MatchPrecision(), 0.95) << score.Summary();
   EXPECT_GE(score.recovered, 22) << score.Summary();
+  // run maps a model's own segments as they are: VGG's, drawn by hand, run either way, so they are not
+  // matched by orientation (RunOptions::polarity_with_images is for the segments run detects).
+  const CommandResult mapped = RunPlucker("run --no-refine --input " + Path("stripped") + " --output " + Path("run"));
+  ASSERT_EQ(mapped.status, 0) << mapped.output;
+  EXPECT_NE(mapped.output.find(", 0 by polarity;"), std::string::npos) << mapped.output;
 }
 
 TEST_F(MatchLinesCliTest, BadInputIsExplained) {
