@@ -399,8 +399,8 @@ int main(int argc, char** argv) {
       << "usage: plucker_line_bench house [--data DIR] [--threads N] [--cameras vgg|colmap|both]\n"
          "                          [--colmap-model DIR] [--no-colmap] [--work DIR] [--purity-outlier-px PX]\n"
          "                          [--purity-min-pull-px PX] [--list-impure] [--list-missing] [--trace-row ROW]\n"
-         "                          [--polarity] [--subpixel] [--min-plane-angle DEG] [--set NAME=VALUE]... [--judge "
-         "MODEL]\n"
+         "                          [--polarity] [--subpixel] [--min-plane-angle DEG] [--set NAME=VALUE]...\n"
+         "                          [--judge MODEL]\n"
          "       plucker_line_bench ablation [--data DIR] [--threads N]\n";
   return 2;
 }
