@@ -6,8 +6,8 @@
 Reads, per scene, WORK/<scene>/runs/<configuration>/compare_out.json (compare_cameras.py's report of
 the kept output), time_<step>.<k>.json (timed.py, one per repeat) and compare_<step>.repeatK.json
 (the later repeats' reports), and writes one row per configuration: camera-centre RMS / median / max
-(mm for the Strecha scenes, the reference's units for the house), rotation RMS / median (degrees),
-the final intrinsics (mean over images), the median wall time and its ratio to configuration (c)'s
+(mm for the Strecha scenes, the reference's units for the house), rotation RMS / median (degrees)
+and the rotation error's common offset beside the per-camera RMS left without it, the final intrinsics (mean over images), the median wall time and its ratio to configuration (c)'s
 in the same run, and how far the repeats' centre RMS strayed from the first run's.
 Defaults: WORK/results.csv and WORK/results.md.
 """
@@ -45,7 +45,7 @@ CONFIGS = [
 
 FIELDS = ["scene", "config", "description", "paired", "center_rms", "center_median", "center_max",
           "rot_rms_deg", "rot_median_deg", "focal", "cx", "cy", "k", "lines3D", "time_s", "time_vs_c",
-          "time_total_s", "repeats", "repeat_rms_spread"]
+          "time_total_s", "repeats", "repeat_rms_spread", "rot_offset_deg", "rot_offset_free_rms_deg"]
 
 
 def load(path):
@@ -81,6 +81,12 @@ def rows_for_scene(work, scene):
             row.update(paired=report["paired"], center_rms=report["center"]["rms"],
                        center_median=report["center"]["median"], center_max=report["center"]["max"],
                        rot_rms_deg=report["rotation_deg"]["rms"], rot_median_deg=report["rotation_deg"]["median"])
+            # The rotation error's common part (a principal point wrong for every image tilts every view
+            # alike) and what is left per camera (compare_cameras.py): lines can improve the second and
+            # worsen the first, which the RMS alone hides.
+            if "rotation_offset_deg" in report:
+                row.update(rot_offset_deg=report["rotation_offset_deg"],
+                           rot_offset_free_rms_deg=report["rotation_offset_free_deg"]["rms"])
             mean = report["intrinsics"]["estimate"]["mean"]
             cams = report["intrinsics"]["estimate"]["cameras"]
             row.update(focal=mean["fx"], cx=mean["cx"], cy=mean["cy"],
@@ -127,13 +133,16 @@ def markdown(rows, units):
             out.append("### %s (centre errors in %s)" % (scene, units.get(scene, "reference units")))
             out.append("")
             out.append("| | configuration | centre RMS | median | max | rot. RMS (°) | rot. median (°) "
-                       "| f | cx | cy | k | 3D lines | time (s) | time / (c) |")
-            out.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+                       "| rot. offset + per camera (°) | f | cx | cy | k | 3D lines | time (s) | time / (c) |")
+            out.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         digits = 1 if units.get(scene) == "mm" else 4
-        out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        split = ""
+        if row.get("rot_offset_deg") is not None:
+            split = "%s + %s" % (fmt(row["rot_offset_deg"], 3), fmt(row["rot_offset_free_rms_deg"], 3))
+        out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             row["config"], row["description"], fmt(row.get("center_rms"), digits),
             fmt(row.get("center_median"), digits), fmt(row.get("center_max"), digits),
-            fmt(row.get("rot_rms_deg"), 3), fmt(row.get("rot_median_deg"), 3), fmt(row.get("focal"), 1),
+            fmt(row.get("rot_rms_deg"), 3), fmt(row.get("rot_median_deg"), 3), split, fmt(row.get("focal"), 1),
             fmt(row.get("cx"), 1), fmt(row.get("cy"), 1), fmt(row.get("k"), 4), fmt(row.get("lines3D"), 0),
             fmt(row.get("time_total_s"), 2), fmt(row.get("time_vs_c"), 2)))
     return "\n".join(out) + "\n"
