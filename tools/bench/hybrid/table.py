@@ -7,8 +7,9 @@ Reads, per scene, WORK/<scene>/runs/<configuration>/compare_out.json (compare_ca
 the kept output), time_<step>.<k>.json (timed.py, one per repeat) and compare_<step>.repeatK.json
 (the later repeats' reports), and writes one row per configuration: camera-centre RMS / median / max
 (mm for the Strecha scenes, the reference's units for the house), rotation RMS / median (degrees)
-and the rotation error's common offset beside the per-camera RMS left without it, the final intrinsics (mean over images), the median wall time and its ratio to configuration (c)'s
-in the same run, and how far the repeats' centre RMS strayed from the first run's.
+and the rotation error's common offset beside the per-camera RMS left without it, the final
+intrinsics (mean over images), the median wall time and its ratio to configuration (c)'s in the same
+run, and how far the repeats' centre RMS strayed from the first run's.
 Defaults: WORK/results.csv and WORK/results.md.
 """
 
