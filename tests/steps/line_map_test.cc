@@ -116,6 +116,52 @@ TEST(LineMapTest, BadInputLeavesTheModelAlone) {
   EXPECT_EQ(model, sim.model);
 }
 
+// The appearance test (matching.purity_descriptor_margin, model/unlike_segments.h) at the end of step 4:
+// every segment of image 1 is given a descriptor 60 bits from everyone else's (all zeros), so that in
+// every track it is the one unlike the rest. With the margin it leaves every track that keeps three
+// images without it; nothing else changes.
+TEST(LineMapTest, MembersUnlikeTheirTrackLeaveWithTheMargin) {
+  const simulation::SimulatedDetections sim =
+      SimulateDetections(Scene("planes", 6, 30, "PINHOLE"), simulation::DetectionSimulationOptions());
+  colmap::LineDescriptors descriptors;
+  for (const auto& [key, segment] : sim.model.segments2D) {
+    colmap::LineDescriptor& d = descriptors[key.first][key.second];
+    d = colmap::LineDescriptor{};
+    if (key.first == 1) std::fill(d.begin(), d.begin() + 8, static_cast<uint8_t>(0xFF));  // 64 bits
+  }
+  auto map_with_margin = [&](int margin, LineMapReport* report) {
+    colmap::Reconstruction model = sim.model;
+    LineMapOptions options;
+    options.matching.purity_descriptor_margin = margin;
+    EXPECT_TRUE(BuildLineMap(&model, &descriptors, options, report).ok());
+    return model;
+  };
+  LineMapReport off, on;  // (the summary names the test only when it took something)
+  const colmap::Reconstruction without = map_with_margin(0, &off);
+  const colmap::Reconstruction with = map_with_margin(10, &on);
+  EXPECT_EQ(off.unlike.segments_dropped, 0);
+  EXPECT_EQ(off.Summary().find("unlike"), std::string::npos) << off.Summary();
+  ASSERT_GT(on.unlike.segments_dropped, 0);
+  int image1_without = 0, image1_with = 0;
+  for (const auto& [key, segment] : without.segments2D) {
+    const colmap::LineSegment2D& other = with.segments2D.at(key);
+    if (key.first == 1) {
+      image1_without += segment.HasLine3D();
+      image1_with += other.HasLine3D();
+    } else {
+      EXPECT_EQ(segment.line3D_id, other.line3D_id) << "image " << key.first << " segment " << key.second;
+    }
+  }
+  EXPECT_EQ(image1_with, image1_without - on.unlike.segments_dropped);
+  EXPECT_EQ(with.lines3D.size(), without.lines3D.size());
+  // Those left in a track are in tracks that would have kept fewer than three images.
+  EXPECT_EQ(image1_with, on.unlike.tracks_left_whole);
+  EXPECT_NE(
+      on.Summary().find(std::to_string(on.unlike.segments_dropped) + " segments left their track as unlike the rest"),
+      std::string::npos)
+      << on.Summary();
+}
+
 // The snapshots a viewer's timeline is made of: matched, triangulated, refined, in that order, each the
 // model as that stage left it; the last is the model the step returns.
 TEST(LineMapTest, SnapshotsFollowTheStages) {

@@ -126,6 +126,7 @@ Command AddMapLines(CLI::App* plucker) {
   sub->add_option("--images", args->images, "the directory holding the model's images")->required()->type_name("DIR");
   AddLineDetectionOptions(sub, &args->detection, /*with_threads=*/false);
   AddLineMatchingOptions(sub, &args->matching, /*with_min_length=*/false);
+  AddDescriptorMarginOption(sub, &args->matching);
   sub->add_option("--max-line-length", args->max_line_length,
                   "drop lines longer than F x the scene's diagonal (the middle 98 % of the points; extents from "
                   "near end-on views); 0: keep every line")

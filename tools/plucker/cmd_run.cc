@@ -244,6 +244,7 @@ Command AddRun(CLI::App* plucker) {
       ->group("Line map");
   AddLineDetectionOptions(sub, &args->detection, /*with_threads=*/false);
   AddLineMatchingOptions(sub, &args->matching, /*with_min_length=*/false);
+  AddDescriptorMarginOption(sub, &args->matching);
   sub->add_flag("--no-polarity", args->no_polarity,
                 "match the segments detected in --images in either orientation (run matches only segments of "
                 "one orientation by default, which gives better cameras; map-lines does not: docs/ceres.md)")

@@ -15,4 +15,8 @@ namespace plucker::cli {
 // sets it (map-lines, run).
 void AddLineMatchingOptions(CLI::App* app, matching::LineMatchingOptions* options, bool with_min_length = true);
 
+// map-lines' and run's --descriptor-margin (LineMatchingOptions::purity_descriptor_margin, applied by the
+// line map: steps/line_map.h).
+void AddDescriptorMarginOption(CLI::App* app, matching::LineMatchingOptions* options);
+
 }  // namespace plucker::cli

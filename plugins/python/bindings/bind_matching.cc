@@ -144,6 +144,7 @@ false flag switches a rule off. num_threads 0 means one per hardware thread; res
       .def_rw("purity_min_pull_px", &O::purity_min_pull_px)
       .def_rw("purity_far_outlier_px", &O::purity_far_outlier_px)
       .def_rw("purity_separation_px", &O::purity_separation_px)
+      .def_rw("purity_descriptor_margin", &O::purity_descriptor_margin)
       .def_rw("adapt_to_model_accuracy", &O::adapt_to_model_accuracy)
       .def_rw("reference_point_error_px", &O::reference_point_error_px)
       .def_rw("num_threads", &O::num_threads);

@@ -17,6 +17,7 @@
 #include "plucker/matching/third_view_support.h"
 #include "plucker/matching/track_geometry.h"
 #include "plucker/model/model_views.h"
+#include "plucker/model/unlike_segments.h"
 
 namespace plucker {
 namespace line_bench {
@@ -108,6 +109,14 @@ const matching::LineCandidate* StrongestCandidate(const std::vector<matching::Li
   return best;
 }
 
+void PrintQuartiles(const char* what, std::vector<int> v) {
+  if (v.empty()) return;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  std::printf("%s: %zu, quartiles %d / %d / %d, 90th percentile %d\n", what, n, v[n / 4], v[n / 2], v[(3 * n) / 4],
+              v[(9 * n) / 10]);
+}
+
 }  // namespace
 
 // --list-impure: every judged track with a wrong member, member by member: its label, its distance from
@@ -142,6 +151,7 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
   int wrong_unannotated = 0;               // wrong members in a view where VGG does not annotate their track's line
   int wrong_labelled = 0;                  // wrong members that carry another line's label (VGG's segments say so)
   std::vector<double> labelled_distances;  // members carrying their track's label: px from that line's projection
+  std::vector<int> correct_hamming, wrong_hamming;  // each member's NearestOtherImageDistance
   for (const auto& [id, members] : tracks) {
     std::vector<const colmap::LineSegment2D*> judged_members;
     for (const auto& m : members) judged_members.push_back(&m.second);
@@ -150,7 +160,11 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
     if (majority < 0) continue;
     const auto line = run.map.lines3D.find(id);
     std::vector<matching::TrackNode> nodes;
-    for (const auto& m : members) nodes.push_back(node_of(m.first));
+    std::vector<model::SegmentKey> keys;  // in `members`' order, for the descriptors
+    for (const auto& m : members) {
+      nodes.push_back(node_of(m.first));
+      keys.push_back({m.first.image_id, m.first.segment_id});
+    }
     std::sort(nodes.begin(), nodes.end());
     // The track's orientation (the members' vote, track_geometry.h), to mark members against it.
     Eigen::Vector3d X1, X2;
@@ -188,6 +202,8 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
       const bool against = oriented && view.Depth(X1) > 0.0 && view.Depth(X2) > 0.0 &&
                            !matching::ProjectsAlongSegment(view, view.segments[node.segment], X1, X2);
       const bool correct = judgement.correct[i];
+      const int hamming = model::NearestOtherImageDistance(run.descriptors, keys, keys[i]);
+      if (hamming >= 0) (correct ? correct_hamming : wrong_hamming).push_back(hamming);
       ++(correct ? correct_members : wrong_members);
       if (against) ++(correct ? correct_against : wrong_against);
       const bool unannotated = annotated.count(s.image_id) == 0;
@@ -198,10 +214,10 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
       std::snprintf(
           row, sizeof(row),
           "  %s%s %s segment %u: label %d, %.2f px from line %d%s, %.2f px from its own, %.2f px from the others', "
-          "%.2f inside their extent\n",
+          "%.2f inside their extent, LBD %d from the nearest other image's\n",
           correct ? "  " : "!!", against ? "-" : " ", run.judged.images.at(s.image_id).name.c_str(), s.segment_id,
-          LabelOf(run, s), to_label, majority, unannotated ? " (not annotated in this view)" : "", to_own, loo,
-          overlap);
+          LabelOf(run, s), to_label, majority, unannotated ? " (not annotated in this view)" : "", to_own, loo, overlap,
+          hamming);
       rows += row;
     }
     if (!judgement.Pure())
@@ -217,6 +233,12 @@ void ListImpureTracks(const House& house, const HouseRun& run) {
       "wrong members that carry another line's label: %d of %d (the rest are unlabelled, judged by the "
       "projection of VGG's line)\n",
       wrong_labelled, wrong_members);
+  PrintQuartiles(
+      "correct members of judged tracks, LBD distance to the nearest member in another image (unlike_segments.h)",
+      correct_hamming);
+  PrintQuartiles(
+      "wrong members of judged tracks, LBD distance to the nearest member in another image (unlike_segments.h)",
+      wrong_hamming);
   // How far VGG's own projection is from segments VGG's annotation puts on the line: the judge's own error.
   std::sort(labelled_distances.begin(), labelled_distances.end());
   const size_t n = labelled_distances.size();

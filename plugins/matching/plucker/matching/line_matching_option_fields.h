@@ -49,6 +49,7 @@ constexpr void ForEachLineMatchingOption(Options& o, Visit&& visit) {
   visit("purity_min_pull_px", o.purity_min_pull_px);
   visit("purity_far_outlier_px", o.purity_far_outlier_px);
   visit("purity_separation_px", o.purity_separation_px);
+  visit("purity_descriptor_margin", o.purity_descriptor_margin);
   visit("adapt_to_model_accuracy", o.adapt_to_model_accuracy);
   visit("reference_point_error_px", o.reference_point_error_px);
   visit("num_threads", o.num_threads);

@@ -107,6 +107,13 @@ struct LineMatchingOptions {
   double purity_min_pull_px = 0.1;
   double purity_far_outlier_px = 3.0;
   double purity_separation_px = 3.0;
+  // Applied by the line map after its lines' refinement (steps/line_map.h, step 4; model/unlike_segments.h),
+  // when the segments have descriptors: a member whose LBD distance to its nearest fellow member in another
+  // image exceeds the median of its track's by more than this many bits (of 256) leaves the track, unless
+  // the track would keep fewer than min_track_views images. 0 (the default): no such test. At 10 the
+  // house's tracks are purer on every camera set measured, but a fifth of the true pairs go and the roof
+  // ridge's lines move (docs/line_matching.md, "Members unlike their track").
+  int purity_descriptor_margin = 0;
 
   // ---- Model accuracy (model_accuracy.h)
   // The gates that compare a 3D line with a 2D segment (support_distance_px, max_track_reprojection_px,

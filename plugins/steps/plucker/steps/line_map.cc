@@ -82,6 +82,13 @@ std::string LineMapReport::Summary() const {
                 outliers.tracks_dropped, images, images ? static_cast<double>(segments) / images : 0.0, lines,
                 line_segments, rms_px, seconds_matching, seconds_triangulation, seconds_refinement);
   out += buffer;
+  if (unlike.segments_dropped > 0 || unlike.tracks_left_whole > 0) {
+    std::snprintf(buffer, sizeof(buffer),
+                  "  %d segments left their track as unlike the rest of it (descriptors, --descriptor-margin); %d "
+                  "tracks kept theirs, too short without\n",
+                  unlike.segments_dropped, unlike.tracks_left_whole);
+    out += buffer;
+  }
   if (overlong.lines_dropped > 0) {
     std::snprintf(buffer, sizeof(buffer),
                   "  %d lines longer than %.3g (of a scene %.3g across) dropped, %d segments freed "
@@ -118,13 +125,15 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
   }
   report->warnings = report->matching.warnings;
   report->seconds_matching = SteadySeconds() - start;
-  if (Status status = MapMatchedLines(&work, options, report, progress, snapshot); !status.ok()) return status;
+  if (Status status = MapMatchedLines(&work, descriptors, options, report, progress, snapshot); !status.ok())
+    return status;
   *model = std::move(work);
   return Status::Ok();
 }
 
-Status MapMatchedLines(colmap::Reconstruction* work_model, const LineMapOptions& options, LineMapReport* report,
-                       const StageProgress& progress, const StageSnapshot& snapshot) {
+Status MapMatchedLines(colmap::Reconstruction* work_model, const colmap::LineDescriptors* descriptors,
+                       const LineMapOptions& options, LineMapReport* report, const StageProgress& progress,
+                       const StageSnapshot& snapshot) {
   const ConfigurableLineTriangulator triangulate = FindConfigurableLineTriangulatorWithCeres(options.line_method);
   if (!triangulate) {
     return Status::Error("unknown line triangulation method '" + options.line_method + "'");
@@ -146,6 +155,10 @@ Status MapMatchedLines(colmap::Reconstruction* work_model, const LineMapOptions&
   }
 
   report->outliers = model::DropLineOutliers(options.max_segment_error_px, options.matching.min_track_views, &work);
+  if (descriptors) {
+    report->unlike = model::DropUnlikeSegments(*descriptors, options.matching.purity_descriptor_margin,
+                                               options.matching.min_track_views, &work);
+  }
   start = SteadySeconds();
   Triangulate(triangulate, options.triangulation, &work, &report->triangulation, &report->warnings, progress,
               "retriangulate lines");

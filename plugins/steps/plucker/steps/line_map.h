@@ -7,7 +7,9 @@
 //   3. refine       the lines with the bundle adjuster under a robust loss (Cauchy, 1 px), cameras,
 //                   poses and points fixed: a wrongly matched member no longer pulls its line
 //   4. drop         the segments the refined line still misses by more than max_segment_error_px, and
-//                   the tracks left in too few images (model/model_line_outliers.h)
+//                   the tracks left in too few images (model/model_line_outliers.h); then, when the
+//                   segments have descriptors, the members unlike the rest of their track
+//                   (matching.purity_descriptor_margin, model/unlike_segments.h)
 //   5. again        triangulate and refine what remains
 //   6. drop         lines longer than max_line_length_fraction × the scene's diagonal (overlong_lines.h)
 // The model keeps its cameras, poses and points; its segments get their LINE3D_IDs and lines3D holds the
@@ -32,6 +34,7 @@
 #include "plucker/model/model_line_triangulation.h"
 #include "plucker/model/overlong_lines.h"
 #include "plucker/model/poorly_determined_lines.h"
+#include "plucker/model/unlike_segments.h"
 #include "plucker/steps/stage_progress.h"
 
 namespace plucker {
@@ -61,6 +64,7 @@ struct LineMapReport {
   model::ModelLineTriangulationReport first_triangulation;
   BundleAdjustmentSummary first_refinement;
   model::LineOutlierReport outliers;
+  model::UnlikeSegmentsReport unlike;  // when the segments had descriptors
   model::ModelLineTriangulationReport triangulation;
   BundleAdjustmentSummary refinement;
   model::OverlongLinesReport overlong;
@@ -89,9 +93,11 @@ Status BuildLineMap(colmap::Reconstruction* model, const colmap::LineDescriptors
 // Steps 2–6 on a model whose segments have just been matched into tracks (step 1), in place: what
 // BuildLineMap does after matching::MatchModelLines, for callers that matched another way (a cluster
 // runner, map_lines_job.h) and filled report->matching, report->warnings (the matching's) and
-// report->seconds_matching. On error `work_model` is partly mapped: call it on a copy.
-Status MapMatchedLines(colmap::Reconstruction* work_model, const LineMapOptions& options, LineMapReport* report,
-                       const StageProgress& progress = {}, const StageSnapshot& snapshot = {});
+// report->seconds_matching. `descriptors` (or null) are the segments', for step 4's appearance test. On
+// error `work_model` is partly mapped: call it on a copy.
+Status MapMatchedLines(colmap::Reconstruction* work_model, const colmap::LineDescriptors* descriptors,
+                       const LineMapOptions& options, LineMapReport* report, const StageProgress& progress = {},
+                       const StageSnapshot& snapshot = {});
 
 // RMS distance (pixels, pinhole image) of the endpoints of every segment in a line's track from the
 // projection of that line; 0 without lines.

@@ -161,7 +161,9 @@ Status MapLinesJob::Finish(colmap::Reconstruction* model, colmap::LineDescriptor
   matching::FinishLineMatching(setup_, pair_results_, &work, &out.map.matching);
   out.map.warnings = out.map.matching.warnings;
   out.map.seconds_matching = SteadySeconds() - start;
-  if (Status status = MapMatchedLines(&work, options_.map, &out.map, progress, snapshot); !status.ok()) return status;
+  if (Status status = MapMatchedLines(&work, &lines_.descriptors, options_.map, &out.map, progress, snapshot);
+      !status.ok())
+    return status;
   out.warnings.insert(out.warnings.end(), out.map.warnings.begin(), out.map.warnings.end());
   out.seconds_total = SteadySeconds() - start_seconds_;
   *model = std::move(work);

@@ -1,0 +1,74 @@
+#include "plucker/model/unlike_segments.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace plucker {
+namespace model {
+
+namespace {
+
+const colmap::LineDescriptor* Find(const colmap::LineDescriptors& descriptors, const SegmentKey& key) {
+  const auto image = descriptors.find(key.first);
+  if (image == descriptors.end()) return nullptr;
+  const auto found = image->second.find(key.second);
+  return found == image->second.end() ? nullptr : &found->second;
+}
+
+}  // namespace
+
+int NearestOtherImageDistance(const colmap::LineDescriptors& descriptors, const std::vector<SegmentKey>& track,
+                              const SegmentKey& member) {
+  const colmap::LineDescriptor* own = Find(descriptors, member);
+  if (!own) return -1;
+  int nearest = -1;
+  for (const SegmentKey& other : track) {
+    const colmap::LineDescriptor* d = other.first == member.first ? nullptr : Find(descriptors, other);
+    if (!d) continue;
+    const int distance = colmap::HammingDistance(*own, *d);
+    if (nearest < 0 || distance < nearest) nearest = distance;
+  }
+  return nearest;
+}
+
+UnlikeSegmentsReport DropUnlikeSegments(const colmap::LineDescriptors& descriptors, int margin_bits, int min_views,
+                                        colmap::Reconstruction* model) {
+  UnlikeSegmentsReport report;
+  if (margin_bits <= 0) return report;
+  std::map<colmap::line3D_t, std::vector<SegmentKey>> tracks;
+  for (const auto& [key, segment] : model->segments2D) {
+    if (segment.HasLine3D()) tracks[segment.line3D_id].push_back(key);
+  }
+  for (const auto& [id, track] : tracks) {
+    std::vector<int> distance(track.size());
+    std::vector<int> known;
+    for (size_t i = 0; i < track.size(); ++i) {
+      distance[i] = NearestOtherImageDistance(descriptors, track, track[i]);
+      if (distance[i] >= 0) known.push_back(distance[i]);
+    }
+    if (known.size() < 3) continue;
+    std::nth_element(known.begin(), known.begin() + known.size() / 2, known.end());
+    const int limit = known[known.size() / 2] + margin_bits;
+    std::set<colmap::image_t> images;
+    std::vector<size_t> unlike;
+    for (size_t i = 0; i < track.size(); ++i) {
+      if (distance[i] > limit) {
+        unlike.push_back(i);
+      } else {
+        images.insert(track[i].first);
+      }
+    }
+    if (unlike.empty()) continue;
+    if (static_cast<int>(images.size()) < min_views) {
+      ++report.tracks_left_whole;
+      continue;
+    }
+    for (size_t i : unlike) model->segments2D.at(track[i]).line3D_id = colmap::kInvalidLine3DId;
+    report.segments_dropped += static_cast<int>(unlike.size());
+  }
+  return report;
+}
+
+}  // namespace model
+}  // namespace plucker

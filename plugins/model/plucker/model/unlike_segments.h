@@ -1,0 +1,44 @@
+#pragma once
+
+// Track members that do not look like the rest of their track (issue 20): the appearance test that a
+// line map applies after its lines' refinement (steps/line_map.h, step 4).
+//
+// A track's members are compared by their LBD descriptors (colmap/scene/line_descriptor.h: 256 bits,
+// Hamming distance). Each member's distance is to its nearest fellow member in another image — the
+// nearest, not the median, because the images of one edge from views far apart look less alike, and a
+// true member's nearest fellow is usually the next view's. A member whose distance exceeds the median
+// of its track's by more than a margin is unlike the rest: on VGG's house these are mostly the other
+// edge of a window frame or a plate, 3–5 px from the track's edge in narrow-baseline views, which the
+// geometry cannot tell apart but whose surroundings in the image differ (docs/line_matching.md).
+#include <utility>
+#include <vector>
+
+#include "plucker/colmap/scene/line_descriptor.h"
+#include "plucker/colmap/scene/reconstruction.h"
+
+namespace plucker {
+namespace model {
+
+using SegmentKey = std::pair<colmap::image_t, colmap::segment_t>;
+
+// The Hamming distance from `member`'s descriptor to the nearest descriptor of the other members of
+// `track` in other images; -1 when `member` has no descriptor or no such member has one.
+int NearestOtherImageDistance(const colmap::LineDescriptors& descriptors, const std::vector<SegmentKey>& track,
+                              const SegmentKey& member);
+
+struct UnlikeSegmentsReport {
+  int segments_dropped = 0;   // members unlike the rest of their track: LINE3D_ID −1
+  int tracks_left_whole = 0;  // tracks with such members that would have kept fewer than min_views images
+};
+
+// For every track (the segments sharing a LINE3D_ID; lines3D is not read) with at least three members
+// that have descriptors: the members whose NearestOtherImageDistance exceeds the median of the track's by
+// more than `margin_bits` leave it (LINE3D_ID −1), unless that would leave the track in fewer than
+// `min_views` images — then the track is left whole, since a line of the map is worth more than its
+// doubtful member (the earlier geometric drop, model_line_outliers.h, judges short tracks). Segments
+// without a descriptor are never dropped. `margin_bits` ≤ 0: nothing is dropped.
+UnlikeSegmentsReport DropUnlikeSegments(const colmap::LineDescriptors& descriptors, int margin_bits, int min_views,
+                                        colmap::Reconstruction* model);
+
+}  // namespace model
+}  // namespace plucker
