@@ -45,6 +45,17 @@ class MapLinesCliTest : public ::testing::Test {
     const size_t begin = output.rfind(' ', end - 1);
     return std::stoll(output.substr(begin + 1, end - begin - 1));
   }
+  // The members the purification pass took ("purity: N members … removed …, M on a parallel track's line
+  // removed"): N + M, -1 if the summary has no such line.
+  static long long PurifiedMembers(const std::string& output) {
+    const size_t line = output.find("purity: ");
+    if (line == std::string::npos) return -1;
+    const size_t parallel = output.find(" on a parallel track's line removed", line);
+    if (parallel == std::string::npos) return -1;
+    const long long first = std::stoll(output.substr(line + 8));
+    const size_t begin = output.rfind(' ', parallel - 1);
+    return first + std::stoll(output.substr(begin + 1, parallel - begin - 1));
+  }
   std::string data_;
   fs::path dir_;
 };
@@ -59,6 +70,7 @@ TEST_F(MapLinesCliTest, WritesTheMapAndLeavesTheInputAlone) {
     EXPECT_NE(run.output.find(part), std::string::npos) << part << "\n" << run.output;
   }
   EXPECT_EQ(RejectedByPolarity(run.output), 0) << "map-lines matches either orientation by default\n" << run.output;
+  EXPECT_GT(PurifiedMembers(run.output), 0) << "map-lines purifies its tracks\n" << run.output;
   EXPECT_EQ(ReadWholeFile(Path("sparse/images.txt")), before);
   EXPECT_FALSE(fs::exists(Path("sparse/lines2D.txt")));
   colmap::Reconstruction map;
@@ -98,6 +110,13 @@ TEST_F(MapLinesCliTest, RunWithImagesMapsTheLinesFirst) {
                                           "/images --no-polarity --output " + Path("either"));
   ASSERT_EQ(either.status, 0) << either.output;
   EXPECT_EQ(RejectedByPolarity(either.output), 0) << either.output;
+  // ...and without the purification pass (RunOptions::purify_with_images) unless told to purify, which
+  // map-lines always does.
+  EXPECT_EQ(PurifiedMembers(run.output), 0) << run.output;
+  const CommandResult purified = RunPlucker("run --no-refine --input " + Path("case/input") + " --images " + data_ +
+                                            "/images --purify --output " + Path("purified"));
+  ASSERT_EQ(purified.status, 0) << purified.output;
+  EXPECT_GT(PurifiedMembers(purified.output), 0) << purified.output;
   // An input with tracks: --images is noted and not used.
   const CommandResult tracked = RunPlucker("run --no-refine --input " + Path("house/input") + " --images " + data_ +
                                            "/images --output " + Path("t"));

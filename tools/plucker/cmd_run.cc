@@ -39,6 +39,7 @@ struct PipelineOptions {
   LineDetectionFlags detection;
   matching::LineMatchingOptions matching;
   bool polarity_with_images = true;  // steps::RunOptions::polarity_with_images
+  bool purify_with_images = false;   // steps::RunOptions::purify_with_images
 };
 
 steps::RunOptions ToRunOptions(const PipelineOptions& options, colmap::ModelFormat format) {
@@ -51,6 +52,7 @@ steps::RunOptions ToRunOptions(const PipelineOptions& options, colmap::ModelForm
   run.output_format = format;
   run.map.matching = options.matching;
   run.polarity_with_images = options.polarity_with_images;
+  run.purify_with_images = options.purify_with_images;
   run.map.matching.min_segment_length_px = options.detection.min_length;
   run.map.triangulation = options.triangulate.line_options;
   run.map.num_threads = options.refinement.num_threads;
@@ -146,6 +148,7 @@ struct RunArgs {
   LineDetectionFlags detection;
   matching::LineMatchingOptions matching;
   bool no_polarity = false;
+  bool purify = false;
 };
 
 int Run(const RunArgs& args) {
@@ -160,6 +163,7 @@ int Run(const RunArgs& args) {
   options.detection = args.detection;
   options.matching = args.matching;
   options.polarity_with_images = !args.no_polarity;
+  options.purify_with_images = args.purify;
   return RunPipeline(args.paths.input, args.paths.output, options, args.paths.Format(), "run");
 }
 
@@ -249,6 +253,10 @@ Command AddRun(CLI::App* plucker) {
                 "match the segments detected in --images in either orientation (run matches only segments of "
                 "one orientation by default, which gives better cameras; map-lines does not: docs/ceres.md)")
       ->excludes("--polarity")
+      ->group("Line matching");
+  sub->add_flag("--purify", args->purify,
+                "give the segments detected in --images map-lines' purification pass (run leaves it out, which "
+                "gives better cameras; map-lines does not: docs/ceres.md)")
       ->group("Line matching");
   AddQuietFlag(sub, &args->triangulate.quiet);
   return {sub, [args] { return Run(*args); }};

@@ -58,6 +58,12 @@ struct RunOptions {
   // the house's judge (docs/ceres.md, "Segment orientation in `run --images`"). A model's own segments
   // (no `images`) may come oriented any way: they are matched with map.matching.use_polarity as given.
   bool polarity_with_images = true;
+  // And without the matcher's purification pass (map.matching.purity_outlier_px and purity_separation_px
+  // set to 0 for them), also because run is judged by its cameras: the members that pass takes out make
+  // castle-P30's cameras better on six draws of eight and Herz-Jesus-P25's on six, the house's within
+  // 0.2 % (docs/ceres.md, "The purification pass and the cameras"). map-lines keeps the pass, which makes
+  // its tracks purer (issue 20). Off here, on with purify_with_images = true.
+  bool purify_with_images = false;
   colmap::ModelFormat output_format = colmap::ModelFormat::kText;  // checked against the input (CheckWritable)
   // With a reference beside the input and a refinement to run, also evaluate the model just before it
   // (RunReport::evaluation_before), to show what the refinement bought (`plucker demo`). Costs one more
