@@ -59,10 +59,11 @@ struct RunOptions {
   // (no `images`) may come oriented any way: they are matched with map.matching.use_polarity as given.
   bool polarity_with_images = true;
   // And without the matcher's purification pass (map.matching.purity_outlier_px and purity_separation_px
-  // set to 0 for them), also because run is judged by its cameras: the members that pass takes out make
-  // castle-P30's cameras better on six draws of eight and Herz-Jesus-P25's on six, the house's within
-  // 0.2 % (docs/ceres.md, "The purification pass and the cameras"). map-lines keeps the pass, which makes
-  // its tracks purer (issue 20). Off here, on with purify_with_images = true.
+  // set to 0 for them), also because run is judged by its cameras: the members that pass would take out
+  // carry information the cameras use. Over nine COLMAP draws, keeping them makes castle-P30's cameras
+  // better on eight (by 2.5 % over the first eight) and Herz-Jesus-P25's on five (equal on two); the
+  // house's move by under 0.4 % (docs/ceres.md, "The purification pass and the cameras"). map-lines keeps
+  // the pass, which makes its tracks purer (issue 20). On with purify_with_images = true.
   bool purify_with_images = false;
   colmap::ModelFormat output_format = colmap::ModelFormat::kText;  // checked against the input (CheckWritable)
   // With a reference beside the input and a refinement to run, also evaluate the model just before it
