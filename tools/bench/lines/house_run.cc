@@ -58,10 +58,7 @@ bool JudgeOnReference(const colmap::Reconstruction& reference, const colmap::Ima
 
 bool RunHouse(const House& house, const colmap::Reconstruction& model, const colmap::ImageMaps& maps, bool vgg_cameras,
               steps::MapLinesOptions options, HouseRun* run, bool purify) {
-  if (!purify) {
-    options.map.matching.purity_outlier_px = 0.0;
-    options.map.matching.purity_separation_px = 0.0;
-  }
+  if (!purify) matching::SwitchOffPurification(&options.map.matching);
   colmap::Reconstruction& map = run->map;
   map = model;
   const Clock::time_point start = Clock::now();

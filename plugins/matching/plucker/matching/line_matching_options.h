@@ -127,5 +127,13 @@ struct LineMatchingOptions {
   int num_threads = 1;
 };
 
+// `options` with the purification pass switched off: both of its tests' gates (purity_outlier_px, which
+// carries the far test too, and purity_separation_px) at 0. `run --images` matches so by default
+// (steps/run.h), and plucker_line_bench measures the matcher without the pass so.
+inline void SwitchOffPurification(LineMatchingOptions* options) {
+  options->purity_outlier_px = 0.0;
+  options->purity_separation_px = 0.0;
+}
+
 }  // namespace matching
 }  // namespace plucker

@@ -1,8 +1,10 @@
 #include "plucker/model/unlike_segments.h"
 
-#include <algorithm>
 #include <map>
 #include <set>
+#include <utility>
+
+#include "plucker/base/upper_median.h"
 
 namespace plucker {
 namespace model {
@@ -42,14 +44,13 @@ UnlikeSegmentsReport DropUnlikeSegments(const colmap::LineDescriptors& descripto
   }
   for (const auto& [id, track] : tracks) {
     std::vector<int> distance(track.size());
-    std::vector<int> known;
+    std::vector<double> known;
     for (size_t i = 0; i < track.size(); ++i) {
       distance[i] = NearestOtherImageDistance(descriptors, track, track[i]);
       if (distance[i] >= 0) known.push_back(distance[i]);
     }
     if (known.size() < 3) continue;
-    std::nth_element(known.begin(), known.begin() + known.size() / 2, known.end());
-    const int limit = known[known.size() / 2] + margin_bits;
+    const double limit = UpperMedian(std::move(known)) + margin_bits;
     std::set<colmap::image_t> images;
     std::vector<size_t> unlike;
     for (size_t i = 0; i < track.size(); ++i) {

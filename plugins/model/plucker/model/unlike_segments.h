@@ -32,10 +32,10 @@ struct UnlikeSegmentsReport {
 };
 
 // For every track (the segments sharing a LINE3D_ID; lines3D is not read) with at least three members
-// that have descriptors: the members whose NearestOtherImageDistance exceeds the median of the track's by
-// more than `margin_bits` leave it (LINE3D_ID −1), unless that would leave the track in fewer than
-// `min_views` images — then the track is left whole, since a line of the map is worth more than its
-// doubtful member (the earlier geometric drop, model_line_outliers.h, judges short tracks). Segments
+// that have descriptors: the members whose NearestOtherImageDistance exceeds the track's median of them
+// (UpperMedian) by more than `margin_bits` leave it (LINE3D_ID −1), unless that would leave the track in
+// fewer than `min_views` images — then the track is left whole, since a line of the map is worth more than
+// its doubtful member (the earlier geometric drop, model_line_outliers.h, judges short tracks). Segments
 // without a descriptor are never dropped. `margin_bits` ≤ 0: nothing is dropped.
 UnlikeSegmentsReport DropUnlikeSegments(const colmap::LineDescriptors& descriptors, int margin_bits, int min_views,
                                         colmap::Reconstruction* model);

@@ -58,8 +58,8 @@ struct RunOptions {
   // the house's judge (docs/ceres.md, "Segment orientation in `run --images`"). A model's own segments
   // (no `images`) may come oriented any way: they are matched with map.matching.use_polarity as given.
   bool polarity_with_images = true;
-  // And without the matcher's purification pass (map.matching.purity_outlier_px and purity_separation_px
-  // set to 0 for them), also because run is judged by its cameras: the members that pass would take out
+  // And without the matcher's purification pass (matching::SwitchOffPurification on map.matching for
+  // them), also because run is judged by its cameras: the members that pass would take out
   // carry information the cameras use. Over nine COLMAP draws, keeping them makes castle-P30's cameras
   // better on eight (by 2.5 % over the first eight) and Herz-Jesus-P25's on five (equal on two); the
   // house's move by under 0.4 % (docs/ceres.md, "The purification pass and the cameras"). map-lines keeps
