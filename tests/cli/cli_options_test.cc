@@ -221,6 +221,13 @@ TEST_F(CliOptionsTest, UsageErrorsExitTwoWithAHintToHelp) {
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.output.find("--trials must be at least 1"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(Path("e")));
+  run = RunPlucker("map-lines --input a --images i --output " + Path("m") + " --descriptor-margin -1");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("--descriptor-margin must be at least 0, got -1"), std::string::npos) << run.output;
+  run = RunPlucker("run --input a --output " + Path("m") + " --descriptor-margin ten");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("--descriptor-margin expects an integer, got 'ten'"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(Path("m")));
   run = RunPlucker("run --input a --output b --threads 2 --threads 3");
   EXPECT_EQ(run.status, 2);
   run = RunPlucker("");
