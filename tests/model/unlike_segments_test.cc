@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
 #include <vector>
+
+#include "plucker/simulation/model_simulation.h"
 
 namespace plucker::model {
 namespace {
@@ -15,7 +20,8 @@ colmap::LineDescriptor FlippedBits(int from, int to) {
   return d;
 }
 
-// One track, member k in image k + 1 (segment 0) with bits `ranges[k]` set.
+// One track, member k in image k + 1 (segment 0) with bits `ranges[k]` set. The model has no images:
+// the geometry cannot vouch for any member (LeaveOneOutResidual is NaN), so appearance alone decides.
 struct UnlikeTrack {
   colmap::Reconstruction model;
   colmap::LineDescriptors descriptors;
@@ -98,6 +104,76 @@ TEST(UnlikeSegmentsTest, SegmentsWithoutDescriptorsStay) {
   UnlikeTrack few({{0, 2}, {100, 160}, {2, 6}});
   few.descriptors.erase(3);
   EXPECT_EQ(DropUnlikeSegments(few.descriptors, 10, 2, &few.model).segments_dropped, 0);
+}
+
+// A simulated model without noise (PINHOLE: the pinhole image is the image) and its first line's track,
+// whose members each have one descriptor, all alike (zeros).
+struct GeometricTrack {
+  colmap::Reconstruction model;
+  colmap::LineDescriptors descriptors;
+  std::vector<SegmentKey> track;
+
+  GeometricTrack() {
+    simulation::SimulationOptions options;
+    options.views = 8;
+    options.lines = 10;
+    options.noise_px = 0.0;
+    std::string error;
+    colmap::Reconstruction reference;
+    EXPECT_TRUE(simulation::SimulateModels(options, &model, &reference, &error)) << error;
+    colmap::line3D_t first = colmap::kInvalidLine3DId;
+    for (const auto& [key, segment] : model.segments2D) {
+      if (segment.HasLine3D() && (first == colmap::kInvalidLine3DId || segment.line3D_id < first))
+        first = segment.line3D_id;
+    }
+    for (const auto& [key, segment] : model.segments2D) {
+      if (segment.line3D_id == first) {
+        track.push_back(key);
+        descriptors[key.first][key.second] = colmap::LineDescriptor{};
+      }
+    }
+    model.lines3D.clear();  // as the line map hands it over (DropLineOutliers clears them)
+  }
+  // Moves both endpoints of `key` by `px` along the segment's normal.
+  void Shift(const SegmentKey& key, double px) {
+    colmap::LineSegment2D& s = model.segments2D.at(key);
+    const Eigen::Vector2d d = (s.p2 - s.p1).normalized();
+    const Eigen::Vector2d normal(-d.y(), d.x());
+    s.p1 += px * normal;
+    s.p2 += px * normal;
+  }
+  bool InTrack(const SegmentKey& key) const { return model.segments2D.at(key).HasLine3D(); }
+};
+
+TEST(UnlikeSegmentsTest, LeaveOneOutResidualIsTheMissOfTheOthersLine) {
+  GeometricTrack t;
+  ASSERT_GE(t.track.size(), 4u);
+  const ImageProjections projections = MakeImageProjections(t.model);
+  // The others are exact, so their line is the true one and the shifted member misses it by the shift.
+  t.Shift(t.track[0], 2.5);
+  EXPECT_NEAR(LeaveOneOutResidual(t.model, projections, t.track, t.track[0]), 2.5, 1e-6);
+  // A member not in the model, or a track with no other image: unknown.
+  EXPECT_TRUE(std::isnan(LeaveOneOutResidual(t.model, projections, t.track, {999, 0})));
+  EXPECT_TRUE(std::isnan(LeaveOneOutResidual(t.model, projections, {t.track[1]}, t.track[1])));
+}
+
+TEST(UnlikeSegmentsTest, AnUnlikeMemberStaysWhenTheGeometryVouchesForIt) {
+  // Every member but the unlike one is 0.5 px off the line, alternately to either side; the unlike one
+  // is on it, so the others' line misses it less than it misses the median member.
+  GeometricTrack stays;
+  for (size_t k = 1; k < stays.track.size(); ++k) stays.Shift(stays.track[k], k % 2 ? 0.5 : -0.5);
+  std::fill(stays.descriptors[stays.track[0].first][stays.track[0].second].begin(),
+            stays.descriptors[stays.track[0].first][stays.track[0].second].begin() + 8, uint8_t{0xFF});  // 64 bits
+  EXPECT_EQ(DropUnlikeSegments(stays.descriptors, 10, 3, &stays.model).segments_dropped, 0);
+  EXPECT_TRUE(stays.InTrack(stays.track[0]));
+  // The same member 2 px off the line leaves.
+  GeometricTrack leaves;
+  for (size_t k = 1; k < leaves.track.size(); ++k) leaves.Shift(leaves.track[k], k % 2 ? 0.5 : -0.5);
+  leaves.Shift(leaves.track[0], 2.0);
+  leaves.descriptors = stays.descriptors;
+  EXPECT_EQ(DropUnlikeSegments(leaves.descriptors, 10, 3, &leaves.model).segments_dropped, 1);
+  EXPECT_FALSE(leaves.InTrack(leaves.track[0]));
+  for (size_t k = 1; k < leaves.track.size(); ++k) EXPECT_TRUE(leaves.InTrack(leaves.track[k])) << k;
 }
 
 }  // namespace

@@ -154,8 +154,10 @@ TEST(LineMapTest, MembersUnlikeTheirTrackLeaveWithTheMargin) {
   }
   EXPECT_EQ(image1_with, image1_without - on.unlike.segments_dropped);
   EXPECT_EQ(with.lines3D.size(), without.lines3D.size());
-  // Those left in a track are in tracks that would have kept fewer than three images.
-  EXPECT_EQ(image1_with, on.unlike.tracks_left_whole);
+  // Those left in a track are vouched for by their track's geometry (the others' line misses them less
+  // than it misses the median member) or in tracks that would have kept fewer than three images.
+  EXPECT_GT(on.unlike.segments_spared, 0);
+  EXPECT_EQ(image1_with, on.unlike.tracks_left_whole + on.unlike.segments_spared);
   EXPECT_NE(
       on.Summary().find(std::to_string(on.unlike.segments_dropped) + " segments left their track as unlike the rest"),
       std::string::npos)

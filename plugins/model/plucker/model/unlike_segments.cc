@@ -1,10 +1,17 @@
 #include "plucker/model/unlike_segments.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "plucker/base/upper_median.h"
+#include "plucker/geometry/projective_camera.h"
+#include "plucker/model/model_views.h"
+#include "plucker/triangulation/line_lina.h"
 
 namespace plucker {
 namespace model {
@@ -19,6 +26,28 @@ const colmap::LineDescriptor* Find(const colmap::LineDescriptors& descriptors, c
 }
 
 }  // namespace
+
+double LeaveOneOutResidual(const colmap::Reconstruction& model, const ImageProjections& projections,
+                           const std::vector<SegmentKey>& track, const SegmentKey& member) {
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
+  colmap::Line3D others;
+  for (const SegmentKey& key : track) {
+    if (key.first != member.first) others.track.push_back({key.first, key.second});
+  }
+  std::vector<LineObservation> views;
+  std::string error;
+  const auto image = projections.find(member.first);
+  const auto segment = model.segments2D.find(member);
+  if (others.track.empty() || image == projections.end() || segment == model.segments2D.end() ||
+      !LineTrackObservations(model, projections, others, &views, &error))
+    return unknown;
+  const LineTriangulation without = TriangulateLineLina(views);
+  if (without.status != TriangulationStatus::kOk) return unknown;
+  const colmap::Camera& camera = *image->second.camera;
+  const Eigen::Vector3d l = ProjectLine(image->second.P, without.line);
+  return std::max(std::abs(l.dot(ToPinholeImage(camera, segment->second.p1).homogeneous())),
+                  std::abs(l.dot(ToPinholeImage(camera, segment->second.p2).homogeneous())));
+}
 
 int NearestOtherImageDistance(const colmap::LineDescriptors& descriptors, const std::vector<SegmentKey>& track,
                               const SegmentKey& member) {
@@ -38,6 +67,7 @@ UnlikeSegmentsReport DropUnlikeSegments(const colmap::LineDescriptors& descripto
                                         colmap::Reconstruction* model) {
   UnlikeSegmentsReport report;
   if (margin_bits <= 0) return report;
+  const ImageProjections projections = MakeImageProjections(*model);
   std::map<colmap::line3D_t, std::vector<SegmentKey>> tracks;
   for (const auto& [key, segment] : model->segments2D) {
     if (segment.HasLine3D()) tracks[segment.line3D_id].push_back(key);
@@ -60,6 +90,27 @@ UnlikeSegmentsReport DropUnlikeSegments(const colmap::LineDescriptors& descripto
         images.insert(track[i].first);
       }
     }
+    if (unlike.empty()) continue;
+    // The geometry's word: a member that the line of the track's other images misses by no more than
+    // the median member's miss stays, however unlike it looks (a long edge seen from far apart changes
+    // its surroundings).
+    std::vector<double> residual(track.size());
+    std::vector<double> finite;
+    for (size_t i = 0; i < track.size(); ++i) {
+      residual[i] = LeaveOneOutResidual(*model, projections, track, track[i]);
+      if (std::isfinite(residual[i])) finite.push_back(residual[i]);
+    }
+    const double typical = finite.empty() ? 0.0 : UpperMedian(std::move(finite));
+    std::vector<size_t> dropped;
+    for (size_t i : unlike) {
+      if (residual[i] <= typical) {
+        images.insert(track[i].first);
+        ++report.segments_spared;
+      } else {
+        dropped.push_back(i);  // NaN (the others fix no line) too: the geometry cannot vouch for it
+      }
+    }
+    unlike.swap(dropped);
     if (unlike.empty()) continue;
     if (static_cast<int>(images.size()) < min_views) {
       ++report.tracks_left_whole;

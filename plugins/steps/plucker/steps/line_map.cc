@@ -82,11 +82,11 @@ std::string LineMapReport::Summary() const {
                 outliers.tracks_dropped, images, images ? static_cast<double>(segments) / images : 0.0, lines,
                 line_segments, rms_px, seconds_matching, seconds_triangulation, seconds_refinement);
   out += buffer;
-  if (unlike.segments_dropped > 0 || unlike.tracks_left_whole > 0) {
+  if (unlike.segments_dropped > 0 || unlike.tracks_left_whole > 0 || unlike.segments_spared > 0) {
     std::snprintf(buffer, sizeof(buffer),
                   "  %d segments left their track as unlike the rest of it (descriptors, --descriptor-margin); %d "
-                  "tracks kept theirs, too short without\n",
-                  unlike.segments_dropped, unlike.tracks_left_whole);
+                  "as unlike kept theirs, which the others' line fits; %d tracks kept theirs, too short without\n",
+                  unlike.segments_dropped, unlike.segments_spared, unlike.tracks_left_whole);
     out += buffer;
   }
   if (overlong.lines_dropped > 0) {
