@@ -56,6 +56,14 @@ class MapLinesCliTest : public ::testing::Test {
     const size_t begin = output.rfind(' ', parallel - 1);
     return first + std::stoll(output.substr(begin + 1, parallel - begin - 1));
   }
+  // The members the line map's descriptor test took ("N segments left their track as unlike the rest"),
+  // -1 if the summary has no such line (it has one only when the test was on and took or spared some).
+  static long long UnlikeMembers(const std::string& output) {
+    const size_t end = output.find(" segments left their track as unlike the rest");
+    if (end == std::string::npos) return -1;
+    const size_t begin = output.rfind(' ', end - 1);
+    return std::stoll(output.substr(begin + 1, end - begin - 1));
+  }
   std::string data_;
   fs::path dir_;
 };
@@ -71,6 +79,7 @@ TEST_F(MapLinesCliTest, WritesTheMapAndLeavesTheInputAlone) {
   }
   EXPECT_EQ(RejectedByPolarity(run.output), 0) << "map-lines matches either orientation by default\n" << run.output;
   EXPECT_GT(PurifiedMembers(run.output), 0) << "map-lines purifies its tracks\n" << run.output;
+  EXPECT_GT(UnlikeMembers(run.output), 0) << "map-lines applies the descriptor test\n" << run.output;
   EXPECT_EQ(ReadWholeFile(Path("sparse/images.txt")), before);
   EXPECT_FALSE(fs::exists(Path("sparse/lines2D.txt")));
   colmap::Reconstruction map;
@@ -117,6 +126,15 @@ TEST_F(MapLinesCliTest, RunWithImagesMapsTheLinesFirst) {
                                             "/images --purify --output " + Path("purified"));
   ASSERT_EQ(purified.status, 0) << purified.output;
   EXPECT_GT(PurifiedMembers(purified.output), 0) << purified.output;
+  // The line map's descriptor test likewise: off in run --images, on with --purify or when its margin is
+  // given, which map-lines applies by default.
+  EXPECT_EQ(UnlikeMembers(run.output), -1) << run.output;
+  EXPECT_GT(UnlikeMembers(purified.output), 0) << purified.output;
+  const CommandResult margin = RunPlucker("run --no-refine --input " + Path("case/input") + " --images " + data_ +
+                                          "/images --descriptor-margin 20 --output " + Path("margin"));
+  ASSERT_EQ(margin.status, 0) << margin.output;
+  EXPECT_GT(UnlikeMembers(margin.output), 0) << margin.output;
+  EXPECT_EQ(PurifiedMembers(margin.output), 0) << margin.output;
   // An input with tracks: --images is noted and not used.
   const CommandResult tracked = RunPlucker("run --no-refine --input " + Path("house/input") + " --images " + data_ +
                                            "/images --output " + Path("t"));

@@ -38,8 +38,9 @@ struct PipelineOptions {
   std::string images;
   LineDetectionFlags detection;
   matching::LineMatchingOptions matching;
-  bool polarity_with_images = true;  // steps::RunOptions::polarity_with_images
-  bool purify_with_images = false;   // steps::RunOptions::purify_with_images
+  bool polarity_with_images = true;          // steps::RunOptions::polarity_with_images
+  bool purify_with_images = false;           // steps::RunOptions::purify_with_images
+  bool descriptor_test_with_images = false;  // steps::RunOptions::descriptor_test_with_images
 };
 
 steps::RunOptions ToRunOptions(const PipelineOptions& options, colmap::ModelFormat format) {
@@ -53,6 +54,7 @@ steps::RunOptions ToRunOptions(const PipelineOptions& options, colmap::ModelForm
   run.map.matching = options.matching;
   run.polarity_with_images = options.polarity_with_images;
   run.purify_with_images = options.purify_with_images;
+  run.descriptor_test_with_images = options.descriptor_test_with_images;
   run.map.matching.min_segment_length_px = options.detection.min_length;
   run.map.triangulation = options.triangulate.line_options;
   run.map.num_threads = options.refinement.num_threads;
@@ -149,6 +151,7 @@ struct RunArgs {
   matching::LineMatchingOptions matching;
   bool no_polarity = false;
   bool purify = false;
+  bool descriptor_margin_given = false;  // --descriptor-margin on the command line: run --images applies it
 };
 
 int Run(const RunArgs& args) {
@@ -164,6 +167,7 @@ int Run(const RunArgs& args) {
   options.matching = args.matching;
   options.polarity_with_images = !args.no_polarity;
   options.purify_with_images = args.purify;
+  options.descriptor_test_with_images = args.purify || args.descriptor_margin_given;
   return RunPipeline(args.paths.input, args.paths.output, options, args.paths.Format(), "run");
 }
 
@@ -248,18 +252,21 @@ Command AddRun(CLI::App* plucker) {
       ->group("Line map");
   AddLineDetectionOptions(sub, &args->detection, /*with_threads=*/false);
   AddLineMatchingOptions(sub, &args->matching, /*with_min_length=*/false);
-  AddDescriptorMarginOption(sub, &args->matching);
+  CLI::Option* margin = AddDescriptorMarginOption(sub, &args->matching);
   sub->add_flag("--no-polarity", args->no_polarity,
                 "match the segments detected in --images in either orientation (run matches only segments of "
                 "one orientation by default, which gives better cameras; map-lines does not: docs/ceres.md)")
       ->excludes("--polarity")
       ->group("Line matching");
   sub->add_flag("--purify", args->purify,
-                "give the segments detected in --images map-lines' purification pass (run leaves it out, which "
-                "gives better cameras; map-lines does not: docs/ceres.md)")
+                "give the segments detected in --images map-lines' purification pass and descriptor test (run "
+                "leaves them out, which gives better cameras; map-lines does not: docs/ceres.md)")
       ->group("Line matching");
   AddQuietFlag(sub, &args->triangulate.quiet);
-  return {sub, [args] { return Run(*args); }};
+  return {sub, [args, margin] {
+            args->descriptor_margin_given = margin->count() > 0;
+            return Run(*args);
+          }};
 }
 
 Command AddDemo(CLI::App* plucker) {

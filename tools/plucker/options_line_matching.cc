@@ -63,11 +63,13 @@ void AddLineMatchingOptions(CLI::App* app, matching::LineMatchingOptions* o, boo
       ->group(group);
 }
 
-void AddDescriptorMarginOption(CLI::App* app, matching::LineMatchingOptions* o) {
-  app->add_option("--descriptor-margin", o->purity_descriptor_margin,
-                  "after the lines' refinement, a segment leaves its track when its LBD distance to the nearest fellow "
-                  "member in another image exceeds the track's median such distance by more than this many bits (0, "
-                  "the default: no such test; 10 gives purer tracks and fewer true pairs: docs/line_matching.md)")
+CLI::Option* AddDescriptorMarginOption(CLI::App* app, matching::LineMatchingOptions* o) {
+  return app
+      ->add_option("--descriptor-margin", o->purity_descriptor_margin,
+                   "after the lines' refinement, a segment leaves its track when its LBD distance to the nearest "
+                   "fellow member in another image exceeds the track's median such distance by more than this many "
+                   "bits and the line of the track's other images misses it by more than the track's median member "
+                   "(0: no such test; run --images leaves it out unless given: docs/line_matching.md)")
       ->type_name("BITS")
       ->check(IntegerAtLeast(0))
       ->group("Line map");

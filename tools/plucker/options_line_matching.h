@@ -16,7 +16,7 @@ namespace plucker::cli {
 void AddLineMatchingOptions(CLI::App* app, matching::LineMatchingOptions* options, bool with_min_length = true);
 
 // map-lines' and run's --descriptor-margin (LineMatchingOptions::purity_descriptor_margin, applied by the
-// line map: steps/line_map.h).
-void AddDescriptorMarginOption(CLI::App* app, matching::LineMatchingOptions* options);
+// line map: steps/line_map.h). Returns the option, whose count() says whether it was given (run).
+CLI::Option* AddDescriptorMarginOption(CLI::App* app, matching::LineMatchingOptions* options);
 
 }  // namespace plucker::cli

@@ -58,7 +58,10 @@ bool JudgeOnReference(const colmap::Reconstruction& reference, const colmap::Ima
 
 bool RunHouse(const House& house, const colmap::Reconstruction& model, const colmap::ImageMaps& maps, bool vgg_cameras,
               steps::MapLinesOptions options, HouseRun* run, bool purify) {
-  if (!purify) matching::SwitchOffPurification(&options.map.matching);
+  if (!purify) {  // no purity test at all: the matcher's pass and the line map's descriptor test
+    matching::SwitchOffPurification(&options.map.matching);
+    options.map.matching.purity_descriptor_margin = 0;
+  }
   colmap::Reconstruction& map = run->map;
   map = model;
   const Clock::time_point start = Clock::now();

@@ -47,9 +47,9 @@ struct HouseRun {
 
 // `maps` are the model's image maps: VGG's cameras need them, and then the segments come out in VGG's
 // model pixels already; COLMAP's pixels are the images' (no maps), and its segments are taken to VGG's
-// model pixels by VGG's maps. `purify` false: the purification pass off (line_track_purification.h), the
-// matcher as it was before issue 20. `options`: map-lines' (threads, the gates), as the command line set
-// them. False (and a message on stderr) when map-lines or the transfer fails.
+// model pixels by VGG's maps. `purify` false: the purification pass off (line_track_purification.h) and
+// the descriptor test too (unlike_segments.h), the matcher as it was before issue 20. `options`: map-lines' (threads,
+// the gates), as the command line set them. False (and a message on stderr) when map-lines or the transfer fails.
 bool RunHouse(const House& house, const colmap::Reconstruction& model, const colmap::ImageMaps& maps, bool vgg_cameras,
               steps::MapLinesOptions options, HouseRun* run, bool purify = true);
 

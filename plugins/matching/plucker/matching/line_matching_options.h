@@ -109,11 +109,13 @@ struct LineMatchingOptions {
   double purity_separation_px = 3.0;
   // Applied by the line map after its lines' refinement (steps/line_map.h, step 4; model/unlike_segments.h),
   // when the segments have descriptors: a member whose LBD distance to its nearest fellow member in another
-  // image exceeds the median of its track's by more than this many bits (of 256) leaves the track, unless
-  // the track would keep fewer than min_track_views images. 0 (the default): no such test. At 10 the
-  // house's tracks are purer on every camera set measured, but a fifth of the true pairs go and the roof
-  // ridge's lines move (docs/line_matching.md, "Members unlike their track").
-  int purity_descriptor_margin = 0;
+  // image exceeds the median of its track's by more than this many bits (of 256), and whose leave-one-out
+  // residual is above its track's median, leaves the track, unless the track would keep fewer than
+  // min_track_views images (0: no such test). 20, the smallest margin tried that keeps the coverage of
+  // VGG's house lines on VGG's cameras (at 18 and below the roof ridge loses its far views): purer tracks
+  // on all 21 camera sets measured, 3–13 % fewer true pairs (docs/line_matching.md, "The descriptor
+  // test by default").
+  int purity_descriptor_margin = 20;
 
   // ---- Model accuracy (model_accuracy.h)
   // The gates that compare a 3D line with a 2D segment (support_distance_px, max_track_reprojection_px,

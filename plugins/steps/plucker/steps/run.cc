@@ -39,6 +39,7 @@ Status Map(const std::string& input_dir, const RunOptions& options, RunOutput* o
     map_lines.map = map;
     if (options.polarity_with_images) map_lines.map.matching.use_polarity = true;
     if (!options.purify_with_images) matching::SwitchOffPurification(&map_lines.map.matching);
+    if (!options.descriptor_test_with_images) map_lines.map.matching.purity_descriptor_margin = 0;
     report->detected = true;
     const Status status = MapLines(&output->model, options.images, output->maps, map_lines, &output->descriptors,
                                    &report->map_lines, progress);

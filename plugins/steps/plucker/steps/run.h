@@ -65,6 +65,11 @@ struct RunOptions {
   // house's move by under 0.4 % (docs/ceres.md, "The purification pass and the cameras"). map-lines keeps
   // the pass, which makes its tracks purer (issue 20). On with purify_with_images = true.
   bool purify_with_images = false;
+  // Nor the line map's descriptor test (map.matching.purity_descriptor_margin at 0 for them), for the same
+  // reason: at 10 bits it made castle-P30's cameras worse on three draws of four, by 0.8–2.1 %
+  // (docs/line_matching.md, "The descriptor test with the geometry's word"). On with
+  // descriptor_test_with_images = true (`run --purify`, or `--descriptor-margin` given).
+  bool descriptor_test_with_images = false;
   colmap::ModelFormat output_format = colmap::ModelFormat::kText;  // checked against the input (CheckWritable)
   // With a reference beside the input and a refinement to run, also evaluate the model just before it
   // (RunReport::evaluation_before), to show what the refinement bought (`plucker demo`). Costs one more
