@@ -115,23 +115,24 @@ TEST_F(MapLinesCliTest, RunWithImagesMapsTheLinesFirst) {
   EXPECT_TRUE(fs::exists(Path("case/out/line_matches.txt")));
   // run matches the detected segments by orientation (RunOptions::polarity_with_images) unless told not to.
   EXPECT_GT(RejectedByPolarity(run.output), 0) << run.output;
-  const CommandResult either = RunPlucker("run --no-refine --input " + Path("case/input") + " --images " + data_ +
-                                          "/images --no-polarity --output " + Path("either"));
+  const auto run_with = [&](const std::string& flags, const std::string& output) {
+    return RunPlucker("run --no-refine --input " + Path("case/input") + " --images " + data_ + "/images " + flags +
+                      " --output " + Path(output));
+  };
+  const CommandResult either = run_with("--no-polarity", "either");
   ASSERT_EQ(either.status, 0) << either.output;
   EXPECT_EQ(RejectedByPolarity(either.output), 0) << either.output;
   // ...and without the purification pass (RunOptions::purify_with_images) unless told to purify, which
   // map-lines always does.
   EXPECT_EQ(PurifiedMembers(run.output), 0) << run.output;
-  const CommandResult purified = RunPlucker("run --no-refine --input " + Path("case/input") + " --images " + data_ +
-                                            "/images --purify --output " + Path("purified"));
+  const CommandResult purified = run_with("--purify", "purified");
   ASSERT_EQ(purified.status, 0) << purified.output;
   EXPECT_GT(PurifiedMembers(purified.output), 0) << purified.output;
   // The line map's descriptor test likewise: off in run --images, on with --purify or when its margin is
   // given, which map-lines applies by default.
   EXPECT_EQ(UnlikeMembers(run.output), -1) << run.output;
   EXPECT_GT(UnlikeMembers(purified.output), 0) << purified.output;
-  const CommandResult margin = RunPlucker("run --no-refine --input " + Path("case/input") + " --images " + data_ +
-                                          "/images --descriptor-margin 20 --output " + Path("margin"));
+  const CommandResult margin = run_with("--descriptor-margin 20", "margin");
   ASSERT_EQ(margin.status, 0) << margin.output;
   EXPECT_GT(UnlikeMembers(margin.output), 0) << margin.output;
   EXPECT_EQ(PurifiedMembers(margin.output), 0) << margin.output;
