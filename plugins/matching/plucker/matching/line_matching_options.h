@@ -112,9 +112,9 @@ struct LineMatchingOptions {
   // image exceeds the median of its track's by more than this many bits (of 256), and whose leave-one-out
   // residual is above its track's median, leaves the track, unless the track would keep fewer than
   // min_track_views images (0: no such test). 20, the smallest margin tried that keeps the coverage of
-  // VGG's house lines on VGG's cameras (at 18 and below the roof ridge loses its far views): purer tracks
-  // on all 21 camera sets measured, 3–13 % fewer true pairs (docs/line_matching.md, "The descriptor
-  // test by default").
+  // VGG's house lines on VGG's cameras (at 18 and below the roof ridge loses its far views): pure tracks
+  // better or equal on all 21 camera sets measured, 3–13 % fewer true pairs (docs/line_matching.md, "The
+  // descriptor test by default").
   int purity_descriptor_margin = 20;
 
   // ---- Model accuracy (model_accuracy.h)
