@@ -88,5 +88,38 @@ TEST(LineTrackScoringTest, CountsFollowTheRules) {
   EXPECT_EQ(ScoreLineTracks(s.model, s.labels).duplicate_tracks, 1);
 }
 
+// With judge_unannotated_views false, a member in an image where the reference does not annotate its
+// track's label is left out of the judgement: neither correct nor wrong.
+TEST(LineTrackScoringTest, MembersWhereTheLabelIsNotAnnotatedCanBeLeftUnjudged) {
+  Scene s;
+  // One track of label 1: labelled in images 1 and 2, and an unlabelled member in image 3 on label 0's
+  // row, 20 px from label 1's line: wrong by the 3 px rule.
+  s.Add(1, 0, 70, 1, 1);
+  s.Add(2, 0, 70, 1, 1);
+  s.Add(3, 0, 50, 1, -1);
+  TrackScoringOptions options;
+  const TrackScore all = ScoreLineTracks(s.model, s.labels, nullptr, options);
+  EXPECT_EQ(all.pure_tracks, 0);
+  EXPECT_EQ(all.judged_members, 3);
+  EXPECT_EQ(all.correct_members, 2);
+  options.judge_unannotated_views = false;
+  // Without annotated images recorded (a simulation's labels) every view counts as annotated.
+  EXPECT_EQ(ScoreLineTracks(s.model, s.labels, nullptr, options).pure_tracks, 0);
+  // The reference annotates label 1 in images 1 and 2 only: the member in image 3 is not judged.
+  s.labels.annotated_images[1] = {1, 2};
+  const TrackScore annotated = ScoreLineTracks(s.model, s.labels, nullptr, options);
+  EXPECT_EQ(annotated.judged_tracks, 1);
+  EXPECT_EQ(annotated.pure_tracks, 1);
+  EXPECT_EQ(annotated.judged_members, 2);
+  EXPECT_EQ(annotated.correct_members, 2);
+  const TrackJudgement judgement = JudgeTrack(s.model, s.labels, {{1, 0}, {2, 0}, {3, 0}}, options);
+  EXPECT_EQ(judgement.judged, (std::vector<char>{1, 1, 0}));
+  EXPECT_EQ(judgement.correct, (std::vector<char>{1, 1, 0}));
+  EXPECT_TRUE(judgement.Pure());
+  // Annotated there too: judged, and wrong.
+  s.labels.annotated_images[1].insert(3);
+  EXPECT_EQ(ScoreLineTracks(s.model, s.labels, nullptr, options).pure_tracks, 0);
+}
+
 }  // namespace
 }  // namespace plucker::evaluation

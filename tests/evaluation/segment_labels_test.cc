@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace plucker::evaluation {
 namespace {
 
@@ -48,6 +50,9 @@ TEST(SegmentLabelsTest, DetectedSegmentsTakeTheLabelOfTheReferenceSegmentTheyLie
   EXPECT_EQ(labels.label.at({1, 4}), 0);
   EXPECT_EQ(labels.label.at({1, 5}), 1);
   EXPECT_EQ(labels.label.at({2, 0}), 0);
+  // The images where the reference annotates each label: {10, 11} in images 1 and 2, 12 in image 1.
+  EXPECT_EQ(labels.annotated_images.at(0), (std::set<colmap::image_t>{1, 2}));
+  EXPECT_EQ(labels.annotated_images.at(1), (std::set<colmap::image_t>{1}));
 }
 
 TEST(SegmentLabelsTest, LabelsFromTruthKeepTheIds) {

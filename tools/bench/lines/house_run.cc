@@ -72,9 +72,14 @@ bool RunHouse(const House& house, const colmap::Reconstruction& model, const col
     std::cerr << "plucker_line_bench: " << status.message() << "\n";
     return false;
   }
-  return JudgeOnReference(house.imported.input, vgg_cameras ? colmap::ImageMaps() : house.imported.image_maps,
-                          house.imported.reference.lines3D, map, run->report.map.matching.matches, "", &run->judged,
-                          &run->labels, &run->score);
+  if (!JudgeOnReference(house.imported.input, vgg_cameras ? colmap::ImageMaps() : house.imported.image_maps,
+                        house.imported.reference.lines3D, map, run->report.map.matching.matches, "", &run->judged,
+                        &run->labels, &run->score))
+    return false;
+  evaluation::TrackScoringOptions annotated_only;
+  annotated_only.judge_unannotated_views = false;
+  run->score_annotated_views = evaluation::ScoreLineTracks(run->judged, run->labels, nullptr, annotated_only);
+  return true;
 }
 
 bool ScoreWithJudge(const colmap::Reconstruction& judge, const HouseRun& run, evaluation::TrackScore* score) {

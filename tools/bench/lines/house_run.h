@@ -40,6 +40,9 @@ struct HouseRun {
   evaluation::SegmentLabels labels;
   steps::MapLinesReport report;
   evaluation::TrackScore score;
+  // The same, with the members in views where VGG does not annotate their track's line left unjudged
+  // (TrackScoringOptions::judge_unannotated_views): a second figure, not issue 20's.
+  evaluation::TrackScore score_annotated_views;
   colmap::LineDescriptors descriptors;  // the detector's, for --trace-row
   steps::MapLinesOptions options;       // as run, for --trace-row
   double seconds = 0.0;

@@ -248,6 +248,9 @@ int HouseBench(int argc, char** argv) {
   if (ran_vgg) PrintRunRow("VGG's", vgg_run, vgg_run.score);
   if (ran_colmap) PrintRunRow("COLMAP's, without purification", colmap_before, colmap_before.score);
   if (ran_colmap) PrintRunRow("COLMAP's", colmap_run, colmap_run.score);
+  if (ran_vgg) PrintRunRow("VGG's, judged only where VGG annotates", vgg_run, vgg_run.score_annotated_views);
+  if (ran_colmap)
+    PrintRunRow("COLMAP's, judged only where VGG annotates", colmap_run, colmap_run.score_annotated_views);
   if (ran_colmap && !judge_dir.empty()) {
     evaluation::TrackScore before, after;
     if (!ScoreWithJudge(judge, colmap_before, &before) || !ScoreWithJudge(judge, colmap_run, &after)) return 1;

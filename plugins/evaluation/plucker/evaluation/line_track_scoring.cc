@@ -52,8 +52,8 @@ std::string TrackScore::Summary() const {
 }
 
 bool TrackJudgement::Pure() const {
-  for (const char c : correct) {
-    if (!c) return false;
+  for (size_t i = 0; i < correct.size(); ++i) {
+    if (judged[i] && !correct[i]) return false;
   }
   return true;
 }
@@ -72,10 +72,13 @@ TrackJudgement JudgeTrack(const colmap::Reconstruction& model, const SegmentLabe
     if (count > votes[majority]) majority = label;
   }
   judgement.majority = majority;
+  const auto annotated = labels.annotated_images.find(majority);
   for (const colmap::LineTrackElement& e : track) {
     const Key key{e.image_id, e.segment_id};
     judgement.correct.push_back(LabelOf(labels, key) == majority ||
                                 NearLabelLine(model, labels, majority, key, options.correct_distance_px));
+    judgement.judged.push_back(options.judge_unannotated_views || annotated == labels.annotated_images.end() ||
+                               annotated->second.count(e.image_id) > 0);
   }
   return judgement;
 }
@@ -93,8 +96,10 @@ TrackScore ScoreLineTracks(const colmap::Reconstruction& model, const SegmentLab
     std::set<colmap::image_t> images;
     for (const colmap::LineTrackElement& e : track) images.insert(e.image_id);
     ++score.judged_tracks;
-    score.judged_members += static_cast<long long>(track.size());
-    for (const char correct : judgement.correct) score.correct_members += correct;
+    for (size_t i = 0; i < track.size(); ++i) {
+      score.judged_members += judgement.judged[i];
+      score.correct_members += judgement.judged[i] && judgement.correct[i];
+    }
     const bool pure = judgement.Pure();
     score.pure_tracks += pure;
     if (static_cast<int>(images.size()) >= options.min_track_views) {

@@ -53,6 +53,12 @@ struct TrackScore {
 struct TrackScoringOptions {
   double correct_distance_px = 3.0;
   int min_track_views = 3;
+  // false: a member in an image where the reference does not annotate its track's label
+  // (SegmentLabels::annotated_images) is not judged — neither correct nor wrong, out of the member counts
+  // and of purity — instead of being judged by the label's 3D line extrapolated into that view. A second
+  // figure for a reference that annotates each line in some views only (VGG's house); the rules above
+  // are issue 11's and stay the default.
+  bool judge_unannotated_views = true;
 };
 
 // One track (elements of `model`) judged by the rules above: its majority label (-1 when no member is
@@ -60,7 +66,8 @@ struct TrackScoringOptions {
 struct TrackJudgement {
   int majority = -1;
   std::vector<char> correct;
-  bool Pure() const;
+  std::vector<char> judged;  // per element: false when left unjudged (judge_unannotated_views false)
+  bool Pure() const;         // every judged element correct
 };
 TrackJudgement JudgeTrack(const colmap::Reconstruction& model, const SegmentLabels& labels,
                           const std::vector<colmap::LineTrackElement>& track, const TrackScoringOptions& options = {});

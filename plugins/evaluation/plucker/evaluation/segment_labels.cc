@@ -63,8 +63,9 @@ SegmentLabels LabelSegmentsOnReference(const colmap::Reconstruction& reference_s
     if (!(length > 0.0)) continue;
     Eigen::Vector3d line = s.p1.homogeneous().cross(s.p2.homogeneous());
     line /= line.head<2>().norm();
-    by_image[key.first].push_back(
-        {s.p1, (s.p2 - s.p1) / length, line, length, label_of_root.at(Root(&parent, s.line3D_id))});
+    const int label = label_of_root.at(Root(&parent, s.line3D_id));
+    by_image[key.first].push_back({s.p1, (s.p2 - s.p1) / length, line, length, label});
+    labels.annotated_images[label].insert(key.first);
   }
   const double cos_max = std::cos(options.max_angle_deg * kDegToRad);
   for (const auto& [key, s] : detected.segments2D) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct SegmentLabels {
   std::map<std::pair<colmap::image_t, colmap::segment_t>, int> label;
   // Per label, its 3D line(s): one, or several when duplicate reference rows were merged into one label.
   std::map<int, std::vector<PluckerLine>> lines;
+  // Per label, the images where the reference annotates it (has a segment of it); empty for labels from
+  // a simulation's truth, which annotates every view.
+  std::map<int, std::set<colmap::image_t>> annotated_images;
 };
 
 // Labels from a simulation's truth (simulated_detections.h): label = the truth line's id.
