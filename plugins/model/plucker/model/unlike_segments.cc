@@ -1,6 +1,5 @@
 #include "plucker/model/unlike_segments.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -9,8 +8,8 @@
 #include <utility>
 
 #include "plucker/base/upper_median.h"
-#include "plucker/geometry/projective_camera.h"
 #include "plucker/model/model_views.h"
+#include "plucker/model/residual_scale.h"
 #include "plucker/triangulation/line_lina.h"
 
 namespace plucker {
@@ -36,17 +35,14 @@ double LeaveOneOutResidual(const colmap::Reconstruction& model, const ImageProje
   }
   std::vector<LineObservation> views;
   std::string error;
-  const auto image = projections.find(member.first);
-  const auto segment = model.segments2D.find(member);
-  if (others.track.empty() || image == projections.end() || segment == model.segments2D.end() ||
+  // (SegmentObservationResidual counts a member the model does not hold 0: here it is unknown.)
+  if (others.track.empty() || projections.count(member.first) == 0 || model.segments2D.count(member) == 0 ||
       !LineTrackObservations(model, projections, others, &views, &error))
     return unknown;
   const LineTriangulation without = TriangulateLineLina(views);
   if (without.status != TriangulationStatus::kOk) return unknown;
-  const colmap::Camera& camera = *image->second.camera;
-  const Eigen::Vector3d l = ProjectLine(image->second.P, without.line);
-  return std::max(std::abs(l.dot(ToPinholeImage(camera, segment->second.p1).homogeneous())),
-                  std::abs(l.dot(ToPinholeImage(camera, segment->second.p2).homogeneous())));
+  others.line = without.line;
+  return SegmentObservationResidual(projections, model, others, {member.first, member.second});
 }
 
 int NearestOtherImageDistance(const colmap::LineDescriptors& descriptors, const std::vector<SegmentKey>& track,

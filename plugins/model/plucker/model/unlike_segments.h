@@ -32,9 +32,9 @@ using SegmentKey = std::pair<colmap::image_t, colmap::segment_t>;
 int NearestOtherImageDistance(const colmap::LineDescriptors& descriptors, const std::vector<SegmentKey>& track,
                               const SegmentKey& member);
 
-// The larger distance (pixels, pinhole image, model_views.h) of `member`'s endpoints from the projection
-// of the line that LINa triangulates from the members of `track` in the other images; NaN when those do
-// not fix a line (fewer than two images, degenerate planes) or `member` is not in the model.
+// `member`'s segment residual (residual_scale.h: the larger distance of its endpoints, pinhole image)
+// against the line that LINa triangulates from the members of `track` in the other images; NaN when those
+// do not fix a line (fewer than two images, degenerate planes) or `member` is not in the model.
 double LeaveOneOutResidual(const colmap::Reconstruction& model, const ImageProjections& projections,
                            const std::vector<SegmentKey>& track, const SegmentKey& member);
 
