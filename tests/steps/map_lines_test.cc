@@ -15,6 +15,7 @@
 #include "plucker/colmap/io/reconstruction_io.h"
 #include "plucker/evaluation/line_track_scoring.h"
 #include "plucker/evaluation/segment_transfer.h"
+#include "plucker/matching/line_matching_options.h"
 #include "plucker/vgg/vgg_dataset.h"
 #include "plucker/vgg/vgg_import.h"
 
@@ -211,12 +212,15 @@ class MapLinesColmapHouseTest : public MapLinesHouseTest {
 colmap::Reconstruction* MapLinesColmapHouseTest::colmap_model_ = nullptr;
 
 TEST_F(MapLinesColmapHouseTest, PurificationMakesTracksPurerWithoutLosingLines) {
-  MapLinesOptions before;
-  before.map.matching.purity_outlier_px = 0.0;
-  before.map.matching.purity_separation_px = 0.0;
+  // The matcher's pass alone, as on the camera sets its figures below were measured on: the line map's
+  // descriptor test (on by default since) is off in both runs, so that it cannot thin either.
+  MapLinesOptions after;
+  after.map.matching.purity_descriptor_margin = 0;
+  MapLinesOptions before = after;
+  matching::SwitchOffPurification(&before.map.matching);
   MapLinesReport report_before, report_after;
   const evaluation::TrackScore without = Score(before, &report_before);
-  const evaluation::TrackScore with = Score(MapLinesOptions(), &report_after);
+  const evaluation::TrackScore with = Score(after, &report_after);
   EXPECT_GE(with.PureFraction(), without.PureFraction()) << with.Summary() << "\n" << without.Summary();
   EXPECT_GT(with.TrackPrecision(), without.TrackPrecision()) << with.Summary() << "\n" << without.Summary();
   // Issue 20: no line lost. The pass takes members out, never a track (test 1's leave-one-out stops at
